@@ -1,0 +1,35 @@
+# The TCU firmware library: the same sources for the host, the Cortex-M7 and armhf.
+# It depends on nothing but the C++ standard library's freestanding-friendly headers.
+add_library(amtcal_tcu STATIC
+  src/input_conditioning.cpp
+  src/tcu.cpp
+)
+add_library(amtcal::tcu ALIAS amtcal_tcu)
+target_include_directories(amtcal_tcu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+amtcal_tcu_flags(amtcal_tcu)
+
+# Dependency rule: tcu must never include a plant or calib header (nor Eigen, SUNDIALS, ...).
+# Their include paths are not visible to this target, so such an include fails to compile;
+# this configure-time scan says why in plain words.
+file(GLOB_RECURSE _tcu_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/* ${CMAKE_CURRENT_SOURCE_DIR}/include/*)
+foreach(_f IN LISTS _tcu_sources)
+  file(STRINGS ${_f} _bad REGEX "#[ \t]*include[ \t]*[<\"](amtcal/(plant|calib)/|Eigen/|sundials/|cvode/|nlopt|iostream|fstream|thread|mutex)")
+  if(_bad)
+    message(FATAL_ERROR "tcu rule violated in ${_f}: ${_bad} (see docs/CODING_RULES.md)")
+  endif()
+endforeach()
+
+# Footprint image for the microcontroller: links the library into a minimal bare-metal
+# program so arm-none-eabi-size reports what a real TCU build would carry.
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  add_executable(amtcal_tcu_footprint footprint/footprint_main.cpp)
+  target_link_libraries(amtcal_tcu_footprint PRIVATE amtcal_tcu)
+  amtcal_tcu_flags(amtcal_tcu_footprint)
+  target_link_options(amtcal_tcu_footprint PRIVATE -specs=nano.specs -specs=nosys.specs -Wl,--gc-sections
+                      -Wl,-Map=${CMAKE_BINARY_DIR}/amtcal_tcu_footprint.map)
+  set_target_properties(amtcal_tcu_footprint PROPERTIES SUFFIX ".elf")
+  add_custom_command(TARGET amtcal_tcu_footprint POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -DSIZE_TOOL=${CMAKE_SIZE} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:amtcal_tcu_footprint>
+            -P ${PROJECT_SOURCE_DIR}/cmake/PrintFootprint.cmake
+    VERBATIM)
+endif()

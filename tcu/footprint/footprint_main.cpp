@@ -1,0 +1,17 @@
+// Minimal bare-metal program for the footprint measurement: one TCU instance in static
+// storage, stepped in a loop where the board's 1 ms timer interrupt would call it. The I/O
+// drivers of a real TCU would fill g_tcu_inputs and read g_tcu_outputs; external linkage
+// keeps the compiler from optimizing the step away. Built only by the cortex-m7 preset.
+#include "amtcal/tcu/tcu.hpp"
+
+amtcal::tcu::TcuState g_tcu_state;
+amtcal::tcu::TcuInputs g_tcu_inputs;
+amtcal::tcu::TcuOutputs g_tcu_outputs;
+
+int main() {
+  const amtcal::tcu::TcuCalibration calibration = amtcal::tcu::default_calibration();
+  amtcal::tcu::tcu_init(g_tcu_state);
+  for (;;) {
+    g_tcu_outputs = amtcal::tcu::tcu_step(g_tcu_state, calibration, g_tcu_inputs);
+  }
+}

@@ -1,0 +1,35 @@
+# ctest suite. Labels: tcu (firmware unit tests, also run on armhf under qemu), rules
+# (docs/CODING_RULES.md checks), plant, calib, sil.
+if(AMTCAL_GTEST_FROM_DEBIAN_SOURCE)
+  # Cross builds: Debian's libgtest-dev ships the GoogleTest sources; build them with the
+  # cross compiler (the packaged binaries are for the host architecture only).
+  if(NOT EXISTS /usr/src/googletest/CMakeLists.txt)
+    message(FATAL_ERROR "amtcal: /usr/src/googletest not found. Install the Debian package 'libgtest-dev'.")
+  endif()
+  set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+  set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+  add_subdirectory(/usr/src/googletest ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
+else()
+  find_package(GTest QUIET CONFIG)
+  if(NOT GTest_FOUND)
+    message(FATAL_ERROR "amtcal: GoogleTest not found. Install the Debian package 'libgtest-dev' (tools/install-deps.sh).")
+  endif()
+endif()
+include(GoogleTest)
+
+# amtcal_add_gtest(<name> LABEL <label> SOURCES ... LIBS ...)
+function(amtcal_add_gtest name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  amtcal_host_flags(${name})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(tcu)
+add_subdirectory(rules)
+if(NOT AMTCAL_TCU_ONLY)
+  add_subdirectory(plant)
+  add_subdirectory(calib)
+endif()

@@ -1,0 +1,57 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "amtcal/calib/sil_coupling.hpp"
+
+using namespace amtcal;
+
+TEST(SilCoupling, DutyTimesBatteryVoltageReachesTheCoils) {
+  tcu::TcuOutputs out = tcu::safe_outputs();
+  out.pcv1_duty = 0.5F;
+  out.pcv2_duty = -0.25F;
+  out.clutch_valve_duty = 1.0F;
+  out.sv1_on = true;
+  out.engine_torque_request_Nm = 40.0F;
+  out.torque_intervention_active = true;
+  const calib::DriverAndRoad scene{35.0, 0.0, 0.05};
+  const plant::PlantInputs in = calib::to_plant_inputs(out, 13.5, scene);
+  EXPECT_DOUBLE_EQ(in.pcv1_voltage_V, 6.75);
+  EXPECT_DOUBLE_EQ(in.pcv2_voltage_V, -3.375);
+  EXPECT_DOUBLE_EQ(in.clutch_valve_voltage_V, 13.5);
+  EXPECT_TRUE(in.sv1_on);
+  EXPECT_FALSE(in.sv2_on);
+  EXPECT_DOUBLE_EQ(in.engine_torque_request_Nm, 40.0);
+  EXPECT_TRUE(in.torque_intervention_active);
+  EXPECT_DOUBLE_EQ(in.accelerator_pedal_pct, 35.0);
+  EXPECT_DOUBLE_EQ(in.road_grade_rad, 0.05);
+}
+
+TEST(SilCoupling, PowerStageClampsDutyAndBlocksNaN) {
+  tcu::TcuOutputs out = tcu::safe_outputs();
+  out.pcv1_duty = 3.0F;
+  out.pcv2_duty = std::numeric_limits<float>::quiet_NaN();
+  out.clutch_valve_duty = -7.0F;
+  const plant::PlantInputs in = calib::to_plant_inputs(out, 12.0, {});
+  EXPECT_DOUBLE_EQ(in.pcv1_voltage_V, 12.0);
+  EXPECT_DOUBLE_EQ(in.pcv2_voltage_V, 0.0);
+  EXPECT_DOUBLE_EQ(in.clutch_valve_voltage_V, -12.0);
+}
+
+TEST(SilCoupling, SensorReadingsArriveInTheSameUnits) {
+  plant::SensorReadings r;
+  r.gear_position_mm = 21.25;
+  r.engine_speed_rpm = 1660.0;
+  r.output_shaft_speed_rpm = 480.0;
+  r.accumulator_pressure_bar = 40.5;
+  r.battery_voltage_V = 13.5;
+  r.longitudinal_accel_m_s2 = -0.75;
+  const tcu::SensorInputs s = calib::to_tcu_sensors(r);
+  EXPECT_FLOAT_EQ(s.gear_position_mm, 21.25F);
+  EXPECT_FLOAT_EQ(s.engine_speed_rpm, 1660.0F);
+  EXPECT_FLOAT_EQ(s.output_shaft_speed_rpm, 480.0F);
+  EXPECT_FLOAT_EQ(s.accumulator_pressure_bar, 40.5F);
+  EXPECT_FLOAT_EQ(s.battery_voltage_V, 13.5F);
+  EXPECT_FLOAT_EQ(s.longitudinal_accel_m_s2, -0.75F);
+}

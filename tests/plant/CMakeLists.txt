@@ -1,0 +1,3 @@
+amtcal_add_gtest(test_plant LABEL plant
+  SOURCES test_plant_io.cpp
+  LIBS amtcal::plant)

@@ -1,0 +1,1 @@
+# Bridges and utilities (SocketCAN, LCM telemetry, plots, table generation) join here.
