@@ -1,11 +1,16 @@
 # Calibration: SiL coupling, shift-quality evaluation, optimizers, campaigns.
 # Depends on tcu + plant + NLopt; the executable adds the CLI/config/format libraries.
 add_library(amtcal_calib STATIC
+  src/atomic_file.cpp
+  src/criteria_report.cpp
+  src/parse_number.cpp
+  src/shift_quality.cpp
   src/sil_coupling.cpp
+  src/trace_csv.cpp
 )
 add_library(amtcal::calib ALIAS amtcal_calib)
 target_include_directories(amtcal_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(amtcal_calib PUBLIC amtcal::tcu amtcal::plant NLopt::nlopt_cxx)
+target_link_libraries(amtcal_calib PUBLIC amtcal::tcu amtcal::plant NLopt::nlopt_cxx PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 amtcal_host_flags(amtcal_calib)
 
 add_executable(amtcal-calib app/amtcal_calib_main.cpp)

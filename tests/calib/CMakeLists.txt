@@ -1,6 +1,12 @@
 amtcal_add_gtest(test_calib LABEL calib
-  SOURCES test_sil_coupling.cpp
+  SOURCES test_sil_coupling.cpp test_shift_quality.cpp test_trace_csv.cpp
   LIBS amtcal::calib)
+
+amtcal_add_gtest(test_evaluate_cli LABEL calib
+  SOURCES test_evaluate_cli.cpp
+  LIBS amtcal::calib nlohmann_json::nlohmann_json)
+target_compile_definitions(test_evaluate_cli PRIVATE AMTCAL_CALIB_EXE="$<TARGET_FILE:amtcal-calib>")
+add_dependencies(test_evaluate_cli amtcal-calib)
 
 # The executable answers --help and --version and rejects unknown subcommands.
 add_test(NAME amtcal_calib_version COMMAND amtcal-calib --version)

@@ -1,0 +1,59 @@
+// Objective shift-quality criteria of thesis chapter 4 (SPEC §5), from a ShiftTrace.
+//
+// Phases (§4.5): the sleeve leaves neutral (t_begin) -> reaches the synchronization position
+// (end of t1) -> the speed difference is synchronized (end of t2) -> the sleeve reaches the end
+// position (t_end). Crossing instants are interpolated between samples, so durations are not
+// quantized to the sample time and any duration (also outside [75, 250] ms) is measured.
+#ifndef AMTCAL_CALIB_SHIFT_QUALITY_HPP
+#define AMTCAL_CALIB_SHIFT_QUALITY_HPP
+
+#include <optional>
+#include <string>
+
+#include "amtcal/calib/shift_trace.hpp"
+
+namespace amtcal::calib {
+
+/// Where the phases begin and end. Positions in the trace's sensor frame; the side of the
+/// shift follows from sign(end - neutral).
+struct EvaluationSettings {
+  double neutral_position_mm = 20.0;
+  double sync_position_mm = 23.1;
+  double end_position_mm = 27.0;
+  /// The sleeve has left neutral once it is this far from neutral towards the target.
+  double leave_neutral_tolerance_mm = 0.2;
+  /// The sleeve has arrived once it is this close to the end position.
+  double end_tolerance_mm = 0.2;
+  /// |delta omega| at or below this counts as synchronized (end of t2).
+  double synchronized_speed_rad_s = 1.0;
+  /// K of eq. 4.1-4.4: sign(omega_driving - omega_driven), -1 for upshifts, +1 for downshifts.
+  /// Unset: taken from the sign of delta omega when t2 begins.
+  std::optional<int> k_sign;
+};
+
+struct ShiftCriteria {
+  bool shift_ok = false;
+  std::string failure;  ///< why the shift could not be evaluated (empty when shift_ok)
+  int k_sign = 0;       ///< K used (eq. 4.1): -1 upshift, +1 downshift
+  double t_begin_s = 0.0, t2_begin_s = 0.0, t3_begin_s = 0.0, t_end_s = 0.0;
+  double t1_ms = 0.0, t2_ms = 0.0, t3_ms = 0.0;
+  double tsyn_ms = 0.0;    ///< eq. 4.11
+  double D_m_s3 = 0.0;     ///< discomfort, eq. 4.5
+  double apos_m_s2 = 0.0;  ///< acceleration peak in t2 (signed; negative for downshifts)
+  double jpos_m_s3 = 0.0;  ///< steepest rise towards apos in t2 (signed like apos)
+  double jneg_m_s3 = 0.0;  ///< steepest fall in t3 (signed; negative for upshifts), eq. 4.10
+  std::optional<double> wear_J;                 ///< eq. 4.12, needs sync_friction_torque_Nm
+  std::optional<double> e_nrms_pct;             ///< eq. 3.20 over t_begin..t_end, needs gear_position_ref_mm
+  std::optional<double> e_max_mm, e_rms_mm;     ///< position tracking error, same window
+  std::optional<double> engine_speed_drop_rpm;  ///< n_e(t_begin) - min n_e over the shift
+  std::optional<double> input_speed_drop_rpm;   ///< n1(t_begin) - min n1 over the shift
+};
+
+/// Never throws for a well-formed trace: a shift whose phases cannot be found gives
+/// shift_ok = false with the reason. Throws std::invalid_argument for malformed traces
+/// (column length mismatch, fewer than 3 samples, non-increasing time).
+ShiftCriteria evaluate_shift(const ShiftTrace& trace, const EvaluationSettings& settings);
+
+}  // namespace amtcal::calib
+
+#endif  // AMTCAL_CALIB_SHIFT_QUALITY_HPP

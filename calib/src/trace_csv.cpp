@@ -1,0 +1,200 @@
+#include "amtcal/calib/trace_csv.hpp"
+
+#include <array>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <variant>
+
+#include "amtcal/calib/input_error.hpp"
+#include "amtcal/calib/parse_number.hpp"
+
+namespace amtcal::calib {
+namespace {
+
+using Column = std::vector<double> ShiftTrace::*;
+
+struct ColumnSpec {
+  const char* name;
+  Column member;
+  bool required;
+};
+
+// The documented columns (docs/TRACE_FORMAT.md), in the order the writer emits them.
+constexpr std::array<ColumnSpec, 9> kColumns{{
+    {"time_s", &ShiftTrace::time_s, true},
+    {"gear_position_mm", &ShiftTrace::gear_position_mm, true},
+    {"sync_speed_difference_rad_s", &ShiftTrace::sync_speed_difference_rad_s, true},
+    {"seat_accel_m_s2", &ShiftTrace::seat_accel_m_s2, true},
+    {"gear_position_ref_mm", &ShiftTrace::gear_position_ref_mm, false},
+    {"sync_friction_torque_Nm", &ShiftTrace::sync_friction_torque_Nm, false},
+    {"engine_speed_rpm", &ShiftTrace::engine_speed_rpm, false},
+    {"input_shaft_speed_rpm", &ShiftTrace::input_shaft_speed_rpm, false},
+    {"sync_request", &ShiftTrace::sync_request, false},
+}};
+
+// Metadata lines "# key=value" set evaluation settings.
+using SettingField = double EvaluationSettings::*;
+const std::map<std::string, SettingField, std::less<>>& metadata_fields() {
+  static const std::map<std::string, SettingField, std::less<>> fields{
+      {"neutral_position_mm", &EvaluationSettings::neutral_position_mm},
+      {"sync_position_mm", &EvaluationSettings::sync_position_mm},
+      {"end_position_mm", &EvaluationSettings::end_position_mm},
+      {"leave_neutral_tolerance_mm", &EvaluationSettings::leave_neutral_tolerance_mm},
+      {"end_tolerance_mm", &EvaluationSettings::end_tolerance_mm},
+      {"synchronized_speed_rad_s", &EvaluationSettings::synchronized_speed_rad_s},
+  };
+  return fields;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+struct Field {
+  std::string_view text;
+  int column;  // 1-based character column of the field's start
+};
+
+std::vector<Field> split(std::string_view line) {
+  std::vector<Field> out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = line.find(',', start);
+    const std::string_view raw = line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+    out.push_back({trim(raw), static_cast<int>(start) + 1});
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+double number_or_throw(const std::string& file, int line, int column, const std::string& field, std::string_view text) {
+  auto parsed = parse_finite_double(text);
+  if (auto* why = std::get_if<std::string>(&parsed)) throw InputError(file, line, column, field, *why);
+  return std::get<double>(parsed);
+}
+
+void read_metadata(const std::string& file, int line_no, std::string_view body, EvaluationSettings& settings) {
+  const std::size_t eq = body.find('=');
+  if (eq == std::string_view::npos) return;  // a free comment
+  const std::string key(trim(body.substr(0, eq)));
+  const std::string_view value = trim(body.substr(eq + 1));
+  if (key == "k_sign") {
+    const double k = number_or_throw(file, line_no, 0, key, value);
+    if (k != 1.0 && k != -1.0) throw InputError(file, line_no, 0, key, "must be -1 (upshift) or +1 (downshift)");
+    settings.k_sign = static_cast<int>(k);
+    return;
+  }
+  const auto& fields = metadata_fields();
+  const auto it = fields.find(key);
+  if (it == fields.end()) {
+    std::string known = "k_sign";
+    for (const auto& [name, member] : fields) known += ", " + name;
+    throw InputError(file, line_no, 0, key, "unknown metadata key (known: " + known + ")");
+  }
+  settings.*(it->second) = number_or_throw(file, line_no, 0, key, value);
+}
+
+}  // namespace
+
+TraceFile parse_trace_csv(const std::string& text_in, const std::string& name) {
+  std::string_view text = text_in;
+  // Policy: a UTF-8 byte-order mark at the start is skipped; CRLF and LF line ends are both accepted.
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  if (trim(text).empty()) throw InputError(name, 0, 0, "", "empty file, expected a CSV trace with a header row");
+
+  TraceFile out;
+  std::vector<Column> column_of_field;  // per CSV column: where it goes (nullptr: ignored column)
+  std::vector<std::string> field_names;
+  bool have_header = false;
+  int line_no = 0;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const std::size_t nl = text.find('\n', pos);
+    std::string_view line = text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
+    pos = (nl == std::string_view::npos) ? text.size() + 1 : nl + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (trim(line).empty()) continue;
+    if (trim(line).front() == '#') {
+      read_metadata(name, line_no, trim(line).substr(1), out.settings);
+      continue;
+    }
+    const std::vector<Field> fields = split(line);
+    if (!have_header) {
+      std::map<std::string, int, std::less<>> seen;
+      for (const Field& f : fields) {
+        const std::string col(f.text);
+        if (col.empty()) throw InputError(name, line_no, f.column, "", "empty column name in the header");
+        if (seen.count(col) != 0) throw InputError(name, line_no, f.column, col, "duplicate column");
+        seen[col] = f.column;
+        Column member = nullptr;
+        for (const ColumnSpec& spec : kColumns) {
+          if (col == spec.name) member = spec.member;
+        }
+        column_of_field.push_back(member);
+        field_names.push_back(col);
+      }
+      for (const ColumnSpec& spec : kColumns) {
+        if (spec.required && seen.count(spec.name) == 0) {
+          throw InputError(name, line_no, 0, spec.name, "required column missing from the header");
+        }
+      }
+      have_header = true;
+      continue;
+    }
+    if (fields.size() != column_of_field.size()) {
+      throw InputError(name, line_no, 0, "", "row has " + std::to_string(fields.size()) + " fields, the header has " +
+                                                 std::to_string(column_of_field.size()));
+    }
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+      if (column_of_field[k] == nullptr) continue;
+      const double v = number_or_throw(name, line_no, fields[k].column, field_names[k], fields[k].text);
+      std::vector<double>& col = out.trace.*(column_of_field[k]);
+      if (column_of_field[k] == &ShiftTrace::time_s && !col.empty() && !(v > col.back())) {
+        throw InputError(name, line_no, fields[k].column, field_names[k], "time must increase strictly from row to row");
+      }
+      col.push_back(v);
+    }
+  }
+  if (!have_header) throw InputError(name, 0, 0, "", "no header row");
+  if (out.trace.size() < 3) throw InputError(name, 0, 0, "", "a trace needs at least 3 rows of samples");
+  return out;
+}
+
+TraceFile read_trace_csv(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), 0, 0, "", "cannot open for reading");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  if (in.bad()) throw InputError(path.string(), 0, 0, "", "read error");
+  return parse_trace_csv(buf.str(), path.string());
+}
+
+std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& settings) {
+  std::string s = "# amtcal-trace 1 (docs/TRACE_FORMAT.md)\n";
+  for (const auto& [key, member] : metadata_fields()) s += "# " + key + "=" + format_double_exact(settings.*member) + "\n";
+  if (settings.k_sign) s += "# k_sign=" + std::to_string(*settings.k_sign) + "\n";
+  std::vector<const std::vector<double>*> cols;
+  std::string header;
+  for (const ColumnSpec& spec : kColumns) {
+    const std::vector<double>& c = trace.*(spec.member);
+    if (!spec.required && c.empty()) continue;
+    cols.push_back(&c);
+    header += (header.empty() ? "" : ",") + std::string(spec.name);
+  }
+  s += header + "\n";
+  for (std::size_t i = 0; i < trace.size(); ++i) {
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+      if (k != 0) s += ',';
+      s += format_double_exact((*cols[k])[i]);
+    }
+    s += '\n';
+  }
+  return s;
+}
+
+}  // namespace amtcal::calib

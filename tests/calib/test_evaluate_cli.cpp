@@ -1,0 +1,80 @@
+// `amtcal-calib evaluate` end to end: the CLI on a trace file prints the same criteria as
+// the library in memory, and bad input exits 2 with file:line:column.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <unistd.h>
+#include <nlohmann/json.hpp>
+
+#include "amtcal/calib/atomic_file.hpp"
+#include "amtcal/calib/trace_csv.hpp"
+#include "shift_trace_builder.hpp"
+
+namespace {
+
+struct CliResult {
+  int exit_code;
+  std::string out;
+};
+
+CliResult run_cli(const std::string& args) {
+  const std::string cmd = std::string(AMTCAL_CALIB_EXE) + " " + args + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe.get()) != nullptr) out += buf.data();
+  const int status = pclose(pipe.release());
+  return CliResult{WEXITSTATUS(status), out};
+}
+
+std::filesystem::path temp_file(const std::string& name, const std::string& content) {
+  const auto p = std::filesystem::temp_directory_path() / ("amtcal_cli_" + std::to_string(getpid()) + "_" + name);
+  amtcal::calib::write_file_atomically(p, content);
+  return p;
+}
+
+}  // namespace
+
+TEST(EvaluateCli, JsonMatchesTheLibrary) {
+  amtcal::test::SyntheticShift s;
+  s.dt_s = 5e-4;
+  s.burst2_m_s2 = 2.0;
+  s.burst3_m_s2 = 1.0;
+  const amtcal::calib::ShiftTrace tr = s.build();
+  const auto st = amtcal::test::SyntheticShift::settings();
+  const auto path = temp_file("ok.csv", amtcal::calib::format_trace_csv(tr, st));
+  const CliResult r = run_cli("evaluate --json " + path.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto c = amtcal::calib::evaluate_shift(tr, st);
+  EXPECT_TRUE(j["shift_ok"].get<bool>());
+  EXPECT_DOUBLE_EQ(j["tsyn_ms"].get<double>(), c.tsyn_ms);
+  EXPECT_DOUBLE_EQ(j["D_m_s3"].get<double>(), c.D_m_s3);
+  EXPECT_DOUBLE_EQ(j["jneg_m_s3"].get<double>(), c.jneg_m_s3);
+  EXPECT_DOUBLE_EQ(j["wear_J"].get<double>(), *c.wear_J);
+  for (const char* key : {"t1_ms", "t2_ms", "t3_ms", "jpos_m_s3", "apos_m_s2", "e_nrms_pct"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(EvaluateCli, FailedShiftExitsOneAndBadFileExitsTwo) {
+  amtcal::test::SyntheticShift s;
+  s.dt_s = 1e-3;
+  amtcal::calib::ShiftTrace tr = s.build();
+  for (double& x : tr.gear_position_mm) x = std::min(x, 22.0);
+  const auto blocked = temp_file("blocked.csv", amtcal::calib::format_trace_csv(tr, amtcal::test::SyntheticShift::settings()));
+  CliResult r = run_cli("evaluate " + blocked.string());
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find("shift failed"), std::string::npos) << r.out;
+
+  const auto bad = temp_file("bad.csv", "time_s,gear_position_mm,sync_speed_difference_rad_s,seat_accel_m_s2\n0,x,1,2\n");
+  r = run_cli("evaluate " + bad.string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find(bad.string() + ":2:3: gear_position_mm: 'x' is not a number"), std::string::npos) << r.out;
+  std::filesystem::remove(blocked);
+  std::filesystem::remove(bad);
+}

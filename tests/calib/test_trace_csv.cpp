@@ -1,0 +1,111 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "amtcal/calib/atomic_file.hpp"
+#include "amtcal/calib/input_error.hpp"
+#include "amtcal/calib/parse_number.hpp"
+#include "amtcal/calib/trace_csv.hpp"
+#include "shift_trace_builder.hpp"
+
+using namespace amtcal::calib;
+
+namespace {
+const char* kHeader = "time_s,gear_position_mm,sync_speed_difference_rad_s,seat_accel_m_s2\n";
+
+std::string error_of(const std::string& text) {
+  try {
+    (void)parse_trace_csv(text, "t.csv");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST(ParseNumber, AcceptsDecimalsRejectsJunk) {
+  EXPECT_EQ(std::get<double>(parse_finite_double("12.5")), 12.5);
+  EXPECT_EQ(std::get<double>(parse_finite_double("+3")), 3.0);
+  EXPECT_EQ(std::get<double>(parse_finite_double("-1e-3")), -1e-3);
+  for (const char* bad : {"", "12ms", "0x10", "1,5", "nan", "inf", "-inf", "1e999", "abc", "1.2.3"}) {
+    EXPECT_TRUE(std::holds_alternative<std::string>(parse_finite_double(bad))) << bad;
+  }
+  EXPECT_NE(std::get<std::string>(parse_finite_double("12ms")).find("trailing characters 'ms'"), std::string::npos);
+}
+
+TEST(ParseNumber, ExactFormattingRoundTrips) {
+  for (double v : {0.1, 1.0 / 3.0, -2.718281828459045, 1e-300, 6.02214076e23}) {
+    EXPECT_EQ(std::get<double>(parse_finite_double(format_double_exact(v))), v);
+  }
+}
+
+TEST(TraceCsv, RoundTripIsExact) {
+  amtcal::test::SyntheticShift s;
+  s.dt_s = 1e-3;
+  s.burst2_m_s2 = 1.7;
+  const ShiftTrace tr = s.build();
+  EvaluationSettings st = amtcal::test::SyntheticShift::settings();
+  st.k_sign = -1;
+  const TraceFile back = parse_trace_csv(format_trace_csv(tr, st), "mem.csv");
+  EXPECT_EQ(back.trace.time_s, tr.time_s);
+  EXPECT_EQ(back.trace.gear_position_mm, tr.gear_position_mm);
+  EXPECT_EQ(back.trace.seat_accel_m_s2, tr.seat_accel_m_s2);
+  EXPECT_EQ(back.trace.sync_friction_torque_Nm, tr.sync_friction_torque_Nm);
+  EXPECT_EQ(back.trace.sync_request, tr.sync_request);
+  EXPECT_EQ(back.settings.sync_position_mm, 23.0);
+  EXPECT_EQ(back.settings.k_sign, -1);
+}
+
+TEST(TraceCsv, BomCrlfExtraColumnsAndCommentsAreAccepted) {
+  const std::string text =
+      "\xEF\xBB\xBF# measured in the car, 2026-12-01\r\n# sync_position_mm=22.5\r\n"
+      "time_s,gear_position_mm,brake_bar,sync_speed_difference_rad_s,seat_accel_m_s2\r\n"
+      "0,20,3.5,-40,0.1\r\n\r\n0.001,20.1,3.5,-40,0.1\r\n0.002,20.2,3.4,-39,0.2\r\n";
+  const TraceFile f = parse_trace_csv(text, "car.csv");
+  EXPECT_EQ(f.trace.size(), 3U);
+  EXPECT_EQ(f.trace.gear_position_mm[2], 20.2);
+  EXPECT_EQ(f.settings.sync_position_mm, 22.5);
+  EXPECT_TRUE(f.trace.gear_position_ref_mm.empty());
+}
+
+TEST(TraceCsv, ErrorsNameFileLineColumnAndField) {
+  EXPECT_EQ(error_of(""), "t.csv: empty file, expected a CSV trace with a header row");
+  EXPECT_EQ(error_of("time_s,gear_position_mm,seat_accel_m_s2\n0,1,2\n"),
+            "t.csv:1: sync_speed_difference_rad_s: required column missing from the header");
+  EXPECT_EQ(error_of(std::string(kHeader) + "0,20,-40,0\n0.001,20ms,-40,0\n"),
+            "t.csv:3:7: gear_position_mm: trailing characters 'ms' after 20");
+  EXPECT_EQ(error_of(std::string(kHeader) + "0,20,-40,0\n0.001,20,-40\n"), "t.csv:3: row has 3 fields, the header has 4");
+  EXPECT_EQ(error_of(std::string(kHeader) + "0,20,-40,nan\n"), "t.csv:2:10: seat_accel_m_s2: 'nan' is not a finite number");
+  EXPECT_EQ(error_of(std::string(kHeader) + "0,20,-40,0\n0,20,-40,0\n"),
+            "t.csv:3:1: time_s: time must increase strictly from row to row");
+  EXPECT_EQ(error_of(std::string(kHeader) + "0,20,-40,\n"), "t.csv:2:10: seat_accel_m_s2: empty field, a number is required");
+  EXPECT_EQ(error_of("time_s,time_s\n"), "t.csv:1:8: time_s: duplicate column");
+  EXPECT_NE(error_of("# sync_positon_mm=3\n" + std::string(kHeader)).find("t.csv:1: sync_positon_mm: unknown metadata key"),
+            std::string::npos);
+  EXPECT_EQ(error_of(std::string(kHeader) + "0,20,-40,0\n"), "t.csv: a trace needs at least 3 rows of samples");
+}
+
+TEST(TraceCsv, MissingFileIsAnInputError) {
+  EXPECT_THROW(read_trace_csv("/nonexistent/dir/trace.csv"), InputError);
+}
+
+TEST(AtomicFile, ReplacesWholeAndLeavesNoTemporaryBehind) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("amtcal_atomic_test_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path p = dir / "out.csv";
+  write_file_atomically(p, "old\n");
+  write_file_atomically(p, "new content\n");
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "new content");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1);
+  // A failing write (directory missing) throws and does not touch anything else.
+  EXPECT_THROW(write_file_atomically(dir / "missing" / "x.csv", "x"), std::runtime_error);
+  std::filesystem::remove_all(dir);
+}
