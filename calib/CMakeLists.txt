@@ -2,6 +2,7 @@
 # Depends on tcu + plant + NLopt; the executable adds the CLI/config/format libraries.
 add_library(amtcal_calib STATIC
   src/atomic_file.cpp
+  src/opt/batch_evaluator.cpp
   src/criteria_report.cpp
   src/parse_number.cpp
   src/shift_quality.cpp
@@ -10,7 +11,9 @@ add_library(amtcal_calib STATIC
 )
 add_library(amtcal::calib ALIAS amtcal_calib)
 target_include_directories(amtcal_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(amtcal_calib PUBLIC amtcal::tcu amtcal::plant NLopt::nlopt_cxx PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(amtcal_calib PUBLIC amtcal::tcu amtcal::plant NLopt::nlopt_cxx Threads::Threads
+                      PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 amtcal_host_flags(amtcal_calib)
 
 add_executable(amtcal-calib app/amtcal_calib_main.cpp)

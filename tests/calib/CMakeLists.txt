@@ -13,3 +13,7 @@ add_test(NAME amtcal_calib_version COMMAND amtcal-calib --version)
 set_tests_properties(amtcal_calib_version PROPERTIES LABELS calib PASS_REGULAR_EXPRESSION "amtcal-calib ${PROJECT_VERSION}")
 add_test(NAME amtcal_calib_rejects_unknown_subcommand COMMAND amtcal-calib no-such-command)
 set_tests_properties(amtcal_calib_rejects_unknown_subcommand PROPERTIES LABELS calib WILL_FAIL TRUE)
+
+amtcal_add_gtest(test_calib_opt LABEL calib
+  SOURCES opt/test_batch_evaluator.cpp
+  LIBS amtcal::calib)
