@@ -2,6 +2,7 @@
 # Depends on tcu + plant + NLopt; the executable adds the CLI/config/format libraries.
 add_library(amtcal_calib STATIC
   src/atomic_file.cpp
+  src/config.cpp
   src/opt/batch_evaluator.cpp
   src/criteria_report.cpp
   src/parse_number.cpp
@@ -13,7 +14,7 @@ add_library(amtcal::calib ALIAS amtcal_calib)
 target_include_directories(amtcal_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
 target_link_libraries(amtcal_calib PUBLIC amtcal::tcu amtcal::plant NLopt::nlopt_cxx Threads::Threads
-                      PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+                      PRIVATE fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 amtcal_host_flags(amtcal_calib)
 
 add_executable(amtcal-calib app/amtcal_calib_main.cpp)
