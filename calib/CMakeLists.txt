@@ -2,9 +2,11 @@
 # Depends on tcu + plant + NLopt; the executable adds the CLI/config/format libraries.
 add_library(amtcal_calib STATIC
   src/atomic_file.cpp
+  src/map_csv.cpp
   src/config.cpp
   src/opt/batch_evaluator.cpp
   src/criteria_report.cpp
+  src/csv_text.cpp
   src/parse_number.cpp
   src/shift_quality.cpp
   src/sil_coupling.cpp

@@ -3,10 +3,18 @@
 add_library(amtcal_tcu STATIC
   src/input_conditioning.cpp
   src/tcu.cpp
+  src/trajectory_map.cpp
 )
 add_library(amtcal::tcu ALIAS amtcal_tcu)
 target_include_directories(amtcal_tcu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 amtcal_tcu_flags(amtcal_tcu)
+
+# Trajectory maps compiled in as constant tables (docs/MAP_FORMAT.md). Point AMTCAL_TCU_MAPS
+# at a campaign's maps to build a TCU with them; the default is the thesis's 1->2 calibration.
+include(AmtcalTcuTables)
+set(AMTCAL_TCU_MAPS ${CMAKE_CURRENT_SOURCE_DIR}/maps/thesis_1_2_power_upshift.csv
+    CACHE STRING "Trajectory map CSV files compiled into the tcu library (;-separated)")
+amtcal_tcu_tables(amtcal_tcu MAPS ${AMTCAL_TCU_MAPS})
 
 # Dependency rule: tcu must never include a plant or calib header (nor Eigen, SUNDIALS, ...).
 # Their include paths are not visible to this target, so such an include fails to compile;

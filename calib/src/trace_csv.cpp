@@ -6,6 +6,7 @@
 #include <sstream>
 #include <variant>
 
+#include "amtcal/calib/csv_text.hpp"
 #include "amtcal/calib/input_error.hpp"
 #include "amtcal/calib/parse_number.hpp"
 
@@ -47,30 +48,6 @@ const std::map<std::string, SettingField, std::less<>>& metadata_fields() {
   return fields;
 }
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
-
-struct Field {
-  std::string_view text;
-  int column;  // 1-based character column of the field's start
-};
-
-std::vector<Field> split(std::string_view line) {
-  std::vector<Field> out;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    const std::string_view raw = line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
-    out.push_back({trim(raw), static_cast<int>(start) + 1});
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
 double number_or_throw(const std::string& file, int line, int column, const std::string& field, std::string_view text) {
   auto parsed = parse_finite_double(text);
   if (auto* why = std::get_if<std::string>(&parsed)) throw InputError(file, line, column, field, *why);
@@ -80,8 +57,8 @@ double number_or_throw(const std::string& file, int line, int column, const std:
 void read_metadata(const std::string& file, int line_no, std::string_view body, EvaluationSettings& settings) {
   const std::size_t eq = body.find('=');
   if (eq == std::string_view::npos) return;  // a free comment
-  const std::string key(trim(body.substr(0, eq)));
-  const std::string_view value = trim(body.substr(eq + 1));
+  const std::string key(trim_blanks(body.substr(0, eq)));
+  const std::string_view value = trim_blanks(body.substr(eq + 1));
   if (key == "k_sign") {
     const double k = number_or_throw(file, line_no, 0, key, value);
     if (k != 1.0 && k != -1.0) throw InputError(file, line_no, 0, key, "must be -1 (upshift) or +1 (downshift)");
@@ -100,33 +77,26 @@ void read_metadata(const std::string& file, int line_no, std::string_view body, 
 
 }  // namespace
 
-TraceFile parse_trace_csv(const std::string& text_in, const std::string& name) {
-  std::string_view text = text_in;
-  // Policy: a UTF-8 byte-order mark at the start is skipped; CRLF and LF line ends are both accepted.
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-  if (trim(text).empty()) throw InputError(name, 0, 0, "", "empty file, expected a CSV trace with a header row");
-
+TraceFile parse_trace_csv(const std::string& text, const std::string& name) {
+  if (trim_blanks(text).find_first_not_of("\r\n") == std::string_view::npos) {
+    throw InputError(name, 0, 0, "", "empty file, expected a CSV trace with a header row");
+  }
   TraceFile out;
   std::vector<Column> column_of_field;  // per CSV column: where it goes (nullptr: ignored column)
   std::vector<std::string> field_names;
   bool have_header = false;
-  int line_no = 0;
-  std::size_t pos = 0;
-  while (pos <= text.size()) {
-    const std::size_t nl = text.find('\n', pos);
-    std::string_view line = text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
-    pos = (nl == std::string_view::npos) ? text.size() + 1 : nl + 1;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (trim(line).empty()) continue;
-    if (trim(line).front() == '#') {
-      read_metadata(name, line_no, trim(line).substr(1), out.settings);
+  for (const CsvLine& l : csv_lines(text)) {
+    const std::string_view line = l.text;
+    const int line_no = l.number;
+    if (trim_blanks(line).empty()) continue;
+    if (trim_blanks(line).front() == '#') {
+      read_metadata(name, line_no, trim_blanks(line).substr(1), out.settings);
       continue;
     }
-    const std::vector<Field> fields = split(line);
+    const std::vector<CsvField> fields = split_csv_fields(line);
     if (!have_header) {
       std::map<std::string, int, std::less<>> seen;
-      for (const Field& f : fields) {
+      for (const CsvField& f : fields) {
         const std::string col(f.text);
         if (col.empty()) throw InputError(name, line_no, f.column, "", "empty column name in the header");
         if (seen.count(col) != 0) throw InputError(name, line_no, f.column, col, "duplicate column");

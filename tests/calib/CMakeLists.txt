@@ -2,6 +2,16 @@ amtcal_add_gtest(test_calib LABEL calib
   SOURCES test_sil_coupling.cpp test_shift_quality.cpp test_trace_csv.cpp test_config.cpp
   LIBS amtcal::calib)
 
+amtcal_add_gtest(test_map_csv LABEL calib SOURCES test_map_csv.cpp LIBS amtcal::calib)
+target_compile_definitions(test_map_csv PRIVATE AMTCAL_MAP_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/data/maps"
+                                                AMTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The build-time generator gives the same verdict, message for message, on every fixture.
+add_test(NAME map_format_agreement
+  COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DGENERATOR=${PROJECT_SOURCE_DIR}/tools/mapgen/amtcal_mapgen.py
+          -DFIXTURES=${CMAKE_CURRENT_SOURCE_DIR}/data/maps -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckMapgenFixtures.cmake)
+set_tests_properties(map_format_agreement PROPERTIES LABELS calib)
+
 amtcal_add_gtest(test_evaluate_cli LABEL calib
   SOURCES test_evaluate_cli.cpp
   LIBS amtcal::calib nlohmann_json::nlohmann_json)

@@ -18,23 +18,28 @@ struct AxisPosition {
   float fraction;
 };
 
-template <uint32_t N>
-constexpr AxisPosition locate(const float (&axis)[N], float u) {
-  static_assert(N >= 2U, "an interpolation axis needs at least two breakpoints");
-  if (!is_finite(u) || (u <= axis[0])) {
+/// The one axis search: `count` strictly increasing breakpoints at `axis` (count >= 2;
+/// fewer gives index 0, fraction 0). Bounded: at most count - 2 iterations.
+constexpr AxisPosition locate_in(const float* axis, uint32_t count, float u) {
+  if ((count < 2U) || !is_finite(u) || (u <= axis[0])) {
     return AxisPosition{0U, 0.0F};
   }
-  if (u >= axis[N - 1U]) {
-    return AxisPosition{N - 2U, 1.0F};
+  if (u >= axis[count - 1U]) {
+    return AxisPosition{count - 2U, 1.0F};
   }
   uint32_t i = 0U;
-  // Bounded: at most N - 2 iterations.
-  while ((i < (N - 2U)) && (u > axis[i + 1U])) {
+  while ((i < (count - 2U)) && (u > axis[i + 1U])) {
     ++i;
   }
   const float span = axis[i + 1U] - axis[i];
   const float fraction = (span > 0.0F) ? ((u - axis[i]) / span) : 0.0F;
   return AxisPosition{i, clamp(fraction, 0.0F, 1.0F)};
+}
+
+template <uint32_t N>
+constexpr AxisPosition locate(const float (&axis)[N], float u) {
+  static_assert(N >= 2U, "an interpolation axis needs at least two breakpoints");
+  return locate_in(&axis[0], N, u);
 }
 
 constexpr float lerp(float a, float b, float fraction) { return a + ((b - a) * fraction); }

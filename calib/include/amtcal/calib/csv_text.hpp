@@ -1,0 +1,32 @@
+// The one low-level CSV text reader of the host side (traces, maps): lines with their
+// numbers, fields with their columns. Policy, documented in docs/TRACE_FORMAT.md and
+// docs/MAP_FORMAT.md: a UTF-8 byte-order mark at the start is skipped, LF and CRLF line
+// ends are accepted, fields are split at every comma (no quoting) and trimmed of blanks.
+#ifndef AMTCAL_CALIB_CSV_TEXT_HPP
+#define AMTCAL_CALIB_CSV_TEXT_HPP
+
+#include <string_view>
+#include <vector>
+
+namespace amtcal::calib {
+
+struct CsvLine {
+  std::string_view text;  ///< without the line end
+  int number;             ///< 1-based
+};
+
+struct CsvField {
+  std::string_view text;  ///< trimmed
+  int column;             ///< 1-based character column where the raw field starts
+};
+
+/// All lines of text (empty ones included, so numbers stay right).
+std::vector<CsvLine> csv_lines(std::string_view text);
+
+std::vector<CsvField> split_csv_fields(std::string_view line);
+
+std::string_view trim_blanks(std::string_view s);
+
+}  // namespace amtcal::calib
+
+#endif  // AMTCAL_CALIB_CSV_TEXT_HPP

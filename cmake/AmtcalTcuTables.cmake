@@ -1,0 +1,29 @@
+# amtcal_tcu_tables(<target> MAPS <map.csv>...)
+#
+# Compiles trajectory map CSV files (docs/MAP_FORMAT.md) into constant tables of <target>
+# (the tcu library): tools/mapgen/amtcal_mapgen.py validates every file and generates
+# <build>/generated/<target>_trajectory_tables.cpp, which defines
+# amtcal::tcu::compiled_trajectory_maps(). A bad map fails the build with
+# file:line:column: field: reason. Works in every preset (the generator runs on the build host).
+function(amtcal_tcu_tables target)
+  cmake_parse_arguments(ARG "" "" "MAPS" ${ARGN})
+  find_package(Python3 QUIET COMPONENTS Interpreter)
+  if(NOT Python3_Interpreter_FOUND)
+    message(FATAL_ERROR "amtcal: python3 not found (needed to compile calibration maps). Install the Debian package 'python3'.")
+  endif()
+  set(generator ${PROJECT_SOURCE_DIR}/tools/mapgen/amtcal_mapgen.py)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/${target}_trajectory_tables.cpp)
+  foreach(map IN LISTS ARG_MAPS)
+    if(NOT EXISTS ${map})
+      message(FATAL_ERROR "amtcal_tcu_tables: map file ${map} does not exist")
+    endif()
+  endforeach()
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND Python3::Interpreter ${generator} --out ${out} ${ARG_MAPS}
+    DEPENDS ${generator} ${ARG_MAPS}
+    COMMENT "Compiling ${target} trajectory maps: ${ARG_MAPS}"
+    VERBATIM)
+  target_sources(${target} PRIVATE ${out})
+endfunction()

@@ -1,0 +1,55 @@
+// Calibration maps of the synchronizer trajectory (SPEC §7): for one gear pair and shift
+// kind, the durations (t1, t2, t3) per driving mode over shift speed (and optionally input
+// torque), interpolated linearly between breakpoints and clamped beyond them.
+//
+// The tables are constant data: generated from map CSV files at build time
+// (cmake/AmtcalTcuTables.cmake, tools/mapgen) or, in SiL on the host, loaded at run time.
+#ifndef AMTCAL_TCU_TRAJECTORY_MAP_HPP
+#define AMTCAL_TCU_TRAJECTORY_MAP_HPP
+
+#include <cstdint>
+
+#include "amtcal/tcu/shift_kind.hpp"
+#include "amtcal/tcu/tcu_io.hpp"
+
+namespace amtcal {
+namespace tcu {
+
+constexpr uint32_t kDrivingModeCount = 3U;  ///< comfort, middle, sport (DrivingMode order)
+
+struct TrajectoryDurations {
+  float t1_ms;  ///< pre-synchronization: neutral -> synchronization position
+  float t2_ms;  ///< synchronization: speed difference to zero
+  float t3_ms;  ///< post-synchronization: synchronization -> end position
+};
+
+/// A view of constant tables. values holds kDrivingModeCount * y_count * x_count entries,
+/// index ((mode * y_count) + iy) * x_count + ix. y_count == 1 makes it a curve over x only.
+struct TrajectoryMap {
+  Gear gear_from;
+  Gear gear_to;
+  ShiftKind kind;
+  uint32_t x_count;
+  const float* x_shift_speed_rpm;  ///< input shaft speed when the shift starts, strictly increasing
+  uint32_t y_count;
+  const float* y_input_torque_Nm;  ///< strictly increasing (ignored when y_count == 1)
+  const TrajectoryDurations* values;
+};
+
+struct TrajectoryMapSet {
+  const TrajectoryMap* maps;
+  uint32_t count;
+};
+
+/// The durations for one shift, or false when the set holds no map for it (the caller then
+/// uses its calibrated default trajectory).
+bool lookup_trajectory(const TrajectoryMapSet& set, Gear from, Gear to, ShiftKind kind, DrivingMode mode,
+                       float shift_speed_rpm, float input_torque_Nm, TrajectoryDurations& out);
+
+/// The maps compiled into this TCU build (generated source; see cmake/AmtcalTcuTables.cmake).
+const TrajectoryMapSet& compiled_trajectory_maps();
+
+}  // namespace tcu
+}  // namespace amtcal
+
+#endif  // AMTCAL_TCU_TRAJECTORY_MAP_HPP

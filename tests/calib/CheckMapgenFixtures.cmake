@@ -1,0 +1,28 @@
+# Runs tools/mapgen/amtcal_mapgen.py --check on every map fixture: good_*.csv must pass,
+# bad_*.csv must fail with exit code 2 and exactly the message in bad_*.expected (which the
+# C++ loader's test, test_map_csv, compares against too).
+file(GLOB _files ${FIXTURES}/*.csv)
+set(_bad 0)
+foreach(_f IN LISTS _files)
+  get_filename_component(_name ${_f} NAME)
+  execute_process(COMMAND ${PYTHON} ${GENERATOR} --check ${_name} WORKING_DIRECTORY ${FIXTURES}
+                  RESULT_VARIABLE _rc ERROR_VARIABLE _err OUTPUT_QUIET)
+  string(STRIP "${_err}" _err)
+  if(_name MATCHES "^good_")
+    if(NOT _rc EQUAL 0)
+      message(SEND_ERROR "${_name}: expected to pass, got exit ${_rc}: ${_err}")
+    endif()
+  else()
+    string(REGEX REPLACE "\\.csv$" ".expected" _exp_file ${_f})
+    file(READ ${_exp_file} _exp)
+    string(STRIP "${_exp}" _exp)
+    if(NOT _rc EQUAL 2 OR NOT _err STREQUAL "amtcal_mapgen: ${_exp}")
+      message(SEND_ERROR "${_name}: exit ${_rc}, message '${_err}', expected exit 2 and 'amtcal_mapgen: ${_exp}'")
+    endif()
+    math(EXPR _bad "${_bad} + 1")
+  endif()
+endforeach()
+if(_bad LESS 20)
+  message(SEND_ERROR "only ${_bad} bad fixtures found in ${FIXTURES}")
+endif()
+message("checked ${_bad} bad fixtures")
