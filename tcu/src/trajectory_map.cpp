@@ -28,11 +28,11 @@ bool lookup_trajectory(const TrajectoryMapSet& set, Gear from, Gear to, ShiftKin
     const AxisPosition py = (map.y_count >= 2U) ? locate_in(map.y_input_torque_Nm, map.y_count, input_torque_Nm)
                                                 : AxisPosition{0U, 0.0F};
     const uint32_t y_next = (map.y_count >= 2U) ? (py.index + 1U) : py.index;
-    const TrajectoryDurations* plane = &map.values[m * map.y_count * map.x_count];
-    const TrajectoryDurations* row0 = &plane[py.index * map.x_count];
-    const TrajectoryDurations* row1 = &plane[y_next * map.x_count];
-    const TrajectoryDurations low = blend(row0[px.index], row0[px.index + 1U], px.fraction);
-    const TrajectoryDurations high = blend(row1[px.index], row1[px.index + 1U], px.fraction);
+    // Flat index ((mode * y_count) + iy) * x_count + ix of the two rows' left cells.
+    const uint32_t cell0 = (((m * map.y_count) + py.index) * map.x_count) + px.index;
+    const uint32_t cell1 = (((m * map.y_count) + y_next) * map.x_count) + px.index;
+    const TrajectoryDurations low = blend(map.values[cell0], map.values[cell0 + 1U], px.fraction);
+    const TrajectoryDurations high = blend(map.values[cell1], map.values[cell1 + 1U], px.fraction);
     out = blend(low, high, py.fraction);
     return true;
   }
