@@ -1,0 +1,7 @@
+# Tests of the static characteristics and the sensor model (issue 3, "plant-characteristics").
+# Included from tests/plant/CMakeLists.txt.
+amtcal_add_gtest(test_plant_characteristics LABEL plant
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_clutch_characteristics.cpp
+          ${CMAKE_CURRENT_LIST_DIR}/test_engine_map.cpp
+          ${CMAKE_CURRENT_LIST_DIR}/test_road_load.cpp
+  LIBS amtcal::plant)
