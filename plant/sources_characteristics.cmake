@@ -3,4 +3,6 @@
 set(AMTCAL_PLANT_CHARACTERISTICS_SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/src/clutch_characteristics.cpp
     ${CMAKE_CURRENT_LIST_DIR}/src/engine_map.cpp
-    ${CMAKE_CURRENT_LIST_DIR}/src/road_load.cpp)
+    ${CMAKE_CURRENT_LIST_DIR}/src/road_load.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/src/torsion_damper.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/src/seat_filter.cpp)
