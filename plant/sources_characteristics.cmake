@@ -5,4 +5,5 @@ set(AMTCAL_PLANT_CHARACTERISTICS_SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/src/engine_map.cpp
     ${CMAKE_CURRENT_LIST_DIR}/src/road_load.cpp
     ${CMAKE_CURRENT_LIST_DIR}/src/torsion_damper.cpp
-    ${CMAKE_CURRENT_LIST_DIR}/src/seat_filter.cpp)
+    ${CMAKE_CURRENT_LIST_DIR}/src/seat_filter.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/src/sensors.cpp)

@@ -6,4 +6,5 @@ amtcal_add_gtest(test_plant_characteristics LABEL plant
           ${CMAKE_CURRENT_LIST_DIR}/test_road_load.cpp
           ${CMAKE_CURRENT_LIST_DIR}/test_torsion_damper.cpp
           ${CMAKE_CURRENT_LIST_DIR}/test_seat_filter.cpp
+          ${CMAKE_CURRENT_LIST_DIR}/test_sensors.cpp
   LIBS amtcal::plant)
