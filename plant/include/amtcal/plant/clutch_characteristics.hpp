@@ -113,6 +113,43 @@ double clutch_kiss_point_travel_m(const ClutchParams& p);
 /// T_c = F_ax µ_c z_c · 2(r_o³ − r_i³)/(3(r_o² − r_i²)). Zero for force <= 0.
 double clutch_capacity_Nm(const ClutchParams& p, double clamp_force_N);
 
+/// The same characteristic with everything that does not depend on the travel computed once (the
+/// logarithms of eq. 2.17/2.18, the closed-clutch balance): for the ODE right-hand side, where the
+/// free functions above would redo that work on every call. The free functions use this class, so
+/// both give identical numbers.
+class ClutchCharacteristic {
+ public:
+  explicit ClutchCharacteristic(const ClutchParams& p);
+
+  struct Forces {
+    double clamp_N = 0.0;      ///< axial force on the plate (clutch_clamp_force_N)
+    double release_N = 0.0;    ///< release-bearing force (release_force_N)
+    double disk_lift_m = 0.0;  ///< big-end lift from the closed position (disk_spring_lift_m)
+  };
+  /// Clamp and release force for one travel with a single solve of eq. 2.18.
+  Forces forces(double release_travel_m) const;
+  double clamp_force_N(double release_travel_m) const { return forces(release_travel_m).clamp_N; }
+  double release_force_N(double release_travel_m) const { return forces(release_travel_m).release_N; }
+  double closed_clamp_force_N() const { return closed_clamp_N_; }
+  double kiss_point_travel_m() const { return kiss_travel_m_; }
+  double capacity_Nm(double clamp_force_N) const;
+  const ClutchParams& params() const { return p_; }
+
+ private:
+  double lift_m(double release_travel_m) const;
+  double tip_force_N(double lift_m) const;
+
+  ClutchParams p_;
+  double lever_ratio_ = 0.0;          ///< k_disk
+  double finger_compliance_m_N_ = 0.0;  ///< s2''/F_d of eq. 2.18
+  double closed_plate_compression_m_ = 0.0;
+  double closed_clamp_N_ = 0.0;
+  double kiss_travel_m_ = 0.0;
+  double effective_radius_m_ = 0.0;   ///< 2(r_o³ − r_i³)/(3(r_o² − r_i²)) of eq. 2.13
+  double disk_prefactor_N_m3_ = 0.0;  ///< π E t ln(R/r)/(6(1 − µ²)(L − l)²) of eq. 2.17
+  double plate_series_stiffness_N_m_ = 0.0;  ///< coat spring in series with the lining
+};
+
 }  // namespace amtcal::plant
 
 #endif  // AMTCAL_PLANT_CLUTCH_CHARACTERISTICS_HPP
