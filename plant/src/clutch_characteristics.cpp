@@ -94,7 +94,7 @@ double plate_force_of(const ClutchPlateParams& p, double k_series, double s) {
   // ∫ k ds: k_series·s + (k_lining − k_series)·∫ w, where ∫ w = width·W(ξ) inside the blend and
   // width·W(1) + (s − s_end) beyond it.
   const double blended = (s < p.blend_end_m) ? width * blend_weight_integral((s - p.blend_start_m) / width)
-                                              : width * (3.0 / 7.0) + (s - p.blend_end_m);
+                                             : width * (3.0 / 7.0) + (s - p.blend_end_m);
   return k_series * s + (p.lining_stiffness_N_m - k_series) * blended;
 }
 
@@ -133,8 +133,7 @@ double finger_deflection_m(const DiskSpringParams& p, double release_force_N) {
   const double d = p.finger_inner_radius_m / rf;
   const double a1 = 0.5 * (d * d - 1.0) - 2.0 * (d - 1.0) + std::log(d);
   const double a2 = 0.5 * (c * c - d * d) - 2.0 * (c - d) + std::log(c / d);
-  const double beta1 =
-      1.0 - p.groove_width_small_end_m * p.finger_count / (kPi * (p.finger_inner_radius_m + rf));
+  const double beta1 = 1.0 - p.groove_width_small_end_m * p.finger_count / (kPi * (p.finger_inner_radius_m + rf));
   const double beta2 =
       1.0 - p.groove_width_middle_m * p.finger_count / (kPi * (p.finger_inner_radius_m + p.inner_radius_m));
   const double t = p.thickness_m;
@@ -205,8 +204,8 @@ ClutchCharacteristic::ClutchCharacteristic(const ClutchParams& p)
   // Closed clutch: the plate is compressed until it balances the installed disk spring (Fig. 2.25).
   closed_plate_compression_m_ = clutch_plate_compression_m(p.plate, closed_clamp_N_);
   // Kiss point: lift = closed plate compression, the fingers carry the whole disk spring force.
-  kiss_travel_m_ = lever_ratio_ * closed_plate_compression_m_ +
-                   finger_compliance_m_N_ * tip_force_N(closed_plate_compression_m_);
+  kiss_travel_m_ =
+      lever_ratio_ * closed_plate_compression_m_ + finger_compliance_m_N_ * tip_force_N(closed_plate_compression_m_);
   const double ro = p.friction_outer_radius_m;
   const double ri = p.friction_inner_radius_m;
   effective_radius_m_ = 2.0 * (ro * ro * ro - ri * ri * ri) / (3.0 * (ro * ro - ri * ri));  // eq. 2.13
@@ -222,9 +221,8 @@ AlmenLaszlo cached_disk(const ClutchParams& p, double prefactor) {
 
 double ClutchCharacteristic::tip_force_N(double lift_m) const {
   // Lever balance of Fig. 2.26: F_d·k_disk = F_disk − F_plate (plate unloads as the big end lifts).
-  const double resultant =
-      force_of(cached_disk(p_, disk_prefactor_N_m3_), p_.installed_disk_deflection_m + lift_m) -
-      plate_force_of(p_.plate, plate_series_stiffness_N_m_, closed_plate_compression_m_ - lift_m);
+  const double resultant = force_of(cached_disk(p_, disk_prefactor_N_m3_), p_.installed_disk_deflection_m + lift_m) -
+                           plate_force_of(p_.plate, plate_series_stiffness_N_m_, closed_plate_compression_m_ - lift_m);
   return std::max(0.0, resultant) / lever_ratio_;
 }
 
@@ -256,8 +254,7 @@ ClutchCharacteristic::Forces ClutchCharacteristic::forces(double release_travel_
   f.disk_lift_m = lift_m(release_travel_m);
   f.clamp_N = plate_force_of(p_.plate, plate_series_stiffness_N_m_, closed_plate_compression_m_ - f.disk_lift_m);
   if (release_travel_m > 0.0) {
-    const double stop_N =
-        p_.release_stop_stiffness_N_m * std::max(0.0, release_travel_m - p_.release_stop_travel_m);
+    const double stop_N = p_.release_stop_stiffness_N_m * std::max(0.0, release_travel_m - p_.release_stop_travel_m);
     f.release_N = tip_force_N(f.disk_lift_m) + stop_N;
   }
   return f;

@@ -11,28 +11,40 @@ namespace {
 constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
 
 constexpr std::array<double SensorReadings::*, kSensorChannelCount> kReadingField = {
-    &SensorReadings::gear_position_mm,       &SensorReadings::gate_position_mm,
-    &SensorReadings::clutch_position_mm,     &SensorReadings::engine_speed_rpm,
-    &SensorReadings::input_shaft_speed_rpm,  &SensorReadings::output_shaft_speed_rpm,
+    &SensorReadings::gear_position_mm,         &SensorReadings::gate_position_mm,
+    &SensorReadings::clutch_position_mm,       &SensorReadings::engine_speed_rpm,
+    &SensorReadings::input_shaft_speed_rpm,    &SensorReadings::output_shaft_speed_rpm,
     &SensorReadings::accumulator_pressure_bar, &SensorReadings::pcv1_current_A,
-    &SensorReadings::pcv2_current_A,         &SensorReadings::clutch_valve_current_A,
-    &SensorReadings::battery_voltage_V,      &SensorReadings::longitudinal_accel_m_s2,
+    &SensorReadings::pcv2_current_A,           &SensorReadings::clutch_valve_current_A,
+    &SensorReadings::battery_voltage_V,        &SensorReadings::longitudinal_accel_m_s2,
 };
 
 double truth_of(const PlantOutputs& t, double battery_voltage_V, std::size_t channel) {
   switch (static_cast<SensorChannel>(channel)) {
-    case SensorChannel::GearPosition: return t.gear_position_mm;
-    case SensorChannel::GatePosition: return t.gate_position_mm;
-    case SensorChannel::ClutchPosition: return t.clutch_position_mm;
-    case SensorChannel::EngineSpeed: return t.engine_speed_rpm;
-    case SensorChannel::InputShaftSpeed: return t.input_shaft_speed_rpm;
-    case SensorChannel::OutputShaftSpeed: return t.output_shaft_speed_rpm;
-    case SensorChannel::AccumulatorPressure: return t.accumulator_pressure_bar;
-    case SensorChannel::Pcv1Current: return t.pcv1_current_A;
-    case SensorChannel::Pcv2Current: return t.pcv2_current_A;
-    case SensorChannel::ClutchValveCurrent: return t.clutch_valve_current_A;
-    case SensorChannel::BatteryVoltage: return battery_voltage_V;
-    case SensorChannel::LongitudinalAccel: return t.vehicle_accel_m_s2;
+    case SensorChannel::GearPosition:
+      return t.gear_position_mm;
+    case SensorChannel::GatePosition:
+      return t.gate_position_mm;
+    case SensorChannel::ClutchPosition:
+      return t.clutch_position_mm;
+    case SensorChannel::EngineSpeed:
+      return t.engine_speed_rpm;
+    case SensorChannel::InputShaftSpeed:
+      return t.input_shaft_speed_rpm;
+    case SensorChannel::OutputShaftSpeed:
+      return t.output_shaft_speed_rpm;
+    case SensorChannel::AccumulatorPressure:
+      return t.accumulator_pressure_bar;
+    case SensorChannel::Pcv1Current:
+      return t.pcv1_current_A;
+    case SensorChannel::Pcv2Current:
+      return t.pcv2_current_A;
+    case SensorChannel::ClutchValveCurrent:
+      return t.clutch_valve_current_A;
+    case SensorChannel::BatteryVoltage:
+      return battery_voltage_V;
+    case SensorChannel::LongitudinalAccel:
+      return t.vehicle_accel_m_s2;
   }
   return 0.0;
 }
@@ -44,9 +56,18 @@ bool active(const SensorFault& f, double time_s) { return time_s >= f.start_time
 std::array<ChannelNoise, kSensorChannelCount> SensorNoiseParams::defaults() {
   const ChannelNoise position{kPositionNoise_V_rms * kPositionSensorGain_mm_per_V, kPositionNoiseBandwidth_Hz};
   const ChannelNoise speed{2.0, 0.0};
-  return {position,           position,           position,           speed, speed, speed,
-          ChannelNoise{0.05, 0.0}, ChannelNoise{0.005, 0.0}, ChannelNoise{0.005, 0.0}, ChannelNoise{0.005, 0.0},
-          ChannelNoise{0.02, 0.0}, ChannelNoise{0.02, 0.0}};
+  return {position,
+          position,
+          position,
+          speed,
+          speed,
+          speed,
+          ChannelNoise{0.05, 0.0},
+          ChannelNoise{0.005, 0.0},
+          ChannelNoise{0.005, 0.0},
+          ChannelNoise{0.005, 0.0},
+          ChannelNoise{0.02, 0.0},
+          ChannelNoise{0.02, 0.0}};
 }
 
 SensorNoiseParams SensorNoiseParams::noiseless() {
@@ -127,9 +148,14 @@ SensorReadings SensorModel::read(const PlantOutputs& truth, double battery_volta
     const auto c = static_cast<std::size_t>(f.channel);
     double& value = out.*kReadingField[c];
     switch (f.kind) {
-      case SensorFault::Kind::None: break;
-      case SensorFault::Kind::Offset: value += f.value; break;
-      case SensorFault::Kind::Noise: value += f.value * gaussian(fault_engine_[c]); break;
+      case SensorFault::Kind::None:
+        break;
+      case SensorFault::Kind::Offset:
+        value += f.value;
+        break;
+      case SensorFault::Kind::Noise:
+        value += f.value * gaussian(fault_engine_[c]);
+        break;
       case SensorFault::Kind::Stuck:
         if (!stuck_captured_[i]) {
           stuck_value_[i] = has_read_ ? last_reported_[c] : value;
@@ -137,7 +163,9 @@ SensorReadings SensorModel::read(const PlantOutputs& truth, double battery_volta
         }
         value = stuck_value_[i];
         break;
-      case SensorFault::Kind::Dropout: value = std::numeric_limits<double>::quiet_NaN(); break;
+      case SensorFault::Kind::Dropout:
+        value = std::numeric_limits<double>::quiet_NaN();
+        break;
     }
   }
   for (std::size_t c = 0; c < kSensorChannelCount; ++c) {

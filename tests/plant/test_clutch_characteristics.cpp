@@ -133,8 +133,8 @@ TEST(ClutchPlate, ProgressiveCurveFromCoatSpringInSeriesToLiningAlone) {
   const int n = 3000;
   const double s_end = 3.0e-3, h = s_end / n;
   auto k_of = [&](double s) {
-    return k_series + (k_lining - k_series) * clutch_plate_blend_weight((s - p.blend_start_m) /
-                                                                      (p.blend_end_m - p.blend_start_m));
+    return k_series +
+           (k_lining - k_series) * clutch_plate_blend_weight((s - p.blend_start_m) / (p.blend_end_m - p.blend_start_m));
   };
   double integral = k_of(0.0) + k_of(s_end);
   for (int i = 1; i < n; ++i) {

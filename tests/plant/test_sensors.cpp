@@ -189,8 +189,7 @@ TEST(Sensors, RejectsMalformedFaults) {
                std::invalid_argument);
   EXPECT_THROW(m.add_fault(SensorFault{SensorFault::Kind::Offset, SensorChannel::GearPosition, 0.1, 0.1, 1.0}),
                std::invalid_argument);
-  EXPECT_THROW(m.add_fault(SensorFault{SensorFault::Kind::Offset, SensorChannel::GearPosition, 0.0, 1.0,
-                                       std::nan("")}),
+  EXPECT_THROW(m.add_fault(SensorFault{SensorFault::Kind::Offset, SensorChannel::GearPosition, 0.0, 1.0, std::nan("")}),
                std::invalid_argument);
   EXPECT_TRUE(m.faults().empty());
 }

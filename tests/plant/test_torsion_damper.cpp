@@ -48,8 +48,9 @@ TEST(TorsionDamper, EnergyIsTheIntegralOfTheSpringTorque) {
   const TorsionDamperParams p;
   for (double deg : {-9.0, -5.0, -1.0, 1.5, 4.0, 10.5}) {
     const double h = 1e-6;
-    const double dE = (torsion_damper_spring_energy_J(p, deg * kDeg + h) - torsion_damper_spring_energy_J(p, deg * kDeg - h)) /
-                      (2.0 * h);
+    const double dE =
+        (torsion_damper_spring_energy_J(p, deg * kDeg + h) - torsion_damper_spring_energy_J(p, deg * kDeg - h)) /
+        (2.0 * h);
     EXPECT_NEAR(dE, torsion_damper_spring_torque_Nm(p, deg * kDeg), 1e-5) << deg;
   }
   // Stage 1 by hand: ½ k1 θ².
@@ -74,7 +75,8 @@ TEST(TorsionDamper, HysteresisRaisesTheLoadingCurveAndLowersTheUnloadingCurve) {
   // At rest no friction (smooth, so it stays an ODE right-hand side); friction always dissipates.
   EXPECT_EQ(torsion_damper_torque_Nm(p, 6.0 * kDeg, 0.0), torsion_damper_spring_torque_Nm(p, 6.0 * kDeg));
   for (double rate : {-3.0, -0.05, 0.01, 0.2, 5.0}) {
-    const double friction = torsion_damper_torque_Nm(p, 4.0 * kDeg, rate) - torsion_damper_spring_torque_Nm(p, 4.0 * kDeg);
+    const double friction =
+        torsion_damper_torque_Nm(p, 4.0 * kDeg, rate) - torsion_damper_spring_torque_Nm(p, 4.0 * kDeg);
     EXPECT_GT(friction * rate, 0.0) << rate;
   }
 }

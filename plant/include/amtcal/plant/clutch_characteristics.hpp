@@ -11,19 +11,19 @@ namespace amtcal::plant {
 
 /// Disk spring geometry and material, thesis Table A.4 (converted to SI).
 struct DiskSpringParams {
-  double elasticity_modulus_Pa = 2.0e11;              ///< E_disk, Table A.4 (2e5 MPa)
-  double cone_height_m = 4.05e-3;                     ///< h_c, height of the truncated cone, Table A.4
-  double poisson_ratio = 0.3;                         ///< µ, Table A.4
-  double pressure_plate_radius_m = 82.5e-3;           ///< L_d, Table A.4
-  double support_ring_radius_m = 68.075e-3;           ///< l_d, loading point of the supporting ring, Table A.4
-  double outer_radius_m = 82.7e-3;                    ///< R_d, Table A.4
-  double inner_radius_m = 66.0e-3;                    ///< r_d, Table A.4
-  double thickness_m = 2.01e-3;                       ///< t_disk, Table A.4
-  double finger_inner_radius_m = 55.65e-3;            ///< r_e, inner radius on the small end, Table A.4
-  double finger_load_radius_m = 20.35e-3;             ///< r_f, loading point at the small end, Table A.4
-  double groove_width_small_end_m = 3.95e-3;          ///< δ1, Table A.4
-  double groove_width_middle_m = 7.6e-3;              ///< δ2, Table A.4
-  double finger_count = 18.0;                         ///< n_f, Table A.4
+  double elasticity_modulus_Pa = 2.0e11;      ///< E_disk, Table A.4 (2e5 MPa)
+  double cone_height_m = 4.05e-3;             ///< h_c, height of the truncated cone, Table A.4
+  double poisson_ratio = 0.3;                 ///< µ, Table A.4
+  double pressure_plate_radius_m = 82.5e-3;   ///< L_d, Table A.4
+  double support_ring_radius_m = 68.075e-3;   ///< l_d, loading point of the supporting ring, Table A.4
+  double outer_radius_m = 82.7e-3;            ///< R_d, Table A.4
+  double inner_radius_m = 66.0e-3;            ///< r_d, Table A.4
+  double thickness_m = 2.01e-3;               ///< t_disk, Table A.4
+  double finger_inner_radius_m = 55.65e-3;    ///< r_e, inner radius on the small end, Table A.4
+  double finger_load_radius_m = 20.35e-3;     ///< r_f, loading point at the small end, Table A.4
+  double groove_width_small_end_m = 3.95e-3;  ///< δ1, Table A.4
+  double groove_width_middle_m = 7.6e-3;      ///< δ2, Table A.4
+  double finger_count = 18.0;                 ///< n_f, Table A.4
 };
 
 /// Almen-László force of the disk spring at its big end (pressure plate radius L_d) for a cone
@@ -51,7 +51,8 @@ struct ClutchPlateParams {
   double coat_wave_count = 8.0;                ///< N_w, Table A.3
   double coat_mean_diameter_m = 169.0e-3;      ///< D_m, Table A.3
   // Lining, eq. 2.15.
-  double lining_stiffness_N_m = 5.0e6;  ///< k_lining; assumed: puts the plate curve at ≈12 kN at 3 mm (Fig. 2.22/2.24 range)
+  double lining_stiffness_N_m =
+      5.0e6;  ///< k_lining; assumed: puts the plate curve at ≈12 kN at 3 mm (Fig. 2.22/2.24 range)
   // Sextic blend: the stiffness goes from coat-in-series-with-lining to lining alone between
   // these compressions (the coat spring flattening). Assumed: thesis names the polynomial only.
   double blend_start_m = 0.1e-3;
@@ -79,7 +80,7 @@ double clutch_plate_compression_m(const ClutchPlateParams& p, double force_N);
 struct ClutchParams {
   DiskSpringParams disk;
   ClutchPlateParams plate;
-  double friction_outer_radius_m = 0.100;  ///< r_o; SPEC §3.9 (assumed, not in the thesis)
+  double friction_outer_radius_m = 0.100;   ///< r_o; SPEC §3.9 (assumed, not in the thesis)
   double friction_inner_radius_m = 0.0675;  ///< r_i; SPEC §3.9
   double friction_coefficient = 0.27;       ///< µ_c; SPEC §3.9 (0.22-0.35)
   double friction_surface_count = 2.0;      ///< z_c = 2, eq. 2.13
@@ -140,13 +141,13 @@ class ClutchCharacteristic {
   double tip_force_N(double lift_m) const;
 
   ClutchParams p_;
-  double lever_ratio_ = 0.0;          ///< k_disk
+  double lever_ratio_ = 0.0;            ///< k_disk
   double finger_compliance_m_N_ = 0.0;  ///< s2''/F_d of eq. 2.18
   double closed_plate_compression_m_ = 0.0;
   double closed_clamp_N_ = 0.0;
   double kiss_travel_m_ = 0.0;
-  double effective_radius_m_ = 0.0;   ///< 2(r_o³ − r_i³)/(3(r_o² − r_i²)) of eq. 2.13
-  double disk_prefactor_N_m3_ = 0.0;  ///< π E t ln(R/r)/(6(1 − µ²)(L − l)²) of eq. 2.17
+  double effective_radius_m_ = 0.0;          ///< 2(r_o³ − r_i³)/(3(r_o² − r_i²)) of eq. 2.13
+  double disk_prefactor_N_m3_ = 0.0;         ///< π E t ln(R/r)/(6(1 − µ²)(L − l)²) of eq. 2.17
   double plate_series_stiffness_N_m_ = 0.0;  ///< coat spring in series with the lining
 };
 

@@ -7,7 +7,7 @@
 namespace amtcal::plant {
 
 struct VehicleParams {
-  double mass_kg = 1060.0;                  ///< m_v, Table A.9
+  double mass_kg = 1060.0;                   ///< m_v, Table A.9
   double rolling_resistance_factor = 0.023;  ///< f_R, Table A.9
   double air_density_kg_m3 = 1.2041;         ///< ρ_L, Table A.9 (N s²/m⁴)
   double drag_coefficient = 0.26;            ///< c_W, Table A.9

@@ -10,9 +10,9 @@
 namespace amtcal::plant {
 
 struct SeatFilterParams {
-  double seat_natural_frequency_Hz = 12.0;  ///< SPEC §3.9
-  double seat_damping_ratio = 0.4;           ///< SPEC §3.9
-  double lowpass_cutoff_Hz = 20.0;           ///< thesis §4: 20 Hz anti-aliasing low-pass (−3 dB point)
+  double seat_natural_frequency_Hz = 12.0;       ///< SPEC §3.9
+  double seat_damping_ratio = 0.4;               ///< SPEC §3.9
+  double lowpass_cutoff_Hz = 20.0;               ///< thesis §4: 20 Hz anti-aliasing low-pass (−3 dB point)
   double lowpass_quality = 0.70710678118654752;  ///< Butterworth (assumed: the thesis gives the corner only)
 };
 

@@ -71,9 +71,9 @@ struct SensorFault {
   };
   Kind kind = Kind::None;
   SensorChannel channel = SensorChannel::GearPosition;
-  double start_time_s = 0.0;                                      ///< active from here (inclusive) ...
+  double start_time_s = 0.0;                                    ///< active from here (inclusive) ...
   double end_time_s = std::numeric_limits<double>::infinity();  ///< ... until here (exclusive)
-  double value = 0.0;                                             ///< see Kind
+  double value = 0.0;                                           ///< see Kind
 };
 
 class SensorModel {
