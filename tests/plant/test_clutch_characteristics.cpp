@@ -89,6 +89,40 @@ TEST(DiskSpring, FingerDeflectionAndLeverRatioMatchEq218) {
   EXPECT_EQ(finger_deflection_m(p, -50.0), 0.0);
 }
 
+TEST(DiskSpring, AloneAtTheSmallEndSpansTheRangeOfFig227) {
+  // Fig. 2.27: the disk spring alone, compressed at its small end, 0..25 mm and 0..2000 N. Small-end
+  // travel = k_disk·s + s2''(F_d) with F_d = F_disk/k_disk (eq. 2.17/2.18, hand formulas here).
+  // Up to s = 6.2 mm (≈22.6 mm at the small end), short of the figure's mechanical stop.
+  double peak = 0.0, peak_travel = 0.0, valley = 1e9, valley_travel = 0.0, highest = 0.0, last_travel = 0.0;
+  for (int i = 1; i <= 620; ++i) {
+    const double s_mm = 6.2 * i / 620.0;
+    const double fd = almen_laszlo_N(s_mm) / k_disk;
+    const double travel_mm = k_disk * s_mm + finger_mm(fd);
+    highest = std::max(highest, fd);
+    last_travel = travel_mm;
+    if (s_mm < 3.0 && fd > peak) {
+      peak = fd;
+      peak_travel = travel_mm;
+    }
+    if (s_mm > 3.0 && fd < valley) {
+      valley = fd;
+      valley_travel = travel_mm;
+    }
+  }
+  EXPECT_NEAR(peak, 1373.6, 1.0);           // 4544.5 N / 3.3085
+  EXPECT_NEAR(peak_travel, 8.26, 0.05);     // 3.3085 · 2.06 mm + 1.049 mm/kN · 1.374 kN
+  EXPECT_NEAR(valley, 768.7, 1.0);          // 2543.1 N / 3.3085
+  EXPECT_NEAR(valley_travel, 17.14, 0.05);  // inside the figure's 25 mm axis, beyond its 15 mm measuring range
+  EXPECT_LT(highest, 2000.0);
+  EXPECT_LT(last_travel, 25.0);
+  // The library gives the same curve.
+  const DiskSpringParams p;
+  const double s = 2.0e-3;
+  const double fd = disk_spring_force_N(p, s) / disk_spring_lever_ratio(p);
+  EXPECT_NEAR((disk_spring_lever_ratio(p) * s + finger_deflection_m(p, fd)) * 1e3,
+              k_disk * 2.0 + finger_mm(almen_laszlo_N(2.0) / k_disk), 1e-9);
+}
+
 TEST(ClutchPlate, CoatSpringStiffnessIsEq214WithTableA3) {
   const ClutchPlateParams p;
   EXPECT_NEAR(coat_spring_stiffness_N_m(p) * 1e-3, coat_stiffness_N_mm(), 1e-9 * coat_stiffness_N_mm());
