@@ -88,7 +88,7 @@ double series_stiffness_N_m(const ClutchPlateParams& p) {
 
 double plate_force_of(const ClutchPlateParams& p, double k_series, double s) {
   if (!(s > 0.0)) {
-    return 0.0;
+    return std::isnan(s) ? s : 0.0;  // NaN in, NaN out
   }
   const double width = p.blend_end_m - p.blend_start_m;
   // ∫ k ds: k_series·s + (k_lining − k_series)·∫ w, where ∫ w = width·W(ξ) inside the blend and
@@ -100,7 +100,7 @@ double plate_force_of(const ClutchPlateParams& p, double k_series, double s) {
 
 double plate_stiffness_of(const ClutchPlateParams& p, double k_series, double s) {
   if (!(s > 0.0)) {
-    return 0.0;
+    return std::isnan(s) ? s : 0.0;  // NaN in, NaN out
   }
   const double xi = (s - p.blend_start_m) / (p.blend_end_m - p.blend_start_m);
   return k_series + (p.lining_stiffness_N_m - k_series) * clutch_plate_blend_weight(xi);
@@ -125,7 +125,7 @@ double disk_spring_lever_ratio(const DiskSpringParams& p) {
 
 double finger_deflection_m(const DiskSpringParams& p, double release_force_N) {
   if (!(release_force_N > 0.0)) {
-    return 0.0;
+    return std::isnan(release_force_N) ? release_force_N : 0.0;  // NaN in, NaN out
   }
   // eq. 2.18: s2'' = 6 F_d r_f² / (π E t³) · (A1/β1 + A2/β2)
   const double rf = p.finger_load_radius_m;
@@ -165,7 +165,7 @@ double clutch_plate_force_N(const ClutchPlateParams& p, double compression_m) {
 
 double clutch_plate_compression_m(const ClutchPlateParams& p, double force_N) {
   if (!(force_N > 0.0)) {
-    return 0.0;
+    return std::isnan(force_N) ? force_N : 0.0;  // NaN in, NaN out
   }
   const double ks = series_stiffness_N_m(p);
   // F(s) >= k_series·s, so the root lies in [0, F/k_series].
@@ -228,7 +228,7 @@ double ClutchCharacteristic::tip_force_N(double lift_m) const {
 
 double ClutchCharacteristic::lift_m(double release_travel_m) const {
   if (!(release_travel_m > 0.0)) {
-    return 0.0;
+    return std::isnan(release_travel_m) ? release_travel_m : 0.0;  // NaN in, NaN out
   }
   const AlmenLaszlo disk = cached_disk(p_, disk_prefactor_N_m3_);
   const double ks = plate_series_stiffness_N_m_;
@@ -251,6 +251,11 @@ double ClutchCharacteristic::lift_m(double release_travel_m) const {
 
 ClutchCharacteristic::Forces ClutchCharacteristic::forces(double release_travel_m) const {
   Forces f;
+  if (std::isnan(release_travel_m)) {
+    // NaN in, NaN out: the caller's finite checks must see it, not a plausible closed clutch.
+    f.clamp_N = f.release_N = f.disk_lift_m = release_travel_m;
+    return f;
+  }
   f.disk_lift_m = lift_m(release_travel_m);
   f.clamp_N = plate_force_of(p_.plate, plate_series_stiffness_N_m_, closed_plate_compression_m_ - f.disk_lift_m);
   if (release_travel_m > 0.0) {
@@ -262,7 +267,7 @@ ClutchCharacteristic::Forces ClutchCharacteristic::forces(double release_travel_
 
 double ClutchCharacteristic::capacity_Nm(double clamp_force_N) const {
   if (!(clamp_force_N > 0.0)) {
-    return 0.0;
+    return std::isnan(clamp_force_N) ? clamp_force_N : 0.0;  // NaN in, NaN out
   }
   // eq. 2.13: T_c = F_ax µ_c z_c · r_eff
   return clamp_force_N * p_.friction_coefficient * p_.friction_surface_count * effective_radius_m_;

@@ -10,7 +10,10 @@ double engine_full_load_torque_Nm(const EngineParams& p, double speed_rad_s) {
   const auto& n = p.full_load_speed_rpm;
   const auto& t = p.full_load_torque_Nm;
   const double rpm = speed_rad_s / kRadPerSecPerRpm;
-  if (!(rpm > n.front())) {
+  if (std::isnan(rpm)) {
+    return rpm;  // NaN in, NaN out
+  }
+  if (rpm <= n.front()) {
     return t.front();
   }
   if (rpm >= n.back()) {
@@ -56,7 +59,10 @@ double engine_speed_cutoff_factor(const EngineParams& p, double speed_rad_s) {
 }
 
 double engine_torque_Nm(const EngineParams& p, double accelerator_pct, double speed_rad_s) {
-  const double pedal = std::isfinite(accelerator_pct) ? std::clamp(accelerator_pct / 100.0, 0.0, 1.0) : 0.0;
+  if (std::isnan(accelerator_pct)) {
+    return accelerator_pct;  // NaN in, NaN out: the plant's input checks must see it
+  }
+  const double pedal = std::clamp(accelerator_pct / 100.0, 0.0, 1.0);
   const double fuel =
       std::max(pedal, idle_governor_fraction(p, speed_rad_s)) * engine_speed_cutoff_factor(p, speed_rad_s);
   return engine_drag_torque_Nm(p, speed_rad_s) + fuel * fuel_span_Nm(p, speed_rad_s);

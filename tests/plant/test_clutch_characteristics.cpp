@@ -280,3 +280,15 @@ TEST(ClutchReleaseForce, RisesToAPeakThenFallsAndHitsTheMechanicalStop) {
   EXPECT_GT(slope, p.release_stop_stiffness_N_m);
   EXPECT_LT(slope, 1.05 * p.release_stop_stiffness_N_m);
 }
+
+TEST(ClutchCharacteristics, NaNInputsGiveNaNNotAPlausibleForce) {
+  const ClutchParams p;
+  const double nan = std::nan("");
+  EXPECT_TRUE(std::isnan(disk_spring_force_N(p.disk, nan)));
+  EXPECT_TRUE(std::isnan(finger_deflection_m(p.disk, nan)));
+  EXPECT_TRUE(std::isnan(clutch_plate_force_N(p.plate, nan)));
+  EXPECT_TRUE(std::isnan(clutch_plate_compression_m(p.plate, nan)));
+  EXPECT_TRUE(std::isnan(clutch_clamp_force_N(p, nan)));
+  EXPECT_TRUE(std::isnan(release_force_N(p, nan)));
+  EXPECT_TRUE(std::isnan(clutch_capacity_Nm(p, nan)));
+}

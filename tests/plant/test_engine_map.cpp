@@ -58,7 +58,10 @@ TEST(EngineMap, TorqueIsMonotoneInTheAccelerator) {
   // Out-of-range pedal clamps.
   EXPECT_EQ(engine_torque_Nm(p, 150.0, w), engine_torque_Nm(p, 100.0, w));
   EXPECT_EQ(engine_torque_Nm(p, -20.0, w), engine_torque_Nm(p, 0.0, w));
-  EXPECT_EQ(engine_torque_Nm(p, std::nan(""), w), engine_torque_Nm(p, 0.0, w));
+  // NaN in, NaN out (a plausible torque would hide the bad input from the plant's checks).
+  EXPECT_TRUE(std::isnan(engine_torque_Nm(p, std::nan(""), w)));
+  EXPECT_TRUE(std::isnan(engine_torque_Nm(p, 50.0, std::nan(""))));
+  EXPECT_TRUE(std::isnan(engine_full_load_torque_Nm(p, std::nan(""))));
 }
 
 TEST(EngineMap, IdleGovernorHoldsAbout600PerMinute) {

@@ -31,6 +31,7 @@ TEST(RoadLoad, OpposesTheMotionInReverseAndIsSmoothThroughStandstill) {
   const VehicleParams p;
   EXPECT_NEAR(road_load_N(p, -5.0, 0.0), -eq61_N(5.0, 0.0), 1e-9);
   EXPECT_EQ(road_load_N(p, 0.0, 0.0), 0.0);
+  EXPECT_TRUE(std::isnan(road_load_N(p, std::nan(""), 0.0)));
   // Grade force remains at standstill (uphill pulls back).
   EXPECT_NEAR(road_load_N(p, 0.0, 0.1), 1060.0 * 9.81 * std::sin(0.1), 1e-9);
   // Continuous: no jump across v = 0.

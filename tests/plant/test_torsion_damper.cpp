@@ -37,6 +37,8 @@ TEST(TorsionDamper, StageSlopesAndStopsAreThoseOfSpec) {
   EXPECT_NEAR(torsion_damper_spring_torque_Nm(p, 10.0 * kDeg), 135.5, 1e-9);
   EXPECT_NEAR(torsion_damper_spring_torque_Nm(p, -7.0 * kDeg), -81.5, 1e-9);
   EXPECT_EQ(torsion_damper_spring_torque_Nm(p, 0.0), 0.0);
+  EXPECT_TRUE(std::isnan(torsion_damper_torque_Nm(p, std::nan(""), 0.0)));
+  EXPECT_TRUE(std::isnan(torsion_damper_torque_Nm(p, 0.0, std::nan(""))));
   // Continuous everywhere (no jumps at the corners).
   for (double deg : {-7.0, -2.5, 2.5, 10.0}) {
     EXPECT_NEAR(torsion_damper_spring_torque_Nm(p, (deg + 1e-9) * kDeg),
