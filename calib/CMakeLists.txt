@@ -3,6 +3,10 @@
 add_library(amtcal_calib STATIC
   src/atomic_file.cpp
   src/opt/batch_evaluator.cpp
+  src/opt/binary_coding.cpp
+  src/opt/ga.cpp
+  src/opt/ga_operators.cpp
+  src/opt/ga_settings.cpp
   src/criteria_report.cpp
   src/parse_number.cpp
   src/shift_quality.cpp

@@ -17,3 +17,7 @@ set_tests_properties(amtcal_calib_rejects_unknown_subcommand PROPERTIES LABELS c
 amtcal_add_gtest(test_calib_opt LABEL calib
   SOURCES opt/test_batch_evaluator.cpp
   LIBS amtcal::calib)
+
+amtcal_add_gtest(test_calib_ga LABEL calib
+  SOURCES opt/test_binary_coding.cpp opt/test_ga_operators.cpp opt/test_ga_settings.cpp opt/test_ga.cpp
+  LIBS amtcal::calib)

@@ -133,3 +133,18 @@ TEST(Random, SameSeedSameSequenceAndSaneDistributions) {
   for (int i = 0; i < 7000; ++i) ++hits[r.below(7)];
   for (int h : hits) EXPECT_GT(h, 800);
 }
+
+TEST(BatchEvaluator, ManySmallBatchesOnMoreThreadsThanCores) {
+  // A worker that wakes only after its batch is complete must not touch the finished batch
+  // (it once dereferenced the cleared batch pointer). Small batches on 4 threads provoke it.
+  const FunctionProblem square("square", {{-1.0}, {1.0}}, 1, [](const Vector& x) { return Vector{x[0] * x[0]}; });
+  BatchEvaluator be(square, 4);
+  double sum = 0.0;
+  for (int b = 0; b < 3000; ++b) {
+    const std::vector<Evaluation> r = be.evaluate({{0.5}, {-0.25}});
+    sum += r[0].objectives[0] + r[1].objectives[0];
+  }
+  EXPECT_DOUBLE_EQ(sum, 3000 * (0.25 + 0.0625));
+  EXPECT_EQ(be.evaluation_count(), 6000U);
+  EXPECT_TRUE(be.failures().empty());
+}

@@ -1,0 +1,155 @@
+#include "amtcal/calib/opt/ga.hpp"
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+#include "amtcal/calib/opt/ga_operators.hpp"
+#include "amtcal/calib/opt/random.hpp"
+#include "amtcal/calib/parse_number.hpp"
+
+namespace amtcal::calib::opt {
+
+namespace {
+
+void check_inputs(const Problem& problem, const GeneLayout& layout, const GaSettings& settings,
+                  const std::vector<Vector>& initial) {
+  const std::vector<SettingError> errors = validate(settings, layout.chromosome_bits());
+  if (!errors.empty()) {
+    std::string msg;
+    for (const SettingError& e : errors) msg += (msg.empty() ? "" : "\n") + e.message();
+    throw std::invalid_argument(msg);
+  }
+  if (problem.objective_count() != 1) {
+    throw std::invalid_argument("GA: problem '" + problem.name() + "' has " + std::to_string(problem.objective_count()) +
+                                " objectives; the GA minimizes exactly one (eq. 3.21)");
+  }
+  if (layout.gene_count() == 0) throw std::invalid_argument("GA: the gene layout is empty");
+  const Bounds b = problem.bounds();
+  if (layout.gene_count() != b.lower.size() || b.upper.size() != b.lower.size()) {
+    throw std::invalid_argument("GA: the gene layout has " + std::to_string(layout.gene_count()) + " genes, problem '" +
+                                problem.name() + "' " + std::to_string(b.lower.size()) + " decision variables");
+  }
+  for (std::size_t i = 0; i < layout.gene_count(); ++i) {
+    const Gene& g = layout.genes()[i];
+    if (g.min < b.lower[i] || g.max > b.upper[i]) {
+      throw std::invalid_argument("GA: gene " + g.name + " range [" + format_double_exact(g.min) + ", " +
+                                  format_double_exact(g.max) + "] is outside the problem's bounds [" +
+                                  format_double_exact(b.lower[i]) + ", " + format_double_exact(b.upper[i]) + "]");
+    }
+  }
+  if (initial.size() > settings.population_size) {
+    throw std::invalid_argument("GA: " + std::to_string(initial.size()) + " initial individuals for a population of " +
+                                std::to_string(settings.population_size));
+  }
+}
+
+/// Decodes and evaluates a batch of chromosomes (one BatchEvaluator call).
+std::vector<Individual> evaluate(BatchEvaluator& evaluator, const GeneLayout& layout, std::vector<Chromosome> chromosomes) {
+  std::vector<Individual> out(chromosomes.size());
+  std::vector<Vector> xs(chromosomes.size());
+  for (std::size_t i = 0; i < chromosomes.size(); ++i) xs[i] = layout.decode(chromosomes[i]);
+  const std::vector<Evaluation> r = evaluator.evaluate(xs);
+  for (std::size_t i = 0; i < chromosomes.size(); ++i) {
+    out[i].chromosome = std::move(chromosomes[i]);
+    out[i].x = std::move(xs[i]);
+    out[i].objective = r[i].objectives.at(0);
+    out[i].fitness = fitness_from_objective(out[i].objective);
+    out[i].ok = r[i].ok;
+  }
+  return out;
+}
+
+std::vector<double> fitness_of(const std::vector<Individual>& pop) {
+  std::vector<double> f(pop.size());
+  for (std::size_t i = 0; i < pop.size(); ++i) f[i] = pop[i].fitness;
+  return f;
+}
+
+std::vector<Chromosome> chromosomes_of(const std::vector<Individual>& pop) {
+  std::vector<Chromosome> c(pop.size());
+  for (std::size_t i = 0; i < pop.size(); ++i) c[i] = pop[i].chromosome;
+  return c;
+}
+
+/// Step 5: keeps the population_size fittest of parents + offspring, fittest first.
+std::vector<Individual> truncate(std::vector<Individual> combined, std::size_t keep, bool distinct) {
+  const std::vector<std::size_t> survivors =
+      distinct ? distinct_truncation_survivors(fitness_of(combined), chromosomes_of(combined), keep)
+               : truncation_survivors(fitness_of(combined), keep);
+  std::vector<Individual> next;
+  next.reserve(survivors.size());
+  for (std::size_t i : survivors) next.push_back(std::move(combined[i]));
+  return next;
+}
+
+GenerationStats stats_of(std::size_t generation, const std::vector<Individual>& pop, std::uint64_t evaluations) {
+  GenerationStats st;
+  st.generation = generation;
+  st.max_fitness = pop.front().fitness;  // the population is kept fittest first
+  st.best_objective = pop.front().objective;
+  double sum = 0.0;
+  for (const Individual& ind : pop) sum += ind.fitness;
+  st.mean_fitness = sum / static_cast<double>(pop.size());
+  st.evaluations = evaluations;
+  return st;
+}
+
+}  // namespace
+
+GaResult run_ga(BatchEvaluator& evaluator, const GeneLayout& layout, const GaSettings& settings,
+                const GaProgressCallback& progress, const std::vector<Vector>& initial) {
+  check_inputs(evaluator.problem(), layout, settings, initial);
+  const auto start = std::chrono::steady_clock::now();
+  const std::uint64_t evaluations_before = evaluator.evaluation_count();
+  const std::size_t failures_before = evaluator.failures().size();
+  Random rng(settings.seed);
+  GaResult result;
+
+  auto record = [&](std::size_t generation, const std::vector<Individual>& pop) {
+    const std::uint64_t evaluations = evaluator.evaluation_count() - evaluations_before;
+    result.history.push_back(stats_of(generation, pop, evaluations));
+    if (progress) {
+      const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      GaProgress p;
+      p.generation = generation;
+      p.max_generations = settings.max_generations;
+      p.best_fitness = result.history.back().max_fitness;
+      p.mean_fitness = result.history.back().mean_fitness;
+      p.evaluations = evaluations;
+      p.evaluations_per_second = elapsed_s > 0.0 ? static_cast<double>(evaluations) / elapsed_s : 0.0;
+      progress(p);
+    }
+  };
+
+  // Step 1: initialization (Fig. 3.14), given individuals first, the rest uniformly random bits.
+  std::vector<Chromosome> first(settings.population_size);
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    if (i < initial.size()) {
+      first[i] = layout.encode(initial[i]);
+    } else {
+      first[i].resize(layout.chromosome_bits());
+      for (std::uint8_t& bit : first[i]) bit = rng.bernoulli(0.5) ? 1 : 0;
+    }
+  }
+  // Step 2 on the initial population; sorted fittest first like every later population.
+  std::vector<Individual> pop = truncate(evaluate(evaluator, layout, std::move(first)), settings.population_size, settings.distinct_survivors);
+  record(0, pop);
+
+  const std::size_t count = offspring_count(settings);
+  for (std::size_t generation = 1; generation <= settings.max_generations; ++generation) {
+    std::vector<Individual> offspring = evaluate(evaluator, layout, make_offspring(chromosomes_of(pop), fitness_of(pop), settings, count, rng));
+    // Step 5: parents first, so a tie keeps the incumbent.
+    for (Individual& ind : offspring) pop.push_back(std::move(ind));
+    pop = truncate(std::move(pop), settings.population_size, settings.distinct_survivors);
+    record(generation, pop);
+  }
+
+  result.best = pop.front();
+  result.population = std::move(pop);
+  result.evaluations = evaluator.evaluation_count() - evaluations_before;
+  result.failed_evaluations = evaluator.failures().size() - failures_before;
+  return result;
+}
+
+}  // namespace amtcal::calib::opt
