@@ -18,8 +18,11 @@ unsigned bits_for_range(double min, double max, double precision) {
   if (!std::isfinite(min) || !std::isfinite(max) || !std::isfinite(precision)) {
     throw std::invalid_argument("gene range and precision must be finite");
   }
-  if (!(min < max)) throw std::invalid_argument("gene min " + format_double_exact(min) + " must be below max " + format_double_exact(max));
-  if (!(precision > 0.0)) throw std::invalid_argument("gene precision " + format_double_exact(precision) + " must be positive");
+  if (!(min < max))
+    throw std::invalid_argument("gene min " + format_double_exact(min) + " must be below max " +
+                                format_double_exact(max));
+  if (!(precision > 0.0))
+    throw std::invalid_argument("gene precision " + format_double_exact(precision) + " must be positive");
   double steps = (max - min) / precision;
   const double nearest = std::round(steps);
   if (std::fabs(steps - nearest) <= 1e-9 * std::max(1.0, nearest)) steps = nearest;
@@ -27,8 +30,9 @@ unsigned bits_for_range(double min, double max, double precision) {
   unsigned l = 1;
   while (l <= kMaxGeneBits && max_code(l) < steps) ++l;
   if (l > kMaxGeneBits) {
-    throw std::invalid_argument("gene range " + format_double_exact(max - min) + " at precision " + format_double_exact(precision) +
-                                " needs more than " + std::to_string(kMaxGeneBits) + " bits");
+    throw std::invalid_argument("gene range " + format_double_exact(max - min) + " at precision " +
+                                format_double_exact(precision) + " needs more than " + std::to_string(kMaxGeneBits) +
+                                " bits");
   }
   return l;
 }
@@ -69,8 +73,8 @@ GeneLayout::GeneLayout(std::vector<Gene> genes) {
 
 void GeneLayout::add(Gene gene) {
   if (gene.bits == 0 || gene.bits > kMaxGeneBits) {
-    throw std::invalid_argument(gene.name + ": gene length " + std::to_string(gene.bits) + " out of range (allowed 1 .. " +
-                                std::to_string(kMaxGeneBits) + ")");
+    throw std::invalid_argument(gene.name + ": gene length " + std::to_string(gene.bits) +
+                                " out of range (allowed 1 .. " + std::to_string(kMaxGeneBits) + ")");
   }
   offsets_.push_back(total_bits_);
   total_bits_ += gene.bits;
@@ -113,7 +117,8 @@ Vector GeneLayout::decode(const Chromosome& c) const {
                                 std::to_string(total_bits_));
   }
   Vector x(genes_.size());
-  for (std::size_t i = 0; i < genes_.size(); ++i) x[i] = decode_gene(genes_[i], read_code(c, offsets_[i], genes_[i].bits));
+  for (std::size_t i = 0; i < genes_.size(); ++i)
+    x[i] = decode_gene(genes_[i], read_code(c, offsets_[i], genes_[i].bits));
   return x;
 }
 

@@ -21,7 +21,8 @@ void check_inputs(const Problem& problem, const GeneLayout& layout, const GaSett
     throw std::invalid_argument(msg);
   }
   if (problem.objective_count() != 1) {
-    throw std::invalid_argument("GA: problem '" + problem.name() + "' has " + std::to_string(problem.objective_count()) +
+    throw std::invalid_argument("GA: problem '" + problem.name() + "' has " +
+                                std::to_string(problem.objective_count()) +
                                 " objectives; the GA minimizes exactly one (eq. 3.21)");
   }
   if (layout.gene_count() == 0) throw std::invalid_argument("GA: the gene layout is empty");
@@ -45,7 +46,8 @@ void check_inputs(const Problem& problem, const GeneLayout& layout, const GaSett
 }
 
 /// Decodes and evaluates a batch of chromosomes (one BatchEvaluator call).
-std::vector<Individual> evaluate(BatchEvaluator& evaluator, const GeneLayout& layout, std::vector<Chromosome> chromosomes) {
+std::vector<Individual> evaluate(BatchEvaluator& evaluator, const GeneLayout& layout,
+                                 std::vector<Chromosome> chromosomes) {
   std::vector<Individual> out(chromosomes.size());
   std::vector<Vector> xs(chromosomes.size());
   for (std::size_t i = 0; i < chromosomes.size(); ++i) xs[i] = layout.decode(chromosomes[i]);
@@ -133,12 +135,14 @@ GaResult run_ga(BatchEvaluator& evaluator, const GeneLayout& layout, const GaSet
     }
   }
   // Step 2 on the initial population; sorted fittest first like every later population.
-  std::vector<Individual> pop = truncate(evaluate(evaluator, layout, std::move(first)), settings.population_size, settings.distinct_survivors);
+  std::vector<Individual> pop =
+      truncate(evaluate(evaluator, layout, std::move(first)), settings.population_size, settings.distinct_survivors);
   record(0, pop);
 
   const std::size_t count = offspring_count(settings);
   for (std::size_t generation = 1; generation <= settings.max_generations; ++generation) {
-    std::vector<Individual> offspring = evaluate(evaluator, layout, make_offspring(chromosomes_of(pop), fitness_of(pop), settings, count, rng));
+    std::vector<Individual> offspring =
+        evaluate(evaluator, layout, make_offspring(chromosomes_of(pop), fitness_of(pop), settings, count, rng));
     // Step 5: parents first, so a tie keeps the incumbent.
     for (Individual& ind : offspring) pop.push_back(std::move(ind));
     pop = truncate(std::move(pop), settings.population_size, settings.distinct_survivors);

@@ -41,7 +41,8 @@ double scaled_rank(std::size_t pos, std::size_t n, double selective_pressure) {
 
 std::size_t RouletteWheel::pick(double r) const {
   const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), r);
-  const std::size_t k = (it == cumulative.end()) ? cumulative.size() - 1 : static_cast<std::size_t>(it - cumulative.begin());
+  const std::size_t k =
+      (it == cumulative.end()) ? cumulative.size() - 1 : static_cast<std::size_t>(it - cumulative.begin());
   return order.at(k);
 }
 

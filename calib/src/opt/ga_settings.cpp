@@ -36,10 +36,11 @@ std::vector<SettingError> validate(const GaSettings& s, std::size_t chromosome_b
   check_real(errors, "mutation_probability", s.mutation_probability, 0.0, 1.0);
   // At most the chromosome length (distinct bits); unknown here without a layout.
   if (s.bits_per_mutation < 1 || (chromosome_bits > 0 && s.bits_per_mutation > chromosome_bits)) {
-    errors.push_back({"bits_per_mutation", std::to_string(s.bits_per_mutation) + " is out of range (allowed 1 .. " +
-                                               (chromosome_bits > 0 ? std::to_string(chromosome_bits) + ", the chromosome length"
-                                                                    : std::string("the chromosome length")) +
-                                               ")"});
+    errors.push_back(
+        {"bits_per_mutation", std::to_string(s.bits_per_mutation) + " is out of range (allowed 1 .. " +
+                                  (chromosome_bits > 0 ? std::to_string(chromosome_bits) + ", the chromosome length"
+                                                       : std::string("the chromosome length")) +
+                                  ")"});
   }
   check_real(errors, "offspring_fraction", s.offspring_fraction, 0.0, 1.0, true);
   check_real(errors, "selective_pressure", s.selective_pressure, 1.0, 2.0);

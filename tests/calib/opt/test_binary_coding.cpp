@@ -71,10 +71,14 @@ TEST(BinaryCoding, DecodingFollowsEquation319MostSignificantBitFirst) {
   // [0, 5] in 6 bits: p = 0 + code * 5/63 (eq. 3.19).
   const GeneLayout layout({Gene::real("p", 0.0, 5.0, 0.1), Gene::real("q", -1.0, 1.0, 0.5)});
   ASSERT_EQ(layout.chromosome_bits(), 9U);  // 6 + ceil(log2(2/0.5 + 1)) = 6 + 3
-  const Vector x = layout.decode(bits_of("000011" "110"));
+  const Vector x =
+      layout.decode(bits_of("000011"
+                            "110"));
   EXPECT_DOUBLE_EQ(x[0], 3.0 * 5.0 / 63.0);
   EXPECT_DOUBLE_EQ(x[1], -1.0 + 6.0 * 2.0 / 7.0);
-  EXPECT_DOUBLE_EQ(layout.decode(bits_of("100000" "001"))[0], 32.0 * 5.0 / 63.0);
+  EXPECT_DOUBLE_EQ(layout.decode(bits_of("100000"
+                                         "001"))[0],
+                   32.0 * 5.0 / 63.0);
   EXPECT_EQ(layout.offset(1), 6U);
 }
 
