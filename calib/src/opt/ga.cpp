@@ -1,6 +1,7 @@
 #include "amtcal/calib/opt/ga.hpp"
 
 #include <chrono>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -45,19 +46,64 @@ void check_inputs(const Problem& problem, const GeneLayout& layout, const GaSett
   }
 }
 
-/// Decodes and evaluates a batch of chromosomes (one BatchEvaluator call).
+/// What an evaluation gave, kept for reuse_evaluations.
+struct Outcome {
+  double objective = 0.0;
+  bool ok = true;
+};
+/// Every decision vector evaluated in this run. Ordered by the vectors' values, so its use
+/// depends on nothing but the run's own sequence of decision vectors.
+using Memo = std::map<Vector, Outcome>;
+
+Individual individual(Chromosome c, Vector x, const Outcome& o) {
+  Individual ind;
+  ind.chromosome = std::move(c);
+  ind.x = std::move(x);
+  ind.objective = o.objective;
+  ind.fitness = fitness_from_objective(o.objective);  // eq. 3.21
+  ind.ok = o.ok;
+  return ind;
+}
+
+/// Decodes the chromosomes and evaluates them as one BatchEvaluator call. With a memo, a
+/// decision vector evaluated before in this run (or twice in this batch) is not simulated
+/// again; `reused` counts those.
 std::vector<Individual> evaluate(BatchEvaluator& evaluator, const GeneLayout& layout,
-                                 std::vector<Chromosome> chromosomes) {
-  std::vector<Individual> out(chromosomes.size());
-  std::vector<Vector> xs(chromosomes.size());
-  for (std::size_t i = 0; i < chromosomes.size(); ++i) xs[i] = layout.decode(chromosomes[i]);
-  const std::vector<Evaluation> r = evaluator.evaluate(xs);
-  for (std::size_t i = 0; i < chromosomes.size(); ++i) {
-    out[i].chromosome = std::move(chromosomes[i]);
-    out[i].x = std::move(xs[i]);
-    out[i].objective = r[i].objectives.at(0);
-    out[i].fitness = fitness_from_objective(out[i].objective);
-    out[i].ok = r[i].ok;
+                                 std::vector<Chromosome> chromosomes, Memo* memo, std::uint64_t& reused) {
+  constexpr std::size_t kFromMemo = static_cast<std::size_t>(-1);
+  const std::size_t n = chromosomes.size();
+  std::vector<Vector> xs(n);
+  std::vector<Vector> pending;  // what the evaluator runs, in first-seen order
+  std::vector<std::size_t> source(n, kFromMemo);
+  std::map<Vector, std::size_t> pending_index;
+  for (std::size_t i = 0; i < n; ++i) {
+    xs[i] = layout.decode(chromosomes[i]);
+    if (memo != nullptr) {
+      if (memo->count(xs[i]) > 0) {
+        ++reused;
+        continue;
+      }
+      const auto it = pending_index.find(xs[i]);
+      if (it != pending_index.end()) {
+        source[i] = it->second;
+        ++reused;
+        continue;
+      }
+      pending_index.emplace(xs[i], pending.size());
+    }
+    source[i] = pending.size();
+    pending.push_back(xs[i]);
+  }
+  const std::vector<Evaluation> r = evaluator.evaluate(pending);
+  std::vector<Individual> out;
+  out.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Outcome o =
+        source[i] == kFromMemo ? memo->at(xs[i]) : Outcome{r[source[i]].objectives.at(0), r[source[i]].ok};
+    out.push_back(individual(std::move(chromosomes[i]), std::move(xs[i]), o));
+  }
+  if (memo != nullptr) {
+    for (std::size_t k = 0; k < pending.size(); ++k) memo->emplace(pending[k], Outcome{r[k].objectives.at(0), r[k].ok});
   }
   return out;
 }
@@ -107,6 +153,8 @@ GaResult run_ga(BatchEvaluator& evaluator, const GeneLayout& layout, const GaSet
   const std::size_t failures_before = evaluator.failures().size();
   Random rng(settings.seed);
   GaResult result;
+  Memo memo;
+  Memo* const reuse = settings.reuse_evaluations ? &memo : nullptr;
 
   auto record = [&](std::size_t generation, const std::vector<Individual>& pop) {
     const std::uint64_t evaluations = evaluator.evaluation_count() - evaluations_before;
@@ -136,13 +184,15 @@ GaResult run_ga(BatchEvaluator& evaluator, const GeneLayout& layout, const GaSet
   }
   // Step 2 on the initial population; sorted fittest first like every later population.
   std::vector<Individual> pop =
-      truncate(evaluate(evaluator, layout, std::move(first)), settings.population_size, settings.distinct_survivors);
+      truncate(evaluate(evaluator, layout, std::move(first), reuse, result.reused_evaluations),
+               settings.population_size, settings.distinct_survivors);
   record(0, pop);
 
   const std::size_t count = offspring_count(settings);
   for (std::size_t generation = 1; generation <= settings.max_generations; ++generation) {
     std::vector<Individual> offspring =
-        evaluate(evaluator, layout, make_offspring(chromosomes_of(pop), fitness_of(pop), settings, count, rng));
+        evaluate(evaluator, layout, make_offspring(chromosomes_of(pop), fitness_of(pop), settings, count, rng), reuse,
+                 result.reused_evaluations);
     // Step 5: parents first, so a tie keeps the incumbent.
     for (Individual& ind : offspring) pop.push_back(std::move(ind));
     pop = truncate(std::move(pop), settings.population_size, settings.distinct_survivors);

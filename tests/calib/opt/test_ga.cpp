@@ -130,13 +130,15 @@ TEST(Ga, ResultsAreIdenticalForOneTwoAndFourThreads) {
 TEST(Ga, HistoryHasOneEntryPerGenerationWithANonDecreasingMaximum) {
   const GeneLayout layout = cube(2, -5.12, 5.12, 0.01);
   const FunctionProblem problem = problem_on("rastrigin2", layout, shifted_rastrigin);
-  GaSettings s;  // Table 3.2: n = 60, 30 generations, 50 % offspring
+  GaSettings s;                 // Table 3.2: n = 60, 30 generations, 50 % offspring
+  s.reuse_evaluations = false;  // every offspring simulated, as in the thesis
   BatchEvaluator be(problem, 2);
   std::vector<GaProgress> reports;
   const GaResult r = run_ga(be, layout, s, [&](const GaProgress& p) { reports.push_back(p); });
   ASSERT_EQ(r.history.size(), 31U);
   EXPECT_EQ(r.evaluations, 60U + 30U * 30U);
   EXPECT_EQ(be.evaluation_count(), r.evaluations);
+  EXPECT_EQ(r.reused_evaluations, 0U);
   EXPECT_EQ(r.population.size(), 60U);
   ASSERT_EQ(reports.size(), r.history.size());
   for (std::size_t g = 0; g < r.history.size(); ++g) {
@@ -166,6 +168,31 @@ TEST(Ga, HistoryHasOneEntryPerGenerationWithANonDecreasingMaximum) {
   EXPECT_DOUBLE_EQ(sum / 60.0, r.history.back().mean_fitness);
   EXPECT_EQ(r.best.fitness, r.history.back().max_fitness);
   EXPECT_GT(r.history.back().mean_fitness, r.history.front().mean_fitness);
+}
+
+TEST(Ga, ReusingEarlierEvaluationsChangesOnlyTheEvaluationCount) {
+  const GeneLayout layout = cube(2, -5.12, 5.12, 0.01);
+  const FunctionProblem problem = problem_on("rastrigin2", layout, shifted_rastrigin);
+  GaSettings s;  // Table 3.2
+  s.reuse_evaluations = false;
+  BatchEvaluator be_all(problem, 2);
+  const GaResult all = run_ga(be_all, layout, s);
+  s.reuse_evaluations = true;
+  BatchEvaluator be_reuse(problem, 2);
+  const GaResult reuse = run_ga(be_reuse, layout, s);
+  ASSERT_EQ(reuse.history.size(), all.history.size());
+  for (std::size_t g = 0; g < all.history.size(); ++g) {
+    EXPECT_EQ(reuse.history[g].max_fitness, all.history[g].max_fitness) << g;
+    EXPECT_EQ(reuse.history[g].mean_fitness, all.history[g].mean_fitness) << g;
+  }
+  for (std::size_t i = 0; i < all.population.size(); ++i) {
+    EXPECT_EQ(reuse.population[i].chromosome, all.population[i].chromosome) << i;
+  }
+  // Copies of parents (no crossover, no mutation) and repeated children are not simulated.
+  EXPECT_GT(reuse.reused_evaluations, 0U);
+  EXPECT_EQ(reuse.evaluations + reuse.reused_evaluations, all.evaluations);
+  EXPECT_EQ(be_reuse.evaluation_count(), reuse.evaluations);
+  EXPECT_EQ(reuse.history.back().evaluations, reuse.evaluations);
 }
 
 TEST(Ga, GivenInitialIndividualsSeedThePopulationAndAreNeverLost) {

@@ -10,9 +10,10 @@
 // with settings.seed and are drawn in the caller's thread; evaluations go through the
 // BatchEvaluator, whose results are stored by index. So for a given seed the run (history,
 // best, population, evaluation count) is identical whatever the evaluator's thread count,
-// as long as the problem's evaluation is a deterministic function of x. Nothing is cached:
-// every offspring is evaluated, also a copy of a parent. The algorithm prints nothing;
-// progress goes to the optional callback.
+// as long as the problem's evaluation is a deterministic function of x. With
+// settings.reuse_evaluations a decision vector already evaluated in this run is not simulated
+// again (its earlier result is taken; for a deterministic evaluation the run is the same,
+// with fewer evaluations). The algorithm prints nothing; progress goes to the callback.
 #ifndef AMTCAL_CALIB_OPT_GA_HPP
 #define AMTCAL_CALIB_OPT_GA_HPP
 
@@ -41,7 +42,7 @@ struct GenerationStats {
   double max_fitness = 0.0;
   double mean_fitness = 0.0;
   double best_objective = 0.0;
-  std::uint64_t evaluations = 0;  ///< cumulative, including this generation's
+  std::uint64_t evaluations = 0;  ///< evaluations run (not reused), cumulative
 };
 
 /// Reported after each generation (0 .. max_generations). evaluations_per_second is wall
@@ -60,7 +61,9 @@ struct GaResult {
   Individual best;
   std::vector<GenerationStats> history;  ///< max_generations + 1 entries
   std::vector<Individual> population;    ///< the final population, fittest first
-  std::uint64_t evaluations = 0;         ///< n + max_generations x round(0.5 n) with the defaults
+  /// Evaluations run; evaluations + reused_evaluations = n + max_generations x offspring_count.
+  std::uint64_t evaluations = 0;
+  std::uint64_t reused_evaluations = 0;  ///< individuals that took an earlier result (reuse_evaluations)
   std::size_t failed_evaluations = 0;    ///< scored failures (their causes: evaluator.failures())
 };
 

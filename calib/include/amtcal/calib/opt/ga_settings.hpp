@@ -33,6 +33,11 @@ struct GaSettings {
   /// Truncation survival keeps each chromosome at most once (while there are enough distinct
   /// ones). Not in the thesis; off reproduces it exactly.
   bool distinct_survivors = false;
+  /// An offspring whose decoded parameters were already evaluated in this run takes that
+  /// result instead of being simulated again. For an evaluation that is a deterministic
+  /// function of x this changes only the evaluation count, never the run; off evaluates
+  /// every offspring as the thesis did.
+  bool reuse_evaluations = true;
   /// Seed of the one random generator of the run.
   std::uint64_t seed = 1;
 };
