@@ -105,10 +105,11 @@ void write_code(Chromosome& c, std::size_t offset, unsigned bits, std::uint64_t 
 
 double decode_gene(const Gene& gene, std::uint64_t code) {
   // eq. 3.19: p = min + sum_j 2^(j-1) b_j (max - min)/(2^l - 1); the sum is the code.
-  const double p = gene.min + static_cast<double>(code) * (gene.max - gene.min) / max_code(gene.bits);
-  if (gene.kind == GeneKind::kInteger) return std::round(p);
-  // All ones must give exactly max, whatever the rounding of the division.
-  return std::min(p, gene.max);
+  const double top = max_code(gene.bits);
+  // All ones give exactly max, whatever the rounding of min + (max - min).
+  if (static_cast<double>(code) >= top) return gene.max;
+  const double p = gene.min + static_cast<double>(code) * (gene.max - gene.min) / top;
+  return gene.kind == GeneKind::kInteger ? std::round(p) : std::min(p, gene.max);
 }
 
 Vector GeneLayout::decode(const Chromosome& c) const {

@@ -57,14 +57,15 @@ TEST(BinaryCoding, ExactPowersOfTwoAreNotInflatedByRounding) {
 TEST(BinaryCoding, AllZeroAndAllOneChromosomesDecodeToTheBounds) {
   const GeneLayout layout({Gene::real("c1", 0.0, 5.0, 0.1), Gene::real("lambda", -3.7, 12.25, 0.01),
                            Gene::integer("n", -4, 9), Gene::boolean("on"), Gene::set_index("rule", 8),
-                           Gene::real("W", 1e-3, 2.0e3, 0.1)});
+                           Gene::real("W", 1e-3, 2.0e3, 0.1), Gene::real("t", 0.1, 0.7, 0.001),
+                           Gene::real("u", -0.3, 1e-17, 1e-4)});
   const Vector lo = layout.decode(Chromosome(layout.chromosome_bits(), 0));
   const Vector hi = layout.decode(Chromosome(layout.chromosome_bits(), 1));
   const Bounds b = layout.bounds();
   EXPECT_EQ(lo, b.lower);
   EXPECT_EQ(hi, b.upper);
-  EXPECT_EQ(lo, (Vector{0.0, -3.7, -4.0, 0.0, 0.0, 1e-3}));
-  EXPECT_EQ(hi, (Vector{5.0, 12.25, 9.0, 1.0, 7.0, 2.0e3}));
+  EXPECT_EQ(lo, (Vector{0.0, -3.7, -4.0, 0.0, 0.0, 1e-3, 0.1, -0.3}));
+  EXPECT_EQ(hi, (Vector{5.0, 12.25, 9.0, 1.0, 7.0, 2.0e3, 0.7, 1e-17}));
 }
 
 TEST(BinaryCoding, DecodingFollowsEquation319MostSignificantBitFirst) {
