@@ -6,3 +6,8 @@ amtcal_host_flags(amtcal-bench)
 # GA overhead per generation (bench_ga.cpp).
 target_sources(amtcal-bench PRIVATE bench_ga.cpp)
 target_link_libraries(amtcal-bench PRIVATE amtcal::calib)
+
+# The GA behaviour figures of docs/GA.md (success rates, open settings, reused evaluations).
+add_executable(amtcal-ga-study ga_study.cpp)
+target_link_libraries(amtcal-ga-study PRIVATE amtcal::calib)
+amtcal_host_flags(amtcal-ga-study)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <set>
 #include <stdexcept>
 
 #include "amtcal/calib/parse_number.hpp"
@@ -131,11 +132,10 @@ std::vector<std::size_t> distinct_truncation_survivors(const std::vector<double>
                                                        const std::vector<Chromosome>& chromosomes, std::size_t keep) {
   const std::vector<std::size_t> order = descending_order(fitness);
   std::vector<std::size_t> kept, duplicates;
+  std::set<Chromosome> seen;
   for (std::size_t i : order) {
     if (kept.size() == keep) break;
-    bool seen = false;
-    for (std::size_t k : kept) seen = seen || chromosomes[k] == chromosomes[i];
-    (seen ? duplicates : kept).push_back(i);
+    (seen.insert(chromosomes[i]).second ? kept : duplicates).push_back(i);
   }
   // Too few distinct chromosomes: fill up with the fittest duplicates, then restore fitness order.
   for (std::size_t k = 0; kept.size() < keep && k < duplicates.size(); ++k) kept.push_back(duplicates[k]);

@@ -3,35 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <iterator>
 #include <stdexcept>
 
 #include "amtcal/calib/opt/ga.hpp"
+#include "amtcal/calib/opt/single_objective_test_functions.hpp"
 
 using namespace amtcal::calib::opt;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-// Optima away from the centre of the ranges and off the coding grid.
-constexpr double kSphereShift[3] = {1.234, -2.5, 3.3};
-constexpr double kRastriginShift[3] = {0.7, -1.9, 2.2};
-
-Vector shifted_sphere(const Vector& x) {
-  double s = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) s += (x[i] - kSphereShift[i]) * (x[i] - kSphereShift[i]);
-  return {s};
-}
-
-/// Rastrigin, minimum 0 at the shift, local minima near every integer offset from it.
-Vector shifted_rastrigin(const Vector& x) {
-  double s = 10.0 * static_cast<double>(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double z = x[i] - kRastriginShift[i];
-    s += z * z - 10.0 * std::cos(2.0 * kPi * z);
-  }
-  return {s};
-}
 
 GeneLayout cube(std::size_t dimension, double lo, double hi, double precision) {
   GeneLayout layout;
@@ -45,8 +24,8 @@ FunctionProblem problem_on(const char* name, const GeneLayout& layout, FunctionP
 
 /// How many of the seeds 1..10 find the optimum to within the precision eps = 0.01 in every
 /// coordinate. Checks on the way that the reported best is consistent (decode, objective, F).
-int runs_finding_optimum(FunctionProblem::Function f, const double* optimum, std::size_t dimension, double lo,
-                         double hi, GaSettings settings) {
+int runs_finding_optimum(FunctionProblem::Function f, std::size_t dimension, double lo, double hi,
+                         GaSettings settings) {
   const double eps = 0.01;
   const GeneLayout layout = cube(dimension, lo, hi, eps);
   const FunctionProblem problem = problem_on("test function", layout, f);
@@ -59,14 +38,15 @@ int runs_finding_optimum(FunctionProblem::Function f, const double* optimum, std
     EXPECT_EQ(r.best.objective, f(r.best.x)[0]);
     EXPECT_EQ(r.best.fitness, 1.0 / (1.0 + r.best.objective));
     bool within = true;
-    for (std::size_t i = 0; i < dimension; ++i) within = within && std::fabs(r.best.x[i] - optimum[i]) <= eps;
+    for (std::size_t i = 0; i < dimension; ++i)
+      within = within && std::fabs(r.best.x[i] - kTestFunctionOptimum[i]) <= eps;
     found += within ? 1 : 0;
   }
   return found;
 }
 
-/// Table 3.2's settings with the fuzzy stage's population of 200 (Table 3.2's 60 and 30
-/// generations reach about 0.02 of the range on these functions, not 0.001: see docs/GA.md).
+/// Table 3.2's settings with the fuzzy stage's population of 200 (with n = 60 and 30
+/// generations the GA ends about 2 % of the range from the optimum, not 0.1 %: docs/GA.md).
 GaSettings thesis_settings(std::size_t generations) {
   GaSettings s;
   s.population_size = 200;
@@ -78,20 +58,21 @@ GaSettings thesis_settings(std::size_t generations) {
 
 // The thesis's GA converges prematurely now and then (the population fills with copies of
 // the best, and plain binary coding has Hamming cliffs), so these tests count successes over
-// 10 seeds. Rates over seeds 1..50, measured when the tests were written: sphere 48/50,
-// Rastrigin 2-D 47/50; Rastrigin 3-D 34/50 as in the thesis, 46/50 with distinct survivors.
+// 10 seeds. Rates over seeds 1..50 (build/bin/amtcal-ga-study): sphere 48/50, Rastrigin 2-D
+// 49/50 (50/50 with distinct survivors), Rastrigin 3-D 49/50.
 TEST(Ga, FindsTheOptimumOfAShiftedSphereToThePrecision) {
-  EXPECT_GE(runs_finding_optimum(shifted_sphere, kSphereShift, 3, -5.0, 5.0, thesis_settings(100)), 8);
+  EXPECT_GE(runs_finding_optimum(shifted_sphere, 3, -5.0, 5.0, thesis_settings(100)), 8);
 }
 
-TEST(Ga, FindsTheGlobalOptimumOfRastriginIn2Dimensions) {
-  EXPECT_GE(runs_finding_optimum(shifted_rastrigin, kRastriginShift, 2, -5.12, 5.12, thesis_settings(100)), 8);
+TEST(Ga, FindsTheGlobalOptimumOfRastriginIn2And3Dimensions) {
+  EXPECT_GE(runs_finding_optimum(shifted_rastrigin, 2, -5.12, 5.12, thesis_settings(100)), 8);
+  EXPECT_GE(runs_finding_optimum(shifted_rastrigin, 3, -5.12, 5.12, thesis_settings(150)), 8);
 }
 
-TEST(Ga, FindsTheGlobalOptimumOfRastriginIn3DimensionsWithDistinctSurvivors) {
-  GaSettings s = thesis_settings(150);
+TEST(Ga, FindsTheGlobalOptimumOfRastriginWithDistinctSurvivors) {
+  GaSettings s = thesis_settings(100);
   s.distinct_survivors = true;
-  EXPECT_GE(runs_finding_optimum(shifted_rastrigin, kRastriginShift, 3, -5.12, 5.12, s), 8);
+  EXPECT_GE(runs_finding_optimum(shifted_rastrigin, 2, -5.12, 5.12, s), 8);
 }
 
 TEST(Ga, ResultsAreIdenticalForOneTwoAndFourThreads) {
@@ -202,7 +183,7 @@ TEST(Ga, GivenInitialIndividualsSeedThePopulationAndAreNeverLost) {
   s.population_size = 10;
   s.max_generations = 2;
   BatchEvaluator be(problem, 1);
-  const Vector known(std::begin(kSphereShift), std::end(kSphereShift));
+  const Vector known(kTestFunctionOptimum, kTestFunctionOptimum + 3);
   const GaResult r = run_ga(be, layout, s, {}, {known});
   // The nearest grid point to the optimum is the best possible individual.
   EXPECT_EQ(r.best.chromosome, layout.encode(known));
