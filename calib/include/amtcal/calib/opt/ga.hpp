@@ -4,7 +4,8 @@
 //   per generation: rank-based roulette (eq. 3.22) picks parent pairs; one-point crossover
 //   with probability p_c; each offspring mutated with probability p_m (bits_per_mutation
 //   distinct bits inverted); round(0.5 n) offspring evaluated as one batch; truncation
-//   survival of parents + offspring back to n; stop at the generation limit.
+//   survival of parents + offspring back to n (settings.distinct_survivors: each chromosome
+//   at most once); stop at the generation limit.
 //
 // The GA maximizes F = 1/(1 + e) (eq. 3.21). All random numbers come from one Random seeded
 // with settings.seed and are drawn in the caller's thread; evaluations go through the
@@ -71,7 +72,7 @@ struct GaResult {
 /// equal to the layout's gene count, with every gene range inside the problem's bounds.
 /// `initial` (optional, at most population_size vectors) is encoded to the nearest grid points
 /// and placed first in the initial population, the rest random — e.g. the current calibration,
-/// so that the result (truncation keeps the best) is never worse than it.
+/// so that the result (truncation keeps the best) is never worse than its grid point.
 /// Throws std::invalid_argument for invalid settings (every SettingError, "field: reason", one
 /// per line) or an inconsistent layout/problem; std::domain_error for a negative objective.
 GaResult run_ga(BatchEvaluator& evaluator, const GeneLayout& layout, const GaSettings& settings,
