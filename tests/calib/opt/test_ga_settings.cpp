@@ -111,6 +111,8 @@ TEST(GaSettings, RunRejectsBadSettingsAndInconsistentProblemsBeforeEvaluating) {
   EXPECT_NE(message_of(GeneLayout({Gene::real("x", -1.0, 1.0, 0.01), Gene::real("y", -2.0, 1.0, 0.01)}), ok)
                 .find("gene y range [-2, 1] is outside the problem's bounds [-1, 1]"),
             std::string::npos);
+  EXPECT_THROW(run_ga(be, layout, ok, {}, std::vector<Vector>(61, Vector{0.0, 0.0})), std::invalid_argument);
+  EXPECT_THROW(run_ga(be, layout, ok, {}, {Vector{0.0}}), std::invalid_argument);  // wrong dimension
   EXPECT_EQ(be.evaluation_count(), 0U);
 
   const FunctionProblem two("two", {{-1.0}, {1.0}}, 2, [](const Vector& x) { return Vector{x[0], -x[0]}; });
