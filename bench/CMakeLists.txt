@@ -2,3 +2,12 @@
 add_executable(amtcal-bench bench_tcu_step.cpp)
 target_link_libraries(amtcal-bench PRIVATE amtcal::tcu benchmark::benchmark_main)
 amtcal_host_flags(amtcal-bench)
+
+# GA overhead per generation (bench_ga.cpp).
+target_sources(amtcal-bench PRIVATE bench_ga.cpp)
+target_link_libraries(amtcal-bench PRIVATE amtcal::calib)
+
+# The GA behaviour figures of docs/GA.md (success rates, open settings, reused evaluations).
+add_executable(amtcal-ga-study ga_study.cpp)
+target_link_libraries(amtcal-ga-study PRIVATE amtcal::calib)
+amtcal_host_flags(amtcal-ga-study)

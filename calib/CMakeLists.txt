@@ -5,6 +5,10 @@ add_library(amtcal_calib STATIC
   src/map_csv.cpp
   src/config.cpp
   src/opt/batch_evaluator.cpp
+  src/opt/binary_coding.cpp
+  src/opt/ga.cpp
+  src/opt/ga_operators.cpp
+  src/opt/ga_settings.cpp
   src/criteria_report.cpp
   src/csv_text.cpp
   src/parse_number.cpp
