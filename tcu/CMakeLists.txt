@@ -2,6 +2,19 @@
 # It depends on nothing but the C++ standard library's freestanding-friendly headers.
 add_library(amtcal_tcu STATIC
   src/input_conditioning.cpp
+  src/actuator_calibration_ranges.cpp
+  src/actuator_control.cpp
+  src/asmc.cpp
+  src/clutch_position_controller.cpp
+  src/current_controller.cpp
+  src/fuzzy_tuner.cpp
+  src/pi_controller.cpp
+  src/position_trajectory.cpp
+  src/robust_differentiator.cpp
+  src/sliding_mode_controller.cpp
+  src/super_twisting.cpp
+  src/sync_pi_controller.cpp
+  src/sync_valves.cpp
   src/tcu.cpp
 )
 add_library(amtcal::tcu ALIAS amtcal_tcu)

@@ -1,0 +1,97 @@
+// Every tunable number of the actuator control (trajectory, ASMC, PI baseline, clutch
+// controller, current loops) in one struct, with physical units, defaults and the allowed
+// ranges the GA and the map generator work within. The TCU reads it (const reference) and
+// never writes it. docs/TCU_CONTROL.md explains each value and where it comes from.
+#ifndef AMTCAL_TCU_ACTUATOR_CALIBRATION_HPP
+#define AMTCAL_TCU_ACTUATOR_CALIBRATION_HPP
+
+#include <cstdint>
+
+#include "amtcal/tcu/asmc.hpp"
+#include "amtcal/tcu/clutch_position_controller.hpp"
+#include "amtcal/tcu/current_controller.hpp"
+#include "amtcal/tcu/position_trajectory.hpp"
+#include "amtcal/tcu/sync_pi_controller.hpp"
+
+namespace amtcal {
+namespace tcu {
+
+struct ActuatorCalibration {
+  TrajectoryParams trajectory;
+  AsmcParams asmc;
+  SyncPiParams sync_pi;
+  ClutchControllerParams clutch;
+  CurrentControllerParams pcv_current;     ///< both PCV coils
+  CurrentControllerParams clutch_current;  ///< clutch valve coil
+  bool pcv1_increases_position;            ///< PCV1 pushing raises gear_position_mm
+  bool use_pi_baseline;                    ///< synchronizer: PI instead of ASMC (comparison)
+};
+
+/// The default fuzzy rule base (ASMC rows s = NB..PB, columns s' = NB..PB): large |s| moving
+/// away from the surface raises W and lambda (fast reaching), small |s| lowers them (less
+/// chattering); even-symmetric, identical for dW and dlambda.
+constexpr FuzzyRuleTable default_fuzzy_rules() {
+  return FuzzyRuleTable{
+      {{kFuzzyPB, kFuzzyPB, kFuzzyPM, kFuzzyPM, kFuzzyPS, kFuzzyPZ, kFuzzyNZ},
+       {kFuzzyPB, kFuzzyPM, kFuzzyPS, kFuzzyPS, kFuzzyPZ, kFuzzyNZ, kFuzzyNZ},
+       {kFuzzyPM, kFuzzyPS, kFuzzyPZ, kFuzzyPZ, kFuzzyNZ, kFuzzyNZ, kFuzzyNS},
+       {kFuzzyPS, kFuzzyPZ, kFuzzyNZ, kFuzzyNS, kFuzzyNZ, kFuzzyPZ, kFuzzyPS},
+       {kFuzzyNS, kFuzzyNZ, kFuzzyNZ, kFuzzyPZ, kFuzzyPZ, kFuzzyPS, kFuzzyPM},
+       {kFuzzyNZ, kFuzzyNZ, kFuzzyPZ, kFuzzyPS, kFuzzyPS, kFuzzyPM, kFuzzyPB},
+       {kFuzzyNZ, kFuzzyPZ, kFuzzyPS, kFuzzyPM, kFuzzyPM, kFuzzyPB, kFuzzyPB}},
+      {{kFuzzyPB, kFuzzyPB, kFuzzyPM, kFuzzyPM, kFuzzyPS, kFuzzyPZ, kFuzzyNZ},
+       {kFuzzyPB, kFuzzyPM, kFuzzyPS, kFuzzyPS, kFuzzyPZ, kFuzzyNZ, kFuzzyNZ},
+       {kFuzzyPM, kFuzzyPS, kFuzzyPZ, kFuzzyPZ, kFuzzyNZ, kFuzzyNZ, kFuzzyNS},
+       {kFuzzyPS, kFuzzyPZ, kFuzzyNZ, kFuzzyNS, kFuzzyNZ, kFuzzyPZ, kFuzzyPS},
+       {kFuzzyNS, kFuzzyNZ, kFuzzyNZ, kFuzzyPZ, kFuzzyPZ, kFuzzyPS, kFuzzyPM},
+       {kFuzzyNZ, kFuzzyNZ, kFuzzyPZ, kFuzzyPS, kFuzzyPS, kFuzzyPM, kFuzzyPB},
+       {kFuzzyNZ, kFuzzyPZ, kFuzzyPS, kFuzzyPM, kFuzzyPM, kFuzzyPB, kFuzzyPB}}};
+}
+
+constexpr ActuatorCalibration default_actuator_calibration() {
+  ActuatorCalibration c{};
+  // Trajectory (Fig. 3.1, SPEC §3.9: sync point 3 mm, end stop 10 mm from neutral).
+  c.trajectory = TrajectoryParams{20.0F, 3.0F, 10.0F, 100.0F, 100.0F, 100.0F};
+  // FSMPC: e in mm, s in mm/s.
+  c.asmc.fsmpc = SlidingModeParams{34.4F, 1.0F, SuperTwistingParams{1690.0F, 5.3F, 0.5F, 200.0F, 1.0F, 0.0F, 1.0F, true}, 1.0F};
+  c.asmc.smpc = SlidingModeParams{169.0F, 10.0F, SuperTwistingParams{1900.0F, 11.2F, 0.5F, 100.0F, 1.0F, -1.0F, 0.0F, true}, 1.0F};
+  // SMSC: e in rad/s, s in rad/s^2.
+  c.asmc.smsc = SlidingModeParams{20.0F, 0.0F, SuperTwistingParams{500.0F, 5.0F, 0.5F, 1000.0F, 1.0F, -1.0F, 1.0F, true}, 0.5F};
+  c.asmc.position_diff = RobustDifferentiatorParams{111.0F, 54.9F};
+  c.asmc.surface_diff = RobustDifferentiatorParams{50000.0F, 300.0F};
+  c.asmc.speed_diff = RobustDifferentiatorParams{5000.0F, 100.0F};
+  c.asmc.fuzzy = FuzzyTunerParams{0.033F,
+                                  0.00042F,
+                                  370.0F,
+                                  0.7F,
+                                  {-3.0F, -2.0F, -1.0F, -0.25F, 0.25F, 1.0F, 2.0F, 3.0F},
+                                  1.0F,
+                                  default_fuzzy_rules()};
+  c.asmc.w_max_pm_s = 5000.0F;
+  c.asmc.lambda_max_pm = 100.0F;
+  c.asmc.smpc_trigger_mm = 0.05F;
+  c.asmc.valves = SyncValveParams{0.6F, 2.5F};
+  c.asmc.fuzzy_enabled = true;
+  c.asmc.smpc_enabled = true;
+  c.asmc.smsc_enabled = true;
+  c.sync_pi = SyncPiParams{0.18F, 2.4F, 1.0F};
+  c.clutch = ClutchControllerParams{SlidingModeParams{40.0F, 0.0F, SuperTwistingParams{200.0F, 100.0F, 0.5F, 100.0F, 1.0F, -1.0F, 1.0F, true}, 0.5F},
+                                    RobustDifferentiatorParams{2000.0F, 60.0F},
+                                    1.0F,
+                                    0.0F,
+                                    2.5F,
+                                    0.002F,
+                                    0.02F,
+                                    2.0F,
+                                    8.0F};
+  c.pcv_current = CurrentControllerParams{5.0F, 2500.0F, 5.0F, 0.01F, 0.05F, 120.0F, 2.5F, 6.0F};
+  c.clutch_current = CurrentControllerParams{5.0F, 2500.0F, 5.0F, 0.01F, 0.05F, 120.0F, 2.5F, 6.0F};
+  c.pcv1_increases_position = true;
+  c.use_pi_baseline = false;
+  return c;
+}
+
+}  // namespace tcu
+}  // namespace amtcal
+
+#endif  // AMTCAL_TCU_ACTUATOR_CALIBRATION_HPP

@@ -1,0 +1,78 @@
+#include "amtcal/tcu/asmc.hpp"
+
+#include "amtcal/tcu/scalar.hpp"
+
+namespace amtcal {
+namespace tcu {
+
+void asmc_init(AsmcState& state) {
+  robust_differentiator_init(state.position_diff);
+  robust_differentiator_init(state.surface_diff);
+  robust_differentiator_init(state.speed_diff);
+  sliding_mode_init(state.fsmpc);
+  sliding_mode_init(state.smpc);
+  sliding_mode_init(state.smsc);
+  state.smpc_active = false;
+  state.locking_active = false;
+  state.speed_sign = 1.0F;
+  state.w_pm_s = 0.0F;
+  state.lambda_pm = 0.0F;
+}
+
+AsmcOutput asmc_step(AsmcState& state, const AsmcParams& params, const AsmcInputs& in) {
+  const float d = (in.main_direction < 0.0F) ? -1.0F : 1.0F;
+  // eq. 3.2 in the gear's frame: e > 0 = the sleeve is ahead of the reference.
+  const float e = finite_or(d * (in.position_mm - in.position_target_mm), 0.0F);
+  const float e_dot = robust_differentiator_step(state.position_diff, params.position_diff, e);
+
+  // FSMPC (Fig. 3.8): s, fuzzy adaptation of W and lambda on (s, s'), super-twisting.
+  const float s = sliding_mode_surface(params.fsmpc, e, e_dot);
+  float w = params.fsmpc.law.w_pm_s;
+  float lambda = params.fsmpc.law.lambda_pm;
+  if (params.fuzzy_enabled) {
+    const float s_dot = robust_differentiator_step(state.surface_diff, params.surface_diff, s);
+    const FuzzyTunerOutput delta = fuzzy_tuner_step(params.fuzzy, s, s_dot);
+    w = clamp(w + delta.dw_pm_s, 0.0F, params.w_max_pm_s);
+    lambda = clamp(lambda + delta.dlambda_pm, 0.0F, params.lambda_max_pm);
+  } else {
+    robust_differentiator_init(state.surface_diff);
+  }
+  state.w_pm_s = w;
+  state.lambda_pm = lambda;
+  const float fsmpc_A = sliding_mode_step_gains(state.fsmpc, params.fsmpc, s, w, lambda);
+
+  // SMPC: only while |e| > s_trigger, through the -1 gain onto the opposite valve.
+  float smpc_A = 0.0F;
+  state.smpc_active = params.smpc_enabled && (abs_f(e) > params.smpc_trigger_mm);
+  if (state.smpc_active) {
+    smpc_A = -sliding_mode_step(state.smpc, params.smpc, e, e_dot);
+  } else {
+    sliding_mode_init(state.smpc);
+  }
+
+  // SMSC: speed-difference ramp during locking, added to the main valve.
+  float smsc_A = 0.0F;
+  const bool locking = params.smsc_enabled && in.locking;
+  if (locking) {
+    if (!state.locking_active) {
+      state.speed_sign = (finite_or(in.speed_diff_rad_s, 0.0F) < 0.0F) ? -1.0F : 1.0F;
+    }
+    const float e_w = finite_or(-state.speed_sign * (in.speed_diff_rad_s - in.speed_diff_target_rad_s), 0.0F);
+    const float e_w_dot = robust_differentiator_step(state.speed_diff, params.speed_diff, e_w);
+    smsc_A = sliding_mode_step(state.smsc, params.smsc, e_w, e_w_dot);
+  } else {
+    robust_differentiator_init(state.speed_diff);
+    sliding_mode_init(state.smsc);
+  }
+  state.locking_active = locking;
+
+  AsmcOutput out{};
+  out.currents = compose_valve_currents(params.valves, in.main_valve, fsmpc_A + smsc_A, smpc_A);
+  out.fsmpc_A = fsmpc_A;
+  out.smpc_A = smpc_A;
+  out.smsc_A = smsc_A;
+  return out;
+}
+
+}  // namespace tcu
+}  // namespace amtcal

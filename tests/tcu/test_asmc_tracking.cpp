@@ -1,0 +1,142 @@
+// Closed-loop tracking of the Fig. 3.1 trajectory on a test plant (SyncRodPlant: 0.9 kg,
+// 15 N Coulomb friction, force = 600 N/A x (i - i0)+ per valve, RL coils, 20 sub-steps per
+// ms) through the complete actuator control (trajectory -> ASMC or PI -> current loops ->
+// duties). Error measure e_NRMS of eq. 3.20 over the whole shift plus 50 ms.
+// The PI gains are the best of a grid search on this plant (docs/TCU_CONTROL.md), so the
+// comparison is against a tuned baseline, not a strawman.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "actuator_test_plant.hpp"
+#include "amtcal/tcu/actuator_control.hpp"
+
+namespace {
+using namespace amtcal::tcu;
+
+struct Result {
+  double nrms = 0.0;          // eq. 3.20, fraction
+  double max_error_mm = 0.0;
+  double final_error_mm = 0.0;
+  bool pcv2_drove = false;    // PCV2 carried more current than PCV1 on average
+};
+
+Result track(const ActuatorCalibration& cal, Gear gear, amtcal_test::SyncRodPlant plant) {
+  ActuatorControlState st{};
+  actuator_control_init(st);
+  const ActuatorCommand cmd{SyncMode::Shift, gear, 20.0F, ClutchMode::Off, 0.0F, 0.0F};
+  const int n = static_cast<int>(cal.trajectory.t1_ms + cal.trajectory.t2_ms + cal.trajectory.t3_ms) + 50;
+  double sum_sq = 0.0;
+  double tmin = 1e9;
+  double tmax = -1e9;
+  double i1 = 0.0;
+  double i2 = 0.0;
+  Result r;
+  for (int k = 0; k < n; ++k) {
+    ActuatorMeasurements m{};
+    m.gear_position_mm = static_cast<float>(plant.position_mm);
+    m.pcv1_current_A = static_cast<float>(plant.pcv1.current_A);
+    m.pcv2_current_A = static_cast<float>(plant.pcv2.current_A);
+    m.battery_voltage_V = 13.5F;
+    const ActuatorControlOutput o = actuator_control_step(st, cal, cmd, m);
+    plant.advance_1ms(o.pcv1_duty, o.pcv2_duty, 13.5, 20);
+    const double e = plant.position_mm - o.position_target_mm;
+    sum_sq += e * e;
+    r.max_error_mm = std::max(r.max_error_mm, std::fabs(e));
+    r.final_error_mm = std::fabs(e);
+    tmin = std::min(tmin, static_cast<double>(o.position_target_mm));
+    tmax = std::max(tmax, static_cast<double>(o.position_target_mm));
+    i1 += plant.pcv1.current_A;
+    i2 += plant.pcv2.current_A;
+  }
+  r.nrms = std::sqrt(sum_sq / n) / (tmax - tmin);
+  r.pcv2_drove = i2 > i1;
+  return r;
+}
+
+ActuatorCalibration with(bool pi, bool fuzzy, bool smpc) {
+  ActuatorCalibration c = default_actuator_calibration();
+  c.use_pi_baseline = pi;
+  c.asmc.fuzzy_enabled = fuzzy;
+  c.asmc.smpc_enabled = smpc;
+  c.asmc.smsc_enabled = false;  // no synchronizer in this plant
+  return c;
+}
+
+}  // namespace
+
+TEST(AsmcTracking, AsmcTracksFig31BetterThanPiInEveryConfiguration) {
+  const amtcal_test::SyncRodPlant plant;
+  const Result pi = track(with(true, false, false), Gear::Second, plant);
+  const Result full = track(with(false, true, true), Gear::Second, plant);
+  const Result no_fuzzy = track(with(false, false, true), Gear::Second, plant);
+  const Result no_smpc = track(with(false, true, false), Gear::Second, plant);
+  const Result bare = track(with(false, false, false), Gear::Second, plant);
+  std::printf("e_NRMS [%%] PI %.3f | ASMC fuzzy+SMPC %.3f, no fuzzy %.3f, no SMPC %.3f, neither %.3f\n",
+              100.0 * pi.nrms, 100.0 * full.nrms, 100.0 * no_fuzzy.nrms, 100.0 * no_smpc.nrms, 100.0 * bare.nrms);
+  // The PI baseline tracks, but visibly worse (Table 3.7: 1.7 % vs 0.6-0.8 %).
+  EXPECT_LT(pi.nrms, 0.03);
+  for (const Result& a : {full, no_fuzzy, no_smpc, bare}) {
+    EXPECT_LT(a.nrms, 0.75 * pi.nrms);
+    EXPECT_LT(a.max_error_mm, pi.max_error_mm);
+    EXPECT_LT(a.final_error_mm, 0.1);
+  }
+  EXPECT_LT(full.nrms, 0.006);  // SPEC §9 target for the GA-tuned ASMC: <= 0.6 %
+}
+
+TEST(AsmcTracking, AdaptsToOtherDurations) {
+  // §3.4.2: t3 from 80 to 233 ms (t1 200, t2 100) and t2 from 80 to 233 ms (t1 100, t3 100),
+  // e_NRMS below 3 %; plus the bench durations 200/500/400 ms of Fig. 3.33.
+  const amtcal_test::SyncRodPlant plant;
+  const float cases[][3] = {{200.0F, 100.0F, 80.0F}, {200.0F, 100.0F, 233.0F}, {100.0F, 80.0F, 100.0F},
+                            {100.0F, 233.0F, 100.0F}, {200.0F, 500.0F, 400.0F}};
+  for (const auto& t : cases) {
+    ActuatorCalibration c = with(false, true, true);
+    c.trajectory.t1_ms = t[0];
+    c.trajectory.t2_ms = t[1];
+    c.trajectory.t3_ms = t[2];
+    const Result r = track(c, Gear::Second, plant);
+    EXPECT_LT(r.nrms, 0.03) << t[0] << "/" << t[1] << "/" << t[2];
+  }
+}
+
+TEST(AsmcTracking, FirstGearIsDrivenByPcv2TowardsSmallerPositions) {
+  // Table 2.1: PCV2 engages 1st; with PCV1 raising the position, 1st lies below neutral.
+  const Result r = track(with(false, true, true), Gear::First, amtcal_test::SyncRodPlant{});
+  EXPECT_TRUE(r.pcv2_drove);
+  EXPECT_LT(r.nrms, 0.01);
+}
+
+TEST(AsmcTracking, SmpcCorrectsADetentThatPushesTheSleeveAhead) {
+  // A detent (66 N peak, SPEC §3.9) that pushes the sleeve towards the gear after its crest:
+  // the main valve alone cannot brake (a valve only pushes), the SMPC on the opposite valve
+  // must (§3.2: "SMPC corrects timely the position movement").
+  amtcal_test::SyncRodPlant plant;
+  plant.detent_peak_N = 66.0;
+  const Result with_smpc = track(with(false, true, true), Gear::Second, plant);
+  const Result without = track(with(false, true, false), Gear::Second, plant);
+  std::printf("detent plant e_NRMS [%%]: with SMPC %.3f, without %.3f\n", 100.0 * with_smpc.nrms,
+              100.0 * without.nrms);
+  EXPECT_LT(with_smpc.nrms, 0.5 * without.nrms);
+  EXPECT_LT(with_smpc.nrms, 0.05);
+}
+
+TEST(AsmcTracking, SwitchedOffPartsOutputNothing) {
+  ActuatorCalibration c = with(false, false, false);
+  AsmcState st{};
+  asmc_init(st);
+  // Sleeve 2 mm ahead of the target, locking: SMPC and SMSC would act if enabled.
+  const AsmcInputs in{25.0F, 23.0F, -20.0F, -10.0F, true, ValveChannel::Pcv1, 1.0F};
+  const AsmcOutput off = asmc_step(st, c.asmc, in);
+  EXPECT_EQ(off.smpc_A, 0.0F);
+  EXPECT_EQ(off.smsc_A, 0.0F);
+  EXPECT_FLOAT_EQ(off.currents.pcv2_A, c.asmc.valves.opening_current_A);
+  c.asmc.smpc_enabled = true;
+  c.asmc.smsc_enabled = true;
+  asmc_init(st);
+  const AsmcOutput on = asmc_step(st, c.asmc, in);
+  EXPECT_GT(on.smpc_A, 0.0F);  // ahead by more than s_trigger: the opposite valve pushes back
+  EXPECT_GT(on.currents.pcv2_A, c.asmc.valves.opening_current_A);
+  EXPECT_NE(on.smsc_A, 0.0F);
+}
