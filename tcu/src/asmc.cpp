@@ -39,7 +39,12 @@ AsmcOutput asmc_step(AsmcState& state, const AsmcParams& params, const AsmcInput
   }
   state.w_pm_s = w;
   state.lambda_pm = lambda;
-  const float fsmpc_A = sliding_mode_step_gains(state.fsmpc, params.fsmpc, s, w, lambda);
+  // While the SMSC regulates the locking force the ring blocks the sleeve, so the position
+  // error says nothing about the force needed: the FSMPC's integral part is held (W = 0),
+  // otherwise it winds up against the ring and throws the sleeve forward when the ring
+  // releases it.
+  const bool locking = params.smsc_enabled && in.locking;
+  const float fsmpc_A = sliding_mode_step_gains(state.fsmpc, params.fsmpc, s, locking ? 0.0F : w, lambda);
 
   // SMPC: only while |e| > s_trigger, through the -1 gain onto the opposite valve.
   float smpc_A = 0.0F;
@@ -52,7 +57,6 @@ AsmcOutput asmc_step(AsmcState& state, const AsmcParams& params, const AsmcInput
 
   // SMSC: speed-difference ramp during locking, added to the main valve.
   float smsc_A = 0.0F;
-  const bool locking = params.smsc_enabled && in.locking;
   if (locking) {
     if (!state.locking_active) {
       state.speed_sign = (finite_or(in.speed_diff_rad_s, 0.0F) < 0.0F) ? -1.0F : 1.0F;

@@ -36,6 +36,12 @@ struct SyncRodPlant {
   double max_mm = 30.5;
   double position_mm = 20.0;
   double velocity_m_s = 0.0;
+  // Optional synchronizer ring (stage 2, locking): while speed_diff_rad_s != 0 the ring blocks
+  // the sleeve at ring_mm (moving up) and the contact force brakes the speed difference,
+  // d|dw|/dt = -sync_gain * F_contact (friction torque over inertia, eq. 2.8 lumped).
+  double ring_mm = 1e9;
+  double sync_gain_rad_s2_N = 0.0;
+  double speed_diff_rad_s = 0.0;
   RlCoil pcv1;
   RlCoil pcv2;
 
@@ -73,6 +79,14 @@ struct SyncRodPlant {
         velocity_m_s = (v_new * velocity_m_s < 0.0) ? 0.0 : v_new;
       }
       position_mm += velocity_m_s * dt * 1000.0;
+      if (speed_diff_rad_s != 0.0 && position_mm >= ring_mm) {
+        position_mm = ring_mm;  // blocked by the ring: the drive force presses it
+        velocity_m_s = std::min(0.0, velocity_m_s);
+        const double contact_N = std::max(0.0, f_drive);
+        const double dw = sync_gain_rad_s2_N * contact_N * dt;
+        speed_diff_rad_s = (std::fabs(speed_diff_rad_s) <= dw) ? 0.0
+                                                               : speed_diff_rad_s - (speed_diff_rad_s > 0 ? dw : -dw);
+      }
       if (position_mm < min_mm) {
         position_mm = min_mm;
         velocity_m_s = std::max(0.0, velocity_m_s);

@@ -140,3 +140,68 @@ TEST(AsmcTracking, SwitchedOffPartsOutputNothing) {
   EXPECT_GT(on.currents.pcv2_A, c.asmc.valves.opening_current_A);
   EXPECT_NE(on.smsc_A, 0.0F);
 }
+
+namespace {
+
+struct SyncResult {
+  double speed_nrms = 0.0;     // eq. 3.20 with delta omega (Fig. 3.7 ramp) over t2
+  double final_speed_diff = 0.0;
+  double final_position_mm = 0.0;
+};
+
+// Synchronizer with the ring 0.1 mm before the sync position (the synchronization point moves
+// with force and oil compression, §6.2.1) and -30 rad/s speed difference (Fig. 3.23 b); the
+// lumped gain 2 rad/s^2 per N gives the SPEC §3.9 order of magnitude (1->2 triple cone: about
+// 16 N for a 30 rad/s ramp in 100 ms after the friction of the rod).
+SyncResult synchronize(bool smsc) {
+  ActuatorCalibration cal = default_actuator_calibration();
+  cal.asmc.smsc_enabled = smsc;
+  amtcal_test::SyncRodPlant plant;
+  plant.ring_mm = 22.9;
+  plant.sync_gain_rad_s2_N = 2.0;
+  plant.speed_diff_rad_s = -30.0;
+  ActuatorControlState st{};
+  actuator_control_init(st);
+  const ActuatorCommand cmd{SyncMode::Shift, Gear::Second, 20.0F, ClutchMode::Off, 0.0F, 0.0F};
+  double sum_sq = 0.0;
+  int n = 0;
+  double w0 = 0.0;
+  SyncResult r;
+  for (int k = 0; k < 350; ++k) {
+    ActuatorMeasurements m{};
+    m.gear_position_mm = static_cast<float>(plant.position_mm);
+    m.speed_diff_rad_s = static_cast<float>(plant.speed_diff_rad_s);
+    m.pcv1_current_A = static_cast<float>(plant.pcv1.current_A);
+    m.pcv2_current_A = static_cast<float>(plant.pcv2.current_A);
+    m.battery_voltage_V = 13.5F;
+    const ActuatorControlOutput o = actuator_control_step(st, cal, cmd, m);
+    plant.advance_1ms(o.pcv1_duty, o.pcv2_duty, 13.5, 20);
+    if (o.phase == TrajectoryPhase::Sync) {
+      if (n == 0) {
+        w0 = st.trajectory.speed_diff_start_rad_s;
+      }
+      const double e = plant.speed_diff_rad_s - st.reference.speed_diff_rad_s;
+      sum_sq += e * e;
+      ++n;
+    }
+  }
+  r.speed_nrms = std::sqrt(sum_sq / n) / std::fabs(w0);
+  r.final_speed_diff = plant.speed_diff_rad_s;
+  r.final_position_mm = plant.position_mm;
+  return r;
+}
+
+}  // namespace
+
+TEST(AsmcTracking, SmscHoldsTheSpeedDifferenceOnItsRamp) {
+  const SyncResult with_smsc = synchronize(true);
+  const SyncResult without = synchronize(false);
+  std::printf("speed-difference e_NRMS [%%]: with SMSC %.2f, without %.2f\n", 100.0 * with_smsc.speed_nrms,
+              100.0 * without.speed_nrms);
+  // §3.4.2: e_NRMS of the speed difference below 3 % with the SMSC.
+  EXPECT_LT(with_smsc.speed_nrms, 0.03);
+  EXPECT_LT(with_smsc.speed_nrms, 0.5 * without.speed_nrms);
+  // The shift completes: synchronized, sleeve at the end position.
+  EXPECT_EQ(with_smsc.final_speed_diff, 0.0);
+  EXPECT_NEAR(with_smsc.final_position_mm, 30.0, 0.1);
+}

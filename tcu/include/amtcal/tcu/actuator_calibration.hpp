@@ -56,10 +56,10 @@ constexpr ActuatorCalibration default_actuator_calibration() {
   c.asmc.fsmpc = SlidingModeParams{34.4F, 1.0F, SuperTwistingParams{1690.0F, 5.3F, 0.5F, 200.0F, 1.0F, 0.0F, 1.0F, true}, 1.0F};
   c.asmc.smpc = SlidingModeParams{169.0F, 10.0F, SuperTwistingParams{1900.0F, 11.2F, 0.5F, 100.0F, 1.0F, -1.0F, 0.0F, true}, 1.0F};
   // SMSC: e in rad/s, s in rad/s^2.
-  c.asmc.smsc = SlidingModeParams{20.0F, 0.0F, SuperTwistingParams{500.0F, 5.0F, 0.5F, 1000.0F, 1.0F, -1.0F, 1.0F, true}, 0.5F};
+  c.asmc.smsc = SlidingModeParams{65.0F, 0.002F, SuperTwistingParams{3.7F, 16.8F, 0.5F, 2440.0F, 1.0F, -1.0F, 1.0F, true}, 2.3F};
   c.asmc.position_diff = RobustDifferentiatorParams{111.0F, 54.9F};
   c.asmc.surface_diff = RobustDifferentiatorParams{50000.0F, 300.0F};
-  c.asmc.speed_diff = RobustDifferentiatorParams{5000.0F, 100.0F};
+  c.asmc.speed_diff = RobustDifferentiatorParams{1333.0F, 37.3F};
   c.asmc.fuzzy = FuzzyTunerParams{0.033F,
                                   0.00042F,
                                   370.0F,
