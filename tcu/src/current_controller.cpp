@@ -1,14 +1,31 @@
 #include "amtcal/tcu/current_controller.hpp"
 
-#include <cmath>
-
 #include "amtcal/tcu/scalar.hpp"
 #include "amtcal/tcu/tcu_io.hpp"
 
 namespace amtcal {
 namespace tcu {
 namespace {
+constexpr float kPi = 3.14159265F;
 constexpr float kTwoPi = 6.28318531F;
+constexpr float kHalfPi = 1.57079633F;
+
+/// sin(phase) for phase in [0, 2 pi): folded to [-pi/2, pi/2] and a Taylor polynomial to
+/// x^9 (error < 4e-6). Plain float arithmetic, so host, SiL and target give the same dither
+/// and no libm sinf (with its double conversions) is linked on the microcontroller.
+float dither_sine(float phase) {
+  float x = phase - kPi;  // [-pi, pi); sin(phase) = -sin(x)
+  if (x > kHalfPi) {
+    x = kPi - x;
+  } else if (x < -kHalfPi) {
+    x = -kPi - x;
+  } else {
+    // already in [-pi/2, pi/2]
+  }
+  const float x2 = x * x;
+  const float poly = x * (1.0F + (x2 * (-1.0F / 6.0F + (x2 * (1.0F / 120.0F + (x2 * (-1.0F / 5040.0F + (x2 / 362880.0F))))))));
+  return -poly;
+}
 }  // namespace
 
 void current_controller_init(CurrentControllerState& state) {
@@ -28,7 +45,7 @@ CurrentControllerOutput current_controller_step(CurrentControllerState& state, c
   if (!is_finite(state.dither_phase_rad) || (state.dither_phase_rad < 0.0F)) {
     state.dither_phase_rad = 0.0F;
   }
-  const float dither = (target > 0.0F) ? (params.dither_amplitude_A * std::sin(state.dither_phase_rad)) : 0.0F;
+  const float dither = (target > 0.0F) ? (params.dither_amplitude_A * dither_sine(state.dither_phase_rad)) : 0.0F;
   const float reference = target + dither;
 
   const float u_batt = (is_finite(battery_V) && (battery_V > params.battery_min_V)) ? battery_V : params.battery_min_V;

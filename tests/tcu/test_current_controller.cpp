@@ -113,3 +113,17 @@ TEST(CurrentController, NonFiniteInputsGiveFiniteDuty) {
   const CurrentControllerOutput big = current_controller_step(st, p, 100.0F, 0.0F, 13.5F);
   EXPECT_LE(big.reference_A, p.current_limit_A + p.dither_amplitude_A);
 }
+
+TEST(CurrentController, DitherIsA120HzSineOfTheCalibratedAmplitude) {
+  // With the coil loop open (NaN measurement: feedforward only) the reference is the target
+  // plus A_d sin(2 pi 120 t); compare against std::sin at every step of 100 ms.
+  CurrentControllerParams p = default_actuator_calibration().pcv_current;
+  p.dither_amplitude_A = 0.1F;
+  CurrentControllerState st{};
+  current_controller_init(st);
+  for (int k = 1; k <= 100; ++k) {
+    const CurrentControllerOutput out = current_controller_step(st, p, 1.0F, 1.0F, 13.5F);
+    const double expected = 1.0 + 0.1 * std::sin(2.0 * 3.14159265358979 * 120.0 * k * 1e-3);
+    EXPECT_NEAR(out.reference_A, expected, 2e-5) << k;
+  }
+}
