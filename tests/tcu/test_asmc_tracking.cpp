@@ -15,6 +15,16 @@
 namespace {
 using namespace amtcal::tcu;
 
+ActuatorMeasurements measure(const amtcal_test::SyncRodPlant& plant) {
+  ActuatorMeasurements m{};
+  m.gear_position_mm = static_cast<float>(plant.position_mm);
+  m.speed_diff_rad_s = static_cast<float>(plant.speed_diff_rad_s);
+  m.pcv1_current_A = static_cast<float>(plant.pcv1.current_A);
+  m.pcv2_current_A = static_cast<float>(plant.pcv2.current_A);
+  m.battery_voltage_V = 13.5F;
+  return m;
+}
+
 struct Result {
   double nrms = 0.0;          // eq. 3.20, fraction
   double max_error_mm = 0.0;
@@ -34,12 +44,7 @@ Result track(const ActuatorCalibration& cal, Gear gear, amtcal_test::SyncRodPlan
   double i2 = 0.0;
   Result r;
   for (int k = 0; k < n; ++k) {
-    ActuatorMeasurements m{};
-    m.gear_position_mm = static_cast<float>(plant.position_mm);
-    m.pcv1_current_A = static_cast<float>(plant.pcv1.current_A);
-    m.pcv2_current_A = static_cast<float>(plant.pcv2.current_A);
-    m.battery_voltage_V = 13.5F;
-    const ActuatorControlOutput o = actuator_control_step(st, cal, cmd, m);
+    const ActuatorControlOutput o = actuator_control_step(st, cal, cmd, measure(plant));
     plant.advance_1ms(o.pcv1_duty, o.pcv2_duty, 13.5, 20);
     const double e = plant.position_mm - o.position_target_mm;
     sum_sq += e * e;
@@ -168,13 +173,7 @@ SyncResult synchronize(bool smsc) {
   double w0 = 0.0;
   SyncResult r;
   for (int k = 0; k < 350; ++k) {
-    ActuatorMeasurements m{};
-    m.gear_position_mm = static_cast<float>(plant.position_mm);
-    m.speed_diff_rad_s = static_cast<float>(plant.speed_diff_rad_s);
-    m.pcv1_current_A = static_cast<float>(plant.pcv1.current_A);
-    m.pcv2_current_A = static_cast<float>(plant.pcv2.current_A);
-    m.battery_voltage_V = 13.5F;
-    const ActuatorControlOutput o = actuator_control_step(st, cal, cmd, m);
+    const ActuatorControlOutput o = actuator_control_step(st, cal, cmd, measure(plant));
     plant.advance_1ms(o.pcv1_duty, o.pcv2_duty, 13.5, 20);
     if (o.phase == TrajectoryPhase::Sync) {
       if (n == 0) {

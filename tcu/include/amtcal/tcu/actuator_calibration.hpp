@@ -27,25 +27,27 @@ struct ActuatorCalibration {
   bool use_pi_baseline;                    ///< synchronizer: PI instead of ASMC (comparison)
 };
 
-/// The default fuzzy rule base (ASMC rows s = NB..PB, columns s' = NB..PB): large |s| moving
-/// away from the surface raises W and lambda (fast reaching), small |s| lowers them (less
-/// chattering); even-symmetric, identical for dW and dlambda.
+/// The default fuzzy rule base (rows s = NB..PB, columns s' = NB..PB), the same for dW and
+/// dlambda: large |s| moving away from the surface raises W and lambda (fast reaching), small
+/// |s| lowers them (less chattering); even-symmetric.
+constexpr uint8_t kDefaultFuzzyRuleCodes[kFuzzyInputSets][kFuzzyInputSets] = {
+    {kFuzzyPB, kFuzzyPB, kFuzzyPM, kFuzzyPM, kFuzzyPS, kFuzzyPZ, kFuzzyNZ},
+    {kFuzzyPB, kFuzzyPM, kFuzzyPS, kFuzzyPS, kFuzzyPZ, kFuzzyNZ, kFuzzyNZ},
+    {kFuzzyPM, kFuzzyPS, kFuzzyPZ, kFuzzyPZ, kFuzzyNZ, kFuzzyNZ, kFuzzyNS},
+    {kFuzzyPS, kFuzzyPZ, kFuzzyNZ, kFuzzyNS, kFuzzyNZ, kFuzzyPZ, kFuzzyPS},
+    {kFuzzyNS, kFuzzyNZ, kFuzzyNZ, kFuzzyPZ, kFuzzyPZ, kFuzzyPS, kFuzzyPM},
+    {kFuzzyNZ, kFuzzyNZ, kFuzzyPZ, kFuzzyPS, kFuzzyPS, kFuzzyPM, kFuzzyPB},
+    {kFuzzyNZ, kFuzzyPZ, kFuzzyPS, kFuzzyPM, kFuzzyPM, kFuzzyPB, kFuzzyPB}};
+
 constexpr FuzzyRuleTable default_fuzzy_rules() {
-  return FuzzyRuleTable{
-      {{kFuzzyPB, kFuzzyPB, kFuzzyPM, kFuzzyPM, kFuzzyPS, kFuzzyPZ, kFuzzyNZ},
-       {kFuzzyPB, kFuzzyPM, kFuzzyPS, kFuzzyPS, kFuzzyPZ, kFuzzyNZ, kFuzzyNZ},
-       {kFuzzyPM, kFuzzyPS, kFuzzyPZ, kFuzzyPZ, kFuzzyNZ, kFuzzyNZ, kFuzzyNS},
-       {kFuzzyPS, kFuzzyPZ, kFuzzyNZ, kFuzzyNS, kFuzzyNZ, kFuzzyPZ, kFuzzyPS},
-       {kFuzzyNS, kFuzzyNZ, kFuzzyNZ, kFuzzyPZ, kFuzzyPZ, kFuzzyPS, kFuzzyPM},
-       {kFuzzyNZ, kFuzzyNZ, kFuzzyPZ, kFuzzyPS, kFuzzyPS, kFuzzyPM, kFuzzyPB},
-       {kFuzzyNZ, kFuzzyPZ, kFuzzyPS, kFuzzyPM, kFuzzyPM, kFuzzyPB, kFuzzyPB}},
-      {{kFuzzyPB, kFuzzyPB, kFuzzyPM, kFuzzyPM, kFuzzyPS, kFuzzyPZ, kFuzzyNZ},
-       {kFuzzyPB, kFuzzyPM, kFuzzyPS, kFuzzyPS, kFuzzyPZ, kFuzzyNZ, kFuzzyNZ},
-       {kFuzzyPM, kFuzzyPS, kFuzzyPZ, kFuzzyPZ, kFuzzyNZ, kFuzzyNZ, kFuzzyNS},
-       {kFuzzyPS, kFuzzyPZ, kFuzzyNZ, kFuzzyNS, kFuzzyNZ, kFuzzyPZ, kFuzzyPS},
-       {kFuzzyNS, kFuzzyNZ, kFuzzyNZ, kFuzzyPZ, kFuzzyPZ, kFuzzyPS, kFuzzyPM},
-       {kFuzzyNZ, kFuzzyNZ, kFuzzyPZ, kFuzzyPS, kFuzzyPS, kFuzzyPM, kFuzzyPB},
-       {kFuzzyNZ, kFuzzyPZ, kFuzzyPS, kFuzzyPM, kFuzzyPM, kFuzzyPB, kFuzzyPB}}};
+  FuzzyRuleTable t{};
+  for (uint32_t i = 0U; i < kFuzzyInputSets; ++i) {
+    for (uint32_t j = 0U; j < kFuzzyInputSets; ++j) {
+      t.dw_code[i][j] = kDefaultFuzzyRuleCodes[i][j];
+      t.dlambda_code[i][j] = kDefaultFuzzyRuleCodes[i][j];
+    }
+  }
+  return t;
 }
 
 constexpr ActuatorCalibration default_actuator_calibration() {
