@@ -204,3 +204,32 @@ TEST(AsmcTracking, SmscHoldsTheSpeedDifferenceOnItsRamp) {
   EXPECT_EQ(with_smsc.final_speed_diff, 0.0);
   EXPECT_NEAR(with_smsc.final_position_mm, 30.0, 0.1);
 }
+
+TEST(AsmcTracking, HoldModeBringsTheSleeveBackToNeutral) {
+  // Out of 2nd (30 mm) back to neutral: the valve pushing down (PCV2) is chosen on entry.
+  const ActuatorCalibration cal = with(false, true, true);
+  amtcal_test::SyncRodPlant plant;
+  plant.position_mm = 30.0;
+  ActuatorControlState st{};
+  actuator_control_init(st);
+  const ActuatorCommand cmd{SyncMode::Hold, Gear::Neutral, 20.0F, ClutchMode::Off, 0.0F, 0.0F};
+  double min_mm = 1e9;
+  for (int k = 0; k < 600; ++k) {
+    const ActuatorControlOutput o = actuator_control_step(st, cal, cmd, measure(plant));
+    plant.advance_1ms(o.pcv1_duty, o.pcv2_duty, 13.5, 20);
+    min_mm = std::min(min_mm, plant.position_mm);
+  }
+  EXPECT_EQ(st.hold_valve, ValveChannel::Pcv2);
+  EXPECT_NEAR(plant.position_mm, 20.0, 0.1);
+  EXPECT_GT(min_mm, 17.0);  // no run through neutral into the other gate's sync position
+}
+
+TEST(AsmcTracking, SpeedDifferenceIsEquation34) {
+  // 1 -> 2 upshift at 1660 1/min (SPEC §4.3): output shaft n2 = 1660 / 3.455 = 480.5 1/min with
+  // the 1/2 hub on it (i2todriving = 1); the 2nd idler is driven by the input shaft
+  // (i1todriven = 1/1.955). Delta omega = pi/30 (480.5 - 1660/1.955) = -38.6 rad/s, the order
+  // of Fig. 3.23 b.
+  const float dw = speed_difference_rad_s(1660.0F, 480.46F, 1.0F / 1.955F, 1.0F);
+  EXPECT_NEAR(dw, 3.14159265 / 30.0 * (480.46 - 1660.0 / 1.955), 1e-3);
+  EXPECT_NEAR(dw, -38.6F, 0.1F);
+}
