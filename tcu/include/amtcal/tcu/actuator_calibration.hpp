@@ -55,23 +55,23 @@ constexpr ActuatorCalibration default_actuator_calibration() {
   // Trajectory (Fig. 3.1, SPEC §3.9: sync point 3 mm, end stop 10 mm from neutral).
   c.trajectory = TrajectoryParams{20.0F, 3.0F, 10.0F, 100.0F, 100.0F, 100.0F};
   // FSMPC: e in mm, s in mm/s.
-  c.asmc.fsmpc = SlidingModeParams{34.4F, 1.0F, SuperTwistingParams{1690.0F, 5.3F, 0.5F, 200.0F, 1.0F, 0.0F, 1.0F, true}, 1.0F};
-  c.asmc.smpc = SlidingModeParams{169.0F, 10.0F, SuperTwistingParams{1900.0F, 11.2F, 0.5F, 100.0F, 1.0F, -1.0F, 0.0F, true}, 1.0F};
+  c.asmc.fsmpc = SlidingModeParams{38.4F, 0.61F, SuperTwistingParams{1690.0F, 5.0F, 0.5F, 290.0F, 1.0F, 0.0F, 1.0F, true}, 1.0F};
+  c.asmc.smpc = SlidingModeParams{270.0F, 5.6F, SuperTwistingParams{2000.0F, 15.2F, 0.5F, 100.0F, 1.0F, -1.0F, 0.0F, true}, 1.0F};
   // SMSC: e in rad/s, s in rad/s^2.
   c.asmc.smsc = SlidingModeParams{65.0F, 0.002F, SuperTwistingParams{3.7F, 16.8F, 0.5F, 2440.0F, 1.0F, -1.0F, 1.0F, true}, 2.3F};
-  c.asmc.position_diff = RobustDifferentiatorParams{111.0F, 54.9F};
+  c.asmc.position_diff = RobustDifferentiatorParams{111.0F, 59.5F};
   c.asmc.surface_diff = RobustDifferentiatorParams{50000.0F, 300.0F};
   c.asmc.speed_diff = RobustDifferentiatorParams{1333.0F, 37.3F};
-  c.asmc.fuzzy = FuzzyTunerParams{0.033F,
-                                  0.00042F,
+  c.asmc.fuzzy = FuzzyTunerParams{0.057F,
+                                  0.00083F,
                                   370.0F,
-                                  0.7F,
+                                  0.86F,
                                   {-3.0F, -2.0F, -1.0F, -0.25F, 0.25F, 1.0F, 2.0F, 3.0F},
                                   1.0F,
                                   default_fuzzy_rules()};
   c.asmc.w_max_pm_s = 5000.0F;
   c.asmc.lambda_max_pm = 100.0F;
-  c.asmc.smpc_trigger_mm = 0.05F;
+  c.asmc.smpc_trigger_mm = 0.09F;
   c.asmc.valves = SyncValveParams{0.6F, 2.5F};
   c.asmc.fuzzy_enabled = true;
   c.asmc.smpc_enabled = true;
