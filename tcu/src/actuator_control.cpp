@@ -24,8 +24,14 @@ SyncValveCurrents sync_position_loop(ActuatorControlState& state, const Actuator
   return asmc_step(state.asmc, cal.asmc, in).currents;
 }
 
-SyncDemand sync_step(ActuatorControlState& state, const ActuatorCalibration& cal, const ActuatorCommand& cmd,
+SyncDemand sync_step(ActuatorControlState& state, const ActuatorCalibration& cal, const ActuatorCommand& command,
                      const ActuatorMeasurements& meas) {
+  // "Shift into neutral" has no valve or direction (Table 2.1): it means holding neutral.
+  ActuatorCommand cmd = command;
+  if ((cmd.sync_mode == SyncMode::Shift) && (cmd.target_gear == Gear::Neutral)) {
+    cmd.sync_mode = SyncMode::Hold;
+    cmd.hold_position_mm = cal.trajectory.neutral_mm;
+  }
   const bool entering = cmd.sync_mode != state.last_sync_mode;
   if (entering) {
     asmc_init(state.asmc);

@@ -233,3 +233,19 @@ TEST(AsmcTracking, SpeedDifferenceIsEquation34) {
   EXPECT_NEAR(dw, 3.14159265 / 30.0 * (480.46 - 1660.0 / 1.955), 1e-3);
   EXPECT_NEAR(dw, -38.6F, 0.1F);
 }
+
+TEST(AsmcTracking, ShiftIntoNeutralHoldsNeutral) {
+  // A Shift command with target Neutral must not run a trajectory towards 1st (PCV2's side).
+  const ActuatorCalibration cal = with(false, true, true);
+  amtcal_test::SyncRodPlant plant;
+  plant.position_mm = 21.0;
+  ActuatorControlState st{};
+  actuator_control_init(st);
+  const ActuatorCommand cmd{SyncMode::Shift, Gear::Neutral, 0.0F, ClutchMode::Off, 0.0F, 0.0F};
+  for (int k = 0; k < 400; ++k) {
+    const ActuatorControlOutput o = actuator_control_step(st, cal, cmd, measure(plant));
+    plant.advance_1ms(o.pcv1_duty, o.pcv2_duty, 13.5, 20);
+    EXPECT_NEAR(o.position_target_mm, cal.trajectory.neutral_mm, 1e-6F);
+  }
+  EXPECT_NEAR(plant.position_mm, 20.0, 0.1);
+}

@@ -17,6 +17,7 @@ namespace tcu {
 enum class SyncMode : uint8_t {
   Off = 0U,    ///< both PCVs de-energized (current targets 0)
   Shift = 1U,  ///< follow the (t1, t2, t3) trajectory into target_gear; starts on entry
+               ///< (target_gear Neutral = Hold at the calibrated neutral position)
   Hold = 2U,   ///< hold hold_position_mm (e.g. neutral) with the valve pushing towards it
 };
 
