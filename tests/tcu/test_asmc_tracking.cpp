@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "actuator_test_plant.hpp"
 #include "amtcal/tcu/actuator_control.hpp"
@@ -32,7 +33,9 @@ struct Result {
   bool pcv2_drove = false;    // PCV2 carried more current than PCV1 on average
 };
 
-Result track(const ActuatorCalibration& cal, Gear gear, amtcal_test::SyncRodPlant plant) {
+Result track(const ActuatorCalibration& cal, Gear gear, amtcal_test::SyncRodPlant plant, double noise_mm = 0.0) {
+  std::mt19937 rng(11U);
+  std::normal_distribution<double> noise(0.0, noise_mm > 0.0 ? noise_mm : 1.0);
   ActuatorControlState st{};
   actuator_control_init(st);
   const ActuatorCommand cmd{SyncMode::Shift, gear, 20.0F, ClutchMode::Off, 0.0F, 0.0F};
@@ -44,9 +47,13 @@ Result track(const ActuatorCalibration& cal, Gear gear, amtcal_test::SyncRodPlan
   double i2 = 0.0;
   Result r;
   for (int k = 0; k < n; ++k) {
-    const ActuatorControlOutput o = actuator_control_step(st, cal, cmd, measure(plant));
+    ActuatorMeasurements m = measure(plant);
+    if (noise_mm > 0.0) {
+      m.gear_position_mm += static_cast<float>(noise(rng));
+    }
+    const ActuatorControlOutput o = actuator_control_step(st, cal, cmd, m);
     plant.advance_1ms(o.pcv1_duty, o.pcv2_duty, 13.5, 20);
-    const double e = plant.position_mm - o.position_target_mm;
+    const double e = plant.position_mm - o.position_target_mm;  // true position, not the noisy one
     sum_sq += e * e;
     r.max_error_mm = std::max(r.max_error_mm, std::fabs(e));
     r.final_error_mm = std::fabs(e);
@@ -248,4 +255,17 @@ TEST(AsmcTracking, ShiftIntoNeutralHoldsNeutral) {
     EXPECT_NEAR(o.position_target_mm, cal.trajectory.neutral_mm, 1e-6F);
   }
   EXPECT_NEAR(plant.position_mm, 20.0, 0.1);
+}
+
+TEST(AsmcTracking, TracksWithPositionSensorNoise) {
+  // §3.4.3 / Fig. 3.29: tracking with measurement noise, here 0.005 mm RMS white noise on the
+  // position: e_NRMS of the true position stays below 1 % and below the PI's. (The ASMC is the
+  // more noise-sensitive of the two: at about 0.012 mm RMS white noise the PI catches up, at
+  // 0.02 mm it is better; docs/TCU_CONTROL.md.)
+  const amtcal_test::SyncRodPlant plant;
+  const Result asmc = track(with(false, true, true), Gear::Second, plant, 0.005);
+  const Result pi = track(with(true, false, false), Gear::Second, plant, 0.005);
+  std::printf("with 0.005 mm RMS noise e_NRMS [%%]: ASMC %.3f, PI %.3f\n", 100.0 * asmc.nrms, 100.0 * pi.nrms);
+  EXPECT_LT(asmc.nrms, 0.01);
+  EXPECT_LT(asmc.nrms, pi.nrms);
 }
