@@ -212,23 +212,44 @@ TEST(AsmcTracking, SmscHoldsTheSpeedDifferenceOnItsRamp) {
   EXPECT_NEAR(with_smsc.final_position_mm, 30.0, 0.1);
 }
 
-TEST(AsmcTracking, HoldModeBringsTheSleeveBackToNeutral) {
-  // Out of 2nd (30 mm) back to neutral: the valve pushing down (PCV2) is chosen on entry.
+namespace {
+
+/// Runs the actuator control with a fixed command from the given start position; returns the
+/// lowest position seen and the largest deviation of the reference from expected_target_mm.
+struct HoldRun {
+  double final_mm;
+  double min_mm;
+  double max_target_deviation_mm;
+  ValveChannel hold_valve;
+};
+
+HoldRun run_command(const ActuatorCommand& cmd, double start_mm, int steps, float expected_target_mm) {
   const ActuatorCalibration cal = with(false, true, true);
   amtcal_test::SyncRodPlant plant;
-  plant.position_mm = 30.0;
+  plant.position_mm = start_mm;
   ActuatorControlState st{};
   actuator_control_init(st);
-  const ActuatorCommand cmd{SyncMode::Hold, Gear::Neutral, 20.0F, ClutchMode::Off, 0.0F, 0.0F};
-  double min_mm = 1e9;
-  for (int k = 0; k < 600; ++k) {
+  HoldRun r{0.0, 1e9, 0.0, ValveChannel::Pcv1};
+  for (int k = 0; k < steps; ++k) {
     const ActuatorControlOutput o = actuator_control_step(st, cal, cmd, measure(plant));
     plant.advance_1ms(o.pcv1_duty, o.pcv2_duty, 13.5, 20);
-    min_mm = std::min(min_mm, plant.position_mm);
+    r.min_mm = std::min(r.min_mm, plant.position_mm);
+    r.max_target_deviation_mm =
+        std::max(r.max_target_deviation_mm, std::fabs(static_cast<double>(o.position_target_mm - expected_target_mm)));
   }
-  EXPECT_EQ(st.hold_valve, ValveChannel::Pcv2);
-  EXPECT_NEAR(plant.position_mm, 20.0, 0.1);
-  EXPECT_GT(min_mm, 17.0);  // no run through neutral into the other gate's sync position
+  r.final_mm = plant.position_mm;
+  r.hold_valve = st.hold_valve;
+  return r;
+}
+
+}  // namespace
+
+TEST(AsmcTracking, HoldModeBringsTheSleeveBackToNeutral) {
+  // Out of 2nd (30 mm) back to neutral: the valve pushing down (PCV2) is chosen on entry.
+  const HoldRun r = run_command({SyncMode::Hold, Gear::Neutral, 20.0F, ClutchMode::Off, 0.0F, 0.0F}, 30.0, 600, 20.0F);
+  EXPECT_EQ(r.hold_valve, ValveChannel::Pcv2);
+  EXPECT_NEAR(r.final_mm, 20.0, 0.1);
+  EXPECT_GT(r.min_mm, 17.0);  // no run through neutral into the other gate's sync position
 }
 
 TEST(AsmcTracking, SpeedDifferenceIsEquation34) {
@@ -243,18 +264,9 @@ TEST(AsmcTracking, SpeedDifferenceIsEquation34) {
 
 TEST(AsmcTracking, ShiftIntoNeutralHoldsNeutral) {
   // A Shift command with target Neutral must not run a trajectory towards 1st (PCV2's side).
-  const ActuatorCalibration cal = with(false, true, true);
-  amtcal_test::SyncRodPlant plant;
-  plant.position_mm = 21.0;
-  ActuatorControlState st{};
-  actuator_control_init(st);
-  const ActuatorCommand cmd{SyncMode::Shift, Gear::Neutral, 0.0F, ClutchMode::Off, 0.0F, 0.0F};
-  for (int k = 0; k < 400; ++k) {
-    const ActuatorControlOutput o = actuator_control_step(st, cal, cmd, measure(plant));
-    plant.advance_1ms(o.pcv1_duty, o.pcv2_duty, 13.5, 20);
-    EXPECT_NEAR(o.position_target_mm, cal.trajectory.neutral_mm, 1e-6F);
-  }
-  EXPECT_NEAR(plant.position_mm, 20.0, 0.1);
+  const HoldRun r = run_command({SyncMode::Shift, Gear::Neutral, 0.0F, ClutchMode::Off, 0.0F, 0.0F}, 21.0, 400, 20.0F);
+  EXPECT_LT(r.max_target_deviation_mm, 1e-6);
+  EXPECT_NEAR(r.final_mm, 20.0, 0.1);
 }
 
 TEST(AsmcTracking, TracksWithPositionSensorNoise) {
