@@ -27,6 +27,12 @@ function(amtcal_add_gtest name)
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# The allocation counter of docs/CODING_RULES.md rule 1 (replaces the global allocator of
+# every test binary that links it).
+add_library(amtcal_test_allocation_counter OBJECT support/allocation_counter.cpp)
+amtcal_host_flags(amtcal_test_allocation_counter)
+target_include_directories(amtcal_test_allocation_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+
 add_subdirectory(tcu)
 add_subdirectory(rules)
 if(NOT AMTCAL_TCU_ONLY)

@@ -11,4 +11,4 @@ amtcal_add_gtest(test_tcu_actuator LABEL tcu
   LIBS amtcal::tcu)
 # Zero heap allocations across 10,000 complete actuator-control steps (own binary: it replaces
 # the global allocator, as tests/rules/test_no_heap_in_step.cpp does for tcu_step).
-amtcal_add_gtest(test_tcu_actuator_no_heap LABEL tcu SOURCES test_actuator_no_heap.cpp LIBS amtcal::tcu)
+amtcal_add_gtest(test_tcu_actuator_no_heap LABEL tcu SOURCES test_actuator_no_heap.cpp LIBS amtcal::tcu amtcal_test_allocation_counter)

@@ -1,92 +1,20 @@
 // docs/CODING_RULES.md rule 1 at run time for the actuator control: 10,000 complete steps
 // (trajectory, ASMC with fuzzy tuner, SMPC and SMSC, clutch slip control, three current loops)
-// allocate nothing. The allocator replacement is the one of tests/rules/test_no_heap_in_step.cpp
-// (operator new/delete, and outside AddressSanitizer the C allocator).
+// allocate nothing, counted by tests/support/allocation_counter.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cstdlib>
 #include <cmath>
 #include <limits>
-#include <new>
 
+#include "allocation_counter.hpp"
 #include "amtcal/tcu/actuator_control.hpp"
 
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-
-void note_allocation() {
-  if (g_counting.load(std::memory_order_relaxed)) {
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-  }
-}
-}  // namespace
-
-#if defined(__SANITIZE_ADDRESS__)
-#define AMTCAL_COUNT_MALLOC 0
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define AMTCAL_COUNT_MALLOC 0
-#endif
-#endif
-#ifndef AMTCAL_COUNT_MALLOC
-#define AMTCAL_COUNT_MALLOC 1
-#endif
-
-#if AMTCAL_COUNT_MALLOC
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t n, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void __libc_free(void* p);
-
-void* malloc(std::size_t size) {
-  note_allocation();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) {
-  note_allocation();
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) {
-  note_allocation();
-  return __libc_realloc(p, size);
-}
-void free(void* p) { __libc_free(p); }
-}
-namespace {
-void* uncounted_malloc(std::size_t size) { return __libc_malloc(size); }
-void uncounted_free(void* p) { __libc_free(p); }
-}  // namespace
-#else
-namespace {
-void* uncounted_malloc(std::size_t size) { return std::malloc(size); }
-void uncounted_free(void* p) { std::free(p); }
-}  // namespace
-#endif
-
-void* operator new(std::size_t size) {
-  note_allocation();
-  void* p = uncounted_malloc(size == 0U ? 1U : size);
-  if (p == nullptr) {
-    throw std::bad_alloc();
-  }
-  return p;
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { uncounted_free(p); }
-void operator delete[](void* p) noexcept { uncounted_free(p); }
-void operator delete(void* p, std::size_t) noexcept { uncounted_free(p); }
-void operator delete[](void* p, std::size_t) noexcept { uncounted_free(p); }
-
 TEST(ActuatorNoHeap, CounterSeesAnAllocation) {
-  g_allocations = 0;
-  g_counting = true;
+  amtcal::test::start_counting_allocations();
   int* volatile p = new int(7);
-  g_counting = false;
+  EXPECT_EQ(amtcal::test::stop_counting_allocations(), 1);
   delete p;
-  EXPECT_EQ(g_allocations.load(), 1);
 }
 
 TEST(ActuatorNoHeap, TenThousandActuatorStepsAllocateNothing) {
@@ -99,8 +27,7 @@ TEST(ActuatorNoHeap, TenThousandActuatorStepsAllocateNothing) {
   m.battery_voltage_V = 13.5F;
   float checksum = 0.0F;
 
-  g_allocations = 0;
-  g_counting = true;
+  amtcal::test::start_counting_allocations();
   for (int k = 0; k < 10000; ++k) {
     // A new shift every 500 ms (Off for one step restarts the trajectory), inputs always moving.
     cmd.sync_mode = ((k % 500) == 499) ? SyncMode::Off : SyncMode::Shift;
@@ -115,9 +42,7 @@ TEST(ActuatorNoHeap, TenThousandActuatorStepsAllocateNothing) {
     const ActuatorControlOutput out = actuator_control_step(state, cal, cmd, m);
     checksum += out.pcv1_duty + out.pcv2_duty + out.clutch_valve_duty;
   }
-  g_counting = false;
-
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(amtcal::test::stop_counting_allocations(), 0);
   EXPECT_TRUE(std::isfinite(checksum));
 }
 
