@@ -3,6 +3,27 @@
 add_library(amtcal_calib STATIC
   src/atomic_file.cpp
   src/opt/batch_evaluator.cpp
+  src/opt/benchmark_problems.cpp
+  src/opt/chebyshev.cpp
+  src/opt/coverage_metric.cpp
+  src/opt/crowding_distance.cpp
+  src/opt/front_distance_metrics.cpp
+  src/opt/gp_hm_mutation.cpp
+  src/opt/hypervolume.cpp
+  src/opt/immune_selection.cpp
+  src/opt/lamarckian_learning.cpp
+  src/opt/mlia.cpp
+  src/opt/moo_run.cpp
+  src/opt/nlopt_local_search.cpp
+  src/opt/nnia.cpp
+  src/opt/nondominated_sort.cpp
+  src/opt/nsga2.cpp
+  src/opt/one_point_crossover.cpp
+  src/opt/pareto_archive.cpp
+  src/opt/polynomial_mutation.cpp
+  src/opt/proportional_cloning.cpp
+  src/opt/sbx_crossover.cpp
+  src/opt/spea2.cpp
   src/criteria_report.cpp
   src/parse_number.cpp
   src/shift_quality.cpp

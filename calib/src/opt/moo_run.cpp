@@ -1,0 +1,137 @@
+#include "amtcal/calib/opt/moo_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "amtcal/calib/opt/coverage_metric.hpp"
+#include "amtcal/calib/opt/polynomial_mutation.hpp"
+
+namespace amtcal::calib::opt {
+
+void RunControl::validate(std::size_t dimension) const {
+  if (max_generations == 0 && max_evaluations == 0 && coverage_successive == 0) {
+    throw std::invalid_argument(
+        "run control: set max_generations (>= 1), max_evaluations (>= 1) or coverage_successive (>= 1)");
+  }
+  if (!(coverage_threshold >= 0.0 && coverage_threshold <= 1.0)) {
+    throw std::invalid_argument("run control: coverage_threshold must be in [0, 1]");
+  }
+  if (!decision_step.empty() && decision_step.size() != 1 && decision_step.size() != dimension) {
+    throw std::invalid_argument("run control: decision_step must have 0, 1 or " + std::to_string(dimension) +
+                                " entries, has " + std::to_string(decision_step.size()));
+  }
+  for (double s : decision_step) {
+    if (!(s >= 0.0) || !std::isfinite(s)) throw std::invalid_argument("run control: decision_step must be >= 0");
+  }
+}
+
+RunContext::RunContext(BatchEvaluator& evaluator, const RunControl& control, std::string algorithm)
+    : evaluator_(evaluator),
+      control_(control),
+      algorithm_(std::move(algorithm)),
+      bounds_(evaluator.problem().bounds()),
+      rng_(control.seed),
+      ideal_(evaluator.problem().objective_count(), std::numeric_limits<double>::infinity()) {
+  control_.validate(dimension());
+  for (std::size_t j = 0; j < dimension(); ++j) {
+    if (!(bounds_.lower[j] <= bounds_.upper[j])) {
+      throw std::invalid_argument(evaluator.problem().name() + ": lower bound above upper bound for variable " +
+                                  std::to_string(j));
+    }
+  }
+  step_.assign(dimension(), 0.0);
+  if (control_.decision_step.size() == 1) step_.assign(dimension(), control_.decision_step[0]);
+  if (control_.decision_step.size() == dimension()) step_ = control_.decision_step;
+}
+
+bool RunContext::budget_exhausted() const {
+  return control_.max_evaluations != 0 && evaluations_ >= control_.max_evaluations;
+}
+
+double RunContext::progress() const {
+  double p = 0.0;
+  if (control_.max_generations != 0) {
+    p = static_cast<double>(generation()) / static_cast<double>(control_.max_generations);
+  } else if (control_.max_evaluations != 0) {
+    p = static_cast<double>(evaluations_) / static_cast<double>(control_.max_evaluations);
+  }
+  return std::clamp(p, 0.0, 1.0);
+}
+
+Vector RunContext::prepare(Vector x) const {
+  clip_to_bounds(x, bounds_);
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    const double s = step_[j];
+    if (s <= 0.0) continue;
+    double v = bounds_.lower[j] + std::round((x[j] - bounds_.lower[j]) / s) * s;
+    if (v > bounds_.upper[j]) v -= s;  // the grid need not end on the upper bound
+    x[j] = std::clamp(v, bounds_.lower[j], bounds_.upper[j]);
+  }
+  return x;
+}
+
+std::vector<Individual> RunContext::evaluate(const std::vector<Vector>& xs) {
+  std::size_t n = xs.size();
+  if (control_.max_evaluations != 0) {
+    const std::uint64_t left = control_.max_evaluations - std::min(control_.max_evaluations, evaluations_);
+    n = static_cast<std::size_t>(std::min<std::uint64_t>(n, left));
+  }
+  std::vector<Vector> batch;
+  batch.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) batch.push_back(prepare(xs[i]));
+  const std::vector<Evaluation> results = evaluator_.evaluate(batch);
+  std::vector<Individual> out;
+  out.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!results[i].ok) ++failures_;
+    for (std::size_t k = 0; k < ideal_.size(); ++k) ideal_[k] = std::min(ideal_[k], results[i].objectives[k]);
+    out.push_back({std::move(batch[i]), results[i].objectives});
+  }
+  evaluations_ += n;
+  return out;
+}
+
+Vector RunContext::random_point() {
+  Vector x(dimension());
+  for (std::size_t j = 0; j < x.size(); ++j) x[j] = rng_.uniform(bounds_.lower[j], bounds_.upper[j]);
+  return prepare(x);
+}
+
+bool RunContext::end_generation(const std::vector<Individual>& front) {
+  if (any_generation_) ++generation_;
+  any_generation_ = true;
+  double cov = -1.0;
+  // §5.1.6: the first front is selected from random individuals, so comparisons start with
+  // generation 2 (its front against generation 1's).
+  if (generation_ >= 2) {
+    cov = coverage(objectives_of(previous_front_), objectives_of(front));
+    coverage_streak_ = cov > control_.coverage_threshold ? coverage_streak_ + 1 : 0;
+  }
+  previous_front_ = front;
+  if (control_.record_history) history_.push_back({generation_, evaluations_, cov, front});
+  if (control_.on_generation) control_.on_generation({algorithm_, generation_, evaluations_, front.size(), cov});
+  if (control_.coverage_successive != 0 && coverage_streak_ >= control_.coverage_successive) {
+    stop_reason_ = "coverage rule";
+  } else if (budget_exhausted()) {
+    stop_reason_ = "evaluation budget";
+  } else if (control_.max_generations != 0 && generation_ >= control_.max_generations) {
+    stop_reason_ = "generation limit";
+  }
+  return !stop_reason_.empty();
+}
+
+MooResult RunContext::finish(std::vector<Individual> front) const {
+  MooResult r;
+  r.algorithm = algorithm_;
+  r.front = std::move(front);
+  r.history = history_;
+  r.evaluations = evaluations_;
+  r.generations = generation_;
+  r.failures = failures_;
+  r.stop_reason = stop_reason_;
+  return r;
+}
+
+}  // namespace amtcal::calib::opt

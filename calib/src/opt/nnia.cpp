@@ -1,0 +1,52 @@
+#include "amtcal/calib/opt/nnia.hpp"
+
+#include "amtcal/calib/opt/immune_selection.hpp"
+#include "amtcal/calib/opt/proportional_cloning.hpp"
+#include "amtcal/calib/opt/settings_check.hpp"
+
+namespace amtcal::calib::opt {
+
+void NniaSettings::validate() const {
+  require_setting(n_dominant >= 2, "NNIA", "n_dominant", ">= 2");
+  require_setting(n_active >= 1 && n_active <= n_dominant, "NNIA", "n_active", "in [1, n_dominant]");
+  require_setting(n_clones >= n_active, "NNIA", "n_clones", ">= n_active");
+  require_setting(crossover.probability >= 0.0 && crossover.probability <= 1.0, "NNIA", "crossover probability",
+                  "in [0, 1]");
+  require_setting(crossover.eta >= 0.0, "NNIA", "crossover eta", ">= 0");
+  require_setting(mutation.rate >= 0.0 && mutation.rate <= 1.0, "NNIA", "mutation rate", "in [0, 1] (0 = 1/n)");
+  require_setting(mutation.eta >= 0.0, "NNIA", "mutation eta", ">= 0");
+}
+
+NniaSettings NniaSettings::paper() {
+  NniaSettings s;
+  s.n_dominant = 100;
+  s.n_active = 20;
+  s.n_clones = 100;
+  return s;
+}
+
+MooResult nnia(BatchEvaluator& evaluator, const NniaSettings& settings, const RunControl& control) {
+  settings.validate();
+  RunContext ctx(evaluator, control, "NNIA");
+  std::vector<Vector> init;
+  for (std::size_t i = 0; i < settings.n_dominant; ++i) init.push_back(ctx.random_point());
+  std::vector<Individual> dominant = update_dominant(ctx.evaluate(init), settings.n_dominant);
+  while (!ctx.end_generation(dominant)) {
+    const std::vector<Individual> active = select_active(dominant, settings.n_active);
+    const std::vector<Individual> clones = proportional_clones(active, settings.n_clones);
+    std::vector<Vector> children;
+    children.reserve(clones.size());
+    for (const Individual& c : clones) {
+      const Individual& partner = active[static_cast<std::size_t>(ctx.rng().below(active.size()))];
+      Vector child = sbx_crossover(c.x, partner.x, ctx.bounds(), settings.crossover, ctx.rng()).first;
+      polynomial_mutation(child, ctx.bounds(), settings.mutation, ctx.rng());
+      children.push_back(std::move(child));
+    }
+    std::vector<Individual> b = ctx.evaluate(children);
+    b.insert(b.end(), dominant.begin(), dominant.end());
+    dominant = update_dominant(b, settings.n_dominant);
+  }
+  return ctx.finish(dominant);
+}
+
+}  // namespace amtcal::calib::opt
