@@ -17,3 +17,8 @@ set_tests_properties(amtcal_calib_rejects_unknown_subcommand PROPERTIES LABELS c
 amtcal_add_gtest(test_calib_opt LABEL calib
   SOURCES opt/test_batch_evaluator.cpp
   LIBS amtcal::calib)
+
+amtcal_add_gtest(test_calib_moo LABEL calib
+  SOURCES opt/test_pareto_tools.cpp opt/test_moo_metrics.cpp opt/test_variation_operators.cpp
+          opt/test_moo_algorithms.cpp
+  LIBS amtcal::calib)

@@ -60,7 +60,8 @@ void BatchEvaluator::worker_loop(std::size_t worker) {
     work_ready_.wait(lock, [&] { return stopping_ || generation_ != seen_generation; });
     if (stopping_) return;
     seen_generation = generation_;
-    while (next_ < batch_->size()) {
+    // A worker that wakes only after the others finished the batch finds it already gone.
+    while (batch_ != nullptr && next_ < batch_->size()) {
       const std::size_t i = next_++;
       const Vector& x = (*batch_)[i];
       lock.unlock();

@@ -12,30 +12,20 @@ Vector crowding_distance(const std::vector<Vector>& f) {
   const double inf = std::numeric_limits<double>::infinity();
   Vector distance(n, 0.0);
   if (n == 0) return distance;
-  const std::size_t k = f[0].size();
+  const std::size_t objectives = f[0].size();
   std::vector<std::size_t> order(n);
-  for (std::size_t i = 0; i < k; ++i) {
+  for (std::size_t i = 0; i < objectives; ++i) {
     std::iota(order.begin(), order.end(), std::size_t{0});
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return f[a][i] < f[b][i]; });
-    const double lo = f[order.front()][i];
-    const double hi = f[order.back()][i];
-    const double range = hi - lo;
-    // Walk groups of equal values: their strict neighbours are the previous and next group (eq. 5.6).
-    std::size_t g = 0;
-    while (g < n) {
-      std::size_t e = g;
-      while (e + 1 < n && f[order[e + 1]][i] == f[order[g]][i]) ++e;
-      const double v = f[order[g]][i];
-      const bool boundary = v == lo || v == hi;
-      for (std::size_t j = g; j <= e; ++j) {
-        double& d = distance[order[j]];
-        if (boundary) {
-          d = inf;
-        } else if (d != inf) {
-          d += (f[order[e + 1]][i] - f[order[g - 1]][i]) / range;  // eq. 5.5: normalized by fmax - fmin
-        }
-      }
-      g = e + 1;
+    const double range = f[order.back()][i] - f[order.front()][i];
+    // The first and the last in sorted order are the boundaries (eq. 5.6: infinite); among
+    // equal values the sort keeps index order, so exactly one of them is the boundary.
+    distance[order.front()] = inf;
+    distance[order.back()] = inf;
+    if (!(range > 0.0)) continue;
+    for (std::size_t k = 1; k + 1 < n; ++k) {
+      double& d = distance[order[k]];
+      if (d != inf) d += (f[order[k + 1]][i] - f[order[k - 1]][i]) / range;  // eq. 5.5: normalized gap
     }
   }
   return distance;

@@ -19,11 +19,13 @@ struct SearchState {
   Individual best;
   double best_g;
   std::uint64_t evaluations = 0;
+  std::uint64_t limit = 0;  // evaluations allowed for this clone
 };
 
 double objective(const std::vector<double>& u, std::vector<double>& /*grad*/, void* data) {
   SearchState& st = *static_cast<SearchState*>(data);
   if (u == st.start_u) return st.start_g;
+  if (st.evaluations >= st.limit) throw nlopt::forced_stop();  // NLopt's maxeval also counts repeats
   Vector x(u.size());
   for (std::size_t j = 0; j < u.size(); ++j) x[j] = st.lo[j] + std::clamp(u[j], 0.0, 1.0) * st.width[j];
   const std::vector<Individual> r = st.ctx->evaluate({x});
@@ -48,6 +50,7 @@ NloptSearchOutcome nlopt_local_search(RunContext& ctx, const Individual& clone, 
   }
   st.start_g = chebyshev(clone.f, lambda, z_star);
   st.best_g = st.start_g;
+  st.limit = settings.nlopt_max_evaluations;
 
   const nlopt::algorithm algorithm =
       settings.method == LocalSearchMethod::nlopt_praxis ? nlopt::LN_PRAXIS : nlopt::LN_BOBYQA;

@@ -133,3 +133,16 @@ TEST(Random, SameSeedSameSequenceAndSaneDistributions) {
   for (int i = 0; i < 7000; ++i) ++hits[r.below(7)];
   for (int h : hits) EXPECT_GT(h, 800);
 }
+
+// Many tiny batches on two threads: a worker that wakes only after the other has finished a
+// batch must not touch the batch that evaluate() has already released (it crashed before).
+TEST(BatchEvaluator, ManySmallBatchesOnTwoThreadsAreSafeAndComplete) {
+  const FunctionProblem p("square", {{-1.0}, {1.0}}, 1, [](const Vector& x) -> Vector { return {x[0] * x[0]}; });
+  BatchEvaluator be(p, 2);
+  for (int i = 0; i < 5000; ++i) {
+    const std::vector<Evaluation> r = be.evaluate({{0.5}});
+    ASSERT_EQ(r.size(), 1U);
+    ASSERT_EQ(r[0].objectives[0], 0.25);
+  }
+  EXPECT_EQ(be.evaluation_count(), 5000U);
+}

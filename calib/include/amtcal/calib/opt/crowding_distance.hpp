@@ -1,7 +1,9 @@
-// Crowding distance of a set of objective vectors, thesis eq. 5.5-5.6 (NNIA's definition,
-// which is NSGA-II's without ties): per objective, the gap between the nearest strictly
-// smaller and strictly greater values, normalized by the objective's range and summed;
-// a vector holding the minimum or the maximum of any objective is a boundary (infinite).
+// Crowding distance of a set of objective vectors, thesis eq. 5.5-5.6 (NNIA, NSGA-II): per
+// objective, the gap between a vector's two neighbours in sorted order, normalized by the
+// objective's range and summed; the first and the last in each objective's order are
+// boundaries (infinite). For distinct values this is eq. 5.6 exactly; for ties (which eq. 5.6
+// leaves open: it would make every vector tied at an extreme a boundary, e.g. all DTLZ2
+// points with x1 = 0) it is Deb's sorted-neighbour form with ties in index order.
 #ifndef AMTCAL_CALIB_OPT_CROWDING_DISTANCE_HPP
 #define AMTCAL_CALIB_OPT_CROWDING_DISTANCE_HPP
 

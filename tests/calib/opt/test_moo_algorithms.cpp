@@ -1,0 +1,308 @@
+// NSGA-II, SPEA2, NNIA and MLIA (original, GP-HM, NLopt local search) on the benchmark
+// problems: quality against the analytic optimum at stated budgets, exact evaluation
+// budgets, determinism for any thread count, termination rules, the decision grid.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "amtcal/calib/opt/benchmark_problems.hpp"
+#include "amtcal/calib/opt/chebyshev.hpp"
+#include "amtcal/calib/opt/front_distance_metrics.hpp"
+#include "amtcal/calib/opt/hypervolume.hpp"
+#include "amtcal/calib/opt/immune_selection.hpp"
+#include "amtcal/calib/opt/lamarckian_learning.hpp"
+#include "amtcal/calib/opt/mlia.hpp"
+#include "amtcal/calib/opt/nnia.hpp"
+#include "amtcal/calib/opt/nsga2.hpp"
+#include "amtcal/calib/opt/proportional_cloning.hpp"
+#include "amtcal/calib/opt/spea2.hpp"
+
+using namespace amtcal::calib::opt;
+
+namespace {
+
+enum class Algo { nsga2, spea2, nnia, mlia_original, mlia_gp_hm, mlia_bobyqa, mlia_praxis };
+
+// Literature-sized settings (population 100, NNIA's own nA 20) so the benchmark runs are small.
+MooResult run(Algo a, BatchEvaluator& ev, const RunControl& rc, std::size_t pop = 100) {
+  switch (a) {
+    case Algo::nsga2: {
+      Nsga2Settings s = Nsga2Settings::paper();
+      s.population = pop;
+      return nsga2(ev, s, rc);
+    }
+    case Algo::spea2: {
+      Spea2Settings s = Spea2Settings::paper();
+      s.population = s.archive = pop;
+      return spea2(ev, s, rc);
+    }
+    case Algo::nnia: {
+      NniaSettings s = NniaSettings::paper();
+      s.n_dominant = s.n_clones = pop;
+      s.n_active = pop / 5;
+      return nnia(ev, s, rc);
+    }
+    default: {
+      MliaSettings s = a == Algo::mlia_original ? MliaSettings::original() : MliaSettings{};
+      if (a == Algo::mlia_bobyqa) s.local_search.method = LocalSearchMethod::nlopt_bobyqa;
+      if (a == Algo::mlia_praxis) s.local_search.method = LocalSearchMethod::nlopt_praxis;
+      s.n_dominant = s.n_clones = pop;
+      s.n_active = pop / 5;
+      return mlia(ev, s, rc);
+    }
+  }
+}
+
+RunControl budget(std::uint64_t evaluations, std::uint64_t seed = 1) {
+  RunControl rc;
+  rc.seed = seed;
+  rc.max_generations = 0;
+  rc.max_evaluations = evaluations;
+  return rc;
+}
+
+double hv_fraction(const MooResult& r, const BenchmarkProblem& bp) {
+  return hypervolume(objectives_of(r.front), bp.reference_point) / bp.optimal_hypervolume;
+}
+
+// A 3-variable bi-objective problem like the shift problem's size: squared distances to two
+// points; the Pareto set is the segment between them, the front sqrt(f1) + sqrt(f2) = |a - b|.
+Vector two_spheres(const Vector& x) {
+  const double a[3] = {0.2, 0.3, 0.4};
+  const double b[3] = {0.8, 0.6, 0.4};
+  double f1 = 0.0;
+  double f2 = 0.0;
+  for (std::size_t j = 0; j < 3; ++j) {
+    f1 += (x[j] - a[j]) * (x[j] - a[j]);
+    f2 += (x[j] - b[j]) * (x[j] - b[j]);
+  }
+  return {f1, f2};
+}
+
+FunctionProblem two_spheres_problem() { return {"two spheres", {{0, 0, 0}, {1, 1, 1}}, 2, two_spheres}; }
+
+// Its analytic front: f1 = t^2 L^2, f2 = (1 - t)^2 L^2, L^2 = 0.45.
+std::vector<Vector> two_spheres_front(std::size_t n) {
+  std::vector<Vector> f;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / static_cast<double>(n - 1);
+    f.push_back({t * t * 0.45, (1 - t) * (1 - t) * 0.45});
+  }
+  return f;
+}
+
+}  // namespace
+
+// Measured with seed 1 (docs/MOO.md has seeds 1-3): at 10,000 evaluations NSGA-II 0.964,
+// SPEA2 0.960, NNIA 0.972 of HV* on ZDT1; MLIA needs more evaluations (its local search
+// spends about half of them): at 20,000 MLIA (original) 0.926, MLIA (GP-HM) 0.973.
+TEST(MooOnZdt1, PeersReachNinetyFivePercentOfOptimalHypervolumeIn10000Evaluations) {
+  const BenchmarkProblem bp = make_benchmark("zdt1");
+  EXPECT_NEAR(bp.optimal_hypervolume, 1.21 - 1.0 / 3.0, 1e-12);  // 1.1^2 - ∫0..1 (1 - √f1) df1
+  BatchEvaluator ev(*bp.problem, 1);
+  for (Algo a : {Algo::nsga2, Algo::spea2, Algo::nnia}) {
+    const MooResult r = run(a, ev, budget(10000));
+    EXPECT_EQ(r.evaluations, 10000U) << r.algorithm;
+    EXPECT_GT(hv_fraction(r, bp), 0.95) << r.algorithm;
+    EXPECT_LT(igd(objectives_of(r.front), bp.sample_front(500)), 0.03) << r.algorithm;
+  }
+}
+
+TEST(MooOnZdt1, MliaVariantsReachNinetyPercentOfOptimalHypervolumeIn20000Evaluations) {
+  const BenchmarkProblem bp = make_benchmark("zdt1");
+  BatchEvaluator ev(*bp.problem, 1);
+  for (Algo a : {Algo::mlia_original, Algo::mlia_gp_hm}) {
+    const MooResult r = run(a, ev, budget(20000));
+    EXPECT_EQ(r.evaluations, 20000U) << r.algorithm;
+    EXPECT_GT(r.local_search_evaluations, 5000U) << r.algorithm;  // learning is counted
+    EXPECT_LT(r.local_search_evaluations, r.evaluations) << r.algorithm;
+    EXPECT_GT(hv_fraction(r, bp), 0.90) << r.algorithm;
+  }
+}
+
+// Measured with seed 1 at 10,000 evaluations: NSGA-II 0.864, SPEA2 0.903, NNIA 0.880,
+// MLIA (original) 0.884, MLIA (GP-HM) 0.870 of HV* = 1.331 - π/6.
+TEST(MooOnDtlz2, AllReachEightyThreePercentOfOptimalHypervolumeIn10000Evaluations) {
+  const BenchmarkProblem bp = make_benchmark("dtlz2");
+  BatchEvaluator ev(*bp.problem, 1);
+  for (Algo a : {Algo::nsga2, Algo::spea2, Algo::nnia, Algo::mlia_original, Algo::mlia_gp_hm}) {
+    const MooResult r = run(a, ev, budget(10000));
+    EXPECT_EQ(r.evaluations, 10000U) << r.algorithm;
+    EXPECT_GT(hv_fraction(r, bp), 0.83) << r.algorithm;
+    EXPECT_LT(igd(objectives_of(r.front), bp.sample_front(500)), 0.1) << r.algorithm;
+  }
+}
+
+TEST(MooOnThreeVariables, EveryAlgorithmIncludingNloptLocalSearchFindsTheFront) {
+  // Table 5.1-like generations (22) with population 40 on a 3-variable problem.
+  const FunctionProblem p = two_spheres_problem();
+  const std::vector<Vector> front = two_spheres_front(2001);
+  const Vector ref{0.5, 0.5};
+  const double hv_star = hypervolume(front, ref);
+  BatchEvaluator ev(p, 1);
+  RunControl rc;
+  rc.max_generations = 22;
+  for (Algo a : {Algo::nsga2, Algo::spea2, Algo::nnia, Algo::mlia_original, Algo::mlia_gp_hm, Algo::mlia_bobyqa,
+                 Algo::mlia_praxis}) {
+    const MooResult r = run(a, ev, rc, 40);
+    EXPECT_EQ(r.generations, 22U) << r.algorithm;
+    EXPECT_EQ(r.stop_reason, "generation limit");
+    EXPECT_EQ(r.history.size(), 23U) << r.algorithm;  // generation 0 (initial) to 22
+    EXPECT_GT(hypervolume(objectives_of(r.front), ref) / hv_star, 0.97) << r.algorithm;
+  }
+}
+
+TEST(MooDeterminism, IdenticalFrontsForOneAndTwoThreadsAndRepeatForASeed) {
+  const BenchmarkProblem bp = make_benchmark("zdt1");
+  BatchEvaluator one(*bp.problem, 1);
+  BatchEvaluator two(*bp.problem, 2);
+  for (Algo a : {Algo::nsga2, Algo::spea2, Algo::nnia, Algo::mlia_original, Algo::mlia_gp_hm, Algo::mlia_bobyqa}) {
+    const MooResult r1 = run(a, one, budget(1500, 7), 40);
+    const MooResult r2 = run(a, two, budget(1500, 7), 40);
+    const MooResult r3 = run(a, one, budget(1500, 8), 40);
+    ASSERT_EQ(r1.front.size(), r2.front.size()) << r1.algorithm;
+    for (std::size_t i = 0; i < r1.front.size(); ++i) {
+      EXPECT_EQ(r1.front[i].x, r2.front[i].x) << r1.algorithm;
+      EXPECT_EQ(r1.front[i].f, r2.front[i].f) << r1.algorithm;
+    }
+    ASSERT_EQ(r1.history.size(), r2.history.size());
+    EXPECT_EQ(r1.history.back().evaluations, r2.history.back().evaluations);
+    EXPECT_NE(objectives_of(r1.front), objectives_of(r3.front)) << r1.algorithm << ": another seed, another run";
+  }
+}
+
+TEST(MooTermination, CoverageRuleStopsAtTheFirstTwoSuccessiveValuesAboveThreshold) {
+  const FunctionProblem p = two_spheres_problem();
+  BatchEvaluator ev(p, 1);
+  RunControl rc;
+  rc.max_generations = 200;
+  rc.coverage_successive = 2;
+  rc.coverage_threshold = 0.96;
+  rc.decision_step = {0.01};  // a grid, as the thesis's whole milliseconds: fronts stop changing
+  std::vector<Progress> seen;
+  rc.on_generation = [&](const Progress& pr) { seen.push_back(pr); };
+  MliaSettings s;
+  s.n_dominant = s.n_clones = 40;
+  s.n_active = 8;
+  const MooResult r = mlia(ev, s, rc);
+  ASSERT_EQ(r.stop_reason, "coverage rule");
+  ASSERT_LT(r.generations, 200U);
+  ASSERT_EQ(seen.size(), r.history.size());
+  const std::size_t n = r.history.size();
+  EXPECT_GT(r.history[n - 1].coverage, 0.96);
+  EXPECT_GT(r.history[n - 2].coverage, 0.96);
+  for (std::size_t g = 0; g + 2 < n; ++g) {
+    EXPECT_FALSE(r.history[g].coverage > 0.96 && r.history[g + 1].coverage > 0.96) << g;
+  }
+  EXPECT_EQ(r.history[0].coverage, -1.0);  // generations 0 and 1 are not compared (§5.1.6)
+  EXPECT_EQ(r.history[1].coverage, -1.0);
+  for (std::size_t g = 1; g < n; ++g) {
+    EXPECT_EQ(seen[g].generation, g);
+    EXPECT_GT(seen[g].evaluations, seen[g - 1].evaluations);
+  }
+}
+
+TEST(MooDecisionGrid, WholeMillisecondGridIsAppliedToEveryEvaluatedPoint) {
+  // The shift problem's box and grid: t1, t2, t3 in [75, 250] ms, whole milliseconds.
+  const FunctionProblem p("ms box", {{75, 75, 75}, {250, 250, 250}}, 2, [](const Vector& x) -> Vector {
+    return {x[0] + x[1] + x[2], (250 - x[0]) * (250 - x[0]) + (250 - x[1]) + (250 - x[2]) * 2};
+  });
+  BatchEvaluator ev(p, 1);
+  RunControl rc;
+  rc.max_generations = 5;
+  rc.decision_step = {1.0};
+  for (Algo a : {Algo::nsga2, Algo::mlia_gp_hm}) {
+    const MooResult r = run(a, ev, rc, 20);
+    for (const GenerationRecord& g : r.history) {
+      for (const Individual& ind : g.front) {
+        for (double v : ind.x) {
+          EXPECT_EQ(v, std::round(v)) << r.algorithm;
+          EXPECT_GE(v, 75.0);
+          EXPECT_LE(v, 250.0);
+        }
+      }
+    }
+  }
+}
+
+TEST(LamarckianLearning, ImprovesClonesOnTheirChebyshevValueAndCountsEvaluations) {
+  const FunctionProblem p = two_spheres_problem();
+  BatchEvaluator ev(p, 1);
+  RunControl rc;
+  rc.max_generations = 1;
+  RunContext ctx(ev, rc, "test");
+  std::vector<Vector> init;
+  for (int i = 0; i < 30; ++i) init.push_back(ctx.random_point());
+  const std::vector<Individual> dominant = update_dominant(ctx.evaluate(init), 30);
+  const std::vector<Individual> active = select_active(dominant, 6);
+  const std::vector<Individual> before = proportional_clones(active, 30);
+  for (LocalSearchMethod m : {LocalSearchMethod::hollow_middle, LocalSearchMethod::powell,
+                              LocalSearchMethod::nlopt_bobyqa, LocalSearchMethod::nlopt_praxis}) {
+    const Vector z = ctx.ideal();  // z* at the start of this learning step
+    std::vector<Individual> clones = before;
+    LocalSearchSettings s;
+    s.method = m;
+    const std::uint64_t evals_before = ctx.evaluations();
+    const std::uint64_t batch_before = ev.evaluation_count();
+    const LearningStats st = lamarckian_learning(ctx, clones, active, s);
+    EXPECT_EQ(st.evaluations, ctx.evaluations() - evals_before);
+    EXPECT_EQ(st.evaluations, ev.evaluation_count() - batch_before);
+    std::size_t better = 0;
+    for (std::size_t i = 0; i < clones.size(); ++i) {
+      const Vector lambda = chebyshev_weights(before[i].f, z, 1e-9);
+      const double g0 = chebyshev(before[i].f, lambda, z);
+      const double g1 = chebyshev(clones[i].f, lambda, z);
+      EXPECT_LE(g1, g0);                        // never worse: a clone is only replaced by a better point
+      EXPECT_EQ(clones[i].f, two_spheres(clones[i].x));  // Lamarckian: x and f belong together
+      better += g1 < g0 ? 1 : 0;
+    }
+    EXPECT_EQ(better, st.improved);
+    EXPECT_GT(better, 0U) << static_cast<int>(m);
+    if (m == LocalSearchMethod::powell || m == LocalSearchMethod::hollow_middle) {
+      EXPECT_LE(st.evaluations, clones.size() * (2 + s.max_direction_steps + s.max_interpolations));
+    } else {
+      EXPECT_LE(st.evaluations, clones.size() * s.nlopt_max_evaluations);
+    }
+  }
+}
+
+TEST(MooSettings, ValidationNamesTheSettingAndRange) {
+  const FunctionProblem p = two_spheres_problem();
+  BatchEvaluator ev(p, 1);
+  auto message = [&](auto fn) {
+    try {
+      fn();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no exception");
+  };
+  Nsga2Settings n2;
+  n2.population = 7;
+  EXPECT_NE(message([&] { nsga2(ev, n2, RunControl{}); }).find("population"), std::string::npos);
+  NniaSettings nn;
+  nn.n_active = 500;
+  EXPECT_NE(message([&] { nnia(ev, nn, RunControl{}); }).find("n_active"), std::string::npos);
+  MliaSettings ml;
+  ml.local_search.step_ratio = 0.0;
+  EXPECT_NE(message([&] { mlia(ev, ml, RunControl{}); }).find("step_ratio"), std::string::npos);
+  RunControl rc;
+  rc.max_generations = 0;
+  EXPECT_NE(message([&] { spea2(ev, Spea2Settings{}, rc); }).find("max_generations"), std::string::npos);
+  rc = RunControl{};
+  rc.decision_step = {1.0, 1.0};
+  EXPECT_NE(message([&] { nsga2(ev, Nsga2Settings{}, rc); }).find("decision_step"), std::string::npos);
+}
+
+TEST(MooBudget, BudgetCutsTheLastBatchExactlyForEveryAlgorithm) {
+  const FunctionProblem p = two_spheres_problem();
+  BatchEvaluator ev(p, 1);
+  for (Algo a : {Algo::nsga2, Algo::spea2, Algo::nnia, Algo::mlia_original, Algo::mlia_gp_hm, Algo::mlia_praxis}) {
+    const std::uint64_t start = ev.evaluation_count();
+    const MooResult r = run(a, ev, budget(777), 40);
+    EXPECT_EQ(r.evaluations, 777U) << r.algorithm;
+    EXPECT_EQ(ev.evaluation_count() - start, 777U) << r.algorithm;
+    EXPECT_EQ(r.stop_reason, "evaluation budget");
+    EXPECT_EQ(r.history.back().evaluations, 777U);
+  }
+}
