@@ -23,6 +23,7 @@ add_library(amtcal_calib STATIC
   src/opt/polynomial_mutation.cpp
   src/opt/proportional_cloning.cpp
   src/opt/sbx_crossover.cpp
+  src/opt/sbx_offspring.cpp
   src/opt/spea2.cpp
   src/criteria_report.cpp
   src/parse_number.cpp

@@ -16,9 +16,7 @@ void MliaSettings::validate() const {
   require_setting(n_clones >= n_active, "MLIA", "n_clones", ">= n_active");
   require_setting(crossover_probability >= 0.0 && crossover_probability <= 1.0, "MLIA", "crossover_probability",
                   "in [0, 1]");
-  require_setting(static_mutation.rate >= 0.0 && static_mutation.rate <= 1.0, "MLIA", "static_mutation rate",
-                  "in [0, 1] (0 = 1/n)");
-  require_setting(static_mutation.eta >= 0.0, "MLIA", "static_mutation eta", ">= 0");
+  static_mutation.validate("MLIA (static hypermutation)");
   gp_hm.validate();
   local_search.validate();
 }
@@ -55,9 +53,7 @@ std::string MliaSettings::algorithm_name() const {
 MooResult mlia(BatchEvaluator& evaluator, const MliaSettings& settings, const RunControl& control) {
   settings.validate();
   RunContext ctx(evaluator, control, settings.algorithm_name());
-  std::vector<Vector> init;
-  for (std::size_t i = 0; i < settings.n_dominant; ++i) init.push_back(ctx.random_point());
-  std::vector<Individual> dominant = update_dominant(ctx.evaluate(init), settings.n_dominant);  // steps 1-2
+  std::vector<Individual> dominant = update_dominant(ctx.evaluate(ctx.random_points(settings.n_dominant)), settings.n_dominant);  // steps 1-2
   std::uint64_t learning_evaluations = 0;
   const double min_pm = settings.gp_hm.min_mutation_probability > 0.0
                             ? settings.gp_hm.min_mutation_probability

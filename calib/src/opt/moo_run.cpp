@@ -99,6 +99,13 @@ Vector RunContext::random_point() {
   return prepare(x);
 }
 
+std::vector<Vector> RunContext::random_points(std::size_t n) {
+  std::vector<Vector> xs;
+  xs.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) xs.push_back(random_point());
+  return xs;
+}
+
 bool RunContext::end_generation(const std::vector<Individual>& front) {
   if (any_generation_) ++generation_;
   any_generation_ = true;

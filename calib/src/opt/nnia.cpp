@@ -10,11 +10,8 @@ void NniaSettings::validate() const {
   require_setting(n_dominant >= 2, "NNIA", "n_dominant", ">= 2");
   require_setting(n_active >= 1 && n_active <= n_dominant, "NNIA", "n_active", "in [1, n_dominant]");
   require_setting(n_clones >= n_active, "NNIA", "n_clones", ">= n_active");
-  require_setting(crossover.probability >= 0.0 && crossover.probability <= 1.0, "NNIA", "crossover probability",
-                  "in [0, 1]");
-  require_setting(crossover.eta >= 0.0, "NNIA", "crossover eta", ">= 0");
-  require_setting(mutation.rate >= 0.0 && mutation.rate <= 1.0, "NNIA", "mutation rate", "in [0, 1] (0 = 1/n)");
-  require_setting(mutation.eta >= 0.0, "NNIA", "mutation eta", ">= 0");
+  crossover.validate("NNIA");
+  mutation.validate("NNIA");
 }
 
 NniaSettings NniaSettings::paper() {
@@ -28,9 +25,7 @@ NniaSettings NniaSettings::paper() {
 MooResult nnia(BatchEvaluator& evaluator, const NniaSettings& settings, const RunControl& control) {
   settings.validate();
   RunContext ctx(evaluator, control, "NNIA");
-  std::vector<Vector> init;
-  for (std::size_t i = 0; i < settings.n_dominant; ++i) init.push_back(ctx.random_point());
-  std::vector<Individual> dominant = update_dominant(ctx.evaluate(init), settings.n_dominant);
+  std::vector<Individual> dominant = update_dominant(ctx.evaluate(ctx.random_points(settings.n_dominant)), settings.n_dominant);
   while (!ctx.end_generation(dominant)) {
     const std::vector<Individual> active = select_active(dominant, settings.n_active);
     const std::vector<Individual> clones = proportional_clones(active, settings.n_clones);

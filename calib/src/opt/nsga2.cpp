@@ -6,17 +6,15 @@
 #include "amtcal/calib/opt/crowding_distance.hpp"
 #include "amtcal/calib/opt/nondominated_sort.hpp"
 #include "amtcal/calib/opt/pareto_archive.hpp"
+#include "amtcal/calib/opt/sbx_offspring.hpp"
 #include "amtcal/calib/opt/settings_check.hpp"
 
 namespace amtcal::calib::opt {
 
 void Nsga2Settings::validate() const {
   require_setting(population >= 4 && population % 2 == 0, "NSGA-II", "population", "even and >= 4");
-  require_setting(crossover.probability >= 0.0 && crossover.probability <= 1.0, "NSGA-II", "crossover probability",
-                  "in [0, 1]");
-  require_setting(crossover.eta >= 0.0, "NSGA-II", "crossover eta", ">= 0");
-  require_setting(mutation.rate >= 0.0 && mutation.rate <= 1.0, "NSGA-II", "mutation rate", "in [0, 1] (0 = 1/n)");
-  require_setting(mutation.eta >= 0.0, "NSGA-II", "mutation eta", ">= 0");
+  crossover.validate("NSGA-II");
+  mutation.validate("NSGA-II");
 }
 
 Nsga2Settings Nsga2Settings::paper() {
@@ -78,21 +76,12 @@ std::vector<Individual> survive(const std::vector<Individual>& all, std::size_t 
 MooResult nsga2(BatchEvaluator& evaluator, const Nsga2Settings& settings, const RunControl& control) {
   settings.validate();
   RunContext ctx(evaluator, control, "NSGA-II");
-  std::vector<Vector> init;
-  for (std::size_t i = 0; i < settings.population; ++i) init.push_back(ctx.random_point());
-  std::vector<Individual> pop = ctx.evaluate(init);
+  std::vector<Individual> pop = ctx.evaluate(ctx.random_points(settings.population));
   while (!ctx.end_generation(pareto_filter(pop))) {
     const Ranked r = rank_population(pop);
-    std::vector<Vector> children;
-    while (children.size() < settings.population) {
-      const Individual& p1 = pop[tournament(r, ctx.rng())];
-      const Individual& p2 = pop[tournament(r, ctx.rng())];
-      auto [c1, c2] = sbx_crossover(p1.x, p2.x, ctx.bounds(), settings.crossover, ctx.rng());
-      polynomial_mutation(c1, ctx.bounds(), settings.mutation, ctx.rng());
-      polynomial_mutation(c2, ctx.bounds(), settings.mutation, ctx.rng());
-      children.push_back(std::move(c1));
-      children.push_back(std::move(c2));
-    }
+    const std::vector<Vector> children =
+        sbx_offspring(pop, settings.population, [&] { return tournament(r, ctx.rng()); }, settings.crossover,
+                      settings.mutation, ctx.bounds(), ctx.rng());
     std::vector<Individual> all = pop;
     const std::vector<Individual> evaluated = ctx.evaluate(children);
     all.insert(all.end(), evaluated.begin(), evaluated.end());

@@ -3,7 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "amtcal/calib/opt/settings_check.hpp"
+
 namespace amtcal::calib::opt {
+
+void PolynomialMutationSettings::validate(const std::string& algorithm) const {
+  require_setting(rate >= 0.0 && rate <= 1.0, algorithm, "mutation rate", "in [0, 1] (0 = 1/n)");
+  require_setting(eta >= 0.0, algorithm, "mutation eta", ">= 0");
+}
 
 void clip_to_bounds(Vector& x, const Bounds& bounds) {
   for (std::size_t j = 0; j < x.size(); ++j) x[j] = std::clamp(x[j], bounds.lower[j], bounds.upper[j]);

@@ -3,7 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "amtcal/calib/opt/settings_check.hpp"
+
 namespace amtcal::calib::opt {
+
+void SbxSettings::validate(const std::string& algorithm) const {
+  require_setting(probability >= 0.0 && probability <= 1.0, algorithm, "crossover probability", "in [0, 1]");
+  require_setting(eta >= 0.0, algorithm, "crossover eta", ">= 0");
+}
 
 namespace {
 // The spread factor for one side of the parents (Deb's bounded SBX): `room` is the distance

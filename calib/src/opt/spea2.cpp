@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "amtcal/calib/opt/pareto_archive.hpp"
+#include "amtcal/calib/opt/sbx_offspring.hpp"
 #include "amtcal/calib/opt/settings_check.hpp"
 
 namespace amtcal::calib::opt {
@@ -12,11 +13,8 @@ namespace amtcal::calib::opt {
 void Spea2Settings::validate() const {
   require_setting(population >= 2 && population % 2 == 0, "SPEA2", "population", "even and >= 2");
   require_setting(archive >= 2, "SPEA2", "archive", ">= 2");
-  require_setting(crossover.probability >= 0.0 && crossover.probability <= 1.0, "SPEA2", "crossover probability",
-                  "in [0, 1]");
-  require_setting(crossover.eta >= 0.0, "SPEA2", "crossover eta", ">= 0");
-  require_setting(mutation.rate >= 0.0 && mutation.rate <= 1.0, "SPEA2", "mutation rate", "in [0, 1] (0 = 1/n)");
-  require_setting(mutation.eta >= 0.0, "SPEA2", "mutation eta", ">= 0");
+  crossover.validate("SPEA2");
+  mutation.validate("SPEA2");
 }
 
 Spea2Settings Spea2Settings::paper() {
@@ -171,23 +169,12 @@ std::size_t tournament(const Vector& fitness, Random& rng) {
 MooResult spea2(BatchEvaluator& evaluator, const Spea2Settings& settings, const RunControl& control) {
   settings.validate();
   RunContext ctx(evaluator, control, "SPEA2");
-  std::vector<Vector> init;
-  for (std::size_t i = 0; i < settings.population; ++i) init.push_back(ctx.random_point());
-  std::vector<Individual> population = ctx.evaluate(init);
+  std::vector<Individual> population = ctx.evaluate(ctx.random_points(settings.population));
   Vector fitness;
   std::vector<Individual> archive = environmental_selection(population, settings.archive, fitness);
   while (!ctx.end_generation(pareto_filter(archive))) {
-    std::vector<Vector> children;
-    while (children.size() < settings.population) {
-      const Individual& p1 = archive[tournament(fitness, ctx.rng())];
-      const Individual& p2 = archive[tournament(fitness, ctx.rng())];
-      auto [c1, c2] = sbx_crossover(p1.x, p2.x, ctx.bounds(), settings.crossover, ctx.rng());
-      polynomial_mutation(c1, ctx.bounds(), settings.mutation, ctx.rng());
-      polynomial_mutation(c2, ctx.bounds(), settings.mutation, ctx.rng());
-      children.push_back(std::move(c1));
-      children.push_back(std::move(c2));
-    }
-    population = ctx.evaluate(children);
+    population = ctx.evaluate(sbx_offspring(archive, settings.population, [&] { return tournament(fitness, ctx.rng()); },
+                                            settings.crossover, settings.mutation, ctx.bounds(), ctx.rng()));
     std::vector<Individual> all = archive;
     all.insert(all.end(), population.begin(), population.end());
     archive = environmental_selection(all, settings.archive, fitness);

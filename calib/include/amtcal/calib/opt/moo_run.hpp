@@ -83,6 +83,8 @@ class RunContext {
   std::vector<Individual> evaluate(const std::vector<Vector>& xs);
   /// A uniformly random point of the box (prepared, not evaluated).
   Vector random_point();
+  /// n of them (the initial population, step 1 of §5.1.2).
+  std::vector<Vector> random_points(std::size_t n);
 
   /// Records the front of the generation just completed (0 = initial population), reports
   /// progress, and says whether the run must stop (generation limit, budget, coverage rule).

@@ -4,6 +4,8 @@
 #ifndef AMTCAL_CALIB_OPT_POLYNOMIAL_MUTATION_HPP
 #define AMTCAL_CALIB_OPT_POLYNOMIAL_MUTATION_HPP
 
+#include <string>
+
 #include "amtcal/calib/opt/problem.hpp"
 #include "amtcal/calib/opt/random.hpp"
 
@@ -12,6 +14,7 @@ namespace amtcal::calib::opt {
 struct PolynomialMutationSettings {
   double rate = 0.0;  ///< per-variable probability; 0 means 1/n
   double eta = 20.0;  ///< distribution index
+  void validate(const std::string& algorithm) const;  ///< throws std::invalid_argument
 };
 
 /// Mutates x in place; returns how many variables changed.

@@ -4,6 +4,7 @@
 #ifndef AMTCAL_CALIB_OPT_SBX_CROSSOVER_HPP
 #define AMTCAL_CALIB_OPT_SBX_CROSSOVER_HPP
 
+#include <string>
 #include <utility>
 
 #include "amtcal/calib/opt/problem.hpp"
@@ -14,6 +15,7 @@ namespace amtcal::calib::opt {
 struct SbxSettings {
   double probability = 0.9;  ///< per pair of parents
   double eta = 20.0;         ///< distribution index
+  void validate(const std::string& algorithm) const;  ///< throws std::invalid_argument
 };
 
 std::pair<Vector, Vector> sbx_crossover(const Vector& p1, const Vector& p2, const Bounds& bounds,
