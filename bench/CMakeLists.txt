@@ -2,3 +2,8 @@
 add_executable(amtcal-bench bench_tcu_step.cpp)
 target_link_libraries(amtcal-bench PRIVATE amtcal::tcu benchmark::benchmark_main)
 amtcal_host_flags(amtcal-bench)
+
+# Solution quality of the multi-objective algorithms on the benchmark problems (not a timing benchmark).
+add_executable(amtcal-moo-quality moo_quality.cpp)
+target_link_libraries(amtcal-moo-quality PRIVATE amtcal::calib CLI11::CLI11)
+amtcal_host_flags(amtcal-moo-quality)

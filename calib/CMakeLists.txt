@@ -13,6 +13,8 @@ add_library(amtcal_calib STATIC
   src/opt/immune_selection.cpp
   src/opt/lamarckian_learning.cpp
   src/opt/mlia.cpp
+  src/opt/moo_algorithms.cpp
+  src/opt/moo_comparison.cpp
   src/opt/moo_run.cpp
   src/opt/nlopt_local_search.cpp
   src/opt/nnia.cpp

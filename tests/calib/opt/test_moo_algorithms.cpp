@@ -12,6 +12,7 @@
 #include "amtcal/calib/opt/immune_selection.hpp"
 #include "amtcal/calib/opt/lamarckian_learning.hpp"
 #include "amtcal/calib/opt/mlia.hpp"
+#include "amtcal/calib/opt/moo_algorithms.hpp"
 #include "amtcal/calib/opt/nnia.hpp"
 #include "amtcal/calib/opt/nsga2.hpp"
 #include "amtcal/calib/opt/proportional_cloning.hpp"
@@ -21,36 +22,10 @@ using namespace amtcal::calib::opt;
 
 namespace {
 
-enum class Algo { nsga2, spea2, nnia, mlia_original, mlia_gp_hm, mlia_bobyqa, mlia_praxis };
-
-// Literature-sized settings (population 100, NNIA's own nA 20) so the benchmark runs are small.
-MooResult run(Algo a, BatchEvaluator& ev, const RunControl& rc, std::size_t pop = 100) {
-  switch (a) {
-    case Algo::nsga2: {
-      Nsga2Settings s = Nsga2Settings::paper();
-      s.population = pop;
-      return nsga2(ev, s, rc);
-    }
-    case Algo::spea2: {
-      Spea2Settings s = Spea2Settings::paper();
-      s.population = s.archive = pop;
-      return spea2(ev, s, rc);
-    }
-    case Algo::nnia: {
-      NniaSettings s = NniaSettings::paper();
-      s.n_dominant = s.n_clones = pop;
-      s.n_active = pop / 5;
-      return nnia(ev, s, rc);
-    }
-    default: {
-      MliaSettings s = a == Algo::mlia_original ? MliaSettings::original() : MliaSettings{};
-      if (a == Algo::mlia_bobyqa) s.local_search.method = LocalSearchMethod::nlopt_bobyqa;
-      if (a == Algo::mlia_praxis) s.local_search.method = LocalSearchMethod::nlopt_praxis;
-      s.n_dominant = s.n_clones = pop;
-      s.n_active = pop / 5;
-      return mlia(ev, s, rc);
-    }
-  }
+// Literature-sized runs (population 100, nA 20) with the 1/n mutation rate so that the
+// 30-variable benchmarks are solved in small budgets.
+MooResult run(MooAlgorithm a, BatchEvaluator& ev, const RunControl& rc, std::size_t pop = 100) {
+  return run_moo(a, ev, pop, MutationPreset::one_over_n, rc);
 }
 
 RunControl budget(std::uint64_t evaluations, std::uint64_t seed = 1) {
@@ -100,7 +75,7 @@ TEST(MooOnZdt1, PeersReachNinetyFivePercentOfOptimalHypervolumeIn10000Evaluation
   const BenchmarkProblem bp = make_benchmark("zdt1");
   EXPECT_NEAR(bp.optimal_hypervolume, 1.21 - 1.0 / 3.0, 1e-12);  // 1.1^2 - ∫0..1 (1 - √f1) df1
   BatchEvaluator ev(*bp.problem, 1);
-  for (Algo a : {Algo::nsga2, Algo::spea2, Algo::nnia}) {
+  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2, MooAlgorithm::nnia}) {
     const MooResult r = run(a, ev, budget(10000));
     EXPECT_EQ(r.evaluations, 10000U) << r.algorithm;
     EXPECT_GT(hv_fraction(r, bp), 0.95) << r.algorithm;
@@ -111,7 +86,7 @@ TEST(MooOnZdt1, PeersReachNinetyFivePercentOfOptimalHypervolumeIn10000Evaluation
 TEST(MooOnZdt1, MliaVariantsReachNinetyPercentOfOptimalHypervolumeIn20000Evaluations) {
   const BenchmarkProblem bp = make_benchmark("zdt1");
   BatchEvaluator ev(*bp.problem, 1);
-  for (Algo a : {Algo::mlia_original, Algo::mlia_gp_hm}) {
+  for (MooAlgorithm a : {MooAlgorithm::mlia_original, MooAlgorithm::mlia_gp_hm}) {
     const MooResult r = run(a, ev, budget(20000));
     EXPECT_EQ(r.evaluations, 20000U) << r.algorithm;
     EXPECT_GT(r.local_search_evaluations, 5000U) << r.algorithm;  // learning is counted
@@ -125,7 +100,7 @@ TEST(MooOnZdt1, MliaVariantsReachNinetyPercentOfOptimalHypervolumeIn20000Evaluat
 TEST(MooOnDtlz2, AllReachEightyThreePercentOfOptimalHypervolumeIn10000Evaluations) {
   const BenchmarkProblem bp = make_benchmark("dtlz2");
   BatchEvaluator ev(*bp.problem, 1);
-  for (Algo a : {Algo::nsga2, Algo::spea2, Algo::nnia, Algo::mlia_original, Algo::mlia_gp_hm}) {
+  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2, MooAlgorithm::nnia, MooAlgorithm::mlia_original, MooAlgorithm::mlia_gp_hm}) {
     const MooResult r = run(a, ev, budget(10000));
     EXPECT_EQ(r.evaluations, 10000U) << r.algorithm;
     EXPECT_GT(hv_fraction(r, bp), 0.83) << r.algorithm;
@@ -142,8 +117,8 @@ TEST(MooOnThreeVariables, EveryAlgorithmIncludingNloptLocalSearchFindsTheFront) 
   BatchEvaluator ev(p, 1);
   RunControl rc;
   rc.max_generations = 22;
-  for (Algo a : {Algo::nsga2, Algo::spea2, Algo::nnia, Algo::mlia_original, Algo::mlia_gp_hm, Algo::mlia_bobyqa,
-                 Algo::mlia_praxis}) {
+  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2, MooAlgorithm::nnia, MooAlgorithm::mlia_original, MooAlgorithm::mlia_gp_hm, MooAlgorithm::mlia_nlopt_bobyqa,
+                 MooAlgorithm::mlia_nlopt_praxis}) {
     const MooResult r = run(a, ev, rc, 40);
     EXPECT_EQ(r.generations, 22U) << r.algorithm;
     EXPECT_EQ(r.stop_reason, "generation limit");
@@ -156,7 +131,7 @@ TEST(MooDeterminism, IdenticalFrontsForOneAndTwoThreadsAndRepeatForASeed) {
   const BenchmarkProblem bp = make_benchmark("zdt1");
   BatchEvaluator one(*bp.problem, 1);
   BatchEvaluator two(*bp.problem, 2);
-  for (Algo a : {Algo::nsga2, Algo::spea2, Algo::nnia, Algo::mlia_original, Algo::mlia_gp_hm, Algo::mlia_bobyqa}) {
+  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2, MooAlgorithm::nnia, MooAlgorithm::mlia_original, MooAlgorithm::mlia_gp_hm, MooAlgorithm::mlia_nlopt_bobyqa}) {
     const MooResult r1 = run(a, one, budget(1500, 7), 40);
     const MooResult r2 = run(a, two, budget(1500, 7), 40);
     const MooResult r3 = run(a, one, budget(1500, 8), 40);
@@ -211,7 +186,7 @@ TEST(MooDecisionGrid, WholeMillisecondGridIsAppliedToEveryEvaluatedPoint) {
   RunControl rc;
   rc.max_generations = 5;
   rc.decision_step = {1.0};
-  for (Algo a : {Algo::nsga2, Algo::mlia_gp_hm}) {
+  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::mlia_gp_hm}) {
     const MooResult r = run(a, ev, rc, 20);
     for (const GenerationRecord& g : r.history) {
       for (const Individual& ind : g.front) {
@@ -266,6 +241,20 @@ TEST(LamarckianLearning, ImprovesClonesOnTheirChebyshevValueAndCountsEvaluations
   }
 }
 
+TEST(MooAlgorithms, KeysRoundTripAndUnknownKeysAreRejectedWithTheList) {
+  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2, MooAlgorithm::nnia, MooAlgorithm::mlia_original,
+                         MooAlgorithm::mlia_gp_hm, MooAlgorithm::mlia_nlopt_bobyqa, MooAlgorithm::mlia_nlopt_praxis}) {
+    EXPECT_EQ(parse_algorithm(algorithm_key(a)), a);
+  }
+  EXPECT_EQ(table_5_1_algorithms().size(), 5U);
+  try {
+    parse_algorithm("moead");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("mlia-gp-hm"), std::string::npos);
+  }
+}
+
 TEST(MooSettings, ValidationNamesTheSettingAndRange) {
   const FunctionProblem p = two_spheres_problem();
   BatchEvaluator ev(p, 1);
@@ -297,7 +286,7 @@ TEST(MooSettings, ValidationNamesTheSettingAndRange) {
 TEST(MooBudget, BudgetCutsTheLastBatchExactlyForEveryAlgorithm) {
   const FunctionProblem p = two_spheres_problem();
   BatchEvaluator ev(p, 1);
-  for (Algo a : {Algo::nsga2, Algo::spea2, Algo::nnia, Algo::mlia_original, Algo::mlia_gp_hm, Algo::mlia_praxis}) {
+  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2, MooAlgorithm::nnia, MooAlgorithm::mlia_original, MooAlgorithm::mlia_gp_hm, MooAlgorithm::mlia_nlopt_praxis}) {
     const std::uint64_t start = ev.evaluation_count();
     const MooResult r = run(a, ev, budget(777), 40);
     EXPECT_EQ(r.evaluations, 777U) << r.algorithm;

@@ -7,6 +7,7 @@
 #include "amtcal/calib/opt/benchmark_problems.hpp"
 #include "amtcal/calib/opt/front_distance_metrics.hpp"
 #include "amtcal/calib/opt/hypervolume.hpp"
+#include "amtcal/calib/opt/moo_comparison.hpp"
 #include "amtcal/calib/opt/random.hpp"
 
 using namespace amtcal::calib::opt;
@@ -129,4 +130,30 @@ TEST(Benchmarks, OptimalHypervolumesMatchDenseFrontSamples) {
   const double sampled = hypervolume(d2.sample_front(2000), d2.reference_point);
   EXPECT_LT(sampled, d2.optimal_hypervolume);
   EXPECT_NEAR(sampled, d2.optimal_hypervolume, 0.02);
+}
+
+TEST(ScoreRuns, ConvergenceAgainstAllRunsAndCoverageOfTheOthersByHand) {
+  // Two algorithms, one seed. A = {(0,2), (2,0)}, B = {(1,1), (1.5,1.5)}:
+  // P* = {(0,2), (1,1), (2,0)}, both objectives with range 2.
+  MooResult a;
+  a.algorithm = "A";
+  a.evaluations = 10;
+  a.front = {{{}, {0, 2}}, {{}, {2, 0}}};
+  MooResult b;
+  b.algorithm = "B";
+  b.evaluations = 12;
+  b.front = {{{}, {1, 1}}, {{}, {1.5, 1.5}}};
+  const std::vector<ComparisonRow> rows =
+      score_runs({{"p", 1, a, 0.5}, {"p", 1, b, 0.25}}, {3, 3}, {{0, 2}, {1, 1}, {2, 0}});
+  ASSERT_EQ(rows.size(), 2U);
+  EXPECT_EQ(rows[0].algorithm, "A");
+  EXPECT_EQ(rows[0].evaluations, 10U);
+  EXPECT_DOUBLE_EQ(rows[0].hypervolume, 3 * 1 + 1 * 2);          // strips [0,2]x[2,3] and [2,3]x[0,3]
+  EXPECT_DOUBLE_EQ(rows[1].hypervolume, 2 * 2);                  // (1,1) alone; (1.5,1.5) is inside it
+  EXPECT_DOUBLE_EQ(rows[0].convergence, 0.0);                    // both points are in P*
+  EXPECT_NEAR(rows[1].convergence, (0.0 + std::sqrt(0.125)) / 2, 1e-12);  // (1.5,1.5): 0.25, 0.25 normalized
+  EXPECT_DOUBLE_EQ(rows[0].coverage, 0.0);  // A dominates neither (1,1) nor (1.5,1.5)
+  EXPECT_DOUBLE_EQ(rows[1].coverage, 0.0);  // B dominates neither of A's points
+  EXPECT_NEAR(rows[0].igd, (0 + std::sqrt(2.0) + 0) / 3, 1e-12);
+  EXPECT_DOUBLE_EQ(rows[1].wall_s, 0.25);
 }

@@ -1,0 +1,34 @@
+// The five compared algorithms (thesis §5.2) and the NLopt variants of MLIA by name, with
+// one population size, for comparisons at equal settings.
+#ifndef AMTCAL_CALIB_OPT_MOO_ALGORITHMS_HPP
+#define AMTCAL_CALIB_OPT_MOO_ALGORITHMS_HPP
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "amtcal/calib/opt/moo_run.hpp"
+
+namespace amtcal::calib::opt {
+
+enum class MooAlgorithm { nsga2, spea2, nnia, mlia_original, mlia_gp_hm, mlia_nlopt_bobyqa, mlia_nlopt_praxis };
+
+/// How the per-variable mutation rate of NSGA-II and SPEA2 is set: Table 5.1's 0.1 (meant for
+/// the 3-variable shift problem), or the literature's 1/n (Deb 2002) for benchmark problems.
+enum class MutationPreset { table_5_1, one_over_n };
+
+/// "nsga2", "spea2", "nnia", "mlia-original", "mlia-gp-hm", "mlia-bobyqa", "mlia-praxis".
+std::string algorithm_key(MooAlgorithm a);
+/// The inverse of algorithm_key; std::invalid_argument naming the allowed keys otherwise.
+MooAlgorithm parse_algorithm(const std::string& key);
+/// The five of Table 5.1 in the thesis's order.
+std::vector<MooAlgorithm> table_5_1_algorithms();
+
+/// Runs `a` with population (= nD = nC, archive) `population` and nA = population / 5 (Table
+/// 5.1: 220 and 44), every other setting at its default (Table 5.1, §5.2 text).
+MooResult run_moo(MooAlgorithm a, BatchEvaluator& evaluator, std::size_t population, MutationPreset preset,
+                  const RunControl& control);
+
+}  // namespace amtcal::calib::opt
+
+#endif  // AMTCAL_CALIB_OPT_MOO_ALGORITHMS_HPP
