@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   unsigned threads = 1;
   std::string mutation = "one-over-n";
   std::string algorithms = "nsga2,spea2,nnia,mlia-original,mlia-gp-hm";
-  app.add_option("--problem", problem_name, "zdt1, zdt2, zdt3, zdt4, zdt6, dtlz2");
+  app.add_option("--problem", problem_name, "zdt1, zdt2, zdt3, zdt4, zdt6, dtlz2, zdt1-3");
   app.add_option("--evaluations", evaluations, "evaluation budget per run (0 = none)");
   app.add_option("--generations", generations, "generation limit per run (0 = none)");
   app.add_option("--population", population, "population = nD = nC = archive; nA = population/5");

@@ -134,7 +134,7 @@ Vector dtlz2(const Vector& x) {
   return {(1.0 + g) * std::cos(a) * std::cos(b), (1.0 + g) * std::cos(a) * std::sin(b), (1.0 + g) * std::sin(a)};
 }
 
-std::vector<std::string> benchmark_names() { return {"zdt1", "zdt2", "zdt3", "zdt4", "zdt6", "dtlz2"}; }
+std::vector<std::string> benchmark_names() { return {"zdt1", "zdt2", "zdt3", "zdt4", "zdt6", "dtlz2", "zdt1-3"}; }
 
 BenchmarkProblem make_benchmark(const std::string& name) {
   // Optimal hypervolumes with reference 1.1 in every objective: 1.1^m minus the part of the
@@ -142,6 +142,7 @@ BenchmarkProblem make_benchmark(const std::string& name) {
   // 1.21 − 2/3; ZDT6 (front from a = min f1): 0.1 (1 − a) + (1 − a³)/3 + 0.11; DTLZ2:
   // 1.331 − π/6 (the sphere's octant); ZDT3 numerically from 200,000 front points.
   if (name == "zdt1") return make(name, 30, 0.0, 0.0, 1.0, 2, zdt1, 1.21 - 1.0 / 3.0, sample_zdt1);
+  if (name == "zdt1-3") return make(name, 3, 0.0, 0.0, 1.0, 2, zdt1, 1.21 - 1.0 / 3.0, sample_zdt1);
   if (name == "zdt2") return make(name, 30, 0.0, 0.0, 1.0, 2, zdt2, 1.21 - 2.0 / 3.0, sample_zdt2);
   if (name == "zdt3") {
     return make(name, 30, 0.0, 0.0, 1.0, 2, zdt3, hypervolume(sample_zdt3(200000), {1.1, 1.1}), sample_zdt3);
@@ -152,7 +153,7 @@ BenchmarkProblem make_benchmark(const std::string& name) {
     return make(name, 10, 0.0, 0.0, 1.0, 2, zdt6, 0.1 * (1.0 - a) + (1.0 - a * a * a) / 3.0 + 0.11, sample_zdt6);
   }
   if (name == "dtlz2") return make(name, 12, 0.0, 0.0, 1.0, 3, dtlz2, 1.331 - kPi / 6.0, sample_dtlz2);
-  throw std::invalid_argument("unknown benchmark problem '" + name + "' (zdt1, zdt2, zdt3, zdt4, zdt6, dtlz2)");
+  throw std::invalid_argument("unknown benchmark problem '" + name + "' (zdt1, zdt2, zdt3, zdt4, zdt6, dtlz2, zdt1-3)");
 }
 
 }  // namespace amtcal::calib::opt

@@ -11,9 +11,9 @@
 namespace amtcal::calib::opt {
 
 void RunControl::validate(std::size_t dimension) const {
-  if (max_generations == 0 && max_evaluations == 0 && coverage_successive == 0) {
-    throw std::invalid_argument(
-        "run control: set max_generations (>= 1), max_evaluations (>= 1) or coverage_successive (>= 1)");
+  // The coverage rule alone need never fire, so a run always has a generation or evaluation bound.
+  if (max_generations == 0 && max_evaluations == 0) {
+    throw std::invalid_argument("run control: set max_generations (>= 1) or max_evaluations (>= 1), or both");
   }
   if (!(coverage_threshold >= 0.0 && coverage_threshold <= 1.0)) {
     throw std::invalid_argument("run control: coverage_threshold must be in [0, 1]");

@@ -21,7 +21,8 @@ struct BenchmarkProblem {
   std::vector<Vector> (*sample_front)(std::size_t n);
 };
 
-/// "zdt1", "zdt2", "zdt3", "zdt4", "zdt6", "dtlz2"; std::invalid_argument for other names.
+/// "zdt1", "zdt2", "zdt3", "zdt4", "zdt6", "dtlz2", and "zdt1-3": ZDT1 with 3 variables (not a
+/// standard size: the shift problem's, for Table 5.1-sized runs); std::invalid_argument otherwise.
 BenchmarkProblem make_benchmark(const std::string& name);
 std::vector<std::string> benchmark_names();
 

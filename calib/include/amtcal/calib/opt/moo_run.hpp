@@ -29,6 +29,7 @@ struct RunControl {
   std::uint64_t seed = 1;
   std::size_t max_generations = 22;   ///< Table 5.1; 0 = no generation limit
   std::uint64_t max_evaluations = 0;  ///< evaluation budget; 0 = none. Batches are cut at the budget.
+  // At least one of the two must be set (the coverage rule alone need never fire).
   /// Coverage rule (§5.1.6): stop after this many successive values of eq. 5.16 above the
   /// threshold (thesis: 2 over 0.96); 0 = off. Values are taken from generation 2 on.
   std::size_t coverage_successive = 0;
