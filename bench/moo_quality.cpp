@@ -69,7 +69,8 @@ int main(int argc, char** argv) {
       }
     }
     const std::vector<ComparisonRow> rows = score_runs(runs, bp.reference_point, bp.sample_front(1000));
-    std::printf("algorithm,problem,seed,evaluations,generations,hypervolume,hv_fraction,igd,convergence,coverage,wall_s\n");
+    std::printf(
+        "algorithm,problem,seed,evaluations,generations,hypervolume,hv_fraction,igd,convergence,coverage,wall_s\n");
     std::map<std::string, std::vector<const ComparisonRow*>> by_algorithm;
     std::vector<std::string> order;
     for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -97,8 +98,8 @@ int main(int argc, char** argv) {
       }
       const Spread h = spread(hv), i = spread(ig), c = spread(cv), e = spread(ev);
       std::printf("%-28s %.4f [%.4f, %.4f]    %.4f [%.4f, %.4f]    %.4f [%.4f, %.4f]    %.0f [%.0f, %.0f]\n",
-                  name.c_str(), h.median, h.min, h.max, i.median, i.min, i.max, c.median, c.min, c.max, e.median,
-                  e.min, e.max);
+                  name.c_str(), h.median, h.min, h.max, i.median, i.min, i.max, c.median, c.min, c.max, e.median, e.min,
+                  e.max);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "amtcal-moo-quality: %s\n", e.what());

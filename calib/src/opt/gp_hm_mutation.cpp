@@ -48,8 +48,9 @@ MutationMode gp_hm_mutate(Vector& x, const Bounds& bounds, double asp, double pm
     const double yd = bounds.lower[j];
     const double yu = bounds.upper[j];
     if (yu <= yd) continue;
-    const double delta = mode == MutationMode::gaussian ? settings.gaussian_scale * rng.normal()
-                                                        : gp_hm_polynomial_delta(rng.uniform(), x[j], yd, yu, settings.eta);
+    const double delta = mode == MutationMode::gaussian
+                             ? settings.gaussian_scale * rng.normal()
+                             : gp_hm_polynomial_delta(rng.uniform(), x[j], yd, yu, settings.eta);
     x[j] += delta * (yu - yd);  // eq. 5.11
   }
   clip_to_bounds(x, bounds);

@@ -10,7 +10,8 @@ namespace {
 
 // 2-D sweep over points sorted by the first objective.
 double hv2(std::vector<Vector> p, const Vector& ref) {
-  std::sort(p.begin(), p.end(), [](const Vector& a, const Vector& b) { return a[0] < b[0] || (a[0] == b[0] && a[1] < b[1]); });
+  std::sort(p.begin(), p.end(),
+            [](const Vector& a, const Vector& b) { return a[0] < b[0] || (a[0] == b[0] && a[1] < b[1]); });
   double volume = 0.0;
   double ceiling = ref[1];  // the lowest f2 seen so far bounds the next strip from above
   for (const Vector& v : p) {

@@ -14,7 +14,8 @@ void LocalSearchSettings::validate() const {
   require_setting(step_ratio > 0.0, "local search", "step_ratio", "> 0");
   require_setting(max_direction_steps >= 1, "local search", "max_direction_steps", ">= 1");
   require_setting(max_interpolations >= 1, "local search", "max_interpolations", ">= 1");
-  require_setting(min_step > 0.0 && min_step < 1.0, "local search", "min_step", "in (0, 1) (normalized decision space)");
+  require_setting(min_step > 0.0 && min_step < 1.0, "local search", "min_step",
+                  "in (0, 1) (normalized decision space)");
   require_setting(nlopt_max_evaluations >= 1, "local search", "nlopt_max_evaluations", ">= 1");
 }
 

@@ -53,15 +53,15 @@ std::string MliaSettings::algorithm_name() const {
 MooResult mlia(BatchEvaluator& evaluator, const MliaSettings& settings, const RunControl& control) {
   settings.validate();
   RunContext ctx(evaluator, control, settings.algorithm_name());
-  std::vector<Individual> dominant = update_dominant(ctx.evaluate(ctx.random_points(settings.n_dominant)), settings.n_dominant);  // steps 1-2
+  std::vector<Individual> dominant =
+      update_dominant(ctx.evaluate(ctx.random_points(settings.n_dominant)), settings.n_dominant);  // steps 1-2
   std::uint64_t learning_evaluations = 0;
-  const double min_pm = settings.gp_hm.min_mutation_probability > 0.0
-                            ? settings.gp_hm.min_mutation_probability
-                            : 1.0 / static_cast<double>(ctx.dimension());
-  while (!ctx.end_generation(dominant)) {                                                 // step 3
+  const double min_pm = settings.gp_hm.min_mutation_probability > 0.0 ? settings.gp_hm.min_mutation_probability
+                                                                      : 1.0 / static_cast<double>(ctx.dimension());
+  while (!ctx.end_generation(dominant)) {                                               // step 3
     const std::vector<Individual> active = select_active(dominant, settings.n_active);  // step 4
     std::vector<std::size_t> parent;
-    std::vector<Individual> clones = proportional_clones(active, settings.n_clones, &parent);  // step 5
+    std::vector<Individual> clones = proportional_clones(active, settings.n_clones, &parent);             // step 5
     learning_evaluations += lamarckian_learning(ctx, clones, active, settings.local_search).evaluations;  // step 6
     if (ctx.budget_exhausted()) {
       // The budget ended inside the learning: its improved clones are evaluated points, keep them.

@@ -10,8 +10,12 @@
 namespace amtcal::calib::opt {
 
 namespace {
-const MooAlgorithm kAll[] = {MooAlgorithm::nsga2,         MooAlgorithm::spea2,      MooAlgorithm::nnia,
-                             MooAlgorithm::mlia_original, MooAlgorithm::mlia_gp_hm, MooAlgorithm::mlia_nlopt_bobyqa,
+const MooAlgorithm kAll[] = {MooAlgorithm::nsga2,
+                             MooAlgorithm::spea2,
+                             MooAlgorithm::nnia,
+                             MooAlgorithm::mlia_original,
+                             MooAlgorithm::mlia_gp_hm,
+                             MooAlgorithm::mlia_nlopt_bobyqa,
                              MooAlgorithm::mlia_nlopt_praxis};
 }  // namespace
 

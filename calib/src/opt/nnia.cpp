@@ -25,7 +25,8 @@ NniaSettings NniaSettings::paper() {
 MooResult nnia(BatchEvaluator& evaluator, const NniaSettings& settings, const RunControl& control) {
   settings.validate();
   RunContext ctx(evaluator, control, "NNIA");
-  std::vector<Individual> dominant = update_dominant(ctx.evaluate(ctx.random_points(settings.n_dominant)), settings.n_dominant);
+  std::vector<Individual> dominant =
+      update_dominant(ctx.evaluate(ctx.random_points(settings.n_dominant)), settings.n_dominant);
   while (!ctx.end_generation(dominant)) {
     const std::vector<Individual> active = select_active(dominant, settings.n_active);
     const std::vector<Individual> clones = proportional_clones(active, settings.n_clones);

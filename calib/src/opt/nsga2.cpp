@@ -79,9 +79,9 @@ MooResult nsga2(BatchEvaluator& evaluator, const Nsga2Settings& settings, const 
   std::vector<Individual> pop = ctx.evaluate(ctx.random_points(settings.population));
   while (!ctx.end_generation(pareto_filter(pop))) {
     const Ranked r = rank_population(pop);
-    const std::vector<Vector> children =
-        sbx_offspring(pop, settings.population, [&] { return tournament(r, ctx.rng()); }, settings.crossover,
-                      settings.mutation, ctx.bounds(), ctx.rng());
+    const std::vector<Vector> children = sbx_offspring(
+        pop, settings.population, [&] { return tournament(r, ctx.rng()); }, settings.crossover, settings.mutation,
+        ctx.bounds(), ctx.rng());
     std::vector<Individual> all = pop;
     const std::vector<Individual> evaluated = ctx.evaluate(children);
     all.insert(all.end(), evaluated.begin(), evaluated.end());

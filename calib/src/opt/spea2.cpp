@@ -173,8 +173,9 @@ MooResult spea2(BatchEvaluator& evaluator, const Spea2Settings& settings, const 
   Vector fitness;
   std::vector<Individual> archive = environmental_selection(population, settings.archive, fitness);
   while (!ctx.end_generation(pareto_filter(archive))) {
-    population = ctx.evaluate(sbx_offspring(archive, settings.population, [&] { return tournament(fitness, ctx.rng()); },
-                                            settings.crossover, settings.mutation, ctx.bounds(), ctx.rng()));
+    population = ctx.evaluate(sbx_offspring(
+        archive, settings.population, [&] { return tournament(fitness, ctx.rng()); }, settings.crossover,
+        settings.mutation, ctx.bounds(), ctx.rng()));
     std::vector<Individual> all = archive;
     all.insert(all.end(), population.begin(), population.end());
     archive = environmental_selection(all, settings.archive, fitness);

@@ -100,7 +100,8 @@ TEST(MooOnZdt1, MliaVariantsReachNinetyPercentOfOptimalHypervolumeIn20000Evaluat
 TEST(MooOnDtlz2, AllReachEightyThreePercentOfOptimalHypervolumeIn10000Evaluations) {
   const BenchmarkProblem bp = make_benchmark("dtlz2");
   BatchEvaluator ev(*bp.problem, 1);
-  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2, MooAlgorithm::nnia, MooAlgorithm::mlia_original, MooAlgorithm::mlia_gp_hm}) {
+  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2, MooAlgorithm::nnia, MooAlgorithm::mlia_original,
+                         MooAlgorithm::mlia_gp_hm}) {
     const MooResult r = run(a, ev, budget(10000));
     EXPECT_EQ(r.evaluations, 10000U) << r.algorithm;
     EXPECT_GT(hv_fraction(r, bp), 0.83) << r.algorithm;
@@ -117,8 +118,8 @@ TEST(MooOnThreeVariables, EveryAlgorithmIncludingNloptLocalSearchFindsTheFront) 
   BatchEvaluator ev(p, 1);
   RunControl rc;
   rc.max_generations = 22;
-  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2, MooAlgorithm::nnia, MooAlgorithm::mlia_original, MooAlgorithm::mlia_gp_hm, MooAlgorithm::mlia_nlopt_bobyqa,
-                 MooAlgorithm::mlia_nlopt_praxis}) {
+  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2, MooAlgorithm::nnia, MooAlgorithm::mlia_original,
+                         MooAlgorithm::mlia_gp_hm, MooAlgorithm::mlia_nlopt_bobyqa, MooAlgorithm::mlia_nlopt_praxis}) {
     const MooResult r = run(a, ev, rc, 40);
     EXPECT_EQ(r.generations, 22U) << r.algorithm;
     EXPECT_EQ(r.stop_reason, "generation limit");
@@ -131,7 +132,8 @@ TEST(MooDeterminism, IdenticalFrontsForOneAndTwoThreadsAndRepeatForASeed) {
   const BenchmarkProblem bp = make_benchmark("zdt1");
   BatchEvaluator one(*bp.problem, 1);
   BatchEvaluator two(*bp.problem, 2);
-  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2, MooAlgorithm::nnia, MooAlgorithm::mlia_original, MooAlgorithm::mlia_gp_hm, MooAlgorithm::mlia_nlopt_bobyqa}) {
+  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2, MooAlgorithm::nnia, MooAlgorithm::mlia_original,
+                         MooAlgorithm::mlia_gp_hm, MooAlgorithm::mlia_nlopt_bobyqa, MooAlgorithm::mlia_nlopt_praxis}) {
     const MooResult r1 = run(a, one, budget(1500, 7), 40);
     const MooResult r2 = run(a, two, budget(1500, 7), 40);
     const MooResult r3 = run(a, one, budget(1500, 8), 40);
@@ -227,7 +229,7 @@ TEST(LamarckianLearning, ImprovesClonesOnTheirChebyshevValueAndCountsEvaluations
       const Vector lambda = chebyshev_weights(before[i].f, z, 1e-9);
       const double g0 = chebyshev(before[i].f, lambda, z);
       const double g1 = chebyshev(clones[i].f, lambda, z);
-      EXPECT_LE(g1, g0);                        // never worse: a clone is only replaced by a better point
+      EXPECT_LE(g1, g0);                                 // never worse: a clone is only replaced by a better point
       EXPECT_EQ(clones[i].f, two_spheres(clones[i].x));  // Lamarckian: x and f belong together
       better += g1 < g0 ? 1 : 0;
     }
@@ -286,7 +288,8 @@ TEST(MooSettings, ValidationNamesTheSettingAndRange) {
 TEST(MooBudget, BudgetCutsTheLastBatchExactlyForEveryAlgorithm) {
   const FunctionProblem p = two_spheres_problem();
   BatchEvaluator ev(p, 1);
-  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2, MooAlgorithm::nnia, MooAlgorithm::mlia_original, MooAlgorithm::mlia_gp_hm, MooAlgorithm::mlia_nlopt_praxis}) {
+  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2, MooAlgorithm::nnia, MooAlgorithm::mlia_original,
+                         MooAlgorithm::mlia_gp_hm, MooAlgorithm::mlia_nlopt_praxis}) {
     const std::uint64_t start = ev.evaluation_count();
     const MooResult r = run(a, ev, budget(777), 40);
     EXPECT_EQ(r.evaluations, 777U) << r.algorithm;

@@ -148,12 +148,12 @@ TEST(ScoreRuns, ConvergenceAgainstAllRunsAndCoverageOfTheOthersByHand) {
   ASSERT_EQ(rows.size(), 2U);
   EXPECT_EQ(rows[0].algorithm, "A");
   EXPECT_EQ(rows[0].evaluations, 10U);
-  EXPECT_DOUBLE_EQ(rows[0].hypervolume, 3 * 1 + 1 * 2);          // strips [0,2]x[2,3] and [2,3]x[0,3]
-  EXPECT_DOUBLE_EQ(rows[1].hypervolume, 2 * 2);                  // (1,1) alone; (1.5,1.5) is inside it
-  EXPECT_DOUBLE_EQ(rows[0].convergence, 0.0);                    // both points are in P*
+  EXPECT_DOUBLE_EQ(rows[0].hypervolume, 3 * 1 + 1 * 2);                   // strips [0,2]x[2,3] and [2,3]x[0,3]
+  EXPECT_DOUBLE_EQ(rows[1].hypervolume, 2 * 2);                           // (1,1) alone; (1.5,1.5) is inside it
+  EXPECT_DOUBLE_EQ(rows[0].convergence, 0.0);                             // both points are in P*
   EXPECT_NEAR(rows[1].convergence, (0.0 + std::sqrt(0.125)) / 2, 1e-12);  // (1.5,1.5): 0.25, 0.25 normalized
-  EXPECT_DOUBLE_EQ(rows[0].coverage, 0.0);  // A dominates neither (1,1) nor (1.5,1.5)
-  EXPECT_DOUBLE_EQ(rows[1].coverage, 0.0);  // B dominates neither of A's points
+  EXPECT_DOUBLE_EQ(rows[0].coverage, 0.0);                                // A dominates neither (1,1) nor (1.5,1.5)
+  EXPECT_DOUBLE_EQ(rows[1].coverage, 0.0);                                // B dominates neither of A's points
   EXPECT_NEAR(rows[0].igd, (0 + std::sqrt(2.0) + 0) / 3, 1e-12);
   EXPECT_DOUBLE_EQ(rows[1].wall_s, 0.25);
 }

@@ -27,8 +27,8 @@ TEST(Crowding, WorkedExampleOfSection513GivesThesisDistances) {
   EXPECT_EQ(d[4], inf);
   // (0.8, 0.1): neighbours 1.0/0.6 in f1 and 0.0/0.4 in f2, ranges 1: 0.4 + 0.4.
   EXPECT_NEAR(d[1], 0.8, 1e-12);
-  EXPECT_NEAR(d[2], 1.2, 1e-12);  // 0.6 + 0.6
-  EXPECT_NEAR(d[3], 1.2, 1e-12);  // 0.6 + 0.6
+  EXPECT_NEAR(d[2], 1.2, 1e-12);                                // 0.6 + 0.6
+  EXPECT_NEAR(d[3], 1.2, 1e-12);                                // 0.6 + 0.6
   const Vector fin = finite_crowding_distance(kWorkedExample);  // boundaries: 2 x 1.2
   const Vector expected{2.4, 0.8, 1.2, 1.2, 2.4};
   for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(fin[i], expected[i], 1e-12) << i;
@@ -109,7 +109,7 @@ TEST(Chebyshev, WeightsEqualiseTheDeviationsAtTheClone) {
   EXPECT_NEAR(lambda[0] + lambda[1], 1.0, 1e-15);
   EXPECT_NEAR(lambda[0] / lambda[1], 4.0, 1e-12);
   EXPECT_NEAR(lambda[0] * 0.5, lambda[1] * 2.0, 1e-15);
-  EXPECT_NEAR(chebyshev(f, lambda, z), 0.4, 1e-12);  // λ = (0.8, 0.2): 0.8 * 0.5
+  EXPECT_NEAR(chebyshev(f, lambda, z), 0.4, 1e-12);            // λ = (0.8, 0.2): 0.8 * 0.5
   EXPECT_NEAR(chebyshev({0.25, 3.0}, lambda, z), 0.4, 1e-12);  // better in f1 only: max unchanged
   EXPECT_NEAR(chebyshev({0.25, 2.0}, lambda, z), 0.2, 1e-12);  // dominating point: lower
 }

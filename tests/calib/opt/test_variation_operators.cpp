@@ -125,8 +125,7 @@ TEST(GpHm, SwitchFollowsEq514AndGaussianShareMatchesIt) {
     }
     expected /= trials;  // mean asp: (0.3 - 0.2 progress) * 0.5
     EXPECT_NEAR(expected, (0.3 - 0.2 * progress) * 0.5, 1e-12);
-    EXPECT_NEAR(static_cast<double>(gaussian) / trials, expected,
-                5.0 * std::sqrt(expected * (1 - expected) / trials))
+    EXPECT_NEAR(static_cast<double>(gaussian) / trials, expected, 5.0 * std::sqrt(expected * (1 - expected) / trials))
         << progress;
   }
 }

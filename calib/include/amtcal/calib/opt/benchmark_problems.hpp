@@ -15,8 +15,8 @@ namespace amtcal::calib::opt {
 
 struct BenchmarkProblem {
   std::unique_ptr<FunctionProblem> problem;
-  Vector reference_point;       ///< hypervolume reference: 1.1 in every objective (literature)
-  double optimal_hypervolume;   ///< HV of the analytic front w.r.t. reference_point
+  Vector reference_point;      ///< hypervolume reference: 1.1 in every objective (literature)
+  double optimal_hypervolume;  ///< HV of the analytic front w.r.t. reference_point
   /// About n points of the analytic front (the IGD reference), non-dominated.
   std::vector<Vector> (*sample_front)(std::size_t n);
 };

@@ -38,11 +38,11 @@ enum class LocalSearchMethod { none, hollow_middle, powell, nlopt_bobyqa, nlopt_
 
 struct LocalSearchSettings {
   LocalSearchMethod method = LocalSearchMethod::powell;
-  double step_ratio = 0.02;               ///< Table 5.1 text: h = ratio × min distance in A
-  std::size_t max_direction_steps = 10;   ///< max iterations of the one-direction search
-  std::size_t max_interpolations = 5;     ///< max local-search (interpolation) iterations
-  double min_step = 0.001;                ///< smallest step and interpolation accuracy (normalized)
-  std::size_t nlopt_max_evaluations = 20; ///< per clone, NLopt methods only
+  double step_ratio = 0.02;                ///< Table 5.1 text: h = ratio × min distance in A
+  std::size_t max_direction_steps = 10;    ///< max iterations of the one-direction search
+  std::size_t max_interpolations = 5;      ///< max local-search (interpolation) iterations
+  double min_step = 0.001;                 ///< smallest step and interpolation accuracy (normalized)
+  std::size_t nlopt_max_evaluations = 20;  ///< per clone, NLopt methods only
   void validate() const;
 };
 

@@ -24,14 +24,14 @@ namespace amtcal::calib::opt {
 enum class HypermutationMode { gp_hm, static_polynomial };
 
 struct MliaSettings {
-  std::size_t n_dominant = 220;  ///< Table 5.1; also the initial population
-  std::size_t n_active = 44;     ///< §5.2
-  std::size_t n_clones = 220;    ///< §5.2
+  std::size_t n_dominant = 220;        ///< Table 5.1; also the initial population
+  std::size_t n_active = 44;           ///< §5.2
+  std::size_t n_clones = 220;          ///< §5.2
   double crossover_probability = 1.0;  ///< Table 5.1: one-point recombination always
   HypermutationMode hypermutation = HypermutationMode::gp_hm;
   GpHmSettings gp_hm;                                     ///< GP-HM mode
   PolynomialMutationSettings static_mutation{0.0, 20.0};  ///< static mode: rate 1/n, η 20
-  LocalSearchSettings local_search;                        ///< Table 5.1 text: 0.02, 10, 5, 0.001
+  LocalSearchSettings local_search;                       ///< Table 5.1 text: 0.02, 10, 5, 0.001
   /// The thesis forms B = C' ∪ D (step 8); the learned clones are evaluated points as well,
   /// and with this set they join B too (assumption: learning's results are not thrown away).
   bool keep_learned_clones = true;

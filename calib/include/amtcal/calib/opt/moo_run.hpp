@@ -19,7 +19,7 @@ namespace amtcal::calib::opt {
 
 struct Progress {
   std::string algorithm;
-  std::size_t generation = 0;    ///< 0 = the initial population
+  std::size_t generation = 0;     ///< 0 = the initial population
   std::uint64_t evaluations = 0;  ///< all evaluations so far, local search included
   std::size_t front_size = 0;
   double coverage = -1.0;  ///< eq. 5.16 of this front by the previous one; -1 where not computed
@@ -40,7 +40,7 @@ struct RunControl {
   Vector decision_step;
   bool record_history = true;
   std::function<void(const Progress&)> on_generation;  ///< called after every generation
-  void validate(std::size_t dimension) const;           ///< throws std::invalid_argument
+  void validate(std::size_t dimension) const;          ///< throws std::invalid_argument
 };
 
 struct GenerationRecord {
@@ -55,10 +55,10 @@ struct MooResult {
   std::vector<Individual> front;  ///< final non-dominated set: Pareto set (x) and front (f)
   std::vector<GenerationRecord> history;
   std::uint64_t evaluations = 0;
-  std::size_t generations = 0;  ///< completed generations after the initial population
-  std::size_t failures = 0;     ///< evaluations scored as failed (worst objectives)
+  std::size_t generations = 0;                 ///< completed generations after the initial population
+  std::size_t failures = 0;                    ///< evaluations scored as failed (worst objectives)
   std::uint64_t local_search_evaluations = 0;  ///< part of `evaluations` spent in local search
-  std::string stop_reason;      ///< "generation limit", "evaluation budget" or "coverage rule"
+  std::string stop_reason;                     ///< "generation limit", "evaluation budget" or "coverage rule"
 };
 
 class RunContext {

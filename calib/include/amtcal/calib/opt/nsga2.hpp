@@ -13,10 +13,10 @@
 namespace amtcal::calib::opt {
 
 struct Nsga2Settings {
-  std::size_t population = 220;                           ///< Table 5.1 (even: children come in pairs)
-  SbxSettings crossover{0.9, 20.0};                       ///< Table 5.1: crossover 0.9
-  PolynomialMutationSettings mutation{0.1, 20.0};         ///< Table 5.1: mutation 0.1 per variable
-  void validate() const;                                  ///< throws std::invalid_argument
+  std::size_t population = 220;                    ///< Table 5.1 (even: children come in pairs)
+  SbxSettings crossover{0.9, 20.0};                ///< Table 5.1: crossover 0.9
+  PolynomialMutationSettings mutation{0.1, 20.0};  ///< Table 5.1: mutation 0.1 per variable
+  void validate() const;                           ///< throws std::invalid_argument
   /// Deb 2002's own settings: population 100, crossover 0.9, mutation 1/n, η 20 both.
   static Nsga2Settings paper();
 };

@@ -12,8 +12,8 @@
 namespace amtcal::calib::opt {
 
 struct PolynomialMutationSettings {
-  double rate = 0.0;  ///< per-variable probability; 0 means 1/n
-  double eta = 20.0;  ///< distribution index
+  double rate = 0.0;                                  ///< per-variable probability; 0 means 1/n
+  double eta = 20.0;                                  ///< distribution index
   void validate(const std::string& algorithm) const;  ///< throws std::invalid_argument
 };
 

@@ -13,8 +13,8 @@
 namespace amtcal::calib::opt {
 
 struct SbxSettings {
-  double probability = 0.9;  ///< per pair of parents
-  double eta = 20.0;         ///< distribution index
+  double probability = 0.9;                           ///< per pair of parents
+  double eta = 20.0;                                  ///< distribution index
   void validate(const std::string& algorithm) const;  ///< throws std::invalid_argument
 };
 
