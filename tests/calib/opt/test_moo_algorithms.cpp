@@ -298,3 +298,24 @@ TEST(MooBudget, BudgetCutsTheLastBatchExactlyForEveryAlgorithm) {
     EXPECT_EQ(r.history.back().evaluations, 777U);
   }
 }
+
+TEST(MooBudget, NniaGenerationCostsBetweenNcAndNcPlusNaMinusOneEvaluations) {
+  // The ceiling of eq. 5.8 makes |C| between nC and nC + nA - 1 (Table 5.1: 220 and 44).
+  const BenchmarkProblem bp = make_benchmark("zdt1-3");
+  BatchEvaluator ev(*bp.problem, 1);
+  RunControl rc;
+  rc.max_generations = 5;
+  const MooResult r = run_moo(MooAlgorithm::nnia, ev, 220, MutationPreset::table_5_1, rc);
+  ASSERT_EQ(r.history.size(), 6U);
+  EXPECT_EQ(r.history[0].evaluations, 220U);  // the initial population
+  for (std::size_t g = 1; g < r.history.size(); ++g) {
+    const std::uint64_t cost = r.history[g].evaluations - r.history[g - 1].evaluations;
+    EXPECT_GE(cost, 220U) << g;
+    EXPECT_LE(cost, 220U + 44U - 1U) << g;
+  }
+  // MLIA pays the same plus its local search.
+  const MooResult m = run_moo(MooAlgorithm::mlia_gp_hm, ev, 220, MutationPreset::table_5_1, rc);
+  for (std::size_t g = 1; g < m.history.size(); ++g) {
+    EXPECT_GT(m.history[g].evaluations - m.history[g - 1].evaluations, 220U + 44U) << g;
+  }
+}
