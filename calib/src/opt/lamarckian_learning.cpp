@@ -98,7 +98,8 @@ class LineSearch {
           start_expanding();
         } else {  // reverse: P_rand lies at -s on the new direction
           for (double& v : d_) v = -v;
-          table_ = {{-point.s, g}, {0.0, g_c_}};
+          table_ = {{0.0, g_c_}};
+          if (settings_.probe_in_table) table_.insert(table_.begin(), {-point.s, g});
           next_s_ = std::min(h_, room_along(u_c_, d_));
           phase_ = next_s_ > 0.0 ? Phase::first_step : Phase::finished;
         }

@@ -213,12 +213,18 @@ TEST(LamarckianLearning, ImprovesClonesOnTheirChebyshevValueAndCountsEvaluations
   const std::vector<Individual> dominant = update_dominant(ctx.evaluate(init), 30);
   const std::vector<Individual> active = select_active(dominant, 6);
   const std::vector<Individual> before = proportional_clones(active, 30);
-  for (LocalSearchMethod m : {LocalSearchMethod::hollow_middle, LocalSearchMethod::powell,
-                              LocalSearchMethod::nlopt_bobyqa, LocalSearchMethod::nlopt_praxis}) {
+  // The four methods, and Powell with Fig. 5.7's table taken literally (probe_in_table false).
+  for (int variant = 0; variant < 5; ++variant) {
+    const LocalSearchMethod m =
+        variant == 4 ? LocalSearchMethod::powell
+                     : std::vector<LocalSearchMethod>{
+                           LocalSearchMethod::hollow_middle, LocalSearchMethod::powell, LocalSearchMethod::nlopt_bobyqa,
+                           LocalSearchMethod::nlopt_praxis}[static_cast<std::size_t>(variant)];
     const Vector z = ctx.ideal();  // z* at the start of this learning step
     std::vector<Individual> clones = before;
     LocalSearchSettings s;
     s.method = m;
+    s.probe_in_table = variant != 4;
     const std::uint64_t evals_before = ctx.evaluations();
     const std::uint64_t batch_before = ev.evaluation_count();
     const LearningStats st = lamarckian_learning(ctx, clones, active, s);
@@ -234,7 +240,7 @@ TEST(LamarckianLearning, ImprovesClonesOnTheirChebyshevValueAndCountsEvaluations
       better += g1 < g0 ? 1 : 0;
     }
     EXPECT_EQ(better, st.improved);
-    EXPECT_GT(better, 0U) << static_cast<int>(m);
+    EXPECT_GT(better, 0U) << variant;
     if (m == LocalSearchMethod::powell || m == LocalSearchMethod::hollow_middle) {
       EXPECT_LE(st.evaluations, clones.size() * (2 + s.max_direction_steps + s.max_interpolations));
     } else {

@@ -7,7 +7,8 @@
 //  * d_init = unit vector from the clone towards a uniform random point of the box;
 //    P_rand = c + h d_init; d = d_init if P_rand dominates c, else −d_init (SPEC §6.2);
 //    P1 = c + h d (P1 = P_rand when d is kept: no second evaluation);
-//  * the search table holds (position, g): [P_rand at −h when reversed], c at 0, P1 at h;
+//  * the search table holds (position, g): [P_rand at −h when reversed and probe_in_table],
+//    c at 0, P1 at h;
 //    then h doubles and Pnew = last + h d is appended until the last three values form a
 //    hollow (middle strictly lowest), at most max_direction_steps new points; a step that
 //    would leave the box is cut at the box, and the search ends there;
@@ -43,6 +44,9 @@ struct LocalSearchSettings {
   std::size_t max_interpolations = 5;      ///< max local-search (interpolation) iterations
   double min_step = 0.001;                 ///< smallest step and interpolation accuracy (normalized)
   std::size_t nlopt_max_evaluations = 20;  ///< per clone, NLopt methods only
+  /// When d_init is reversed, P_rand (at −h) enters the search table (our reading); false is
+  /// Fig. 5.7 literally: the table starts with c and P1 only.
+  bool probe_in_table = true;
   void validate() const;
 };
 
