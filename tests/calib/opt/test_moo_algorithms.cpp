@@ -325,3 +325,25 @@ TEST(MooBudget, NniaGenerationCostsBetweenNcAndNcPlusNaMinusOneEvaluations) {
     EXPECT_GT(m.history[g].evaluations - m.history[g - 1].evaluations, 220U + 44U) << g;
   }
 }
+
+TEST(MooFailures, FailedEvaluationsAreCountedAndNeverReachTheFront) {
+  // A solver that fails (throws) in a corner of the box, as a SiL shift may: the batch
+  // evaluator scores those points with the worst objectives, which no front keeps.
+  const FunctionProblem p("failing corner", {{0, 0, 0}, {1, 1, 1}}, 2, [](const Vector& x) -> Vector {
+    if (x[0] > 0.7 && x[1] > 0.7) throw std::runtime_error("simulated CVODE failure");
+    return two_spheres(x);
+  });
+  BatchEvaluator ev(p, 2);
+  RunControl rc;
+  rc.max_generations = 10;
+  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2, MooAlgorithm::nnia, MooAlgorithm::mlia_gp_hm}) {
+    const std::size_t logged = ev.failures().size();
+    const MooResult r = run(a, ev, rc, 40);
+    EXPECT_GT(r.failures, 0U) << r.algorithm;
+    EXPECT_EQ(r.failures, ev.failures().size() - logged) << r.algorithm;
+    for (const Individual& ind : r.front) {
+      EXPECT_LT(ind.f[0], 1e6) << r.algorithm;
+      EXPECT_FALSE(ind.x[0] > 0.7 && ind.x[1] > 0.7) << r.algorithm;
+    }
+  }
+}
