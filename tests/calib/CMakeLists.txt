@@ -31,3 +31,8 @@ amtcal_add_gtest(test_calib_opt LABEL calib
 amtcal_add_gtest(test_calib_ga LABEL calib
   SOURCES opt/test_binary_coding.cpp opt/test_ga_operators.cpp opt/test_ga_settings.cpp opt/test_ga.cpp
   LIBS amtcal::calib)
+
+amtcal_add_gtest(test_calib_moo LABEL calib
+  SOURCES opt/test_pareto_tools.cpp opt/test_moo_metrics.cpp opt/test_variation_operators.cpp
+          opt/test_moo_algorithms.cpp
+  LIBS amtcal::calib)
