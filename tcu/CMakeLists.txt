@@ -3,6 +3,11 @@
 add_library(amtcal_tcu STATIC
   src/input_conditioning.cpp
   src/tcu.cpp
+  src/crc8_sae_j1850.cpp
+  src/e2e_profile1.cpp
+  src/can_signal_codec.cpp
+  src/can_rx.cpp
+  src/can_tx.cpp
 )
 add_library(amtcal::tcu ALIAS amtcal_tcu)
 target_include_directories(amtcal_tcu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

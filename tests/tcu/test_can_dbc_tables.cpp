@@ -1,0 +1,194 @@
+// The DBC file is the single source of truth: this test parses tcu/can/amtcal_tcu.dbc and
+// checks the C++ tables of can_messages.hpp against it, both ways (no message or signal
+// may exist on one side only).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "amtcal/tcu/can_messages.hpp"
+#include "amtcal/tcu/e2e_profile1.hpp"
+
+using namespace amtcal::tcu;
+
+namespace {
+
+struct DbcSignal {
+  std::string name;
+  int start = 0;
+  int length = 0;
+  bool motorola = false;
+  bool is_signed = false;
+  double factor = 0, offset = 0, minimum = 0, maximum = 0;
+};
+
+struct DbcMessage {
+  uint32_t id = 0;
+  std::string name;
+  int dlc = 0;
+  std::string sender;
+  std::vector<DbcSignal> signals;
+  std::map<std::string, long> attributes;
+};
+
+struct Dbc {
+  std::vector<DbcMessage> messages;
+  std::map<std::string, std::string> network_attributes;
+};
+
+Dbc parse_dbc(const std::string& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << "cannot open " << path;
+  Dbc dbc;
+  const std::regex bo(R"re(^BO_\s+(\d+)\s+(\w+)\s*:\s*(\d+)\s+(\w+))re");
+  const std::regex sg(
+      R"re(^\s+SG_\s+(\w+)\s*:\s*(\d+)\|(\d+)@([01])([+-])\s*\(([-0-9.eE+]+),([-0-9.eE+]+)\)\s*\[([-0-9.eE+]+)\|([-0-9.eE+]+)\])re");
+  const std::regex ba_bo(R"re(^BA_\s+"(\w+)"\s+BO_\s+(\d+)\s+(-?\d+)\s*;)re");
+  const std::regex ba_net(R"re(^BA_\s+"(\w+)"\s+([^ ;]+)\s*;)re");
+  std::string line;
+  std::smatch m;
+  while (std::getline(in, line)) {
+    if (std::regex_search(line, m, bo)) {
+      DbcMessage msg;
+      msg.id = static_cast<uint32_t>(std::stoul(m[1]));
+      msg.name = m[2];
+      msg.dlc = std::stoi(m[3]);
+      msg.sender = m[4];
+      dbc.messages.push_back(msg);
+    } else if (std::regex_search(line, m, sg)) {
+      EXPECT_FALSE(dbc.messages.empty()) << "SG_ before BO_: " << line;
+      DbcSignal s;
+      s.name = m[1];
+      s.start = std::stoi(m[2]);
+      s.length = std::stoi(m[3]);
+      s.motorola = (m[4] == "0");
+      s.is_signed = (m[5] == "-");
+      s.factor = std::stod(m[6]);
+      s.offset = std::stod(m[7]);
+      s.minimum = std::stod(m[8]);
+      s.maximum = std::stod(m[9]);
+      dbc.messages.back().signals.push_back(s);
+    } else if (std::regex_search(line, m, ba_bo)) {
+      const uint32_t id = static_cast<uint32_t>(std::stoul(m[2]));
+      bool found = false;
+      for (DbcMessage& msg : dbc.messages) {
+        if (msg.id == id) {
+          msg.attributes[m[1]] = std::stol(m[3]);
+          found = true;
+        }
+      }
+      EXPECT_TRUE(found) << "attribute for unknown message: " << line;
+    } else if (std::regex_search(line, m, ba_net)) {
+      dbc.network_attributes[m[1]] = m[2];
+    } else if (line.rfind(" SG_ ", 0) == 0) {  // an SG_ line the pattern could not read
+      ADD_FAILURE() << "unparsed signal line: " << line;
+    }
+  }
+  return dbc;
+}
+
+const Dbc& dbc() {
+  static const Dbc d = parse_dbc(AMTCAL_DBC_FILE);
+  return d;
+}
+
+long attribute(const DbcMessage& m, const std::string& name, long default_value) {
+  const auto it = m.attributes.find(name);
+  return (it == m.attributes.end()) ? default_value : it->second;
+}
+
+}  // namespace
+
+TEST(CanDbcTables, BusIs500kbitClassicCan) {
+  ASSERT_EQ(dbc().network_attributes.count("Baudrate"), 1U);
+  EXPECT_EQ(dbc().network_attributes.at("Baudrate"), "500000");
+}
+
+TEST(CanDbcTables, SameMessagesOnBothSides) {
+  ASSERT_EQ(dbc().messages.size(), kCanMessageCount);
+  uint32_t total_signals = 0;
+  for (const DbcMessage& d : dbc().messages) {
+    total_signals += static_cast<uint32_t>(d.signals.size());
+  }
+  EXPECT_EQ(total_signals, kCanSignalCount);
+  for (uint32_t k = 0; k < kCanMessageCount; ++k) {
+    const CanMessageDef& t = kCanMessages[k];
+    SCOPED_TRACE(t.name);
+    const DbcMessage* d = nullptr;
+    for (const DbcMessage& x : dbc().messages) {
+      if (x.id == t.can_id) {
+        d = &x;
+      }
+    }
+    ASSERT_NE(d, nullptr) << "message 0x" << std::hex << t.can_id << " not in the DBC";
+    EXPECT_EQ(d->name, t.name);
+    EXPECT_EQ(d->dlc, t.dlc);
+    EXPECT_EQ(d->sender == "TCU", t.sent_by_tcu);
+    EXPECT_EQ(attribute(*d, "GenMsgCycleTime", 0), t.cycle_time_ms);
+    EXPECT_EQ(attribute(*d, "RxTimeoutMs", 0), t.rx_timeout_ms);
+    EXPECT_EQ(attribute(*d, "E2E_DataID", 0), t.e2e.data_id);
+    EXPECT_EQ(attribute(*d, "E2E_MaxDeltaCounterInit", 1), t.e2e.max_delta_counter_init);
+    EXPECT_EQ(t.e2e.data_length_bytes, t.dlc);
+    // Received messages come first in the tables and have a timeout; sent ones have none.
+    EXPECT_EQ(k < kCanRxMessageCount, !t.sent_by_tcu);
+    EXPECT_EQ(t.rx_timeout_ms > 0U, !t.sent_by_tcu);
+    ASSERT_EQ(d->signals.size(), t.signal_count);
+    for (uint32_t i = 0; i < t.signal_count; ++i) {
+      const DbcSignal& ds = d->signals[i];
+      const CanSignalDef& ts = kCanSignals[t.first_signal + i];
+      SCOPED_TRACE(ds.name);
+      EXPECT_EQ(ds.name, ts.name);
+      EXPECT_EQ(ds.start, ts.start_bit);
+      EXPECT_EQ(ds.length, ts.length_bits);
+      EXPECT_EQ(ds.motorola, ts.byte_order == CanByteOrder::Motorola);
+      EXPECT_EQ(ds.is_signed, ts.is_signed);
+      EXPECT_FLOAT_EQ(static_cast<float>(ds.factor), ts.factor);
+      EXPECT_FLOAT_EQ(static_cast<float>(ds.offset), ts.offset);
+      EXPECT_FLOAT_EQ(static_cast<float>(ds.minimum), ts.minimum);
+      EXPECT_FLOAT_EQ(static_cast<float>(ds.maximum), ts.maximum);
+    }
+  }
+}
+
+TEST(CanDbcTables, EveryMessageCarriesTheE2eProfile1Header) {
+  // CRC in byte 0, alive counter 0..14 in the low nibble of byte 1 (e2e_profile1.hpp).
+  for (const DbcMessage& d : dbc().messages) {
+    SCOPED_TRACE(d.name);
+    ASSERT_GE(d.signals.size(), 2U);
+    const DbcSignal& crc = d.signals[0];
+    const DbcSignal& counter = d.signals[1];
+    EXPECT_EQ(crc.name, d.name + "_CRC");
+    EXPECT_EQ(crc.start, static_cast<int>(kE2eP01CrcByte * 8U));
+    EXPECT_EQ(crc.length, 8);
+    EXPECT_FALSE(crc.motorola);
+    EXPECT_EQ(counter.name, d.name + "_AliveCounter");
+    EXPECT_EQ(counter.start, static_cast<int>(kE2eP01CounterByte * 8U));
+    EXPECT_EQ(counter.length, 4);
+    EXPECT_FALSE(counter.motorola);
+    EXPECT_DOUBLE_EQ(counter.maximum, kE2eP01CounterModulo - 1U);
+    EXPECT_NE(attribute(d, "E2E_DataID", 0), 0) << "every message needs its own data ID";
+  }
+  // Data IDs are unique.
+  for (size_t a = 0; a < dbc().messages.size(); ++a) {
+    for (size_t b = a + 1; b < dbc().messages.size(); ++b) {
+      EXPECT_NE(attribute(dbc().messages[a], "E2E_DataID", 0), attribute(dbc().messages[b], "E2E_DataID", 0));
+    }
+  }
+}
+
+TEST(CanDbcTables, PhysicalRangesAreRepresentable) {
+  // [min, max] must be reachable by the raw value range, else encoding would wrap.
+  for (const CanSignalDef& s : kCanSignals) {
+    SCOPED_TRACE(s.name);
+    const double raw_max = s.is_signed ? (std::ldexp(1.0, s.length_bits - 1) - 1.0) : (std::ldexp(1.0, s.length_bits) - 1.0);
+    const double raw_min = s.is_signed ? -std::ldexp(1.0, s.length_bits - 1) : 0.0;
+    EXPECT_GE(s.minimum, raw_min * s.factor + s.offset - 1e-6);
+    EXPECT_LE(s.maximum, raw_max * s.factor + s.offset + 1e-6);
+  }
+}
