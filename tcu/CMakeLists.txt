@@ -8,6 +8,7 @@ add_library(amtcal_tcu STATIC
   src/can_signal_codec.cpp
   src/can_rx.cpp
   src/can_tx.cpp
+  src/shift_strategy.cpp
 )
 add_library(amtcal::tcu ALIAS amtcal_tcu)
 target_include_directories(amtcal_tcu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
