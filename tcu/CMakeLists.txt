@@ -9,6 +9,9 @@ add_library(amtcal_tcu STATIC
   src/can_rx.cpp
   src/can_tx.cpp
   src/shift_strategy.cpp
+  src/dem.cpp
+  src/diagnostic_monitors.cpp
+  src/fault_reaction.cpp
 )
 add_library(amtcal::tcu ALIAS amtcal_tcu)
 target_include_directories(amtcal_tcu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

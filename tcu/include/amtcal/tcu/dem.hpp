@@ -1,0 +1,112 @@
+// Diagnostic event manager in the manner of AUTOSAR Dem: counter-based debouncing per event
+// (fault detection counter with prefailed/prepassed steps and jump-up/jump-down), the
+// ISO 14229-1 DTC status byte, operation cycles with confirmation and aging, and one freeze
+// frame per event captured when its DTC is confirmed. Fixed storage, no heap.
+#ifndef AMTCAL_TCU_DEM_HPP
+#define AMTCAL_TCU_DEM_HPP
+
+#include <cstdint>
+
+#include "amtcal/tcu/diagnostic_events.hpp"
+#include "amtcal/tcu/tcu_io.hpp"
+
+namespace amtcal {
+namespace tcu {
+
+// DTC status bits (ISO 14229-1 DTCStatusMask).
+constexpr uint8_t kDtcTestFailed = 0x01U;
+constexpr uint8_t kDtcTestFailedThisOperationCycle = 0x02U;
+constexpr uint8_t kDtcPending = 0x04U;
+constexpr uint8_t kDtcConfirmed = 0x08U;
+constexpr uint8_t kDtcTestNotCompletedSinceLastClear = 0x10U;
+constexpr uint8_t kDtcTestFailedSinceLastClear = 0x20U;
+constexpr uint8_t kDtcTestNotCompletedThisOperationCycle = 0x40U;
+constexpr uint8_t kDtcWarningIndicatorRequested = 0x80U;
+constexpr uint8_t kDtcStatusAfterClear = static_cast<uint8_t>(kDtcTestNotCompletedSinceLastClear |
+                                                              kDtcTestNotCompletedThisOperationCycle);
+
+/// Counter-based debouncing (AUTOSAR DemDebounceCounterBased). Prefailed adds increment,
+/// prepassed subtracts decrement; failed_threshold qualifies the event failed,
+/// passed_threshold passed. With jump_up a prefailed while the counter is below
+/// jump_up_value first sets it to jump_up_value (then steps); jump_down likewise.
+struct DemDebounceParams {
+  int16_t increment;
+  int16_t decrement;
+  int16_t failed_threshold;  ///< > 0
+  int16_t passed_threshold;  ///< < 0
+  bool jump_up;
+  int16_t jump_up_value;
+  bool jump_down;
+  int16_t jump_down_value;
+};
+
+struct DemEventParams {
+  uint32_t dtc;                    ///< 3-byte DTC (SAE J2012 / ISO 15031-6 encoding + failure type byte)
+  DemDebounceParams debounce;
+  uint8_t confirmation_threshold;  ///< operation cycles with a failure before confirmedDTC
+  uint8_t aging_threshold;         ///< failure-free operation cycles before a confirmed DTC ages out
+  bool warning_indicator;          ///< confirmed -> warningIndicatorRequested (MIL / gearbox lamp)
+};
+
+struct DemParams {
+  DemEventParams event[kDemEventCount];
+};
+
+/// The DTC table of docs/DIAGNOSTICS.md.
+DemParams default_dem_params();
+
+/// Environment data stored with a DTC (also what the caller supplies at each report).
+struct DemFreezeFrame {
+  uint32_t time_ms;                 ///< TCU time (steps since init)
+  float engine_speed_rpm;
+  float input_shaft_speed_rpm;
+  float output_shaft_speed_rpm;
+  float vehicle_speed_kmh;
+  float accumulator_pressure_bar;
+  float gear_position_mm;
+  Gear current_gear;
+  Gear target_gear;
+  bool valid;                       ///< false until captured
+};
+
+struct DemEventState {
+  int16_t counter;           ///< internal fault detection counter
+  uint8_t status;            ///< DTC status byte
+  uint8_t failed_cycles;     ///< operation cycles with a failure (towards confirmation)
+  uint8_t aging_cycles;      ///< failure-free cycles while confirmed (towards aging)
+  uint8_t occurrences;       ///< testFailed 0 -> 1 transitions since clear, saturating
+  DemFreezeFrame freeze_frame;
+};
+
+struct DemState {
+  DemEventState event[kDemEventCount];
+};
+
+/// As after a clear: every status 0x50, counters 0, no freeze frames.
+void dem_init(DemState& state);
+
+/// Processes one monitor result; environment is stored as the freeze frame if this
+/// result confirms the DTC.
+void dem_report(DemState& state, const DemParams& params, DemEvent event, DemReport report,
+                const DemFreezeFrame& environment);
+
+/// Ends the running operation cycle and starts the next (driving cycle / ignition).
+void dem_restart_operation_cycle(DemState& state, const DemParams& params);
+
+/// ClearDiagnosticInformation for every DTC.
+void dem_clear(DemState& state);
+
+/// AUTOSAR FDC: the counter scaled to -128..127 (127 = failed threshold reached).
+int8_t dem_fault_detection_counter(const DemState& state, const DemParams& params, DemEvent event);
+
+constexpr bool dem_status_bit(const DemState& state, DemEvent event, uint8_t bit) {
+  return (state.event[dem_index(event)].status & bit) != 0U;
+}
+
+uint8_t dem_confirmed_dtc_count(const DemState& state);
+bool dem_warning_indicator(const DemState& state);
+
+}  // namespace tcu
+}  // namespace amtcal
+
+#endif  // AMTCAL_TCU_DEM_HPP
