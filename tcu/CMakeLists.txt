@@ -12,6 +12,7 @@ add_library(amtcal_tcu STATIC
   src/dem.cpp
   src/diagnostic_monitors.cpp
   src/fault_reaction.cpp
+  src/shift_management.cpp
 )
 add_library(amtcal::tcu ALIAS amtcal_tcu)
 target_include_directories(amtcal_tcu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

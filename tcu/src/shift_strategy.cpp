@@ -110,6 +110,11 @@ ShiftKind shift_kind_of(Gear current, Gear target, bool power) {
   return power ? ShiftKind::PowerDownshift : ShiftKind::OverrunDownshift;
 }
 
+bool shift_strategy_is_power(const ShiftStrategyParams& params, const ShiftStrategyInputs& inputs) {
+  return inputs.engine_torque_valid ? (inputs.engine_torque_Nm > params.power_torque_threshold_Nm)
+                                    : (finite_or(inputs.accelerator_pedal_pct, 0.0F) > params.power_pedal_threshold_pct);
+}
+
 ShiftStrategyParams default_shift_strategy_params() {
   // Engine speed at the shift point [1/min] per pedal breakpoint 0/20/40/60/80/100 %:
   //   upshift (in the old gear):    comfort 1600 1700 2000 2500 3200 4000
@@ -223,9 +228,7 @@ ShiftStrategyOutput shift_strategy_step(ShiftStrategyState& state, const ShiftSt
     }
     state.target_gear = out.target_gear;
   }
-  const bool power = in.engine_torque_valid ? (in.engine_torque_Nm > params.power_torque_threshold_Nm)
-                                            : (in.accelerator_pedal_pct > params.power_pedal_threshold_pct);
-  out.kind = shift_kind_of(in.current_gear, out.target_gear, power);
+  out.kind = shift_kind_of(in.current_gear, out.target_gear, shift_strategy_is_power(params, in));
   return out;
 }
 

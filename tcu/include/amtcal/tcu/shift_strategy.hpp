@@ -93,6 +93,10 @@ void shift_strategy_init(ShiftStrategyState& state);
 ShiftStrategyOutput shift_strategy_step(ShiftStrategyState& state, const ShiftStrategyParams& params,
                                         const ShiftStrategyInputs& inputs);
 
+/// Power (engine driving) or overrun (engine braking): from the engine torque when it is
+/// valid, else from the pedal.
+bool shift_strategy_is_power(const ShiftStrategyParams& params, const ShiftStrategyInputs& inputs);
+
 /// The kind of a change current -> target given the drive torque (shared with the state
 /// machine and the calibration-map look-up).
 ShiftKind shift_kind_of(Gear current, Gear target, bool power);
