@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Fuzzes the TCU's byte-level inputs (CAN frames -> E2E check -> unpacking -> shift
+# management; the signal codec's bit walker) with libFuzzer for a bounded time.
+# Usage: tools/run-fuzz.sh [seconds]   (default 30). Exits non-zero on a crash or a
+# violated invariant; the crashing input is left in build-fuzz/ (crash-*).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-30}"
+if ! command -v clang++ >/dev/null; then
+  echo "run-fuzz: clang++ not found (Debian: clang)" >&2
+  exit 2
+fi
+# libFuzzer and the sanitizer runtimes (Debian: libclang-rt-<version>-dev).
+probe="$(mktemp -d)"
+trap 'rm -rf "$probe"' EXIT
+printf '#include <cstddef>\n#include <cstdint>\nextern "C" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n' >"$probe/p.cpp"
+if ! clang++ -fsanitize=fuzzer,address,undefined "$probe/p.cpp" -o "$probe/p" 2>/dev/null; then
+  major="$(clang++ -dumpversion | cut -d. -f1)"
+  if [ "$(id -u)" = "0" ] && command -v apt-get >/dev/null; then
+    apt-get install -y "libclang-rt-${major}-dev" >/dev/null || { apt-get update >/dev/null && apt-get install -y "libclang-rt-${major}-dev" >/dev/null; }
+  else
+    echo "run-fuzz: libFuzzer runtime missing; install libclang-rt-${major}-dev" >&2
+    exit 2
+  fi
+fi
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAMTCAL_TCU_ONLY=ON -DAMTCAL_BUILD_BENCHMARKS=OFF \
+  -DAMTCAL_BUILD_FUZZ=ON >/dev/null
+cmake --build build-fuzz --target fuzz_can_rx
+mkdir -p build-fuzz/corpus/fuzz_can_rx
+cd build-fuzz
+./bin/fuzz_can_rx -max_total_time="$seconds" -print_final_stats=1 corpus/fuzz_can_rx
+echo "run-fuzz: no crash in ${seconds} s"
