@@ -30,11 +30,13 @@ uint32_t rx_index_of(uint32_t can_id) {
   return kCanRxMessageCount;
 }
 
-/// Decodes every signal of the message (the E2E signals included) and reports whether all
-/// are in range. Bounded by kMaxSignalsPerMessage.
+/// Decodes the payload signals of the message and reports whether all are in range. The
+/// first two signals, CRC and alive counter, were already judged by the E2E check.
+/// Bounded by kMaxSignalsPerMessage.
+constexpr uint32_t kE2eSignalsPerMessage = 2U;
 bool decode_all(const CanMessageDef& def, const CanFrame& frame, float (&values)[kMaxSignalsPerMessage]) {
   bool all_in_range = true;
-  for (uint32_t k = 0U; (k < def.signal_count) && (k < kMaxSignalsPerMessage); ++k) {
+  for (uint32_t k = kE2eSignalsPerMessage; (k < def.signal_count) && (k < kMaxSignalsPerMessage); ++k) {
     const CanDecodedValue v = can_decode_signal(frame.data, frame.dlc, kCanSignals[def.first_signal + k]);
     values[k] = v.value;
     all_in_range = all_in_range && v.in_range;

@@ -8,14 +8,38 @@ namespace {
 
 constexpr uint32_t kBitsPerByte = 8U;
 
-/// Bit position (0..63, byte * 8 + bit-in-byte) of the signal's bit number i, counted from
-/// the LSB for Intel and from the MSB for Motorola. Returns 64 when it leaves the frame.
-uint32_t next_position(uint32_t position, CanByteOrder order) {
-  if (order == CanByteOrder::Intel) {
-    return position + 1U;
+/// The frame as one 64-bit word: Intel = little endian (byte 0 is bits 0..7), Motorola =
+/// big endian (byte 0 is bits 56..63). Only the dlc bytes are read.
+uint64_t load_word(const uint8_t* data, uint32_t dlc, CanByteOrder order) {
+  uint8_t b[kCanMaxDlc] = {0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U};
+  for (uint32_t i = 0U; (i < dlc) && (i < kCanMaxDlc); ++i) {
+    b[i] = data[i];
   }
-  // Motorola: walk towards bit 0 of the byte, then continue at bit 7 of the next byte.
-  return ((position % kBitsPerByte) == 0U) ? (position + 15U) : (position - 1U);
+  uint64_t word = 0U;
+  for (uint32_t i = 0U; i < kCanMaxDlc; ++i) {  // constant bounds: unrolled by the compiler
+    const uint32_t shift = (order == CanByteOrder::Intel) ? (i * kBitsPerByte) : ((7U - i) * kBitsPerByte);
+    word |= static_cast<uint64_t>(b[i]) << shift;
+  }
+  return word;
+}
+
+void store_word(uint8_t* data, uint32_t dlc, CanByteOrder order, uint64_t word) {
+  for (uint32_t i = 0U; (i < dlc) && (i < kCanMaxDlc); ++i) {
+    const uint32_t shift = (order == CanByteOrder::Intel) ? (i * kBitsPerByte) : ((7U - i) * kBitsPerByte);
+    data[i] = static_cast<uint8_t>((word >> shift) & 0xFFU);
+  }
+}
+
+/// Index of the signal's LSB in that word. Intel: the DBC start bit. Motorola: the start
+/// bit is the MSB at bit (start % 8) of byte start / 8, i.e. word bit
+/// (7 - start / 8) * 8 + start % 8; the LSB lies length - 1 below (the signal must fit).
+uint32_t lsb_index(const CanSignalDef& s) {
+  if (s.byte_order == CanByteOrder::Intel) {
+    return s.start_bit;
+  }
+  const uint32_t msb = ((7U - (static_cast<uint32_t>(s.start_bit) / kBitsPerByte)) * kBitsPerByte) +
+                       (static_cast<uint32_t>(s.start_bit) % kBitsPerByte);
+  return msb - (static_cast<uint32_t>(s.length_bits) - 1U);
 }
 
 uint32_t mask_of(uint32_t length_bits) {
@@ -38,55 +62,38 @@ float raw_to_float(uint32_t raw, const CanSignalDef& s) {
 
 bool can_signal_fits(const CanSignalDef& signal, uint32_t dlc) {
   const uint32_t length = signal.length_bits;
-  if ((length == 0U) || (length > kCanMaxSignalBits) || (dlc > kCanMaxDlc)) {
+  const uint32_t start = signal.start_bit;
+  if ((length == 0U) || (length > kCanMaxSignalBits) || (dlc > kCanMaxDlc) || (start >= (dlc * kBitsPerByte))) {
     return false;
   }
-  const uint32_t frame_bits = dlc * kBitsPerByte;
-  uint32_t position = signal.start_bit;
-  for (uint32_t i = 0U; i < length; ++i) {
-    if (position >= frame_bits) {
-      return false;
-    }
-    position = next_position(position, signal.byte_order);
+  if (signal.byte_order == CanByteOrder::Intel) {
+    return (start + length) <= (dlc * kBitsPerByte);  // LSB at start, MSB at start + length - 1
   }
-  return true;
+  // Motorola: the MSB sits at bit (start % 8) of byte start / 8 and the bits run down to bit
+  // 0, then on through the following bytes; the signal ends in byte start / 8 + bytes_after.
+  const uint32_t bits_in_first_byte = (start % kBitsPerByte) + 1U;
+  const uint32_t bytes_after =
+      (length <= bits_in_first_byte) ? 0U : (((length - bits_in_first_byte) + kBitsPerByte - 1U) / kBitsPerByte);
+  return ((start / kBitsPerByte) + bytes_after) < dlc;
 }
 
 uint32_t can_get_raw(const uint8_t* data, uint32_t dlc, const CanSignalDef& signal) {
   if ((data == nullptr) || !can_signal_fits(signal, dlc)) {
     return 0U;
   }
-  const uint32_t length = signal.length_bits;
-  uint32_t raw = 0U;
-  uint32_t position = signal.start_bit;
-  for (uint32_t i = 0U; i < length; ++i) {
-    const uint32_t bit = (static_cast<uint32_t>(data[position / kBitsPerByte]) >> (position % kBitsPerByte)) & 1U;
-    // Intel: bit i is raw bit i. Motorola: bit i is raw bit (length - 1 - i).
-    const uint32_t raw_bit = (signal.byte_order == CanByteOrder::Intel) ? i : (length - 1U - i);
-    raw |= bit << raw_bit;
-    position = next_position(position, signal.byte_order);
-  }
-  return raw;
+  const uint64_t word = load_word(data, dlc, signal.byte_order);
+  return static_cast<uint32_t>((word >> lsb_index(signal)) & static_cast<uint64_t>(mask_of(signal.length_bits)));
 }
 
 void can_set_raw(uint8_t* data, uint32_t dlc, const CanSignalDef& signal, uint32_t raw) {
   if ((data == nullptr) || !can_signal_fits(signal, dlc)) {
     return;
   }
-  const uint32_t length = signal.length_bits;
-  uint32_t position = signal.start_bit;
-  for (uint32_t i = 0U; i < length; ++i) {
-    const uint32_t raw_bit = (signal.byte_order == CanByteOrder::Intel) ? i : (length - 1U - i);
-    const uint32_t bit = (raw >> raw_bit) & 1U;
-    const uint32_t byte_index = position / kBitsPerByte;
-    const uint8_t bit_mask = static_cast<uint8_t>(1U << (position % kBitsPerByte));
-    if (bit != 0U) {
-      data[byte_index] = static_cast<uint8_t>(data[byte_index] | bit_mask);
-    } else {
-      data[byte_index] = static_cast<uint8_t>(data[byte_index] & static_cast<uint8_t>(~bit_mask));
-    }
-    position = next_position(position, signal.byte_order);
-  }
+  const uint32_t shift = lsb_index(signal);
+  const uint64_t mask = static_cast<uint64_t>(mask_of(signal.length_bits)) << shift;
+  uint64_t word = load_word(data, dlc, signal.byte_order);
+  word = (word & ~mask) | ((static_cast<uint64_t>(raw) << shift) & mask);
+  store_word(data, dlc, signal.byte_order, word);
 }
 
 CanDecodedValue can_decode_signal(const uint8_t* data, uint32_t dlc, const CanSignalDef& signal) {

@@ -132,3 +132,29 @@ TEST(CanSignalCodec, SignalOutsideTheFrameIsNeverTouched) {
   EXPECT_EQ(can_get_raw(d, 8U, s), 0U);
   EXPECT_FALSE(can_decode_signal(d, 8U, s).in_range);
 }
+
+TEST(CanSignalCodec, FitsMatchesABitByBitWalkForEveryLayout) {
+  // Reference: walk the signal's bits as the DBC numbering defines them.
+  auto walk_fits = [](uint32_t start, uint32_t length, bool motorola, uint32_t dlc) {
+    uint32_t pos = start;
+    for (uint32_t i = 0; i < length; ++i) {
+      if (pos >= dlc * 8U) {
+        return false;
+      }
+      pos = motorola ? ((pos % 8U == 0U) ? pos + 15U : pos - 1U) : pos + 1U;
+    }
+    return length > 0U;
+  };
+  for (uint32_t dlc = 0; dlc <= 8U; ++dlc) {
+    for (uint32_t start = 0; start < 64U; ++start) {
+      for (uint32_t length = 1; length <= 32U; ++length) {
+        for (const bool motorola : {false, true}) {
+          const CanSignalDef s{"x", static_cast<uint8_t>(start), static_cast<uint8_t>(length),
+                               motorola ? CanByteOrder::Motorola : CanByteOrder::Intel, false, 1.0F, 0.0F, 0.0F, 1.0F};
+          ASSERT_EQ(can_signal_fits(s, dlc), walk_fits(start, length, motorola, dlc))
+              << "dlc " << dlc << " start " << start << " length " << length << " motorola " << motorola;
+        }
+      }
+    }
+  }
+}
