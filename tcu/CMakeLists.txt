@@ -13,6 +13,7 @@ add_library(amtcal_tcu STATIC
   src/diagnostic_monitors.cpp
   src/fault_reaction.cpp
   src/shift_management.cpp
+  src/gear_shift_state_machine.cpp
 )
 add_library(amtcal::tcu ALIAS amtcal_tcu)
 target_include_directories(amtcal_tcu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -131,7 +131,7 @@ DiagnosticMonitorOutput diagnostic_monitors_step(DiagnosticMonitorState& state, 
   monitor_speeds(params, inputs, out);
   monitor_pressure(state, params, inputs, out);
   monitor_valves(params, inputs, out);
-  if (inputs.shift_active && (inputs.shift_elapsed_ms > params.shift_timeout_ms)) {
+  if (inputs.shift_timed_out || (inputs.shift_active && (inputs.shift_elapsed_ms > params.shift_timeout_ms))) {
     set(out, DemEvent::ShiftTimeout, DemReport::Failed);
   } else if (inputs.shift_finished) {
     set(out, DemEvent::ShiftTimeout, DemReport::Passed);

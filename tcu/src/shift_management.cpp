@@ -47,6 +47,7 @@ void shift_management_step(ShiftManagementState& state, const ShiftManagementPar
   mon.shift_active = inputs.shift_active;
   mon.shift_elapsed_ms = inputs.shift_elapsed_ms;
   mon.shift_finished = inputs.shift_finished;
+  mon.shift_timed_out = inputs.shift_timed_out;
   mon.step_overrun = inputs.step_overrun;
   mon.sensor_value_replaced = inputs.sensor_value_replaced;
   diagnostic_monitor_can_inputs(state.rx, mon);

@@ -76,6 +76,7 @@ struct SimulatedVehicle {
     in.shift_active = false;
     in.shift_elapsed_ms = 0U;
     in.shift_finished = false;
+    in.shift_timed_out = false;
     in.shift_state = 0U;
     for (uint32_t k = 0U; k < kValveCount; ++k) {
       in.valve_command_A[k] = 0.0F;

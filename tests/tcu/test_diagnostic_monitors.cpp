@@ -173,6 +173,13 @@ TEST(DiagnosticMonitors, ShiftNotFinishedInTime) {
   in.shift_finished = true;
   rig.step(in);
   EXPECT_FALSE(rig.failed(DemEvent::ShiftTimeout));
+  // A state timeout of the gear-shift state machine fails the event at once.
+  in.shift_finished = false;
+  in.shift_active = true;
+  in.shift_elapsed_ms = 300;
+  in.shift_timed_out = true;
+  rig.step(in);
+  EXPECT_TRUE(rig.failed(DemEvent::ShiftTimeout));
 }
 
 TEST(DiagnosticMonitors, CanTimeoutsAndE2eErrorsFromTheReceiver) {

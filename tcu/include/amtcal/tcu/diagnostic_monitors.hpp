@@ -52,6 +52,7 @@ struct DiagnosticMonitorInputs {
   bool shift_active;                ///< a shift is running
   uint16_t shift_elapsed_ms;        ///< since the shift started
   bool shift_finished;              ///< a shift ended this step (in its target gear)
+  bool shift_timed_out;             ///< a state timeout of the gear-shift state machine fired
   bool ems_timeout;                 ///< EMS_Engine or EMS_Pedal timed out
   bool esc_timeout;
   bool scu_timeout;

@@ -38,6 +38,7 @@ struct ShiftManagementInputs {
   bool shift_active;
   uint16_t shift_elapsed_ms;
   bool shift_finished;
+  bool shift_timed_out;               ///< GearShiftOutput::shift_timed_out
   uint8_t shift_state;                ///< state id for TCU_Status
   float valve_command_A[kValveCount]; ///< previous step's current set points
   float engine_torque_request_Nm;     ///< for TCU_Status
