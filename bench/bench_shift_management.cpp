@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "../tests/tcu/shift_management_driver.hpp"
+#include "amtcal/tcu/gear_shift_state_machine.hpp"
 #include "amtcal/tcu/shift_management.hpp"
 
 static void BM_ShiftManagementStep(benchmark::State& st) {
@@ -25,3 +26,27 @@ static void BM_ShiftManagementStep(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_ShiftManagementStep);
+
+// The gear-shift state machine alone, shifting 1 -> 5 -> 1 against the actuator test double.
+static void BM_GearShiftStep(benchmark::State& st) {
+  using namespace amtcal::tcu;
+  const GearShiftParams params = default_gear_shift_params();
+  GearShiftState machine{};
+  gear_shift_init(machine, Gear::First);
+  testing_support::ActuatorDouble actuators;
+  GearShiftOutput out{};
+  const Gear cycle[8] = {Gear::Second, Gear::Third, Gear::Fourth, Gear::Fifth,
+                         Gear::Fourth, Gear::Third, Gear::Second, Gear::First};
+  uint32_t next = 0U;
+  for (auto _ : st) {
+    if (out.state == ShiftState::Idle) {
+      next = (next + 1U) % 8U;
+    }
+    const GearShiftInputs in{cycle[next], true, actuators.feedback()};
+    benchmark::DoNotOptimize(in);
+    out = gear_shift_step(machine, params, in);
+    benchmark::DoNotOptimize(out);
+    actuators.update(out.command);
+  }
+}
+BENCHMARK(BM_GearShiftStep);

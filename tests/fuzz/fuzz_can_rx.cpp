@@ -1,6 +1,7 @@
 // libFuzzer target for every byte-level input of the TCU: CAN frames through reception
 // (E2E profile 1 check, unpacking, range checks, timeouts) into the whole shift-management
-// step, and the bit walker of the signal codec with arbitrary signal layouts.
+// step, the signal codec with arbitrary signal layouts, and the gear-shift state machine
+// under arbitrary feedback sequences.
 //
 // Input layout, consumed front to back until it runs out:
 //   byte 0: flags (bit 0: repair each frame's E2E CRC so the payload reaches the decoder)
@@ -14,6 +15,7 @@
 #include <cstring>
 
 #include "amtcal/tcu/can_signal_codec.hpp"
+#include "amtcal/tcu/gear_shift_state_machine.hpp"
 #include "amtcal/tcu/shift_management.hpp"
 
 using namespace amtcal::tcu;
@@ -74,10 +76,36 @@ void fuzz_codec(const uint8_t* data, size_t size) {
   check(v.value >= s.minimum && v.value <= s.maximum);
 }
 
+/// The gear-shift state machine under arbitrary feedback and targets: one byte per step
+/// (bits 0-6 feedback, bit 7 shift permitted), the next byte the target gear.
+void fuzz_state_machine(const uint8_t* data, size_t size) {
+  static const GearShiftParams params = default_gear_shift_params();
+  GearShiftState sm{};
+  gear_shift_init(sm, Gear::Second);
+  for (size_t i = 0U; (i + 1U) < size && i < 4096U; i += 2U) {
+    const uint8_t b = data[i];
+    const ShiftFeedback fb{(b & 1U) != 0U,  (b & 2U) != 0U,  (b & 4U) != 0U,  (b & 8U) != 0U,
+                           (b & 16U) != 0U, (b & 32U) != 0U, (b & 64U) != 0U};
+    const Gear target = static_cast<Gear>(data[i + 1U] % 7U);
+    // Repeat each input a few ms so timeouts and ramps are reached too.
+    for (uint32_t k = 0U; k < 1U + (data[i + 1U] >> 3U); ++k) {
+      const GearShiftOutput out = gear_shift_step(sm, params, GearShiftInputs{target, (b & 128U) != 0U, fb});
+      check(static_cast<uint32_t>(out.state) < kShiftStateCount);
+      check(static_cast<uint8_t>(out.engaged_gear) <= static_cast<uint8_t>(Gear::Reverse));
+      // The sleeve only starts into a gear with the clutch commanded open.
+      check(!out.command.sleeve_trajectory_start || out.command.clutch_target_mm >= params.clutch_open_mm);
+      check(out.command.engine_torque_request_Nm >= params.intervention_torque_Nm &&
+            out.command.engine_torque_request_Nm <= params.max_torque_Nm);
+      check(out.shift_active == (out.state != ShiftState::Idle && out.state != ShiftState::Failsafe));
+    }
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   fuzz_codec(data, size);
+  fuzz_state_machine(data, size);
   Reader r{data, size};
   uint8_t flags = 0U;
   if (!r.take(flags)) {

@@ -3,12 +3,12 @@
 // complete up- and downshift sequences against a simple actuator/vehicle test double.
 #include <gtest/gtest.h>
 
-#include <set>
 #include <tuple>
 #include <vector>
 
 #include "amtcal/tcu/gate_selection.hpp"
 #include "amtcal/tcu/gear_shift_state_machine.hpp"
+#include "shift_management_driver.hpp"
 
 using namespace amtcal::tcu;
 using S = ShiftState;
@@ -17,71 +17,7 @@ using A = ShiftAction;
 
 namespace {
 
-/// Actuators and vehicle as the machine sees them, with plausible delays: the engine
-/// follows a torque request in 40 ms, the clutch moves 0.1 mm/ms, the sleeve leaves a gear in
-/// 30 ms, the gate cylinder needs 50 ms after a switch-valve change, the trajectory
-/// (t1 + t2 + t3 = 300 ms) engages the gear, engine and input shaft synchronize 100 ms after
-/// the clutch closed.
-struct ActuatorDouble {
-  Gear sleeve = Gear::First;
-  Gear sleeve_goal = Gear::First;
-  int sleeve_ms = 0;
-  bool trajectory_running = false;
-  float clutch_mm = 0.0F;
-  int torque_ms = 0;
-  bool sv1 = false, sv2 = false;
-  bool gate_sv1 = false, gate_sv2 = false;  // where the gate cylinder is
-  int gate_ms = 0;
-  int closed_ms = 0;
-  std::set<Gear> unreachable;  // fault injection: synchronizer of these gears never engages
-  bool jam_when_blocked = false;  // ... and the sleeve then sticks between neutral and the gear
-  bool limbo = false;
-  bool gate_sensor_broken = false;
-
-  ShiftFeedback feedback() const {
-    return ShiftFeedback{torque_ms >= 40,
-                         clutch_mm >= 7.9F,
-                         clutch_mm <= 0.05F,
-                         closed_ms >= 100,
-                         sleeve == Gear::Neutral && !limbo,
-                         !gate_sensor_broken && gate_sv1 == sv1 && gate_sv2 == sv2,
-                         sleeve == sleeve_goal && sleeve != Gear::Neutral && !trajectory_running && !limbo};
-  }
-  void update(const ShiftActuatorCommand& c) {
-    torque_ms = c.torque_intervention_active ? torque_ms + 1 : 0;
-    clutch_mm += (c.clutch_target_mm > clutch_mm) ? 0.1F : ((c.clutch_target_mm < clutch_mm) ? -0.1F : 0.0F);
-    if (std::abs(clutch_mm - c.clutch_target_mm) < 0.05F) clutch_mm = c.clutch_target_mm;
-    closed_ms = (clutch_mm <= 0.05F) ? closed_ms + 1 : 0;
-    if (c.sv1_on != sv1 || c.sv2_on != sv2) {
-      sv1 = c.sv1_on;
-      sv2 = c.sv2_on;
-      gate_ms = 0;
-    }
-    if (++gate_ms >= 50) {
-      gate_sv1 = sv1;
-      gate_sv2 = sv2;
-    }
-    if (c.sleeve_target_gear == Gear::Neutral && sleeve != Gear::Neutral) {
-      if (++sleeve_ms >= 30) {
-        sleeve = Gear::Neutral;
-        sleeve_ms = 0;
-      }
-    }
-    if (c.sleeve_trajectory_start) {
-      sleeve_goal = c.sleeve_target_gear;
-      trajectory_running = true;
-      sleeve_ms = 0;
-    }
-    if (trajectory_running && ++sleeve_ms >= 300) {
-      trajectory_running = false;
-      if (unreachable.count(sleeve_goal) == 0U) {
-        sleeve = sleeve_goal;
-      } else if (jam_when_blocked) {
-        limbo = true;
-      }
-    }
-  }
-};
+using amtcal::tcu::testing_support::ActuatorDouble;
 
 struct Rig {
   GearShiftParams params = default_gear_shift_params();
@@ -353,7 +289,7 @@ TEST(GearShiftStateMachine, ShiftToNeutralSkipsGateAndSynchronization) {
 
 TEST(GearShiftStateMachine, BlockedSynchronizerRetriesOnceThenGoesBackToThePreviousGear) {
   Rig rig(Gear::Second);
-  rig.act.unreachable = {Gear::Third};
+  rig.act.unreachable[3] = true;
   std::vector<Gear> trajectory_targets;
   int timeouts = 0;
   rig.step(Gear::Third);
@@ -371,7 +307,8 @@ TEST(GearShiftStateMachine, BlockedSynchronizerRetriesOnceThenGoesBackToThePrevi
 
 TEST(GearShiftStateMachine, NoGearReachableEndsInNeutralThenFailsafe) {
   Rig rig(Gear::Second);
-  rig.act.unreachable = {Gear::Second, Gear::Third};
+  rig.act.unreachable[2] = true;
+  rig.act.unreachable[3] = true;
   std::vector<Gear> trajectory_targets;
   rig.step(Gear::Third);
   for (int k = 0; k < 8000 && rig.out.state != S::Idle && rig.out.state != S::Failsafe; ++k) {
@@ -391,7 +328,7 @@ TEST(GearShiftStateMachine, NoGearReachableEndsInNeutralThenFailsafe) {
   EXPECT_EQ(gate.out.engaged_gear, Gear::Neutral);
   // A sleeve jammed between neutral and the blocked gear: no gear to keep, so failsafe.
   Rig stuck(Gear::Second);
-  stuck.act.unreachable = {Gear::Third};
+  stuck.act.unreachable[3] = true;
   stuck.act.jam_when_blocked = true;
   stuck.shift_to(Gear::Third, 8000);
   EXPECT_EQ(stuck.out.state, S::Failsafe);
@@ -402,7 +339,7 @@ TEST(GearShiftStateMachine, NoGearReachableEndsInNeutralThenFailsafe) {
   EXPECT_FALSE(stuck.out.shift_active);
   // Failsafe is left by a new request.
   stuck.act.limbo = false;
-  stuck.act.unreachable.clear();
+  stuck.act.unreachable[3] = false;
   stuck.shift_to(Gear::Second, 8000);
   EXPECT_EQ(stuck.out.state, S::Idle);
   EXPECT_EQ(stuck.out.engaged_gear, Gear::Second);

@@ -1,5 +1,6 @@
 // docs/CODING_RULES.md rule 1 for the shift-management units: 10,000 steps of the composed
-// step (CAN rx/tx with E2E, monitors, DEM, fault reaction, strategy) allocate nothing.
+// step (CAN rx/tx with E2E, monitors, DEM, fault reaction, strategy) closed over the
+// gear-shift state machine and its actuator test double allocate nothing.
 // Same harness as tests/rules/test_no_heap_in_step.cpp: operator new/delete and (outside
 // AddressSanitizer) the C allocator are replaced for the whole binary and counted.
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "amtcal/tcu/gear_shift_state_machine.hpp"
 #include "amtcal/tcu/shift_management.hpp"
 #include "shift_management_driver.hpp"
 
@@ -94,9 +96,18 @@ TEST(ShiftManagementNoHeap, TenThousandStepsAllocateNothing) {
   ShiftManagementState state{};
   shift_management_init(state);
   testing_support::SimulatedVehicle car;
+  car.gear = Gear::First;
+  car.vehicle_speed_kmh = 10.0F;
+  car.accel_kmh_per_s = 5.0F;  // 10 -> 60 km/h: upshifts 1 -> 2 -> 3
   ShiftManagementInputs in{};
   ShiftManagementOutputs out{};
+  const GearShiftParams shift_params = default_gear_shift_params();
+  GearShiftState machine{};
+  gear_shift_init(machine, Gear::First);
+  testing_support::ActuatorDouble actuators;
+  GearShiftOutput shift{};
   uint32_t frames_sent = 0U;
+  uint32_t shifts_finished = 0U;
 
   g_allocations = 0;
   g_counting = true;
@@ -106,8 +117,19 @@ TEST(ShiftManagementNoHeap, TenThousandStepsAllocateNothing) {
     if (ms % 97U == 0U && in.rx_frame_count > 0U) {
       car.frames[0].data[0] = static_cast<uint8_t>(car.frames[0].data[0] ^ 0x01U);  // CRC error path
     }
+    in.engaged_gear = shift.engaged_gear;
+    in.shift_active = shift.shift_active;
+    in.shift_elapsed_ms = shift.shift_elapsed_ms;
+    in.shift_finished = shift.shift_finished;
+    in.shift_timed_out = shift.shift_timed_out;
     shift_management_step(state, params, in, out);
+    shift = gear_shift_step(machine, shift_params,
+                            GearShiftInputs{out.strategy.target_gear, out.reaction.shift_permitted || out.reaction.force_gear,
+                                            actuators.feedback()});
+    actuators.update(shift.command);
+    car.gear = shift.engaged_gear;
     frames_sent += out.tx_frame_count;
+    shifts_finished += shift.shift_finished ? 1U : 0U;
   }
   g_counting = false;
 
@@ -115,4 +137,5 @@ TEST(ShiftManagementNoHeap, TenThousandStepsAllocateNothing) {
   EXPECT_EQ(state.time_ms, 10000U);
   EXPECT_EQ(frames_sent, 1000U + 100U);  // TCU_Status every 10 ms, TCU_Diag every 100 ms
   EXPECT_TRUE(dem_status_bit(state.dem, DemEvent::CanTimeoutEms, kDtcConfirmed)) << "the fault paths ran";
+  EXPECT_GE(shifts_finished, 2U) << "the state machine shifted";
 }
