@@ -51,7 +51,8 @@ FaultReactionParams default_fault_reaction_params() {
           {kHold, kHold, false, true},   // StepOverrun: control timing not guaranteed
           {kHold, kHold, false, true},   // SensorSignalInvalid
       },
-      Gear::Third,  // limp-home gear: drives off (slipping) and reaches ~100 km/h below 4000 1/min
+      Gear::Third,  // limp-home gear: ~100 km/h below 4000 1/min
+      Gear::First,  // drive-off and creeping in limp home
       10.0F,
       6000.0F,
   };
@@ -100,8 +101,9 @@ FaultReactionOutput fault_reaction_step(FaultReactionState& state, const FaultRe
   if ((effective == FaultReaction::LimpHome) && shift_blocked) {
     effective = FaultReaction::HoldGear;
   }
+  const Gear limp_gear = (v_kmh <= params.low_speed_kmh) ? params.limp_home_launch_gear : params.limp_home_gear;
   if ((effective == FaultReaction::LimpHome) &&
-      (input_speed_rpm_in_gear(params.limp_home_gear, v_kmh) > params.max_engine_speed_rpm)) {
+      (input_speed_rpm_in_gear(limp_gear, v_kmh) > params.max_engine_speed_rpm)) {
     effective = FaultReaction::HoldGear;  // the limp-home gear would over-rev: hold until slower
   }
 
@@ -123,7 +125,7 @@ FaultReactionOutput fault_reaction_step(FaultReactionState& state, const FaultRe
     case FaultReaction::LimpHome:
       out.shift_permitted = false;
       out.force_gear = true;
-      out.forced_gear = params.limp_home_gear;
+      out.forced_gear = limp_gear;
       break;
     case FaultReaction::ClutchOpenNeutral:
     default:

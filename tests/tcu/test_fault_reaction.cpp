@@ -101,7 +101,7 @@ TEST(FaultReaction, ClutchOpenNeutralOnlyAtLowSpeed) {
   EXPECT_EQ(out.effective, FaultReaction::LimpHome) << "too fast to roll in neutral";
   EXPECT_FALSE(out.open_clutch);
   EXPECT_EQ(out.forced_gear, Gear::Third);
-  out = rig.step(10.0F, Gear::Third);
+  out = rig.step(10.0F, Gear::First);
   EXPECT_EQ(out.effective, FaultReaction::ClutchOpenNeutral);
   EXPECT_TRUE(out.open_clutch);
   EXPECT_TRUE(out.force_gear);
@@ -121,6 +121,10 @@ TEST(FaultReaction, LimpHomeNeverOverRevs) {
   EXPECT_EQ(out.effective, FaultReaction::HoldGear);
   EXPECT_FALSE(out.force_gear);
   EXPECT_FALSE(out.shift_permitted);
+  // At walking pace limp home drives off in 1st (10 km/h in 1st: 1094 1/min).
+  out = rig.step(5.0F, Gear::Neutral);
+  EXPECT_EQ(out.effective, FaultReaction::LimpHome);
+  EXPECT_EQ(out.forced_gear, Gear::First);
 }
 
 TEST(FaultReaction, BrokenShiftActuatorHoldsTheGearAndOpensTheClutchAgainstOverRev) {

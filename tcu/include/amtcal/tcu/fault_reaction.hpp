@@ -4,8 +4,9 @@
 // same event in one operation cycle moves it one level up (a shift timeout: retry once, then
 // back to the previous gear, then hold, then limp home, then neutral). The requested level
 // is the highest over all active events. The effective level applies the context rules:
-//  * LimpHome engages the limp-home gear only if the engine speed in it stays at or below
-//    max_engine_speed_rpm at the present speed; otherwise the gear is held (never an over-rev).
+//  * LimpHome engages the limp-home gear (the launch gear at or below low_speed_kmh) only if
+//    the engine speed in it stays at or below max_engine_speed_rpm at the present speed;
+//    otherwise the gear is held (never an over-rev).
 //  * ClutchOpenNeutral opens the clutch and selects neutral only at or below low_speed_kmh;
 //    faster, the reaction degrades to LimpHome (or HoldGear) until the car has slowed down.
 //  * If an active event blocks shifting (position sensor, valve, pressure faults), LimpHome
@@ -42,7 +43,8 @@ struct FaultReactionEventParams {
 struct FaultReactionParams {
   FaultReactionEventParams event[kDemEventCount];
   Gear limp_home_gear;
-  float low_speed_kmh;         ///< ClutchOpenNeutral only at or below
+  Gear limp_home_launch_gear;  ///< limp home at or below low_speed_kmh (drive-off, creeping)
+  float low_speed_kmh;         ///< ClutchOpenNeutral only at or below; launch gear below
   float max_engine_speed_rpm;  ///< never exceeded by a gear the reaction selects
 };
 
