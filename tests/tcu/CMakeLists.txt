@@ -2,7 +2,7 @@ amtcal_add_gtest(test_tcu LABEL tcu
   SOURCES test_lookup_table.cpp test_input_conditioning.cpp test_tcu_step.cpp
   LIBS amtcal::tcu)
 
-# Shift management (issue 5): CAN basic functions, shift strategy, diagnostics.
+# Shift management (issue 5): CAN basic functions, shift strategy, diagnostics, gear-shift state machine.
 amtcal_add_gtest(test_tcu_shift_management LABEL tcu
   SOURCES test_crc8_e2e.cpp test_can_signal_codec.cpp test_can_dbc_tables.cpp test_can_rx_tx.cpp
           test_shift_strategy.cpp test_dem.cpp test_diagnostic_monitors.cpp
