@@ -14,6 +14,9 @@
 
 #include "amtcal/tcu/can_messages.hpp"
 #include "amtcal/tcu/e2e_profile1.hpp"
+#include "amtcal/tcu/fault_reaction.hpp"
+#include "amtcal/tcu/gear_shift_state_machine.hpp"
+#include "amtcal/tcu/tcu_io.hpp"
 
 using namespace amtcal::tcu;
 
@@ -40,6 +43,7 @@ struct DbcMessage {
 struct Dbc {
   std::vector<DbcMessage> messages;
   std::map<std::string, std::string> network_attributes;
+  std::map<std::string, std::map<long, std::string>> value_tables;  ///< signal -> raw -> name
 };
 
 Dbc parse_dbc(const std::string& path) {
@@ -51,6 +55,8 @@ Dbc parse_dbc(const std::string& path) {
       R"re(^\s+SG_\s+(\w+)\s*:\s*(\d+)\|(\d+)@([01])([+-])\s*\(([-0-9.eE+]+),([-0-9.eE+]+)\)\s*\[([-0-9.eE+]+)\|([-0-9.eE+]+)\])re");
   const std::regex ba_bo(R"re(^BA_\s+"(\w+)"\s+BO_\s+(\d+)\s+(-?\d+)\s*;)re");
   const std::regex ba_net(R"re(^BA_\s+"(\w+)"\s+([^ ;]+)\s*;)re");
+  const std::regex val(R"re(^VAL_\s+\d+\s+(\w+)\s+(.*);)re");
+  const std::regex val_entry(R"re((-?\d+)\s+"([^"]*)")re");
   std::string line;
   std::smatch m;
   while (std::getline(in, line)) {
@@ -86,6 +92,12 @@ Dbc parse_dbc(const std::string& path) {
       EXPECT_TRUE(found) << "attribute for unknown message: " << line;
     } else if (std::regex_search(line, m, ba_net)) {
       dbc.network_attributes[m[1]] = m[2];
+    } else if (std::regex_search(line, m, val)) {
+      const std::string entries = m[2];
+      auto& table = dbc.value_tables[m[1]];
+      for (std::sregex_iterator it(entries.begin(), entries.end(), val_entry), end; it != end; ++it) {
+        table[std::stol((*it)[1])] = (*it)[2];
+      }
     } else if (line.rfind(" SG_ ", 0) == 0) {  // an SG_ line the pattern could not read
       ADD_FAILURE() << "unparsed signal line: " << line;
     }
@@ -191,4 +203,40 @@ TEST(CanDbcTables, PhysicalRangesAreRepresentable) {
     EXPECT_GE(s.minimum, raw_min * s.factor + s.offset - 1e-6);
     EXPECT_LE(s.maximum, raw_max * s.factor + s.offset + 1e-6);
   }
+}
+
+TEST(CanDbcTables, ValueTablesMatchTheEnumerations) {
+  const auto& v = dbc().value_tables;
+  ASSERT_EQ(v.count("SelectorLever"), 1U);
+  EXPECT_EQ(v.at("SelectorLever").at(static_cast<long>(SelectorLever::Park)), "Park");
+  EXPECT_EQ(v.at("SelectorLever").at(static_cast<long>(SelectorLever::Reverse)), "Reverse");
+  EXPECT_EQ(v.at("SelectorLever").at(static_cast<long>(SelectorLever::Neutral)), "Neutral");
+  EXPECT_EQ(v.at("SelectorLever").at(static_cast<long>(SelectorLever::Drive)), "Drive");
+  EXPECT_EQ(v.at("SelectorLever").at(static_cast<long>(SelectorLever::Manual)), "Manual");
+  ASSERT_EQ(v.count("DrivingMode"), 1U);
+  EXPECT_EQ(v.at("DrivingMode").at(static_cast<long>(DrivingMode::Comfort)), "Comfort");
+  EXPECT_EQ(v.at("DrivingMode").at(static_cast<long>(DrivingMode::Middle)), "Middle");
+  EXPECT_EQ(v.at("DrivingMode").at(static_cast<long>(DrivingMode::Sport)), "Sport");
+  for (const char* sig : {"CurrentGear", "TargetGear"}) {
+    ASSERT_EQ(v.count(sig), 1U);
+    EXPECT_EQ(v.at(sig).at(static_cast<long>(Gear::Neutral)), "N");
+    EXPECT_EQ(v.at(sig).at(static_cast<long>(Gear::First)), "1");
+    EXPECT_EQ(v.at(sig).at(static_cast<long>(Gear::Fifth)), "5");
+    EXPECT_EQ(v.at(sig).at(static_cast<long>(Gear::Reverse)), "R");
+  }
+  ASSERT_EQ(v.count("ShiftState"), 1U);
+  const char* states[kShiftStateCount] = {"Idle",        "TorqueDown",  "ClutchOpen", "SleeveToNeutral", "GateSelect",
+                                          "Synchronize", "ClutchClose", "TorqueUp",   "Failsafe"};
+  EXPECT_EQ(v.at("ShiftState").size(), kShiftStateCount);
+  for (uint32_t i = 0; i < kShiftStateCount; ++i) {
+    EXPECT_EQ(v.at("ShiftState").at(static_cast<long>(static_cast<ShiftState>(i))), states[i]);
+  }
+  ASSERT_EQ(v.count("FaultReaction"), 1U);
+  const auto& r = v.at("FaultReaction");
+  EXPECT_EQ(r.at(static_cast<long>(FaultReaction::None)), "None");
+  EXPECT_EQ(r.at(static_cast<long>(FaultReaction::RetryShift)), "RetryShift");
+  EXPECT_EQ(r.at(static_cast<long>(FaultReaction::PreviousGear)), "PreviousGear");
+  EXPECT_EQ(r.at(static_cast<long>(FaultReaction::HoldGear)), "HoldGear");
+  EXPECT_EQ(r.at(static_cast<long>(FaultReaction::LimpHome)), "LimpHome");
+  EXPECT_EQ(r.at(static_cast<long>(FaultReaction::ClutchOpenNeutral)), "ClutchOpenNeutral");
 }
