@@ -168,8 +168,6 @@ void apply(A action, GearShiftState& s, const GearShiftParams& p, const GearShif
 
 }  // namespace
 
-GearShiftParams default_gear_shift_params() { return GearShiftParams{0.0F, 500.0F, 8.0F, 150U, 1U}; }
-
 void gear_shift_init(GearShiftState& state, Gear engaged) {
   state.state = S::Idle;
   state.engaged_gear = engaged;

@@ -5,11 +5,6 @@
 namespace amtcal {
 namespace tcu {
 
-ShiftManagementParams default_shift_management_params() {
-  return ShiftManagementParams{default_shift_strategy_params(), default_diagnostic_monitor_params(),
-                               default_dem_params(), default_fault_reaction_params()};
-}
-
 void shift_management_init(ShiftManagementState& state) {
   state.time_ms = 0U;
   can_rx_init(state.rx);

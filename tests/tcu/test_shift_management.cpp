@@ -2,6 +2,7 @@
 // ECU (timeout -> DTC -> limp home, reported on the bus) and a pressure loss.
 #include <gtest/gtest.h>
 
+#include "amtcal/tcu/gear_shift_state_machine.hpp"
 #include "amtcal/tcu/shift_management.hpp"
 #include "shift_management_driver.hpp"
 
@@ -94,4 +95,17 @@ TEST(ShiftManagement, PressureLossHoldsTheGear) {
   EXPECT_TRUE(dem_status_bit(rig.state.dem, DemEvent::AccumulatorPressureLow, kDtcConfirmed));
   EXPECT_EQ(rig.out.strategy.target_gear, Gear::Second);
   EXPECT_FALSE(rig.out.reaction.shift_actuator_usable);
+}
+
+TEST(ShiftManagement, DefaultCalibrationIsAConstantExpression) {
+  // The defaults must be constant expressions so a TcuCalibration built from them can live
+  // in flash (constexpr default_calibration()) instead of being copied into RAM at start-up.
+  constexpr ShiftManagementParams p = default_shift_management_params();
+  constexpr GearShiftParams g = default_gear_shift_params();
+  static_assert(p.dem.event[dem_index(DemEvent::CanTimeoutEms)].dtc == 0xC10000U, "U0100");
+  static_assert(p.reaction.limp_home_gear == Gear::Third, "limp-home gear");
+  static_assert(g.max_retries == 1U, "one retry");
+  EXPECT_FLOAT_EQ(p.strategy.max_engine_speed_rpm, 6000.0F);
+  EXPECT_FLOAT_EQ(p.monitors.accumulator_min_bar, 25.0F);
+  EXPECT_FLOAT_EQ(g.clutch_open_mm, 8.0F);
 }

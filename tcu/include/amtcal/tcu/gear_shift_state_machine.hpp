@@ -105,7 +105,7 @@ struct GearShiftParams {
   uint8_t max_retries;           ///< repeats of a failed shift before going back
 };
 
-GearShiftParams default_gear_shift_params();
+constexpr GearShiftParams default_gear_shift_params() { return GearShiftParams{0.0F, 500.0F, 8.0F, 150U, 1U}; }
 
 struct GearShiftInputs {
   Gear target_gear;        ///< from the strategy / fault reaction

@@ -26,7 +26,10 @@ struct ShiftManagementParams {
   FaultReactionParams reaction;
 };
 
-ShiftManagementParams default_shift_management_params();
+constexpr ShiftManagementParams default_shift_management_params() {
+  return ShiftManagementParams{default_shift_strategy_params(), default_diagnostic_monitor_params(),
+                               default_dem_params(), default_fault_reaction_params()};
+}
 
 struct ShiftManagementInputs {
   const CanFrame* rx_frames;          ///< frames received since the last step (may be null)
