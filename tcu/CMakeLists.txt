@@ -17,6 +17,17 @@ add_library(amtcal_tcu STATIC
   src/sync_valves.cpp
   src/tcu.cpp
   src/trajectory_map.cpp
+  src/crc8_sae_j1850.cpp
+  src/e2e_profile1.cpp
+  src/can_signal_codec.cpp
+  src/can_rx.cpp
+  src/can_tx.cpp
+  src/shift_strategy.cpp
+  src/dem.cpp
+  src/diagnostic_monitors.cpp
+  src/fault_reaction.cpp
+  src/shift_management.cpp
+  src/gear_shift_state_machine.cpp
 )
 add_library(amtcal::tcu ALIAS amtcal_tcu)
 target_include_directories(amtcal_tcu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -35,6 +35,9 @@ target_include_directories(amtcal_test_allocation_counter PUBLIC ${CMAKE_CURRENT
 
 add_subdirectory(tcu)
 add_subdirectory(rules)
+if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
+  add_subdirectory(fuzz)
+endif()
 if(NOT AMTCAL_TCU_ONLY)
   add_subdirectory(plant)
   add_subdirectory(calib)
