@@ -1,0 +1,94 @@
+// A small RAII wrapper around SUNDIALS CVODE (BDF, Newton with a dense direct linear solver)
+// for piecewise-smooth models: the model supplies its right-hand side and root functions; the
+// wrapper integrates to a stop time, stops at every root so the model can switch its mode,
+// re-initializes after such a switch and accumulates solver statistics across re-initializations.
+// No CVODE error ever aborts: every failure comes back as a flag with the time and the state
+// component with the largest weighted local error.
+#ifndef AMTCAL_PLANT_CVODE_INTEGRATOR_HPP
+#define AMTCAL_PLANT_CVODE_INTEGRATOR_HPP
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace amtcal::plant {
+
+/// A piecewise-smooth ODE x' = f(t, x) with root (event) functions g(t, x).
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  /// Writes x'. Returns 0 on success, > 0 for a recoverable failure (CVODE retries with a
+  /// smaller step, e.g. on a non-finite value), < 0 for an unrecoverable one.
+  virtual int rhs(double t, const double* x, double* xdot) = 0;
+  /// Writes the event functions; a sign change of g[i] is an event.
+  virtual void roots(double t, const double* x, double* g) = 0;
+};
+
+/// Counters accumulated over the integrator's whole life (CVODE resets its own at re-init).
+struct SolverStats {
+  long steps = 0;
+  long rhs_evaluations = 0;        ///< including those for finite-difference Jacobians
+  long jacobian_evaluations = 0;
+  long nonlinear_iterations = 0;
+  long error_test_failures = 0;
+  long convergence_failures = 0;
+  long roots_found = 0;            ///< stops at an event (counted by the owner via note_root())
+  long reinits = 0;
+};
+
+struct IntegratorOptions {
+  double relative_tolerance = 1e-4;   ///< like the thesis's DASSL tolerance (SPEC §3.7)
+  Eigen::VectorXd absolute_tolerance; ///< one per state, in the state's unit
+  int root_count = 0;
+  long max_steps_per_call = 50000;
+  double max_step_s = 0.0;            ///< 0 = unlimited
+};
+
+/// Result of one advance_to() call.
+struct IntegratorStep {
+  enum class Kind { ReachedStop, Root, Failure };
+  Kind kind = Kind::ReachedStop;
+  double t_s = 0.0;       ///< time reached
+  int cvode_flag = 0;     ///< CVODE return flag (CV_SUCCESS, CV_ROOT_RETURN, CV_TSTOP_RETURN or negative)
+  std::string message;    ///< CVODE's own message for a failure
+};
+
+class CvodeIntegrator {
+ public:
+  /// Throws std::runtime_error when SUNDIALS cannot allocate or set itself up (a programming
+  /// or resource error, not a simulation failure).
+  CvodeIntegrator(OdeSystem& system, const Eigen::VectorXd& x0, double t0_s, const IntegratorOptions& options);
+  ~CvodeIntegrator();
+  CvodeIntegrator(const CvodeIntegrator&) = delete;
+  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
+
+  /// Restart the integration from (t0, x0): after a mode switch, an input change or a restore.
+  void reinit(double t0_s, const Eigen::VectorXd& x0);
+  /// Integrate until t_stop_s (never beyond it) or the first root, whichever comes first.
+  IntegratorStep advance_to(double t_stop_s);
+  /// After an IntegratorStep::Kind::Root: which root functions changed sign (+1 rising, -1 falling, 0 none).
+  const std::vector<int>& roots_found() const { return roots_found_; }
+  /// The solution at the last time reached.
+  Eigen::Map<const Eigen::VectorXd> state() const;
+  double time_s() const { return t_; }
+  /// Index of the state with the largest weighted local error estimate of the last step
+  /// (after a failure: the component that made CVODE give up).
+  int largest_error_index() const;
+  SolverStats stats() const;
+  void note_root() { ++roots_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::vector<int> roots_found_;
+  double t_ = 0.0;
+  long roots_ = 0;
+  long reinits_ = 0;
+  SolverStats accumulated_{};  ///< counters of CVODE runs before the last re-init
+  void accumulate_counters();
+};
+
+}  // namespace amtcal::plant
+
+#endif  // AMTCAL_PLANT_CVODE_INTEGRATOR_HPP

@@ -1,0 +1,192 @@
+#include "amtcal/plant/cvode_integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace amtcal::plant {
+
+namespace {
+
+int rhs_trampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
+  auto* system = static_cast<OdeSystem*>(user_data);
+  return system->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+}
+
+int root_trampoline(sunrealtype t, N_Vector y, sunrealtype* gout, void* user_data) {
+  auto* system = static_cast<OdeSystem*>(user_data);
+  system->roots(t, N_VGetArrayPointer(y), gout);
+  return 0;
+}
+
+void check(int flag, const char* what) {
+  if (flag < 0) {
+    throw std::runtime_error(std::string("amtcal::plant CVODE setup failed in ") + what + " (flag " +
+                             std::to_string(flag) + ")");
+  }
+}
+
+}  // namespace
+
+// Every SUNDIALS object is owned here and destroyed in reverse order of creation.
+struct CvodeIntegrator::Impl {
+  SUNContext ctx = nullptr;
+  N_Vector y = nullptr;
+  N_Vector abstol = nullptr;
+  N_Vector scratch = nullptr;
+  N_Vector scratch2 = nullptr;
+  SUNMatrix jac = nullptr;
+  SUNLinearSolver ls = nullptr;
+  void* mem = nullptr;
+  std::string last_message;
+  int n = 0;
+
+  ~Impl() {
+    if (mem != nullptr) CVodeFree(&mem);
+    if (ls != nullptr) SUNLinSolFree(ls);
+    if (jac != nullptr) SUNMatDestroy(jac);
+    if (scratch2 != nullptr) N_VDestroy(scratch2);
+    if (scratch != nullptr) N_VDestroy(scratch);
+    if (abstol != nullptr) N_VDestroy(abstol);
+    if (y != nullptr) N_VDestroy(y);
+    if (ctx != nullptr) SUNContext_Free(&ctx);
+  }
+};
+
+namespace {
+// CVODE reports errors through this handler instead of printing to stderr; the text is kept
+// and returned with the failure.
+void error_handler(int error_code, const char* module, const char* function, char* msg, void* eh_data) {
+  auto* message = static_cast<std::string*>(eh_data);
+  *message = std::string(module) + "::" + function + " (" + std::to_string(error_code) + "): " + msg;
+}
+}  // namespace
+
+CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const Eigen::VectorXd& x0, double t0_s,
+                                 const IntegratorOptions& options)
+    : impl_(std::make_unique<Impl>()), roots_found_(static_cast<std::size_t>(options.root_count), 0), t_(t0_s) {
+  const auto n = static_cast<sunindextype>(x0.size());
+  impl_->n = static_cast<int>(x0.size());
+  if (options.absolute_tolerance.size() != x0.size()) {
+    throw std::runtime_error("amtcal::plant CvodeIntegrator: one absolute tolerance per state required");
+  }
+  // SUNDIALS 6.4: the communicator argument is a plain pointer (nullptr = no MPI).
+  check(SUNContext_Create(nullptr, &impl_->ctx), "SUNContext_Create");
+  impl_->y = N_VNew_Serial(n, impl_->ctx);
+  impl_->abstol = N_VNew_Serial(n, impl_->ctx);
+  impl_->scratch = N_VNew_Serial(n, impl_->ctx);
+  impl_->scratch2 = N_VNew_Serial(n, impl_->ctx);
+  if (impl_->y == nullptr || impl_->abstol == nullptr || impl_->scratch == nullptr || impl_->scratch2 == nullptr) {
+    throw std::runtime_error("amtcal::plant CvodeIntegrator: N_VNew_Serial failed");
+  }
+  for (sunindextype i = 0; i < n; ++i) {
+    NV_Ith_S(impl_->y, i) = x0[static_cast<Eigen::Index>(i)];
+    NV_Ith_S(impl_->abstol, i) = options.absolute_tolerance[static_cast<Eigen::Index>(i)];
+  }
+  impl_->mem = CVodeCreate(CV_BDF, impl_->ctx);
+  if (impl_->mem == nullptr) throw std::runtime_error("amtcal::plant CvodeIntegrator: CVodeCreate failed");
+  check(CVodeSetErrHandlerFn(impl_->mem, error_handler, &impl_->last_message), "CVodeSetErrHandlerFn");
+  check(CVodeInit(impl_->mem, rhs_trampoline, t0_s, impl_->y), "CVodeInit");
+  check(CVodeSetUserData(impl_->mem, &system), "CVodeSetUserData");
+  check(CVodeSVtolerances(impl_->mem, options.relative_tolerance, impl_->abstol), "CVodeSVtolerances");
+  impl_->jac = SUNDenseMatrix(n, n, impl_->ctx);
+  impl_->ls = SUNLinSol_Dense(impl_->y, impl_->jac, impl_->ctx);
+  if (impl_->jac == nullptr || impl_->ls == nullptr) {
+    throw std::runtime_error("amtcal::plant CvodeIntegrator: dense matrix or linear solver allocation failed");
+  }
+  check(CVodeSetLinearSolver(impl_->mem, impl_->ls, impl_->jac), "CVodeSetLinearSolver");
+  check(CVodeSetMaxNumSteps(impl_->mem, options.max_steps_per_call), "CVodeSetMaxNumSteps");
+  if (options.max_step_s > 0.0) check(CVodeSetMaxStep(impl_->mem, options.max_step_s), "CVodeSetMaxStep");
+  if (options.root_count > 0) {
+    check(CVodeRootInit(impl_->mem, options.root_count, root_trampoline), "CVodeRootInit");
+    // Root functions of inactive modes are held constant on purpose.
+    check(CVodeSetNoInactiveRootWarn(impl_->mem), "CVodeSetNoInactiveRootWarn");
+  }
+}
+
+CvodeIntegrator::~CvodeIntegrator() = default;
+
+void CvodeIntegrator::accumulate_counters() {
+  long v = 0;
+  if (CVodeGetNumSteps(impl_->mem, &v) == CV_SUCCESS) accumulated_.steps += v;
+  if (CVodeGetNumRhsEvals(impl_->mem, &v) == CV_SUCCESS) accumulated_.rhs_evaluations += v;
+  if (CVodeGetNumLinRhsEvals(impl_->mem, &v) == CV_SUCCESS) accumulated_.rhs_evaluations += v;
+  if (CVodeGetNumJacEvals(impl_->mem, &v) == CV_SUCCESS) accumulated_.jacobian_evaluations += v;
+  if (CVodeGetNumNonlinSolvIters(impl_->mem, &v) == CV_SUCCESS) accumulated_.nonlinear_iterations += v;
+  if (CVodeGetNumErrTestFails(impl_->mem, &v) == CV_SUCCESS) accumulated_.error_test_failures += v;
+  if (CVodeGetNumNonlinSolvConvFails(impl_->mem, &v) == CV_SUCCESS) accumulated_.convergence_failures += v;
+}
+
+void CvodeIntegrator::reinit(double t0_s, const Eigen::VectorXd& x0) {
+  accumulate_counters();
+  for (int i = 0; i < impl_->n; ++i) NV_Ith_S(impl_->y, i) = x0[i];
+  check(CVodeReInit(impl_->mem, t0_s, impl_->y), "CVodeReInit");
+  t_ = t0_s;
+  ++reinits_;
+}
+
+IntegratorStep CvodeIntegrator::advance_to(double t_stop_s) {
+  IntegratorStep out;
+  impl_->last_message.clear();
+  int flag = CVodeSetStopTime(impl_->mem, t_stop_s);
+  if (flag == CV_SUCCESS) {
+    sunrealtype t_reached = t_;
+    flag = CVode(impl_->mem, t_stop_s, impl_->y, &t_reached, CV_NORMAL);
+    t_ = t_reached;
+  }
+  out.t_s = t_;
+  out.cvode_flag = flag;
+  if (flag == CV_ROOT_RETURN) {
+    out.kind = IntegratorStep::Kind::Root;
+    if (!roots_found_.empty()) CVodeGetRootInfo(impl_->mem, roots_found_.data());
+  } else if (flag >= 0) {
+    out.kind = IntegratorStep::Kind::ReachedStop;
+  } else {
+    out.kind = IntegratorStep::Kind::Failure;
+    out.message = impl_->last_message.empty() ? std::string(CVodeGetReturnFlagName(flag)) : impl_->last_message;
+  }
+  return out;
+}
+
+Eigen::Map<const Eigen::VectorXd> CvodeIntegrator::state() const {
+  return Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(impl_->y), impl_->n);
+}
+
+int CvodeIntegrator::largest_error_index() const {
+  if (CVodeGetErrWeights(impl_->mem, impl_->scratch) != CV_SUCCESS) return -1;
+  if (CVodeGetEstLocalErrors(impl_->mem, impl_->scratch2) != CV_SUCCESS) return -1;
+  int best = -1;
+  double best_value = -1.0;
+  for (int i = 0; i < impl_->n; ++i) {
+    const double e = NV_Ith_S(impl_->scratch, i) * NV_Ith_S(impl_->scratch2, i);
+    const double weighted = std::isfinite(e) ? std::abs(e) : HUGE_VAL;
+    if (weighted > best_value) {
+      best_value = weighted;
+      best = i;
+    }
+  }
+  return best;
+}
+
+SolverStats CvodeIntegrator::stats() const {
+  SolverStats s = accumulated_;
+  long v = 0;
+  if (CVodeGetNumSteps(impl_->mem, &v) == CV_SUCCESS) s.steps += v;
+  if (CVodeGetNumRhsEvals(impl_->mem, &v) == CV_SUCCESS) s.rhs_evaluations += v;
+  if (CVodeGetNumLinRhsEvals(impl_->mem, &v) == CV_SUCCESS) s.rhs_evaluations += v;
+  if (CVodeGetNumJacEvals(impl_->mem, &v) == CV_SUCCESS) s.jacobian_evaluations += v;
+  if (CVodeGetNumNonlinSolvIters(impl_->mem, &v) == CV_SUCCESS) s.nonlinear_iterations += v;
+  if (CVodeGetNumErrTestFails(impl_->mem, &v) == CV_SUCCESS) s.error_test_failures += v;
+  if (CVodeGetNumNonlinSolvConvFails(impl_->mem, &v) == CV_SUCCESS) s.convergence_failures += v;
+  s.roots_found = roots_;
+  s.reinits = reinits_;
+  return s;
+}
+
+}  // namespace amtcal::plant

@@ -1,0 +1,207 @@
+#include "plant_model.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace amtcal::plant {
+
+namespace {
+
+// Midpoints between neighbouring gate positions (the gate changes when the rocker crosses one).
+std::array<double, 3> gate_midpoints(const GateSelectionParams& p) {
+  std::array<double, 4> sorted = p.gate_position_m;
+  std::sort(sorted.begin(), sorted.end());
+  return {0.5 * (sorted[0] + sorted[1]), 0.5 * (sorted[1] + sorted[2]), 0.5 * (sorted[2] + sorted[3])};
+}
+
+}  // namespace
+
+int PlantModel::side_gear() const { return gear_in_gate(modes.gate, modes.sleeve.side); }
+
+PlantEvaluation PlantModel::evaluate(const double* x) const {
+  const PlantParams& p = params;
+  PlantEvaluation e;
+  e.supply_pressure_Pa = x[kSupplyPressure];
+
+  // Shift-cylinder chambers are the PCV output chambers (eq. 2.12 form).
+  e.sleeve_travel_m = x[kSleeveTravel];
+  e.sleeve_velocity_m_s = x[kSleeveVelocity];
+  const double sleeve_rate = modes.sleeve.held ? 0.0 : e.sleeve_velocity_m_s;
+  e.pcv1 = {x[kPcv1Current], x[kPcv1Position], x[kPcv1Velocity], x[kPcv1Pressure]};
+  e.pcv2 = {x[kPcv2Current], x[kPcv2Position], x[kPcv2Velocity], x[kPcv2Pressure]};
+  e.pcv1_in = {inputs.pcv1_voltage_V, e.supply_pressure_Pa, 0.0, pcv1_chamber_volume_m3(p.shift, e.sleeve_travel_m),
+               p.shift.piston_area_m2 * sleeve_rate};
+  e.pcv2_in = {inputs.pcv2_voltage_V, e.supply_pressure_Pa, 0.0, pcv2_chamber_volume_m3(p.shift, e.sleeve_travel_m),
+               -p.shift.piston_area_m2 * sleeve_rate};
+  e.d_pcv1 = pcv_derivative(p.pcv1, modes.pcv1_stop, e.pcv1, e.pcv1_in);
+  e.d_pcv2 = pcv_derivative(p.pcv2, modes.pcv2_stop, e.pcv2, e.pcv2_in);
+  e.pcv1_net_force_N = pcv_net_force_N(p.pcv1, e.pcv1, e.pcv1_in);
+  e.pcv2_net_force_N = pcv_net_force_N(p.pcv2, e.pcv2, e.pcv2_in);
+  e.pcv1_flows = pcv_flows(p.pcv1, e.pcv1, e.pcv1_in);
+  e.pcv2_flows = pcv_flows(p.pcv2, e.pcv2, e.pcv2_in);
+
+  // Gate selection.
+  e.gate = {x[kSv1], x[kSv2], x[kGatePosition]};
+  e.d_gate = gate_selection_derivative(p.gate, e.gate, inputs.sv1_on, inputs.sv2_on);
+
+  // Driveline state (needed for the synchronizer's speed difference).
+  e.driveline = {x[kEngineSpeed], x[kDiscSpeed], x[kDamperTwist], x[kInputSpeed], x[kMainTwist],
+                 x[kOutputSpeed], x[kSecondaryTwist], x[kWheelSpeed], x[kTyreTwist], x[kVehicleSpeed]};
+
+  // Sleeve and synchronizer (eq. 2.6-2.9, 3.4).
+  const int gear = side_gear();
+  e.side_gear_ratio = gear != 0 ? gear_ratio(p.gearbox, gear) : 1.0;
+  const double applied = sleeve_applied_force_N(p.shift, e.pcv1.output_pressure_Pa, e.pcv2.output_pressure_Pa,
+                                                e.sleeve_travel_m, e.sleeve_velocity_m_s);
+  e.sleeve_context = {e.sleeve_travel_m, applied,
+                      sync_speed_difference_rad_s(e.side_gear_ratio, e.driveline.input_speed_rad_s,
+                                                  e.driveline.output_speed_rad_s),
+                      gear};
+  e.shift_force_N = modes.sleeve.held ? std::max(0.0, sleeve_pressing_force_N(modes.sleeve, e.sleeve_context)) : 0.0;
+  e.d_sleeve_travel = sleeve_rate;
+  e.d_sleeve_velocity = modes.sleeve.held ? 0.0 : applied / p.shift.moving_mass_kg;
+  double sync_input_torque = 0.0;
+  if (modes.sleeve.stage == SyncStage::Locking && gear != 0) {
+    const SynchronizerParams& sync = synchronizer_of_gear(p.gearbox, gear);
+    e.sync_friction_torque_Nm = sync_friction_torque_Nm(sync, e.shift_force_N);
+    // The cone torque opposes the slip: it drives delta omega towards zero (eq. 4.1/4.2).
+    sync_input_torque = static_cast<double>(modes.sleeve.lock_sign) * e.sync_friction_torque_Nm *
+                        sync_torque_to_input_factor(sync, e.side_gear_ratio);
+  }
+
+  // Clutch actuator and clutch.
+  e.clutch_actuator = {x[kClutchValveCurrent], x[kClutchPistonPosition], x[kClutchPistonVelocity], x[kClutchPressure]};
+  e.release_travel_m = clutch_release_travel_m(p.clutch_actuator, e.clutch_actuator.piston_position_m);
+  const ClutchCharacteristic::Forces clutch_forces =
+      clutch.forces(clutch_contact_travel_m(p.clutch_actuator, e.clutch_actuator.piston_position_m));
+  e.clutch_actuator_in = {inputs.clutch_valve_voltage_V, e.supply_pressure_Pa, 0.0, clutch_forces.release_N};
+  e.d_clutch_actuator =
+      clutch_actuator_derivative(p.clutch_actuator, modes.clutch_piston_stop, e.clutch_actuator, e.clutch_actuator_in);
+  e.piston_net_force_N = clutch_piston_net_force_N(p.clutch_actuator, e.clutch_actuator, e.clutch_actuator_in);
+  e.clutch_capacity_Nm = clutch.capacity_Nm(clutch_forces.clamp_N);
+
+  // Engine and driveline.
+  e.engine_torque_Nm = delivered_engine_torque_Nm(p.driveline, inputs.accelerator_pedal_pct,
+                                                  inputs.torque_intervention_active, inputs.engine_torque_request_Nm,
+                                                  e.driveline.engine_speed_rad_s);
+  e.driveline_modes = modes.driveline;
+  e.driveline_modes.engaged_gear = modes.sleeve.stage == SyncStage::Engaged ? gear : 0;
+  e.driveline_in.engine_torque_Nm = e.engine_torque_Nm;
+  e.driveline_in.clutch_capacity_Nm = e.clutch_capacity_Nm;
+  e.driveline_in.sync_input_torque_Nm = sync_input_torque;
+  e.driveline_in.sync_gear_ratio = e.side_gear_ratio;
+  e.driveline_in.engaged_ratio = e.driveline_modes.engaged_gear != 0 ? e.side_gear_ratio : 0.0;
+  e.driveline_in.final_drive_ratio = p.gearbox.final_drive_ratio;
+  e.driveline_in.brake_pedal_pct = inputs.brake_pedal_pct;
+  e.driveline_in.road_grade_rad = inputs.road_grade_rad;
+  e.d_driveline = driveline_derivative(p.driveline, e.driveline_modes, e.driveline, e.driveline_in);
+  e.clutch_stick_torque_Nm = clutch_stick_torque_Nm(p.driveline, e.driveline, e.driveline_in);
+
+  // Hydraulic supply: everything the valves take.
+  e.valve_draw_m3_s = e.pcv1_flows.from_supply_m3_s + e.pcv2_flows.from_supply_m3_s +
+                      clutch_valve_supply_draw_m3_s(p.clutch_actuator, e.clutch_actuator, e.clutch_actuator_in) +
+                      gate_cylinder_flow_m3_s(p.gate, e.d_gate.position_m);
+  e.d_supply_pressure = supply_pressure_rate_Pa_s(p.supply, modes.pump, e.supply_pressure_Pa, {e.valve_draw_m3_s});
+  return e;
+}
+
+int PlantModel::rhs(double /*t*/, const double* x, double* xdot) {
+  for (int i = 0; i < kStateCount; ++i) {
+    if (!std::isfinite(x[i])) return 1;  // recoverable: CVODE retries with a smaller step
+  }
+  const PlantEvaluation e = evaluate(x);
+  xdot[kSupplyPressure] = e.d_supply_pressure;
+  xdot[kPcv1Current] = e.d_pcv1.current_A;
+  xdot[kPcv1Position] = e.d_pcv1.position_m;
+  xdot[kPcv1Velocity] = e.d_pcv1.velocity_m_s;
+  xdot[kPcv1Pressure] = e.d_pcv1.output_pressure_Pa;
+  xdot[kPcv2Current] = e.d_pcv2.current_A;
+  xdot[kPcv2Position] = e.d_pcv2.position_m;
+  xdot[kPcv2Velocity] = e.d_pcv2.velocity_m_s;
+  xdot[kPcv2Pressure] = e.d_pcv2.output_pressure_Pa;
+  xdot[kSv1] = e.d_gate.sv1;
+  xdot[kSv2] = e.d_gate.sv2;
+  xdot[kGatePosition] = e.d_gate.position_m;
+  xdot[kSleeveTravel] = e.d_sleeve_travel;
+  xdot[kSleeveVelocity] = e.d_sleeve_velocity;
+  xdot[kClutchValveCurrent] = e.d_clutch_actuator.current_A;
+  xdot[kClutchPistonPosition] = e.d_clutch_actuator.piston_position_m;
+  xdot[kClutchPistonVelocity] = e.d_clutch_actuator.piston_velocity_m_s;
+  xdot[kClutchPressure] = e.d_clutch_actuator.pressure_Pa;
+  xdot[kEngineSpeed] = e.d_driveline.engine_speed_rad_s;
+  xdot[kDiscSpeed] = e.d_driveline.disc_speed_rad_s;
+  xdot[kDamperTwist] = e.d_driveline.damper_twist_rad;
+  xdot[kInputSpeed] = e.d_driveline.input_speed_rad_s;
+  xdot[kMainTwist] = e.d_driveline.main_twist_rad;
+  xdot[kOutputSpeed] = e.d_driveline.output_speed_rad_s;
+  xdot[kSecondaryTwist] = e.d_driveline.secondary_twist_rad;
+  xdot[kWheelSpeed] = e.d_driveline.wheel_speed_rad_s;
+  xdot[kTyreTwist] = e.d_driveline.tyre_twist_rad;
+  xdot[kVehicleSpeed] = e.d_driveline.vehicle_speed_m_s;
+  for (int i = 0; i < kStateCount; ++i) {
+    if (!std::isfinite(xdot[i])) return 1;
+  }
+  return 0;
+}
+
+void PlantModel::roots(double /*t*/, const double* x, double* g) {
+  const PlantEvaluation e = evaluate(x);
+  g[kRootPump] = pump_switch_root(params.supply, modes.pump, e.supply_pressure_Pa);
+  end_stop_roots(params.pcv1.stops, modes.pcv1_stop, e.pcv1.position_m, e.pcv1_net_force_N, &g[kRootPcv1Lower]);
+  end_stop_roots(params.pcv2.stops, modes.pcv2_stop, e.pcv2.position_m, e.pcv2_net_force_N, &g[kRootPcv2Lower]);
+  sleeve_stage_roots(params.gearbox.travel, modes.sleeve, e.sleeve_context, &g[kRootSleeve0]);
+  end_stop_roots(params.clutch_actuator.stops, modes.clutch_piston_stop, e.clutch_actuator.piston_position_m,
+                 e.piston_net_force_N, &g[kRootPistonLower]);
+  if (modes.driveline.clutch == ClutchMode::Slipping) {
+    g[kRootClutch] = static_cast<double>(modes.driveline.slip_sign) *
+                     (e.driveline.engine_speed_rad_s - e.driveline.disc_speed_rad_s);
+  } else {
+    g[kRootClutch] = e.clutch_capacity_Nm - std::abs(e.clutch_stick_torque_Nm);
+  }
+  const std::array<double, 3> mid = gate_midpoints(params.gate);
+  for (int k = 0; k < 3; ++k) g[kRootGate0 + k] = e.gate.position_m - mid[static_cast<std::size_t>(k)];
+}
+
+Eigen::VectorXd PlantModel::absolute_tolerances() {
+  Eigen::VectorXd a(kStateCount);
+  a[kSupplyPressure] = 100.0;
+  for (int base : {static_cast<int>(kPcv1Current), static_cast<int>(kPcv2Current)}) {
+    a[base + 0] = 1e-4;   // A
+    a[base + 1] = 1e-7;   // m (plunger travel ±0.5 mm)
+    a[base + 2] = 1e-4;   // m/s
+    a[base + 3] = 50.0;   // Pa
+  }
+  a[kSv1] = 1e-4;
+  a[kSv2] = 1e-4;
+  a[kGatePosition] = 1e-6;
+  a[kSleeveTravel] = 1e-6;
+  a[kSleeveVelocity] = 1e-4;
+  a[kClutchValveCurrent] = 1e-4;
+  a[kClutchPistonPosition] = 1e-6;
+  a[kClutchPistonVelocity] = 1e-4;
+  a[kClutchPressure] = 100.0;
+  for (int i = kEngineSpeed; i <= kVehicleSpeed; ++i) a[i] = 1e-3;
+  a[kDamperTwist] = 1e-6;
+  a[kMainTwist] = 1e-6;
+  a[kSecondaryTwist] = 1e-6;
+  a[kTyreTwist] = 1e-6;
+  a[kVehicleSpeed] = 1e-4;
+  return a;
+}
+
+const char* PlantModel::component_of_state(int index) {
+  if (index == kSupplyPressure) return "hydraulic supply";
+  if (index >= kPcv1Current && index <= kPcv1Pressure) return "PCV1";
+  if (index >= kPcv2Current && index <= kPcv2Pressure) return "PCV2";
+  if (index >= kSv1 && index <= kGatePosition) return "gate selection";
+  if (index == kSleeveTravel || index == kSleeveVelocity) return "shift actuator / sleeve";
+  if (index >= kClutchValveCurrent && index <= kClutchPressure) return "clutch actuator";
+  if (index == kEngineSpeed || index == kDiscSpeed) return "engine / clutch";
+  if (index == kDamperTwist) return "torsion damper";
+  if (index >= kInputSpeed && index <= kSecondaryTwist) return "gearbox shafts";
+  if (index >= kWheelSpeed && index <= kVehicleSpeed) return "wheels / vehicle";
+  return "unknown";
+}
+
+}  // namespace amtcal::plant

@@ -1,0 +1,88 @@
+// Internal: the plant's state layout, the assembly of all component equations into one
+// right-hand side, and the event functions. Used by plant.cpp only.
+#ifndef AMTCAL_PLANT_SRC_PLANT_MODEL_HPP
+#define AMTCAL_PLANT_SRC_PLANT_MODEL_HPP
+
+#include <Eigen/Core>
+
+#include "amtcal/plant/plant.hpp"
+
+namespace amtcal::plant {
+
+/// Index of every continuous state in the CVODE vector.
+enum StateIndex : int {
+  kSupplyPressure = 0,
+  kPcv1Current, kPcv1Position, kPcv1Velocity, kPcv1Pressure,
+  kPcv2Current, kPcv2Position, kPcv2Velocity, kPcv2Pressure,
+  kSv1, kSv2, kGatePosition,
+  kSleeveTravel, kSleeveVelocity,
+  kClutchValveCurrent, kClutchPistonPosition, kClutchPistonVelocity, kClutchPressure,
+  kEngineSpeed, kDiscSpeed, kDamperTwist, kInputSpeed, kMainTwist, kOutputSpeed, kSecondaryTwist,
+  kWheelSpeed, kTyreTwist, kVehicleSpeed,
+  kStateCount
+};
+
+/// Index of every event function.
+enum RootIndex : int {
+  kRootPump = 0,
+  kRootPcv1Lower, kRootPcv1Upper,
+  kRootPcv2Lower, kRootPcv2Upper,
+  kRootSleeve0, kRootSleeve1, kRootSleeve2,
+  kRootPistonLower, kRootPistonUpper,
+  kRootClutch,
+  kRootGate0, kRootGate1, kRootGate2,
+  kRootCount
+};
+
+/// Everything the right-hand side computes at one (t, x): component states, their derivatives
+/// and the algebraic coupling quantities (forces, flows, torques) the outputs report.
+struct PlantEvaluation {
+  double supply_pressure_Pa = 0.0;
+  PcvState pcv1, pcv2, d_pcv1, d_pcv2;
+  PcvInputs pcv1_in, pcv2_in;
+  double pcv1_net_force_N = 0.0, pcv2_net_force_N = 0.0;
+  PcvFlows pcv1_flows, pcv2_flows;
+  GateSelectionState gate, d_gate;
+  double sleeve_travel_m = 0.0, sleeve_velocity_m_s = 0.0, d_sleeve_travel = 0.0, d_sleeve_velocity = 0.0;
+  SleeveContext sleeve_context;
+  double shift_force_N = 0.0;           ///< F_S of eq. 2.6 (contact force; 0 in free motion)
+  double sync_friction_torque_Nm = 0.0; ///< T_R of eq. 2.8
+  double side_gear_ratio = 1.0;
+  ClutchActuatorState clutch_actuator, d_clutch_actuator;
+  ClutchActuatorInputs clutch_actuator_in;
+  double piston_net_force_N = 0.0;
+  double release_travel_m = 0.0;
+  double clutch_capacity_Nm = 0.0;
+  double clutch_stick_torque_Nm = 0.0;
+  DrivelineState driveline, d_driveline;
+  DrivelineInputs driveline_in;
+  DrivelineModes driveline_modes;
+  double engine_torque_Nm = 0.0;
+  double valve_draw_m3_s = 0.0;
+  double d_supply_pressure = 0.0;
+};
+
+class PlantModel final : public OdeSystem {
+ public:
+  explicit PlantModel(const PlantParams& p) : params(p), clutch(p.clutch) {}
+
+  PlantParams params;
+  ClutchCharacteristic clutch;  ///< cached clutch characteristics (eq. 2.13-2.18) of params.clutch
+  PlantModes modes;
+  PlantInputs inputs;
+
+  PlantEvaluation evaluate(const double* x) const;
+  int rhs(double t, const double* x, double* xdot) override;
+  void roots(double t, const double* x, double* g) override;
+
+  /// Absolute tolerance of each state, in its unit.
+  static Eigen::VectorXd absolute_tolerances();
+  /// Name of the component a state belongs to (for error messages).
+  static const char* component_of_state(int index);
+  /// Gear on the sleeve's current side in the current gate.
+  int side_gear() const;
+};
+
+}  // namespace amtcal::plant
+
+#endif  // AMTCAL_PLANT_SRC_PLANT_MODEL_HPP

@@ -1,0 +1,120 @@
+#include "amtcal/plant/sleeve_stages.hpp"
+
+#include <cmath>
+
+namespace amtcal::plant {
+
+void sleeve_stage_roots(const SleeveTravelParams& p, const SleeveMode& mode, const SleeveContext& c, double* g) {
+  // Every threshold is offset by kEps in the direction that keeps the function positive right
+  // after the transition that put the sleeve exactly on it (an event function that starts at
+  // zero would let CVODE miss the next crossing).
+  constexpr double kEps = 1e-7;
+  const double d = static_cast<double>(mode.side) * c.travel_m;
+  const double pressing = sleeve_pressing_force_N(mode, c);
+  g[0] = 1.0;
+  g[1] = 1.0;
+  g[2] = 1.0;
+  switch (mode.stage) {
+    case SyncStage::Free:
+      g[0] = d + kEps;               // side change when x crosses zero
+      g[1] = p.neutral_band_m + kEps - d;   // leaves neutral
+      break;
+    case SyncStage::PreSynchronizing:
+      if (mode.held) {
+        g[0] = pressing;             // blocked (no gear on this side): released when the force turns back
+      } else {
+        g[0] = d - p.neutral_band_m + kEps;  // back into neutral
+        g[1] = p.sync_point_m + kEps - d;    // reaches the ring
+      }
+      break;
+    case SyncStage::Locking:
+      g[0] = pressing;                                                      // sleeve pulled back off the ring
+      g[1] = static_cast<double>(mode.lock_sign) * c.speed_difference_rad_s;  // delta omega reaches zero
+      break;
+    case SyncStage::Unlocking:
+      g[0] = d - p.sync_point_m + kEps;     // back behind the ring
+      g[1] = p.ring_passed_m + kEps - d;    // through the ring toothing
+      break;
+    case SyncStage::Meshing:
+      g[0] = d - p.ring_passed_m + kEps;
+      g[1] = p.dog_contact_m + kEps - d;    // meets the gear's clutch toothing
+      break;
+    case SyncStage::Engaged:
+      if (mode.held) {
+        g[0] = pressing;             // at the end stop: released when the force pulls back
+      } else {
+        g[0] = d - p.dog_contact_m + kEps;  // out of the gear's toothing: disengaged
+        g[1] = p.end_stop_m + kEps - d;     // end stop
+      }
+      break;
+  }
+}
+
+SleeveTransition sleeve_stage_transition(const SleeveTravelParams& p, const SleeveMode& mode, const SleeveContext& c,
+                                         int index, int direction) {
+  SleeveTransition t;
+  t.mode = mode;
+  // Every root above is "positive while the stage holds", so only falling crossings matter.
+  if (direction > 0) return t;
+  const double pressing = sleeve_pressing_force_N(mode, c);
+  const auto side_d = [&mode](double d) { return static_cast<double>(mode.side) * d; };
+  switch (mode.stage) {
+    case SyncStage::Free:
+      if (index == 0) {
+        t.mode.side = -mode.side;
+      } else if (index == 1) {
+        t.mode.stage = SyncStage::PreSynchronizing;
+      }
+      break;
+    case SyncStage::PreSynchronizing:
+      if (mode.held) {
+        if (index == 0) t.mode.held = false;
+      } else if (index == 0) {
+        t.mode.stage = SyncStage::Free;
+      } else if (index == 1) {
+        t.impact = true;
+        t.set_travel_m = side_d(p.sync_point_m);
+        if (c.gear == 0) {
+          t.mode.held = pressing > 0.0;  // nothing to shift into on this side: mechanical block
+        } else if (std::abs(c.speed_difference_rad_s) > p.synchronous_tolerance_rad_s) {
+          t.mode.stage = SyncStage::Locking;  // the ring blocks: stage 2
+          t.mode.held = true;
+          t.mode.lock_sign = c.speed_difference_rad_s > 0.0 ? 1 : -1;
+        } else {
+          t.impact = false;  // already synchronous: the ring does not block
+          t.mode.stage = SyncStage::Unlocking;
+        }
+      }
+      break;
+    case SyncStage::Locking:
+      t.mode.held = false;
+      t.mode.lock_sign = 0;
+      t.mode.stage = index == 1 ? SyncStage::Unlocking : SyncStage::PreSynchronizing;
+      break;
+    case SyncStage::Unlocking:
+      t.mode.stage = index == 1 ? SyncStage::Meshing : SyncStage::PreSynchronizing;
+      break;
+    case SyncStage::Meshing:
+      if (index == 1) {
+        t.mode.stage = SyncStage::Engaged;
+        t.engaged_now = true;
+      } else {
+        t.mode.stage = SyncStage::Unlocking;
+      }
+      break;
+    case SyncStage::Engaged:
+      if (mode.held) {
+        if (index == 0) t.mode.held = false;
+      } else if (index == 0) {
+        t.mode.stage = SyncStage::Meshing;  // disengaged
+      } else if (index == 1) {
+        t.impact = true;
+        t.set_travel_m = side_d(p.end_stop_m);
+        t.mode.held = pressing > 0.0;
+      }
+      break;
+  }
+  return t;
+}
+
+}  // namespace amtcal::plant
