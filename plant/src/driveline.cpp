@@ -61,25 +61,57 @@ double clutch_torque_Nm(const DrivelineParams& p, const DrivelineModes& m, const
   return static_cast<double>(m.slip_sign) * u.clutch_capacity_Nm;  // kinetic friction at full capacity
 }
 
+namespace {
+// Torques on the input and output shafts other than the synchronizer's.
+struct ShaftTorques {
+  double damper, main, secondary, secondary_rate, drag_in, drag_out;
+  double input_other() const { return damper - main - drag_in; }  // on J_1
+};
+
+ShaftTorques shaft_torques(const DrivelineParams& p, const DrivelineModes& m, const DrivelineState& x,
+                           const DrivelineInputs& u) {
+  ShaftTorques t{};
+  t.damper = damper_torque_Nm(p, x);
+  t.main = main_shaft_torque_Nm(p, m, x, u);
+  // Secondary shaft + half-shafts, referred to the wheels.
+  t.secondary_rate = x.output_speed_rad_s / u.final_drive_ratio - x.wheel_speed_rad_s;
+  t.secondary = p.secondary_stiffness_Nm_rad * x.secondary_twist_rad +
+                damping(p, p.secondary_stiffness_Nm_rad) * t.secondary_rate;
+  t.drag_in = p.losses_enabled ? drag_Nm(p.input_drag_c0_Nm, p.input_drag_c1_Nm_s_rad, x.input_speed_rad_s,
+                                         p.drag_sign_speed_rad_s)
+                               : 0.0;
+  t.drag_out = p.losses_enabled ? drag_Nm(p.output_drag_c0_Nm, p.output_drag_c1_Nm_s_rad, x.output_speed_rad_s,
+                                          p.drag_sign_speed_rad_s)
+                                : 0.0;
+  return t;
+}
+
+double output_other(const ShaftTorques& t, const DrivelineInputs& u) {  // on J_2
+  return u.engaged_ratio * t.main - t.secondary / u.final_drive_ratio - t.drag_out;
+}
+}  // namespace
+
+double sync_stick_torque_Nm(const DrivelineParams& p, const DrivelineModes& m, const DrivelineState& x,
+                            const DrivelineInputs& u) {
+  // omega_1' = (A1 + T)/J1, omega_2' = (A2 − i T)/J2; i omega_2' = omega_1' gives T.
+  const ShaftTorques t = shaft_torques(p, m, x, u);
+  const double j1 = p.input_shaft_inertia_kg_m2;
+  const double j2 = p.output_shaft_inertia_kg_m2;
+  const double i = u.sync_gear_ratio;
+  return (i * output_other(t, u) / j2 - t.input_other() / j1) / (i * i / j2 + 1.0 / j1);
+}
+
 DrivelineState driveline_derivative(const DrivelineParams& p, const DrivelineModes& m, const DrivelineState& x,
                                     const DrivelineInputs& u) {
   DrivelineState d;
   const double r = p.vehicle.tyre_dynamic_radius_m;
-  const double i0 = u.final_drive_ratio;
-  const double t_damper = damper_torque_Nm(p, x);
-  const double t_main = main_shaft_torque_Nm(p, m, x, u);
-  // Secondary shaft + half-shafts (at the wheels) and tyre spring-dampers.
-  const double secondary_rate = x.output_speed_rad_s / i0 - x.wheel_speed_rad_s;
-  const double t_secondary = p.secondary_stiffness_Nm_rad * x.secondary_twist_rad +
-                             damping(p, p.secondary_stiffness_Nm_rad) * secondary_rate;
+  const ShaftTorques shafts = shaft_torques(p, m, x, u);
+  const double t_damper = shafts.damper;
+  const double t_secondary = shafts.secondary;
+  const double secondary_rate = shafts.secondary_rate;
   const double tyre_rate = x.wheel_speed_rad_s - x.vehicle_speed_m_s / r;
   const double t_tyre = p.tyre_stiffness_Nm_rad * x.tyre_twist_rad + damping(p, p.tyre_stiffness_Nm_rad) * tyre_rate;
-  const double drag_in = p.losses_enabled ? drag_Nm(p.input_drag_c0_Nm, p.input_drag_c1_Nm_s_rad, x.input_speed_rad_s,
-                                                    p.drag_sign_speed_rad_s)
-                                          : 0.0;
-  const double drag_out = p.losses_enabled ? drag_Nm(p.output_drag_c0_Nm, p.output_drag_c1_Nm_s_rad,
-                                                     x.output_speed_rad_s, p.drag_sign_speed_rad_s)
-                                           : 0.0;
+  const double t_sync = u.sync_stuck ? sync_stick_torque_Nm(p, m, x, u) : u.sync_input_torque_Nm;
 
   // Engine and clutch disc.
   if (m.clutch == ClutchMode::Stuck) {
@@ -94,12 +126,10 @@ DrivelineState driveline_derivative(const DrivelineParams& p, const DrivelineMod
   d.damper_twist_rad = x.disc_speed_rad_s - x.input_speed_rad_s;
 
   // Input shaft: damper torque in, engaged gear and synchronizer cone torque out.
-  d.input_speed_rad_s = (t_damper - t_main + u.sync_input_torque_Nm - drag_in) / p.input_shaft_inertia_kg_m2;
+  d.input_speed_rad_s = (shafts.input_other() + t_sync) / p.input_shaft_inertia_kg_m2;
   d.main_twist_rad = m.engaged_gear != 0 ? x.input_speed_rad_s - u.engaged_ratio * x.output_speed_rad_s : 0.0;
   // Output shaft: gear torque i_k T_main, cone torque −i T_sync, secondary shaft to the final drive.
-  d.output_speed_rad_s = (u.engaged_ratio * t_main - u.sync_gear_ratio * u.sync_input_torque_Nm -
-                          t_secondary / i0 - drag_out) /
-                         p.output_shaft_inertia_kg_m2;
+  d.output_speed_rad_s = (output_other(shafts, u) - u.sync_gear_ratio * t_sync) / p.output_shaft_inertia_kg_m2;
   d.secondary_twist_rad = secondary_rate;
 
   if (m.output_speed_held) {

@@ -58,16 +58,28 @@ PlantEvaluation PlantModel::evaluate(const double* x) const {
                       sync_speed_difference_rad_s(e.side_gear_ratio, e.driveline.input_speed_rad_s,
                                                   e.driveline.output_speed_rad_s),
                       gear};
-  e.shift_force_N = modes.sleeve.held ? std::max(0.0, sleeve_pressing_force_N(modes.sleeve, e.sleeve_context)) : 0.0;
+  const bool locking = modes.sleeve.stage == SyncStage::Locking && gear != 0;
+  double contact = 0.0;  // ring contact force on the sleeve while locking (pushes it back)
+  if (locking) {
+    e.sleeve_context.ring_contact_force_N =
+        ring_contact_force_N(p.gearbox.travel, modes.sleeve, e.sleeve_travel_m, e.sleeve_velocity_m_s);
+    contact = std::max(0.0, e.sleeve_context.ring_contact_force_N);
+    e.shift_force_N = contact;
+  } else if (modes.sleeve.held) {
+    e.shift_force_N = std::max(0.0, sleeve_pressing_force_N(modes.sleeve, e.sleeve_context));
+  }
   e.d_sleeve_travel = sleeve_rate;
-  e.d_sleeve_velocity = modes.sleeve.held ? 0.0 : applied / p.shift.moving_mass_kg;
+  e.d_sleeve_velocity =
+      modes.sleeve.held ? 0.0 : (applied - static_cast<double>(modes.sleeve.side) * contact) / p.shift.moving_mass_kg;
   double sync_input_torque = 0.0;
-  if (modes.sleeve.stage == SyncStage::Locking && gear != 0) {
+  if (locking) {
     const SynchronizerParams& sync = synchronizer_of_gear(p.gearbox, gear);
+    const double to_input = sync_torque_to_input_factor(sync, e.side_gear_ratio);
     e.sync_friction_torque_Nm = sync_friction_torque_Nm(sync, e.shift_force_N);
-    // The cone torque opposes the slip: it drives delta omega towards zero (eq. 4.1/4.2).
-    sync_input_torque = static_cast<double>(modes.sleeve.lock_sign) * e.sync_friction_torque_Nm *
-                        sync_torque_to_input_factor(sync, e.side_gear_ratio);
+    e.sleeve_context.cone_capacity_Nm = e.sync_friction_torque_Nm * to_input;
+    e.sleeve_context.indexing_torque_Nm = sync_indexing_torque_Nm(sync, e.shift_force_N) * to_input;
+    // Slipping cone: the torque opposes the slip and drives delta omega towards zero (eq. 4.1/4.2).
+    sync_input_torque = static_cast<double>(modes.sleeve.lock_sign) * e.sleeve_context.cone_capacity_Nm;
   }
 
   // Clutch actuator and clutch.
@@ -90,12 +102,20 @@ PlantEvaluation PlantModel::evaluate(const double* x) const {
   e.driveline_in.engine_torque_Nm = e.engine_torque_Nm;
   e.driveline_in.clutch_capacity_Nm = e.clutch_capacity_Nm;
   e.driveline_in.sync_input_torque_Nm = sync_input_torque;
+  e.driveline_in.sync_stuck = locking && modes.sleeve.cone_stuck;
   e.driveline_in.sync_gear_ratio = e.side_gear_ratio;
   e.driveline_in.engaged_ratio = e.driveline_modes.engaged_gear != 0 ? e.side_gear_ratio : 0.0;
   e.driveline_in.final_drive_ratio = p.gearbox.final_drive_ratio;
   e.driveline_in.brake_pedal_pct = inputs.brake_pedal_pct;
   e.driveline_in.road_grade_rad = inputs.road_grade_rad;
   e.d_driveline = driveline_derivative(p.driveline, e.driveline_modes, e.driveline, e.driveline_in);
+  e.sleeve_context.stick_torque_Nm = sync_stick_torque_Nm(p.driveline, e.driveline_modes, e.driveline, e.driveline_in);
+  if (e.driveline_in.sync_stuck) {
+    // Reported friction torque while stuck: what the cone actually transmits (at the cone).
+    e.sync_friction_torque_Nm =
+        std::abs(e.sleeve_context.stick_torque_Nm) /
+        sync_torque_to_input_factor(synchronizer_of_gear(p.gearbox, gear), e.side_gear_ratio);
+  }
   e.clutch_stick_torque_Nm = clutch_stick_torque_Nm(p.driveline, e.driveline, e.driveline_in);
 
   // Hydraulic supply: everything the valves take.

@@ -4,6 +4,12 @@
 
 namespace amtcal::plant {
 
+double ring_contact_force_N(const SleeveTravelParams& p, const SleeveMode& mode, double travel_m, double velocity_m_s) {
+  const double side = static_cast<double>(mode.side);
+  return p.ring_contact_stiffness_N_m * (side * travel_m - p.sync_point_m) +
+         p.ring_contact_damping_N_s_m * side * velocity_m_s;
+}
+
 void sleeve_stage_roots(const SleeveTravelParams& p, const SleeveMode& mode, const SleeveContext& c, double* g) {
   // Every threshold is offset by kEps in the direction that keeps the function positive right
   // after the transition that put the sleeve exactly on it (an event function that starts at
@@ -28,8 +34,13 @@ void sleeve_stage_roots(const SleeveTravelParams& p, const SleeveMode& mode, con
       }
       break;
     case SyncStage::Locking:
-      g[0] = pressing;                                                      // sleeve pulled back off the ring
-      g[1] = static_cast<double>(mode.lock_sign) * c.speed_difference_rad_s;  // delta omega reaches zero
+      g[0] = d - p.sync_point_m + kEps;  // sleeve leaves the ring (the contact force is clipped at 0 before)
+      if (mode.cone_stuck) {
+        g[1] = c.cone_capacity_Nm - std::abs(c.stick_torque_Nm);    // cone breaks loose again
+        g[2] = std::abs(c.stick_torque_Nm) - c.indexing_torque_Nm;  // ring no longer blocks
+      } else {
+        g[1] = static_cast<double>(mode.lock_sign) * c.speed_difference_rad_s;  // delta omega reaches zero
+      }
       break;
     case SyncStage::Unlocking:
       g[0] = d - p.sync_point_m + kEps;     // back behind the ring
@@ -72,25 +83,46 @@ SleeveTransition sleeve_stage_transition(const SleeveTravelParams& p, const Slee
       } else if (index == 0) {
         t.mode.stage = SyncStage::Free;
       } else if (index == 1) {
-        t.impact = true;
-        t.set_travel_m = side_d(p.sync_point_m);
         if (c.gear == 0) {
-          t.mode.held = pressing > 0.0;  // nothing to shift into on this side: mechanical block
+          t.impact = true;  // nothing to shift into on this side: rigid mechanical block
+          t.set_travel_m = side_d(p.sync_point_m);
+          t.mode.held = pressing > 0.0;
         } else if (std::abs(c.speed_difference_rad_s) > p.synchronous_tolerance_rad_s) {
-          t.mode.stage = SyncStage::Locking;  // the ring blocks: stage 2
-          t.mode.held = true;
+          t.mode.stage = SyncStage::Locking;  // the ring blocks (elastic contact): stage 2
           t.mode.lock_sign = c.speed_difference_rad_s > 0.0 ? 1 : -1;
         } else {
-          t.impact = false;  // already synchronous: the ring does not block
-          t.mode.stage = SyncStage::Unlocking;
+          t.mode.stage = SyncStage::Unlocking;  // already synchronous: the ring does not block
         }
       }
       break;
-    case SyncStage::Locking:
-      t.mode.held = false;
-      t.mode.lock_sign = 0;
-      t.mode.stage = index == 1 ? SyncStage::Unlocking : SyncStage::PreSynchronizing;
+    case SyncStage::Locking: {
+      const double need = std::abs(c.stick_torque_Nm);
+      const int need_sign = c.stick_torque_Nm > 0.0 ? 1 : -1;
+      const auto unlock = [&t](SyncStage next) {
+        t.mode.stage = next;
+        t.mode.held = false;
+        t.mode.lock_sign = 0;
+        t.mode.cone_stuck = false;
+      };
+      if (index == 0) {
+        unlock(SyncStage::PreSynchronizing);  // pulled back off the ring
+      } else if (!mode.cone_stuck && index == 1) {
+        // delta omega reached zero.
+        if (need < c.indexing_torque_Nm) {
+          unlock(SyncStage::Unlocking);
+        } else if (need < 0.999 * c.cone_capacity_Nm) {
+          t.mode.cone_stuck = true;
+        } else {
+          t.mode.lock_sign = need_sign;  // the cone cannot hold: it slips on the other way
+        }
+      } else if (mode.cone_stuck && index == 1) {
+        t.mode.cone_stuck = false;
+        t.mode.lock_sign = need_sign;
+      } else if (mode.cone_stuck && index == 2) {
+        unlock(SyncStage::Unlocking);
+      }
       break;
+    }
     case SyncStage::Unlocking:
       t.mode.stage = index == 1 ? SyncStage::Meshing : SyncStage::PreSynchronizing;
       break;

@@ -1,4 +1,7 @@
 amtcal_add_gtest(test_plant LABEL plant
   SOURCES test_plant_io.cpp
+          test_hydraulic_supply.cpp
+          test_pressure_control_valve.cpp
+          test_synchronizer.cpp
   LIBS amtcal::plant)
 include(${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.characteristics.cmake)

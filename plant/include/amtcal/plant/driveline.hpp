@@ -77,6 +77,9 @@ struct DrivelineInputs {
   double engine_torque_Nm = 0.0;       ///< delivered engine torque (map or intervention)
   double clutch_capacity_Nm = 0.0;     ///< eq. 2.13 at the current release travel
   double sync_input_torque_Nm = 0.0;   ///< cone torque on the input shaft (the output shaft gets −i times it)
+  /// Cone stuck (stage 2 after delta omega reached zero): the cone torque is whatever keeps
+  /// delta omega at zero (sync_stick_torque_Nm) and sync_input_torque_Nm is ignored.
+  bool sync_stuck = false;
   double sync_gear_ratio = 1.0;        ///< ratio of the gear whose synchronizer acts
   double engaged_ratio = 0.0;          ///< ratio of the engaged gear (0: none)
   double final_drive_ratio = 60.0 / 18.0;
@@ -98,6 +101,9 @@ double clutch_stick_torque_Nm(const DrivelineParams& p, const DrivelineState& x,
 /// Torque the clutch transmits in the current mode.
 double clutch_torque_Nm(const DrivelineParams& p, const DrivelineModes& m, const DrivelineState& x,
                         const DrivelineInputs& u);
+/// Cone torque on the input shaft that keeps d(delta omega)/dt = 0 (i omega_2' = omega_1').
+double sync_stick_torque_Nm(const DrivelineParams& p, const DrivelineModes& m, const DrivelineState& x,
+                            const DrivelineInputs& u);
 DrivelineState driveline_derivative(const DrivelineParams& p, const DrivelineModes& m, const DrivelineState& x,
                                     const DrivelineInputs& u);
 /// Kinetic energy of all inertias and the vehicle plus the energy in the shaft and tyre springs (J).

@@ -21,6 +21,11 @@ struct SleeveTravelParams {
   double dog_contact_m = 6.1e-3;   ///< sleeve meets the gear's clutch toothing: engaging (SPEC §3.9)
   double end_stop_m = 10.0e-3;     ///< end of travel in gear (SPEC §3.9)
   double synchronous_tolerance_rad_s = 0.05;  ///< |delta omega| below which the ring does not block (assumed)
+  /// Elastic contact sleeve -> blocker ring -> cone while locking (assumed): fork, rod, sleeve and
+  /// ring compliance, 2 kN/mm, damping ratio ≈ 0.5 with the 0.9 kg moving mass. It makes the
+  /// synchronization point move with the shift force, as the thesis observes on the bench (§6.2.1).
+  double ring_contact_stiffness_N_m = 2.0e6;
+  double ring_contact_damping_N_s_m = 1300.0;
 };
 
 struct GearboxParams {
@@ -32,10 +37,10 @@ struct GearboxParams {
   // Table 2.2 friction surfaces, SPEC §3.9 geometry. 1/2 triple cone on the output shaft;
   // 3/4 single cone on the input shaft (eq. 3.4 "swapped"); 5th single cone on the output
   // shaft; reverse assumed like 5th.
-  SynchronizerParams sync12{3, 0.060, 0.11345, 0.10, 1.9199, 0.08, 0.076, true};
-  SynchronizerParams sync34{1, 0.060, 0.11345, 0.10, 1.9199, 0.08, 0.066, false};
-  SynchronizerParams sync5{1, 0.060, 0.11345, 0.10, 1.9199, 0.08, 0.066, true};
-  SynchronizerParams sync_reverse{1, 0.060, 0.11345, 0.10, 1.9199, 0.08, 0.066, true};
+  SynchronizerParams sync12{3, 0.060, 6.5 * kSyncRadPerDeg, 0.10, 110.0 * kSyncRadPerDeg, 0.08, 0.076, true};
+  SynchronizerParams sync34{1, 0.060, 6.5 * kSyncRadPerDeg, 0.10, 110.0 * kSyncRadPerDeg, 0.08, 0.066, false};
+  SynchronizerParams sync5{1, 0.060, 6.5 * kSyncRadPerDeg, 0.10, 110.0 * kSyncRadPerDeg, 0.08, 0.066, true};
+  SynchronizerParams sync_reverse{1, 0.060, 6.5 * kSyncRadPerDeg, 0.10, 110.0 * kSyncRadPerDeg, 0.08, 0.066, true};
   SleeveTravelParams travel;
 };
 

@@ -2,8 +2,11 @@
 // sleeve, with event (root) functions for every stage change:
 //   0 Free             sleeve in the neutral band
 //   1 PreSynchronizing sleeve travels towards the ring (free motion)
-//   2 Locking          ring blocks the sleeve at the sync point; friction torque T_R (eq. 2.8)
-//                      brings the speed difference to zero; ends at delta omega = 0
+//   2 Locking          ring blocks the sleeve at the sync point (elastic contact); friction torque T_R (eq. 2.8)
+//                      brings the speed difference to zero. At delta omega = 0 the cone sticks
+//                      if it can hold the torque the two sides need (else it slips on the other
+//                      way); the ring stops blocking once that torque is below the indexing
+//                      torque T_Z (eq. 2.9)
 //   3 Unlocking        T_R vanishes, the ring turns back and lets the sleeve teeth pass
 //   4 Meshing          sleeve moves freely to the gear's clutch toothing; no synchronizing torque,
 //                      so drag makes delta omega grow again (the "second bump")
@@ -21,8 +24,9 @@ namespace amtcal::plant {
 struct SleeveMode {
   SyncStage stage = SyncStage::Free;
   int side = 1;              ///< +1 towards PCV1's gears (2nd/4th), −1 towards PCV2's (1st/3rd/5th/R)
-  bool held = false;         ///< held by a contact: blocked by the ring (Locking), at the end stop, or blocked where a gate has no gear
-  int lock_sign = 0;         ///< sign of delta omega while locking (fixed for the whole stage)
+  bool held = false;         ///< held rigidly: at the end stop, or blocked where a gate has no gear
+  int lock_sign = 0;         ///< sign of delta omega while the cone slips (fixed until it next reaches zero)
+  bool cone_stuck = false;   ///< locking with delta omega = 0 held by static cone friction
 };
 
 /// What the stage logic needs to know about the sleeve and its synchronizer.
@@ -31,7 +35,14 @@ struct SleeveContext {
   double applied_force_N = 0.0; ///< F_cylinder − F_locking − F_bf (sleeve coordinates)
   double speed_difference_rad_s = 0.0;  ///< eq. 3.4 of the synchronizer on the sleeve's side
   int gear = 0;                 ///< gear on the sleeve's side in the current gate (0: none)
+  double cone_capacity_Nm = 0.0;   ///< T_R (eq. 2.8) at the pressing force, referred to the input shaft
+  double indexing_torque_Nm = 0.0; ///< T_Z (eq. 2.9) at the pressing force, referred to the input shaft
+  double stick_torque_Nm = 0.0;    ///< cone torque that would keep delta omega constant (input shaft)
+  double ring_contact_force_N = 0.0;  ///< k delta + c delta' of the ring contact (negative while rebounding; clipped at 0 where applied)
 };
+
+/// Force of the elastic ring contact for a travel and speed (unclipped: negative = separating).
+double ring_contact_force_N(const SleeveTravelParams& p, const SleeveMode& mode, double travel_m, double velocity_m_s);
 
 constexpr int kSleeveRootCount = 3;
 
@@ -50,7 +61,7 @@ struct SleeveTransition {
 SleeveTransition sleeve_stage_transition(const SleeveTravelParams& p, const SleeveMode& mode, const SleeveContext& c,
                                          int index, int direction);
 
-/// The pressing force of the sleeve on the ring / stop: side · applied force (positive = into the gear).
+/// The pressing force of the sleeve on a rigid stop: side · applied force (positive = into the gear).
 inline double sleeve_pressing_force_N(const SleeveMode& mode, const SleeveContext& c) {
   return static_cast<double>(mode.side) * c.applied_force_N;
 }
