@@ -184,10 +184,12 @@ AdvanceResult Plant::advance(const PlantInputs& inputs, double dt_s) {
   }
   const double t_end = t_ + dt_s;
   int events = 0;
+  model_->nonfinite_index = -1;
   for (;;) {
     const IntegratorStep step = integrator_->advance_to(t_end);
     if (step.kind == IntegratorStep::Kind::Failure) {
-      const int index = integrator_->largest_error_index();
+      // A non-finite right-hand side names its component; otherwise the largest local error does.
+      const int index = model_->nonfinite_index >= 0 ? model_->nonfinite_index : integrator_->largest_error_index();
       failed_ = true;
       last_error_ = PlantError{step.t_s, PlantModel::component_of_state(index), step.cvode_flag, step.message};
       return AdvanceResult(last_error_);

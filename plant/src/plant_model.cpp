@@ -128,7 +128,10 @@ PlantEvaluation PlantModel::evaluate(const double* x) const {
 
 int PlantModel::rhs(double /*t*/, const double* x, double* xdot) {
   for (int i = 0; i < kStateCount; ++i) {
-    if (!std::isfinite(x[i])) return 1;  // recoverable: CVODE retries with a smaller step
+    if (!std::isfinite(x[i])) {
+      nonfinite_index = i;
+      return 1;  // recoverable: CVODE retries with a smaller step
+    }
   }
   const PlantEvaluation e = evaluate(x);
   xdot[kSupplyPressure] = e.d_supply_pressure;
@@ -160,7 +163,10 @@ int PlantModel::rhs(double /*t*/, const double* x, double* xdot) {
   xdot[kTyreTwist] = e.d_driveline.tyre_twist_rad;
   xdot[kVehicleSpeed] = e.d_driveline.vehicle_speed_m_s;
   for (int i = 0; i < kStateCount; ++i) {
-    if (!std::isfinite(xdot[i])) return 1;
+    if (!std::isfinite(xdot[i])) {
+      nonfinite_index = i;
+      return 1;
+    }
   }
   return 0;
 }

@@ -70,6 +70,8 @@ class PlantModel final : public OdeSystem {
   ClutchCharacteristic clutch;  ///< cached clutch characteristics (eq. 2.13-2.18) of params.clutch
   PlantModes modes;
   PlantInputs inputs;
+  /// Last state index whose value or derivative was non-finite in rhs() (−1: none), for errors.
+  int nonfinite_index = -1;
 
   PlantEvaluation evaluate(const double* x) const;
   int rhs(double t, const double* x, double* xdot) override;

@@ -3,5 +3,8 @@ amtcal_add_gtest(test_plant LABEL plant
           test_hydraulic_supply.cpp
           test_pressure_control_valve.cpp
           test_synchronizer.cpp
+          test_plant_shift.cpp
+          test_plant_physics.cpp
+          test_plant_robustness.cpp
   LIBS amtcal::plant)
 include(${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.characteristics.cmake)
