@@ -6,8 +6,8 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <Eigen/LU>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 namespace amtcal::plant {
@@ -30,6 +30,55 @@ void check(int flag, const char* what) {
     throw std::runtime_error(std::string("amtcal::plant CVODE setup failed in ") + what + " (flag " +
                              std::to_string(flag) + ")");
   }
+}
+
+// Dense direct linear solver on Eigen's partial-pivoting LU, as a SUNDIALS custom linear
+// solver. SUNDIALS 6.4's own dense LU (SUNDlsMat_denseGETRF/GETRS, no BLAS) took over 40 % of
+// the plant's run time in callgrind; Eigen's vectorized kernels do the same factorization and
+// solves in a fraction of that. Same algorithm (LU with partial pivoting), same matrix.
+struct EigenLuContent {
+  Eigen::MatrixXd a;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+};
+
+EigenLuContent* eigen_lu(SUNLinearSolver s) { return static_cast<EigenLuContent*>(s->content); }
+
+SUNLinearSolver make_eigen_lu_solver(SUNContext ctx, int n) {
+  SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
+  if (s == nullptr) return nullptr;
+  auto* content = new EigenLuContent;  // owned by the solver, deleted in its free op
+  content->a.resize(n, n);
+  content->lu = Eigen::PartialPivLU<Eigen::MatrixXd>(n);
+  s->content = content;
+  s->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
+  s->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
+  s->ops->initialize = [](SUNLinearSolver) { return SUNLS_SUCCESS; };
+  s->ops->setup = [](SUNLinearSolver solver, SUNMatrix m) {
+    EigenLuContent* c = eigen_lu(solver);
+    const auto n_rows = static_cast<Eigen::Index>(SUNDenseMatrix_Rows(m));
+    c->a = Eigen::Map<const Eigen::MatrixXd>(SUNDenseMatrix_Data(m), n_rows, n_rows);  // column-major, like SUNDIALS
+    c->lu.compute(c->a);
+    const auto diag = c->lu.matrixLU().diagonal();
+    for (Eigen::Index i = 0; i < diag.size(); ++i) {
+      if (!(std::abs(diag[i]) > 0.0)) return static_cast<int>(SUNLS_LUFACT_FAIL);  // singular: CVODE retries
+    }
+    return SUNLS_SUCCESS;
+  };
+  s->ops->solve = [](SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+    EigenLuContent* c = eigen_lu(solver);
+    const Eigen::Index n_rows = c->a.rows();
+    Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(x), n_rows) =
+        c->lu.solve(Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(b), n_rows));
+    return SUNLS_SUCCESS;
+  };
+  s->ops->free = [](SUNLinearSolver solver) {
+    if (solver == nullptr) return SUNLS_SUCCESS;
+    delete eigen_lu(solver);
+    solver->content = nullptr;
+    SUNLinSolFreeEmpty(solver);
+    return SUNLS_SUCCESS;
+  };
+  return s;
 }
 
 }  // namespace
@@ -96,12 +145,15 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const Eigen::VectorXd& x0, d
   check(CVodeSetUserData(impl_->mem, &system), "CVodeSetUserData");
   check(CVodeSVtolerances(impl_->mem, options.relative_tolerance, impl_->abstol), "CVodeSVtolerances");
   impl_->jac = SUNDenseMatrix(n, n, impl_->ctx);
-  impl_->ls = SUNLinSol_Dense(impl_->y, impl_->jac, impl_->ctx);
+  impl_->ls = options.linear_solver == IntegratorOptions::LinearSolver::EigenLu
+                  ? make_eigen_lu_solver(impl_->ctx, impl_->n)
+                  : SUNLinSol_Dense(impl_->y, impl_->jac, impl_->ctx);
   if (impl_->jac == nullptr || impl_->ls == nullptr) {
     throw std::runtime_error("amtcal::plant CvodeIntegrator: dense matrix or linear solver allocation failed");
   }
   check(CVodeSetLinearSolver(impl_->mem, impl_->ls, impl_->jac), "CVodeSetLinearSolver");
   check(CVodeSetMaxNumSteps(impl_->mem, options.max_steps_per_call), "CVodeSetMaxNumSteps");
+  check(CVodeSetDeltaGammaMaxLSetup(impl_->mem, options.delta_gamma_max_lsetup), "CVodeSetDeltaGammaMaxLSetup");
   if (options.max_step_s > 0.0) check(CVodeSetMaxStep(impl_->mem, options.max_step_s), "CVodeSetMaxStep");
   if (options.root_count > 0) {
     check(CVodeRootInit(impl_->mem, options.root_count, root_trampoline), "CVodeRootInit");

@@ -177,9 +177,11 @@ AdvanceResult Plant::advance(const PlantInputs& inputs, double dt_s) {
   const std::string problem = check_inputs(inputs, dt_s, model_->params.solver.max_advance_s);
   if (!problem.empty()) return AdvanceResult(PlantError{t_, "inputs", 0, problem});
 
-  if (needs_reinit_ || !model_->params.solver.reinit_only_on_input_change || !same_inputs(inputs, model_->inputs)) {
+  if (needs_reinit_ || !same_inputs(inputs, model_->inputs)) {
     model_->inputs = inputs;
-    integrator_->reinit(t_, Eigen::VectorXd(integrator_->state()));
+    if (needs_reinit_ || model_->params.solver.input_change == SolverParams::InputChange::Reinitialize) {
+      integrator_->reinit(t_, Eigen::VectorXd(integrator_->state()));
+    }
     needs_reinit_ = false;
   }
   const double t_end = t_ + dt_s;

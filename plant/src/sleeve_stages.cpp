@@ -15,6 +15,9 @@ void sleeve_stage_roots(const SleeveTravelParams& p, const SleeveMode& mode, con
   // after the transition that put the sleeve exactly on it (an event function that starts at
   // zero would let CVODE miss the next crossing).
   constexpr double kEps = 1e-7;
+  // Held against a rigid stop: released only when pulled back by more than this (a sleeve
+  // resting in the stop with no force at all must not start on a zero root function).
+  constexpr double kReleaseForce_N = 0.5;
   const double d = static_cast<double>(mode.side) * c.travel_m;
   const double pressing = sleeve_pressing_force_N(mode, c);
   g[0] = 1.0;
@@ -27,7 +30,7 @@ void sleeve_stage_roots(const SleeveTravelParams& p, const SleeveMode& mode, con
       break;
     case SyncStage::PreSynchronizing:
       if (mode.held) {
-        g[0] = pressing;             // blocked (no gear on this side): released when the force turns back
+        g[0] = pressing + kReleaseForce_N;  // blocked (no gear on this side): released when the force turns back
       } else {
         g[0] = d - p.neutral_band_m + kEps;  // back into neutral
         g[1] = p.sync_point_m + kEps - d;    // reaches the ring
@@ -52,7 +55,7 @@ void sleeve_stage_roots(const SleeveTravelParams& p, const SleeveMode& mode, con
       break;
     case SyncStage::Engaged:
       if (mode.held) {
-        g[0] = pressing;             // at the end stop: released when the force pulls back
+        g[0] = pressing + kReleaseForce_N;  // at the end stop: released when the force pulls back
       } else {
         g[0] = d - p.dog_contact_m + kEps;  // out of the gear's toothing: disengaged
         g[1] = p.end_stop_m + kEps - d;     // end stop

@@ -43,6 +43,12 @@ struct IntegratorOptions {
   int root_count = 0;
   long max_steps_per_call = 50000;
   double max_step_s = 0.0;            ///< 0 = unlimited
+  /// Dense direct solver for the Newton systems: Eigen's partial-pivoting LU wrapped as a
+  /// SUNDIALS custom linear solver (default, faster), or SUNDIALS's own SUNLinSol_Dense.
+  enum class LinearSolver { EigenLu, SundialsDense };
+  /// CVODE re-factors I − gamma J when gamma changed by more than this fraction (CVODE default 0.3).
+  double delta_gamma_max_lsetup = 0.3;
+  LinearSolver linear_solver = LinearSolver::EigenLu;
 };
 
 /// Result of one advance_to() call.

@@ -20,9 +20,15 @@ struct SolverParams {
   double relative_tolerance = 1e-4;  ///< thesis: DASSL with tolerance 1e-4 (SPEC §3.7)
   int max_events_per_advance = 200;  ///< more mode changes than this in one call = chattering -> error
   double max_advance_s = 10.0;       ///< longest dt one advance() accepts
-  /// Re-initialize CVODE only when the inputs differ from the previous call's (always after a
-  /// mode change or restore). false: re-initialize at every call.
-  bool reinit_only_on_input_change = true;
+  /// What happens when the inputs of an advance() differ from the previous call's:
+  /// Reinitialize - CVodeReInit at the input step (BDF restarts at order 1: exact treatment of
+  ///                the discontinuity, costs a new Jacobian and small first steps every ms);
+  /// Continue     - integrate on across the step with the stop time at the step (inputs enter
+  ///                only through first-order lags: coil currents, switch valves; the states stay
+  ///                continuous and the local error test catches the kink). Mode changes and
+  ///                restore() always re-initialize. See docs/MODEL.md for the measured difference.
+  enum class InputChange { Reinitialize, Continue };
+  InputChange input_change = InputChange::Continue;
 };
 
 struct PlantParams {
