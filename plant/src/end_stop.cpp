@@ -2,6 +2,10 @@
 
 namespace amtcal::plant {
 
+namespace {
+constexpr double kEndStopReleaseMargin_N = 1e-6;
+}  // namespace
+
 void end_stop_roots(const EndStops& stops, StopMode mode, double position_m, double net_force_N, double* g2) {
   switch (mode) {
     case StopMode::Free:
@@ -9,12 +13,13 @@ void end_stop_roots(const EndStops& stops, StopMode mode, double position_m, dou
       g2[1] = stops.upper_m + stops.root_offset_m - position_m;
       break;
     case StopMode::AtLower:
-      // Held while the force pushes into the stop (negative); the root fires when it turns positive.
-      g2[0] = -net_force_N;
+      // Held while the force pushes into the stop (negative); the root fires when it turns
+      // positive (by a margin, so that a force of exactly zero at the impact is not a zero root).
+      g2[0] = -net_force_N + kEndStopReleaseMargin_N;
       g2[1] = 1.0;
       break;
     case StopMode::AtUpper:
-      g2[0] = net_force_N;  // held while the force pushes up into the stop (positive)
+      g2[0] = net_force_N + kEndStopReleaseMargin_N;  // held while the force pushes up into the stop
       g2[1] = 1.0;
       break;
   }

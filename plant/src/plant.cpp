@@ -145,7 +145,7 @@ Plant::Plant(const PlantParams& params, const OperatingPoint& op) : model_(std::
 
   IntegratorOptions options;
   options.relative_tolerance = p.solver.relative_tolerance;
-  options.absolute_tolerance = PlantModel::absolute_tolerances();
+  options.absolute_tolerance = p.solver.absolute_tolerance_scale * PlantModel::absolute_tolerances();
   options.root_count = kRootCount;
   integrator_ = std::make_unique<CvodeIntegrator>(*model_, x, 0.0, options);
   needs_reinit_ = false;

@@ -180,8 +180,11 @@ void PlantModel::roots(double /*t*/, const double* x, double* g) {
   end_stop_roots(params.clutch_actuator.stops, modes.clutch_piston_stop, e.clutch_actuator.piston_position_m,
                  e.piston_net_force_N, &g[kRootPistonLower]);
   if (modes.driveline.clutch == ClutchMode::Slipping) {
+    // Offset: right after sticking broke loose the speeds are still equal (no zero start).
+    constexpr double kSlipOffset_rad_s = 1e-6;
     g[kRootClutch] = static_cast<double>(modes.driveline.slip_sign) *
-                     (e.driveline.engine_speed_rad_s - e.driveline.disc_speed_rad_s);
+                         (e.driveline.engine_speed_rad_s - e.driveline.disc_speed_rad_s) +
+                     kSlipOffset_rad_s;
   } else {
     g[kRootClutch] = e.clutch_capacity_Nm - std::abs(e.clutch_stick_torque_Nm);
   }

@@ -42,7 +42,8 @@ void sleeve_stage_roots(const SleeveTravelParams& p, const SleeveMode& mode, con
         g[1] = c.cone_capacity_Nm - std::abs(c.stick_torque_Nm);    // cone breaks loose again
         g[2] = std::abs(c.stick_torque_Nm) - c.indexing_torque_Nm;  // ring no longer blocks
       } else {
-        g[1] = static_cast<double>(mode.lock_sign) * c.speed_difference_rad_s;  // delta omega reaches zero
+        // delta omega reaches zero (offset: after the cone broke loose it starts at zero)
+        g[1] = static_cast<double>(mode.lock_sign) * c.speed_difference_rad_s + 1e-6;
       }
       break;
     case SyncStage::Unlocking:

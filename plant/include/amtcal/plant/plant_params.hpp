@@ -18,6 +18,8 @@ namespace amtcal::plant {
 
 struct SolverParams {
   double relative_tolerance = 1e-4;  ///< thesis: DASSL with tolerance 1e-4 (SPEC §3.7)
+  /// Factor on every state's absolute tolerance (PlantModel's per-state values, in the state's unit).
+  double absolute_tolerance_scale = 1.0;
   int max_events_per_advance = 200;  ///< more mode changes than this in one call = chattering -> error
   double max_advance_s = 10.0;       ///< longest dt one advance() accepts
   /// What happens when the inputs of an advance() differ from the previous call's:
