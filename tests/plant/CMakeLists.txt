@@ -6,5 +6,6 @@ amtcal_add_gtest(test_plant LABEL plant
           test_plant_shift.cpp
           test_plant_physics.cpp
           test_plant_robustness.cpp
+          test_plant_clutch_and_gates.cpp
   LIBS amtcal::plant)
 include(${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.characteristics.cmake)

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <vector>
 
 #include "amtcal/plant/cvode_integrator.hpp"
@@ -120,7 +119,8 @@ TEST(Synchronizer, FiveStagesInOrderUnderAConstantShiftForce) {
   }
   // Stages 0 -> 1 -> 2 -> 3 -> 4 -> 5, each exactly once.
   for (const StageRecord& r : stages) {
-    std::printf("stage %d at %.4f s, dw %.3f rad/s\n", static_cast<int>(r.stage), r.t_s, r.speed_difference_rad_s);
+    SCOPED_TRACE(::testing::Message() << "stage " << static_cast<int>(r.stage) << " at " << r.t_s << " s, dw "
+                                      << r.speed_difference_rad_s << " rad/s");
   }
   ASSERT_EQ(stages.size(), 6U);
   for (int k = 0; k < 6; ++k) EXPECT_EQ(static_cast<int>(stages[static_cast<std::size_t>(k)].stage), k);

@@ -1,0 +1,83 @@
+// Integrated plant: clutch actuator opening and closing the clutch with stick/slip events, and
+// gate selection by the switch valves (Table 2.1) choosing which gear a PCV engages.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "amtcal/plant/clutch_characteristics.hpp"
+#include "plant_test_scenarios.hpp"
+
+using namespace amtcal::plant;
+using namespace amtcal::plant::testing;
+
+TEST(PlantClutch, ValveOpensTheClutchToSlipAndClosingItSticksAgain) {
+  const PlantParams p = lupo_amt_parameters();
+  Plant plant(p, OperatingPoint::first_gear_driving(1650.0));
+  const double closed_capacity = clutch_capacity_Nm(p.clutch, clutch_clamp_force_N(p.clutch, 0.0));
+  EXPECT_NEAR(plant.outputs().clutch_capacity_Nm, closed_capacity, 0.01 * closed_capacity);
+  EXPECT_FALSE(plant.outputs().clutch_slipping);
+
+  PlantInputs in;
+  in.accelerator_pedal_pct = 20.0;
+  in.clutch_valve_voltage_V = 10.0;  // valve towards supply: the piston pushes the fork
+  const long roots_before = plant.solver_stats().roots_found;
+  for (int k = 0; k < 150; ++k) ASSERT_TRUE(plant.advance(in, 1e-3).ok());
+  const PlantOutputs open = plant.outputs();
+  EXPECT_TRUE(open.clutch_slipping);
+  EXPECT_GT(open.clutch_position_mm, 1e3 * clutch_kiss_point_travel_m(p.clutch));  // past the kiss point
+  EXPECT_EQ(open.clutch_capacity_Nm, 0.0);
+  EXPECT_GT(open.clutch_pressure_bar, 10.0);
+  EXPECT_GT(plant.solver_stats().roots_found, roots_before);  // stick -> slip was an event
+
+  in.clutch_valve_voltage_V = 0.0;  // release port open: the disk spring closes the clutch
+  bool stuck_again = false;
+  for (int k = 0; k < 600 && !stuck_again; ++k) {
+    const AdvanceResult r = plant.advance(in, 1e-3);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    stuck_again = !r.outputs().clutch_slipping;
+  }
+  ASSERT_TRUE(stuck_again);
+  // Stuck: engine and input shaft turn together, apart from the torsion damper's twist rate
+  // (its soft stage rings when the shuffle reverses the load), which averages out.
+  double mean_difference_rpm = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    const AdvanceResult r = plant.advance(in, 1e-3);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_FALSE(r.outputs().clutch_slipping);
+    mean_difference_rpm += (r.outputs().engine_speed_rpm - r.outputs().input_shaft_speed_rpm) / 400.0;
+  }
+  EXPECT_NEAR(mean_difference_rpm, 0.0, 3.0);
+  EXPECT_LT(plant.outputs().clutch_position_mm, 0.2);
+  EXPECT_NEAR(plant.outputs().clutch_capacity_Nm, closed_capacity, 0.05 * closed_capacity);
+}
+
+TEST(PlantGates, SwitchValvesSelectTheGateOfTable2_1) {
+  const PlantParams p = lupo_amt_parameters();
+  struct Case {
+    bool sv1, sv2;
+    Gate gate;
+    int pcv;  // 1 or 2
+    int gear;
+  };
+  const Case cases[] = {{true, true, Gate::G34, 2, 3}, {true, true, Gate::G34, 1, 4}, {false, true, Gate::G5, 2, 5}};
+  for (const Case& c : cases) {
+    Plant plant(p, bench_neutral_before_second(p));
+    PlantInputs in;
+    in.clutch_valve_voltage_V = 10.0;
+    in.sv1_on = c.sv1;
+    in.sv2_on = c.sv2;
+    for (int k = 0; k < 100; ++k) ASSERT_TRUE(plant.advance(in, 1e-3).ok());
+    EXPECT_NEAR(plant.outputs().gate_position_mm, 1e3 * p.gate.gate_position_m[static_cast<std::size_t>(c.gate)], 0.1);
+    EXPECT_EQ(plant.modes().gate, c.gate);
+    (c.pcv == 1 ? in.pcv1_voltage_V : in.pcv2_voltage_V) = 1.5 * p.pcv1.coil_resistance_Ohm;
+    for (int k = 0; k < 300; ++k) {
+      const AdvanceResult r = plant.advance(in, 1e-3);
+      ASSERT_TRUE(r.ok()) << r.error().message;
+    }
+    EXPECT_EQ(plant.outputs().engaged_gear, c.gear);
+    // The input shaft now turns with the held output through that gear.
+    const double ratio = gear_ratio(p.gearbox, c.gear);
+    EXPECT_NEAR(plant.outputs().input_shaft_speed_rpm, 144.0 * 60.0 / 18.0 * ratio, 0.02 * 144.0 * 60.0 / 18.0 * ratio)
+        << "gear " << c.gear;
+  }
+}
