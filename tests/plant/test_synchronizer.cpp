@@ -118,10 +118,11 @@ TEST(Synchronizer, FiveStagesInOrderUnderAConstantShiftForce) {
     integ.reinit(t, y);
   }
   // Stages 0 -> 1 -> 2 -> 3 -> 4 -> 5, each exactly once.
+  ::testing::Message trace;
   for (const StageRecord& r : stages) {
-    SCOPED_TRACE(::testing::Message() << "stage " << static_cast<int>(r.stage) << " at " << r.t_s << " s, dw "
-                                      << r.speed_difference_rad_s << " rad/s");
+    trace << "stage " << static_cast<int>(r.stage) << " at " << r.t_s << " s, dw " << r.speed_difference_rad_s << "; ";
   }
+  SCOPED_TRACE(trace);
   ASSERT_EQ(stages.size(), 6U);
   for (int k = 0; k < 6; ++k) EXPECT_EQ(static_cast<int>(stages[static_cast<std::size_t>(k)].stage), k);
   const StageRecord& locking = stages[2];
