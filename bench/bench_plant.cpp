@@ -24,7 +24,8 @@ PlantInputs shift_window_inputs(const PlantParams& p, int k) {
   in.torque_intervention_active = t < 0.55;
   in.engine_torque_request_Nm = t < 0.05 ? 80.0 * (1.0 - t / 0.05) : (t < 0.45 ? 0.0 : 80.0 * (t - 0.45) / 0.1);
   // Clutch valve: open (towards supply) from 20 ms, release (clutch closes) from 380 ms.
-  in.clutch_valve_voltage_V = (t > 0.02 && t < 0.38) ? 10.0 : 4.3;  // then slightly below the null current: the clutch closes over ~0.1 s
+  in.clutch_valve_voltage_V =
+      (t > 0.02 && t < 0.38) ? 10.0 : 4.3;  // then slightly below the null current: the clutch closes over ~0.1 s
   // PCV1 pushes the sleeve out of 1st, through neutral, into 2nd from 120 ms to 360 ms; 120 Hz dither.
   const double dither_V = 0.05 * kBattery_V * std::sin(2.0 * 3.14159265358979323846 * 120.0 * t);
   in.pcv1_voltage_V = (t > 0.12 && t < 0.36) ? 1.2 * p.pcv1.coil_resistance_Ohm + dither_V : 0.0;
@@ -56,8 +57,8 @@ void BM_PlantShiftWindow(benchmark::State& state) {
     }
   }
   const SolverStats s = plant.solver_stats();
-  state.counters["us_per_sim_ms"] = benchmark::Counter(static_cast<double>(steps) * 1e-6,
-                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["us_per_sim_ms"] =
+      benchmark::Counter(static_cast<double>(steps) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["realtime_factor"] =
       benchmark::Counter(static_cast<double>(steps) * 1e-3, benchmark::Counter::kIsRate);
   state.counters["final_gear"] = final_gear;

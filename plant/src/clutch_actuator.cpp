@@ -27,10 +27,11 @@ double clutch_valve_supply_draw_m3_s(const ClutchActuatorParams& p, const Clutch
                            u.supply_pressure_Pa - x.pressure_Pa, p.fluid_density_kg_m3, p.flow_regularization_Pa);
 }
 
-double clutch_valve_flow_m3_s(const ClutchActuatorParams& p, const ClutchActuatorState& x, const ClutchActuatorInputs& u) {
-  const double release = orifice_flow_m3_s(p.discharge_coefficient, clutch_valve_release_area_m2(p, x.current_A),
-                                           x.pressure_Pa - u.tank_pressure_Pa, p.fluid_density_kg_m3,
-                                           p.flow_regularization_Pa);
+double clutch_valve_flow_m3_s(const ClutchActuatorParams& p, const ClutchActuatorState& x,
+                              const ClutchActuatorInputs& u) {
+  const double release =
+      orifice_flow_m3_s(p.discharge_coefficient, clutch_valve_release_area_m2(p, x.current_A),
+                        x.pressure_Pa - u.tank_pressure_Pa, p.fluid_density_kg_m3, p.flow_regularization_Pa);
   return clutch_valve_supply_draw_m3_s(p, x, u) - release;  // eq. 2.10
 }
 

@@ -9,7 +9,9 @@ namespace {
 double drag_Nm(double c0, double c1, double speed, double sign_speed) {
   return (c0 + c1 * std::abs(speed)) * std::tanh(speed / sign_speed);
 }
-double damping(const DrivelineParams& p, double stiffness) { return p.losses_enabled ? p.damping_time_s * stiffness : 0.0; }
+double damping(const DrivelineParams& p, double stiffness) {
+  return p.losses_enabled ? p.damping_time_s * stiffness : 0.0;
+}
 }  // namespace
 
 double vehicle_equivalent_mass_kg(const DrivelineParams& p) {
@@ -28,8 +30,8 @@ double delivered_engine_torque_Nm(const DrivelineParams& p, double accelerator_p
   if (!intervention_active) return map;
   // The ECU honours the request between drag and full load, and never below the idle
   // governor's minimum when the engine is about to stall (assumed ECU behaviour).
-  const double lower = engine_drag_torque_Nm(p.engine, engine_speed_rad_s) +
-                       idle_governor_torque_Nm(p.engine, engine_speed_rad_s);
+  const double lower =
+      engine_drag_torque_Nm(p.engine, engine_speed_rad_s) + idle_governor_torque_Nm(p.engine, engine_speed_rad_s);
   const double upper = engine_full_load_torque_Nm(p.engine, engine_speed_rad_s) *
                        engine_speed_cutoff_factor(p.engine, engine_speed_rad_s);
   return std::clamp(request_Nm, lower, std::max(lower, upper));
@@ -77,9 +79,9 @@ ShaftTorques shaft_torques(const DrivelineParams& p, const DrivelineModes& m, co
   t.secondary_rate = x.output_speed_rad_s / u.final_drive_ratio - x.wheel_speed_rad_s;
   t.secondary = p.secondary_stiffness_Nm_rad * x.secondary_twist_rad +
                 damping(p, p.secondary_stiffness_Nm_rad) * t.secondary_rate;
-  t.drag_in = p.losses_enabled ? drag_Nm(p.input_drag_c0_Nm, p.input_drag_c1_Nm_s_rad, x.input_speed_rad_s,
-                                         p.drag_sign_speed_rad_s)
-                               : 0.0;
+  t.drag_in = p.losses_enabled
+                  ? drag_Nm(p.input_drag_c0_Nm, p.input_drag_c1_Nm_s_rad, x.input_speed_rad_s, p.drag_sign_speed_rad_s)
+                  : 0.0;
   t.drag_out = p.losses_enabled ? drag_Nm(p.output_drag_c0_Nm, p.output_drag_c1_Nm_s_rad, x.output_speed_rad_s,
                                           p.drag_sign_speed_rad_s)
                                 : 0.0;

@@ -147,6 +147,7 @@ Plant::Plant(const PlantParams& params, const OperatingPoint& op) : model_(std::
   options.relative_tolerance = p.solver.relative_tolerance;
   options.absolute_tolerance = p.solver.absolute_tolerance_scale * PlantModel::absolute_tolerances();
   options.root_count = kRootCount;
+  options.delta_gamma_max_lsetup = p.solver.delta_gamma_max_lsetup;
   integrator_ = std::make_unique<CvodeIntegrator>(*model_, x, 0.0, options);
   needs_reinit_ = false;
   t_ = 0.0;

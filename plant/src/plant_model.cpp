@@ -46,18 +46,18 @@ PlantEvaluation PlantModel::evaluate(const double* x) const {
   e.d_gate = gate_selection_derivative(p.gate, e.gate, inputs.sv1_on, inputs.sv2_on);
 
   // Driveline state (needed for the synchronizer's speed difference).
-  e.driveline = {x[kEngineSpeed], x[kDiscSpeed], x[kDamperTwist], x[kInputSpeed], x[kMainTwist],
-                 x[kOutputSpeed], x[kSecondaryTwist], x[kWheelSpeed], x[kTyreTwist], x[kVehicleSpeed]};
+  e.driveline = {x[kEngineSpeed], x[kDiscSpeed],      x[kDamperTwist], x[kInputSpeed], x[kMainTwist],
+                 x[kOutputSpeed], x[kSecondaryTwist], x[kWheelSpeed],  x[kTyreTwist],  x[kVehicleSpeed]};
 
   // Sleeve and synchronizer (eq. 2.6-2.9, 3.4).
   const int gear = side_gear();
   e.side_gear_ratio = gear != 0 ? gear_ratio(p.gearbox, gear) : 1.0;
   const double applied = sleeve_applied_force_N(p.shift, e.pcv1.output_pressure_Pa, e.pcv2.output_pressure_Pa,
                                                 e.sleeve_travel_m, e.sleeve_velocity_m_s);
-  e.sleeve_context = {e.sleeve_travel_m, applied,
-                      sync_speed_difference_rad_s(e.side_gear_ratio, e.driveline.input_speed_rad_s,
-                                                  e.driveline.output_speed_rad_s),
-                      gear};
+  e.sleeve_context = {
+      e.sleeve_travel_m, applied,
+      sync_speed_difference_rad_s(e.side_gear_ratio, e.driveline.input_speed_rad_s, e.driveline.output_speed_rad_s),
+      gear};
   const bool locking = modes.sleeve.stage == SyncStage::Locking && gear != 0;
   double contact = 0.0;  // ring contact force on the sleeve while locking (pushes it back)
   if (locking) {
@@ -94,9 +94,9 @@ PlantEvaluation PlantModel::evaluate(const double* x) const {
   e.clutch_capacity_Nm = clutch.capacity_Nm(clutch_forces.clamp_N);
 
   // Engine and driveline.
-  e.engine_torque_Nm = delivered_engine_torque_Nm(p.driveline, inputs.accelerator_pedal_pct,
-                                                  inputs.torque_intervention_active, inputs.engine_torque_request_Nm,
-                                                  e.driveline.engine_speed_rad_s);
+  e.engine_torque_Nm =
+      delivered_engine_torque_Nm(p.driveline, inputs.accelerator_pedal_pct, inputs.torque_intervention_active,
+                                 inputs.engine_torque_request_Nm, e.driveline.engine_speed_rad_s);
   e.driveline_modes = modes.driveline;
   e.driveline_modes.engaged_gear = modes.sleeve.stage == SyncStage::Engaged ? gear : 0;
   e.driveline_in.engine_torque_Nm = e.engine_torque_Nm;
@@ -112,9 +112,8 @@ PlantEvaluation PlantModel::evaluate(const double* x) const {
   e.sleeve_context.stick_torque_Nm = sync_stick_torque_Nm(p.driveline, e.driveline_modes, e.driveline, e.driveline_in);
   if (e.driveline_in.sync_stuck) {
     // Reported friction torque while stuck: what the cone actually transmits (at the cone).
-    e.sync_friction_torque_Nm =
-        std::abs(e.sleeve_context.stick_torque_Nm) /
-        sync_torque_to_input_factor(synchronizer_of_gear(p.gearbox, gear), e.side_gear_ratio);
+    e.sync_friction_torque_Nm = std::abs(e.sleeve_context.stick_torque_Nm) /
+                                sync_torque_to_input_factor(synchronizer_of_gear(p.gearbox, gear), e.side_gear_ratio);
   }
   e.clutch_stick_torque_Nm = clutch_stick_torque_Nm(p.driveline, e.driveline, e.driveline_in);
 
@@ -196,10 +195,10 @@ Eigen::VectorXd PlantModel::absolute_tolerances() {
   Eigen::VectorXd a(kStateCount);
   a[kSupplyPressure] = 100.0;
   for (int base : {static_cast<int>(kPcv1Current), static_cast<int>(kPcv2Current)}) {
-    a[base + 0] = 1e-4;   // A
-    a[base + 1] = 1e-7;   // m (plunger travel ±0.5 mm)
-    a[base + 2] = 1e-4;   // m/s
-    a[base + 3] = 50.0;   // Pa
+    a[base + 0] = 1e-4;  // A
+    a[base + 1] = 1e-7;  // m (plunger travel ±0.5 mm)
+    a[base + 2] = 1e-4;  // m/s
+    a[base + 3] = 50.0;  // Pa
   }
   a[kSv1] = 1e-4;
   a[kSv2] = 1e-4;

@@ -12,25 +12,52 @@ namespace amtcal::plant {
 /// Index of every continuous state in the CVODE vector.
 enum StateIndex : int {
   kSupplyPressure = 0,
-  kPcv1Current, kPcv1Position, kPcv1Velocity, kPcv1Pressure,
-  kPcv2Current, kPcv2Position, kPcv2Velocity, kPcv2Pressure,
-  kSv1, kSv2, kGatePosition,
-  kSleeveTravel, kSleeveVelocity,
-  kClutchValveCurrent, kClutchPistonPosition, kClutchPistonVelocity, kClutchPressure,
-  kEngineSpeed, kDiscSpeed, kDamperTwist, kInputSpeed, kMainTwist, kOutputSpeed, kSecondaryTwist,
-  kWheelSpeed, kTyreTwist, kVehicleSpeed,
+  kPcv1Current,
+  kPcv1Position,
+  kPcv1Velocity,
+  kPcv1Pressure,
+  kPcv2Current,
+  kPcv2Position,
+  kPcv2Velocity,
+  kPcv2Pressure,
+  kSv1,
+  kSv2,
+  kGatePosition,
+  kSleeveTravel,
+  kSleeveVelocity,
+  kClutchValveCurrent,
+  kClutchPistonPosition,
+  kClutchPistonVelocity,
+  kClutchPressure,
+  kEngineSpeed,
+  kDiscSpeed,
+  kDamperTwist,
+  kInputSpeed,
+  kMainTwist,
+  kOutputSpeed,
+  kSecondaryTwist,
+  kWheelSpeed,
+  kTyreTwist,
+  kVehicleSpeed,
   kStateCount
 };
 
 /// Index of every event function.
 enum RootIndex : int {
   kRootPump = 0,
-  kRootPcv1Lower, kRootPcv1Upper,
-  kRootPcv2Lower, kRootPcv2Upper,
-  kRootSleeve0, kRootSleeve1, kRootSleeve2,
-  kRootPistonLower, kRootPistonUpper,
+  kRootPcv1Lower,
+  kRootPcv1Upper,
+  kRootPcv2Lower,
+  kRootPcv2Upper,
+  kRootSleeve0,
+  kRootSleeve1,
+  kRootSleeve2,
+  kRootPistonLower,
+  kRootPistonUpper,
   kRootClutch,
-  kRootGate0, kRootGate1, kRootGate2,
+  kRootGate0,
+  kRootGate1,
+  kRootGate2,
   kRootCount
 };
 
@@ -45,8 +72,8 @@ struct PlantEvaluation {
   GateSelectionState gate, d_gate;
   double sleeve_travel_m = 0.0, sleeve_velocity_m_s = 0.0, d_sleeve_travel = 0.0, d_sleeve_velocity = 0.0;
   SleeveContext sleeve_context;
-  double shift_force_N = 0.0;           ///< F_S of eq. 2.6 (contact force; 0 in free motion)
-  double sync_friction_torque_Nm = 0.0; ///< T_R of eq. 2.8
+  double shift_force_N = 0.0;            ///< F_S of eq. 2.6 (contact force; 0 in free motion)
+  double sync_friction_torque_Nm = 0.0;  ///< T_R of eq. 2.8
   double side_gear_ratio = 1.0;
   ClutchActuatorState clutch_actuator, d_clutch_actuator;
   ClutchActuatorInputs clutch_actuator_in;

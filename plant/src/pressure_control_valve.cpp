@@ -48,11 +48,12 @@ double pcv_bernoulli_force_N(const PcvParams& p, const PcvState& x, const PcvInp
   const double a_d = pcv_release_area_m2(p, x.position_m);
   const double c = std::cos(p.jet_angle_rad);
   return 2.0 * p.discharge_coefficient * p.velocity_coefficient *
-         (a_d * (x.output_pressure_Pa - u.tank_pressure_Pa) * c - a_f * (u.supply_pressure_Pa - x.output_pressure_Pa) * c);
+         (a_d * (x.output_pressure_Pa - u.tank_pressure_Pa) * c -
+          a_f * (u.supply_pressure_Pa - x.output_pressure_Pa) * c);
 }
 
 double pcv_net_force_N(const PcvParams& p, const PcvState& x, const PcvInputs& u) {
-  const double f_magnetic = p.converter_constant_N_A * x.current_A;                      // eq. 2.2, dL/dx = 0
+  const double f_magnetic = p.converter_constant_N_A * x.current_A;                          // eq. 2.2, dL/dx = 0
   const double f_spring0 = p.converter_constant_N_A * p.null_current_A + p.preload_force_N;  // eq. 2.1
   const double f_spring = p.spring_stiffness_N_m * x.position_m;
   const double f_pressure = x.output_pressure_Pa * p.slider_area_m2;

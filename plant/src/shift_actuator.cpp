@@ -63,13 +63,14 @@ double detent_locking_force_N(const DetentParams& p, double travel_m, double vel
 }
 
 double bearing_friction_N(const ShiftActuatorParams& p, double velocity_m_s) {
-  return p.bearing_coulomb_N * std::tanh(velocity_m_s / p.bearing_sign_speed_m_s) + p.bearing_viscous_N_s_m * velocity_m_s;
+  return p.bearing_coulomb_N * std::tanh(velocity_m_s / p.bearing_sign_speed_m_s) +
+         p.bearing_viscous_N_s_m * velocity_m_s;
 }
 
 double sleeve_applied_force_N(const ShiftActuatorParams& p, double pcv1_pressure_Pa, double pcv2_pressure_Pa,
                               double travel_m, double velocity_m_s) {
-  return cylinder_force_N(p, pcv1_pressure_Pa, pcv2_pressure_Pa) - detent_locking_force_N(p.detent, travel_m, velocity_m_s) -
-         bearing_friction_N(p, velocity_m_s);
+  return cylinder_force_N(p, pcv1_pressure_Pa, pcv2_pressure_Pa) -
+         detent_locking_force_N(p.detent, travel_m, velocity_m_s) - bearing_friction_N(p, velocity_m_s);
 }
 
 }  // namespace amtcal::plant

@@ -25,8 +25,8 @@ void sleeve_stage_roots(const SleeveTravelParams& p, const SleeveMode& mode, con
   g[2] = 1.0;
   switch (mode.stage) {
     case SyncStage::Free:
-      g[0] = d + kEps;               // side change when x crosses zero
-      g[1] = p.neutral_band_m + kEps - d;   // leaves neutral
+      g[0] = d + kEps;                     // side change when x crosses zero
+      g[1] = p.neutral_band_m + kEps - d;  // leaves neutral
       break;
     case SyncStage::PreSynchronizing:
       if (mode.held) {
@@ -47,12 +47,12 @@ void sleeve_stage_roots(const SleeveTravelParams& p, const SleeveMode& mode, con
       }
       break;
     case SyncStage::Unlocking:
-      g[0] = d - p.sync_point_m + kEps;     // back behind the ring
-      g[1] = p.ring_passed_m + kEps - d;    // through the ring toothing
+      g[0] = d - p.sync_point_m + kEps;   // back behind the ring
+      g[1] = p.ring_passed_m + kEps - d;  // through the ring toothing
       break;
     case SyncStage::Meshing:
       g[0] = d - p.ring_passed_m + kEps;
-      g[1] = p.dog_contact_m + kEps - d;    // meets the gear's clutch toothing
+      g[1] = p.dog_contact_m + kEps - d;  // meets the gear's clutch toothing
       break;
     case SyncStage::Engaged:
       if (mode.held) {

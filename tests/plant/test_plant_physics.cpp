@@ -79,3 +79,21 @@ TEST(PlantPhysics, ConstantEngineTorqueInFirstAcceleratesTheVehicleAsNewtonSays)
   const double expected = torque * i1 * i0 / r / m_eq;
   EXPECT_NEAR(slope, expected, 0.01 * expected);
 }
+
+TEST(PlantPhysics, NeutralAtStandstillIdlesOnTheGovernor) {
+  const PlantParams p = lupo_amt_parameters();
+  Plant plant(p, OperatingPoint::neutral_idle_standstill());
+  for (int k = 0; k < 1000; ++k) {
+    const AdvanceResult r = plant.advance(PlantInputs{}, 1e-3);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+  }
+  const PlantOutputs& o = plant.outputs();
+  // Idle about 600 1/min (thesis §6.2.2), held by the governor against drag; nothing moves.
+  EXPECT_NEAR(o.engine_speed_rpm, p.driveline.engine.idle_speed_rpm, 10.0);
+  EXPECT_NEAR(o.input_shaft_speed_rpm, o.engine_speed_rpm, 2.0);
+  EXPECT_EQ(o.engaged_gear, 0);
+  EXPECT_EQ(o.active_sync_stage, SyncStage::Free);
+  EXPECT_NEAR(o.vehicle_speed_m_s, 0.0, 1e-6);
+  EXPECT_NEAR(o.gear_position_mm, p.shift.sensor_neutral_mm, 1e-6);
+  EXPECT_FALSE(o.clutch_slipping);
+}

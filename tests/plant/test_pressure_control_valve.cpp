@@ -57,8 +57,8 @@ std::vector<double> step_response_bar(double current_A) {
       Eigen::VectorXd y = integ.state();
       const int index = integ.roots_found()[0] != 0 ? 0 : 1;
       if (integ.roots_found()[static_cast<std::size_t>(index)] > 0) continue;
-      const EndStopTransition tr =
-          end_stop_transition(rig.p.stops, rig.stop, index, pcv_net_force_N(rig.p, PcvRig::state(y.data()), rig.inputs()));
+      const EndStopTransition tr = end_stop_transition(rig.p.stops, rig.stop, index,
+                                                       pcv_net_force_N(rig.p, PcvRig::state(y.data()), rig.inputs()));
       if (tr.impact) {
         y[1] = tr.impact_position_m;
         y[2] = 0.0;

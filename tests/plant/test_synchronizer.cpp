@@ -31,7 +31,8 @@ struct SyncRig final : OdeSystem {
   SleeveContext context(const double* x) const {
     SleeveContext c;
     c.travel_m = x[0];
-    c.applied_force_N = force_N - detent_locking_force_N(actuator.detent, x[0], x[1]) - bearing_friction_N(actuator, x[1]);
+    c.applied_force_N =
+        force_N - detent_locking_force_N(actuator.detent, x[0], x[1]) - bearing_friction_N(actuator, x[1]);
     c.speed_difference_rad_s = sync_speed_difference_rad_s(ratio(), x[2], output_speed);
     c.gear = gear;
     if (mode.stage == SyncStage::Locking) {
@@ -137,7 +138,8 @@ TEST(Synchronizer, FiveStagesInOrderUnderAConstantShiftForce) {
   const DetentParams& dp = rig.actuator.detent;
   const double phase = kPi * rig.gb.travel.sync_point_m / dp.crest_travel_m;
   const double lift = dp.max_ramp_slope * dp.crest_travel_m / kPi * (1.0 - std::cos(phase));
-  const double ring_force = rig.force_N - (dp.pin_preload_N + dp.pin_stiffness_N_m * lift) * dp.max_ramp_slope * std::sin(phase);
+  const double ring_force =
+      rig.force_N - (dp.pin_preload_N + dp.pin_stiffness_N_m * lift) * dp.max_ramp_slope * std::sin(phase);
   const double t_r = 0.090 * ring_force * 0.10 / std::sin(6.5 * kPi / 180.0);
   const double expected_lock_s =
       rig.input_inertia * std::abs(locking.speed_difference_rad_s) / (t_r / rig.ratio() + rig.drag_Nm);

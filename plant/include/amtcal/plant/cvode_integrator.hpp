@@ -28,21 +28,21 @@ class OdeSystem {
 /// Counters accumulated over the integrator's whole life (CVODE resets its own at re-init).
 struct SolverStats {
   long steps = 0;
-  long rhs_evaluations = 0;        ///< including those for finite-difference Jacobians
+  long rhs_evaluations = 0;  ///< including those for finite-difference Jacobians
   long jacobian_evaluations = 0;
   long nonlinear_iterations = 0;
   long error_test_failures = 0;
   long convergence_failures = 0;
-  long roots_found = 0;            ///< stops at an event (counted by the owner via note_root())
+  long roots_found = 0;  ///< stops at an event (counted by the owner via note_root())
   long reinits = 0;
 };
 
 struct IntegratorOptions {
-  double relative_tolerance = 1e-4;   ///< like the thesis's DASSL tolerance (SPEC §3.7)
-  Eigen::VectorXd absolute_tolerance; ///< one per state, in the state's unit
+  double relative_tolerance = 1e-4;    ///< like the thesis's DASSL tolerance (SPEC §3.7)
+  Eigen::VectorXd absolute_tolerance;  ///< one per state, in the state's unit
   int root_count = 0;
   long max_steps_per_call = 50000;
-  double max_step_s = 0.0;            ///< 0 = unlimited
+  double max_step_s = 0.0;  ///< 0 = unlimited
   /// Dense direct solver for the Newton systems: Eigen's partial-pivoting LU wrapped as a
   /// SUNDIALS custom linear solver (default, faster), or SUNDIALS's own SUNLinSol_Dense.
   enum class LinearSolver { EigenLu, SundialsDense };
@@ -55,9 +55,9 @@ struct IntegratorOptions {
 struct IntegratorStep {
   enum class Kind { ReachedStop, Root, Failure };
   Kind kind = Kind::ReachedStop;
-  double t_s = 0.0;       ///< time reached
-  int cvode_flag = 0;     ///< CVODE return flag (CV_SUCCESS, CV_ROOT_RETURN, CV_TSTOP_RETURN or negative)
-  std::string message;    ///< CVODE's own message for a failure
+  double t_s = 0.0;     ///< time reached
+  int cvode_flag = 0;   ///< CVODE return flag (CV_SUCCESS, CV_ROOT_RETURN, CV_TSTOP_RETURN or negative)
+  std::string message;  ///< CVODE's own message for a failure
 };
 
 class CvodeIntegrator {

@@ -19,24 +19,24 @@
 namespace amtcal::plant {
 
 struct DrivelineParams {
-  EngineParams engine;                  ///< map, idle governor and J_e = 0.11 kg·m² (SPEC §3.9)
-  TorsionDamperParams torsion_damper;   ///< SPEC §3.9 two-stage damper
-  VehicleParams vehicle;                ///< Table A.9, tyre radius SPEC §3.9
-  double clutch_disc_inertia_kg_m2 = 0.0035;   ///< SPEC §3.9
+  EngineParams engine;                        ///< map, idle governor and J_e = 0.11 kg·m² (SPEC §3.9)
+  TorsionDamperParams torsion_damper;         ///< SPEC §3.9 two-stage damper
+  VehicleParams vehicle;                      ///< Table A.9, tyre radius SPEC §3.9
+  double clutch_disc_inertia_kg_m2 = 0.0035;  ///< SPEC §3.9
   /// Input shaft 0.0018 (SPEC §3.9) + fixed and idler gears seen at the input (assumed 0.0004):
   /// with the disc, 0.0057 kg·m² to synchronize for 1->2 (SPEC §3.9).
   double input_shaft_inertia_kg_m2 = 0.0022;
   /// Output shaft with hubs, sleeves, final-drive pinion, plus differential and ring gear
   /// (0.02 kg·m² at the wheels) referred to the output shaft (assumed).
   double output_shaft_inertia_kg_m2 = 0.0068;
-  double driven_wheel_inertia_kg_m2 = 1.0;     ///< 2 × 0.5 kg·m² (SPEC §3.9)
-  double undriven_wheel_inertia_kg_m2 = 1.0;   ///< 2 × 0.5 kg·m², added to the vehicle as J/r²
+  double driven_wheel_inertia_kg_m2 = 1.0;       ///< 2 × 0.5 kg·m² (SPEC §3.9)
+  double undriven_wheel_inertia_kg_m2 = 1.0;     ///< 2 × 0.5 kg·m², added to the vehicle as J/r²
   double main_shaft_stiffness_Nm_rad = 15000.0;  ///< SPEC §3.9 input-shaft stiffness
   /// Output shaft 30,000 N·m/rad (at the output shaft, = 333,000 at the wheels) in series with
   /// the half-shafts' 8,400 N·m/rad (SPEC §3.9), referred to the wheels.
   double secondary_stiffness_Nm_rad = 8193.0;
-  double tyre_stiffness_Nm_rad = 22000.0;      ///< SPEC §3.9
-  double damping_time_s = 0.003;               ///< d = 0.003 s · k for every shaft (SPEC §3.9)
+  double tyre_stiffness_Nm_rad = 22000.0;  ///< SPEC §3.9
+  double damping_time_s = 0.003;           ///< d = 0.003 s · k for every shaft (SPEC §3.9)
   // Gearbox losses (thesis: lookup tables from bench data [97], not given): bearing and
   // churning drag T = (c0 + c1 |omega|) sgn(omega), assumed to give ≈0.5 N·m at 1700 1/min
   // on the input shaft (the drag that makes delta omega grow in stage 4).
@@ -45,7 +45,7 @@ struct DrivelineParams {
   double output_drag_c0_Nm = 0.3;
   double output_drag_c1_Nm_s_rad = 2.0e-3;
   double drag_sign_speed_rad_s = 1.0;
-  double brake_max_force_N = 10000.0;          ///< vehicle brake force at 100 % pedal (assumed ≈1 g)
+  double brake_max_force_N = 10000.0;  ///< vehicle brake force at 100 % pedal (assumed ≈1 g)
   double brake_sign_speed_m_s = 0.05;
   /// false: no damping, drag, road load, engine drag or damper hysteresis (energy-conservation checks).
   bool losses_enabled = true;
@@ -55,9 +55,10 @@ enum class ClutchMode : std::uint8_t { Slipping = 0, Stuck = 1 };
 
 struct DrivelineModes {
   ClutchMode clutch = ClutchMode::Stuck;
-  int slip_sign = 1;            ///< sign of omega_e − omega_cd while slipping
-  int engaged_gear = 0;         ///< gear whose dog clutch carries torque (0: none)
-  bool output_speed_held = false;  ///< bench "speed mode" load motor: wheels and vehicle held at constant speed (§6.2.1)
+  int slip_sign = 1;     ///< sign of omega_e − omega_cd while slipping
+  int engaged_gear = 0;  ///< gear whose dog clutch carries torque (0: none)
+  bool output_speed_held =
+      false;  ///< bench "speed mode" load motor: wheels and vehicle held at constant speed (§6.2.1)
 };
 
 struct DrivelineState {
@@ -74,14 +75,14 @@ struct DrivelineState {
 };
 
 struct DrivelineInputs {
-  double engine_torque_Nm = 0.0;       ///< delivered engine torque (map or intervention)
-  double clutch_capacity_Nm = 0.0;     ///< eq. 2.13 at the current release travel
-  double sync_input_torque_Nm = 0.0;   ///< cone torque on the input shaft (the output shaft gets −i times it)
+  double engine_torque_Nm = 0.0;      ///< delivered engine torque (map or intervention)
+  double clutch_capacity_Nm = 0.0;    ///< eq. 2.13 at the current release travel
+  double sync_input_torque_Nm = 0.0;  ///< cone torque on the input shaft (the output shaft gets −i times it)
   /// Cone stuck (stage 2 after delta omega reached zero): the cone torque is whatever keeps
   /// delta omega at zero (sync_stick_torque_Nm) and sync_input_torque_Nm is ignored.
   bool sync_stuck = false;
-  double sync_gear_ratio = 1.0;        ///< ratio of the gear whose synchronizer acts
-  double engaged_ratio = 0.0;          ///< ratio of the engaged gear (0: none)
+  double sync_gear_ratio = 1.0;  ///< ratio of the gear whose synchronizer acts
+  double engaged_ratio = 0.0;    ///< ratio of the engaged gear (0: none)
   double final_drive_ratio = 60.0 / 18.0;
   double brake_pedal_pct = 0.0;
   double road_grade_rad = 0.0;

@@ -29,7 +29,7 @@ void end_stop_roots(const EndStops& stops, StopMode mode, double position_m, dou
 /// Outcome of a stop event.
 struct EndStopTransition {
   StopMode mode = StopMode::Free;
-  bool impact = false;        ///< inelastic impact: set the position to impact_position_m and the velocity to 0
+  bool impact = false;  ///< inelastic impact: set the position to impact_position_m and the velocity to 0
   double impact_position_m = 0.0;
 };
 

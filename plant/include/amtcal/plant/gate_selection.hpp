@@ -19,7 +19,7 @@ struct GateSelectionParams {
   double cylinder_time_constant_s = 15.0e-3;     ///< assumed: rocker settles in ~50 ms, as a small double-acting piston
   /// Gate positions of the selection cylinder, sensor frame (assumed evenly spaced: R, 1/2, 3/4, 5).
   std::array<double, 4> gate_position_m = {0.010, 0.015, 0.020, 0.005};  // indexed by Gate
-  double cylinder_area_m2 = 1.5e-4;               ///< assumed: for the flow drawn while moving
+  double cylinder_area_m2 = 1.5e-4;                                      ///< assumed: for the flow drawn while moving
 };
 
 struct GateSelectionState {

@@ -17,9 +17,10 @@ constexpr int kReverseGear = -1;
 struct SleeveTravelParams {
   double neutral_band_m = 0.5e-3;  ///< within this the sleeve counts as neutral (stage 0, assumed)
   double sync_point_m = 3.0e-3;    ///< ring contact, start of locking (SPEC §3.9; fixed, as in the thesis §2.1.2)
-  double ring_passed_m = 4.0e-3;   ///< sleeve teeth through the ring's locking toothing: end of unlocking (assumed 1 mm chamfer + tooth)
-  double dog_contact_m = 6.1e-3;   ///< sleeve meets the gear's clutch toothing: engaging (SPEC §3.9)
-  double end_stop_m = 10.0e-3;     ///< end of travel in gear (SPEC §3.9)
+  double ring_passed_m =
+      4.0e-3;  ///< sleeve teeth through the ring's locking toothing: end of unlocking (assumed 1 mm chamfer + tooth)
+  double dog_contact_m = 6.1e-3;              ///< sleeve meets the gear's clutch toothing: engaging (SPEC §3.9)
+  double end_stop_m = 10.0e-3;                ///< end of travel in gear (SPEC §3.9)
   double synchronous_tolerance_rad_s = 0.05;  ///< |delta omega| below which the ring does not block (assumed)
   /// Elastic contact sleeve -> blocker ring -> cone while locking (assumed): fork, rod, sleeve and
   /// ring compliance, 2 kN/mm, damping ratio ≈ 0.5 with the 0.9 kg moving mass. It makes the

@@ -10,15 +10,15 @@
 namespace amtcal::plant {
 
 struct HydraulicSupplyParams {
-  double pump_off_pressure_Pa = 51.2e5;  ///< thesis §2.1.1 / Fig. 2.4
-  double pump_on_pressure_Pa = 28.8e5;   ///< thesis §2.1.1 / Fig. 2.4
-  double pump_flow_m3_s = 0.8e-3 / 60.0; ///< SPEC §3.9: 0.8 l/min (assumed constant-displacement motor pump)
-  double gas_volume_m3 = 0.2e-3;         ///< SPEC §3.9: accumulator gas volume 0.2 l
-  double precharge_Pa = 26.0e5;          ///< SPEC §3.9: gas precharge 26 bar (gauge)
-  double polytropic_exponent = 1.0;      ///< assumed isothermal: charge and leak-down take seconds to minutes
-  double atmosphere_Pa = 1.013e5;        ///< gas law needs absolute pressure
-  double line_volume_m3 = 30.0e-6;       ///< assumed: pump, filter, lines to the valve block (30 cm³)
-  double bulk_modulus_Pa = 1200.0e6;     ///< K_c, Table A.2
+  double pump_off_pressure_Pa = 51.2e5;   ///< thesis §2.1.1 / Fig. 2.4
+  double pump_on_pressure_Pa = 28.8e5;    ///< thesis §2.1.1 / Fig. 2.4
+  double pump_flow_m3_s = 0.8e-3 / 60.0;  ///< SPEC §3.9: 0.8 l/min (assumed constant-displacement motor pump)
+  double gas_volume_m3 = 0.2e-3;          ///< SPEC §3.9: accumulator gas volume 0.2 l
+  double precharge_Pa = 26.0e5;           ///< SPEC §3.9: gas precharge 26 bar (gauge)
+  double polytropic_exponent = 1.0;       ///< assumed isothermal: charge and leak-down take seconds to minutes
+  double atmosphere_Pa = 1.013e5;         ///< gas law needs absolute pressure
+  double line_volume_m3 = 30.0e-6;        ///< assumed: pump, filter, lines to the valve block (30 cm³)
+  double bulk_modulus_Pa = 1200.0e6;      ///< K_c, Table A.2
   /// Laminar internal leakage of pump check valve and valve block (assumed): makes the
   /// pressure fall from 51.2 to 28.8 bar in about 10 min with every valve off (Fig. 2.4 shows
   /// cycles of that order over 3500 s).

@@ -20,7 +20,7 @@ namespace amtcal::plant {
 
 /// Where the plant starts.
 struct OperatingPoint {
-  int gear = 0;                       ///< 0 neutral, 1..5, −1 reverse (sleeve at the end stop in that gear)
+  int gear = 0;  ///< 0 neutral, 1..5, −1 reverse (sleeve at the end stop in that gear)
   double engine_speed_rpm = 600.0;
   bool clutch_closed = true;
   /// Input-shaft speed with the clutch open (ignored when it is closed: then it equals the engine speed).
@@ -40,9 +40,9 @@ struct OperatingPoint {
 
 /// Why an advance() failed.
 struct PlantError {
-  double time_s = 0.0;        ///< simulation time of the failure
-  std::string component;      ///< "inputs", or the component whose state made the solver give up
-  int solver_flag = 0;        ///< CVODE flag (0 when the solver was not involved)
+  double time_s = 0.0;    ///< simulation time of the failure
+  std::string component;  ///< "inputs", or the component whose state made the solver give up
+  int solver_flag = 0;    ///< CVODE flag (0 when the solver was not involved)
   std::string message;
 };
 

@@ -18,6 +18,8 @@ namespace amtcal::plant {
 
 struct SolverParams {
   double relative_tolerance = 1e-4;  ///< thesis: DASSL with tolerance 1e-4 (SPEC §3.7)
+  /// CVODE re-factors I − gamma J when gamma changed by more than this fraction (CVODE default 0.3).
+  double delta_gamma_max_lsetup = 0.3;
   /// Factor on every state's absolute tolerance (PlantModel's per-state values, in the state's unit).
   double absolute_tolerance_scale = 1.0;
   int max_events_per_advance = 200;  ///< more mode changes than this in one call = chattering -> error

@@ -19,19 +19,19 @@ namespace amtcal::plant {
 
 struct PcvParams {
   // Table A.2.
-  double preload_force_N = 3.0;             ///< F_pre
-  double converter_constant_N_A = 5.8;      ///< c_m
-  double plunger_mass_kg = 0.021;           ///< m_plgr
-  double slider_area_m2 = 3.0e-6;           ///< A_slider
-  double coil_inductance_H = 0.01;          ///< L_coil (constant: dL/dx = 0, so F_mag = c_m i)
-  double discharge_coefficient = 0.61;      ///< C_d
-  double velocity_coefficient = 0.98;       ///< C_v
-  double spring_stiffness_N_m = 3000.0;     ///< k_s
-  double fluid_density_kg_m3 = 830.0;       ///< rho
-  double bulk_modulus_Pa = 1200.0e6;        ///< K_c
+  double preload_force_N = 3.0;          ///< F_pre
+  double converter_constant_N_A = 5.8;   ///< c_m
+  double plunger_mass_kg = 0.021;        ///< m_plgr
+  double slider_area_m2 = 3.0e-6;        ///< A_slider
+  double coil_inductance_H = 0.01;       ///< L_coil (constant: dL/dx = 0, so F_mag = c_m i)
+  double discharge_coefficient = 0.61;   ///< C_d
+  double velocity_coefficient = 0.98;    ///< C_v
+  double spring_stiffness_N_m = 3000.0;  ///< k_s
+  double fluid_density_kg_m3 = 830.0;    ///< rho
+  double bulk_modulus_Pa = 1200.0e6;     ///< K_c
   // SPEC §3.3 / §3.9 (not tabulated in the thesis).
-  double coil_resistance_Ohm = 5.0;         ///< assumed 5 Ohm: 2.7 A at 13.5 V, tau = L/R = 2 ms
-  double null_current_A = 0.6;              ///< i0: zero output below ~600 mA (Fig. 2.7)
+  double coil_resistance_Ohm = 5.0;  ///< assumed 5 Ohm: 2.7 A at 13.5 V, tau = L/R = 2 ms
+  double null_current_A = 0.6;       ///< i0: zero output below ~600 mA (Fig. 2.7)
   /// Metering edges: a notch (width notch_width_m, depth notch_depth_m) in front of the full
   /// circumference (SPEC §3.9: pi·d, d = 5 mm). Orifice area = notch_width·y for an opening
   /// y < notch_depth, then notch area + pi d (y − notch_depth). Assumed: the notch keeps the
@@ -41,14 +41,17 @@ struct PcvParams {
   double metering_diameter_m = 5.0e-3;
   double notch_width_m = 1.0e-3;
   double notch_depth_m = 0.1e-3;
-  double release_overlap_m = 0.02e-3;       ///< dead band of the release edge (assumed 0.02 mm; SPEC's 0.1 mm makes the valve limit-cycle in that band)
-  double jet_angle_rad = 1.2043;            ///< theta_d = theta_f = 69 deg, the classic spool-valve jet angle (assumed)
-  double coulomb_friction_N = 0.05;         ///< F_coulomb, assumed small: the valve is dithered (F_stribeck = 0, §2.1.1)
-  double viscous_friction_N_s_m = 100.0;    ///< F_prop = c v; assumed (hydraulic damping of the sensing chamber), sets Fig. 2.7's settling
+  double release_overlap_m = 0.02e-3;  ///< dead band of the release edge (assumed 0.02 mm; SPEC's 0.1 mm makes the
+                                       ///< valve limit-cycle in that band)
+  double jet_angle_rad = 1.2043;       ///< theta_d = theta_f = 69 deg, the classic spool-valve jet angle (assumed)
+  double coulomb_friction_N = 0.05;    ///< F_coulomb, assumed small: the valve is dithered (F_stribeck = 0, §2.1.1)
+  double viscous_friction_N_s_m =
+      100.0;  ///< F_prop = c v; assumed (hydraulic damping of the sensing chamber), sets Fig. 2.7's settling
   double friction_sign_speed_m_s = 1.0e-3;  ///< smooth sign of the Coulomb term (dither smooths stick-slip)
-  EndStops stops{-0.45e-3, 0.6e-3};         ///< plunger travel limits (assumed): rest stop with the release port wide open
-  double chamber_leakage_m3_s_Pa = 8.0e-13; ///< output chamber / cylinder clearance leakage (assumed, 0.1 l/min at 20 bar); damps the pressure loop
-  double flow_regularization_Pa = 2.0e3;    ///< sqrt(|dp|) smoothed below ~0.02 bar (keeps the Jacobian finite)
+  EndStops stops{-0.45e-3, 0.6e-3};  ///< plunger travel limits (assumed): rest stop with the release port wide open
+  double chamber_leakage_m3_s_Pa =
+      8.0e-13;  ///< output chamber / cylinder clearance leakage (assumed, 0.1 l/min at 20 bar); damps the pressure loop
+  double flow_regularization_Pa = 2.0e3;  ///< sqrt(|dp|) smoothed below ~0.02 bar (keeps the Jacobian finite)
 };
 
 struct PcvState {
@@ -60,10 +63,10 @@ struct PcvState {
 
 struct PcvInputs {
   double coil_voltage_V = 0.0;
-  double supply_pressure_Pa = 0.0;            ///< Ps
-  double tank_pressure_Pa = 0.0;              ///< Pr
-  double chamber_volume_m3 = 1.0e-6;          ///< V0 + A x of the chamber the output port feeds
-  double chamber_volume_rate_m3_s = 0.0;      ///< A v of that chamber's piston
+  double supply_pressure_Pa = 0.0;        ///< Ps
+  double tank_pressure_Pa = 0.0;          ///< Pr
+  double chamber_volume_m3 = 1.0e-6;      ///< V0 + A x of the chamber the output port feeds
+  double chamber_volume_rate_m3_s = 0.0;  ///< A v of that chamber's piston
 };
 
 struct PcvFlows {

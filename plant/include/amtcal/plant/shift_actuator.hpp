@@ -14,23 +14,24 @@ namespace amtcal::plant {
 struct DetentParams {
   double pin_preload_N = 88.0;       ///< assumed: gives the 66 N peak of SPEC §3.9 at 2 mm (forward)
   double pin_stiffness_N_m = 2.0e4;  ///< assumed detent spring rate (20 N/mm)
-  double crest_travel_m = 4.0e-3;    ///< assumed: ramp crest between neutral and gear notch; peak slope at 2 mm (SPEC §3.9)
-  double notch_travel_m = 9.5e-3;    ///< assumed: gear notch bottom just before the 10 mm end stop
-  double max_ramp_slope = 0.525;     ///< tan(gamma) at the steepest point of the neutral ramp (27.7 deg)
-  double friction_angle_rad = 0.0997;  ///< delta = atan(0.1), pin/ramp friction coefficient 0.1 (assumed)
+  double crest_travel_m =
+      4.0e-3;  ///< assumed: ramp crest between neutral and gear notch; peak slope at 2 mm (SPEC §3.9)
+  double notch_travel_m = 9.5e-3;           ///< assumed: gear notch bottom just before the 10 mm end stop
+  double max_ramp_slope = 0.525;            ///< tan(gamma) at the steepest point of the neutral ramp (27.7 deg)
+  double friction_angle_rad = 0.0997;       ///< delta = atan(0.1), pin/ramp friction coefficient 0.1 (assumed)
   double friction_sign_speed_m_s = 2.0e-3;  ///< smooth sign of the direction of motion
 };
 
 struct ShiftActuatorParams {
-  double piston_area_m2 = 3.1e-4;       ///< SPEC §3.9: 3.1 cm² (850 N at 27 bar)
+  double piston_area_m2 = 3.1e-4;          ///< SPEC §3.9: 3.1 cm² (850 N at 27 bar)
   double chamber_dead_volume_m3 = 8.0e-6;  ///< assumed: line/hose from the PCV plus the chamber's end clearance (8 cm³)
-  double half_stroke_m = 10.5e-3;       ///< each chamber's piston travel from neutral to its bottom (assumed)
-  double moving_mass_kg = 0.9;          ///< SPEC §3.9: sleeve + fork + rod + piston
-  double bearing_coulomb_N = 5.0;       ///< F_bf Coulomb part (assumed)
-  double bearing_viscous_N_s_m = 20.0;  ///< F_bf viscous part (assumed)
+  double half_stroke_m = 10.5e-3;          ///< each chamber's piston travel from neutral to its bottom (assumed)
+  double moving_mass_kg = 0.9;             ///< SPEC §3.9: sleeve + fork + rod + piston
+  double bearing_coulomb_N = 5.0;          ///< F_bf Coulomb part (assumed)
+  double bearing_viscous_N_s_m = 20.0;     ///< F_bf viscous part (assumed)
   double bearing_sign_speed_m_s = 2.0e-3;
   DetentParams detent;
-  double sensor_neutral_mm = 20.0;      ///< gear position sensor reads 20 mm in neutral (thesis trajectories run 10-30 mm)
+  double sensor_neutral_mm = 20.0;  ///< gear position sensor reads 20 mm in neutral (thesis trajectories run 10-30 mm)
 };
 
 /// Cylinder force on the sleeve (N, positive towards 2nd/4th) from the two chamber pressures.

@@ -23,22 +23,23 @@ namespace amtcal::plant {
 
 struct SleeveMode {
   SyncStage stage = SyncStage::Free;
-  int side = 1;              ///< +1 towards PCV1's gears (2nd/4th), −1 towards PCV2's (1st/3rd/5th/R)
-  bool held = false;         ///< held rigidly: at the end stop, or blocked where a gate has no gear
-  int lock_sign = 0;         ///< sign of delta omega while the cone slips (fixed until it next reaches zero)
-  bool cone_stuck = false;   ///< locking with delta omega = 0 held by static cone friction
+  int side = 1;             ///< +1 towards PCV1's gears (2nd/4th), −1 towards PCV2's (1st/3rd/5th/R)
+  bool held = false;        ///< held rigidly: at the end stop, or blocked where a gate has no gear
+  int lock_sign = 0;        ///< sign of delta omega while the cone slips (fixed until it next reaches zero)
+  bool cone_stuck = false;  ///< locking with delta omega = 0 held by static cone friction
 };
 
 /// What the stage logic needs to know about the sleeve and its synchronizer.
 struct SleeveContext {
-  double travel_m = 0.0;        ///< x
-  double applied_force_N = 0.0; ///< F_cylinder − F_locking − F_bf (sleeve coordinates)
+  double travel_m = 0.0;                ///< x
+  double applied_force_N = 0.0;         ///< F_cylinder − F_locking − F_bf (sleeve coordinates)
   double speed_difference_rad_s = 0.0;  ///< eq. 3.4 of the synchronizer on the sleeve's side
-  int gear = 0;                 ///< gear on the sleeve's side in the current gate (0: none)
-  double cone_capacity_Nm = 0.0;   ///< T_R (eq. 2.8) at the pressing force, referred to the input shaft
-  double indexing_torque_Nm = 0.0; ///< T_Z (eq. 2.9) at the pressing force, referred to the input shaft
-  double stick_torque_Nm = 0.0;    ///< cone torque that would keep delta omega constant (input shaft)
-  double ring_contact_force_N = 0.0;  ///< k delta + c delta' of the ring contact (negative while rebounding; clipped at 0 where applied)
+  int gear = 0;                         ///< gear on the sleeve's side in the current gate (0: none)
+  double cone_capacity_Nm = 0.0;        ///< T_R (eq. 2.8) at the pressing force, referred to the input shaft
+  double indexing_torque_Nm = 0.0;      ///< T_Z (eq. 2.9) at the pressing force, referred to the input shaft
+  double stick_torque_Nm = 0.0;         ///< cone torque that would keep delta omega constant (input shaft)
+  double ring_contact_force_N =
+      0.0;  ///< k delta + c delta' of the ring contact (negative while rebounding; clipped at 0 where applied)
 };
 
 /// Force of the elastic ring contact for a travel and speed (unclipped: negative = separating).
@@ -52,7 +53,7 @@ void sleeve_stage_roots(const SleeveTravelParams& p, const SleeveMode& mode, con
 /// Outcome of a stage event.
 struct SleeveTransition {
   SleeveMode mode;
-  bool impact = false;       ///< the sleeve hit a contact: set velocity to zero and position to set_travel_m
+  bool impact = false;  ///< the sleeve hit a contact: set velocity to zero and position to set_travel_m
   double set_travel_m = 0.0;
   bool engaged_now = false;  ///< the gear just engaged (reset the dog-clutch twist)
 };
