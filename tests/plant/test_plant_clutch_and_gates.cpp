@@ -81,3 +81,26 @@ TEST(PlantGates, SwitchValvesSelectTheGateOfTable2_1) {
         << "gear " << c.gear;
   }
 }
+
+TEST(PlantGates, ScheduleOfTable2_1) {
+  // SV1 / SV2 per gear (Table 2.1): 1/2 - -, 3/4 + +, 5 - +, R + -.
+  EXPECT_EQ(gate_from_switch_valves(false, false), Gate::G12);
+  EXPECT_EQ(gate_from_switch_valves(true, true), Gate::G34);
+  EXPECT_EQ(gate_from_switch_valves(false, true), Gate::G5);
+  EXPECT_EQ(gate_from_switch_valves(true, false), Gate::GR);
+  // PCV1 (+ side) pushes to 2nd/4th, PCV2 (− side) to 1st/3rd/5th/R; no gear on the + side of 5/R.
+  EXPECT_EQ(gear_in_gate(Gate::G12, -1), 1);
+  EXPECT_EQ(gear_in_gate(Gate::G12, +1), 2);
+  EXPECT_EQ(gear_in_gate(Gate::G34, -1), 3);
+  EXPECT_EQ(gear_in_gate(Gate::G34, +1), 4);
+  EXPECT_EQ(gear_in_gate(Gate::G5, -1), 5);
+  EXPECT_EQ(gear_in_gate(Gate::G5, +1), 0);
+  EXPECT_EQ(gear_in_gate(Gate::GR, -1), kReverseGear);
+  EXPECT_EQ(gear_in_gate(Gate::GR, +1), 0);
+  // Ratios from the tooth counts of Table A.1 match Table 2.1's rounded values.
+  const GearboxParams gb;
+  const double table_2_1[] = {3.455, 1.955, 1.182, 0.813, 0.642};
+  for (int g = 1; g <= 5; ++g) EXPECT_NEAR(gear_ratio(gb, g), table_2_1[g - 1], 0.0006) << "gear " << g;
+  EXPECT_NEAR(gear_ratio(gb, kReverseGear), 3.385, 0.0006);
+  EXPECT_NEAR(gb.final_drive_ratio, 3.33, 0.004);
+}
