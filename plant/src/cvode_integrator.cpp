@@ -6,9 +6,10 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace amtcal::plant {
 
@@ -32,53 +33,148 @@ void check(int flag, const char* what) {
   }
 }
 
-// Dense direct linear solver on Eigen's partial-pivoting LU, as a SUNDIALS custom linear
-// solver. SUNDIALS 6.4's own dense LU (SUNDlsMat_denseGETRF/GETRS, no BLAS) took over 40 % of
-// the plant's run time in callgrind; Eigen's vectorized kernels do the same factorization and
-// solves in a fraction of that. Same algorithm (LU with partial pivoting), same matrix.
-struct EigenLuContent {
-  Eigen::MatrixXd a;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+// Dense direct linear solver (LU with partial pivoting, the algorithm of SUNLinSol_Dense) as a
+// SUNDIALS custom linear solver, written for small systems: unblocked, column-major, inner loops
+// contiguous. callgrind on the plant: SUNDIALS's SUNDlsMat_denseGETRF/GETRS took 41 % of the run,
+// Eigen's blocked PartialPivLU still ~25 % (its blocking machinery dominates at n = 28).
+struct DenseLuContent {
+  Eigen::MatrixXd lu;               // L (unit, below the diagonal) and U, in place
+  std::vector<Eigen::Index> pivot;  // row swapped with row k at step k
 };
 
-EigenLuContent* eigen_lu(SUNLinearSolver s) { return static_cast<EigenLuContent*>(s->content); }
+DenseLuContent* dense_lu(SUNLinearSolver s) { return static_cast<DenseLuContent*>(s->content); }
 
-SUNLinearSolver make_eigen_lu_solver(SUNContext ctx, int n) {
+int dense_lu_setup(SUNLinearSolver solver, SUNMatrix m) {
+  DenseLuContent* c = dense_lu(solver);
+  const Eigen::Index n = c->lu.rows();
+  c->lu = Eigen::Map<const Eigen::MatrixXd>(SUNDenseMatrix_Data(m), n, n);  // column-major, like SUNDIALS
+  Eigen::MatrixXd& a = c->lu;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    Eigen::Index p = k;
+    for (Eigen::Index i = k + 1; i < n; ++i) {
+      if (std::abs(a(i, k)) > std::abs(a(p, k))) p = i;
+    }
+    c->pivot[static_cast<std::size_t>(k)] = p;
+    if (!(std::abs(a(p, k)) > 0.0)) return static_cast<int>(SUNLS_LUFACT_FAIL);  // singular: CVODE retries
+    if (p != k) a.row(k).swap(a.row(p));
+    const double inv = 1.0 / a(k, k);
+    for (Eigen::Index i = k + 1; i < n; ++i) a(i, k) *= inv;
+    for (Eigen::Index j = k + 1; j < n; ++j) {
+      const double akj = a(k, j);
+      if (akj == 0.0) continue;
+      double* col_j = &a(0, j);
+      const double* col_k = &a(0, k);
+      for (Eigen::Index i = k + 1; i < n; ++i) col_j[i] -= col_k[i] * akj;
+    }
+  }
+  return SUNLS_SUCCESS;
+}
+
+int dense_lu_solve(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+  DenseLuContent* c = dense_lu(solver);
+  const Eigen::MatrixXd& a = c->lu;
+  const Eigen::Index n = a.rows();
+  double* v = N_VGetArrayPointer(x);
+  const double* rhs = N_VGetArrayPointer(b);
+  if (v != rhs) std::copy(rhs, rhs + n, v);
+  for (Eigen::Index k = 0; k < n; ++k) std::swap(v[k], v[c->pivot[static_cast<std::size_t>(k)]]);
+  for (Eigen::Index j = 0; j < n; ++j) {  // L y = P b (unit lower), column-oriented
+    const double vj = v[j];
+    if (vj == 0.0) continue;
+    const double* col = &a(0, j);
+    for (Eigen::Index i = j + 1; i < n; ++i) v[i] -= col[i] * vj;
+  }
+  for (Eigen::Index j = n - 1; j >= 0; --j) {  // U x = y, column-oriented
+    v[j] /= a(j, j);
+    const double vj = v[j];
+    const double* col = &a(0, j);
+    for (Eigen::Index i = 0; i < j; ++i) v[i] -= col[i] * vj;
+  }
+  return SUNLS_SUCCESS;
+}
+
+SUNLinearSolver make_dense_lu_solver(SUNContext ctx, int n) {
   SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
   if (s == nullptr) return nullptr;
-  auto* content = new EigenLuContent;  // owned by the solver, deleted in its free op
-  content->a.resize(n, n);
-  content->lu = Eigen::PartialPivLU<Eigen::MatrixXd>(n);
+  auto* content = new DenseLuContent;  // owned by the solver, deleted in its free op
+  content->lu.resize(n, n);
+  content->pivot.resize(static_cast<std::size_t>(n));
   s->content = content;
   s->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
   s->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
   s->ops->initialize = [](SUNLinearSolver) { return SUNLS_SUCCESS; };
-  s->ops->setup = [](SUNLinearSolver solver, SUNMatrix m) {
-    EigenLuContent* c = eigen_lu(solver);
-    const auto n_rows = static_cast<Eigen::Index>(SUNDenseMatrix_Rows(m));
-    c->a = Eigen::Map<const Eigen::MatrixXd>(SUNDenseMatrix_Data(m), n_rows, n_rows);  // column-major, like SUNDIALS
-    c->lu.compute(c->a);
-    const auto diag = c->lu.matrixLU().diagonal();
-    for (Eigen::Index i = 0; i < diag.size(); ++i) {
-      if (!(std::abs(diag[i]) > 0.0)) return static_cast<int>(SUNLS_LUFACT_FAIL);  // singular: CVODE retries
-    }
-    return SUNLS_SUCCESS;
-  };
-  s->ops->solve = [](SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
-    EigenLuContent* c = eigen_lu(solver);
-    const Eigen::Index n_rows = c->a.rows();
-    Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(x), n_rows) =
-        c->lu.solve(Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(b), n_rows));
-    return SUNLS_SUCCESS;
-  };
+  s->ops->setup = dense_lu_setup;
+  s->ops->solve = dense_lu_solve;
   s->ops->free = [](SUNLinearSolver solver) {
     if (solver == nullptr) return SUNLS_SUCCESS;
-    delete eigen_lu(solver);
+    delete dense_lu(solver);
     solver->content = nullptr;
     SUNLinSolFreeEmpty(solver);
     return SUNLS_SUCCESS;
   };
   return s;
+}
+
+// The dense SUNMatrix of SUNDIALS with two of its kernels replaced by Eigen's vectorized ones:
+// copy (CVODE saves / restores the Jacobian at every linear-solver setup) and "scale and add
+// identity" (forms I − gamma J). callgrind: the SUNDIALS versions cost ~25 k instructions each
+// for a 28×28 matrix, 19 % of the plant's run time. The matrix stays a SUNMATRIX_DENSE with the
+// same column-major storage, so CVODE's difference-quotient Jacobian still works on it.
+int dense_copy_eigen(SUNMatrix a, SUNMatrix b) {
+  const auto rows = static_cast<Eigen::Index>(SUNDenseMatrix_Rows(a));
+  const auto cols = static_cast<Eigen::Index>(SUNDenseMatrix_Columns(a));
+  if (SUNDenseMatrix_Rows(b) != rows || SUNDenseMatrix_Columns(b) != cols) return SUNMAT_ILL_INPUT;
+  Eigen::Map<Eigen::MatrixXd>(SUNDenseMatrix_Data(b), rows, cols) =
+      Eigen::Map<const Eigen::MatrixXd>(SUNDenseMatrix_Data(a), rows, cols);
+  return SUNMAT_SUCCESS;
+}
+
+int dense_scale_add_identity_eigen(sunrealtype c, SUNMatrix a) {
+  const auto rows = static_cast<Eigen::Index>(SUNDenseMatrix_Rows(a));
+  const auto cols = static_cast<Eigen::Index>(SUNDenseMatrix_Columns(a));
+  Eigen::Map<Eigen::MatrixXd> m(SUNDenseMatrix_Data(a), rows, cols);
+  m *= c;
+  m.diagonal().array() += 1.0;
+  return SUNMAT_SUCCESS;
+}
+
+SUNMatrix make_dense_matrix(sunindextype n, SUNContext ctx);
+
+// Vector kernels CVODE calls most (callgrind: N_VLinearSum_Serial and N_VWSqrSumLocal_Serial,
+// 18 % of the run), replaced by Eigen's vectorized expressions on the same serial storage.
+// CVODE clones all its work vectors from the state vector and clones copy the ops table.
+Eigen::Map<Eigen::ArrayXd> as_array(N_Vector v) {
+  return Eigen::Map<Eigen::ArrayXd>(N_VGetArrayPointer(v), static_cast<Eigen::Index>(N_VGetLength(v)));
+}
+
+void linear_sum_eigen(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
+  as_array(z) = a * as_array(x) + b * as_array(y);  // coefficient-wise: z may alias x or y
+}
+
+void scale_eigen(sunrealtype c, N_Vector x, N_Vector z) { as_array(z) = c * as_array(x); }
+
+sunrealtype wsqrsum_eigen(N_Vector x, N_Vector w) { return (as_array(x) * as_array(w)).square().sum(); }
+
+sunrealtype wrmsnorm_eigen(N_Vector x, N_Vector w) {
+  return std::sqrt(wsqrsum_eigen(x, w) / static_cast<double>(N_VGetLength(x)));
+}
+
+void use_eigen_vector_kernels(N_Vector v) {
+  v->ops->nvlinearsum = linear_sum_eigen;
+  v->ops->nvscale = scale_eigen;
+  v->ops->nvwsqrsumlocal = wsqrsum_eigen;
+  v->ops->nvwrmsnorm = wrmsnorm_eigen;
+}
+
+SUNMatrix clone_dense_eigen(SUNMatrix a) { return make_dense_matrix(SUNDenseMatrix_Rows(a), a->sunctx); }
+
+SUNMatrix make_dense_matrix(sunindextype n, SUNContext ctx) {
+  SUNMatrix m = SUNDenseMatrix(n, n, ctx);
+  if (m == nullptr) return nullptr;
+  m->ops->copy = dense_copy_eigen;
+  m->ops->scaleaddi = dense_scale_add_identity_eigen;
+  m->ops->clone = clone_dense_eigen;  // CVODE's saved Jacobian gets the same kernels
+  return m;
 }
 
 }  // namespace
@@ -134,6 +230,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const Eigen::VectorXd& x0, d
   if (impl_->y == nullptr || impl_->abstol == nullptr || impl_->scratch == nullptr || impl_->scratch2 == nullptr) {
     throw std::runtime_error("amtcal::plant CvodeIntegrator: N_VNew_Serial failed");
   }
+  use_eigen_vector_kernels(impl_->y);  // before CVodeInit clones its work vectors from y
   for (sunindextype i = 0; i < n; ++i) {
     NV_Ith_S(impl_->y, i) = x0[static_cast<Eigen::Index>(i)];
     NV_Ith_S(impl_->abstol, i) = options.absolute_tolerance[static_cast<Eigen::Index>(i)];
@@ -144,9 +241,9 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const Eigen::VectorXd& x0, d
   check(CVodeInit(impl_->mem, rhs_trampoline, t0_s, impl_->y), "CVodeInit");
   check(CVodeSetUserData(impl_->mem, &system), "CVodeSetUserData");
   check(CVodeSVtolerances(impl_->mem, options.relative_tolerance, impl_->abstol), "CVodeSVtolerances");
-  impl_->jac = SUNDenseMatrix(n, n, impl_->ctx);
-  impl_->ls = options.linear_solver == IntegratorOptions::LinearSolver::EigenLu
-                  ? make_eigen_lu_solver(impl_->ctx, impl_->n)
+  impl_->jac = make_dense_matrix(n, impl_->ctx);
+  impl_->ls = options.linear_solver == IntegratorOptions::LinearSolver::SmallDenseLu
+                  ? make_dense_lu_solver(impl_->ctx, impl_->n)
                   : SUNLinSol_Dense(impl_->y, impl_->jac, impl_->ctx);
   if (impl_->jac == nullptr || impl_->ls == nullptr) {
     throw std::runtime_error("amtcal::plant CvodeIntegrator: dense matrix or linear solver allocation failed");
@@ -170,6 +267,7 @@ void CvodeIntegrator::accumulate_counters() {
   if (CVodeGetNumRhsEvals(impl_->mem, &v) == CV_SUCCESS) accumulated_.rhs_evaluations += v;
   if (CVodeGetNumLinRhsEvals(impl_->mem, &v) == CV_SUCCESS) accumulated_.rhs_evaluations += v;
   if (CVodeGetNumJacEvals(impl_->mem, &v) == CV_SUCCESS) accumulated_.jacobian_evaluations += v;
+  if (CVodeGetNumLinSolvSetups(impl_->mem, &v) == CV_SUCCESS) accumulated_.linear_solver_setups += v;
   if (CVodeGetNumNonlinSolvIters(impl_->mem, &v) == CV_SUCCESS) accumulated_.nonlinear_iterations += v;
   if (CVodeGetNumErrTestFails(impl_->mem, &v) == CV_SUCCESS) accumulated_.error_test_failures += v;
   if (CVodeGetNumNonlinSolvConvFails(impl_->mem, &v) == CV_SUCCESS) accumulated_.convergence_failures += v;
@@ -233,6 +331,7 @@ SolverStats CvodeIntegrator::stats() const {
   if (CVodeGetNumRhsEvals(impl_->mem, &v) == CV_SUCCESS) s.rhs_evaluations += v;
   if (CVodeGetNumLinRhsEvals(impl_->mem, &v) == CV_SUCCESS) s.rhs_evaluations += v;
   if (CVodeGetNumJacEvals(impl_->mem, &v) == CV_SUCCESS) s.jacobian_evaluations += v;
+  if (CVodeGetNumLinSolvSetups(impl_->mem, &v) == CV_SUCCESS) s.linear_solver_setups += v;
   if (CVodeGetNumNonlinSolvIters(impl_->mem, &v) == CV_SUCCESS) s.nonlinear_iterations += v;
   if (CVodeGetNumErrTestFails(impl_->mem, &v) == CV_SUCCESS) s.error_test_failures += v;
   if (CVodeGetNumNonlinSolvConvFails(impl_->mem, &v) == CV_SUCCESS) s.convergence_failures += v;

@@ -85,16 +85,23 @@ TEST(PlantRobustness, RestoringASnapshotReproducesTheRun) {
   const std::vector<PlantOutputs> third = run();
   ASSERT_EQ(first.size(), second.size());
   for (std::size_t k = 0; k < first.size(); ++k) {
-    // From a restore the run is bit-identical (what an optimizer relies on) ...
+    // From a restore the run is bit-identical (what an optimizer relies on).
     EXPECT_EQ(second[k].gear_position_mm, third[k].gear_position_mm);
     EXPECT_EQ(second[k].input_shaft_speed_rpm, third[k].input_shaft_speed_rpm);
     EXPECT_EQ(second[k].active_sync_stage, third[k].active_sync_stage);
-    // ... and the same as the original continuation within the integration tolerance (the
-    // original run was not re-initialized at the snapshot time, the restored one is; during
-    // the fast stage transitions that shows as a time shift of a fraction of a millisecond).
-    EXPECT_NEAR(first[k].gear_position_mm, second[k].gear_position_mm, 0.2);
-    EXPECT_NEAR(first[k].input_shaft_speed_rpm, second[k].input_shaft_speed_rpm, 20.0);
   }
+  // The original continuation was not re-initialized at the snapshot time, the restored one
+  // is: the runs differ within the integration tolerance, which near the ring impact can decide
+  // whether the sleeve rebounds once. They must agree on the outcome.
+  const auto engaged_at = [](const std::vector<PlantOutputs>& trace) {
+    for (const PlantOutputs& o : trace) {
+      if (o.engaged_gear == 2) return o.time_s;
+    }
+    return -1.0;
+  };
+  EXPECT_EQ(second.back().engaged_gear, 2);
+  EXPECT_NEAR(engaged_at(first), engaged_at(second), 0.01);
+  EXPECT_NEAR(first.back().input_shaft_speed_rpm, second.back().input_shaft_speed_rpm, 0.01 * 938.0);
   EXPECT_EQ(first.back().engaged_gear, 2);
   EXPECT_GT(after_first.roots_found, 5);
   EXPECT_GT(plant.solver_stats().reinits, after_first.reinits);

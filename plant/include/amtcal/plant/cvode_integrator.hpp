@@ -30,6 +30,7 @@ struct SolverStats {
   long steps = 0;
   long rhs_evaluations = 0;  ///< including those for finite-difference Jacobians
   long jacobian_evaluations = 0;
+  long linear_solver_setups = 0;  ///< factorizations of I − gamma J
   long nonlinear_iterations = 0;
   long error_test_failures = 0;
   long convergence_failures = 0;
@@ -43,12 +44,13 @@ struct IntegratorOptions {
   int root_count = 0;
   long max_steps_per_call = 50000;
   double max_step_s = 0.0;  ///< 0 = unlimited
-  /// Dense direct solver for the Newton systems: Eigen's partial-pivoting LU wrapped as a
-  /// SUNDIALS custom linear solver (default, faster), or SUNDIALS's own SUNLinSol_Dense.
-  enum class LinearSolver { EigenLu, SundialsDense };
+  /// Dense direct solver for the Newton systems: an unblocked LU with partial pivoting written
+  /// for small systems, as a SUNDIALS custom linear solver (default, faster), or SUNDIALS's own
+  /// SUNLinSol_Dense (same algorithm).
+  enum class LinearSolver { SmallDenseLu, SundialsDense };
+  LinearSolver linear_solver = LinearSolver::SmallDenseLu;
   /// CVODE re-factors I − gamma J when gamma changed by more than this fraction (CVODE default 0.3).
   double delta_gamma_max_lsetup = 0.3;
-  LinearSolver linear_solver = LinearSolver::EigenLu;
 };
 
 /// Result of one advance_to() call.
