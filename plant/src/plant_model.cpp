@@ -109,7 +109,11 @@ PlantEvaluation PlantModel::evaluate(const double* x) const {
   e.driveline_in.brake_pedal_pct = inputs.brake_pedal_pct;
   e.driveline_in.road_grade_rad = inputs.road_grade_rad;
   e.d_driveline = driveline_derivative(p.driveline, e.driveline_modes, e.driveline, e.driveline_in);
-  e.sleeve_context.stick_torque_Nm = sync_stick_torque_Nm(p.driveline, e.driveline_modes, e.driveline, e.driveline_in);
+  // The torque the cone would need to hold delta omega: only the locking stage uses it.
+  if (locking) {
+    e.sleeve_context.stick_torque_Nm =
+        sync_stick_torque_Nm(p.driveline, e.driveline_modes, e.driveline, e.driveline_in);
+  }
   if (e.driveline_in.sync_stuck) {
     // Reported friction torque while stuck: what the cone actually transmits (at the cone).
     e.sync_friction_torque_Nm = std::abs(e.sleeve_context.stick_torque_Nm) /
