@@ -170,6 +170,18 @@ double Plant::driveline_energy_J() const {
 }
 
 AdvanceResult Plant::advance(const PlantInputs& inputs, double dt_s) {
+  // CVODE calls that cannot fail in normal use (re-initialization) throw from the wrapper; even
+  // those end as an error value here, never as an exception out of advance().
+  try {
+    return advance_unchecked(inputs, dt_s);
+  } catch (const std::exception& e) {
+    failed_ = true;
+    last_error_ = PlantError{t_, "solver setup", 0, e.what()};
+    return AdvanceResult(last_error_);
+  }
+}
+
+AdvanceResult Plant::advance_unchecked(const PlantInputs& inputs, double dt_s) {
   if (failed_) {
     PlantError err = last_error_;
     err.message = "plant failed earlier (" + last_error_.message + "); restore a snapshot first";

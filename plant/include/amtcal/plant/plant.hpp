@@ -115,6 +115,7 @@ class Plant {
   PlantError last_error_{};
   double t_ = 0.0;
 
+  AdvanceResult advance_unchecked(const PlantInputs& inputs, double dt_s);
   std::optional<PlantError> handle_roots();
   void update_outputs();
 };
