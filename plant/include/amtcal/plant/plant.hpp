@@ -95,6 +95,7 @@ class Plant {
   /// state but refuses to advance until restore().
   AdvanceResult advance(const PlantInputs& inputs, double dt_s);
   PlantSnapshot snapshot() const;
+  /// Throws std::invalid_argument for a snapshot with another state layout.
   void restore(const PlantSnapshot& snapshot);
 
   const PlantOutputs& outputs() const { return outputs_; }
