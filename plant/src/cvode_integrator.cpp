@@ -1,0 +1,343 @@
+#include "amtcal/plant/cvode_integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace amtcal::plant {
+
+namespace {
+
+int rhs_trampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
+  auto* system = static_cast<OdeSystem*>(user_data);
+  return system->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+}
+
+int root_trampoline(sunrealtype t, N_Vector y, sunrealtype* gout, void* user_data) {
+  auto* system = static_cast<OdeSystem*>(user_data);
+  system->roots(t, N_VGetArrayPointer(y), gout);
+  return 0;
+}
+
+void check(int flag, const char* what) {
+  if (flag < 0) {
+    throw std::runtime_error(std::string("amtcal::plant CVODE setup failed in ") + what + " (flag " +
+                             std::to_string(flag) + ")");
+  }
+}
+
+// Dense direct linear solver (LU with partial pivoting, the algorithm of SUNLinSol_Dense) as a
+// SUNDIALS custom linear solver, written for small systems: unblocked, column-major, inner loops
+// contiguous. callgrind on the plant: SUNDIALS's SUNDlsMat_denseGETRF/GETRS took 41 % of the run,
+// Eigen's blocked PartialPivLU still ~25 % (its blocking machinery dominates at n = 28).
+struct DenseLuContent {
+  Eigen::MatrixXd lu;               // L (unit, below the diagonal) and U, in place
+  std::vector<Eigen::Index> pivot;  // row swapped with row k at step k
+};
+
+DenseLuContent* dense_lu(SUNLinearSolver s) { return static_cast<DenseLuContent*>(s->content); }
+
+int dense_lu_setup(SUNLinearSolver solver, SUNMatrix m) {
+  DenseLuContent* c = dense_lu(solver);
+  const Eigen::Index n = c->lu.rows();
+  c->lu = Eigen::Map<const Eigen::MatrixXd>(SUNDenseMatrix_Data(m), n, n);  // column-major, like SUNDIALS
+  Eigen::MatrixXd& a = c->lu;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    Eigen::Index p = k;
+    for (Eigen::Index i = k + 1; i < n; ++i) {
+      if (std::abs(a(i, k)) > std::abs(a(p, k))) p = i;
+    }
+    c->pivot[static_cast<std::size_t>(k)] = p;
+    if (!(std::abs(a(p, k)) > 0.0)) return static_cast<int>(SUNLS_LUFACT_FAIL);  // singular: CVODE retries
+    if (p != k) a.row(k).swap(a.row(p));
+    const double inv = 1.0 / a(k, k);
+    for (Eigen::Index i = k + 1; i < n; ++i) a(i, k) *= inv;
+    for (Eigen::Index j = k + 1; j < n; ++j) {
+      const double akj = a(k, j);
+      if (akj == 0.0) continue;
+      double* col_j = &a(0, j);
+      const double* col_k = &a(0, k);
+      for (Eigen::Index i = k + 1; i < n; ++i) col_j[i] -= col_k[i] * akj;
+    }
+  }
+  return SUNLS_SUCCESS;
+}
+
+int dense_lu_solve(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+  DenseLuContent* c = dense_lu(solver);
+  const Eigen::MatrixXd& a = c->lu;
+  const Eigen::Index n = a.rows();
+  double* v = N_VGetArrayPointer(x);
+  const double* rhs = N_VGetArrayPointer(b);
+  if (v != rhs) std::copy(rhs, rhs + n, v);
+  for (Eigen::Index k = 0; k < n; ++k) std::swap(v[k], v[c->pivot[static_cast<std::size_t>(k)]]);
+  for (Eigen::Index j = 0; j < n; ++j) {  // L y = P b (unit lower), column-oriented
+    const double vj = v[j];
+    if (vj == 0.0) continue;
+    const double* col = &a(0, j);
+    for (Eigen::Index i = j + 1; i < n; ++i) v[i] -= col[i] * vj;
+  }
+  for (Eigen::Index j = n - 1; j >= 0; --j) {  // U x = y, column-oriented
+    v[j] /= a(j, j);
+    const double vj = v[j];
+    const double* col = &a(0, j);
+    for (Eigen::Index i = 0; i < j; ++i) v[i] -= col[i] * vj;
+  }
+  return SUNLS_SUCCESS;
+}
+
+SUNLinearSolver make_dense_lu_solver(SUNContext ctx, int n) {
+  SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
+  if (s == nullptr) return nullptr;
+  auto* content = new DenseLuContent;  // owned by the solver, deleted in its free op
+  content->lu.resize(n, n);
+  content->pivot.resize(static_cast<std::size_t>(n));
+  s->content = content;
+  s->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
+  s->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
+  s->ops->initialize = [](SUNLinearSolver) { return SUNLS_SUCCESS; };
+  s->ops->setup = dense_lu_setup;
+  s->ops->solve = dense_lu_solve;
+  s->ops->free = [](SUNLinearSolver solver) {
+    if (solver == nullptr) return SUNLS_SUCCESS;
+    delete dense_lu(solver);
+    solver->content = nullptr;
+    SUNLinSolFreeEmpty(solver);
+    return SUNLS_SUCCESS;
+  };
+  return s;
+}
+
+// The dense SUNMatrix of SUNDIALS with two of its kernels replaced by Eigen's vectorized ones:
+// copy (CVODE saves / restores the Jacobian at every linear-solver setup) and "scale and add
+// identity" (forms I − gamma J). callgrind: the SUNDIALS versions cost ~25 k instructions each
+// for a 28×28 matrix, 19 % of the plant's run time. The matrix stays a SUNMATRIX_DENSE with the
+// same column-major storage, so CVODE's difference-quotient Jacobian still works on it.
+int dense_copy_eigen(SUNMatrix a, SUNMatrix b) {
+  const auto rows = static_cast<Eigen::Index>(SUNDenseMatrix_Rows(a));
+  const auto cols = static_cast<Eigen::Index>(SUNDenseMatrix_Columns(a));
+  if (SUNDenseMatrix_Rows(b) != rows || SUNDenseMatrix_Columns(b) != cols) return SUNMAT_ILL_INPUT;
+  Eigen::Map<Eigen::MatrixXd>(SUNDenseMatrix_Data(b), rows, cols) =
+      Eigen::Map<const Eigen::MatrixXd>(SUNDenseMatrix_Data(a), rows, cols);
+  return SUNMAT_SUCCESS;
+}
+
+int dense_scale_add_identity_eigen(sunrealtype c, SUNMatrix a) {
+  const auto rows = static_cast<Eigen::Index>(SUNDenseMatrix_Rows(a));
+  const auto cols = static_cast<Eigen::Index>(SUNDenseMatrix_Columns(a));
+  Eigen::Map<Eigen::MatrixXd> m(SUNDenseMatrix_Data(a), rows, cols);
+  m *= c;
+  m.diagonal().array() += 1.0;
+  return SUNMAT_SUCCESS;
+}
+
+SUNMatrix make_dense_matrix(sunindextype n, SUNContext ctx);
+
+// Vector kernels CVODE calls most (callgrind: N_VLinearSum_Serial and N_VWSqrSumLocal_Serial,
+// 18 % of the run), replaced by Eigen's vectorized expressions on the same serial storage.
+// CVODE clones all its work vectors from the state vector and clones copy the ops table.
+Eigen::Map<Eigen::ArrayXd> as_array(N_Vector v) {
+  return Eigen::Map<Eigen::ArrayXd>(N_VGetArrayPointer(v), static_cast<Eigen::Index>(N_VGetLength(v)));
+}
+
+void linear_sum_eigen(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
+  as_array(z) = a * as_array(x) + b * as_array(y);  // coefficient-wise: z may alias x or y
+}
+
+void scale_eigen(sunrealtype c, N_Vector x, N_Vector z) { as_array(z) = c * as_array(x); }
+
+sunrealtype wsqrsum_eigen(N_Vector x, N_Vector w) { return (as_array(x) * as_array(w)).square().sum(); }
+
+sunrealtype wrmsnorm_eigen(N_Vector x, N_Vector w) {
+  return std::sqrt(wsqrsum_eigen(x, w) / static_cast<double>(N_VGetLength(x)));
+}
+
+void use_eigen_vector_kernels(N_Vector v) {
+  v->ops->nvlinearsum = linear_sum_eigen;
+  v->ops->nvscale = scale_eigen;
+  v->ops->nvwsqrsumlocal = wsqrsum_eigen;
+  v->ops->nvwrmsnorm = wrmsnorm_eigen;
+}
+
+SUNMatrix clone_dense_eigen(SUNMatrix a) { return make_dense_matrix(SUNDenseMatrix_Rows(a), a->sunctx); }
+
+SUNMatrix make_dense_matrix(sunindextype n, SUNContext ctx) {
+  SUNMatrix m = SUNDenseMatrix(n, n, ctx);
+  if (m == nullptr) return nullptr;
+  m->ops->copy = dense_copy_eigen;
+  m->ops->scaleaddi = dense_scale_add_identity_eigen;
+  m->ops->clone = clone_dense_eigen;  // CVODE's saved Jacobian gets the same kernels
+  return m;
+}
+
+}  // namespace
+
+// Every SUNDIALS object is owned here and destroyed in reverse order of creation.
+struct CvodeIntegrator::Impl {
+  SUNContext ctx = nullptr;
+  N_Vector y = nullptr;
+  N_Vector abstol = nullptr;
+  N_Vector scratch = nullptr;
+  N_Vector scratch2 = nullptr;
+  SUNMatrix jac = nullptr;
+  SUNLinearSolver ls = nullptr;
+  void* mem = nullptr;
+  std::string last_message;
+  int n = 0;
+
+  ~Impl() {
+    if (mem != nullptr) CVodeFree(&mem);
+    if (ls != nullptr) SUNLinSolFree(ls);
+    if (jac != nullptr) SUNMatDestroy(jac);
+    if (scratch2 != nullptr) N_VDestroy(scratch2);
+    if (scratch != nullptr) N_VDestroy(scratch);
+    if (abstol != nullptr) N_VDestroy(abstol);
+    if (y != nullptr) N_VDestroy(y);
+    if (ctx != nullptr) SUNContext_Free(&ctx);
+  }
+};
+
+namespace {
+// CVODE reports errors through this handler instead of printing to stderr; the text is kept
+// and returned with the failure.
+void error_handler(int error_code, const char* module, const char* function, char* msg, void* eh_data) {
+  auto* message = static_cast<std::string*>(eh_data);
+  *message = std::string(module) + "::" + function + " (" + std::to_string(error_code) + "): " + msg;
+}
+}  // namespace
+
+CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const Eigen::VectorXd& x0, double t0_s,
+                                 const IntegratorOptions& options)
+    : impl_(std::make_unique<Impl>()), roots_found_(static_cast<std::size_t>(options.root_count), 0), t_(t0_s) {
+  const auto n = static_cast<sunindextype>(x0.size());
+  impl_->n = static_cast<int>(x0.size());
+  if (options.absolute_tolerance.size() != x0.size()) {
+    throw std::runtime_error("amtcal::plant CvodeIntegrator: one absolute tolerance per state required");
+  }
+  // SUNDIALS 6.4: the communicator argument is a plain pointer (nullptr = no MPI).
+  check(SUNContext_Create(nullptr, &impl_->ctx), "SUNContext_Create");
+  impl_->y = N_VNew_Serial(n, impl_->ctx);
+  impl_->abstol = N_VNew_Serial(n, impl_->ctx);
+  impl_->scratch = N_VNew_Serial(n, impl_->ctx);
+  impl_->scratch2 = N_VNew_Serial(n, impl_->ctx);
+  if (impl_->y == nullptr || impl_->abstol == nullptr || impl_->scratch == nullptr || impl_->scratch2 == nullptr) {
+    throw std::runtime_error("amtcal::plant CvodeIntegrator: N_VNew_Serial failed");
+  }
+  use_eigen_vector_kernels(impl_->y);  // before CVodeInit clones its work vectors from y
+  for (sunindextype i = 0; i < n; ++i) {
+    NV_Ith_S(impl_->y, i) = x0[static_cast<Eigen::Index>(i)];
+    NV_Ith_S(impl_->abstol, i) = options.absolute_tolerance[static_cast<Eigen::Index>(i)];
+  }
+  impl_->mem = CVodeCreate(CV_BDF, impl_->ctx);
+  if (impl_->mem == nullptr) throw std::runtime_error("amtcal::plant CvodeIntegrator: CVodeCreate failed");
+  check(CVodeSetErrHandlerFn(impl_->mem, error_handler, &impl_->last_message), "CVodeSetErrHandlerFn");
+  check(CVodeInit(impl_->mem, rhs_trampoline, t0_s, impl_->y), "CVodeInit");
+  check(CVodeSetUserData(impl_->mem, &system), "CVodeSetUserData");
+  check(CVodeSVtolerances(impl_->mem, options.relative_tolerance, impl_->abstol), "CVodeSVtolerances");
+  impl_->jac = make_dense_matrix(n, impl_->ctx);
+  impl_->ls = options.linear_solver == IntegratorOptions::LinearSolver::SmallDenseLu
+                  ? make_dense_lu_solver(impl_->ctx, impl_->n)
+                  : SUNLinSol_Dense(impl_->y, impl_->jac, impl_->ctx);
+  if (impl_->jac == nullptr || impl_->ls == nullptr) {
+    throw std::runtime_error("amtcal::plant CvodeIntegrator: dense matrix or linear solver allocation failed");
+  }
+  check(CVodeSetLinearSolver(impl_->mem, impl_->ls, impl_->jac), "CVodeSetLinearSolver");
+  check(CVodeSetMaxNumSteps(impl_->mem, options.max_steps_per_call), "CVodeSetMaxNumSteps");
+  check(CVodeSetDeltaGammaMaxLSetup(impl_->mem, options.delta_gamma_max_lsetup), "CVodeSetDeltaGammaMaxLSetup");
+  if (options.max_step_s > 0.0) check(CVodeSetMaxStep(impl_->mem, options.max_step_s), "CVodeSetMaxStep");
+  if (options.root_count > 0) {
+    check(CVodeRootInit(impl_->mem, options.root_count, root_trampoline), "CVodeRootInit");
+    // Root functions of inactive modes are held constant on purpose.
+    check(CVodeSetNoInactiveRootWarn(impl_->mem), "CVodeSetNoInactiveRootWarn");
+  }
+}
+
+CvodeIntegrator::~CvodeIntegrator() = default;
+
+void CvodeIntegrator::accumulate_counters() {
+  long v = 0;
+  if (CVodeGetNumSteps(impl_->mem, &v) == CV_SUCCESS) accumulated_.steps += v;
+  if (CVodeGetNumRhsEvals(impl_->mem, &v) == CV_SUCCESS) accumulated_.rhs_evaluations += v;
+  if (CVodeGetNumLinRhsEvals(impl_->mem, &v) == CV_SUCCESS) accumulated_.rhs_evaluations += v;
+  if (CVodeGetNumJacEvals(impl_->mem, &v) == CV_SUCCESS) accumulated_.jacobian_evaluations += v;
+  if (CVodeGetNumLinSolvSetups(impl_->mem, &v) == CV_SUCCESS) accumulated_.linear_solver_setups += v;
+  if (CVodeGetNumNonlinSolvIters(impl_->mem, &v) == CV_SUCCESS) accumulated_.nonlinear_iterations += v;
+  if (CVodeGetNumErrTestFails(impl_->mem, &v) == CV_SUCCESS) accumulated_.error_test_failures += v;
+  if (CVodeGetNumNonlinSolvConvFails(impl_->mem, &v) == CV_SUCCESS) accumulated_.convergence_failures += v;
+}
+
+void CvodeIntegrator::reinit(double t0_s, const Eigen::VectorXd& x0) {
+  accumulate_counters();
+  for (int i = 0; i < impl_->n; ++i) NV_Ith_S(impl_->y, i) = x0[i];
+  check(CVodeReInit(impl_->mem, t0_s, impl_->y), "CVodeReInit");
+  t_ = t0_s;
+  ++reinits_;
+}
+
+IntegratorStep CvodeIntegrator::advance_to(double t_stop_s) {
+  IntegratorStep out;
+  impl_->last_message.clear();
+  int flag = CVodeSetStopTime(impl_->mem, t_stop_s);
+  if (flag == CV_SUCCESS) {
+    sunrealtype t_reached = t_;
+    flag = CVode(impl_->mem, t_stop_s, impl_->y, &t_reached, CV_NORMAL);
+    t_ = t_reached;
+  }
+  out.t_s = t_;
+  out.cvode_flag = flag;
+  if (flag == CV_ROOT_RETURN) {
+    out.kind = IntegratorStep::Kind::Root;
+    if (!roots_found_.empty()) CVodeGetRootInfo(impl_->mem, roots_found_.data());
+  } else if (flag >= 0) {
+    out.kind = IntegratorStep::Kind::ReachedStop;
+  } else {
+    out.kind = IntegratorStep::Kind::Failure;
+    out.message = impl_->last_message.empty() ? std::string(CVodeGetReturnFlagName(flag)) : impl_->last_message;
+  }
+  return out;
+}
+
+Eigen::Map<const Eigen::VectorXd> CvodeIntegrator::state() const {
+  return Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(impl_->y), impl_->n);
+}
+
+int CvodeIntegrator::largest_error_index() const {
+  if (CVodeGetErrWeights(impl_->mem, impl_->scratch) != CV_SUCCESS) return -1;
+  if (CVodeGetEstLocalErrors(impl_->mem, impl_->scratch2) != CV_SUCCESS) return -1;
+  int best = -1;
+  double best_value = -1.0;
+  for (int i = 0; i < impl_->n; ++i) {
+    const double e = NV_Ith_S(impl_->scratch, i) * NV_Ith_S(impl_->scratch2, i);
+    const double weighted = std::isfinite(e) ? std::abs(e) : HUGE_VAL;
+    if (weighted > best_value) {
+      best_value = weighted;
+      best = i;
+    }
+  }
+  return best;
+}
+
+SolverStats CvodeIntegrator::stats() const {
+  SolverStats s = accumulated_;
+  long v = 0;
+  if (CVodeGetNumSteps(impl_->mem, &v) == CV_SUCCESS) s.steps += v;
+  if (CVodeGetNumRhsEvals(impl_->mem, &v) == CV_SUCCESS) s.rhs_evaluations += v;
+  if (CVodeGetNumLinRhsEvals(impl_->mem, &v) == CV_SUCCESS) s.rhs_evaluations += v;
+  if (CVodeGetNumJacEvals(impl_->mem, &v) == CV_SUCCESS) s.jacobian_evaluations += v;
+  if (CVodeGetNumLinSolvSetups(impl_->mem, &v) == CV_SUCCESS) s.linear_solver_setups += v;
+  if (CVodeGetNumNonlinSolvIters(impl_->mem, &v) == CV_SUCCESS) s.nonlinear_iterations += v;
+  if (CVodeGetNumErrTestFails(impl_->mem, &v) == CV_SUCCESS) s.error_test_failures += v;
+  if (CVodeGetNumNonlinSolvConvFails(impl_->mem, &v) == CV_SUCCESS) s.convergence_failures += v;
+  s.roots_found = roots_;
+  s.reinits = reinits_;
+  return s;
+}
+
+}  // namespace amtcal::plant
