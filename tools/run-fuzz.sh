@@ -16,12 +16,8 @@ trap 'rm -rf "$probe"' EXIT
 printf '#include <cstddef>\n#include <cstdint>\nextern "C" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n' >"$probe/p.cpp"
 if ! clang++ -fsanitize=fuzzer,address,undefined "$probe/p.cpp" -o "$probe/p" 2>/dev/null; then
   major="$(clang++ -dumpversion | cut -d. -f1)"
-  if [ "$(id -u)" = "0" ] && command -v apt-get >/dev/null; then
-    apt-get install -y "libclang-rt-${major}-dev" >/dev/null || { apt-get update >/dev/null && apt-get install -y "libclang-rt-${major}-dev" >/dev/null; }
-  else
-    echo "run-fuzz: libFuzzer runtime missing; install libclang-rt-${major}-dev" >&2
-    exit 2
-  fi
+  echo "run-fuzz: libFuzzer runtime missing; install libclang-rt-${major}-dev (tools/install-deps.sh does)" >&2
+  exit 2
 fi
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAMTCAL_TCU_ONLY=ON -DAMTCAL_BUILD_BENCHMARKS=OFF \
