@@ -2,6 +2,7 @@
 # Depends on tcu + plant + NLopt; the executable adds the CLI/config/format libraries.
 add_library(amtcal_calib STATIC
   src/atomic_file.cpp
+  src/jobs/compare_job.cpp
   src/map_csv.cpp
   src/config.cpp
   src/opt/batch_evaluator.cpp
@@ -47,7 +48,7 @@ target_link_libraries(amtcal_calib PUBLIC amtcal::tcu amtcal::plant NLopt::nlopt
                       PRIVATE fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 amtcal_host_flags(amtcal_calib)
 
-add_executable(amtcal-calib app/amtcal_calib_main.cpp)
+add_executable(amtcal-calib app/amtcal_calib_main.cpp app/command_evaluate.cpp app/command_compare.cpp)
 target_link_libraries(amtcal-calib PRIVATE amtcal::calib CLI11::CLI11 fmt::fmt)
 target_compile_definitions(amtcal-calib PRIVATE AMTCAL_VERSION="${PROJECT_VERSION}")
 amtcal_host_flags(amtcal-calib)

@@ -114,9 +114,7 @@ std::int64_t ConfigTable::integer_or(std::string_view key, std::int64_t fallback
   return has(key) ? integer(key, min, max) : fallback;
 }
 
-std::string ConfigTable::string(std::string_view key, const std::vector<std::string>& allowed) {
-  used_.emplace(key);
-  const toml::node& n = require(key);
+std::string ConfigTable::to_string(const toml::node& n, std::string_view key, const std::vector<std::string>& allowed) const {
   const auto* s = n.as_string();
   if (s == nullptr) fail_at(n, key, std::string("expected a string, found ") + type_name(n));
   const std::string v = s->get();
@@ -126,6 +124,11 @@ std::string ConfigTable::string(std::string_view key, const std::vector<std::str
     fail_at(n, key, "'" + v + "' is not one of: " + list);
   }
   return v;
+}
+
+std::string ConfigTable::string(std::string_view key, const std::vector<std::string>& allowed) {
+  used_.emplace(key);
+  return to_string(require(key), key, allowed);
 }
 
 std::string ConfigTable::string_or(std::string_view key, std::string fallback, const std::vector<std::string>& allowed) {
@@ -146,19 +149,46 @@ bool ConfigTable::boolean_or(std::string_view key, bool fallback) {
   return has(key) ? boolean(key) : fallback;
 }
 
-std::vector<double> ConfigTable::numbers(std::string_view key, Range allowed, std::size_t min_count,
-                                         std::size_t max_count) {
-  used_.emplace(key);
+const toml::node& ConfigTable::require_array(std::string_view key, std::size_t min_count, std::size_t max_count) const {
   const toml::node& n = require(key);
   const auto* a = n.as_array();
-  if (a == nullptr) fail_at(n, key, std::string("expected an array of numbers, found ") + type_name(n));
+  if (a == nullptr) fail_at(n, key, std::string("expected an array, found ") + type_name(n));
   if (a->size() < min_count || a->size() > max_count) {
     fail_at(n, key, "has " + std::to_string(a->size()) + " elements (allowed " + std::to_string(min_count) + " .. " +
                         std::to_string(max_count) + ")");
   }
+  return n;
+}
+
+std::vector<double> ConfigTable::numbers(std::string_view key, Range allowed, std::size_t min_count,
+                                         std::size_t max_count) {
+  used_.emplace(key);
+  const toml::array& a = *require_array(key, min_count, max_count).as_array();
   std::vector<double> out;
-  for (std::size_t i = 0; i < a->size(); ++i) {
-    out.push_back(to_number(*a->get(i), std::string(key) + "[" + std::to_string(i) + "]", allowed));
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    out.push_back(to_number(*a.get(i), std::string(key) + "[" + std::to_string(i) + "]", allowed));
+  }
+  return out;
+}
+
+std::vector<std::int64_t> ConfigTable::integers(std::string_view key, std::int64_t min, std::int64_t max,
+                                                std::size_t min_count, std::size_t max_count) {
+  used_.emplace(key);
+  const toml::array& a = *require_array(key, min_count, max_count).as_array();
+  std::vector<std::int64_t> out;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    out.push_back(to_integer(*a.get(i), std::string(key) + "[" + std::to_string(i) + "]", min, max));
+  }
+  return out;
+}
+
+std::vector<std::string> ConfigTable::strings(std::string_view key, const std::vector<std::string>& allowed,
+                                              std::size_t min_count, std::size_t max_count) {
+  used_.emplace(key);
+  const toml::array& a = *require_array(key, min_count, max_count).as_array();
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    out.push_back(to_string(*a.get(i), std::string(key) + "[" + std::to_string(i) + "]", allowed));
   }
   return out;
 }

@@ -39,6 +39,10 @@ class ConfigTable {
   std::string string(std::string_view key, const std::vector<std::string>& allowed = {});
   bool boolean(std::string_view key);
   std::vector<double> numbers(std::string_view key, Range allowed, std::size_t min_count, std::size_t max_count);
+  std::vector<std::int64_t> integers(std::string_view key, std::int64_t min, std::int64_t max, std::size_t min_count,
+                                     std::size_t max_count);
+  std::vector<std::string> strings(std::string_view key, const std::vector<std::string>& allowed, std::size_t min_count,
+                                   std::size_t max_count);
   ConfigTable table(std::string_view key);
   std::vector<ConfigTable> tables(std::string_view key);  ///< an array of tables ([[key]])
 
@@ -67,6 +71,8 @@ class ConfigTable {
   std::string field(std::string_view key) const;
   [[noreturn]] void fail_at(const toml::node& node, std::string_view key, const std::string& reason) const;
   double to_number(const toml::node& node, std::string_view key, Range allowed) const;
+  std::string to_string(const toml::node& node, std::string_view key, const std::vector<std::string>& allowed) const;
+  const toml::node& require_array(std::string_view key, std::size_t min_count, std::size_t max_count) const;
   std::int64_t to_integer(const toml::node& node, std::string_view key, std::int64_t min, std::int64_t max) const;
 
   std::shared_ptr<const std::string> file_;

@@ -1,0 +1,55 @@
+// amtcal-calib evaluate TRACE.csv: the shift-quality criteria of a trace (docs/TRACE_FORMAT.md).
+#include <fmt/core.h>
+
+#include <memory>
+#include <optional>
+
+#include "amtcal/calib/criteria_report.hpp"
+#include "amtcal/calib/trace_csv.hpp"
+#include "commands.hpp"
+
+namespace amtcal::calib::app {
+namespace {
+
+struct EvaluateOptions {
+  std::string trace_path;
+  bool json = false;
+  std::optional<double> neutral_mm, sync_mm, end_mm, synchronized_rad_s;
+  std::optional<int> k_sign;
+};
+
+int run_evaluate(const EvaluateOptions& o) {
+  TraceFile file = read_trace_csv(o.trace_path);
+  EvaluationSettings& s = file.settings;
+  if (o.neutral_mm) s.neutral_position_mm = *o.neutral_mm;
+  if (o.sync_mm) s.sync_position_mm = *o.sync_mm;
+  if (o.end_mm) s.end_position_mm = *o.end_mm;
+  if (o.synchronized_rad_s) s.synchronized_speed_rad_s = *o.synchronized_rad_s;
+  if (o.k_sign) s.k_sign = *o.k_sign;
+  const ShiftCriteria c = evaluate_shift(file.trace, s);
+  if (o.json) {
+    fmt::print("{}\n", criteria_to_json(c));
+  } else {
+    fmt::print("{}: {}", o.trace_path, criteria_to_text(c));
+  }
+  return c.shift_ok ? 0 : 1;
+}
+
+}  // namespace
+
+Command add_evaluate_command(CLI::App& parent) {
+  auto o = std::make_shared<EvaluateOptions>();
+  CLI::App* cmd =
+      parent.add_subcommand("evaluate", "Shift-quality criteria (thesis ch. 4) of a CSV trace (docs/TRACE_FORMAT.md)");
+  cmd->add_option("trace", o->trace_path, "CSV trace file")->required();
+  cmd->add_flag("--json", o->json, "print the criteria as one JSON object (units in the keys)");
+  cmd->add_option("--neutral-mm", o->neutral_mm, "neutral position, overrides the file's metadata");
+  cmd->add_option("--sync-mm", o->sync_mm, "synchronization position, overrides the file's metadata");
+  cmd->add_option("--end-mm", o->end_mm, "end (engaged) position, overrides the file's metadata");
+  cmd->add_option("--synchronized-rad-s", o->synchronized_rad_s, "|delta omega| counted as synchronized");
+  cmd->add_option("--k-sign", o->k_sign, "-1 upshift, +1 downshift (default: from the sign of delta omega)")
+      ->check(CLI::IsMember({-1, 1}));
+  return {cmd, [o] { return run_evaluate(*o); }};
+}
+
+}  // namespace amtcal::calib::app
