@@ -1,1 +1,46 @@
 # Bridges and utilities (SocketCAN, LCM telemetry, plots, table generation) join here.
+
+# --- Buses (docs/BUSES.md): LCM telemetry types, generated at build time into the build tree.
+set(AMTCAL_LCM_TYPES plant_state tcu_state shift_event shift_quality)
+set(AMTCAL_LCM_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/lcm_gen)
+set(AMTCAL_LCM_HEADERS "")
+foreach(type IN LISTS AMTCAL_LCM_TYPES)
+  set(header ${AMTCAL_LCM_GEN_DIR}/amtcal_lcm/${type}.hpp)
+  add_custom_command(OUTPUT ${header}
+    COMMAND ${LCM_GEN_EXECUTABLE} -x --cpp-hpath ${AMTCAL_LCM_GEN_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/lcm/${type}.lcm
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lcm/${type}.lcm
+    COMMENT "lcm-gen ${type}.lcm"
+    VERBATIM)
+  list(APPEND AMTCAL_LCM_HEADERS ${header})
+endforeach()
+add_custom_target(amtcal_lcm_generate DEPENDS ${AMTCAL_LCM_HEADERS})
+add_library(amtcal_lcm_types INTERFACE)
+add_dependencies(amtcal_lcm_types amtcal_lcm_generate)
+# SYSTEM: the generated code is LCM's, not held to amtcal's warning set.
+target_include_directories(amtcal_lcm_types SYSTEM INTERFACE ${AMTCAL_LCM_GEN_DIR})
+target_link_libraries(amtcal_lcm_types INTERFACE PkgConfig::LCM)
+
+add_library(amtcal_bus_lcm STATIC bus/src/telemetry_messages.cpp bus/src/lcm_publisher.cpp bus/src/lcm_log_trace.cpp)
+add_library(amtcal::bus_lcm ALIAS amtcal_bus_lcm)
+add_dependencies(amtcal_bus_lcm amtcal_lcm_generate)
+target_include_directories(amtcal_bus_lcm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bus/include)
+target_link_libraries(amtcal_bus_lcm PUBLIC amtcal_lcm_types amtcal::calib amtcal::plant amtcal::tcu)
+amtcal_host_flags(amtcal_bus_lcm)
+
+add_executable(amtcal-lcm2csv bus/app/amtcal_lcm2csv_main.cpp)
+target_link_libraries(amtcal-lcm2csv PRIVATE amtcal::bus_lcm CLI11::CLI11 fmt::fmt)
+amtcal_host_flags(amtcal-lcm2csv)
+
+# CAN channels: a raw SocketCAN socket, a SOCK_SEQPACKET socketpair and an in-memory pair.
+add_library(amtcal_bus_can STATIC
+  bus/src/can_status.cpp
+  bus/src/can_wire_frame.cpp
+  bus/src/fd_can_io.cpp
+  bus/src/socketcan_channel.cpp
+  bus/src/seqpacket_can_channel.cpp
+  bus/src/memory_can_channel.cpp
+  bus/src/tcu_frame_receiver.cpp)
+add_library(amtcal::bus_can ALIAS amtcal_bus_can)
+target_include_directories(amtcal_bus_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bus/include)
+target_link_libraries(amtcal_bus_can PUBLIC amtcal::tcu)
+amtcal_host_flags(amtcal_bus_can)
