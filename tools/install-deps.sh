@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git python3 python3-matplotlib
   libeigen3-dev libsundials-dev libnlopt-cxx-dev
-  liblcm-dev liblcm-bin libglib2.0-dev default-jre-headless
+  liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jre-headless
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev
   linux-libc-dev can-utils iproute2
