@@ -44,3 +44,18 @@ add_library(amtcal::bus_can ALIAS amtcal_bus_can)
 target_include_directories(amtcal_bus_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bus/include)
 target_link_libraries(amtcal_bus_can PUBLIC amtcal::tcu)
 amtcal_host_flags(amtcal_bus_can)
+
+# The TCU as a CAN node at 1 ms (CLOCK_MONOTONIC, absolute deadlines).
+add_library(amtcal_bus_node STATIC
+  bus/src/period_stats.cpp
+  bus/src/periodic_timer.cpp
+  bus/src/tcu_node.cpp
+  bus/src/remote_ecu_simulator.cpp)
+add_library(amtcal::bus_node ALIAS amtcal_bus_node)
+target_link_libraries(amtcal_bus_node PUBLIC amtcal::bus_can)
+amtcal_host_flags(amtcal_bus_node)
+
+add_executable(amtcal-tcu-node bus/app/amtcal_tcu_node_main.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(amtcal-tcu-node PRIVATE amtcal::bus_node amtcal::bus_lcm CLI11::CLI11 fmt::fmt Threads::Threads)
+amtcal_host_flags(amtcal-tcu-node)

@@ -19,3 +19,16 @@ amtcal_add_gtest(test_socketcan_vcan LABEL tools
 amtcal_add_gtest(test_lcm_tcpq LABEL tools
   SOURCES test_lcm_tcpq.cpp
   LIBS amtcal::bus_lcm)
+
+amtcal_add_gtest(test_tcu_node LABEL tools
+  SOURCES test_tcu_node.cpp
+  LIBS amtcal::bus_node)
+
+# The node executable runs its loop over a socketpair bus and prints its report.
+add_test(NAME amtcal_tcu_node_short_run COMMAND amtcal-tcu-node --channel socketpair --duration-s 0.2)
+set_tests_properties(amtcal_tcu_node_short_run PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "200 steps of 1 ms.*deadline misses: [0-9]+.*period error.*p99.9.*TCU_Status")
+add_test(NAME amtcal_tcu_node_reports_missing_interface COMMAND amtcal-tcu-node --channel socketcan --interface amtcalnone0 --duration-s 0.01)
+# Exit code 2 with the reason: no kernel CAN here, or no such interface where CAN exists.
+set_tests_properties(amtcal_tcu_node_reports_missing_interface PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "this kernel has no CAN support|no such CAN interface")

@@ -76,13 +76,21 @@ void expect_criteria_equal(const calib::ShiftCriteria& a, const calib::ShiftCrit
   EXPECT_EQ(a.input_speed_drop_rpm, b.input_speed_drop_rpm);
 }
 
-/// A per-test scratch directory under the system temp directory.
-fs::path scratch_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("amtcal_test_tools_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+/// A per-test scratch directory under the system temp directory, removed afterwards.
+struct ScratchDir {
+  explicit ScratchDir(const std::string& name)
+      : path(fs::temp_directory_path() / ("amtcal_test_tools_" + name + "_" + std::to_string(getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~ScratchDir() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  fs::path path;
+};
 
 template <typename Message>
 std::vector<uint8_t> encoded(const Message& m) {
@@ -183,7 +191,8 @@ TEST(LcmTelemetry, ShiftQualityConvertsBothWaysIncludingUnknownCriteria) {
 }
 
 TEST(LcmTelemetry, EveryTypeSurvivesEncodeLogDecodeUnchanged) {
-  const fs::path log = scratch_dir("file_roundtrip") / "telemetry.lcmlog";
+  const ScratchDir scratch("file_roundtrip");
+  const fs::path log = scratch.path / "telemetry.lcmlog";
   amtcal_lcm::plant_state plant = bus::to_lcm(test::distinct_plant_outputs(2.0));
   plant.utime = 1000001;
   tcu::TcuState s{};
@@ -266,7 +275,8 @@ test::SyntheticShift shift_with_bursts() {
 
 TEST(LcmTelemetry, LogOfASyntheticShiftGivesTheInProcessCriteria) {
   const test::SyntheticShift shape = shift_with_bursts();
-  const fs::path log = scratch_dir("synthetic") / "shift.lcmlog";
+  const ScratchDir scratch("synthetic");
+  const fs::path log = scratch.path / "shift.lcmlog";
   log_synthetic_shift(shape, log);
   const calib::ShiftTrace original = shape.build();
 
@@ -291,7 +301,8 @@ TEST(LcmTelemetry, LogOfASyntheticShiftGivesTheInProcessCriteria) {
 
 TEST(LcmTelemetry, Lcm2CsvToolWritesATraceTheEvaluatorReads) {
   const test::SyntheticShift shape = shift_with_bursts();
-  const fs::path dir = scratch_dir("lcm2csv");
+  const ScratchDir scratch("lcm2csv");
+  const fs::path& dir = scratch.path;
   log_synthetic_shift(shape, dir / "shift.lcmlog");
   const std::string cmd = std::string(AMTCAL_LCM2CSV_EXE) + " " + (dir / "shift.lcmlog").string() + " --out " +
                           (dir / "shift.csv").string() + " --sync-mm 23 > " + (dir / "stdout.txt").string();
@@ -310,7 +321,8 @@ TEST(LcmTelemetry, Lcm2CsvToolWritesATraceTheEvaluatorReads) {
 }
 
 TEST(LcmTelemetry, PlantSamplesBeforeTheFirstTcuStateAreDroppedAndCounted) {
-  const fs::path log = scratch_dir("join") / "join.lcmlog";
+  const ScratchDir scratch("join");
+  const fs::path log = scratch.path / "join.lcmlog";
   {
     bus::LcmPublisher publisher("file://" + log.string() + "?mode=w");
     for (int i = 0; i < 5; ++i) {

@@ -1,0 +1,174 @@
+// amtcal-tcu-node: the TCU as a CAN node, tcu_step every 1 ms on CLOCK_MONOTONIC (absolute
+// deadlines), with a deadline-miss counter and a jitter report (docs/BUSES.md).
+//   --channel socketcan --interface vcan0   a raw CAN socket (needs kernel CAN support)
+//   --channel socketpair | memory           in-process bus; a simulated engine/brake/selector
+//                                           ECU thread is the peer
+// Exit code 0 = ran for --duration-s, 2 = the channel could not be opened (reason on stderr).
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+#include <sched.h>
+#include <sys/mman.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "amtcal/bus/lcm_publisher.hpp"
+#include "amtcal/bus/memory_can_channel.hpp"
+#include "amtcal/bus/periodic_timer.hpp"
+#include "amtcal/bus/remote_ecu_simulator.hpp"
+#include "amtcal/bus/seqpacket_can_channel.hpp"
+#include "amtcal/bus/socketcan_channel.hpp"
+#include "amtcal/bus/tcu_node.hpp"
+#include "amtcal/bus/telemetry_messages.hpp"
+
+namespace {
+
+using namespace amtcal::bus;
+
+constexpr int64_t kStepNs = 1000000;  // tcu::kStepTime_us
+
+struct Options {
+  std::string channel = "socketpair";
+  std::string interface_name = "vcan0";
+  bool fd = false;
+  bool simulate_ecus = false;
+  double duration_s = 10.0;
+  int rt_priority = 0;
+  std::string lcm_url;
+  int lcm_every_ms = 10;
+};
+
+struct Bus {
+  std::unique_ptr<CanChannel> node, peer;  ///< peer null: the real bus has the partners
+  CanStatus status;
+};
+
+Bus open_bus(const Options& o) {
+  Bus b;
+  if (o.channel == "memory") {
+    auto p = MemoryCanChannel::make_pair(1024, o.fd);
+    b.node = std::move(p.a);
+    b.peer = std::move(p.b);
+  } else if (o.channel == "socketpair") {
+    auto p = SeqpacketCanChannel::make_pair(o.fd);
+    b.status = p.status;
+    b.node = std::move(p.a);
+    b.peer = std::move(p.b);
+  } else {
+    auto r = SocketCanChannel::open(o.interface_name, o.fd);
+    b.status = r.status;
+    b.node = std::move(r.channel);
+    if (b.status.ok() && o.simulate_ecus) {
+      auto s = SocketCanChannel::open(o.interface_name, o.fd);
+      b.status = s.status;
+      b.peer = std::move(s.channel);
+    }
+  }
+  return b;
+}
+
+/// Real-time scheduling where permitted; the report says whether it took.
+std::string set_realtime(int priority) {
+  if (priority <= 0) return "SCHED_OTHER (default)";
+  if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) return std::string("mlockall failed: ") + std::strerror(errno);
+  sched_param p{};
+  p.sched_priority = priority;
+  if (sched_setscheduler(0, SCHED_FIFO, &p) != 0) return std::string("SCHED_FIFO refused: ") + std::strerror(errno);
+  return "SCHED_FIFO priority " + std::to_string(priority) + ", memory locked";
+}
+
+int run(const Options& o) {
+  Bus bus = open_bus(o);
+  if (!bus.status.ok()) {
+    fmt::print(stderr, "amtcal-tcu-node: {} ({})\n", bus.status.message, to_string(bus.status.code));
+    return 2;
+  }
+  std::unique_ptr<LcmPublisher> lcm;
+  if (!o.lcm_url.empty()) lcm = std::make_unique<LcmPublisher>(o.lcm_url);
+
+  // The peer ECUs run in their own thread at 1 ms (not real-time: they only feed the bus).
+  std::atomic<bool> stop{false};
+  RemoteEcuSimulator ecus;
+  std::thread peer_thread;
+  if (bus.peer) {
+    peer_thread = std::thread([&] {
+      PeriodicTimer t(kStepNs);
+      t.start();
+      while (!stop.load()) {
+        ecus.step_1ms(*bus.peer);
+        t.wait_next();
+      }
+    });
+  }
+
+  const std::string scheduling = set_realtime(o.rt_priority);
+  const auto steps = static_cast<uint64_t>(o.duration_s * 1000.0 + 0.5);
+  TcuNode node;
+  PeriodicTimer timer(kStepNs);
+  timer.reserve(static_cast<std::size_t>(steps));
+  SampleStats step_time_us;
+  step_time_us.reserve(static_cast<std::size_t>(steps));
+  timer.start();
+  for (uint64_t k = 0; k < steps; ++k) {
+    timer.wait_next();
+    const int64_t t0 = monotonic_now_ns();
+    node.step(*bus.node);
+    step_time_us.add(double(monotonic_now_ns() - t0) / 1000.0);
+    if (lcm && o.lcm_every_ms > 0 && k % static_cast<uint64_t>(o.lcm_every_ms) == 0) {
+      lcm->publish(to_lcm(node.outputs(), node.state(), TcuShiftTelemetry{}, double(k + 1) * 1e-3));
+    }
+  }
+  stop.store(true);
+  if (peer_thread.joinable()) peer_thread.join();
+
+  const TcuNodeCounters& c = node.counters();
+  const auto& ems = node.can_rx().message[0];
+  fmt::print("amtcal-tcu-node: channel {}{}, {}, {} steps of 1 ms ({:.1f} s)\n", o.channel,
+             o.channel == "socketcan" ? " " + o.interface_name : "", scheduling, timer.cycles(), o.duration_s);
+  fmt::print("deadline misses: {} (releases skipped: {})\n", timer.deadline_misses(), timer.skipped_releases());
+  fmt::print("period error |dt - 1 ms| [us]: max {:.1f}, p99.9 {:.1f}, p99 {:.1f}, mean {:.2f} (n = {})\n",
+             timer.period_error_us().max(), timer.period_error_us().percentile(99.9),
+             timer.period_error_us().percentile(99.0), timer.period_error_us().mean(), timer.period_error_us().count());
+  fmt::print("wake-up latency [us]: max {:.1f}, p99.9 {:.1f}, mean {:.2f}\n", timer.latency_us().max(),
+             timer.latency_us().percentile(99.9), timer.latency_us().mean());
+  fmt::print("step time (rx + tcu_step + tx) [us]: max {:.1f}, p99.9 {:.1f}, mean {:.2f}\n", step_time_us.max(),
+             step_time_us.percentile(99.9), step_time_us.mean());
+  fmt::print("CAN: {} frames in, {} out, {} tx failures, {} bad datagrams, {} not for the TCU, {} error frames, "
+             "{} bus-off, {} overflow; can_rx: {} unknown ids, EMS_Engine {} CRC errors, {} timeouts\n",
+             c.rx.frames_in, c.frames_out, c.tx_failures, c.rx.bad_datagrams, c.rx.not_for_tcu, c.rx.error_frames,
+             c.rx.bus_off_events, c.rx.overflow_frames, node.can_rx().unknown_frames, ems.crc_errors, ems.timeouts);
+  if (bus.peer) {
+    fmt::print("simulated ECUs: {} frames sent ({} failed), {} TCU_Status and {} TCU_Diag received\n",
+               ecus.frames_sent(), ecus.send_failures(), ecus.tcu_status_frames(), ecus.tcu_diag_frames());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"amtcal-tcu-node: the TCU at 1 ms as a CAN node (docs/BUSES.md)"};
+  Options o;
+  app.add_option("--channel", o.channel, "socketcan, socketpair or memory")
+      ->check(CLI::IsMember({"socketcan", "socketpair", "memory"}));
+  app.add_option("--interface", o.interface_name, "SocketCAN interface (with --channel socketcan)");
+  app.add_flag("--fd", o.fd, "enable CAN FD frames");
+  app.add_flag("--simulate-ecus", o.simulate_ecus, "with socketcan: also run the simulated ECUs on the interface");
+  app.add_option("--duration-s", o.duration_s, "run time")->check(CLI::Range(0.0, 86400.0));
+  app.add_option("--rt-priority", o.rt_priority, "SCHED_FIFO priority (0: default scheduling)")
+      ->check(CLI::Range(0, 99));
+  app.add_option("--lcm-url", o.lcm_url, "publish tcu_state on this LCM URL (e.g. tcpq://127.0.0.1:7700)");
+  app.add_option("--lcm-every-ms", o.lcm_every_ms, "tcu_state period")->check(CLI::Range(1, 1000));
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return run(o);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "amtcal-tcu-node: {}\n", e.what());
+    return 2;
+  }
+}
