@@ -75,12 +75,9 @@ CanStatus fd_read_frame(int fd, const std::string& name, CanWireFrame& frame, st
   if (!parsed.ok()) return {parsed.code, what + ": " + parsed.message};
   if ((frame.can_id & CAN_ERR_FLAG) != 0U) {
     if ((frame.can_id & CAN_ERR_BUSOFF) != 0U) return {CanErrorCode::BusOff, what + ": controller is bus-off"};
-    return {CanErrorCode::ControllerError,
-            what + ": error frame, class 0x" + [&] {
-              char buf[16];
-              std::snprintf(buf, sizeof buf, "%x", frame.can_id & CAN_ERR_MASK);
-              return std::string(buf);
-            }()};
+    char error_class[16];
+    std::snprintf(error_class, sizeof error_class, "0x%x", frame.can_id & CAN_ERR_MASK);
+    return {CanErrorCode::ControllerError, what + ": error frame, class " + error_class + " (linux/can/error.h)"};
   }
   return CanStatus::success();
 }

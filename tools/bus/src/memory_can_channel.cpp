@@ -28,7 +28,10 @@ CanStatus MemoryCanChannel::write(const CanWireFrame& frame, std::chrono::millis
     if (!s.ok()) return s;
   }
   std::unique_lock<std::mutex> lock(tx_->mutex);
-  if (!tx_->changed.wait_for(lock, timeout, [&] { return tx_->frames.size() < tx_->capacity; })) {
+  const auto has_room = [&] { return tx_->frames.size() < tx_->capacity; };
+  // A zero timeout only looks: a timed wait would cost a futex call per poll.
+  const bool ready = timeout.count() <= 0 ? has_room() : tx_->changed.wait_for(lock, timeout, has_room);
+  if (!ready) {
     return {CanErrorCode::Timeout, "write memory: queue full for " + std::to_string(timeout.count()) + " ms"};
   }
   tx_->frames.push_back(frame);
@@ -38,7 +41,9 @@ CanStatus MemoryCanChannel::write(const CanWireFrame& frame, std::chrono::millis
 
 CanStatus MemoryCanChannel::read(CanWireFrame& frame, std::chrono::milliseconds timeout) {
   std::unique_lock<std::mutex> lock(rx_->mutex);
-  if (!rx_->changed.wait_for(lock, timeout, [&] { return !rx_->frames.empty(); })) {
+  const auto has_frame = [&] { return !rx_->frames.empty(); };
+  const bool ready = timeout.count() <= 0 ? has_frame() : rx_->changed.wait_for(lock, timeout, has_frame);
+  if (!ready) {
     return {CanErrorCode::Timeout, "read memory: timed out after " + std::to_string(timeout.count()) + " ms"};
   }
   frame = rx_->frames.front();

@@ -10,8 +10,10 @@ tcu::CanTxSignals can_tx_signals(const tcu::TcuOutputs& o) {
   s.torque_request_Nm = o.engine_torque_request_Nm;
   s.torque_intervention_active = o.torque_intervention_active;
   s.active_dtc_count = o.active_dtc_count;
-  s.fault_reaction = 0U;  // TcuOutputs does not carry the fault-reaction level yet
-  s.warning_lamp = o.active_dtc_count > 0U;
+  // TcuOutputs does not carry the fault-reaction level or the lamp request yet (issue 5
+  // adds them, and frames built inside tcu_step); until then both go out as "none".
+  s.fault_reaction = 0U;
+  s.warning_lamp = false;
   return s;
 }
 
