@@ -32,3 +32,9 @@ add_test(NAME amtcal_tcu_node_reports_missing_interface COMMAND amtcal-tcu-node 
 # Exit code 2 with the reason: no kernel CAN here, or no such interface where CAN exists.
 set_tests_properties(amtcal_tcu_node_reports_missing_interface PROPERTIES LABELS tools
   PASS_REGULAR_EXPRESSION "this kernel has no CAN support|no such CAN interface")
+
+amtcal_add_gtest(test_tcu_node_lcm LABEL tools
+  SOURCES test_tcu_node_lcm.cpp
+  LIBS amtcal::bus_lcm)
+target_compile_definitions(test_tcu_node_lcm PRIVATE AMTCAL_TCU_NODE_EXE="$<TARGET_FILE:amtcal-tcu-node>")
+add_dependencies(test_tcu_node_lcm amtcal-tcu-node)

@@ -12,9 +12,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <memory>
 #include <thread>
+#include <vector>
 
 #include "amtcal/bus/lcm_channels.hpp"
+#include "amtcal/bus/lcm_log_trace.hpp"
 #include "amtcal/bus/lcm_publisher.hpp"
 #include "amtcal/bus/telemetry_messages.hpp"
 #include "child_process.hpp"
@@ -64,27 +67,59 @@ class Receiver {
   int count = 0;
 };
 
-TEST(LcmTcpq, PlantStateCrossesProcessesThroughTheTcpHub) {
-  if (!java_available()) GTEST_SKIP() << "no Java runtime ('java -version' fails): the LCM TCP hub cannot run";
-  if (!std::filesystem::exists(kLcmJar)) GTEST_SKIP() << kLcmJar << " not found (Debian package liblcm-java)";
-  const int port = free_loopback_port();
-  ASSERT_GT(port, 0);
-  const std::string url = "tcpq://127.0.0.1:" + std::to_string(port);
+/// Why the hub cannot run here, or empty.
+std::string why_no_hub() {
+  if (!java_available()) return "no Java runtime ('java -version' fails): the LCM TCP hub cannot run";
+  if (!std::filesystem::exists(kLcmJar)) return std::string(kLcmJar) + " not found (Debian package liblcm-java)";
+  return "";
+}
 
-  const pid_t hub_pid = ::fork();
-  ASSERT_GE(hub_pid, 0);
-  if (hub_pid == 0) {
+/// LCM's TCP hub on a free loopback port, listening when this returns (port 0: failed).
+struct Hub {
+  int port = 0;
+  std::unique_ptr<test::ChildProcess> process;
+  std::string url() const { return "tcpq://127.0.0.1:" + std::to_string(port); }
+};
+
+Hub start_hub() {
+  Hub h;
+  const int port = free_loopback_port();
+  if (port <= 0) return h;
+  const pid_t pid = ::fork();
+  if (pid < 0) return h;
+  if (pid == 0) {
     const std::string port_arg = std::to_string(port);
     ::execlp("java", "java", "-cp", kLcmJar, "lcm.lcm.TCPService", port_arg.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  test::ChildProcess hub(hub_pid);
-  bool hub_up = false;
-  for (int i = 0; i < 300 && !hub_up; ++i) {  // up to 15 s for the JVM
-    hub_up = accepts_connections(port);
-    if (!hub_up) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  h.process = std::make_unique<test::ChildProcess>(pid);
+  for (int i = 0; i < 300; ++i) {  // up to 15 s for the JVM
+    if (accepts_connections(port)) {
+      h.port = port;
+      return h;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  ASSERT_TRUE(hub_up) << "LCM TCP hub did not listen on port " << port;
+  return h;
+}
+
+/// Runs argv as a child process (exec), or -1.
+pid_t spawn(std::vector<std::string> argv) {
+  const pid_t pid = ::fork();
+  if (pid != 0) return pid;
+  std::vector<char*> args;
+  for (std::string& a : argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  ::execvp(args[0], args.data());
+  ::_exit(127);
+}
+
+TEST(LcmTcpq, PlantStateCrossesProcessesThroughTheTcpHub) {
+  const std::string why = why_no_hub();
+  if (!why.empty()) GTEST_SKIP() << why;
+  const Hub hub = start_hub();
+  ASSERT_GT(hub.port, 0) << "LCM TCP hub did not start";
+  const std::string url = hub.url();
 
   // The publisher is another process: it sends one message every 20 ms until stopped,
   // so the subscriber need not be connected before the first one.
@@ -119,6 +154,58 @@ TEST(LcmTcpq, PlantStateCrossesProcessesThroughTheTcpHub) {
   EXPECT_EQ(got.seat_accel_m_s2, expected.seat_accel_m_s2);
   EXPECT_EQ(got.engaged_gear, expected.engaged_gear);
   EXPECT_EQ(got.active_sync_stage, expected.active_sync_stage);
+}
+
+
+TEST(LcmTcpq, LcmLoggerRecordsAndLcmLogplayerReplaysThroughTheHub) {
+  const std::string why = why_no_hub();
+  if (!why.empty()) GTEST_SKIP() << why;
+  if (std::system("command -v lcm-logger > /dev/null && command -v lcm-logplayer > /dev/null") != 0) {
+    GTEST_SKIP() << "lcm-logger / lcm-logplayer not installed (Debian package liblcm-bin)";
+  }
+  const Hub hub = start_hub();
+  ASSERT_GT(hub.port, 0) << "LCM TCP hub did not start";
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("amtcal_test_tools_logger_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path log = dir / "rec.lcmlog";
+
+  // Record: lcm-logger (1.3.1 needs --lcm-url=) while this process publishes.
+  {
+    test::ChildProcess logger(spawn({"lcm-logger", "--lcm-url=" + hub.url(), "-f", log.string()}));
+    bus::LcmPublisher publisher(hub.url());
+    // Publish until the logger is seen to record (its file grows), then 20 more; bounded.
+    int k = 0;
+    int after_first = -1;
+    for (; k < 500 && (after_first < 0 || k < after_first + 20); ++k) {
+      ASSERT_TRUE(publisher.publish(bus::to_lcm(test::distinct_plant_outputs(0.001 * k))));
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      if (after_first < 0 && std::filesystem::exists(log) && std::filesystem::file_size(log) > 0) after_first = k;
+    }
+    ASSERT_GE(after_first, 0) << "lcm-logger never wrote " << log;
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // > its 100 ms flush interval
+    logger.stop();
+  }
+  const bus::LogTrace recorded = bus::read_lcm_log_trace(log);
+  ASSERT_GE(recorded.plant_messages, 20U);
+  // A contiguous run of what was published: times 1 ms apart, every field as sent.
+  for (std::size_t i = 1; i < recorded.trace.size(); ++i) {
+    EXPECT_NEAR(recorded.trace.time_s[i] - recorded.trace.time_s[i - 1], 0.001, 1e-12) << i;
+  }
+  EXPECT_EQ(recorded.trace.seat_accel_m_s2.front(), test::distinct_plant_outputs(0.0).seat_accel_m_s2);
+
+  // Replay: lcm-logplayer publishes the log on the hub; a subscriber here gets every message.
+  lcm::LCM subscriber(hub.url());
+  ASSERT_TRUE(subscriber.good());
+  Receiver rx;
+  subscriber.subscribe(bus::kPlantStateChannel, &Receiver::on_message, &rx);
+  for (int i = 0; i < 10; ++i) subscriber.handleTimeout(20);  // subscribed at the hub before the player starts
+  test::ChildProcess player(spawn({"lcm-logplayer", "--lcm-url=" + hub.url(), "--speed=4", log.string()}));
+  for (int i = 0; i < 300 && rx.count < static_cast<int>(recorded.plant_messages); ++i) subscriber.handleTimeout(50);
+  EXPECT_EQ(rx.count, static_cast<int>(recorded.plant_messages));
+  EXPECT_EQ(rx.last.time_s, recorded.trace.time_s.back());
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
