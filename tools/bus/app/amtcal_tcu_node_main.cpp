@@ -115,9 +115,9 @@ int run(const Options& o) {
   step_time_us.reserve(static_cast<std::size_t>(steps));
   timer.start();
   for (uint64_t k = 0; k < steps; ++k) {
-    timer.wait_next();
+    const bool on_time = timer.wait_next();
     const int64_t t0 = monotonic_now_ns();
-    node.step(*bus.node);
+    node.step(*bus.node, !on_time);
     step_time_us.add(double(monotonic_now_ns() - t0) / 1000.0);
     if (lcm && o.lcm_every_ms > 0 && k % static_cast<uint64_t>(o.lcm_every_ms) == 0) {
       lcm->publish(to_lcm(node.outputs(), node.state(), TcuShiftTelemetry{}, double(k + 1) * 1e-3));
