@@ -25,7 +25,12 @@ LcmPublisher::LcmPublisher(const std::string& url) : url_(url) {
 template <typename Message>
 bool LcmPublisher::publish_on(const char* channel, Message& message) {
   if (message.utime == 0) message.utime = lcm_utime_now();
-  const bool ok = lcm_->publish(channel, &message) == 0;
+  bool ok = false;
+  try {  // a node loop never sees an exception (encoding allocates)
+    ok = lcm_->publish(channel, &message) == 0;
+  } catch (const std::exception&) {
+    ok = false;
+  }
   if (!ok) ++failures_;
   return ok;
 }
