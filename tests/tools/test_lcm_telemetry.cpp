@@ -2,6 +2,7 @@
 // read back, and the log -> CSV trace conversion against the in-process evaluator.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
