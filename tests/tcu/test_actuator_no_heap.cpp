@@ -22,7 +22,7 @@ TEST(ActuatorNoHeap, TenThousandActuatorStepsAllocateNothing) {
   ActuatorControlState state{};
   actuator_control_init(state);
   const ActuatorCalibration cal = default_actuator_calibration();
-  ActuatorCommand cmd{SyncMode::Shift, Gear::Second, 20.0F, ClutchMode::Slip, 4.0F, 300.0F};
+  ActuatorCommand cmd{SyncMode::Shift, Gear::Second, 20.0F, ClutchMode::Slip, 4.0F, 300.0F, kDefaultDurations};
   ActuatorMeasurements m{};
   m.battery_voltage_V = 13.5F;
   float checksum = 0.0F;
@@ -51,7 +51,7 @@ TEST(ActuatorNoHeap, NonFiniteMeasurementsNeverReachTheDuties) {
   ActuatorControlState state{};
   actuator_control_init(state);
   const ActuatorCalibration cal = default_actuator_calibration();
-  const ActuatorCommand cmd{SyncMode::Shift, Gear::Second, 20.0F, ClutchMode::Slip, 4.0F, 300.0F};
+  const ActuatorCommand cmd{SyncMode::Shift, Gear::Second, 20.0F, ClutchMode::Slip, 4.0F, 300.0F, kDefaultDurations};
   const float nan = std::nanf("");
   const float inf = std::numeric_limits<float>::infinity();
   for (int k = 0; k < 300; ++k) {

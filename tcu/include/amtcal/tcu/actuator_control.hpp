@@ -9,6 +9,7 @@
 
 #include "amtcal/tcu/actuator_calibration.hpp"
 #include "amtcal/tcu/tcu_io.hpp"
+#include "amtcal/tcu/trajectory_map.hpp"
 
 namespace amtcal {
 namespace tcu {
@@ -28,7 +29,13 @@ struct ActuatorCommand {
   ClutchMode clutch_mode;
   float clutch_target_mm;     ///< Position: travel target; Slip: feedforward travel
   float clutch_slip_target_rpm;
+  /// Shift mode: (t1, t2, t3) of this shift (from the calibration maps). A duration that is
+  /// not finite or not positive falls back to the calibration's default (cal.trajectory).
+  TrajectoryDurations trajectory_ms;
 };
+
+/// "Use the calibration's default durations" (cal.trajectory.t1_ms .. t3_ms).
+constexpr TrajectoryDurations kDefaultDurations{0.0F, 0.0F, 0.0F};
 
 struct ActuatorMeasurements {
   float gear_position_mm;

@@ -27,7 +27,6 @@
 namespace amtcal {
 namespace tcu {
 
-constexpr uint32_t kDrivingModeCount = 3U;
 constexpr uint32_t kShiftLinePairs = 4U;   ///< 1-2, 2-3, 3-4, 4-5
 constexpr uint32_t kShiftLinePoints = 6U;  ///< pedal breakpoints
 

@@ -1,31 +1,92 @@
 // The TCU as one object with a fixed 1 ms step: TcuState holds everything that persists
 // between steps (no global mutable state), TcuCalibration everything tunable (read only).
 //
-// Today the step runs the basic functions that exist — input conditioning and the safe
-// output — and commands the de-energized safe state. The actuator controllers (issue 4)
-// and the shift management (issue 5) plug in between conditioning and output.
+// One step (docs/ARCHITECTURE.md, "Inside the TCU step"): input conditioning -> shift
+// management (CAN rx/E2E, monitors, DEM, fault reaction, strategy, CAN tx) -> shift
+// feedback from the conditioned sensors -> gear-shift state machine -> launch -> actuator
+// command (trajectory durations from the calibration maps) -> actuator control -> output
+// checks.
 #ifndef AMTCAL_TCU_TCU_HPP
 #define AMTCAL_TCU_TCU_HPP
 
 #include <cstdint>
 
+#include "amtcal/tcu/actuator_calibration.hpp"
+#include "amtcal/tcu/actuator_control.hpp"
+#include "amtcal/tcu/gear_shift_state_machine.hpp"
 #include "amtcal/tcu/input_conditioning.hpp"
+#include "amtcal/tcu/launch_control.hpp"
+#include "amtcal/tcu/shift_management.hpp"
 #include "amtcal/tcu/tcu_io.hpp"
+#include "amtcal/tcu/trajectory_map.hpp"
 
 namespace amtcal {
 namespace tcu {
 
+/// Gates of the selection cylinder (Table 2.1): 1/2, 3/4, 5, R.
+enum class GateId : uint8_t { G12 = 0U, G34 = 1U, G5 = 2U, GR = 3U };
+constexpr uint32_t kGateCount = 4U;
+
+/// How the state machine's feedback (ShiftFeedback) is derived from the conditioned sensors.
+struct ShiftFeedbackParams {
+  float torque_reduced_tolerance_Nm;    ///< engine torque (CAN) within this of the request: reduced
+  uint16_t torque_reduction_delay_ms;   ///< engine message invalid: assumed reduced this long after the request
+  float clutch_open_tolerance_mm;       ///< open: travel >= clutch_open_mm - tolerance
+  float clutch_closed_tolerance_mm;     ///< closed: travel <= tolerance
+  float sync_speed_threshold_rpm;       ///< synchronized: |n_e - n1| below
+  float sleeve_neutral_tolerance_mm;    ///< neutral: |x - neutral| <= tolerance (inside the sync points)
+  float sleeve_engaged_tolerance_mm;    ///< engaged: |x - end position of the gear| <= tolerance
+  float gate_tolerance_mm;              ///< gate selected: |gate - position of the commanded gate| <= tolerance
+  float gate_position_mm[kGateCount];   ///< gate cylinder positions, sensor frame, GateId order
+};
+
+/// Plant: R 5 mm, 1/2 10 mm, 3/4 15 mm, 5 20 mm (plant/gate_selection.hpp, m -> mm in the
+/// sensor frame). Sleeve: neutral 20 mm, sync +-3 mm, end +-10 mm (TrajectoryParams); the
+/// neutral window (2 mm) lies inside the sync points, the engaged window (1.5 mm) inside
+/// the travel between sync and end.
+constexpr ShiftFeedbackParams default_shift_feedback_params() {
+  return ShiftFeedbackParams{5.0F, 60U, 0.3F, 0.3F, 50.0F, 2.0F, 1.5F, 1.0F, {10.0F, 15.0F, 20.0F, 5.0F}};
+}
+
 /// Tunable data the TCU reads but never writes. Filled from generated constant tables on
 /// target and from calibration files in SiL.
-/// The controllers' parameters join it as they are built (issues 4 and 5).
-struct TcuCalibration {};
+struct TcuCalibration {
+  ActuatorCalibration actuator;           ///< trajectory positions / default durations, controllers
+  ShiftManagementParams shift_management; ///< strategy, monitors, DEM, fault reaction
+  GearShiftParams gear_shift;             ///< state machine (intervention torque, clutch open travel, ramp)
+  ShiftFeedbackParams feedback;
+  LaunchParams launch;
+  uint16_t reengage_slip_ramp_ms;         ///< ClutchClose: slip target and feedforward ramp to zero in this time
+  const TrajectoryMapSet* trajectory_maps;  ///< (t1, t2, t3) maps; null = always the defaults of `actuator.trajectory`
+};
 
-constexpr TcuCalibration default_calibration() { return TcuCalibration{}; }
+/// The defaults of every unit and the maps compiled into this build
+/// (&compiled_trajectory_maps()). A plain function: the compiled map set's address is not
+/// a constant expression; every part is constexpr (default_*_params()).
+TcuCalibration default_calibration();
 
 struct TcuState {
   uint32_t step_count;  ///< steps since init, saturating (1 step = 1 ms)
   InputConditioningState inputs;
   SensorInputs conditioned;  ///< this step's sensors after conditioning (telemetry)
+  ShiftManagementState shift_management;
+  ShiftManagementOutputs shift_management_out;  ///< this step's (telemetry)
+  GearShiftState gear_shift;
+  GearShiftOutput gear_shift_out;               ///< this step's (telemetry)
+  LaunchState launch;
+  LaunchOutput launch_out;                      ///< this step's (telemetry)
+  ActuatorControlState actuator;
+  ActuatorCommand actuator_command;             ///< this step's command (telemetry, tests)
+  ShiftKind shift_kind;                         ///< latched when the running shift started
+  float shift_speed_rpm;                        ///< n1 when the running shift started (map axis)
+  float shift_torque_Nm;                        ///< CAN engine torque then (map axis)
+  TrajectoryDurations trajectory_ms;            ///< (t1, t2, t3) of the running shift
+  bool trajectory_from_map;                     ///< false: calibration default durations
+  float reengage_slip_start_rpm;                ///< slip when the clutch started to re-engage
+  uint16_t ms_torque_requested;                 ///< since the intervention started, saturating
+  float valve_command_A[kValveCount];           ///< last step's current set points (valve monitors)
+  float engine_torque_request_Nm;               ///< last step's request (TCU_Status)
+  bool torque_intervention_active;
 };
 
 void tcu_init(TcuState& state);

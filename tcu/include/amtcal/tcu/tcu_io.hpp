@@ -6,6 +6,8 @@
 
 #include <cstdint>
 
+#include "amtcal/tcu/can_frame.hpp"
+
 namespace amtcal {
 namespace tcu {
 
@@ -30,9 +32,10 @@ struct SensorInputs {
   float longitudinal_accel_m_s2;   ///< vehicle longitudinal acceleration (TCU-mounted sensor)
 };
 
-/// Signals received from the vehicle CAN bus (engine ECU, brake ECU, cluster), already
-/// unpacked by the CAN codec. A message that timed out or failed its E2E check has
-/// its valid flag cleared; the values then hold the last good ones.
+/// Signals received from the vehicle CAN bus (engine ECU, brake ECU, cluster), unpacked by
+/// the TCU's own CAN reception (can_rx) from the frames in TcuInputs. A message that timed
+/// out or failed its E2E check has its valid flag cleared; the values then hold the last
+/// good ones.
 struct CanInputs {
   float engine_speed_rpm;         ///< engine ECU's own speed signal
   float engine_torque_Nm;         ///< actual indicated engine torque
@@ -52,6 +55,7 @@ enum class SelectorLever : uint8_t { Park = 0U, Reverse = 1U, Neutral = 2U, Driv
 
 /// Driving mode switch: selects the comfort/middle/sport calibration maps.
 enum class DrivingMode : uint8_t { Comfort = 0U, Middle = 1U, Sport = 2U };
+constexpr uint32_t kDrivingModeCount = 3U;  ///< comfort, middle, sport (DrivingMode order)
 
 struct DriverInputs {
   SelectorLever lever;
@@ -60,15 +64,29 @@ struct DriverInputs {
   bool tip_down;  ///< manual downshift request
 };
 
-/// Everything the TCU reads in one step.
+/// Most CAN frames the TCU takes in one step; further frames of the same step are ignored
+/// (at the DBC cycle times at most kCanRxMessageCount frames arrive per millisecond).
+constexpr uint32_t kTcuMaxRxFramesPerStep = 8U;
+
+/// Everything the TCU reads in one step. The bus is the only source of the CAN signals:
+/// the frames received since the last step go in as they came off the bus (identifier, DLC,
+/// payload with E2E counter and CRC); the TCU unpacks and checks them itself.
+/// Driver inputs: a valid SCU_Driver message (selector lever, mode, tips) takes precedence;
+/// `driver` (the hard-wired lever and mode switch) is used whenever SCU_Driver is missing,
+/// timed out or failed its E2E check (then the tips of `driver` are used as well).
 struct TcuInputs {
   SensorInputs sensors;
-  CanInputs can;
-  DriverInputs driver;
+  DriverInputs driver;                            ///< hard-wired fallback, see above
+  CanFrame rx_frames[kTcuMaxRxFramesPerStep];     ///< received since the last step, in arrival order
+  uint32_t rx_frame_count;                        ///< valid entries of rx_frames (clamped to the capacity)
+  bool step_overrun;                              ///< scheduler: the previous step missed its 1 ms deadline
 };
 
 /// Gear identifiers as used by the state machine and the CAN status message.
 enum class Gear : uint8_t { Neutral = 0U, First = 1U, Second = 2U, Third = 3U, Fourth = 4U, Fifth = 5U, Reverse = 6U };
+
+/// Frames the TCU sends per step at most (TCU_Status, TCU_Diag).
+constexpr uint32_t kTcuMaxTxFramesPerStep = 2U;
 
 /// Everything the TCU drives in one step. Valve coils are driven by H-bridges: the duty is
 /// signed, -1..+1 of the battery voltage (negative = reverse voltage, used to discharge the
@@ -85,18 +103,41 @@ struct TcuOutputs {
   bool sv2_on;                       ///< switch valve 2 energized
   float engine_torque_request_Nm;    ///< torque limit requested from the engine ECU
   bool torque_intervention_active;   ///< engine must follow engine_torque_request_Nm
-  Gear current_gear;
-  Gear target_gear;
-  uint8_t shift_state;               ///< state-machine state id (see docs/ARCHITECTURE.md)
+  float clutch_target_mm;            ///< clutch release travel commanded (0 closed; feedforward in slip control)
+  Gear current_gear;                 ///< engaged gear (state machine)
+  Gear target_gear;                  ///< strategy / fault-reaction target
+  uint8_t shift_state;               ///< ShiftState id (gear_shift_state_machine.hpp)
   uint8_t active_dtc_count;          ///< diagnostic trouble codes currently confirmed
+  uint8_t fault_reaction_level;      ///< FaultReaction applied (fault_reaction.hpp): 0 none .. 5 clutch open/neutral
+  bool warning_lamp;                 ///< transmission warning lamp request
+  CanFrame tx_frames[kTcuMaxTxFramesPerStep];  ///< frames due this step (E2E protected), send in order
+  uint32_t tx_frame_count;
 };
 
 /// The outputs that leave every actuator de-energized: valves without current, switch
-/// valves off, no torque intervention. The TCU falls back to them whenever an input or a
-/// computed value cannot be trusted.
+/// valves off, no torque intervention, nothing to send. The TCU falls back to them whenever
+/// an input or a computed value cannot be trusted.
 constexpr TcuOutputs safe_outputs() {
-  return TcuOutputs{0.0F, 0.0F, 0.0F, 0.0F, 0.0F, 0.0F, false, false, 0.0F, false,
-                    Gear::Neutral, Gear::Neutral, 0U, 0U};
+  TcuOutputs o{};
+  o.pcv1_duty = 0.0F;
+  o.pcv2_duty = 0.0F;
+  o.clutch_valve_duty = 0.0F;
+  o.pcv1_current_target_A = 0.0F;
+  o.pcv2_current_target_A = 0.0F;
+  o.clutch_valve_current_target_A = 0.0F;
+  o.sv1_on = false;
+  o.sv2_on = false;
+  o.engine_torque_request_Nm = 0.0F;
+  o.torque_intervention_active = false;
+  o.clutch_target_mm = 0.0F;
+  o.current_gear = Gear::Neutral;
+  o.target_gear = Gear::Neutral;
+  o.shift_state = 0U;
+  o.active_dtc_count = 0U;
+  o.fault_reaction_level = 0U;
+  o.warning_lamp = false;
+  o.tx_frame_count = 0U;
+  return o;
 }
 
 }  // namespace tcu

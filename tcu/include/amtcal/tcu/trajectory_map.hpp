@@ -15,7 +15,6 @@
 namespace amtcal {
 namespace tcu {
 
-constexpr uint32_t kDrivingModeCount = 3U;  ///< comfort, middle, sport (DrivingMode order)
 
 struct TrajectoryDurations {
   float t1_ms;  ///< pre-synchronization: neutral -> synchronization position
