@@ -28,6 +28,7 @@ add_library(amtcal_tcu STATIC
   src/fault_reaction.cpp
   src/shift_management.cpp
   src/gear_shift_state_machine.cpp
+  src/launch_control.cpp
 )
 add_library(amtcal::tcu ALIAS amtcal_tcu)
 target_include_directories(amtcal_tcu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -62,18 +63,6 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
   set_target_properties(amtcal_tcu_footprint PROPERTIES SUFFIX ".elf")
   add_custom_command(TARGET amtcal_tcu_footprint POST_BUILD
     COMMAND ${CMAKE_COMMAND} -DSIZE_TOOL=${CMAKE_SIZE} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:amtcal_tcu_footprint>
-            -P ${PROJECT_SOURCE_DIR}/cmake/PrintFootprint.cmake
-    VERBATIM)
-
-  # The actuator control alone (issue 4): the image above only calls tcu_step.
-  add_executable(amtcal_tcu_footprint_actuator footprint/footprint_actuator.cpp)
-  target_link_libraries(amtcal_tcu_footprint_actuator PRIVATE amtcal_tcu)
-  amtcal_tcu_flags(amtcal_tcu_footprint_actuator)
-  target_link_options(amtcal_tcu_footprint_actuator PRIVATE -specs=nano.specs -specs=nosys.specs -Wl,--gc-sections
-                      -Wl,-Map=${CMAKE_BINARY_DIR}/amtcal_tcu_footprint_actuator.map)
-  set_target_properties(amtcal_tcu_footprint_actuator PROPERTIES SUFFIX ".elf")
-  add_custom_command(TARGET amtcal_tcu_footprint_actuator POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -DSIZE_TOOL=${CMAKE_SIZE} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:amtcal_tcu_footprint_actuator>
             -P ${PROJECT_SOURCE_DIR}/cmake/PrintFootprint.cmake
     VERBATIM)
 endif()

@@ -18,3 +18,4 @@ set_tests_properties(tcu_rules_symbol_check_detects_heap PROPERTIES LABELS "rule
 
 # 3. At run time: zero heap allocations over 10,000 TCU steps.
 amtcal_add_gtest(test_tcu_no_heap LABEL rules SOURCES test_no_heap_in_step.cpp LIBS amtcal::tcu amtcal_test_allocation_counter)
+target_include_directories(test_tcu_no_heap PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

@@ -1,6 +1,8 @@
 amtcal_add_gtest(test_tcu LABEL tcu
   SOURCES test_lookup_table.cpp test_input_conditioning.cpp test_tcu_step.cpp test_trajectory_map.cpp
+          test_launch_control.cpp
   LIBS amtcal::tcu)
+target_include_directories(test_tcu PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 
 # Actuator control (issue 4): trajectory, super-twisting, differentiator, fuzzy tuner, PI,
 # current loop, ASMC, clutch controller, calibration table; test plants in actuator_test_plant.hpp.
@@ -9,9 +11,7 @@ amtcal_add_gtest(test_tcu_actuator LABEL tcu
           test_current_controller.cpp test_position_trajectory.cpp test_asmc_tracking.cpp
           test_clutch_controller.cpp test_actuator_calibration.cpp
   LIBS amtcal::tcu)
-# Zero heap allocations across 10,000 complete actuator-control steps (own binary: it replaces
-# the global allocator, as tests/rules/test_no_heap_in_step.cpp does for tcu_step).
-amtcal_add_gtest(test_tcu_actuator_no_heap LABEL tcu SOURCES test_actuator_no_heap.cpp LIBS amtcal::tcu amtcal_test_allocation_counter)
+# Zero heap: tests/rules/test_no_heap_in_step.cpp drives the whole tcu_step (all units) through shifts.
 # Shift management (issue 5): CAN basic functions, shift strategy, diagnostics, gear-shift state machine.
 amtcal_add_gtest(test_tcu_shift_management LABEL tcu
   SOURCES test_crc8_e2e.cpp test_can_signal_codec.cpp test_can_dbc_tables.cpp test_can_rx_tx.cpp
@@ -20,5 +20,3 @@ amtcal_add_gtest(test_tcu_shift_management LABEL tcu
           test_gear_shift_state_machine.cpp
   LIBS amtcal::tcu)
 target_compile_definitions(test_tcu_shift_management PRIVATE AMTCAL_DBC_FILE="${PROJECT_SOURCE_DIR}/tcu/can/amtcal_tcu.dbc")
-amtcal_add_gtest(test_tcu_shift_management_no_heap LABEL tcu
-  SOURCES test_shift_management_no_heap.cpp LIBS amtcal::tcu)

@@ -1,35 +1,150 @@
+// tcu_step wired end to end against the kinematic vehicle double (tests/support).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
+#include <vector>
 
 #include "amtcal/tcu/tcu.hpp"
+#include "tcu_vehicle_double.hpp"
 
 using namespace amtcal::tcu;
+using amtcal::tcu::testing_support::TcuVehicleDouble;
 
-TEST(TcuStep, CommandsTheDeEnergizedSafeStateWhileNoControllerIsWired) {
-  TcuState st{};
-  tcu_init(st);
-  TcuInputs in{};
-  in.sensors.battery_voltage_V = 13.5F;
-  in.sensors.gear_position_mm = std::numeric_limits<float>::quiet_NaN();
-  const TcuOutputs out = tcu_step(st, default_calibration(), in);
-  EXPECT_EQ(out.pcv1_duty, 0.0F);
-  EXPECT_EQ(out.pcv2_duty, 0.0F);
-  EXPECT_EQ(out.clutch_valve_duty, 0.0F);
-  EXPECT_FALSE(out.sv1_on);
-  EXPECT_FALSE(out.sv2_on);
-  EXPECT_FALSE(out.torque_intervention_active);
-  EXPECT_EQ(st.step_count, 1U);
-  EXPECT_EQ(st.conditioned.gear_position_mm, 0.0F);  // NaN replaced
+namespace {
+
+struct ShiftLog {
+  std::vector<Gear> gears;           // engaged gear after each completed change
+  std::vector<bool> gate_34;         // SV1 && SV2 while that gear is engaged
+  std::vector<TrajectoryDurations> durations;
+  std::vector<bool> from_map;
+  int max_dtc = 0;
+};
+
+void run(TcuVehicleDouble& car, TcuState& st, const TcuCalibration& cal, int steps, ShiftLog& log,
+         Gear stop_at = Gear::Neutral) {
+  for (int k = 0; k < steps; ++k) {
+    const Gear before = st.gear_shift.engaged_gear;
+    const TcuOutputs out = car.step(st, cal);
+    if (st.gear_shift_out.command.sleeve_trajectory_start) {
+      log.durations.push_back(st.trajectory_ms);
+      log.from_map.push_back(st.trajectory_from_map);
+    }
+    log.max_dtc = std::max(log.max_dtc, static_cast<int>(out.active_dtc_count));
+    if (out.current_gear != before && out.current_gear != Gear::Neutral) {
+      log.gears.push_back(out.current_gear);
+      log.gate_34.push_back(out.sv1_on && out.sv2_on);
+      EXPECT_EQ(car.engaged(), out.current_gear) << "TCU and double disagree at step " << car.ms;
+      if (out.current_gear == stop_at) return;
+    }
+  }
 }
 
-TEST(TcuStep, StepCounterCountsMilliseconds) {
+}  // namespace
+
+TEST(TcuStep, UpshiftsOneToFiveAndDownshiftsToFirstThroughBothGateChanges) {
   TcuState st{};
   tcu_init(st);
-  const TcuInputs in{};
-  for (int i = 0; i < 1500; ++i) {
-    (void)tcu_step(st, default_calibration(), in);
+  const TcuCalibration cal = default_calibration();
+  TcuVehicleDouble car;
+  car.pedal_pct = 30.0F;
+  ShiftLog up;
+  run(car, st, cal, 40000, up, Gear::Fifth);
+  const std::vector<Gear> expected_up{Gear::First, Gear::Second, Gear::Third, Gear::Fourth, Gear::Fifth};
+  ASSERT_EQ(up.gears, expected_up);
+  // Table 2.1: 3rd and 4th in the 3/4 gate (SV1 and SV2 on), 1st/2nd and 5th not.
+  EXPECT_EQ(up.gate_34, (std::vector<bool>{false, false, true, true, false}));
+  EXPECT_EQ(up.max_dtc, 0);
+  // Engine speed in 5th is n2 * 0.642, the double's wheel speed agrees with the TCU's.
+  EXPECT_NEAR(car.n1_rpm, car.n2_rpm() * gear_ratio(Gear::Fifth), 1.0F);
+
+  car.pedal_pct = 0.0F;  // coasting: overrun downshifts on the downshift lines
+  ShiftLog down;
+  run(car, st, cal, 40000, down, Gear::First);
+  EXPECT_EQ(down.gears, (std::vector<Gear>{Gear::Fourth, Gear::Third, Gear::Second, Gear::First}));
+  EXPECT_EQ(down.max_dtc, 0);
+}
+
+TEST(TcuStep, TrajectoryDurationsComeFromTheCompiledMapFor1To2AndTheDefaultOtherwise) {
+  TcuState st{};
+  tcu_init(st);
+  const TcuCalibration cal = default_calibration();
+  TcuVehicleDouble car;
+  car.pedal_pct = 30.0F;
+  car.mode = DrivingMode::Sport;
+  ShiftLog log;
+  run(car, st, cal, 40000, log, Gear::Third);
+  ASSERT_EQ(log.durations.size(), 3U);  // N->1, 1->2, 2->3
+  // N -> 1 and 2 -> 3 have no map: the calibration's default trajectory (100/100/100 ms).
+  EXPECT_FALSE(log.from_map[0]);
+  EXPECT_FALSE(log.from_map[2]);
+  EXPECT_FLOAT_EQ(log.durations[2].t1_ms, cal.actuator.trajectory.t1_ms);
+  EXPECT_FLOAT_EQ(log.durations[2].t2_ms, cal.actuator.trajectory.t2_ms);
+  EXPECT_FLOAT_EQ(log.durations[2].t3_ms, cal.actuator.trajectory.t3_ms);
+  // 1 -> 2 power upshift in sport: tcu/maps/thesis_1_2_power_upshift.csv, 76/84/82 ms.
+  EXPECT_TRUE(log.from_map[1]);
+  EXPECT_FLOAT_EQ(log.durations[1].t1_ms, 76.0F);
+  EXPECT_FLOAT_EQ(log.durations[1].t2_ms, 84.0F);
+  EXPECT_FLOAT_EQ(log.durations[1].t3_ms, 82.0F);
+}
+
+TEST(TcuStep, WithoutMapsEveryShiftUsesTheDefaultDurations) {
+  TcuState st{};
+  tcu_init(st);
+  TcuCalibration cal = default_calibration();
+  cal.trajectory_maps = nullptr;
+  cal.actuator.trajectory.t1_ms = 120.0F;
+  TcuVehicleDouble car;
+  car.mode = DrivingMode::Sport;
+  ShiftLog log;
+  run(car, st, cal, 40000, log, Gear::Second);
+  ASSERT_EQ(log.durations.size(), 2U);
+  EXPECT_FALSE(log.from_map[1]);
+  EXPECT_FLOAT_EQ(log.durations[1].t1_ms, 120.0F);
+}
+
+TEST(TcuStep, NonFiniteSensorValuesNeverReachTheOutputs) {
+  TcuState st{};
+  tcu_init(st);
+  const TcuCalibration cal = default_calibration();
+  TcuVehicleDouble car;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  for (int k = 0; k < 8000; ++k) {
+    TcuInputs in = car.inputs();
+    float* ch = &in.sensors.gear_position_mm;
+    if (k % 7 == 3) ch[k % 12] = (k % 2 == 0) ? nan : -inf;  // a different channel each time
+    const TcuOutputs out = tcu_step(st, cal, in);
+    car.advance(out);
+    for (float x : {out.pcv1_duty, out.pcv2_duty, out.clutch_valve_duty, out.pcv1_current_target_A,
+                    out.pcv2_current_target_A, out.clutch_valve_current_target_A, out.engine_torque_request_Nm,
+                    out.clutch_target_mm}) {
+      ASSERT_TRUE(std::isfinite(x)) << "step " << k;
+    }
+    ASSERT_LE(std::fabs(out.pcv1_duty), 1.0F);
+    ASSERT_LE(std::fabs(out.clutch_valve_duty), 1.0F);
   }
-  EXPECT_EQ(st.step_count, 1500U);
-  EXPECT_FLOAT_EQ(static_cast<float>(st.step_count) * kStepTime_s, 1.5F);
+  // The replaced values are diagnosed: the sensor-signal monitor confirms a DTC.
+  EXPECT_GT(st.inputs.invalid_total, 0U);
+}
+
+TEST(TcuStep, BusFaultIsDiagnosedAndSent) {
+  TcuState st{};
+  tcu_init(st);
+  const TcuCalibration cal = default_calibration();
+  TcuVehicleDouble car;
+  ShiftLog log;
+  run(car, st, cal, 30000, log, Gear::Second);
+  ASSERT_EQ(st.gear_shift.engaged_gear, Gear::Second);
+  car.bus.engine_ecu_alive = false;  // engine ECU silent: CAN timeout -> limp home
+  uint32_t frames = 0U;
+  TcuOutputs out{};
+  for (int k = 0; k < 3000; ++k) {
+    out = car.step(st, cal);
+    frames += out.tx_frame_count;
+  }
+  EXPECT_GE(out.active_dtc_count, 1U);
+  EXPECT_GE(out.fault_reaction_level, static_cast<uint8_t>(FaultReaction::LimpHome));
+  EXPECT_TRUE(out.warning_lamp);
+  EXPECT_GT(frames, 0U);  // TCU_Status / TCU_Diag keep going out
 }

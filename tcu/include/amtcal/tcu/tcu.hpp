@@ -45,7 +45,7 @@ struct ShiftFeedbackParams {
 /// neutral window (2 mm) lies inside the sync points, the engaged window (1.5 mm) inside
 /// the travel between sync and end.
 constexpr ShiftFeedbackParams default_shift_feedback_params() {
-  return ShiftFeedbackParams{5.0F, 60U, 0.3F, 0.3F, 50.0F, 2.0F, 1.5F, 1.0F, {10.0F, 15.0F, 20.0F, 5.0F}};
+  return ShiftFeedbackParams{5.0F, 60U, 0.5F, 0.3F, 50.0F, 2.0F, 1.5F, 1.0F, {10.0F, 15.0F, 20.0F, 5.0F}};
 }
 
 /// Tunable data the TCU reads but never writes. Filled from generated constant tables on
