@@ -9,6 +9,7 @@ add_executable(amtcal-bench
 )
 target_link_libraries(amtcal-bench PRIVATE amtcal::calib amtcal::tcu amtcal::plant benchmark::benchmark_main)
 amtcal_host_flags(amtcal-bench)
+target_include_directories(amtcal-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 
 # The GA behaviour figures of docs/GA.md (success rates, open settings, reused evaluations).
 add_executable(amtcal-ga-study ga_study.cpp)
