@@ -4,14 +4,15 @@
 // keeps the compiler from optimizing the step away. Built only by the cortex-m7 preset.
 #include "amtcal/tcu/tcu.hpp"
 
+// The calibration is constant data in flash (constexpr default_calibration()).
+constexpr amtcal::tcu::TcuCalibration kCalibration = amtcal::tcu::default_calibration();
 amtcal::tcu::TcuState g_tcu_state;
 amtcal::tcu::TcuInputs g_tcu_inputs;
 amtcal::tcu::TcuOutputs g_tcu_outputs;
 
 int main() {
-  const amtcal::tcu::TcuCalibration calibration = amtcal::tcu::default_calibration();
   amtcal::tcu::tcu_init(g_tcu_state);
   for (;;) {
-    g_tcu_outputs = amtcal::tcu::tcu_step(g_tcu_state, calibration, g_tcu_inputs);
+    g_tcu_outputs = amtcal::tcu::tcu_step(g_tcu_state, kCalibration, g_tcu_inputs);
   }
 }

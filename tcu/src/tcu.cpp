@@ -10,18 +10,6 @@ namespace tcu {
 
 static_assert(kTcuMaxTxFramesPerStep == kCanTxMessageCount, "TcuOutputs must hold every frame can_tx sends");
 
-TcuCalibration default_calibration() {
-  TcuCalibration c{};
-  c.actuator = default_actuator_calibration();
-  c.shift_management = default_shift_management_params();
-  c.gear_shift = default_gear_shift_params();
-  c.feedback = default_shift_feedback_params();
-  c.launch = default_launch_params();
-  c.reengage_slip_ramp_ms = 300U;
-  c.trajectory_maps = &compiled_trajectory_maps();
-  return c;
-}
-
 void tcu_init(TcuState& state) {
   state = TcuState{};
   state.step_count = 0U;

@@ -17,65 +17,13 @@
 #include <cmath>
 #include <cstdint>
 
-#include "amtcal/tcu/can_signal_codec.hpp"
 #include "amtcal/tcu/gear_ratios.hpp"
 #include "amtcal/tcu/tcu.hpp"
+#include "vehicle_bus.hpp"
 
 namespace amtcal {
 namespace tcu {
 namespace testing_support {
-
-/// The engine, brake and shifter ECUs: E2E-protected frames at their DBC cycle times.
-struct VehicleBus {
-  E2eP01SenderState sender[kCanRxMessageCount] = {};
-  bool engine_ecu_alive = true;
-  bool corrupt_engine_crc = false;  ///< fault injection: EMS frames with a wrong CRC
-
-  struct Signals {
-    float engine_speed_rpm, engine_torque_Nm, pedal_pct, wheel_rpm;
-    bool brake;
-    SelectorLever lever;
-    DrivingMode mode;
-  };
-
-  /// Frames due at step number ms into in.rx_frames.
-  void fill(uint32_t ms, const Signals& v, TcuInputs& in) {
-    uint32_t n = 0U;
-    for (uint32_t m = 0U; m < kCanRxMessageCount; ++m) {
-      const CanMessage msg = static_cast<CanMessage>(m);
-      const CanMessageDef& def = kCanMessages[m];
-      if ((ms % def.cycle_time_ms) != 0U) continue;
-      const bool ems = (msg == CanMessage::EmsEngine) || (msg == CanMessage::EmsPedal);
-      if (ems && !engine_ecu_alive) continue;
-      CanFrame f = can_frame_for(msg);
-      auto put = [&f](CanSignal s, float x) { can_encode_signal(f.data, f.dlc, can_signal(s), x); };
-      switch (msg) {
-        case CanMessage::EmsEngine:
-          put(CanSignal::EngineSpeed, v.engine_speed_rpm);
-          put(CanSignal::EngineTorque, v.engine_torque_Nm);
-          break;
-        case CanMessage::EmsPedal:
-          put(CanSignal::AcceleratorPedal, v.pedal_pct);
-          break;
-        case CanMessage::EscWheels:
-          put(CanSignal::BrakePressed, v.brake ? 1.0F : 0.0F);
-          put(CanSignal::WheelSpeedFL, v.wheel_rpm);
-          put(CanSignal::WheelSpeedFR, v.wheel_rpm);
-          put(CanSignal::WheelSpeedRL, v.wheel_rpm);
-          put(CanSignal::WheelSpeedRR, v.wheel_rpm);
-          break;
-        default:
-          put(CanSignal::SelectorLever, static_cast<float>(v.lever));
-          put(CanSignal::DrivingMode, static_cast<float>(v.mode));
-          break;
-      }
-      e2e_p01_protect(def.e2e, sender[m], f.data);
-      if (ems && corrupt_engine_crc) f.data[0] = static_cast<uint8_t>(f.data[0] ^ 0x5AU);
-      in.rx_frames[n++] = f;
-    }
-    in.rx_frame_count = n;
-  }
-};
 
 struct TcuVehicleDouble {
   // Scenario
@@ -117,8 +65,9 @@ struct TcuVehicleDouble {
     in.sensors = SensorInputs{sleeve_mm, gate_mm,  clutch_mm,  n_e_rpm, n1_rpm,    n2_rpm(),
                               40.0F,     i_pcv1_A, i_pcv2_A,   i_clutch_A, battery_V, 0.0F};
     in.driver = DriverInputs{lever, mode, false, false};
-    bus.fill(ms, VehicleBus::Signals{n_e_rpm, engine_torque_Nm, pedal_pct, n2_rpm() / kFinalDriveRatio, brake, lever, mode},
-             in);
+    in.rx_frame_count = bus.fill(
+        ms, VehicleBus::Signals{n_e_rpm, engine_torque_Nm, pedal_pct, n2_rpm() / kFinalDriveRatio, brake, lever, mode},
+        in.rx_frames);
     in.step_overrun = false;
     return in;
   }

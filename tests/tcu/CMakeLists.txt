@@ -19,4 +19,5 @@ amtcal_add_gtest(test_tcu_shift_management LABEL tcu
           test_fault_reaction.cpp test_shift_management.cpp
           test_gear_shift_state_machine.cpp
   LIBS amtcal::tcu)
+target_include_directories(test_tcu_shift_management PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(test_tcu_shift_management PRIVATE AMTCAL_DBC_FILE="${PROJECT_SOURCE_DIR}/tcu/can/amtcal_tcu.dbc")

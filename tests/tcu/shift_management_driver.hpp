@@ -8,19 +8,18 @@
 #include <cmath>
 #include <cstdint>
 
-#include "amtcal/tcu/can_signal_codec.hpp"
 #include "amtcal/tcu/gear_ratios.hpp"
 #include "amtcal/tcu/gear_shift_state_machine.hpp"
 #include "amtcal/tcu/shift_management.hpp"
+#include "vehicle_bus.hpp"
 
 namespace amtcal {
 namespace tcu {
 namespace testing_support {
 
 struct SimulatedVehicle {
-  E2eP01SenderState sender[kCanRxMessageCount] = {};
-  CanFrame frames[kCanRxMessageCount] = {};
-  bool engine_ecu_alive = true;
+  VehicleBus bus;
+  CanFrame frames[kTcuMaxRxFramesPerStep] = {};
   float vehicle_speed_kmh = 40.0F;
   float accel_kmh_per_s = 1.0F;
   float pedal_pct = 30.0F;
@@ -36,42 +35,9 @@ struct SimulatedVehicle {
     const float n2 = input_speed_rpm_in_gear(Gear::First, vehicle_speed_kmh) / gear_ratio(Gear::First);
     const float n1 = n2 * gear_ratio(gear);
     const float wheel_rpm = n2 / kFinalDriveRatio;
-    uint32_t n = 0U;
-    for (uint32_t m = 0U; m < kCanRxMessageCount; ++m) {
-      const CanMessageDef& def = kCanMessages[m];
-      if ((ms % def.cycle_time_ms) != 0U) {
-        continue;
-      }
-      if ((static_cast<CanMessage>(m) == CanMessage::EmsEngine || static_cast<CanMessage>(m) == CanMessage::EmsPedal) &&
-          !engine_ecu_alive) {
-        continue;
-      }
-      CanFrame f = can_frame_for(static_cast<CanMessage>(m));
-      auto put = [&f](CanSignal s, float v) { can_encode_signal(f.data, f.dlc, can_signal(s), v); };
-      switch (static_cast<CanMessage>(m)) {
-        case CanMessage::EmsEngine:
-          put(CanSignal::EngineSpeed, n1);
-          put(CanSignal::EngineTorque, engine_torque_Nm);
-          break;
-        case CanMessage::EmsPedal:
-          put(CanSignal::AcceleratorPedal, pedal_pct);
-          break;
-        case CanMessage::EscWheels:
-          put(CanSignal::WheelSpeedFL, wheel_rpm);
-          put(CanSignal::WheelSpeedFR, wheel_rpm);
-          put(CanSignal::WheelSpeedRL, wheel_rpm);
-          put(CanSignal::WheelSpeedRR, wheel_rpm);
-          break;
-        default:
-          put(CanSignal::SelectorLever, static_cast<float>(SelectorLever::Drive));
-          put(CanSignal::DrivingMode, static_cast<float>(mode));
-          break;
-      }
-      e2e_p01_protect(def.e2e, sender[m], f.data);
-      frames[n++] = f;
-    }
+    in.rx_frame_count = bus.fill(
+        ms, VehicleBus::Signals{n1, engine_torque_Nm, pedal_pct, wheel_rpm, false, SelectorLever::Drive, mode}, frames);
     in.rx_frames = frames;
-    in.rx_frame_count = n;
     in.sensors = SensorInputs{is_forward_gear(gear) ? 31.0F : 20.0F, 15.0F, 0.0F, n1, n1, n2, pressure_bar,
                               0.0F, 0.0F, 0.0F, 13.5F, 0.3F};
     in.sensor_value_replaced = false;

@@ -61,7 +61,7 @@ TEST(ShiftManagement, LostEngineEcuEndsInLimpHomeReportedOnTheBus) {
   rig.car.accel_kmh_per_s = 0.0F;
   rig.run(500);
   ASSERT_EQ(rig.out.strategy.target_gear, Gear::Fifth);
-  rig.car.engine_ecu_alive = false;  // last frames were at ms 490; timeout 50 ms -> ms 540
+  rig.car.bus.engine_ecu_alive = false;  // last frames were at ms 490; timeout 50 ms -> ms 540
   rig.run(39);                       // ms 500..538
   EXPECT_FALSE(dem_status_bit(rig.state.dem, DemEvent::CanTimeoutEms, kDtcTestFailed));
   rig.run(2);  // ms 539, 540

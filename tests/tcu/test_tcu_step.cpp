@@ -148,3 +148,11 @@ TEST(TcuStep, BusFaultIsDiagnosedAndSent) {
   EXPECT_TRUE(out.warning_lamp);
   EXPECT_GT(frames, 0U);  // TCU_Status / TCU_Diag keep going out
 }
+
+TEST(TcuStep, DefaultCalibrationIsAConstantExpressionWithTheCompiledMaps) {
+  // In flash on target: the whole calibration, including the pointer to the compiled maps.
+  constexpr TcuCalibration kCal = default_calibration();
+  static_assert(kCal.trajectory_maps == &kCompiledTrajectoryMaps, "default maps are the compiled ones");
+  EXPECT_EQ(kCal.trajectory_maps, &compiled_trajectory_maps());
+  EXPECT_GE(compiled_trajectory_maps().count, 1U);  // tcu/maps/thesis_1_2_power_upshift.csv
+}

@@ -264,10 +264,12 @@ def generate(maps, sources):
         out.append(f"constexpr TrajectoryMap kMaps[{len(maps)}] = {{")
         out.extend(entries)
         out.append("};")
-        out.append(f"constexpr TrajectoryMapSet kSet{{&kMaps[0], {len(maps)}U}};")
+    out += ["", "}  // namespace", ""]
+    if maps:
+        out.append(f"const TrajectoryMapSet kCompiledTrajectoryMaps{{&kMaps[0], {len(maps)}U}};")
     else:
-        out.append("constexpr TrajectoryMapSet kSet{nullptr, 0U};")
-    out += ["", "}  // namespace", "", "const TrajectoryMapSet& compiled_trajectory_maps() { return kSet; }", "",
+        out.append("const TrajectoryMapSet kCompiledTrajectoryMaps{nullptr, 0U};")
+    out += ["", "const TrajectoryMapSet& compiled_trajectory_maps() { return kCompiledTrajectoryMaps; }", "",
             "}  // namespace tcu", "}  // namespace amtcal", ""]
     return "\n".join(out)
 

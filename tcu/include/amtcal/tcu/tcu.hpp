@@ -61,9 +61,19 @@ struct TcuCalibration {
 };
 
 /// The defaults of every unit and the maps compiled into this build
-/// (&compiled_trajectory_maps()). A plain function: the compiled map set's address is not
-/// a constant expression; every part is constexpr (default_*_params()).
-TcuCalibration default_calibration();
+/// (&kCompiledTrajectoryMaps == &compiled_trajectory_maps()). constexpr: a calibration built
+/// from it can live in flash.
+constexpr TcuCalibration default_calibration() {
+  TcuCalibration c{};
+  c.actuator = default_actuator_calibration();
+  c.shift_management = default_shift_management_params();
+  c.gear_shift = default_gear_shift_params();
+  c.feedback = default_shift_feedback_params();
+  c.launch = default_launch_params();
+  c.reengage_slip_ramp_ms = 300U;
+  c.trajectory_maps = &kCompiledTrajectoryMaps;
+  return c;
+}
 
 struct TcuState {
   uint32_t step_count;  ///< steps since init, saturating (1 step = 1 ms)

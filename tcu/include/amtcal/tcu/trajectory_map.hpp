@@ -46,6 +46,10 @@ bool lookup_trajectory(const TrajectoryMapSet& set, Gear from, Gear to, ShiftKin
                        float shift_speed_rpm, float input_torque_Nm, TrajectoryDurations& out);
 
 /// The maps compiled into this TCU build (generated source; see cmake/AmtcalTcuTables.cmake).
+/// Constant data with external linkage, so its address is a constant expression (a
+/// constexpr TcuCalibration can point at it and live in flash).
+/// (The check below misreads a declaration: the generated definition is a constant initializer.)
+extern const TrajectoryMapSet kCompiledTrajectoryMaps;  // NOLINT(bugprone-dynamic-static-initializers)
 const TrajectoryMapSet& compiled_trajectory_maps();
 
 }  // namespace tcu
