@@ -71,6 +71,15 @@ ShiftFeedback shift_feedback(const TcuState& state, const TcuCalibration& cal, c
   return f;
 }
 
+constexpr bool is_launch_gear(Gear g) { return (g == Gear::First) || (g == Gear::Reverse); }
+
+/// The launch unit may command the clutch: a launch gear engaged with the machine idle or
+/// handing the torque back, or being re-engaged (ClutchClose) into a launch gear.
+bool launch_owns_clutch(ShiftState s, Gear engaged, Gear shift_target) {
+  const bool gear = is_launch_gear(engaged) || ((s == ShiftState::ClutchClose) && is_launch_gear(shift_target));
+  return gear && ((s == ShiftState::Idle) || (s == ShiftState::ClutchClose) || (s == ShiftState::TorqueUp));
+}
+
 /// Synchronizer speed difference of the gear being engaged, eq. 3.4: the 1/2, 5/R hubs run
 /// with n2, the idler with n1/i; the 3/4 hub sits on the input shaft (Fig. A.1), so the
 /// products swap.
@@ -207,14 +216,8 @@ TcuOutputs tcu_step(TcuState& state, const TcuCalibration& cal, const TcuInputs&
   gsi.feedback = shift_feedback(state, cal, s, sm.can);
   // Launch gears at standstill: the launch unit takes the clutch over from the machine's
   // re-engagement, so "closed and synchronized" is its business (it may stay open on the brake).
-  const Gear engaged = state.gear_shift.engaged_gear;
-  const bool launch_gear = (engaged == Gear::First) || (engaged == Gear::Reverse) ||
-                           ((state.gear_shift.state == ShiftState::ClutchClose) &&
-                            ((state.gear_shift.shift_target_gear == Gear::First) ||
-                             (state.gear_shift.shift_target_gear == Gear::Reverse)));
-  const bool clutch_with_launch =
-      launch_gear && ((state.gear_shift.state == ShiftState::Idle) || (state.gear_shift.state == ShiftState::ClutchClose) ||
-                      (state.gear_shift.state == ShiftState::TorqueUp));
+  const bool clutch_with_launch = launch_owns_clutch(state.gear_shift.state, state.gear_shift.engaged_gear,
+                                                     state.gear_shift.shift_target_gear);
   if (clutch_with_launch && (state.launch.phase != LaunchPhase::Inactive)) {
     gsi.feedback.clutch_closed = true;
     gsi.feedback.speeds_synchronized = true;
@@ -228,11 +231,7 @@ TcuOutputs tcu_step(TcuState& state, const TcuCalibration& cal, const TcuInputs&
   }
 
   // 5. Launch and creep.
-  const bool launch_enabled = ((gs.engaged_gear == Gear::First) || (gs.engaged_gear == Gear::Reverse) ||
-                               ((gs.state == ShiftState::ClutchClose) &&
-                                ((gs.shift_target_gear == Gear::First) || (gs.shift_target_gear == Gear::Reverse)))) &&
-                              ((gs.state == ShiftState::Idle) || (gs.state == ShiftState::ClutchClose) ||
-                               (gs.state == ShiftState::TorqueUp));
+  const bool launch_enabled = launch_owns_clutch(gs.state, gs.engaged_gear, gs.shift_target_gear);
   const LaunchInputs li{launch_enabled,
                         sm.vehicle_speed_kmh,
                         sm.can.pedal_message_valid ? sm.can.accelerator_pedal_pct : 0.0F,

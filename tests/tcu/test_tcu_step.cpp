@@ -156,3 +156,32 @@ TEST(TcuStep, DefaultCalibrationIsAConstantExpressionWithTheCompiledMaps) {
   EXPECT_EQ(kCal.trajectory_maps, &compiled_trajectory_maps());
   EXPECT_GE(compiled_trajectory_maps().count, 1U);  // tcu/maps/thesis_1_2_power_upshift.csv
 }
+
+TEST(TcuStep, SleeveModesOfAShiftAreOffHoldShiftOffAndTheTrajectoryRestarts) {
+  TcuState st{};
+  tcu_init(st);
+  const TcuCalibration cal = default_calibration();
+  TcuVehicleDouble car;
+  ShiftLog log;
+  run(car, st, cal, 30000, log, Gear::First);
+  ASSERT_EQ(st.gear_shift.engaged_gear, Gear::First);
+  for (int k = 0; k < 3000 && st.actuator_command.sync_mode == SyncMode::Off; ++k) (void)car.step(st, cal);  // until 1->2
+  std::vector<SyncMode> modes{SyncMode::Off};
+  std::vector<uint32_t> elapsed_at_shift_entry;
+  for (int k = 0; k < 3000 && st.gear_shift.engaged_gear != Gear::Second; ++k) {
+    const SyncMode before = modes.back();
+    (void)car.step(st, cal);
+    if (st.actuator_command.sync_mode != before) {
+      modes.push_back(st.actuator_command.sync_mode);
+      if (st.actuator_command.sync_mode == SyncMode::Shift) elapsed_at_shift_entry.push_back(st.actuator.trajectory.elapsed_ms);
+    }
+  }
+  for (int k = 0; k < 50; ++k) (void)car.step(st, cal);
+  if (st.actuator_command.sync_mode != modes.back()) modes.push_back(st.actuator_command.sync_mode);
+  // Hold at neutral while the sleeve comes out, Shift into 2nd (a mode change: the actuator
+  // starts the trajectory at its first step), Off once engaged (the detent holds the gear).
+  EXPECT_EQ(modes, (std::vector<SyncMode>{SyncMode::Off, SyncMode::Hold, SyncMode::Shift, SyncMode::Off}));
+  ASSERT_EQ(elapsed_at_shift_entry.size(), 1U);
+  EXPECT_LE(elapsed_at_shift_entry[0], 1U);
+  EXPECT_EQ(car.engaged(), Gear::Second);
+}
