@@ -107,3 +107,25 @@ TEST(Launch, StopCreepAndLaunchFromStandstillThroughTcuStep) {
   EXPECT_EQ(st.launch.phase, LaunchPhase::Closed);
   EXPECT_GT(car.v_kmh, 3.0F);
 }
+
+TEST(Launch, ReverseIsEngagedInItsGateAndCreepsAfterTheBrake) {
+  TcuState st{};
+  tcu_init(st);
+  const TcuCalibration cal = default_calibration();
+  amtcal::tcu::testing_support::TcuVehicleDouble car;
+  car.lever = SelectorLever::Reverse;
+  car.pedal_pct = 0.0F;
+  car.brake = true;
+  TcuOutputs out{};
+  for (int k = 0; k < 3000; ++k) out = car.step(st, cal);
+  EXPECT_EQ(out.current_gear, Gear::Reverse);
+  EXPECT_EQ(car.engaged(), Gear::Reverse);
+  EXPECT_TRUE(out.sv1_on);  // Table 2.1: R = SV1 on, SV2 off
+  EXPECT_FALSE(out.sv2_on);
+  EXPECT_EQ(st.launch.phase, LaunchPhase::Stop);
+  car.brake = false;
+  for (int k = 0; k < 2000; ++k) out = car.step(st, cal);
+  EXPECT_EQ(st.launch.phase, LaunchPhase::Creep);
+  EXPECT_EQ(st.actuator_command.clutch_mode, ClutchMode::Slip);
+  EXPECT_GT(car.v_kmh, 0.5F);
+}
