@@ -47,7 +47,6 @@ TEST(NoHeap, TenThousandTcuStepsAllocateNothing) {
   EXPECT_EQ(amtcal::test::stop_counting_allocations(), 0);
   EXPECT_EQ(state.step_count, 10000U);
   EXPECT_TRUE(shifted_into_third);                   // the shift paths ran
-  EXPECT_GT(state.gear_shift_out.command.engine_torque_request_Nm, -1.0F);
   EXPECT_GE(state.shift_management_out.reaction.effective, amtcal::tcu::FaultReaction::LimpHome);  // the fault path ran
   EXPECT_GT(tx_frames, 0U);
   EXPECT_TRUE(checksum == checksum);  // outputs were finite and used

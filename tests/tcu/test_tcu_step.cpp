@@ -124,8 +124,19 @@ TEST(TcuStep, NonFiniteSensorValuesNeverReachTheOutputs) {
     ASSERT_LE(std::fabs(out.pcv1_duty), 1.0F);
     ASSERT_LE(std::fabs(out.clutch_valve_duty), 1.0F);
   }
-  // The replaced values are diagnosed: the sensor-signal monitor confirms a DTC.
+  // Isolated glitches are replaced and counted but not debounced into a fault (electrical
+  // profile: +10 / -2 with jumps, docs/DIAGNOSTICS.md) ...
   EXPECT_GT(st.inputs.invalid_total, 0U);
+  EXPECT_EQ(st.shift_management_out.reaction.effective, FaultReaction::None);
+  // ... a sustained one is: SensorSignalInvalid after 10 ms -> hold gear, outputs still finite.
+  for (int k = 0; k < 30; ++k) {
+    TcuInputs in = car.inputs();
+    in.sensors.gear_position_mm = nan;
+    const TcuOutputs out = tcu_step(st, cal, in);
+    car.advance(out);
+    ASSERT_TRUE(std::isfinite(out.pcv1_duty) && std::isfinite(out.pcv2_duty) && std::isfinite(out.clutch_valve_duty));
+  }
+  EXPECT_GE(st.shift_management_out.reaction.effective, FaultReaction::HoldGear);
 }
 
 TEST(TcuStep, BusFaultIsDiagnosedAndSent) {
