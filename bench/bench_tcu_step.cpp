@@ -15,8 +15,8 @@ namespace {
 // The timed step alone, so callgrind can count it without the set-up drive:
 // valgrind --tool=callgrind --toggle-collect='*shift_step_under_test*' amtcal-bench --benchmark_filter=BM_TcuStep
 __attribute__((noinline)) amtcal::tcu::TcuOutputs shift_step_under_test(amtcal::tcu::TcuState& state,
-                                                                       const amtcal::tcu::TcuCalibration& cal,
-                                                                       const amtcal::tcu::TcuInputs& in) {
+                                                                        const amtcal::tcu::TcuCalibration& cal,
+                                                                        const amtcal::tcu::TcuInputs& in) {
   return amtcal::tcu::tcu_step(state, cal, in);
 }
 }  // namespace

@@ -78,7 +78,8 @@ LaunchOutput launch_step(LaunchState& state, const LaunchParams& p, const Launch
     case LaunchPhase::Launch: {
       // Slip against engine speed: n_e held at the pedal's launch speed, so the clutch
       // takes the engine torque and the slip n_e,target - n1 falls to zero as n1 rises.
-      const float ne_target_rpm = interpolate_curve(p.pedal_axis_pct, p.launch_engine_speed_rpm, in.accelerator_pedal_pct);
+      const float ne_target_rpm =
+          interpolate_curve(p.pedal_axis_pct, p.launch_engine_speed_rpm, in.accelerator_pedal_pct);
       out.active = true;
       out.clutch_mode = ClutchMode::Slip;
       out.clutch_target_mm = p.kiss_point_mm;

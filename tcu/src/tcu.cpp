@@ -123,8 +123,9 @@ void shift_durations(TcuState& state, const TcuCalibration& cal, const GearShift
 ActuatorCommand actuator_command(TcuState& state, const TcuCalibration& cal, const GearShiftOutput& gs,
                                  const ShiftManagementOutputs& sm) {
   const float neutral_mm = cal.actuator.trajectory.neutral_mm;
-  ActuatorCommand c{SyncMode::Off, gs.command.sleeve_target_gear, neutral_mm, ClutchMode::Position,
-                    gs.command.clutch_target_mm, 0.0F, state.trajectory_ms};
+  ActuatorCommand c{SyncMode::Off,        gs.command.sleeve_target_gear, neutral_mm,
+                    ClutchMode::Position, gs.command.clutch_target_mm,   0.0F,
+                    state.trajectory_ms};
   switch (gs.state) {
     case ShiftState::Synchronize:
       c.sync_mode = SyncMode::Shift;
@@ -190,7 +191,8 @@ TcuOutputs tcu_step(TcuState& state, const TcuCalibration& cal, const TcuInputs&
   const GearShiftOutput& prev = state.gear_shift_out;
   ShiftManagementInputs smi{};
   smi.rx_frames = &inputs.rx_frames[0];
-  smi.rx_frame_count = (inputs.rx_frame_count < kTcuMaxRxFramesPerStep) ? inputs.rx_frame_count : kTcuMaxRxFramesPerStep;
+  smi.rx_frame_count =
+      (inputs.rx_frame_count < kTcuMaxRxFramesPerStep) ? inputs.rx_frame_count : kTcuMaxRxFramesPerStep;
   smi.sensors = s;
   smi.sensor_value_replaced = state.inputs.invalid_total != replaced_before;
   smi.hardwired_driver = inputs.driver;
@@ -216,8 +218,8 @@ TcuOutputs tcu_step(TcuState& state, const TcuCalibration& cal, const TcuInputs&
   gsi.feedback = shift_feedback(state, cal, s, sm.can);
   // Launch gears at standstill: the launch unit takes the clutch over from the machine's
   // re-engagement, so "closed and synchronized" is its business (it may stay open on the brake).
-  const bool clutch_with_launch = launch_owns_clutch(state.gear_shift.state, state.gear_shift.engaged_gear,
-                                                     state.gear_shift.shift_target_gear);
+  const bool clutch_with_launch =
+      launch_owns_clutch(state.gear_shift.state, state.gear_shift.engaged_gear, state.gear_shift.shift_target_gear);
   if (clutch_with_launch && (state.launch.phase != LaunchPhase::Inactive)) {
     gsi.feedback.clutch_closed = true;
     gsi.feedback.speeds_synchronized = true;
@@ -265,10 +267,11 @@ TcuOutputs tcu_step(TcuState& state, const TcuCalibration& cal, const TcuInputs&
   out.clutch_valve_current_target_A = clamp(finite_or(act.clutch_valve_current_target_A, 0.0F), 0.0F, max_clutch_A);
   out.sv1_on = gs.command.sv1_on;
   out.sv2_on = gs.command.sv2_on;
-  out.engine_torque_request_Nm =
-      clamp(finite_or(gs.command.engine_torque_request_Nm, cal.gear_shift.max_torque_Nm), 0.0F, cal.gear_shift.max_torque_Nm);
+  out.engine_torque_request_Nm = clamp(finite_or(gs.command.engine_torque_request_Nm, cal.gear_shift.max_torque_Nm),
+                                       0.0F, cal.gear_shift.max_torque_Nm);
   out.torque_intervention_active = gs.command.torque_intervention_active;
-  out.clutch_target_mm = clamp(finite_or(state.actuator_command.clutch_target_mm, 0.0F), 0.0F, cal.actuator.clutch.max_travel_mm);
+  out.clutch_target_mm =
+      clamp(finite_or(state.actuator_command.clutch_target_mm, 0.0F), 0.0F, cal.actuator.clutch.max_travel_mm);
   out.current_gear = gs.engaged_gear;
   out.target_gear = sm.strategy.target_gear;
   out.shift_state = static_cast<uint8_t>(gs.state);

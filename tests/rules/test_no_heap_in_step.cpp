@@ -46,7 +46,7 @@ TEST(NoHeap, TenThousandTcuStepsAllocateNothing) {
   }
   EXPECT_EQ(amtcal::test::stop_counting_allocations(), 0);
   EXPECT_EQ(state.step_count, 10000U);
-  EXPECT_TRUE(shifted_into_third);                   // the shift paths ran
+  EXPECT_TRUE(shifted_into_third);  // the shift paths ran
   EXPECT_GE(state.shift_management_out.reaction.effective, amtcal::tcu::FaultReaction::LimpHome);  // the fault path ran
   EXPECT_GT(tx_frames, 0U);
   EXPECT_TRUE(checksum == checksum);  // outputs were finite and used

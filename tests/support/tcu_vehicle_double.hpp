@@ -31,8 +31,8 @@ struct TcuVehicleDouble {
   bool brake = false;
   SelectorLever lever = SelectorLever::Drive;
   DrivingMode mode = DrivingMode::Middle;
-  float accel_kmh_s = 8.0F;    ///< with the clutch transmitting and pedal pressed
-  float coast_kmh_s = -6.0F;   ///< pedal released
+  float accel_kmh_s = 8.0F;   ///< with the clutch transmitting and pedal pressed
+  float coast_kmh_s = -6.0F;  ///< pedal released
   float battery_V = 13.5F;
   // State
   float i_pcv1_A = 0.0F, i_pcv2_A = 0.0F, i_clutch_A = 0.0F;
@@ -62,8 +62,8 @@ struct TcuVehicleDouble {
 
   TcuInputs inputs() {
     TcuInputs in{};
-    in.sensors = SensorInputs{sleeve_mm, gate_mm,  clutch_mm,  n_e_rpm, n1_rpm,    n2_rpm(),
-                              40.0F,     i_pcv1_A, i_pcv2_A,   i_clutch_A, battery_V, 0.0F};
+    in.sensors = SensorInputs{sleeve_mm, gate_mm,  clutch_mm, n_e_rpm,    n1_rpm,    n2_rpm(),
+                              40.0F,     i_pcv1_A, i_pcv2_A,  i_clutch_A, battery_V, 0.0F};
     in.driver = DriverInputs{lever, mode, false, false};
     in.rx_frame_count = bus.fill(
         ms, VehicleBus::Signals{n_e_rpm, engine_torque_Nm, pedal_pct, n2_rpm() / kFinalDriveRatio, brake, lever, mode},
@@ -106,7 +106,8 @@ struct TcuVehicleDouble {
     const bool locked = clutch_mm <= 0.3F;
     if (eg == Gear::Neutral && locked) n1_rpm = n_e_rpm;
     // Engine: locked, slipping (pulled to n1, or n1 to it in neutral) or free (idle / pedal).
-    const float free_target = (pedal_pct > 3.0F && !out.torque_intervention_active) ? 1200.0F + 20.0F * pedal_pct : 800.0F;
+    const float free_target =
+        (pedal_pct > 3.0F && !out.torque_intervention_active) ? 1200.0F + 20.0F * pedal_pct : 800.0F;
     if (locked && eg != Gear::Neutral) {
       n_e_rpm = std::max(n1_rpm, 0.0F);
     } else {
@@ -121,7 +122,8 @@ struct TcuVehicleDouble {
     // Vehicle.
     float a = coast_kmh_s;
     if (pedal_pct > 3.0F && eg != Gear::Neutral && eg != Gear::Reverse) a = accel_kmh_s * engagement;
-    if (pedal_pct <= 3.0F && eg != Gear::Neutral && !brake && engagement > 0.0F && v_kmh < 4.0F) a = 2.0F * engagement;  // creep
+    if (pedal_pct <= 3.0F && eg != Gear::Neutral && !brake && engagement > 0.0F && v_kmh < 4.0F)
+      a = 2.0F * engagement;  // creep
     if (brake) a = -20.0F;
     v_kmh = std::max(0.0F, v_kmh + a * dt);
   }

@@ -22,23 +22,51 @@ TEST(Launch, PhaseTable) {
   const LaunchParams p = default_launch_params();
   // enabled, v_kmh, pedal, brake, n_e, n1
   const LaunchRow rows[] = {
-      {"disabled", LaunchPhase::Creep, {false, 0.0F, 0.0F, false, 800.0F, 0.0F}, LaunchPhase::Inactive, ClutchMode::Off},
-      {"standstill, brake", LaunchPhase::Inactive, {true, 0.0F, 0.0F, true, 800.0F, 0.0F}, LaunchPhase::Stop,
+      {"disabled",
+       LaunchPhase::Creep,
+       {false, 0.0F, 0.0F, false, 800.0F, 0.0F},
+       LaunchPhase::Inactive,
+       ClutchMode::Off},
+      {"standstill, brake",
+       LaunchPhase::Inactive,
+       {true, 0.0F, 0.0F, true, 800.0F, 0.0F},
+       LaunchPhase::Stop,
        ClutchMode::Position},
-      {"brake released", LaunchPhase::Stop, {true, 0.0F, 0.0F, false, 800.0F, 0.0F}, LaunchPhase::Creep,
+      {"brake released",
+       LaunchPhase::Stop,
+       {true, 0.0F, 0.0F, false, 800.0F, 0.0F},
+       LaunchPhase::Creep,
        ClutchMode::Slip},
       {"pedal", LaunchPhase::Creep, {true, 2.0F, 40.0F, false, 1500.0F, 200.0F}, LaunchPhase::Launch, ClutchMode::Slip},
-      {"brake while creeping", LaunchPhase::Creep, {true, 2.0F, 0.0F, true, 800.0F, 300.0F}, LaunchPhase::Stop,
+      {"brake while creeping",
+       LaunchPhase::Creep,
+       {true, 2.0F, 0.0F, true, 800.0F, 300.0F},
+       LaunchPhase::Stop,
        ClutchMode::Position},
-      {"too fast to arm", LaunchPhase::Inactive, {true, 20.0F, 40.0F, false, 2000.0F, 2000.0F}, LaunchPhase::Inactive,
+      {"too fast to arm",
+       LaunchPhase::Inactive,
+       {true, 20.0F, 40.0F, false, 2000.0F, 2000.0F},
+       LaunchPhase::Inactive,
        ClutchMode::Off},
-      {"launch continues above the arming speed", LaunchPhase::Launch, {true, 12.0F, 40.0F, false, 1900.0F, 1300.0F},
-       LaunchPhase::Launch, ClutchMode::Slip},
-      {"engine about to stall", LaunchPhase::Creep, {true, 1.0F, 0.0F, false, 500.0F, 100.0F}, LaunchPhase::Stop,
+      {"launch continues above the arming speed",
+       LaunchPhase::Launch,
+       {true, 12.0F, 40.0F, false, 1900.0F, 1300.0F},
+       LaunchPhase::Launch,
+       ClutchMode::Slip},
+      {"engine about to stall",
+       LaunchPhase::Creep,
+       {true, 1.0F, 0.0F, false, 500.0F, 100.0F},
+       LaunchPhase::Stop,
        ClutchMode::Position},
-      {"closed stays closed while driving", LaunchPhase::Closed, {true, 5.0F, 30.0F, false, 1500.0F, 1500.0F},
-       LaunchPhase::Closed, ClutchMode::Position},
-      {"closed, slow, brake: stop", LaunchPhase::Closed, {true, 3.0F, 0.0F, true, 800.0F, 330.0F}, LaunchPhase::Stop,
+      {"closed stays closed while driving",
+       LaunchPhase::Closed,
+       {true, 5.0F, 30.0F, false, 1500.0F, 1500.0F},
+       LaunchPhase::Closed,
+       ClutchMode::Position},
+      {"closed, slow, brake: stop",
+       LaunchPhase::Closed,
+       {true, 3.0F, 0.0F, true, 800.0F, 330.0F},
+       LaunchPhase::Stop,
        ClutchMode::Position},
   };
   for (const LaunchRow& r : rows) {
@@ -101,7 +129,8 @@ TEST(Launch, StopCreepAndLaunchFromStandstillThroughTcuStep) {
   bool slipped = false;
   for (int k = 0; k < 6000 && st.launch.phase != LaunchPhase::Closed; ++k) {
     (void)car.step(st, cal);
-    slipped = slipped || (st.launch.phase == LaunchPhase::Launch && st.actuator_command.clutch_mode == ClutchMode::Slip);
+    slipped =
+        slipped || (st.launch.phase == LaunchPhase::Launch && st.actuator_command.clutch_mode == ClutchMode::Slip);
   }
   EXPECT_TRUE(slipped);
   EXPECT_EQ(st.launch.phase, LaunchPhase::Closed);

@@ -14,8 +14,8 @@ using amtcal::tcu::testing_support::TcuVehicleDouble;
 namespace {
 
 struct ShiftLog {
-  std::vector<Gear> gears;           // engaged gear after each completed change
-  std::vector<bool> gate_34;         // SV1 && SV2 while that gear is engaged
+  std::vector<Gear> gears;    // engaged gear after each completed change
+  std::vector<bool> gate_34;  // SV1 && SV2 while that gear is engaged
   std::vector<TrajectoryDurations> durations;
   std::vector<bool> from_map;
   int max_dtc = 0;
@@ -116,9 +116,9 @@ TEST(TcuStep, NonFiniteSensorValuesNeverReachTheOutputs) {
     if (k % 7 == 3) ch[k % 12] = (k % 2 == 0) ? nan : -inf;  // a different channel each time
     const TcuOutputs out = tcu_step(st, cal, in);
     car.advance(out);
-    for (float x : {out.pcv1_duty, out.pcv2_duty, out.clutch_valve_duty, out.pcv1_current_target_A,
-                    out.pcv2_current_target_A, out.clutch_valve_current_target_A, out.engine_torque_request_Nm,
-                    out.clutch_target_mm}) {
+    for (float x :
+         {out.pcv1_duty, out.pcv2_duty, out.clutch_valve_duty, out.pcv1_current_target_A, out.pcv2_current_target_A,
+          out.clutch_valve_current_target_A, out.engine_torque_request_Nm, out.clutch_target_mm}) {
       ASSERT_TRUE(std::isfinite(x)) << "step " << k;
     }
     ASSERT_LE(std::fabs(out.pcv1_duty), 1.0F);
@@ -176,7 +176,8 @@ TEST(TcuStep, SleeveModesOfAShiftAreOffHoldShiftOffAndTheTrajectoryRestarts) {
   ShiftLog log;
   run(car, st, cal, 30000, log, Gear::First);
   ASSERT_EQ(st.gear_shift.engaged_gear, Gear::First);
-  for (int k = 0; k < 3000 && st.actuator_command.sync_mode == SyncMode::Off; ++k) (void)car.step(st, cal);  // until 1->2
+  for (int k = 0; k < 3000 && st.actuator_command.sync_mode == SyncMode::Off; ++k)
+    (void)car.step(st, cal);  // until 1->2
   std::vector<SyncMode> modes{SyncMode::Off};
   std::vector<uint32_t> elapsed_at_shift_entry;
   for (int k = 0; k < 3000 && st.gear_shift.engaged_gear != Gear::Second; ++k) {
@@ -184,7 +185,8 @@ TEST(TcuStep, SleeveModesOfAShiftAreOffHoldShiftOffAndTheTrajectoryRestarts) {
     (void)car.step(st, cal);
     if (st.actuator_command.sync_mode != before) {
       modes.push_back(st.actuator_command.sync_mode);
-      if (st.actuator_command.sync_mode == SyncMode::Shift) elapsed_at_shift_entry.push_back(st.actuator.trajectory.elapsed_ms);
+      if (st.actuator_command.sync_mode == SyncMode::Shift)
+        elapsed_at_shift_entry.push_back(st.actuator.trajectory.elapsed_ms);
     }
   }
   for (int k = 0; k < 50; ++k) (void)car.step(st, cal);

@@ -6,8 +6,9 @@
 //   phase   | entered when                                   | clutch
 //   Stop    | brake pressed, pedal below pedal_launch_pct    | open (clutch_open_mm)
 //   Creep   | brake released, pedal below pedal_launch_pct   | slip control: n1 towards creep_input_speed_rpm
-//   Launch  | pedal at or above pedal_launch_pct              | slip control: n_e held at the launch engine speed of the pedal
-//   Closed  | slip below lockup_slip_rpm for lockup_ms        | closed (normal driving; re-armed at standstill)
+//   Launch  | pedal at or above pedal_launch_pct              | slip control: n_e held at the launch engine speed of
+//   the pedal Closed  | slip below lockup_slip_rpm for lockup_ms        | closed (normal driving; re-armed at
+//   standstill)
 //
 // Slip control "against engine speed": the slip target is n_e,target - n1 (Launch) or
 // n_e - n1,creep (Creep); the clutch controller's Slip mode (clutch_position_controller)
@@ -29,37 +30,38 @@ enum class LaunchPhase : uint8_t { Inactive = 0U, Stop = 1U, Creep = 2U, Launch 
 constexpr uint32_t kLaunchPedalPoints = 4U;
 
 struct LaunchParams {
-  float launch_max_speed_kmh;        ///< above: no launch control (clutch closed by the state machine)
-  float pedal_launch_pct;            ///< pedal at or above: Launch, below: Creep / Stop
+  float launch_max_speed_kmh;  ///< above: no launch control (clutch closed by the state machine)
+  float pedal_launch_pct;      ///< pedal at or above: Launch, below: Creep / Stop
   float pedal_axis_pct[kLaunchPedalPoints];
   float launch_engine_speed_rpm[kLaunchPedalPoints];  ///< n_e held while slipping, over pedal
-  float creep_input_speed_rpm;       ///< n1 while creeping (about 4 km/h in 1st)
-  float kiss_point_mm;               ///< slip-control feedforward travel (clutch starts to transmit)
-  float clutch_open_mm;              ///< Stop: fully released
-  float lockup_slip_rpm;             ///< |n_e - n1| below ...
-  uint16_t lockup_ms;                ///< ... for this long: Closed
-  float min_engine_speed_rpm;        ///< below (engine about to stall): clutch opens (Stop)
+  float creep_input_speed_rpm;                        ///< n1 while creeping (about 4 km/h in 1st)
+  float kiss_point_mm;                                ///< slip-control feedforward travel (clutch starts to transmit)
+  float clutch_open_mm;                               ///< Stop: fully released
+  float lockup_slip_rpm;                              ///< |n_e - n1| below ...
+  uint16_t lockup_ms;                                 ///< ... for this long: Closed
+  float min_engine_speed_rpm;                         ///< below (engine about to stall): clutch opens (Stop)
 };
 
 constexpr LaunchParams default_launch_params() {
   // Launch engine speeds: 1200 1/min at a touch of pedal up to 2800 1/min at full load
   // (a gasoline engine's torque plateau, SPEC §3.2); creep 450 1/min input speed is
   // 4.1 km/h in 1st (109.38 1/min per km/h, gear_ratios.hpp).
-  return LaunchParams{8.0F,  3.0F, {3.0F, 30.0F, 60.0F, 100.0F}, {1200.0F, 1600.0F, 2200.0F, 2800.0F},
-                      450.0F, 5.0F, 8.0F, 60.0F, 100U, 600.0F};
+  return LaunchParams{
+      8.0F, 3.0F,  {3.0F, 30.0F, 60.0F, 100.0F}, {1200.0F, 1600.0F, 2200.0F, 2800.0F}, 450.0F, 5.0F, 8.0F, 60.0F,
+      100U, 600.0F};
 }
 
 struct LaunchInputs {
-  bool enabled;                  ///< engaged gear is 1st or R and the state machine lets the clutch go
+  bool enabled;  ///< engaged gear is 1st or R and the state machine lets the clutch go
   float vehicle_speed_kmh;
   float accelerator_pedal_pct;
   bool brake_pressed;
-  float engine_speed_rpm;        ///< n_e
-  float input_shaft_speed_rpm;   ///< n1
+  float engine_speed_rpm;       ///< n_e
+  float input_shaft_speed_rpm;  ///< n1
 };
 
 struct LaunchOutput {
-  bool active;                   ///< the launch unit commands the clutch this step
+  bool active;  ///< the launch unit commands the clutch this step
   LaunchPhase phase;
   ClutchMode clutch_mode;
   float clutch_target_mm;        ///< Position target, or Slip feedforward

@@ -29,15 +29,15 @@ constexpr uint32_t kGateCount = 4U;
 
 /// How the state machine's feedback (ShiftFeedback) is derived from the conditioned sensors.
 struct ShiftFeedbackParams {
-  float torque_reduced_tolerance_Nm;    ///< engine torque (CAN) within this of the request: reduced
-  uint16_t torque_reduction_delay_ms;   ///< engine message invalid: assumed reduced this long after the request
-  float clutch_open_tolerance_mm;       ///< open: travel >= clutch_open_mm - tolerance
-  float clutch_closed_tolerance_mm;     ///< closed: travel <= tolerance
-  float sync_speed_threshold_rpm;       ///< synchronized: |n_e - n1| below
-  float sleeve_neutral_tolerance_mm;    ///< neutral: |x - neutral| <= tolerance (inside the sync points)
-  float sleeve_engaged_tolerance_mm;    ///< engaged: |x - end position of the gear| <= tolerance
-  float gate_tolerance_mm;              ///< gate selected: |gate - position of the commanded gate| <= tolerance
-  float gate_position_mm[kGateCount];   ///< gate cylinder positions, sensor frame, GateId order
+  float torque_reduced_tolerance_Nm;   ///< engine torque (CAN) within this of the request: reduced
+  uint16_t torque_reduction_delay_ms;  ///< engine message invalid: assumed reduced this long after the request
+  float clutch_open_tolerance_mm;      ///< open: travel >= clutch_open_mm - tolerance
+  float clutch_closed_tolerance_mm;    ///< closed: travel <= tolerance
+  float sync_speed_threshold_rpm;      ///< synchronized: |n_e - n1| below
+  float sleeve_neutral_tolerance_mm;   ///< neutral: |x - neutral| <= tolerance (inside the sync points)
+  float sleeve_engaged_tolerance_mm;   ///< engaged: |x - end position of the gear| <= tolerance
+  float gate_tolerance_mm;             ///< gate selected: |gate - position of the commanded gate| <= tolerance
+  float gate_position_mm[kGateCount];  ///< gate cylinder positions, sensor frame, GateId order
 };
 
 /// Plant: R 5 mm, 1/2 10 mm, 3/4 15 mm, 5 20 mm (plant/gate_selection.hpp, m -> mm in the
@@ -51,12 +51,12 @@ constexpr ShiftFeedbackParams default_shift_feedback_params() {
 /// Tunable data the TCU reads but never writes. Filled from generated constant tables on
 /// target and from calibration files in SiL.
 struct TcuCalibration {
-  ActuatorCalibration actuator;           ///< trajectory positions / default durations, controllers
-  ShiftManagementParams shift_management; ///< strategy, monitors, DEM, fault reaction
-  GearShiftParams gear_shift;             ///< state machine (intervention torque, clutch open travel, ramp)
+  ActuatorCalibration actuator;            ///< trajectory positions / default durations, controllers
+  ShiftManagementParams shift_management;  ///< strategy, monitors, DEM, fault reaction
+  GearShiftParams gear_shift;              ///< state machine (intervention torque, clutch open travel, ramp)
   ShiftFeedbackParams feedback;
   LaunchParams launch;
-  uint16_t reengage_slip_ramp_ms;         ///< ClutchClose: slip target and feedforward ramp to zero in this time
+  uint16_t reengage_slip_ramp_ms;           ///< ClutchClose: slip target and feedforward ramp to zero in this time
   const TrajectoryMapSet* trajectory_maps;  ///< (t1, t2, t3) maps; null = always the defaults of `actuator.trajectory`
 };
 
@@ -82,20 +82,20 @@ struct TcuState {
   ShiftManagementState shift_management;
   ShiftManagementOutputs shift_management_out;  ///< this step's (telemetry)
   GearShiftState gear_shift;
-  GearShiftOutput gear_shift_out;               ///< this step's (telemetry)
+  GearShiftOutput gear_shift_out;  ///< this step's (telemetry)
   LaunchState launch;
-  LaunchOutput launch_out;                      ///< this step's (telemetry)
+  LaunchOutput launch_out;  ///< this step's (telemetry)
   ActuatorControlState actuator;
-  ActuatorCommand actuator_command;             ///< this step's command (telemetry, tests)
-  ShiftKind shift_kind;                         ///< latched when the running shift started
-  float shift_speed_rpm;                        ///< n1 when the running shift started (map axis)
-  float shift_torque_Nm;                        ///< CAN engine torque then (map axis)
-  TrajectoryDurations trajectory_ms;            ///< (t1, t2, t3) of the running shift
-  bool trajectory_from_map;                     ///< false: calibration default durations
-  float reengage_slip_start_rpm;                ///< slip when the clutch started to re-engage
-  uint16_t ms_torque_requested;                 ///< since the intervention started, saturating
-  float valve_command_A[kValveCount];           ///< last step's current set points (valve monitors)
-  float engine_torque_request_Nm;               ///< last step's request (TCU_Status)
+  ActuatorCommand actuator_command;    ///< this step's command (telemetry, tests)
+  ShiftKind shift_kind;                ///< latched when the running shift started
+  float shift_speed_rpm;               ///< n1 when the running shift started (map axis)
+  float shift_torque_Nm;               ///< CAN engine torque then (map axis)
+  TrajectoryDurations trajectory_ms;   ///< (t1, t2, t3) of the running shift
+  bool trajectory_from_map;            ///< false: calibration default durations
+  float reengage_slip_start_rpm;       ///< slip when the clutch started to re-engage
+  uint16_t ms_torque_requested;        ///< since the intervention started, saturating
+  float valve_command_A[kValveCount];  ///< last step's current set points (valve monitors)
+  float engine_torque_request_Nm;      ///< last step's request (TCU_Status)
   bool torque_intervention_active;
 };
 
