@@ -32,12 +32,17 @@ add_library(amtcal_calib STATIC
   src/opt/proportional_cloning.cpp
   src/opt/sbx_crossover.cpp
   src/opt/sbx_offspring.cpp
+  src/opt/shift_problem.cpp
   src/opt/spea2.cpp
   src/criteria_report.cpp
   src/csv_text.cpp
   src/parse_number.cpp
   src/shift_quality.cpp
   src/sil_coupling.cpp
+  src/sil_trace_recorder.cpp
+  src/sync_shift.cpp
+  src/scenario.cpp
+  src/tracking_comparison.cpp
   src/trace_csv.cpp
 )
 add_library(amtcal::calib ALIAS amtcal_calib)

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <variant>
 
 #include "amtcal/calib/csv_text.hpp"
@@ -145,6 +146,11 @@ TraceFile read_trace_csv(const std::filesystem::path& path) {
 }
 
 std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& settings) {
+  return format_trace_csv(trace, settings, {});
+}
+
+std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& settings,
+                             const std::vector<ExtraColumn>& extra) {
   std::string s = "# amtcal-trace 1 (docs/TRACE_FORMAT.md)\n";
   for (const auto& [key, member] : metadata_fields()) s += "# " + key + "=" + format_double_exact(settings.*member) + "\n";
   if (settings.k_sign) s += "# k_sign=" + std::to_string(*settings.k_sign) + "\n";
@@ -155,6 +161,16 @@ std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& 
     if (!spec.required && c.empty()) continue;
     cols.push_back(&c);
     header += (header.empty() ? "" : ",") + std::string(spec.name);
+  }
+  for (const ExtraColumn& e : extra) {
+    for (const ColumnSpec& spec : kColumns) {
+      if (e.name == spec.name) throw std::invalid_argument("extra column " + e.name + " clashes with a trace column");
+    }
+    if (e.values == nullptr || e.values->size() != trace.size()) {
+      throw std::invalid_argument("extra column " + e.name + " does not have one value per sample");
+    }
+    cols.push_back(e.values);
+    header += "," + e.name;
   }
   s += header + "\n";
   for (std::size_t i = 0; i < trace.size(); ++i) {

@@ -36,3 +36,8 @@ amtcal_add_gtest(test_calib_moo LABEL calib
   SOURCES opt/test_pareto_tools.cpp opt/test_moo_metrics.cpp opt/test_variation_operators.cpp
           opt/test_moo_algorithms.cpp
   LIBS amtcal::calib)
+
+# Closed-loop SiL tests (TCU against the plant), label sil.
+amtcal_add_gtest(test_sil LABEL sil
+  SOURCES sil/test_sync_shift.cpp
+  LIBS amtcal::calib)

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "amtcal/calib/shift_quality.hpp"
 #include "amtcal/calib/shift_trace.hpp"
@@ -24,6 +25,17 @@ TraceFile parse_trace_csv(const std::string& text, const std::string& name);
 
 /// CSV text of a trace with its evaluation settings as metadata; numbers round-trip exactly.
 std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& settings);
+
+/// A further column written after the trace's own (the reader ignores unknown names).
+struct ExtraColumn {
+  std::string name;                   ///< unit in the name, e.g. pcv1_current_A
+  const std::vector<double>* values;  ///< as many samples as the trace
+};
+
+/// The same with extra columns; throws std::invalid_argument for a length mismatch or a name
+/// that clashes with a trace column.
+std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& settings,
+                             const std::vector<ExtraColumn>& extra);
 
 }  // namespace amtcal::calib
 

@@ -1,0 +1,124 @@
+// SiL run kind (a), the synchronizer shift: the thesis's §3.4 / §6.2.1 (Fig. 6.4) configuration.
+// Neutral, clutch held open by the TCU's clutch controller, the input shaft spinning at the
+// speed of the gear the shift comes from; the real TCU actuator control (trajectory (t1, t2, t3),
+// ASMC or PI, current loops with dither) drives the sleeve from neutral into the target gear.
+//
+// Co-simulation (docs/SCENARIOS.md): the TCU is stepped at exactly 1 ms; per step the sensor
+// model reads the plant state, the TCU's input conditioning and actuator control compute the
+// duties, and the plant advances 1 ms with those inputs held (zero-order hold). Deterministic:
+// the same setup, run and seed give a bit-identical trace.
+//
+// The pre-shift state (plant snapshot + TCU state after settling in neutral) is computed once;
+// every run restores it, so many evaluations start from exactly the same state.
+#ifndef AMTCAL_CALIB_SYNC_SHIFT_HPP
+#define AMTCAL_CALIB_SYNC_SHIFT_HPP
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "amtcal/calib/shift_quality.hpp"
+#include "amtcal/calib/sil_trace_recorder.hpp"
+#include "amtcal/plant/plant.hpp"
+#include "amtcal/tcu/actuator_control.hpp"
+#include "amtcal/tcu/input_conditioning.hpp"
+
+namespace amtcal::calib {
+
+/// The synchronizer position controllers of Tables 3.6 / 3.7.
+enum class SyncController : std::uint8_t { Asmc, AsmcNoFuzzy, AsmcNoSmpc, Pi };
+
+/// "asmc", "asmc-nofuzzy", "asmc-nosmpc", "pi".
+const char* controller_name(SyncController c);
+std::optional<SyncController> controller_from_name(std::string_view name);
+const std::vector<SyncController>& all_controllers();
+
+/// The TCU's default actuator calibration with this controller and trajectory.
+tcu::ActuatorCalibration actuator_calibration_for(SyncController c, double t1_ms, double t2_ms, double t3_ms);
+
+/// Where a synchronizer shift starts.
+struct SyncBenchSetup {
+  int from_gear = 1;  ///< the input shaft turns at input_shaft_speed_rpm as if in this gear
+  int to_gear = 2;    ///< gear engaged by the shift (1..5)
+  double input_shaft_speed_rpm = 1660.0;  ///< n1 at the trigger (thesis §6.2.1: 1660 1/min in 1st)
+  /// Bench speed mode (§6.2.1 load motor): wheels held at the from-gear speed. Then the body does
+  /// not move and the seat acceleration, hence D, apos, jpos, jneg, is zero; the default lets the
+  /// vehicle roll (the torque-free phase of a real shift), so the comfort criteria mean something.
+  bool output_speed_held = false;
+  double accumulator_pressure_bar = 45.0;
+  double battery_voltage_V = 13.5;
+  int settle_ms = 40;  ///< neutral hold (gate selection, clutch controller) before the snapshot
+};
+
+/// One shift from the pre-shift state.
+struct SyncShiftRun {
+  double t1_ms = 92.0, t2_ms = 182.0, t3_ms = 84.0;  ///< thesis middle pick (Table 6.3)
+  SyncController controller = SyncController::Asmc;
+  bool noise = false;       ///< sensor noise (Fig. 3.28 position noise and the other channels)
+  std::uint64_t seed = 1;   ///< sensor-noise seed
+  int tail_ms = 60;         ///< simulated after the trajectory's end
+};
+
+/// A plant failure: where and why the run stopped.
+struct SilError {
+  double time_s = 0.0;  ///< plant time
+  std::string component;
+  int solver_flag = 0;
+  std::string message;
+  std::string describe() const;
+};
+
+struct SyncShiftResult {
+  std::optional<SilError> error;
+  ShiftCriteria criteria;          ///< evaluated on the recorded trace
+  std::vector<int> stage_sequence;  ///< synchronizer stages (plant truth) in the order seen, repeats merged
+  int final_engaged_gear = 0;
+  int steps = 0;                   ///< TCU steps run
+  double tcu_cpu_s = 0.0;          ///< wall time in the TCU code (sensors, conditioning, control)
+  double plant_cpu_s = 0.0;        ///< wall time in Plant::advance
+  /// No plant failure, the evaluator found every phase and the target gear is engaged.
+  bool completed(int to_gear) const;
+  /// Why not completed (empty when it was).
+  std::string failure(int to_gear) const;
+};
+
+/// Everything a run restores.
+struct PreShiftState {
+  plant::PlantSnapshot plant;
+  tcu::ActuatorControlState actuator;
+  tcu::InputConditioningState conditioning;
+};
+
+class SyncShiftBench {
+ public:
+  /// Builds the plant at the setup's operating point and settles it in neutral with the TCU
+  /// holding the sleeve. Throws std::invalid_argument for a setup the plant cannot represent
+  /// and std::runtime_error if the plant fails while settling.
+  SyncShiftBench(const plant::PlantParams& params, const SyncBenchSetup& setup);
+  /// A bench that starts from a given pre-shift state (each optimizer worker gets a copy).
+  SyncShiftBench(const plant::PlantParams& params, const SyncBenchSetup& setup, const PreShiftState& pre_shift);
+
+  const PreShiftState& pre_shift() const { return pre_; }
+  const SyncBenchSetup& setup() const { return setup_; }
+  /// Phase positions and K of this shift for the evaluator (sensor frame).
+  EvaluationSettings evaluation_settings() const;
+
+  /// Runs one shift from the pre-shift state, recording into recorder (cleared first).
+  SyncShiftResult run(const SyncShiftRun& run, TraceRecorder& recorder, bool measure_time = false);
+  /// The same with an internal recorder (evaluator columns only).
+  SyncShiftResult run(const SyncShiftRun& run, bool measure_time = false);
+
+ private:
+  plant::PlantParams params_;
+  SyncBenchSetup setup_;
+  std::unique_ptr<plant::Plant> plant_;
+  PreShiftState pre_;
+  TraceRecorder own_recorder_;
+};
+
+}  // namespace amtcal::calib
+
+#endif  // AMTCAL_CALIB_SYNC_SHIFT_HPP

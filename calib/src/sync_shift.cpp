@@ -1,0 +1,236 @@
+#include "amtcal/calib/sync_shift.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "amtcal/calib/sil_coupling.hpp"
+#include "amtcal/plant/gearbox.hpp"
+#include "amtcal/plant/sensors.hpp"
+#include "amtcal/tcu/asmc.hpp"
+#include "amtcal/tcu/gear_ratios.hpp"
+#include "amtcal/tcu/sync_valves.hpp"
+
+namespace amtcal::calib {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kStep_s = 1e-3;  // tcu::kStepTime_s as double
+/// The clutch is held fully open during the synchronizer shift (release travel, mm).
+constexpr float kClutchOpenTravel_mm = 8.0F;
+
+void check_gear(int gear, const char* field) {
+  if (gear < 1 || gear > 5) throw std::invalid_argument(std::string(field) + " must be a forward gear 1..5");
+}
+
+/// Table 2.1: switch valves per gate (1/2 off/off, 3/4 on/on, 5 off/on).
+void select_gate(tcu::TcuOutputs& out, int gear) {
+  out.sv1_on = (gear == 3 || gear == 4);
+  out.sv2_on = (gear >= 3);
+}
+
+plant::OperatingPoint operating_point(const plant::PlantParams& p, const SyncBenchSetup& s) {
+  check_gear(s.from_gear, "from_gear");
+  check_gear(s.to_gear, "to_gear");
+  if (s.from_gear == s.to_gear) throw std::invalid_argument("from_gear and to_gear must differ");
+  if (!(s.input_shaft_speed_rpm > 0.0)) throw std::invalid_argument("input_shaft_speed_rpm must be positive");
+  if (s.settle_ms < 1) throw std::invalid_argument("settle_ms must be at least 1");
+  plant::OperatingPoint op;
+  op.gear = 0;
+  op.clutch_closed = false;
+  op.engine_speed_rpm = s.input_shaft_speed_rpm;
+  op.input_shaft_speed_rpm = s.input_shaft_speed_rpm;
+  // Vehicle speed at which the input shaft turns at n1 in the from gear.
+  const double wheel_rad_s = s.input_shaft_speed_rpm * kPi / 30.0 / plant::gear_ratio(p.gearbox, s.from_gear) /
+                             p.gearbox.final_drive_ratio;
+  op.vehicle_speed_m_s = wheel_rad_s * p.driveline.vehicle.tyre_dynamic_radius_m;
+  op.accumulator_pressure_bar = s.accumulator_pressure_bar;
+  op.output_speed_held = s.output_speed_held;
+  return op;
+}
+
+tcu::ActuatorMeasurements measurements(const tcu::SensorInputs& s, int to_gear) {
+  const tcu::Gear g = tcu::forward_gear(static_cast<std::uint32_t>(to_gear));
+  // eq. 3.4 as the plant defines it: delta omega = omega2 * i_k - omega1 (at the input shaft).
+  const float dw = tcu::speed_difference_rad_s(s.input_shaft_speed_rpm, s.output_shaft_speed_rpm, 1.0F,
+                                               tcu::gear_ratio(g));
+  return tcu::ActuatorMeasurements{s.gear_position_mm, s.clutch_position_mm,     dw,
+                                   s.engine_speed_rpm - s.input_shaft_speed_rpm, s.pcv1_current_A,
+                                   s.pcv2_current_A,   s.clutch_valve_current_A, s.battery_voltage_V};
+}
+
+tcu::TcuOutputs tcu_outputs(const tcu::ActuatorControlOutput& a, int gear) {
+  tcu::TcuOutputs out = tcu::safe_outputs();
+  out.pcv1_duty = a.pcv1_duty;
+  out.pcv2_duty = a.pcv2_duty;
+  out.clutch_valve_duty = a.clutch_valve_duty;
+  out.pcv1_current_target_A = a.pcv1_current_target_A;
+  out.pcv2_current_target_A = a.pcv2_current_target_A;
+  out.clutch_valve_current_target_A = a.clutch_valve_current_target_A;
+  select_gate(out, gear);
+  return out;
+}
+
+SilError to_sil_error(const plant::PlantError& e) { return SilError{e.time_s, e.component, e.solver_flag, e.message}; }
+
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+}  // namespace
+
+const char* controller_name(SyncController c) {
+  switch (c) {
+    case SyncController::Asmc: return "asmc";
+    case SyncController::AsmcNoFuzzy: return "asmc-nofuzzy";
+    case SyncController::AsmcNoSmpc: return "asmc-nosmpc";
+    case SyncController::Pi: return "pi";
+  }
+  return "?";
+}
+
+std::optional<SyncController> controller_from_name(std::string_view name) {
+  for (SyncController c : all_controllers()) {
+    if (name == controller_name(c)) return c;
+  }
+  return std::nullopt;
+}
+
+const std::vector<SyncController>& all_controllers() {
+  static const std::vector<SyncController> v{SyncController::Asmc, SyncController::AsmcNoFuzzy,
+                                             SyncController::AsmcNoSmpc, SyncController::Pi};
+  return v;
+}
+
+tcu::ActuatorCalibration actuator_calibration_for(SyncController c, double t1_ms, double t2_ms, double t3_ms) {
+  tcu::ActuatorCalibration cal = tcu::default_actuator_calibration();
+  cal.trajectory.t1_ms = static_cast<float>(t1_ms);
+  cal.trajectory.t2_ms = static_cast<float>(t2_ms);
+  cal.trajectory.t3_ms = static_cast<float>(t3_ms);
+  cal.asmc.fuzzy_enabled = c != SyncController::AsmcNoFuzzy;
+  cal.asmc.smpc_enabled = c != SyncController::AsmcNoSmpc;
+  cal.use_pi_baseline = c == SyncController::Pi;
+  return cal;
+}
+
+std::string SilError::describe() const {
+  std::string s = "plant failed at t = " + std::to_string(time_s) + " s in " + component;
+  if (solver_flag != 0) s += " (CVODE flag " + std::to_string(solver_flag) + ")";
+  return s + ": " + message;
+}
+
+bool SyncShiftResult::completed(int to_gear) const { return failure(to_gear).empty(); }
+
+std::string SyncShiftResult::failure(int to_gear) const {
+  if (error) return error->describe();
+  if (!criteria.shift_ok) return "shift failed: " + criteria.failure;
+  if (final_engaged_gear != to_gear) {
+    return "shift failed: gear " + std::to_string(to_gear) + " not engaged at the end (engaged: " +
+           std::to_string(final_engaged_gear) + ")";
+  }
+  return {};
+}
+
+SyncShiftBench::SyncShiftBench(const plant::PlantParams& params, const SyncBenchSetup& setup)
+    : params_(params), setup_(setup), plant_(std::make_unique<plant::Plant>(params, operating_point(params, setup))) {
+  // Settle in neutral: the TCU holds the sleeve at neutral and the clutch open, switch valves
+  // select the target gear's gate; noise-free sensors (noise starts with each run's seed).
+  tcu::ActuatorControlState act{};
+  tcu::actuator_control_init(act);
+  tcu::InputConditioningState cond{};
+  tcu::input_conditioning_init(cond);
+  const tcu::ActuatorCalibration cal = tcu::default_actuator_calibration();
+  const tcu::ActuatorCommand hold{tcu::SyncMode::Hold, tcu::Gear::Neutral, cal.trajectory.neutral_mm,
+                                  tcu::ClutchMode::Position, kClutchOpenTravel_mm, 0.0F};
+  plant::SensorModel sensors(0, plant::SensorNoiseParams::noiseless());
+  for (int k = 0; k < setup_.settle_ms; ++k) {
+    const plant::SensorReadings r = sensors.read(plant_->outputs(), setup_.battery_voltage_V, plant_->time_s());
+    const tcu::SensorInputs s = tcu::input_conditioning_step(cond, to_tcu_sensors(r));
+    const tcu::ActuatorControlOutput a = tcu::actuator_control_step(act, cal, hold, measurements(s, setup_.to_gear));
+    const plant::AdvanceResult res = plant_->advance(
+        to_plant_inputs(tcu_outputs(a, setup_.to_gear), setup_.battery_voltage_V, DriverAndRoad{}), kStep_s);
+    if (!res.ok()) throw std::runtime_error("settling before the shift: " + to_sil_error(res.error()).describe());
+  }
+  pre_ = PreShiftState{plant_->snapshot(), act, cond};
+}
+
+SyncShiftBench::SyncShiftBench(const plant::PlantParams& params, const SyncBenchSetup& setup,
+                               const PreShiftState& pre_shift)
+    : params_(params),
+      setup_(setup),
+      plant_(std::make_unique<plant::Plant>(params, operating_point(params, setup))),
+      pre_(pre_shift) {
+  plant_->restore(pre_.plant);
+}
+
+EvaluationSettings SyncShiftBench::evaluation_settings() const {
+  const tcu::TrajectoryParams tp = tcu::default_actuator_calibration().trajectory;
+  const tcu::ValveChannel main = tcu::main_valve_for_gear(tcu::forward_gear(static_cast<std::uint32_t>(setup_.to_gear)));
+  const double d = static_cast<double>(tcu::valve_direction(main, tcu::default_actuator_calibration().pcv1_increases_position));
+  EvaluationSettings s;
+  s.neutral_position_mm = static_cast<double>(tp.neutral_mm);
+  // The plant's ring contact is where the TCU's trajectory puts the sync position (3 mm, SPEC §3.9).
+  s.sync_position_mm = s.neutral_position_mm + d * static_cast<double>(tp.sync_offset_mm);
+  s.end_position_mm = s.neutral_position_mm + d * static_cast<double>(tp.end_offset_mm);
+  s.k_sign = setup_.to_gear > setup_.from_gear ? -1 : 1;  // eq. 4.1: -1 upshift, +1 downshift
+  return s;
+}
+
+SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, bool measure_time) {
+  return this->run(run, own_recorder_, measure_time);
+}
+
+SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& recorder, bool measure_time) {
+  for (double t : {run.t1_ms, run.t2_ms, run.t3_ms}) {
+    if (!(t >= static_cast<double>(tcu::kTrajectoryMinDuration_ms) &&
+          t <= static_cast<double>(tcu::kTrajectoryMaxDuration_ms))) {
+      throw std::invalid_argument("trajectory durations must lie in [1, 2000] ms");
+    }
+  }
+  if (run.tail_ms < 0) throw std::invalid_argument("tail_ms must not be negative");
+  plant_->restore(pre_.plant);
+  tcu::ActuatorControlState act = pre_.actuator;
+  tcu::InputConditioningState cond = pre_.conditioning;
+  plant::SensorModel sensors(run.seed, run.noise ? plant::SensorNoiseParams{} : plant::SensorNoiseParams::noiseless());
+  const tcu::ActuatorCalibration cal = actuator_calibration_for(run.controller, run.t1_ms, run.t2_ms, run.t3_ms);
+  const tcu::ActuatorCommand cmd{tcu::SyncMode::Shift, tcu::forward_gear(static_cast<std::uint32_t>(setup_.to_gear)),
+                                 cal.trajectory.neutral_mm, tcu::ClutchMode::Position, kClutchOpenTravel_mm, 0.0F};
+  // The trajectory advances in whole 1 ms steps.
+  const int steps = static_cast<int>(std::ceil(run.t1_ms + run.t2_ms + run.t3_ms)) + run.tail_ms;
+
+  SyncShiftResult result;
+  recorder.clear();
+  recorder.reserve(static_cast<std::size_t>(steps) + 1U);
+  Clock::duration tcu_time{}, plant_time{};
+  for (int k = 0;; ++k) {
+    const Clock::time_point t0 = measure_time ? Clock::now() : Clock::time_point{};
+    const plant::PlantOutputs truth = plant_->outputs();
+    const plant::SensorReadings r = sensors.read(truth, setup_.battery_voltage_V, truth.time_s);
+    const tcu::SensorInputs s = tcu::input_conditioning_step(cond, to_tcu_sensors(r));
+    const tcu::ActuatorControlOutput a = tcu::actuator_control_step(act, cal, cmd, measurements(s, setup_.to_gear));
+    const Clock::time_point t1 = measure_time ? Clock::now() : Clock::time_point{};
+    if (measure_time) tcu_time += t1 - t0;
+
+    const bool synchronizing = a.phase == tcu::TrajectoryPhase::PreSync || a.phase == tcu::TrajectoryPhase::Sync ||
+                               a.phase == tcu::TrajectoryPhase::PostSync;
+    recorder.record(SilSample{static_cast<double>(k) * kStep_s, &truth, &r, &a, synchronizing});
+    const int stage = static_cast<int>(truth.active_sync_stage);
+    if (result.stage_sequence.empty() || result.stage_sequence.back() != stage) result.stage_sequence.push_back(stage);
+    result.final_engaged_gear = truth.engaged_gear;
+    result.steps = k;
+    if (k == steps) break;
+
+    const plant::AdvanceResult res =
+        plant_->advance(to_plant_inputs(tcu_outputs(a, setup_.to_gear), setup_.battery_voltage_V, DriverAndRoad{}), kStep_s);
+    if (measure_time) plant_time += Clock::now() - t1;
+    if (!res.ok()) {
+      result.error = to_sil_error(res.error());
+      break;
+    }
+  }
+  result.tcu_cpu_s = seconds(tcu_time);
+  result.plant_cpu_s = seconds(plant_time);
+  if (!result.error) result.criteria = evaluate_shift(recorder.shift_trace(), evaluation_settings());
+  return result;
+}
+
+}  // namespace amtcal::calib

@@ -1,0 +1,125 @@
+// amtcal-sil: one SiL run of the real TCU actuator control against the plant (docs/SCENARIOS.md).
+//   amtcal-sil [--scenario FILE] [--t1 MS --t2 MS --t3 MS] [--controller asmc|asmc-nofuzzy|asmc-nosmpc|pi]
+//              [--noise] [--seed N] [--signals LIST] [--json] --out TRACE.csv
+//   amtcal-sil --compare [--scenario FILE] [--noise] [--seed N]
+// Exit code 0 = every shift completed, 1 = a shift failed (the reason is printed),
+// 2 = bad input (file:line:column: field: reason).
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <optional>
+
+#include "amtcal/calib/atomic_file.hpp"
+#include "amtcal/calib/criteria_report.hpp"
+#include "amtcal/calib/input_error.hpp"
+#include "amtcal/calib/scenario.hpp"
+#include "amtcal/calib/tracking_comparison.hpp"
+#include "amtcal/plant/plant_params.hpp"
+
+namespace {
+
+using namespace amtcal::calib;
+
+struct Options {
+  std::string scenario_path, out_path, controller, signals;
+  std::optional<double> t1, t2, t3;
+  std::optional<std::uint64_t> seed;
+  bool noise = false, json = false, compare = false;
+};
+
+/// OUT with "_<parameter><value>" before the extension, for the points of a sweep.
+std::filesystem::path sweep_path(const std::filesystem::path& out, const std::string& parameter, double value) {
+  std::filesystem::path p = out;
+  p.replace_filename(out.stem().string() + fmt::format("_{}{:g}", parameter, value) + out.extension().string());
+  return p;
+}
+
+Scenario scenario_with_overrides(const Options& o) {
+  Scenario s = o.scenario_path.empty() ? default_scenario() : load_scenario(o.scenario_path);
+  if (o.t1) s.run.t1_ms = *o.t1;
+  if (o.t2) s.run.t2_ms = *o.t2;
+  if (o.t3) s.run.t3_ms = *o.t3;
+  if (!o.controller.empty()) s.run.controller = *controller_from_name(o.controller);
+  if (o.noise) s.run.noise = true;
+  if (o.seed) s.run.seed = *o.seed;
+  if (!o.signals.empty()) s.signals = {o.signals};
+  return s;
+}
+
+int run_compare(const Options& o) {
+  const Scenario s = scenario_with_overrides(o);
+  SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), s.bench);
+  std::vector<TrackingCase> cases{{"default", s.run}};
+  for (const TrackingCase& c : adaptability_sweeps(s.run)) cases.push_back(c);
+  const std::vector<TrackingRow> rows = compare_controllers(bench, cases, all_controllers());
+  fmt::print("Position tracking (eq. 3.20), {} -> {}{}:\n{}", s.bench.from_gear, s.bench.to_gear,
+             s.run.noise ? ", with sensor noise" : "", tracking_table(rows));
+  bool all_ok = true;
+  for (const TrackingRow& r : rows) all_ok = all_ok && r.ok;
+  return all_ok ? 0 : 1;
+}
+
+int run_shifts(const Options& o) {
+  const Scenario s = scenario_with_overrides(o);
+  SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), s.bench);
+  bool all_ok = true;
+  for (const SyncShiftRun& run : s.runs()) {
+    TraceRecorder recorder(s.signals);
+    const SyncShiftResult r = bench.run(run, recorder);
+    std::filesystem::path out = o.out_path;
+    if (s.sweep) {
+      const double v = s.sweep->parameter == "t1_ms" ? run.t1_ms : (s.sweep->parameter == "t2_ms" ? run.t2_ms : run.t3_ms);
+      out = sweep_path(out, s.sweep->parameter, v);
+    }
+    // The trace is written even for a failed shift: it is what explains the failure.
+    write_file_atomically(out, recorder.csv(bench.evaluation_settings()));
+    const std::string why = r.failure(s.bench.to_gear);
+    if (o.json) {
+      fmt::print("{}\n", criteria_to_json(r.criteria));
+    } else {
+      fmt::print("{} ({}, t = {:g}/{:g}/{:g} ms, {}) -> {}\n{}", s.name, controller_name(run.controller), run.t1_ms,
+                 run.t2_ms, run.t3_ms, run.noise ? fmt::format("noise seed {}", run.seed) : "no noise", out.string(),
+                 r.error ? std::string() : criteria_to_text(r.criteria));
+    }
+    if (!why.empty()) {
+      fmt::print(stderr, "amtcal-sil: {}: {}\n", s.name, why);
+      all_ok = false;
+    }
+  }
+  return all_ok ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"amtcal-sil: the TCU actuator control against the plant, one synchronizer shift (docs/SCENARIOS.md)"};
+  Options o;
+  app.add_option("--scenario", o.scenario_path, "scenario file (TOML, docs/SCENARIOS.md); default: thesis 1->2, (92, 182, 84) ms");
+  app.add_option("--t1", o.t1, "pre-synchronization duration t1, ms")->check(CLI::Range(1.0, 2000.0));
+  app.add_option("--t2", o.t2, "synchronization duration t2, ms")->check(CLI::Range(1.0, 2000.0));
+  app.add_option("--t3", o.t3, "post-synchronization duration t3, ms")->check(CLI::Range(1.0, 2000.0));
+  app.add_option("--controller", o.controller, "synchronizer position controller")
+      ->check(CLI::IsMember({"asmc", "asmc-nofuzzy", "asmc-nosmpc", "pi"}));
+  app.add_flag("--noise", o.noise, "sensor noise (Fig. 3.28 position noise and the other channels)");
+  app.add_option("--seed", o.seed, "sensor-noise seed");
+  app.add_option("--signals", o.signals, "extra trace signals, comma separated, or 'all'");
+  app.add_flag("--json", o.json, "print the criteria as one JSON object per shift (units in the keys)");
+  app.add_option("--out", o.out_path, "CSV trace to write (docs/TRACE_FORMAT.md)");
+  app.add_flag("--compare", o.compare, "controller comparison (Tables 3.6/3.7, Fig. 3.26/3.27) instead of one shift");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (o.compare) return run_compare(o);
+    if (o.out_path.empty()) {
+      fmt::print(stderr, "amtcal-sil: --out TRACE.csv is required\n");
+      return 2;
+    }
+    return run_shifts(o);
+  } catch (const InputError& e) {
+    fmt::print(stderr, "amtcal-sil: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "amtcal-sil: error: {}\n", e.what());
+    return 2;
+  }
+}
