@@ -56,7 +56,7 @@ int run_compare(const Options& o) {
   fmt::print("Position tracking (eq. 3.20), {} -> {}{}:\n{}", s.bench.from_gear, s.bench.to_gear,
              s.run.noise ? ", with sensor noise" : "", tracking_table(rows));
   bool all_ok = true;
-  for (const TrackingRow& r : rows) all_ok = all_ok && r.ok;
+  for (const TrackingRow& r : rows) all_ok = all_ok && r.completed;
   return all_ok ? 0 : 1;
 }
 

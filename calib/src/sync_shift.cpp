@@ -10,6 +10,7 @@
 #include "amtcal/tcu/asmc.hpp"
 #include "amtcal/tcu/gear_ratios.hpp"
 #include "amtcal/tcu/sync_valves.hpp"
+#include "amtcal/tcu/tcu.hpp"
 
 namespace amtcal::calib {
 namespace {
@@ -139,8 +140,9 @@ SyncShiftBench::SyncShiftBench(const plant::PlantParams& params, const SyncBench
   tcu::InputConditioningState cond{};
   tcu::input_conditioning_init(cond);
   const tcu::ActuatorCalibration cal = tcu::default_actuator_calibration();
-  const tcu::ActuatorCommand hold{tcu::SyncMode::Hold, tcu::Gear::Neutral, cal.trajectory.neutral_mm,
-                                  tcu::ClutchMode::Position, kClutchOpenTravel_mm, 0.0F};
+  const tcu::ActuatorCommand hold{tcu::SyncMode::Hold,      tcu::Gear::Neutral,   cal.trajectory.neutral_mm,
+                                  tcu::ClutchMode::Position, kClutchOpenTravel_mm, 0.0F,
+                                  tcu::kDefaultDurations};
   plant::SensorModel sensors(0, plant::SensorNoiseParams::noiseless());
   for (int k = 0; k < setup_.settle_ms; ++k) {
     const plant::SensorReadings r = sensors.read(plant_->outputs(), setup_.battery_voltage_V, plant_->time_s());
@@ -171,6 +173,9 @@ EvaluationSettings SyncShiftBench::evaluation_settings() const {
   // The plant's ring contact is where the TCU's trajectory puts the sync position (3 mm, SPEC §3.9).
   s.sync_position_mm = s.neutral_position_mm + d * static_cast<double>(tp.sync_offset_mm);
   s.end_position_mm = s.neutral_position_mm + d * static_cast<double>(tp.end_offset_mm);
+  // t_end: the sleeve inside the TCU's own "engaged" window around the end position (past the
+  // dog contact at 6.1 mm); a sleeve that is in gear but not pressed onto the end stop is shifted.
+  s.end_tolerance_mm = static_cast<double>(tcu::default_shift_feedback_params().sleeve_engaged_tolerance_mm);
   s.k_sign = setup_.to_gear > setup_.from_gear ? -1 : 1;  // eq. 4.1: -1 upshift, +1 downshift
   return s;
 }
@@ -192,8 +197,14 @@ SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& reco
   tcu::InputConditioningState cond = pre_.conditioning;
   plant::SensorModel sensors(run.seed, run.noise ? plant::SensorNoiseParams{} : plant::SensorNoiseParams::noiseless());
   const tcu::ActuatorCalibration cal = actuator_calibration_for(run.controller, run.t1_ms, run.t2_ms, run.t3_ms);
-  const tcu::ActuatorCommand cmd{tcu::SyncMode::Shift, tcu::forward_gear(static_cast<std::uint32_t>(setup_.to_gear)),
-                                 cal.trajectory.neutral_mm, tcu::ClutchMode::Position, kClutchOpenTravel_mm, 0.0F};
+  // The durations come from the calibration (kDefaultDurations = use cal.trajectory).
+  const tcu::ActuatorCommand cmd{tcu::SyncMode::Shift,
+                                 tcu::forward_gear(static_cast<std::uint32_t>(setup_.to_gear)),
+                                 cal.trajectory.neutral_mm,
+                                 tcu::ClutchMode::Position,
+                                 kClutchOpenTravel_mm,
+                                 0.0F,
+                                 tcu::kDefaultDurations};
   // The trajectory advances in whole 1 ms steps.
   const int steps = static_cast<int>(std::ceil(run.t1_ms + run.t2_ms + run.t3_ms)) + run.tail_ms;
 

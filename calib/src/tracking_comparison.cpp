@@ -2,6 +2,10 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
 namespace amtcal::calib {
 
 std::vector<TrackingCase> adaptability_sweeps(const SyncShiftRun& base) {
@@ -9,7 +13,7 @@ std::vector<TrackingCase> adaptability_sweeps(const SyncShiftRun& base) {
   constexpr double kFirst_ms = 80.0, kLast_ms = 233.0;
   constexpr int kPoints = 5;
   for (int i = 0; i < kPoints; ++i) {
-    const double v = kFirst_ms + (kLast_ms - kFirst_ms) * i / (kPoints - 1);
+    const double v = std::round(kFirst_ms + (kLast_ms - kFirst_ms) * i / (kPoints - 1));
     SyncShiftRun r = base;
     r.t1_ms = 200.0;
     r.t2_ms = 100.0;
@@ -17,7 +21,7 @@ std::vector<TrackingCase> adaptability_sweeps(const SyncShiftRun& base) {
     cases.push_back({fmt::format("t3 sweep {:g} ms", v), r});
   }
   for (int i = 0; i < kPoints; ++i) {
-    const double v = kFirst_ms + (kLast_ms - kFirst_ms) * i / (kPoints - 1);
+    const double v = std::round(kFirst_ms + (kLast_ms - kFirst_ms) * i / (kPoints - 1));
     SyncShiftRun r = base;
     r.t1_ms = 100.0;
     r.t2_ms = v;
@@ -27,14 +31,43 @@ std::vector<TrackingCase> adaptability_sweeps(const SyncShiftRun& base) {
   return cases;
 }
 
+void fixed_window_tracking(const ShiftTrace& trace, TrackingRow& row) {
+  const std::vector<double>& ref = trace.gear_position_ref_mm;
+  if (ref.empty() || ref.size() != trace.gear_position_mm.size()) {
+    throw std::invalid_argument("tracking needs the position reference column");
+  }
+  double sq = 0.0, e_max = 0.0;
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    const double e = ref[i] - trace.gear_position_mm[i];
+    sq += e * e;
+    e_max = std::max(e_max, std::abs(e));
+  }
+  const auto [lo, hi] = std::minmax_element(ref.begin(), ref.end());
+  row.e_max_mm = e_max;
+  row.e_rms_mm = std::sqrt(sq / static_cast<double>(ref.size()));
+  row.e_nrms_pct = (*hi > *lo) ? 100.0 * row.e_rms_mm / (*hi - *lo) : 0.0;  // eq. 3.20
+}
+
+double mean_e_nrms_pct(const std::vector<TrackingRow>& rows, SyncController c) {
+  double sum = 0.0;
+  int n = 0;
+  for (const TrackingRow& r : rows) {
+    if (r.controller != c) continue;
+    sum += r.e_nrms_pct;
+    ++n;
+  }
+  return n > 0 ? sum / n : 0.0;
+}
+
 std::vector<TrackingRow> compare_controllers(SyncShiftBench& bench, const std::vector<TrackingCase>& cases,
                                              const std::vector<SyncController>& controllers) {
   std::vector<TrackingRow> rows;
+  TraceRecorder recorder;
   for (SyncController c : controllers) {
     for (const TrackingCase& tc : cases) {
       SyncShiftRun run = tc.run;
       run.controller = c;
-      const SyncShiftResult r = bench.run(run);
+      const SyncShiftResult r = bench.run(run, recorder);
       TrackingRow row;
       row.controller = c;
       row.case_name = tc.name;
@@ -42,12 +75,8 @@ std::vector<TrackingRow> compare_controllers(SyncShiftBench& bench, const std::v
       row.t2_ms = run.t2_ms;
       row.t3_ms = run.t3_ms;
       row.failure = r.failure(bench.setup().to_gear);
-      row.ok = row.failure.empty() && r.criteria.e_nrms_pct.has_value();
-      if (row.ok) {
-        row.e_max_mm = *r.criteria.e_max_mm;
-        row.e_rms_mm = *r.criteria.e_rms_mm;
-        row.e_nrms_pct = *r.criteria.e_nrms_pct;
-      }
+      row.completed = row.failure.empty();
+      if (recorder.shift_trace().size() > 0) fixed_window_tracking(recorder.shift_trace(), row);
       rows.push_back(row);
     }
   }
@@ -55,16 +84,26 @@ std::vector<TrackingRow> compare_controllers(SyncShiftBench& bench, const std::v
 }
 
 std::string tracking_table(const std::vector<TrackingRow>& rows) {
-  std::string s = fmt::format("{:<14} {:<18} {:>15} {:>9} {:>9} {:>10}\n", "controller", "case", "t1/t2/t3 ms",
-                              "e_max mm", "e_RMS mm", "e_NRMS %");
+  std::string s = fmt::format("{:<14} {:<16} {:>12} {:>9} {:>9} {:>9}  {}\n", "controller", "case", "t1/t2/t3 ms",
+                              "e_max mm", "e_RMS mm", "e_NRMS %", "shift");
   for (const TrackingRow& r : rows) {
-    const std::string t = fmt::format("{:g}/{:g}/{:g}", r.t1_ms, r.t2_ms, r.t3_ms);
-    if (r.ok) {
-      s += fmt::format("{:<14} {:<18} {:>15} {:>9.3f} {:>9.3f} {:>10.2f}\n", controller_name(r.controller), r.case_name,
-                       t, r.e_max_mm, r.e_rms_mm, r.e_nrms_pct);
-    } else {
-      s += fmt::format("{:<14} {:<18} {:>15} {}\n", controller_name(r.controller), r.case_name, t, r.failure);
+    s += fmt::format("{:<14} {:<16} {:>12} {:>9.3f} {:>9.3f} {:>9.2f}  {}\n", controller_name(r.controller),
+                     r.case_name, fmt::format("{:g}/{:g}/{:g}", r.t1_ms, r.t2_ms, r.t3_ms), r.e_max_mm, r.e_rms_mm,
+                     r.e_nrms_pct, r.completed ? "completed" : r.failure);
+  }
+  std::vector<SyncController> seen;
+  for (const TrackingRow& r : rows) {
+    if (std::find(seen.begin(), seen.end(), r.controller) == seen.end()) seen.push_back(r.controller);
+  }
+  for (SyncController c : seen) {
+    int done = 0, n = 0;
+    for (const TrackingRow& r : rows) {
+      if (r.controller != c) continue;
+      ++n;
+      done += r.completed ? 1 : 0;
     }
+    s += fmt::format("{:<14} mean e_NRMS {:.2f} %, {} of {} shifts completed\n", controller_name(c),
+                     mean_e_nrms_pct(rows, c), done, n);
   }
   return s;
 }

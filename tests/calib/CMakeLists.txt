@@ -39,5 +39,13 @@ amtcal_add_gtest(test_calib_moo LABEL calib
 
 # Closed-loop SiL tests (TCU against the plant), label sil.
 amtcal_add_gtest(test_sil LABEL sil
-  SOURCES sil/test_sync_shift.cpp
+  SOURCES sil/test_sync_shift.cpp sil/test_scenario_files.cpp sil/test_shift_problem.cpp
   LIBS amtcal::calib)
+target_compile_definitions(test_sil PRIVATE AMTCAL_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+
+amtcal_add_gtest(test_sil_cli LABEL sil
+  SOURCES sil/test_sil_cli.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_sil_cli PRIVATE AMTCAL_SIL_EXE="$<TARGET_FILE:amtcal-sil>"
+                                                AMTCAL_CALIB_EXE="$<TARGET_FILE:amtcal-calib>")
+add_dependencies(test_sil_cli amtcal-sil amtcal-calib)

@@ -1,7 +1,10 @@
 // Position-tracking comparison of the synchronizer controllers, like thesis Tables 3.6 / 3.7
 // (ASMC, ASMC without fuzzy tuner, ASMC without SMPC, PI) on the default shift and on the
-// adaptability sweeps of Fig. 3.26 / 3.27. e_max, e_RMS, e_NRMS (eq. 3.20) over the shift
-// window t_begin..t_end found by the evaluator.
+// adaptability sweeps of Fig. 3.26 / 3.27. e_max, e_RMS, e_NRMS (eq. 3.20) of the true sleeve
+// position against the TCU's reference over the whole recorded run (trigger to the end of the
+// trajectory + tail), normalized by the reference's range (10 mm): a fixed window, so a shift
+// that stalls (sleeve blocked, never engaged) still gets its — large — tracking error instead
+// of no number at all. Whether the shift completed is reported beside it.
 #ifndef AMTCAL_CALIB_TRACKING_COMPARISON_HPP
 #define AMTCAL_CALIB_TRACKING_COMPARISON_HPP
 
@@ -21,8 +24,8 @@ struct TrackingRow {
   SyncController controller = SyncController::Asmc;
   std::string case_name;
   double t1_ms = 0.0, t2_ms = 0.0, t3_ms = 0.0;
-  bool ok = false;
-  std::string failure;
+  bool completed = false;
+  std::string failure;  ///< why the shift did not complete (empty when it did)
   double e_max_mm = 0.0, e_rms_mm = 0.0, e_nrms_pct = 0.0;
 };
 
@@ -33,6 +36,12 @@ std::vector<TrackingCase> adaptability_sweeps(const SyncShiftRun& base);
 /// Every controller on every case (controller-major order).
 std::vector<TrackingRow> compare_controllers(SyncShiftBench& bench, const std::vector<TrackingCase>& cases,
                                              const std::vector<SyncController>& controllers);
+
+/// e_max, e_RMS, e_NRMS over every sample of a trace (needs gear_position_ref_mm).
+void fixed_window_tracking(const ShiftTrace& trace, TrackingRow& row);
+
+/// Mean e_NRMS of one controller's rows.
+double mean_e_nrms_pct(const std::vector<TrackingRow>& rows, SyncController c);
 
 /// A readable table.
 std::string tracking_table(const std::vector<TrackingRow>& rows);

@@ -1,0 +1,69 @@
+// Scenario files (docs/SCENARIOS.md): the shipped ones parse, bad ones fail with file:line: field.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "amtcal/calib/input_error.hpp"
+#include "amtcal/calib/scenario.hpp"
+
+using namespace amtcal::calib;
+
+namespace {
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_scenario(text, "bad.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+const char* kMinimal = "[scenario]\nname = \"x\"\nkind = \"synchronizer-shift\"\n";
+
+}  // namespace
+
+TEST(ScenarioFiles, EveryShippedScenarioParses) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(AMTCAL_SCENARIO_DIR)) {
+    if (entry.path().extension() != ".toml") continue;
+    ++count;
+    EXPECT_NO_THROW(load_scenario(entry.path())) << entry.path();
+  }
+  EXPECT_GE(count, 5);
+}
+
+TEST(ScenarioFiles, SweepFileGivesOneRunPerValue) {
+  const Scenario s = load_scenario(std::string(AMTCAL_SCENARIO_DIR) + "/sweep_t3_fig3_26.toml");
+  ASSERT_TRUE(s.sweep.has_value());
+  const auto runs = s.runs();
+  ASSERT_EQ(runs.size(), s.sweep->values_ms.size());
+  EXPECT_EQ(runs.front().t3_ms, 80.0);
+  EXPECT_EQ(runs.back().t3_ms, 233.0);
+  for (const SyncShiftRun& r : runs) {
+    EXPECT_EQ(r.t1_ms, 200.0);
+    EXPECT_EQ(r.t2_ms, 100.0);
+  }
+}
+
+TEST(ScenarioFiles, DefaultsApplyToAMinimalFile) {
+  const Scenario s = parse_scenario(kMinimal, "min.toml");
+  EXPECT_EQ(s.bench.to_gear, 2);
+  EXPECT_EQ(s.run.t1_ms, 92.0);
+  EXPECT_EQ(s.run.controller, SyncController::Asmc);
+}
+
+TEST(ScenarioFiles, BadFilesNameFileLineAndField) {
+  EXPECT_NE(error_of(std::string(kMinimal) + "[shift]\nt1_ms = 0.5\n").find("bad.toml:5:"), std::string::npos);
+  EXPECT_NE(error_of(std::string(kMinimal) + "[shift]\nt1_ms = 0.5\n").find("shift.t1_ms"), std::string::npos);
+  EXPECT_NE(error_of(std::string(kMinimal) + "[shift]\ncontroler = \"pi\"\n").find("shift.controler"),
+            std::string::npos);
+  EXPECT_NE(error_of(std::string(kMinimal) + "[shift]\ncontroller = \"lqr\"\n").find("bad.toml:5:"),
+            std::string::npos);
+  EXPECT_NE(error_of(std::string(kMinimal) + "[bench]\nto_gear = 1\n").find("bench.to_gear"), std::string::npos);
+  EXPECT_NE(error_of(std::string(kMinimal) + "[trace]\nsignals = \"pcv9_A\"\n").find("trace.signals"),
+            std::string::npos);
+  EXPECT_NE(error_of("[scenario]\nname = \"x\"\nkind = \"vehicle-shift\"\n").find("bad.toml:3:"), std::string::npos);
+  EXPECT_NE(error_of("[scenario]\nkind = \"synchronizer-shift\"\n").find("scenario.name"), std::string::npos);
+}

@@ -1,0 +1,60 @@
+// amtcal-sil end to end: the trace it writes gives the same criteria in amtcal-calib evaluate.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result run(const std::string& cmd) {
+  Result r{-1, {}};
+  FILE* p = popen((cmd + " 2>/dev/null").c_str(), "r");
+  if (p == nullptr) return r;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p) != nullptr) r.out += buf.data();
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("amtcal_sil_cli_" + std::to_string(::getpid()) + name)).string();
+}
+
+}  // namespace
+
+TEST(SilCli, TraceEvaluatesToTheSameCriteriaInAmtcalCalib) {
+  const std::string trace = temp_path("_default.csv");
+  const Result sil = run(std::string(AMTCAL_SIL_EXE) + " --json --noise --seed 3 --out " + trace);
+  ASSERT_EQ(sil.code, 0) << sil.out;
+  const Result eval = run(std::string(AMTCAL_CALIB_EXE) + " evaluate --json " + trace);
+  ASSERT_EQ(eval.code, 0) << eval.out;
+  const nlohmann::json a = nlohmann::json::parse(sil.out);
+  const nlohmann::json b = nlohmann::json::parse(eval.out);
+  EXPECT_EQ(a, b);
+  for (const char* key : {"t1_ms", "t2_ms", "t3_ms", "tsyn_ms", "D_m_s3", "jpos_m_s3", "apos_m_s2", "jneg_m_s3",
+                          "wear_J", "e_nrms_pct", "shift_ok"}) {
+    EXPECT_TRUE(a.contains(key)) << key;
+  }
+  EXPECT_TRUE(a["shift_ok"].get<bool>());
+  std::filesystem::remove(trace);
+}
+
+TEST(SilCli, FailedShiftExitsOneBadScenarioExitsTwo) {
+  const std::string trace = temp_path("_fail.csv");
+  // (100, 80, 100) ms does not complete with the default ASMC on this plant (see test_sync_shift).
+  EXPECT_EQ(run(std::string(AMTCAL_SIL_EXE) + " --t1 100 --t2 80 --t3 100 --out " + trace).code, 1);
+  EXPECT_TRUE(std::filesystem::exists(trace));  // the trace explains the failure
+  EXPECT_EQ(run(std::string(AMTCAL_SIL_EXE) + " --scenario /nonexistent/x.toml --out " + trace).code, 2);
+  std::filesystem::remove(trace);
+}
