@@ -1,11 +1,12 @@
 # One benchmark executable, build/bin/amtcal-bench (Google Benchmark): TCU step, actuator
-# control, shift management, plant, GA overhead.
+# control, shift management, plant, GA overhead, SiL shift evaluation.
 add_executable(amtcal-bench
   bench_tcu_step.cpp
   bench_actuator_step.cpp
   bench_shift_management.cpp
   bench_plant.cpp
   bench_ga.cpp
+  bench_sil.cpp
 )
 target_link_libraries(amtcal-bench PRIVATE amtcal::calib amtcal::tcu amtcal::plant benchmark::benchmark_main)
 amtcal_host_flags(amtcal-bench)

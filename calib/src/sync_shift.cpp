@@ -1,6 +1,7 @@
 #include "amtcal/calib/sync_shift.hpp"
 
-#include <chrono>
+#include <time.h>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -74,8 +75,12 @@ tcu::TcuOutputs tcu_outputs(const tcu::ActuatorControlOutput& a, int gear) {
 
 SilError to_sil_error(const plant::PlantError& e) { return SilError{e.time_s, e.component, e.solver_flag, e.message}; }
 
-using Clock = std::chrono::steady_clock;
-double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+/// CPU time of the calling thread: the TCU/plant split stays meaningful on a loaded machine.
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 }  // namespace
 
@@ -211,15 +216,15 @@ SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& reco
   SyncShiftResult result;
   recorder.clear();
   recorder.reserve(static_cast<std::size_t>(steps) + 1U);
-  Clock::duration tcu_time{}, plant_time{};
+  double tcu_time_s = 0.0, plant_time_s = 0.0;
   for (int k = 0;; ++k) {
-    const Clock::time_point t0 = measure_time ? Clock::now() : Clock::time_point{};
+    const double t0 = measure_time ? thread_cpu_s() : 0.0;
     const plant::PlantOutputs truth = plant_->outputs();
     const plant::SensorReadings r = sensors.read(truth, setup_.battery_voltage_V, truth.time_s);
     const tcu::SensorInputs s = tcu::input_conditioning_step(cond, to_tcu_sensors(r));
     const tcu::ActuatorControlOutput a = tcu::actuator_control_step(act, cal, cmd, measurements(s, setup_.to_gear));
-    const Clock::time_point t1 = measure_time ? Clock::now() : Clock::time_point{};
-    if (measure_time) tcu_time += t1 - t0;
+    const double t1 = measure_time ? thread_cpu_s() : 0.0;
+    if (measure_time) tcu_time_s += t1 - t0;
 
     const bool synchronizing = a.phase == tcu::TrajectoryPhase::PreSync || a.phase == tcu::TrajectoryPhase::Sync ||
                                a.phase == tcu::TrajectoryPhase::PostSync;
@@ -232,14 +237,14 @@ SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& reco
 
     const plant::AdvanceResult res =
         plant_->advance(to_plant_inputs(tcu_outputs(a, setup_.to_gear), setup_.battery_voltage_V, DriverAndRoad{}), kStep_s);
-    if (measure_time) plant_time += Clock::now() - t1;
+    if (measure_time) plant_time_s += thread_cpu_s() - t1;
     if (!res.ok()) {
       result.error = to_sil_error(res.error());
       break;
     }
   }
-  result.tcu_cpu_s = seconds(tcu_time);
-  result.plant_cpu_s = seconds(plant_time);
+  result.tcu_cpu_s = tcu_time_s;
+  result.plant_cpu_s = plant_time_s;
   if (!result.error) result.criteria = evaluate_shift(recorder.shift_trace(), evaluation_settings());
   return result;
 }

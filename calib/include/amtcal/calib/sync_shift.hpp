@@ -77,8 +77,8 @@ struct SyncShiftResult {
   std::vector<int> stage_sequence;  ///< synchronizer stages (plant truth) in the order seen, repeats merged
   int final_engaged_gear = 0;
   int steps = 0;                   ///< TCU steps run
-  double tcu_cpu_s = 0.0;          ///< wall time in the TCU code (sensors, conditioning, control)
-  double plant_cpu_s = 0.0;        ///< wall time in Plant::advance
+  double tcu_cpu_s = 0.0;          ///< thread CPU time in the TCU code (sensors, conditioning, control), if measured
+  double plant_cpu_s = 0.0;        ///< thread CPU time in Plant::advance, if measured
   /// No plant failure, the evaluator found every phase and the target gear is engaged.
   bool completed(int to_gear) const;
   /// Why not completed (empty when it was).
