@@ -43,6 +43,8 @@ add_library(amtcal_calib STATIC
   src/sync_shift.cpp
   src/scenario.cpp
   src/tracking_comparison.cpp
+  src/can_bus_synthesizer.cpp
+  src/vehicle_shift.cpp
   src/trace_csv.cpp
 )
 add_library(amtcal::calib ALIAS amtcal_calib)

@@ -43,7 +43,7 @@ Scenario scenario_with_overrides(const Options& o) {
   if (!o.controller.empty()) s.run.controller = *controller_from_name(o.controller);
   if (o.noise) s.run.noise = true;
   if (o.seed) s.run.seed = *o.seed;
-  if (!o.signals.empty()) s.signals = {o.signals};
+  if (!o.signals.empty()) s.signals = TraceRecorder::parse_signal_list(o.signals);
   return s;
 }
 

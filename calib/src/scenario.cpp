@@ -10,22 +10,6 @@ namespace {
 
 constexpr Range kDuration_ms{1.0, 2000.0};  // the TCU trajectory's accepted durations
 
-std::vector<std::string> split_signals(const std::string& text) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char ch : text + ",") {
-    if (ch == ',') {
-      const auto b = cur.find_first_not_of(' ');
-      const auto e = cur.find_last_not_of(' ');
-      if (b != std::string::npos) out.push_back(cur.substr(b, e - b + 1));
-      cur.clear();
-    } else {
-      cur += ch;
-    }
-  }
-  return out;
-}
-
 Scenario read(ConfigFile& file) {
   ConfigTable& root = file.root();
   Scenario s;
@@ -68,7 +52,7 @@ Scenario read(ConfigFile& file) {
     sensors->finish();
   }
   if (auto trace = root.optional_table("trace")) {
-    s.signals = split_signals(trace->string_or("signals", ""));
+    s.signals = TraceRecorder::parse_signal_list(trace->string_or("signals", ""));
     try {
       TraceRecorder check(s.signals);
     } catch (const std::invalid_argument& e) {

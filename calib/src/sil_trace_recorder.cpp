@@ -50,6 +50,22 @@ const std::vector<std::string>& TraceRecorder::available_signals() {
   return names;
 }
 
+std::vector<std::string> TraceRecorder::parse_signal_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char ch : text + ",") {
+    if (ch != ',') {
+      cur += ch;
+      continue;
+    }
+    const auto b = cur.find_first_not_of(" \t");
+    const auto e = cur.find_last_not_of(" \t");
+    if (b != std::string::npos) out.push_back(cur.substr(b, e - b + 1));
+    cur.clear();
+  }
+  return out;
+}
+
 TraceRecorder::TraceRecorder(const std::vector<std::string>& extra_signals) {
   std::vector<bool> selected(kSignalCount, false);
   for (const std::string& name : extra_signals) {

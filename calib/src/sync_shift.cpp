@@ -18,8 +18,11 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kStep_s = 1e-3;  // tcu::kStepTime_s as double
-/// The clutch is held fully open during the synchronizer shift (release travel, mm).
-constexpr float kClutchOpenTravel_mm = 8.0F;
+/// The bench holds the clutch open with its valve towards supply (as the plant's own shift
+/// tests do): the piston sits on its stop, no flow, no torque. The TCU's clutch controller is
+/// not part of the synchronizer shift (its Position mode did not hold the clutch open on this
+/// plant: the clutch closed within 40 ms of the trigger).
+constexpr double kClutchHeldOpen_V = 10.0;
 
 void check_gear(int gear, const char* field) {
   if (gear < 1 || gear > 5) throw std::invalid_argument(std::string(field) + " must be a forward gear 1..5");
@@ -61,16 +64,16 @@ tcu::ActuatorMeasurements measurements(const tcu::SensorInputs& s, int to_gear) 
                                    s.pcv2_current_A,   s.clutch_valve_current_A, s.battery_voltage_V};
 }
 
-tcu::TcuOutputs tcu_outputs(const tcu::ActuatorControlOutput& a, int gear) {
+plant::PlantInputs bench_inputs(const tcu::ActuatorControlOutput& a, int gear, double battery_V) {
   tcu::TcuOutputs out = tcu::safe_outputs();
   out.pcv1_duty = a.pcv1_duty;
   out.pcv2_duty = a.pcv2_duty;
-  out.clutch_valve_duty = a.clutch_valve_duty;
   out.pcv1_current_target_A = a.pcv1_current_target_A;
   out.pcv2_current_target_A = a.pcv2_current_target_A;
-  out.clutch_valve_current_target_A = a.clutch_valve_current_target_A;
   select_gate(out, gear);
-  return out;
+  plant::PlantInputs in = to_plant_inputs(out, battery_V, DriverAndRoad{});
+  in.clutch_valve_voltage_V = kClutchHeldOpen_V;
+  return in;
 }
 
 SilError to_sil_error(const plant::PlantError& e) { return SilError{e.time_s, e.component, e.solver_flag, e.message}; }
@@ -146,15 +149,14 @@ SyncShiftBench::SyncShiftBench(const plant::PlantParams& params, const SyncBench
   tcu::input_conditioning_init(cond);
   const tcu::ActuatorCalibration cal = tcu::default_actuator_calibration();
   const tcu::ActuatorCommand hold{tcu::SyncMode::Hold,      tcu::Gear::Neutral,   cal.trajectory.neutral_mm,
-                                  tcu::ClutchMode::Position, kClutchOpenTravel_mm, 0.0F,
+                                  tcu::ClutchMode::Off,      0.0F,                 0.0F,
                                   tcu::kDefaultDurations};
   plant::SensorModel sensors(0, plant::SensorNoiseParams::noiseless());
   for (int k = 0; k < setup_.settle_ms; ++k) {
     const plant::SensorReadings r = sensors.read(plant_->outputs(), setup_.battery_voltage_V, plant_->time_s());
     const tcu::SensorInputs s = tcu::input_conditioning_step(cond, to_tcu_sensors(r));
     const tcu::ActuatorControlOutput a = tcu::actuator_control_step(act, cal, hold, measurements(s, setup_.to_gear));
-    const plant::AdvanceResult res = plant_->advance(
-        to_plant_inputs(tcu_outputs(a, setup_.to_gear), setup_.battery_voltage_V, DriverAndRoad{}), kStep_s);
+    const plant::AdvanceResult res = plant_->advance(bench_inputs(a, setup_.to_gear, setup_.battery_voltage_V), kStep_s);
     if (!res.ok()) throw std::runtime_error("settling before the shift: " + to_sil_error(res.error()).describe());
   }
   pre_ = PreShiftState{plant_->snapshot(), act, cond};
@@ -206,8 +208,8 @@ SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& reco
   const tcu::ActuatorCommand cmd{tcu::SyncMode::Shift,
                                  tcu::forward_gear(static_cast<std::uint32_t>(setup_.to_gear)),
                                  cal.trajectory.neutral_mm,
-                                 tcu::ClutchMode::Position,
-                                 kClutchOpenTravel_mm,
+                                 tcu::ClutchMode::Off,
+                                 0.0F,
                                  0.0F,
                                  tcu::kDefaultDurations};
   // The trajectory advances in whole 1 ms steps.
@@ -235,8 +237,7 @@ SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& reco
     result.steps = k;
     if (k == steps) break;
 
-    const plant::AdvanceResult res =
-        plant_->advance(to_plant_inputs(tcu_outputs(a, setup_.to_gear), setup_.battery_voltage_V, DriverAndRoad{}), kStep_s);
+    const plant::AdvanceResult res = plant_->advance(bench_inputs(a, setup_.to_gear, setup_.battery_voltage_V), kStep_s);
     if (measure_time) plant_time_s += thread_cpu_s() - t1;
     if (!res.ok()) {
       result.error = to_sil_error(res.error());

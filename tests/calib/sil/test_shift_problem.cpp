@@ -13,8 +13,9 @@ TEST(ShiftProblem, BoundsObjectivesAndIdenticalResultsOnOneAndTwoThreads) {
   EXPECT_EQ(problem.objective_count(), 2U);
   EXPECT_EQ(problem.bounds().lower, Vector(3, 75.0));
   EXPECT_EQ(problem.bounds().upper, Vector(3, 250.0));
-  // Sport and middle picks, and (100, 80, 100), which does not complete with the default ASMC.
-  const std::vector<Vector> xs{{76, 84, 82}, {92, 182, 84}, {100, 80, 100}};
+  // Sport and middle picks, and a vector the TCU's trajectory refuses (t3 above 2000 ms): the
+  // evaluation fails and is scored, the batch goes on.
+  const std::vector<Vector> xs{{76, 84, 82}, {92, 182, 84}, {100, 80, 5000}};
   BatchEvaluator one(problem, 1), two(problem, 2);
   const std::vector<Evaluation> a = one.evaluate(xs);
   const std::vector<Evaluation> b = two.evaluate(xs);
@@ -33,7 +34,7 @@ TEST(ShiftProblem, BoundsObjectivesAndIdenticalResultsOnOneAndTwoThreads) {
   EXPECT_FALSE(a[2].ok);
   EXPECT_EQ(a[2].objectives, problem.worst_objectives());
   ASSERT_EQ(one.failures().size(), 1U);
-  EXPECT_NE(one.failures()[0].cause.find("shift failed"), std::string::npos) << one.failures()[0].cause;
+  EXPECT_NE(one.failures()[0].cause.find("[1, 2000] ms"), std::string::npos) << one.failures()[0].cause;
   // A second evaluation of the same x by the same evaluator is identical (restored snapshot).
   EXPECT_EQ(one.evaluate_one(xs[0]).objectives, a[0].objectives);
 }

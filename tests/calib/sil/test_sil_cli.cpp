@@ -52,8 +52,16 @@ TEST(SilCli, TraceEvaluatesToTheSameCriteriaInAmtcalCalib) {
 
 TEST(SilCli, FailedShiftExitsOneBadScenarioExitsTwo) {
   const std::string trace = temp_path("_fail.csv");
-  // (100, 80, 100) ms does not complete with the default ASMC on this plant (see test_sync_shift).
-  EXPECT_EQ(run(std::string(AMTCAL_SIL_EXE) + " --t1 100 --t2 80 --t3 100 --out " + trace).code, 1);
+  // A 1 ms post-synchronization with no tail: the run ends before the sleeve can be in gear.
+  const std::string scenario = temp_path("_cut.toml");
+  {
+    std::FILE* f = std::fopen(scenario.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("[scenario]\nname = \"cut\"\nkind = \"synchronizer-shift\"\n[shift]\nt3_ms = 1\ntail_ms = 0\n", f);
+    std::fclose(f);
+  }
+  EXPECT_EQ(run(std::string(AMTCAL_SIL_EXE) + " --scenario " + scenario + " --out " + trace).code, 1);
+  std::filesystem::remove(scenario);
   EXPECT_TRUE(std::filesystem::exists(trace));  // the trace explains the failure
   EXPECT_EQ(run(std::string(AMTCAL_SIL_EXE) + " --scenario /nonexistent/x.toml --out " + trace).code, 2);
   std::filesystem::remove(trace);

@@ -29,6 +29,8 @@ class TraceRecorder {
  public:
   /// The extra signals a recorder can add (name = CSV column, unit in the name).
   static const std::vector<std::string>& available_signals();
+  /// "a, b,c" -> {"a", "b", "c"} (blanks trimmed, empty entries dropped).
+  static std::vector<std::string> parse_signal_list(const std::string& comma_separated);
   /// Throws std::invalid_argument naming an unknown signal. "all" selects every signal.
   explicit TraceRecorder(const std::vector<std::string>& extra_signals = {});
 

@@ -50,7 +50,7 @@ struct SyncBenchSetup {
   bool output_speed_held = false;
   double accumulator_pressure_bar = 45.0;
   double battery_voltage_V = 13.5;
-  int settle_ms = 40;  ///< neutral hold (gate selection, clutch controller) before the snapshot
+  int settle_ms = 40;  ///< neutral hold (gate selection) before the snapshot
 };
 
 /// One shift from the pre-shift state.
