@@ -25,8 +25,8 @@ void BM_SilShiftEvaluation(benchmark::State& state) {
     ++evaluations;
     if (!r.completed(2)) ++failures;
   }
-  state.counters["ms_per_evaluation"] =
-      benchmark::Counter(static_cast<double>(evaluations) * 1e-3, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ms_per_evaluation"] = benchmark::Counter(static_cast<double>(evaluations) * 1e-3,
+                                                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   if (split) {
     state.counters["tcu_ms_per_eval"] = 1e3 * tcu_s / static_cast<double>(evaluations);
     state.counters["plant_ms_per_eval"] = 1e3 * plant_s / static_cast<double>(evaluations);

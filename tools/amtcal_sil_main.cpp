@@ -4,8 +4,8 @@
 //   amtcal-sil --compare [--scenario FILE] [--noise] [--seed N]
 // Exit code 0 = every shift completed, 1 = a shift failed (the reason is printed),
 // 2 = bad input (file:line:column: field: reason).
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include <filesystem>
 #include <optional>
@@ -69,7 +69,8 @@ int run_shifts(const Options& o) {
     const SyncShiftResult r = bench.run(run, recorder);
     std::filesystem::path out = o.out_path;
     if (s.sweep) {
-      const double v = s.sweep->parameter == "t1_ms" ? run.t1_ms : (s.sweep->parameter == "t2_ms" ? run.t2_ms : run.t3_ms);
+      const double v =
+          s.sweep->parameter == "t1_ms" ? run.t1_ms : (s.sweep->parameter == "t2_ms" ? run.t2_ms : run.t3_ms);
       out = sweep_path(out, s.sweep->parameter, v);
     }
     // The trace is written even for a failed shift: it is what explains the failure.
@@ -95,7 +96,8 @@ int run_shifts(const Options& o) {
 int main(int argc, char** argv) {
   CLI::App app{"amtcal-sil: the TCU actuator control against the plant, one synchronizer shift (docs/SCENARIOS.md)"};
   Options o;
-  app.add_option("--scenario", o.scenario_path, "scenario file (TOML, docs/SCENARIOS.md); default: thesis 1->2, (92, 182, 84) ms");
+  app.add_option("--scenario", o.scenario_path,
+                 "scenario file (TOML, docs/SCENARIOS.md); default: thesis 1->2, (92, 182, 84) ms");
   app.add_option("--t1", o.t1, "pre-synchronization duration t1, ms")->check(CLI::Range(1.0, 2000.0));
   app.add_option("--t2", o.t2, "synchronization duration t2, ms")->check(CLI::Range(1.0, 2000.0));
   app.add_option("--t3", o.t3, "post-synchronization duration t3, ms")->check(CLI::Range(1.0, 2000.0));

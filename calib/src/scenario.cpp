@@ -48,7 +48,8 @@ Scenario read(ConfigFile& file) {
   }
   if (auto sensors = root.optional_table("sensors")) {
     s.run.noise = sensors->boolean_or("noise", s.run.noise);
-    s.run.seed = static_cast<std::uint64_t>(sensors->integer_or("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+    s.run.seed =
+        static_cast<std::uint64_t>(sensors->integer_or("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
     sensors->finish();
   }
   if (auto trace = root.optional_table("trace")) {

@@ -46,8 +46,8 @@ plant::OperatingPoint operating_point(const plant::PlantParams& p, const SyncBen
   op.engine_speed_rpm = s.input_shaft_speed_rpm;
   op.input_shaft_speed_rpm = s.input_shaft_speed_rpm;
   // Vehicle speed at which the input shaft turns at n1 in the from gear.
-  const double wheel_rad_s = s.input_shaft_speed_rpm * kPi / 30.0 / plant::gear_ratio(p.gearbox, s.from_gear) /
-                             p.gearbox.final_drive_ratio;
+  const double wheel_rad_s =
+      s.input_shaft_speed_rpm * kPi / 30.0 / plant::gear_ratio(p.gearbox, s.from_gear) / p.gearbox.final_drive_ratio;
   op.vehicle_speed_m_s = wheel_rad_s * p.driveline.vehicle.tyre_dynamic_radius_m;
   op.accumulator_pressure_bar = s.accumulator_pressure_bar;
   op.output_speed_held = s.output_speed_held;
@@ -57,11 +57,16 @@ plant::OperatingPoint operating_point(const plant::PlantParams& p, const SyncBen
 tcu::ActuatorMeasurements measurements(const tcu::SensorInputs& s, int to_gear) {
   const tcu::Gear g = tcu::forward_gear(static_cast<std::uint32_t>(to_gear));
   // eq. 3.4 as the plant defines it: delta omega = omega2 * i_k - omega1 (at the input shaft).
-  const float dw = tcu::speed_difference_rad_s(s.input_shaft_speed_rpm, s.output_shaft_speed_rpm, 1.0F,
-                                               tcu::gear_ratio(g));
-  return tcu::ActuatorMeasurements{s.gear_position_mm, s.clutch_position_mm,     dw,
-                                   s.engine_speed_rpm - s.input_shaft_speed_rpm, s.pcv1_current_A,
-                                   s.pcv2_current_A,   s.clutch_valve_current_A, s.battery_voltage_V};
+  const float dw =
+      tcu::speed_difference_rad_s(s.input_shaft_speed_rpm, s.output_shaft_speed_rpm, 1.0F, tcu::gear_ratio(g));
+  return tcu::ActuatorMeasurements{s.gear_position_mm,
+                                   s.clutch_position_mm,
+                                   dw,
+                                   s.engine_speed_rpm - s.input_shaft_speed_rpm,
+                                   s.pcv1_current_A,
+                                   s.pcv2_current_A,
+                                   s.clutch_valve_current_A,
+                                   s.battery_voltage_V};
 }
 
 plant::PlantInputs bench_inputs(const tcu::ActuatorControlOutput& a, int gear, double battery_V) {
@@ -89,10 +94,14 @@ double thread_cpu_s() {
 
 const char* controller_name(SyncController c) {
   switch (c) {
-    case SyncController::Asmc: return "asmc";
-    case SyncController::AsmcNoFuzzy: return "asmc-nofuzzy";
-    case SyncController::AsmcNoSmpc: return "asmc-nosmpc";
-    case SyncController::Pi: return "pi";
+    case SyncController::Asmc:
+      return "asmc";
+    case SyncController::AsmcNoFuzzy:
+      return "asmc-nofuzzy";
+    case SyncController::AsmcNoSmpc:
+      return "asmc-nosmpc";
+    case SyncController::Pi:
+      return "pi";
   }
   return "?";
 }
@@ -133,8 +142,8 @@ std::string SyncShiftResult::failure(int to_gear) const {
   if (error) return error->describe();
   if (!criteria.shift_ok) return "shift failed: " + criteria.failure;
   if (final_engaged_gear != to_gear) {
-    return "shift failed: gear " + std::to_string(to_gear) + " not engaged at the end (engaged: " +
-           std::to_string(final_engaged_gear) + ")";
+    return "shift failed: gear " + std::to_string(to_gear) +
+           " not engaged at the end (engaged: " + std::to_string(final_engaged_gear) + ")";
   }
   return {};
 }
@@ -148,15 +157,16 @@ SyncShiftBench::SyncShiftBench(const plant::PlantParams& params, const SyncBench
   tcu::InputConditioningState cond{};
   tcu::input_conditioning_init(cond);
   const tcu::ActuatorCalibration cal = tcu::default_actuator_calibration();
-  const tcu::ActuatorCommand hold{tcu::SyncMode::Hold,      tcu::Gear::Neutral,   cal.trajectory.neutral_mm,
-                                  tcu::ClutchMode::Off,      0.0F,                 0.0F,
-                                  tcu::kDefaultDurations};
+  const tcu::ActuatorCommand hold{
+      tcu::SyncMode::Hold,   tcu::Gear::Neutral, cal.trajectory.neutral_mm, tcu::ClutchMode::Off, 0.0F, 0.0F,
+      tcu::kDefaultDurations};
   plant::SensorModel sensors(0, plant::SensorNoiseParams::noiseless());
   for (int k = 0; k < setup_.settle_ms; ++k) {
     const plant::SensorReadings r = sensors.read(plant_->outputs(), setup_.battery_voltage_V, plant_->time_s());
     const tcu::SensorInputs s = tcu::input_conditioning_step(cond, to_tcu_sensors(r));
     const tcu::ActuatorControlOutput a = tcu::actuator_control_step(act, cal, hold, measurements(s, setup_.to_gear));
-    const plant::AdvanceResult res = plant_->advance(bench_inputs(a, setup_.to_gear, setup_.battery_voltage_V), kStep_s);
+    const plant::AdvanceResult res =
+        plant_->advance(bench_inputs(a, setup_.to_gear, setup_.battery_voltage_V), kStep_s);
     if (!res.ok()) throw std::runtime_error("settling before the shift: " + to_sil_error(res.error()).describe());
   }
   pre_ = PreShiftState{plant_->snapshot(), act, cond};
@@ -173,8 +183,10 @@ SyncShiftBench::SyncShiftBench(const plant::PlantParams& params, const SyncBench
 
 EvaluationSettings SyncShiftBench::evaluation_settings() const {
   const tcu::TrajectoryParams tp = tcu::default_actuator_calibration().trajectory;
-  const tcu::ValveChannel main = tcu::main_valve_for_gear(tcu::forward_gear(static_cast<std::uint32_t>(setup_.to_gear)));
-  const double d = static_cast<double>(tcu::valve_direction(main, tcu::default_actuator_calibration().pcv1_increases_position));
+  const tcu::ValveChannel main =
+      tcu::main_valve_for_gear(tcu::forward_gear(static_cast<std::uint32_t>(setup_.to_gear)));
+  const double d =
+      static_cast<double>(tcu::valve_direction(main, tcu::default_actuator_calibration().pcv1_increases_position));
   EvaluationSettings s;
   s.neutral_position_mm = static_cast<double>(tp.neutral_mm);
   // The plant's ring contact is where the TCU's trajectory puts the sync position (3 mm, SPEC §3.9).
@@ -237,7 +249,8 @@ SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& reco
     result.steps = k;
     if (k == steps) break;
 
-    const plant::AdvanceResult res = plant_->advance(bench_inputs(a, setup_.to_gear, setup_.battery_voltage_V), kStep_s);
+    const plant::AdvanceResult res =
+        plant_->advance(bench_inputs(a, setup_.to_gear, setup_.battery_voltage_V), kStep_s);
     if (measure_time) plant_time_s += thread_cpu_s() - t1;
     if (!res.ok()) {
       result.error = to_sil_error(res.error());

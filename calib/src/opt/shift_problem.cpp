@@ -39,9 +39,7 @@ class ShiftEvaluator : public Evaluator {
 ShiftProblem::ShiftProblem(const plant::PlantParams& params, const SyncBenchSetup& setup, const SyncShiftRun& run)
     : params_(params), setup_(setup), run_(run), pre_shift_(SyncShiftBench(params, setup).pre_shift()) {}
 
-Bounds ShiftProblem::bounds() const {
-  return Bounds{Vector(3, kMinDuration_ms), Vector(3, kMaxDuration_ms)};
-}
+Bounds ShiftProblem::bounds() const { return Bounds{Vector(3, kMinDuration_ms), Vector(3, kMaxDuration_ms)}; }
 
 std::unique_ptr<Evaluator> ShiftProblem::make_evaluator() const {
   return std::make_unique<ShiftEvaluator>(params_, setup_, run_, pre_shift_);

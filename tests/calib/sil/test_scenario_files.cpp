@@ -59,8 +59,7 @@ TEST(ScenarioFiles, BadFilesNameFileLineAndField) {
   EXPECT_NE(error_of(std::string(kMinimal) + "[shift]\nt1_ms = 0.5\n").find("shift.t1_ms"), std::string::npos);
   EXPECT_NE(error_of(std::string(kMinimal) + "[shift]\ncontroler = \"pi\"\n").find("shift.controler"),
             std::string::npos);
-  EXPECT_NE(error_of(std::string(kMinimal) + "[shift]\ncontroller = \"lqr\"\n").find("bad.toml:5:"),
-            std::string::npos);
+  EXPECT_NE(error_of(std::string(kMinimal) + "[shift]\ncontroller = \"lqr\"\n").find("bad.toml:5:"), std::string::npos);
   EXPECT_NE(error_of(std::string(kMinimal) + "[bench]\nto_gear = 1\n").find("bench.to_gear"), std::string::npos);
   EXPECT_NE(error_of(std::string(kMinimal) + "[trace]\nsignals = \"pcv9_A\"\n").find("trace.signals"),
             std::string::npos);

@@ -65,7 +65,8 @@ TEST(SyncShift, TsynFollowsTheCommandedTrajectory) {
   // tsyn = trigger -> sleeve inside the TCU's engaged window (1.5 mm before the end position).
   // With a short post-synchronization (t3 <= 100 ms) the sleeve follows the reference into the
   // gear: tsyn within 10 % of t1 + t2 + t3 (measured: 358/358, 251/242, 380/395, 486/500 ms).
-  for (const auto& t : std::vector<std::vector<double>>{{92, 182, 84}, {76, 84, 82}, {100, 195, 100}, {100, 300, 100}}) {
+  for (const auto& t :
+       std::vector<std::vector<double>>{{92, 182, 84}, {76, 84, 82}, {100, 195, 100}, {100, 300, 100}}) {
     const SyncShiftResult r = default_bench().run(run_with(t[0], t[1], t[2]));
     ASSERT_TRUE(r.completed(2)) << t[0] << "/" << t[1] << "/" << t[2] << ": " << r.failure(2);
     const double sum = t[0] + t[1] + t[2];

@@ -41,8 +41,8 @@ tcu::ActuatorCalibration actuator_calibration_for(SyncController c, double t1_ms
 
 /// Where a synchronizer shift starts.
 struct SyncBenchSetup {
-  int from_gear = 1;  ///< the input shaft turns at input_shaft_speed_rpm as if in this gear
-  int to_gear = 2;    ///< gear engaged by the shift (1..5)
+  int from_gear = 1;                      ///< the input shaft turns at input_shaft_speed_rpm as if in this gear
+  int to_gear = 2;                        ///< gear engaged by the shift (1..5)
   double input_shaft_speed_rpm = 1660.0;  ///< n1 at the trigger (thesis §6.2.1: 1660 1/min in 1st)
   /// Bench speed mode (§6.2.1 load motor): wheels held at the from-gear speed. Then the body does
   /// not move and the seat acceleration, hence D, apos, jpos, jneg, is zero; the default lets the
@@ -57,9 +57,9 @@ struct SyncBenchSetup {
 struct SyncShiftRun {
   double t1_ms = 92.0, t2_ms = 182.0, t3_ms = 84.0;  ///< thesis middle pick (Table 6.3)
   SyncController controller = SyncController::Asmc;
-  bool noise = false;       ///< sensor noise (Fig. 3.28 position noise and the other channels)
-  std::uint64_t seed = 1;   ///< sensor-noise seed
-  int tail_ms = 60;         ///< simulated after the trajectory's end
+  bool noise = false;      ///< sensor noise (Fig. 3.28 position noise and the other channels)
+  std::uint64_t seed = 1;  ///< sensor-noise seed
+  int tail_ms = 60;        ///< simulated after the trajectory's end
 };
 
 /// A plant failure: where and why the run stopped.
@@ -73,12 +73,12 @@ struct SilError {
 
 struct SyncShiftResult {
   std::optional<SilError> error;
-  ShiftCriteria criteria;          ///< evaluated on the recorded trace
+  ShiftCriteria criteria;           ///< evaluated on the recorded trace
   std::vector<int> stage_sequence;  ///< synchronizer stages (plant truth) in the order seen, repeats merged
   int final_engaged_gear = 0;
-  int steps = 0;                   ///< TCU steps run
-  double tcu_cpu_s = 0.0;          ///< thread CPU time in the TCU code (sensors, conditioning, control), if measured
-  double plant_cpu_s = 0.0;        ///< thread CPU time in Plant::advance, if measured
+  int steps = 0;             ///< TCU steps run
+  double tcu_cpu_s = 0.0;    ///< thread CPU time in the TCU code (sensors, conditioning, control), if measured
+  double plant_cpu_s = 0.0;  ///< thread CPU time in Plant::advance, if measured
   /// No plant failure, the evaluator found every phase and the target gear is engaged.
   bool completed(int to_gear) const;
   /// Why not completed (empty when it was).

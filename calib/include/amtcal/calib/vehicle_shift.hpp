@@ -25,8 +25,8 @@ struct VehicleShiftSetup {
   double road_grade_rad = 0.0;
   tcu::DrivingMode mode = tcu::DrivingMode::Middle;
   double battery_voltage_V = 13.5;
-  int max_ms = 8000;             ///< give up after this
-  int after_shift_ms = 300;      ///< simulated after the first 1->2 shift has ended
+  int max_ms = 8000;         ///< give up after this
+  int after_shift_ms = 300;  ///< simulated after the first 1->2 shift has ended
   bool noise = false;
   std::uint64_t seed = 1;
 };
@@ -34,18 +34,18 @@ struct VehicleShiftSetup {
 struct VehicleShiftResult {
   std::optional<SilError> error;
   int steps = 0;
-  std::optional<double> trigger_s;  ///< the state machine leaves Idle for the 1->2 shift
+  std::optional<double> trigger_s;       ///< the state machine leaves Idle for the 1->2 shift
   std::optional<double> synchronized_s;  ///< after the trigger: 2nd engaged, clutch closed, |n_e - n1| < 30 1/min
   double n1_at_sync_rpm = 0.0;
   double n1_at_trigger_rpm = 0.0;
-  int final_engaged_gear = 0;       ///< plant truth
-  int final_tcu_gear = 0;           ///< TcuOutputs::current_gear
+  int final_engaged_gear = 0;  ///< plant truth
+  int final_tcu_gear = 0;      ///< TcuOutputs::current_gear
   double final_clutch_position_mm = 0.0;
-  double final_slip_rpm = 0.0;      ///< n_e - n1 at the end
+  double final_slip_rpm = 0.0;  ///< n_e - n1 at the end
   int max_dtc_count = 0;
-  bool can_always_valid = true;      ///< every received CAN message passed E2E and timeout, every step
+  bool can_always_valid = true;               ///< every received CAN message passed E2E and timeout, every step
   double min_accumulator_pressure_bar = 1e9;  ///< plant truth over the run
-  std::vector<int> shift_states;    ///< ShiftState ids in the order seen (repeats merged)
+  std::vector<int> shift_states;              ///< ShiftState ids in the order seen (repeats merged)
 };
 
 /// Runs the scenario; `recorder` (optional) gets every step.
