@@ -19,13 +19,17 @@ constexpr double kClutchClosed_mm = 0.3;
 
 VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const VehicleShiftSetup& setup,
                                      TraceRecorder* recorder) {
+  return run_vehicle_shift(params, setup, tcu::default_calibration(), recorder);
+}
+
+VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const VehicleShiftSetup& setup,
+                                     const tcu::TcuCalibration& cal, TraceRecorder* recorder) {
   const plant::OperatingPoint op = setup.launch_from_standstill
                                        ? plant::OperatingPoint::neutral_idle_standstill()
                                        : plant::OperatingPoint::first_gear_driving(setup.start_engine_speed_rpm);
   plant::Plant plant(params, op);
   plant::SensorModel sensors(setup.seed,
                              setup.noise ? plant::SensorNoiseParams{} : plant::SensorNoiseParams::noiseless());
-  const tcu::TcuCalibration cal = tcu::default_calibration();
   auto st = std::make_unique<tcu::TcuState>();
   tcu::tcu_init(*st);
   CanBusSynthesizer bus;

@@ -48,9 +48,12 @@ struct VehicleShiftResult {
   std::vector<int> shift_states;              ///< ShiftState ids in the order seen (repeats merged)
 };
 
-/// Runs the scenario; `recorder` (optional) gets every step.
+/// Runs the scenario with the TCU's default calibration; `recorder` (optional) gets every step.
 VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const VehicleShiftSetup& setup,
                                      TraceRecorder* recorder = nullptr);
+/// The same with a given TCU calibration.
+VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const VehicleShiftSetup& setup,
+                                     const tcu::TcuCalibration& calibration, TraceRecorder* recorder);
 
 }  // namespace amtcal::calib
 
