@@ -47,5 +47,6 @@ amtcal_add_gtest(test_sil_cli LABEL sil
   SOURCES sil/test_sil_cli.cpp
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_sil_cli PRIVATE AMTCAL_SIL_EXE="$<TARGET_FILE:amtcal-sil>"
-                                                AMTCAL_CALIB_EXE="$<TARGET_FILE:amtcal-calib>")
+                                                AMTCAL_CALIB_EXE="$<TARGET_FILE:amtcal-calib>"
+                                                AMTCAL_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 add_dependencies(test_sil_cli amtcal-sil amtcal-calib)

@@ -1,8 +1,10 @@
 // Scenario files (docs/SCENARIOS.md): the shipped ones parse, bad ones fail with file:line: field.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "amtcal/calib/input_error.hpp"
 #include "amtcal/calib/scenario.hpp"
@@ -65,4 +67,26 @@ TEST(ScenarioFiles, BadFilesNameFileLineAndField) {
             std::string::npos);
   EXPECT_NE(error_of("[scenario]\nname = \"x\"\nkind = \"vehicle-shift\"\n").find("bad.toml:3:"), std::string::npos);
   EXPECT_NE(error_of("[scenario]\nkind = \"synchronizer-shift\"\n").find("scenario.name"), std::string::npos);
+}
+
+TEST(ScenarioFiles, EveryNeighbouringSynchronizerUpAndDownshiftCompletes) {
+  // scenarios/sync_{up,down}shift_*.toml: each shift engages its target gear, the five stages
+  // appear in order, and the evaluator sees the right kind of shift (K = -1 up, +1 down).
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(AMTCAL_SCENARIO_DIR)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("sync_", 0) != 0) continue;
+    ++count;
+    const Scenario s = load_scenario(entry.path());
+    SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), s.bench);
+    const SyncShiftResult r = bench.run(s.run);
+    EXPECT_TRUE(r.completed(s.bench.to_gear)) << name << ": " << r.failure(s.bench.to_gear);
+    EXPECT_EQ(r.criteria.k_sign, s.bench.to_gear > s.bench.from_gear ? -1 : 1) << name;
+    std::vector<int> firsts;
+    for (int st : r.stage_sequence) {
+      if (std::find(firsts.begin(), firsts.end(), st) == firsts.end()) firsts.push_back(st);
+    }
+    EXPECT_EQ(firsts, (std::vector<int>{0, 1, 2, 3, 4, 5})) << name;
+  }
+  EXPECT_EQ(count, 8);
 }

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -65,4 +66,37 @@ TEST(SilCli, FailedShiftExitsOneBadScenarioExitsTwo) {
   EXPECT_TRUE(std::filesystem::exists(trace));  // the trace explains the failure
   EXPECT_EQ(run(std::string(AMTCAL_SIL_EXE) + " --scenario /nonexistent/x.toml --out " + trace).code, 2);
   std::filesystem::remove(trace);
+}
+
+TEST(SilCli, SweepWritesOneTracePerPointAndPrintsOneJsonObjectEach) {
+  const std::string out = temp_path("_sweep.csv");
+  const Result sil = run(std::string(AMTCAL_SIL_EXE) + " --json --scenario " + AMTCAL_SCENARIO_DIR +
+                         "/sweep_t3_fig3_26.toml --out " + out);
+  ASSERT_EQ(sil.code, 0) << sil.out;
+  std::istringstream lines(sil.out);
+  std::string line;
+  int objects = 0;
+  while (std::getline(lines, line)) {
+    if (line.empty()) continue;
+    EXPECT_TRUE(nlohmann::json::parse(line)["shift_ok"].get<bool>()) << line;
+    ++objects;
+  }
+  EXPECT_EQ(objects, 5);
+  for (const char* v : {"80", "118", "157", "195", "233"}) {
+    const std::filesystem::path p =
+        std::filesystem::path(out).replace_filename(std::filesystem::path(out).stem().string() + "_t3_ms" + v + ".csv");
+    EXPECT_TRUE(std::filesystem::exists(p)) << p;
+    std::filesystem::remove(p);
+  }
+}
+
+TEST(SilCli, CompareListsEveryControllerOnTheDefaultShiftAndTheSweeps) {
+  const Result r = run(std::string(AMTCAL_SIL_EXE) + " --compare");
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* c : {"asmc ", "asmc-nofuzzy", "asmc-nosmpc", "pi "}) {
+    EXPECT_NE(r.out.find(std::string(c)), std::string::npos) << c;
+  }
+  EXPECT_NE(r.out.find("t3 sweep 233 ms"), std::string::npos);
+  EXPECT_NE(r.out.find("t2 sweep 80 ms"), std::string::npos);
+  EXPECT_NE(r.out.find("e_NRMS"), std::string::npos);
 }
