@@ -10,18 +10,6 @@ namespace tcu {
 
 static_assert(kTcuMaxTxFramesPerStep == kCanTxMessageCount, "TcuOutputs must hold every frame can_tx sends");
 
-TcuCalibration default_calibration() {
-  TcuCalibration c{};
-  c.actuator = default_actuator_calibration();
-  c.shift_management = default_shift_management_params();
-  c.gear_shift = default_gear_shift_params();
-  c.feedback = default_shift_feedback_params();
-  c.launch = default_launch_params();
-  c.reengage_slip_ramp_ms = 300U;
-  c.trajectory_maps = &compiled_trajectory_maps();
-  return c;
-}
-
 void tcu_init(TcuState& state) {
   state = TcuState{};
   state.step_count = 0U;
@@ -83,6 +71,15 @@ ShiftFeedback shift_feedback(const TcuState& state, const TcuCalibration& cal, c
   return f;
 }
 
+constexpr bool is_launch_gear(Gear g) { return (g == Gear::First) || (g == Gear::Reverse); }
+
+/// The launch unit may command the clutch: a launch gear engaged with the machine idle or
+/// handing the torque back, or being re-engaged (ClutchClose) into a launch gear.
+bool launch_owns_clutch(ShiftState s, Gear engaged, Gear shift_target) {
+  const bool gear = is_launch_gear(engaged) || ((s == ShiftState::ClutchClose) && is_launch_gear(shift_target));
+  return gear && ((s == ShiftState::Idle) || (s == ShiftState::ClutchClose) || (s == ShiftState::TorqueUp));
+}
+
 /// Synchronizer speed difference of the gear being engaged, eq. 3.4: the 1/2, 5/R hubs run
 /// with n2, the idler with n1/i; the 3/4 hub sits on the input shaft (Fig. A.1), so the
 /// products swap.
@@ -126,8 +123,9 @@ void shift_durations(TcuState& state, const TcuCalibration& cal, const GearShift
 ActuatorCommand actuator_command(TcuState& state, const TcuCalibration& cal, const GearShiftOutput& gs,
                                  const ShiftManagementOutputs& sm) {
   const float neutral_mm = cal.actuator.trajectory.neutral_mm;
-  ActuatorCommand c{SyncMode::Off, gs.command.sleeve_target_gear, neutral_mm, ClutchMode::Position,
-                    gs.command.clutch_target_mm, 0.0F, state.trajectory_ms};
+  ActuatorCommand c{SyncMode::Off,        gs.command.sleeve_target_gear, neutral_mm,
+                    ClutchMode::Position, gs.command.clutch_target_mm,   0.0F,
+                    state.trajectory_ms};
   switch (gs.state) {
     case ShiftState::Synchronize:
       c.sync_mode = SyncMode::Shift;
@@ -193,7 +191,8 @@ TcuOutputs tcu_step(TcuState& state, const TcuCalibration& cal, const TcuInputs&
   const GearShiftOutput& prev = state.gear_shift_out;
   ShiftManagementInputs smi{};
   smi.rx_frames = &inputs.rx_frames[0];
-  smi.rx_frame_count = (inputs.rx_frame_count < kTcuMaxRxFramesPerStep) ? inputs.rx_frame_count : kTcuMaxRxFramesPerStep;
+  smi.rx_frame_count =
+      (inputs.rx_frame_count < kTcuMaxRxFramesPerStep) ? inputs.rx_frame_count : kTcuMaxRxFramesPerStep;
   smi.sensors = s;
   smi.sensor_value_replaced = state.inputs.invalid_total != replaced_before;
   smi.hardwired_driver = inputs.driver;
@@ -219,14 +218,8 @@ TcuOutputs tcu_step(TcuState& state, const TcuCalibration& cal, const TcuInputs&
   gsi.feedback = shift_feedback(state, cal, s, sm.can);
   // Launch gears at standstill: the launch unit takes the clutch over from the machine's
   // re-engagement, so "closed and synchronized" is its business (it may stay open on the brake).
-  const Gear engaged = state.gear_shift.engaged_gear;
-  const bool launch_gear = (engaged == Gear::First) || (engaged == Gear::Reverse) ||
-                           ((state.gear_shift.state == ShiftState::ClutchClose) &&
-                            ((state.gear_shift.shift_target_gear == Gear::First) ||
-                             (state.gear_shift.shift_target_gear == Gear::Reverse)));
   const bool clutch_with_launch =
-      launch_gear && ((state.gear_shift.state == ShiftState::Idle) || (state.gear_shift.state == ShiftState::ClutchClose) ||
-                      (state.gear_shift.state == ShiftState::TorqueUp));
+      launch_owns_clutch(state.gear_shift.state, state.gear_shift.engaged_gear, state.gear_shift.shift_target_gear);
   if (clutch_with_launch && (state.launch.phase != LaunchPhase::Inactive)) {
     gsi.feedback.clutch_closed = true;
     gsi.feedback.speeds_synchronized = true;
@@ -240,11 +233,7 @@ TcuOutputs tcu_step(TcuState& state, const TcuCalibration& cal, const TcuInputs&
   }
 
   // 5. Launch and creep.
-  const bool launch_enabled = ((gs.engaged_gear == Gear::First) || (gs.engaged_gear == Gear::Reverse) ||
-                               ((gs.state == ShiftState::ClutchClose) &&
-                                ((gs.shift_target_gear == Gear::First) || (gs.shift_target_gear == Gear::Reverse)))) &&
-                              ((gs.state == ShiftState::Idle) || (gs.state == ShiftState::ClutchClose) ||
-                               (gs.state == ShiftState::TorqueUp));
+  const bool launch_enabled = launch_owns_clutch(gs.state, gs.engaged_gear, gs.shift_target_gear);
   const LaunchInputs li{launch_enabled,
                         sm.vehicle_speed_kmh,
                         sm.can.pedal_message_valid ? sm.can.accelerator_pedal_pct : 0.0F,
@@ -278,10 +267,11 @@ TcuOutputs tcu_step(TcuState& state, const TcuCalibration& cal, const TcuInputs&
   out.clutch_valve_current_target_A = clamp(finite_or(act.clutch_valve_current_target_A, 0.0F), 0.0F, max_clutch_A);
   out.sv1_on = gs.command.sv1_on;
   out.sv2_on = gs.command.sv2_on;
-  out.engine_torque_request_Nm =
-      clamp(finite_or(gs.command.engine_torque_request_Nm, cal.gear_shift.max_torque_Nm), 0.0F, cal.gear_shift.max_torque_Nm);
+  out.engine_torque_request_Nm = clamp(finite_or(gs.command.engine_torque_request_Nm, cal.gear_shift.max_torque_Nm),
+                                       0.0F, cal.gear_shift.max_torque_Nm);
   out.torque_intervention_active = gs.command.torque_intervention_active;
-  out.clutch_target_mm = clamp(finite_or(state.actuator_command.clutch_target_mm, 0.0F), 0.0F, cal.actuator.clutch.max_travel_mm);
+  out.clutch_target_mm =
+      clamp(finite_or(state.actuator_command.clutch_target_mm, 0.0F), 0.0F, cal.actuator.clutch.max_travel_mm);
   out.current_gear = gs.engaged_gear;
   out.target_gear = sm.strategy.target_gear;
   out.shift_state = static_cast<uint8_t>(gs.state);

@@ -14,8 +14,8 @@ using amtcal::tcu::testing_support::TcuVehicleDouble;
 namespace {
 
 struct ShiftLog {
-  std::vector<Gear> gears;           // engaged gear after each completed change
-  std::vector<bool> gate_34;         // SV1 && SV2 while that gear is engaged
+  std::vector<Gear> gears;    // engaged gear after each completed change
+  std::vector<bool> gate_34;  // SV1 && SV2 while that gear is engaged
   std::vector<TrajectoryDurations> durations;
   std::vector<bool> from_map;
   int max_dtc = 0;
@@ -116,16 +116,27 @@ TEST(TcuStep, NonFiniteSensorValuesNeverReachTheOutputs) {
     if (k % 7 == 3) ch[k % 12] = (k % 2 == 0) ? nan : -inf;  // a different channel each time
     const TcuOutputs out = tcu_step(st, cal, in);
     car.advance(out);
-    for (float x : {out.pcv1_duty, out.pcv2_duty, out.clutch_valve_duty, out.pcv1_current_target_A,
-                    out.pcv2_current_target_A, out.clutch_valve_current_target_A, out.engine_torque_request_Nm,
-                    out.clutch_target_mm}) {
+    for (float x :
+         {out.pcv1_duty, out.pcv2_duty, out.clutch_valve_duty, out.pcv1_current_target_A, out.pcv2_current_target_A,
+          out.clutch_valve_current_target_A, out.engine_torque_request_Nm, out.clutch_target_mm}) {
       ASSERT_TRUE(std::isfinite(x)) << "step " << k;
     }
     ASSERT_LE(std::fabs(out.pcv1_duty), 1.0F);
     ASSERT_LE(std::fabs(out.clutch_valve_duty), 1.0F);
   }
-  // The replaced values are diagnosed: the sensor-signal monitor confirms a DTC.
+  // Isolated glitches are replaced and counted but not debounced into a fault (electrical
+  // profile: +10 / -2 with jumps, docs/DIAGNOSTICS.md) ...
   EXPECT_GT(st.inputs.invalid_total, 0U);
+  EXPECT_EQ(st.shift_management_out.reaction.effective, FaultReaction::None);
+  // ... a sustained one is: SensorSignalInvalid after 10 ms -> hold gear, outputs still finite.
+  for (int k = 0; k < 30; ++k) {
+    TcuInputs in = car.inputs();
+    in.sensors.gear_position_mm = nan;
+    const TcuOutputs out = tcu_step(st, cal, in);
+    car.advance(out);
+    ASSERT_TRUE(std::isfinite(out.pcv1_duty) && std::isfinite(out.pcv2_duty) && std::isfinite(out.clutch_valve_duty));
+  }
+  EXPECT_GE(st.shift_management_out.reaction.effective, FaultReaction::HoldGear);
 }
 
 TEST(TcuStep, BusFaultIsDiagnosedAndSent) {
@@ -147,4 +158,43 @@ TEST(TcuStep, BusFaultIsDiagnosedAndSent) {
   EXPECT_GE(out.fault_reaction_level, static_cast<uint8_t>(FaultReaction::LimpHome));
   EXPECT_TRUE(out.warning_lamp);
   EXPECT_GT(frames, 0U);  // TCU_Status / TCU_Diag keep going out
+}
+
+TEST(TcuStep, DefaultCalibrationIsAConstantExpressionWithTheCompiledMaps) {
+  // In flash on target: the whole calibration, including the pointer to the compiled maps.
+  constexpr TcuCalibration kCal = default_calibration();
+  static_assert(kCal.trajectory_maps == &kCompiledTrajectoryMaps, "default maps are the compiled ones");
+  EXPECT_EQ(kCal.trajectory_maps, &compiled_trajectory_maps());
+  EXPECT_GE(compiled_trajectory_maps().count, 1U);  // tcu/maps/thesis_1_2_power_upshift.csv
+}
+
+TEST(TcuStep, SleeveModesOfAShiftAreOffHoldShiftOffAndTheTrajectoryRestarts) {
+  TcuState st{};
+  tcu_init(st);
+  const TcuCalibration cal = default_calibration();
+  TcuVehicleDouble car;
+  ShiftLog log;
+  run(car, st, cal, 30000, log, Gear::First);
+  ASSERT_EQ(st.gear_shift.engaged_gear, Gear::First);
+  for (int k = 0; k < 3000 && st.actuator_command.sync_mode == SyncMode::Off; ++k)
+    (void)car.step(st, cal);  // until 1->2
+  std::vector<SyncMode> modes{SyncMode::Off};
+  std::vector<uint32_t> elapsed_at_shift_entry;
+  for (int k = 0; k < 3000 && st.gear_shift.engaged_gear != Gear::Second; ++k) {
+    const SyncMode before = modes.back();
+    (void)car.step(st, cal);
+    if (st.actuator_command.sync_mode != before) {
+      modes.push_back(st.actuator_command.sync_mode);
+      if (st.actuator_command.sync_mode == SyncMode::Shift)
+        elapsed_at_shift_entry.push_back(st.actuator.trajectory.elapsed_ms);
+    }
+  }
+  for (int k = 0; k < 50; ++k) (void)car.step(st, cal);
+  if (st.actuator_command.sync_mode != modes.back()) modes.push_back(st.actuator_command.sync_mode);
+  // Hold at neutral while the sleeve comes out, Shift into 2nd (a mode change: the actuator
+  // starts the trajectory at its first step), Off once engaged (the detent holds the gear).
+  EXPECT_EQ(modes, (std::vector<SyncMode>{SyncMode::Off, SyncMode::Hold, SyncMode::Shift, SyncMode::Off}));
+  ASSERT_EQ(elapsed_at_shift_entry.size(), 1U);
+  EXPECT_LE(elapsed_at_shift_entry[0], 1U);
+  EXPECT_EQ(car.engaged(), Gear::Second);
 }
