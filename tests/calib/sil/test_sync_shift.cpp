@@ -219,3 +219,20 @@ TEST(SyncShift, PlantFailureIsAClearErrorNotACrash) {
     EXPECT_NE(what.find("PCV2"), std::string::npos) << what;
   }
 }
+
+TEST(SyncShift, PlantFailureDuringTheShiftEndsTheRunWithTimeComponentAndFlag) {
+  // A 1/2 synchronizer with a zero cone angle: T_R = F z (d/2) mu / sin(alpha) (eq. 2.8) is
+  // infinite once the sleeve touches the ring, so the plant fails inside the shift, not before.
+  amtcal::plant::PlantParams p = amtcal::plant::lupo_amt_parameters();
+  p.gearbox.sync12.cone_half_angle_rad = 0.0;
+  SyncShiftBench bench(p, SyncBenchSetup{});
+  const SyncShiftResult r = bench.run(SyncShiftRun{});
+  ASSERT_TRUE(r.error.has_value()) << "expected a plant failure";
+  EXPECT_GT(r.error->time_s, 0.0);
+  EXPECT_FALSE(r.error->component.empty());
+  EXPECT_FALSE(r.completed(2));
+  const std::string why = r.failure(2);
+  EXPECT_NE(why.find("plant failed at t = "), std::string::npos) << why;
+  EXPECT_NE(why.find(r.error->component), std::string::npos) << why;
+  std::printf("%s\n", why.c_str());
+}
