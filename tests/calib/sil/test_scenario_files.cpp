@@ -90,3 +90,19 @@ TEST(ScenarioFiles, EveryNeighbouringSynchronizerUpAndDownshiftCompletes) {
   }
   EXPECT_EQ(count, 8);
 }
+
+TEST(ScenarioFiles, SweepsWithTheFig3_28PositionNoiseComplete) {
+  // The §3.4 sweeps with sensor noise (seed 1): every shift engages 2nd. e_NRMS over the
+  // evaluator's window t_begin..t_end reached with the default ASMC: t3 sweep 7.3-11.1 %, t2 sweep
+  // 12.1-15.0 % (thesis < 3 %; the gap is the controller's tuning on this plant).
+  for (const char* file : {"sweep_t3_fig3_26_noise.toml", "sweep_t2_fig3_27_noise.toml"}) {
+    const Scenario s = load_scenario(std::string(AMTCAL_SCENARIO_DIR) + "/" + file);
+    ASSERT_TRUE(s.run.noise) << file;
+    SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), s.bench);
+    for (const SyncShiftRun& run : s.runs()) {
+      const SyncShiftResult r = bench.run(run);
+      ASSERT_TRUE(r.completed(2)) << file << " " << run.t2_ms << "/" << run.t3_ms << ": " << r.failure(2);
+      EXPECT_LT(*r.criteria.e_nrms_pct, s.sweep->parameter == "t3_ms" ? 12.0 : 16.0) << file;
+    }
+  }
+}
