@@ -44,21 +44,27 @@ std::vector<int> first_appearances(const std::vector<int>& seq) {
 }  // namespace
 
 TEST(SyncShift, DefaultShiftEngagesSecondThroughTheFiveStagesInOrder) {
-  const SyncShiftResult r = default_bench().run(SyncShiftRun{});
+  TraceRecorder rec({"output_shaft_speed_rpm"});
+  const SyncShiftResult r = default_bench().run(SyncShiftRun{}, rec);
   ASSERT_TRUE(r.completed(2)) << r.failure(2);
   EXPECT_EQ(r.final_engaged_gear, 2);
   // Stage numbers of thesis §2.1.2 (0 = free in neutral): each stage first appears in the
   // thesis's order and the shift ends engaged. (The sleeve may lift off the ring and lock again
-  // inside stages 1-2 when the controller eases the force; that is allowed, going back from
-  // stage 3 or later is not.)
+  // inside stages 1-2 when the controller eases the force; going back from stage 3 on is not
+  // allowed.)
   const std::vector<int> expected{0, 1, 2, 3, 4, 5};
   EXPECT_EQ(first_appearances(r.stage_sequence), expected);
   EXPECT_EQ(r.stage_sequence.back(), 5);
   const auto first3 = std::find(r.stage_sequence.begin(), r.stage_sequence.end(), 3);
   EXPECT_TRUE(std::is_sorted(first3, r.stage_sequence.end())) << "stages after unlocking must not go back";
-  // In 2nd the input shaft turns with the output: n1 = v / r * i0 * i2 (the body rolls freely,
-  // so compare with the output speed the trace recorded at the end).
-  EXPECT_LT(std::abs(r.criteria.e_nrms_pct.value_or(1e9)), 100.0);
+  // In 2nd the input shaft turns with the output shaft through i2 = 43/22 (Table A.1).
+  const double n1 = rec.shift_trace().input_shaft_speed_rpm.back();
+  const double n2 = rec.extra_column(0).back();
+  EXPECT_NEAR(n1, n2 * 43.0 / 22.0, 0.01 * n1);
+  // Before the shift n1 was at the 1st-gear speed: n1 = n2 * 38/11 (the setup), so the
+  // synchronizer pulled it down by the ratio step.
+  EXPECT_NEAR(rec.shift_trace().input_shaft_speed_rpm.front(), rec.extra_column(0).front() * 38.0 / 11.0,
+              0.02 * 1660.0);
 }
 
 TEST(SyncShift, TsynFollowsTheCommandedTrajectory) {
