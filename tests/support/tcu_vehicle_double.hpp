@@ -40,6 +40,7 @@ struct TcuVehicleDouble {
   float n_e_rpm = 800.0F, n1_rpm = 0.0F, v_kmh = 0.0F, engine_torque_Nm = 0.0F;
   uint32_t ms = 0U;
   VehicleBus bus;
+  bool blocked[kGearCount] = {};  ///< fault injection: these synchronizers never let the sleeve through
 
   float n2_rpm() const { return input_speed_rpm_in_gear(Gear::First, v_kmh) / gear_ratio(Gear::First); }
 
@@ -91,7 +92,9 @@ struct TcuVehicleDouble {
       // Blocking ring: n1 is synchronized to n2 * i first (rate ~ push).
       const float n1_target = n2_rpm() * gear_ratio(g);
       const float rate = 12.0F * std::fabs(push);
-      if (std::fabs(n1_target - n1_rpm) > 15.0F) {
+      if (blocked[static_cast<uint32_t>(g)]) {
+        next = 20.0F + (up ? 3.0F : -3.0F);
+      } else if (std::fabs(n1_target - n1_rpm) > 15.0F) {
         n1_rpm += std::clamp(n1_target - n1_rpm, -rate, rate);
         next = 20.0F + (up ? 3.0F : -3.0F);
       }

@@ -198,3 +198,36 @@ TEST(TcuStep, SleeveModesOfAShiftAreOffHoldShiftOffAndTheTrajectoryRestarts) {
   EXPECT_LE(elapsed_at_shift_entry[0], 1U);
   EXPECT_EQ(car.engaged(), Gear::Second);
 }
+
+TEST(TcuStep, BlockedSynchronizerRetriesOnceThenReturnsToThePreviousGear) {
+  TcuState st{};
+  tcu_init(st);
+  const TcuCalibration cal = default_calibration();
+  TcuVehicleDouble car;
+  ShiftLog log;
+  run(car, st, cal, 30000, log, Gear::Second);
+  ASSERT_EQ(st.gear_shift.engaged_gear, Gear::Second);
+  car.blocked[static_cast<uint32_t>(Gear::Third)] = true;  // 3rd's synchronizer never lets the sleeve through
+  int synchronize_entries = 0;
+  int timeouts = 0;
+  bool left_second = false;
+  ShiftState previous = st.gear_shift.state;
+  for (int k = 0; k < 20000 && !(left_second && st.gear_shift.state == ShiftState::Idle); ++k) {
+    const TcuOutputs out = car.step(st, cal);
+    left_second = left_second || (st.gear_shift.engaged_gear == Gear::Neutral);
+    timeouts += st.gear_shift_out.shift_timed_out ? 1 : 0;
+    if (st.gear_shift.state == ShiftState::Synchronize && previous != ShiftState::Synchronize) ++synchronize_entries;
+    previous = st.gear_shift.state;
+    ASSERT_NE(out.current_gear, Gear::Third);
+  }
+  // Table: Synchronize timeout -> HandleTimeout: one retry into 3rd (max_retries = 1), then
+  // back into the gear the shift came from; the sleeve really is in 2nd again.
+  EXPECT_TRUE(left_second);
+  EXPECT_EQ(timeouts, 2);
+  EXPECT_EQ(synchronize_entries, 3);  // 3rd, 3rd again, 2nd
+  EXPECT_EQ(st.gear_shift.state, ShiftState::Idle);
+  EXPECT_EQ(st.gear_shift.engaged_gear, Gear::Second);
+  EXPECT_EQ(car.engaged(), Gear::Second);
+  // The ShiftTimeout monitor saw it: the reaction ladder has started (docs/DIAGNOSTICS.md).
+  EXPECT_GE(st.shift_management_out.reaction.requested, FaultReaction::RetryShift);
+}
