@@ -1,5 +1,10 @@
 # Bridges and utilities (SocketCAN, LCM telemetry, plots, table generation) join here.
 
+# amtcal-sil: one SiL shift, scenario files, controller comparison (docs/SCENARIOS.md).
+add_executable(amtcal-sil amtcal_sil_main.cpp)
+target_link_libraries(amtcal-sil PRIVATE amtcal::calib CLI11::CLI11 fmt::fmt)
+amtcal_host_flags(amtcal-sil)
+
 # --- Buses (docs/BUSES.md): LCM telemetry types, generated at build time into the build tree.
 set(AMTCAL_LCM_TYPES plant_state tcu_state shift_event shift_quality)
 set(AMTCAL_LCM_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/lcm_gen)
