@@ -147,6 +147,9 @@ TEST(LcmTelemetry, TcuStateCarriesOutputsConditionedSensorsAndShiftChannels) {
   o.target_gear = tcu::Gear::Second;
   o.shift_state = 200U;
   o.active_dtc_count = 3U;
+  o.clutch_target_mm = 6.5F;
+  o.fault_reaction_level = 2U;
+  o.warning_lamp = true;
   tcu::TcuState s{};
   s.step_count = 123456U;
   s.conditioned.gear_position_mm = 21.5F;
@@ -166,6 +169,9 @@ TEST(LcmTelemetry, TcuStateCarriesOutputsConditionedSensorsAndShiftChannels) {
   EXPECT_EQ(m.target_gear, 2);
   EXPECT_EQ(m.shift_state, 200);  // uint8 ids above 127 survive (int16 field)
   EXPECT_EQ(m.active_dtc_count, 3);
+  EXPECT_EQ(m.clutch_target_mm, 6.5F);
+  EXPECT_EQ(m.fault_reaction_level, 2);
+  EXPECT_TRUE(m.warning_lamp);
   EXPECT_EQ(m.gear_position_mm, 21.5F);
   EXPECT_EQ(m.engine_speed_rpm, 1650.0F);
   EXPECT_TRUE(m.sync_request);

@@ -85,10 +85,13 @@ amtcal_lcm::tcu_state to_lcm(const tcu::TcuOutputs& o, const tcu::TcuState& s, c
   m.sv2_on = o.sv2_on;
   m.engine_torque_request_Nm = o.engine_torque_request_Nm;
   m.torque_intervention_active = o.torque_intervention_active;
+  m.clutch_target_mm = o.clutch_target_mm;
   m.current_gear = static_cast<int8_t>(o.current_gear);
   m.target_gear = static_cast<int8_t>(o.target_gear);
   m.shift_state = static_cast<int16_t>(o.shift_state);
   m.active_dtc_count = static_cast<int16_t>(o.active_dtc_count);
+  m.fault_reaction_level = static_cast<int8_t>(o.fault_reaction_level);
+  m.warning_lamp = o.warning_lamp;
   m.gear_position_mm = s.conditioned.gear_position_mm;
   m.clutch_position_mm = s.conditioned.clutch_position_mm;
   m.engine_speed_rpm = s.conditioned.engine_speed_rpm;
