@@ -3,6 +3,7 @@
 include(${CMAKE_CURRENT_SOURCE_DIR}/sources_characteristics.cmake)
 add_library(amtcal_plant STATIC
   ${AMTCAL_PLANT_CHARACTERISTICS_SOURCES}
+  src/block_triangular_lu.cpp
   src/cvode_integrator.cpp
   src/end_stop.cpp
   src/hydraulic_supply.cpp

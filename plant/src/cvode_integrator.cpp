@@ -1,5 +1,7 @@
 #include "amtcal/plant/cvode_integrator.hpp"
 
+#include "amtcal/plant/block_triangular_lu.hpp"
+
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -33,88 +35,6 @@ void check(int flag, const char* what) {
   }
 }
 
-// Dense direct linear solver (LU with partial pivoting, the algorithm of SUNLinSol_Dense) as a
-// SUNDIALS custom linear solver, written for small systems: unblocked, column-major, inner loops
-// contiguous. callgrind on the plant: SUNDIALS's SUNDlsMat_denseGETRF/GETRS took 41 % of the run,
-// Eigen's blocked PartialPivLU still ~25 % (its blocking machinery dominates at n = 28).
-struct DenseLuContent {
-  Eigen::MatrixXd lu;               // L (unit, below the diagonal) and U, in place
-  std::vector<Eigen::Index> pivot;  // row swapped with row k at step k
-};
-
-DenseLuContent* dense_lu(SUNLinearSolver s) { return static_cast<DenseLuContent*>(s->content); }
-
-int dense_lu_setup(SUNLinearSolver solver, SUNMatrix m) {
-  DenseLuContent* c = dense_lu(solver);
-  const Eigen::Index n = c->lu.rows();
-  c->lu = Eigen::Map<const Eigen::MatrixXd>(SUNDenseMatrix_Data(m), n, n);  // column-major, like SUNDIALS
-  Eigen::MatrixXd& a = c->lu;
-  for (Eigen::Index k = 0; k < n; ++k) {
-    Eigen::Index p = k;
-    for (Eigen::Index i = k + 1; i < n; ++i) {
-      if (std::abs(a(i, k)) > std::abs(a(p, k))) p = i;
-    }
-    c->pivot[static_cast<std::size_t>(k)] = p;
-    if (!(std::abs(a(p, k)) > 0.0)) return static_cast<int>(SUNLS_LUFACT_FAIL);  // singular: CVODE retries
-    if (p != k) a.row(k).swap(a.row(p));
-    const double inv = 1.0 / a(k, k);
-    for (Eigen::Index i = k + 1; i < n; ++i) a(i, k) *= inv;
-    for (Eigen::Index j = k + 1; j < n; ++j) {
-      const double akj = a(k, j);
-      if (akj == 0.0) continue;
-      double* col_j = &a(0, j);
-      const double* col_k = &a(0, k);
-      for (Eigen::Index i = k + 1; i < n; ++i) col_j[i] -= col_k[i] * akj;
-    }
-  }
-  return SUNLS_SUCCESS;
-}
-
-int dense_lu_solve(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
-  DenseLuContent* c = dense_lu(solver);
-  const Eigen::MatrixXd& a = c->lu;
-  const Eigen::Index n = a.rows();
-  double* v = N_VGetArrayPointer(x);
-  const double* rhs = N_VGetArrayPointer(b);
-  if (v != rhs) std::copy(rhs, rhs + n, v);
-  for (Eigen::Index k = 0; k < n; ++k) std::swap(v[k], v[c->pivot[static_cast<std::size_t>(k)]]);
-  for (Eigen::Index j = 0; j < n; ++j) {  // L y = P b (unit lower), column-oriented
-    const double vj = v[j];
-    if (vj == 0.0) continue;
-    const double* col = &a(0, j);
-    for (Eigen::Index i = j + 1; i < n; ++i) v[i] -= col[i] * vj;
-  }
-  for (Eigen::Index j = n - 1; j >= 0; --j) {  // U x = y, column-oriented
-    v[j] /= a(j, j);
-    const double vj = v[j];
-    const double* col = &a(0, j);
-    for (Eigen::Index i = 0; i < j; ++i) v[i] -= col[i] * vj;
-  }
-  return SUNLS_SUCCESS;
-}
-
-SUNLinearSolver make_dense_lu_solver(SUNContext ctx, int n) {
-  SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
-  if (s == nullptr) return nullptr;
-  auto* content = new DenseLuContent;  // owned by the solver, deleted in its free op
-  content->lu.resize(n, n);
-  content->pivot.resize(static_cast<std::size_t>(n));
-  s->content = content;
-  s->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
-  s->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
-  s->ops->initialize = [](SUNLinearSolver) { return SUNLS_SUCCESS; };
-  s->ops->setup = dense_lu_setup;
-  s->ops->solve = dense_lu_solve;
-  s->ops->free = [](SUNLinearSolver solver) {
-    if (solver == nullptr) return SUNLS_SUCCESS;
-    delete dense_lu(solver);
-    solver->content = nullptr;
-    SUNLinSolFreeEmpty(solver);
-    return SUNLS_SUCCESS;
-  };
-  return s;
-}
-
 // The dense SUNMatrix of SUNDIALS with two of its kernels replaced by Eigen's vectorized ones:
 // copy (CVODE saves / restores the Jacobian at every linear-solver setup) and "scale and add
 // identity" (forms I − gamma J). callgrind: the SUNDIALS versions cost ~25 k instructions each
@@ -136,6 +56,37 @@ int dense_scale_add_identity_eigen(sunrealtype c, SUNMatrix a) {
   m *= c;
   m.diagonal().array() += 1.0;
   return SUNMAT_SUCCESS;
+}
+
+// The block-triangular LU (block_triangular_lu.hpp) as a SUNDIALS custom linear solver.
+BlockTriangularLu* block_lu(SUNLinearSolver s) { return static_cast<BlockTriangularLu*>(s->content); }
+
+SUNLinearSolver make_block_lu_solver(SUNContext ctx, int n) {
+  SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
+  if (s == nullptr) return nullptr;
+  s->content = new BlockTriangularLu(n);  // owned by the solver, deleted in its free op
+  s->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
+  s->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
+  s->ops->initialize = [](SUNLinearSolver) { return SUNLS_SUCCESS; };
+  s->ops->setup = [](SUNLinearSolver solver, SUNMatrix m) {
+    // Singular block: recoverable, CVODE retries with a smaller step.
+    return block_lu(solver)->factor(SUNDenseMatrix_Data(m)) ? SUNLS_SUCCESS : static_cast<int>(SUNLS_LUFACT_FAIL);
+  };
+  s->ops->solve = [](SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+    double* v = N_VGetArrayPointer(x);
+    const double* rhs = N_VGetArrayPointer(b);
+    if (v != rhs) std::copy(rhs, rhs + N_VGetLength(b), v);
+    block_lu(solver)->solve(v);
+    return SUNLS_SUCCESS;
+  };
+  s->ops->free = [](SUNLinearSolver solver) {
+    if (solver == nullptr) return SUNLS_SUCCESS;
+    delete block_lu(solver);
+    solver->content = nullptr;
+    SUNLinSolFreeEmpty(solver);
+    return SUNLS_SUCCESS;
+  };
+  return s;
 }
 
 SUNMatrix make_dense_matrix(sunindextype n, SUNContext ctx);
@@ -242,15 +193,24 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const Eigen::VectorXd& x0, d
   check(CVodeSetUserData(impl_->mem, &system), "CVodeSetUserData");
   check(CVodeSVtolerances(impl_->mem, options.relative_tolerance, impl_->abstol), "CVodeSVtolerances");
   impl_->jac = make_dense_matrix(n, impl_->ctx);
-  impl_->ls = options.linear_solver == IntegratorOptions::LinearSolver::SmallDenseLu
-                  ? make_dense_lu_solver(impl_->ctx, impl_->n)
-                  : SUNLinSol_Dense(impl_->y, impl_->jac, impl_->ctx);
+  switch (options.linear_solver) {
+    case IntegratorOptions::LinearSolver::BlockTriangularLu:
+      impl_->ls = make_block_lu_solver(impl_->ctx, impl_->n);
+      break;
+    case IntegratorOptions::LinearSolver::SundialsDense:
+      impl_->ls = SUNLinSol_Dense(impl_->y, impl_->jac, impl_->ctx);
+      break;
+  }
   if (impl_->jac == nullptr || impl_->ls == nullptr) {
     throw std::runtime_error("amtcal::plant CvodeIntegrator: dense matrix or linear solver allocation failed");
   }
   check(CVodeSetLinearSolver(impl_->mem, impl_->ls, impl_->jac), "CVodeSetLinearSolver");
   check(CVodeSetMaxNumSteps(impl_->mem, options.max_steps_per_call), "CVodeSetMaxNumSteps");
   check(CVodeSetDeltaGammaMaxLSetup(impl_->mem, options.delta_gamma_max_lsetup), "CVodeSetDeltaGammaMaxLSetup");
+  check(CVodeSetMaxOrd(impl_->mem, options.max_order), "CVodeSetMaxOrd");
+  check(CVodeSetJacEvalFrequency(impl_->mem, options.jacobian_eval_frequency), "CVodeSetJacEvalFrequency");
+  check(CVodeSetLSetupFrequency(impl_->mem, options.lsetup_frequency), "CVodeSetLSetupFrequency");
+  check(CVodeSetNonlinConvCoef(impl_->mem, options.nonlinear_convergence_coefficient), "CVodeSetNonlinConvCoef");
   if (options.max_step_s > 0.0) check(CVodeSetMaxStep(impl_->mem, options.max_step_s), "CVodeSetMaxStep");
   if (options.root_count > 0) {
     check(CVodeRootInit(impl_->mem, options.root_count, root_trampoline), "CVodeRootInit");

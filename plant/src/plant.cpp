@@ -148,6 +148,10 @@ Plant::Plant(const PlantParams& params, const OperatingPoint& op) : model_(std::
   options.absolute_tolerance = p.solver.absolute_tolerance_scale * PlantModel::absolute_tolerances();
   options.root_count = kRootCount;
   options.delta_gamma_max_lsetup = p.solver.delta_gamma_max_lsetup;
+  options.max_order = p.solver.max_order;
+  options.jacobian_eval_frequency = p.solver.jacobian_eval_frequency;
+  options.lsetup_frequency = p.solver.lsetup_frequency;
+  options.nonlinear_convergence_coefficient = p.solver.nonlinear_convergence_coefficient;
   integrator_ = std::make_unique<CvodeIntegrator>(*model_, x, 0.0, options);
   needs_reinit_ = false;
   t_ = 0.0;

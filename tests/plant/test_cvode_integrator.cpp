@@ -1,5 +1,5 @@
 // The CVODE wrapper on a stiff linear system with a known solution x(t) = V exp(L t) V^-1 x0,
-// with both dense linear solvers, and its root finding on a known crossing time.
+// with both linear solvers, and its root finding on a known crossing time.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -33,7 +33,8 @@ TEST(CvodeIntegrator, StiffLinearSystemMatchesTheMatrixExponentialWithBothLinear
   LinearSystem sys;
   sys.a = v * lambda.asDiagonal() * v.inverse();
   const Eigen::Vector3d x0(1.0, 0.5, -0.2);
-  for (auto solver : {IntegratorOptions::LinearSolver::SmallDenseLu, IntegratorOptions::LinearSolver::SundialsDense}) {
+  for (auto solver :
+       {IntegratorOptions::LinearSolver::BlockTriangularLu, IntegratorOptions::LinearSolver::SundialsDense}) {
     IntegratorOptions o;
     o.absolute_tolerance = Eigen::Vector3d::Constant(1e-8);
     o.relative_tolerance = 1e-6;

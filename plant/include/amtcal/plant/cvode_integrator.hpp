@@ -44,13 +44,18 @@ struct IntegratorOptions {
   int root_count = 0;
   long max_steps_per_call = 50000;
   double max_step_s = 0.0;  ///< 0 = unlimited
-  /// Dense direct solver for the Newton systems: an unblocked LU with partial pivoting written
-  /// for small systems, as a SUNDIALS custom linear solver (default, faster), or SUNDIALS's own
-  /// SUNLinSol_Dense (same algorithm).
-  enum class LinearSolver { SmallDenseLu, SundialsDense };
-  LinearSolver linear_solver = LinearSolver::SmallDenseLu;
+  /// Direct solver for the Newton systems: BlockTriangularLu (default, a SUNDIALS custom linear
+  /// solver, block_triangular_lu.hpp: finds the matrix's block-triangular structure from its
+  /// exact zeros and factors only the diagonal blocks with partial pivoting; a matrix without
+  /// structure is one dense block), or SUNDIALS's own SUNLinSol_Dense.
+  enum class LinearSolver { BlockTriangularLu, SundialsDense };
+  LinearSolver linear_solver = LinearSolver::BlockTriangularLu;
   /// CVODE re-factors I − gamma J when gamma changed by more than this fraction (CVODE default 0.3).
   double delta_gamma_max_lsetup = 0.3;
+  int max_order = 5;                  ///< BDF order limit (CVODE default 5)
+  long jacobian_eval_frequency = 51;  ///< max steps between Jacobian evaluations (CVODE default 51)
+  long lsetup_frequency = 20;         ///< max steps between linear-solver setups (CVODE default 20)
+  double nonlinear_convergence_coefficient = 0.1;  ///< Newton convergence test coefficient (CVODE default 0.1)
 };
 
 /// Result of one advance_to() call.

@@ -20,6 +20,10 @@ struct SolverParams {
   double relative_tolerance = 1e-4;  ///< thesis: DASSL with tolerance 1e-4 (SPEC §3.7)
   /// CVODE re-factors I − gamma J when gamma changed by more than this fraction (CVODE default 0.3).
   double delta_gamma_max_lsetup = 0.3;
+  int max_order = 5;                               ///< BDF order limit (CVODE default)
+  long jacobian_eval_frequency = 51;               ///< max steps between Jacobians (CVODE default)
+  long lsetup_frequency = 20;                      ///< max steps between linear-solver setups (CVODE default)
+  double nonlinear_convergence_coefficient = 0.1;  ///< CVODE default
   /// Factor on every state's absolute tolerance (PlantModel's per-state values, in the state's unit).
   double absolute_tolerance_scale = 1.0;
   int max_events_per_advance = 200;  ///< more mode changes than this in one call = chattering -> error
