@@ -94,8 +94,10 @@ SUNMatrix make_dense_matrix(sunindextype n, SUNContext ctx);
 // Vector kernels CVODE calls most (callgrind: N_VLinearSum_Serial and N_VWSqrSumLocal_Serial,
 // 18 % of the run), replaced by Eigen's vectorized expressions on the same serial storage.
 // CVODE clones all its work vectors from the state vector and clones copy the ops table.
+// NV_DATA_S / NV_LENGTH_S read the serial vector's fields directly: N_VGetArrayPointer and
+// N_VGetLength are two indirect calls each, a third of these kernels' cost at n = 28.
 Eigen::Map<Eigen::ArrayXd> as_array(N_Vector v) {
-  return Eigen::Map<Eigen::ArrayXd>(N_VGetArrayPointer(v), static_cast<Eigen::Index>(N_VGetLength(v)));
+  return Eigen::Map<Eigen::ArrayXd>(NV_DATA_S(v), static_cast<Eigen::Index>(NV_LENGTH_S(v)));
 }
 
 void linear_sum_eigen(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
@@ -107,7 +109,7 @@ void scale_eigen(sunrealtype c, N_Vector x, N_Vector z) { as_array(z) = c * as_a
 sunrealtype wsqrsum_eigen(N_Vector x, N_Vector w) { return (as_array(x) * as_array(w)).square().sum(); }
 
 sunrealtype wrmsnorm_eigen(N_Vector x, N_Vector w) {
-  return std::sqrt(wsqrsum_eigen(x, w) / static_cast<double>(N_VGetLength(x)));
+  return std::sqrt(wsqrsum_eigen(x, w) / static_cast<double>(NV_LENGTH_S(x)));
 }
 
 void use_eigen_vector_kernels(N_Vector v) {
