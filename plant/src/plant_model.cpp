@@ -19,9 +19,13 @@ std::array<double, 3> gate_midpoints(const GateSelectionParams& p) {
 
 int PlantModel::side_gear() const { return gear_in_gate(modes.gate, modes.sleeve.side); }
 
-PlantEvaluation PlantModel::evaluate(const double* x) const {
+PlantEvaluation PlantModel::evaluate(const double* x, Need need) const {
   const PlantParams& p = params;
   PlantEvaluation e;
+  // The event functions need positions, speeds and the forces and torques that decide a mode
+  // change, not the derivatives: CVODE calls them after every step and during every root search.
+  const bool full = need == Need::Everything;
+  const bool clutch_stuck = modes.driveline.clutch == ClutchMode::Stuck;
   e.supply_pressure_Pa = x[kSupplyPressure];
 
   // Shift-cylinder chambers are the PCV output chambers (eq. 2.12 form).
@@ -34,16 +38,19 @@ PlantEvaluation PlantModel::evaluate(const double* x) const {
                p.shift.piston_area_m2 * sleeve_rate};
   e.pcv2_in = {inputs.pcv2_voltage_V, e.supply_pressure_Pa, 0.0, pcv2_chamber_volume_m3(p.shift, e.sleeve_travel_m),
                -p.shift.piston_area_m2 * sleeve_rate};
-  e.d_pcv1 = pcv_derivative(p.pcv1, modes.pcv1_stop, e.pcv1, e.pcv1_in);
-  e.d_pcv2 = pcv_derivative(p.pcv2, modes.pcv2_stop, e.pcv2, e.pcv2_in);
-  e.pcv1_net_force_N = pcv_net_force_N(p.pcv1, e.pcv1, e.pcv1_in);
-  e.pcv2_net_force_N = pcv_net_force_N(p.pcv2, e.pcv2, e.pcv2_in);
-  e.pcv1_flows = pcv_flows(p.pcv1, e.pcv1, e.pcv1_in);
-  e.pcv2_flows = pcv_flows(p.pcv2, e.pcv2, e.pcv2_in);
+  if (full) {
+    e.d_pcv1 = pcv_derivative(p.pcv1, modes.pcv1_stop, e.pcv1, e.pcv1_in);
+    e.d_pcv2 = pcv_derivative(p.pcv2, modes.pcv2_stop, e.pcv2, e.pcv2_in);
+    e.pcv1_flows = pcv_flows(p.pcv1, e.pcv1, e.pcv1_in);
+    e.pcv2_flows = pcv_flows(p.pcv2, e.pcv2, e.pcv2_in);
+  }
+  // The stop events of a free plunger depend on its position only.
+  if (full || modes.pcv1_stop != StopMode::Free) e.pcv1_net_force_N = pcv_net_force_N(p.pcv1, e.pcv1, e.pcv1_in);
+  if (full || modes.pcv2_stop != StopMode::Free) e.pcv2_net_force_N = pcv_net_force_N(p.pcv2, e.pcv2, e.pcv2_in);
 
   // Gate selection.
   e.gate = {x[kSv1], x[kSv2], x[kGatePosition]};
-  e.d_gate = gate_selection_derivative(p.gate, e.gate, inputs.sv1_on, inputs.sv2_on);
+  if (full) e.d_gate = gate_selection_derivative(p.gate, e.gate, inputs.sv1_on, inputs.sv2_on);
 
   // Driveline state (needed for the synchronizer's speed difference).
   e.driveline = {x[kEngineSpeed], x[kDiscSpeed],      x[kDamperTwist], x[kInputSpeed], x[kMainTwist],
@@ -85,18 +92,25 @@ PlantEvaluation PlantModel::evaluate(const double* x) const {
   // Clutch actuator and clutch.
   e.clutch_actuator = {x[kClutchValveCurrent], x[kClutchPistonPosition], x[kClutchPistonVelocity], x[kClutchPressure]};
   e.release_travel_m = clutch_release_travel_m(p.clutch_actuator, e.clutch_actuator.piston_position_m);
-  const ClutchCharacteristic::Forces clutch_forces =
-      clutch.forces(clutch_contact_travel_m(p.clutch_actuator, e.clutch_actuator.piston_position_m));
-  e.clutch_actuator_in = {inputs.clutch_valve_voltage_V, e.supply_pressure_Pa, 0.0, clutch_forces.release_N};
-  e.d_clutch_actuator =
-      clutch_actuator_derivative(p.clutch_actuator, modes.clutch_piston_stop, e.clutch_actuator, e.clutch_actuator_in);
-  e.piston_net_force_N = clutch_piston_net_force_N(p.clutch_actuator, e.clutch_actuator, e.clutch_actuator_in);
-  e.clutch_capacity_Nm = clutch.capacity_Nm(clutch_forces.clamp_N);
+  // Events: the piston's stop release needs its net force, the stuck clutch its capacity.
+  if (full || clutch_stuck || modes.clutch_piston_stop != StopMode::Free) {
+    const ClutchCharacteristic::Forces clutch_forces =
+        clutch.forces(clutch_contact_travel_m(p.clutch_actuator, e.clutch_actuator.piston_position_m));
+    e.clutch_actuator_in = {inputs.clutch_valve_voltage_V, e.supply_pressure_Pa, 0.0, clutch_forces.release_N};
+    if (full) {
+      e.d_clutch_actuator = clutch_actuator_derivative(p.clutch_actuator, modes.clutch_piston_stop, e.clutch_actuator,
+                                                       e.clutch_actuator_in);
+    }
+    e.piston_net_force_N = clutch_piston_net_force_N(p.clutch_actuator, e.clutch_actuator, e.clutch_actuator_in);
+    e.clutch_capacity_Nm = clutch.capacity_Nm(clutch_forces.clamp_N);
+  }
 
   // Engine and driveline.
-  e.engine_torque_Nm =
-      delivered_engine_torque_Nm(p.driveline, inputs.accelerator_pedal_pct, inputs.torque_intervention_active,
-                                 inputs.engine_torque_request_Nm, e.driveline.engine_speed_rad_s);
+  if (full || clutch_stuck) {
+    e.engine_torque_Nm =
+        delivered_engine_torque_Nm(p.driveline, inputs.accelerator_pedal_pct, inputs.torque_intervention_active,
+                                   inputs.engine_torque_request_Nm, e.driveline.engine_speed_rad_s);
+  }
   e.driveline_modes = modes.driveline;
   e.driveline_modes.engaged_gear = modes.sleeve.stage == SyncStage::Engaged ? gear : 0;
   e.driveline_in.engine_torque_Nm = e.engine_torque_Nm;
@@ -108,7 +122,7 @@ PlantEvaluation PlantModel::evaluate(const double* x) const {
   e.driveline_in.final_drive_ratio = p.gearbox.final_drive_ratio;
   e.driveline_in.brake_pedal_pct = inputs.brake_pedal_pct;
   e.driveline_in.road_grade_rad = inputs.road_grade_rad;
-  e.d_driveline = driveline_derivative(p.driveline, e.driveline_modes, e.driveline, e.driveline_in);
+  if (full) e.d_driveline = driveline_derivative(p.driveline, e.driveline_modes, e.driveline, e.driveline_in);
   // The torque the cone would need to hold delta omega: only the locking stage uses it.
   if (locking) {
     e.sleeve_context.stick_torque_Nm =
@@ -119,7 +133,8 @@ PlantEvaluation PlantModel::evaluate(const double* x) const {
     e.sync_friction_torque_Nm = std::abs(e.sleeve_context.stick_torque_Nm) /
                                 sync_torque_to_input_factor(synchronizer_of_gear(p.gearbox, gear), e.side_gear_ratio);
   }
-  e.clutch_stick_torque_Nm = clutch_stick_torque_Nm(p.driveline, e.driveline, e.driveline_in);
+  if (full || clutch_stuck) e.clutch_stick_torque_Nm = clutch_stick_torque_Nm(p.driveline, e.driveline, e.driveline_in);
+  if (!full) return e;
 
   // Hydraulic supply: everything the valves take.
   e.valve_draw_m3_s = e.pcv1_flows.from_supply_m3_s + e.pcv2_flows.from_supply_m3_s +
@@ -175,7 +190,7 @@ int PlantModel::rhs(double /*t*/, const double* x, double* xdot) {
 }
 
 void PlantModel::roots(double /*t*/, const double* x, double* g) {
-  const PlantEvaluation e = evaluate(x);
+  const PlantEvaluation e = evaluate(x, Need::EventFunctions);
   g[kRootPump] = pump_switch_root(params.supply, modes.pump, e.supply_pressure_Pa);
   end_stop_roots(params.pcv1.stops, modes.pcv1_stop, e.pcv1.position_m, e.pcv1_net_force_N, &g[kRootPcv1Lower]);
   end_stop_roots(params.pcv2.stops, modes.pcv2_stop, e.pcv2.position_m, e.pcv2_net_force_N, &g[kRootPcv2Lower]);

@@ -100,7 +100,11 @@ class PlantModel final : public OdeSystem {
   /// Last state index whose value or derivative was non-finite in rhs() (−1: none), for errors.
   int nonfinite_index = -1;
 
-  PlantEvaluation evaluate(const double* x) const;
+  /// What evaluate() must compute: everything (right-hand side, outputs, event handling) or
+  /// only what the event functions read (no derivatives, flows or supply draw; the clutch
+  /// characteristic and engine map only where a mode needs them). Fields not computed stay 0.
+  enum class Need { Everything, EventFunctions };
+  PlantEvaluation evaluate(const double* x, Need need = Need::Everything) const;
   int rhs(double t, const double* x, double* xdot) override;
   void roots(double t, const double* x, double* g) override;
 
