@@ -129,6 +129,11 @@ void BlockTriangularLu::plan(const double* a) {
 bool BlockTriangularLu::factor(const double* a) {
   // The structure changes only with the modes: re-plan only when the pattern of nonzeros did.
   if (!same_pattern_as_last(a)) plan(a);
+  return refactor(a);
+}
+
+bool BlockTriangularLu::refactor(const double* a) {
+  if (!pattern_valid_) return factor(a);
   const auto n = static_cast<std::size_t>(n_);
   for (std::size_t k = 0; k < off_source_.size(); ++k) off_val_[k] = a[off_source_[k]];
   const std::size_t blocks = block_start_.size() - 1;

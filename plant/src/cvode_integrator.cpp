@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -17,14 +18,57 @@ namespace amtcal::plant {
 
 namespace {
 
+// CVODE's user data: the model, and what the Jacobian tells the linear solver.
+struct Callbacks {
+  OdeSystem* system = nullptr;
+  void* mem = nullptr;
+  long jacobian_evaluations = 0;  ///< the linear solver re-plans its blocks only after a new Jacobian
+  long jacobian_rhs_evaluations = 0;
+  std::vector<double> work;
+};
+
 int rhs_trampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
-  auto* system = static_cast<OdeSystem*>(user_data);
-  return system->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  return static_cast<Callbacks*>(user_data)->system->rhs(t, NV_DATA_S(y), NV_DATA_S(ydot));
 }
 
 int root_trampoline(sunrealtype t, N_Vector y, sunrealtype* gout, void* user_data) {
-  auto* system = static_cast<OdeSystem*>(user_data);
-  system->roots(t, N_VGetArrayPointer(y), gout);
+  static_cast<Callbacks*>(user_data)->system->roots(t, NV_DATA_S(y), gout);
+  return 0;
+}
+
+// Dense difference-quotient Jacobian, column by column, with CVODE's own increments
+// (cvLsDenseDQJac): inc_j = max(sqrt(uround) |y_j|, min_inc / ewt_j),
+// min_inc = 1000 |h| uround n ||f||_wrms. Written here so that the linear solver learns when
+// the Jacobian (and so possibly its pattern of zeros) is new; CVODE re-uses one Jacobian for
+// about ten linear-solver setups.
+int jacobian_trampoline(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user_data, N_Vector tmp1, N_Vector,
+                        N_Vector) {
+  auto* cb = static_cast<Callbacks*>(user_data);
+  sunrealtype h = 0.0;
+  if (CVodeGetCurrentStep(cb->mem, &h) != CV_SUCCESS) return -1;
+  if (CVodeGetErrWeights(cb->mem, tmp1) != CV_SUCCESS) return -1;
+  ++cb->jacobian_evaluations;
+  const auto n = static_cast<std::size_t>(NV_LENGTH_S(y));
+  const double* ewt = NV_DATA_S(tmp1);
+  const double* f0 = NV_DATA_S(fy);
+  double* yv = NV_DATA_S(y);  // perturbed in place and restored, as CVODE does
+  const double uround = SUN_UNIT_ROUNDOFF;
+  const double fnorm = N_VWrmsNorm(fy, tmp1);
+  const double min_inc = fnorm != 0.0 ? 1000.0 * std::abs(h) * uround * static_cast<double>(n) * fnorm : 1.0;
+  double* f1 = cb->work.data();
+  double* data = SUNDenseMatrix_Data(jac);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double y_j = yv[j];
+    const double inc = std::max(std::sqrt(uround) * std::abs(y_j), min_inc / ewt[j]);
+    yv[j] = y_j + inc;
+    ++cb->jacobian_rhs_evaluations;
+    const int flag = cb->system->rhs(t, yv, f1);
+    yv[j] = y_j;
+    if (flag != 0) return flag;
+    const double inv = 1.0 / inc;
+    double* col = data + j * n;
+    for (std::size_t i = 0; i < n; ++i) col[i] = (f1[i] - f0[i]) * inv;
+  }
   return 0;
 }
 
@@ -58,25 +102,40 @@ int dense_scale_add_identity_eigen(sunrealtype c, SUNMatrix a) {
   return SUNMAT_SUCCESS;
 }
 
-// The block-triangular LU (block_triangular_lu.hpp) as a SUNDIALS custom linear solver.
-BlockTriangularLu* block_lu(SUNLinearSolver s) { return static_cast<BlockTriangularLu*>(s->content); }
+// The block-triangular LU (block_triangular_lu.hpp) as a SUNDIALS custom linear solver. It
+// looks for a new pattern of zeros only after a new Jacobian: I − gamma J of a re-used
+// Jacobian has the same zeros.
+struct BlockLuContent {
+  explicit BlockLuContent(int n) : lu(n) {}
+  BlockTriangularLu lu;
+  const Callbacks* callbacks = nullptr;
+  long planned_for_jacobian = -1;
+};
 
-SUNLinearSolver make_block_lu_solver(SUNContext ctx, int n) {
+BlockLuContent* block_lu(SUNLinearSolver s) { return static_cast<BlockLuContent*>(s->content); }
+
+SUNLinearSolver make_block_lu_solver(SUNContext ctx, int n, const Callbacks* callbacks) {
   SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
   if (s == nullptr) return nullptr;
-  s->content = new BlockTriangularLu(n);  // owned by the solver, deleted in its free op
+  auto* content = new BlockLuContent(n);  // owned by the solver, deleted in its free op
+  content->callbacks = callbacks;
+  s->content = content;
   s->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
   s->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
   s->ops->initialize = [](SUNLinearSolver) { return SUNLS_SUCCESS; };
   s->ops->setup = [](SUNLinearSolver solver, SUNMatrix m) {
     // Singular block: recoverable, CVODE retries with a smaller step.
-    return block_lu(solver)->factor(SUNDenseMatrix_Data(m)) ? SUNLS_SUCCESS : static_cast<int>(SUNLS_LUFACT_FAIL);
+    BlockLuContent* c = block_lu(solver);
+    const bool new_jacobian = c->planned_for_jacobian != c->callbacks->jacobian_evaluations;
+    c->planned_for_jacobian = c->callbacks->jacobian_evaluations;
+    const bool ok = new_jacobian ? c->lu.factor(SUNDenseMatrix_Data(m)) : c->lu.refactor(SUNDenseMatrix_Data(m));
+    return ok ? SUNLS_SUCCESS : static_cast<int>(SUNLS_LUFACT_FAIL);
   };
   s->ops->solve = [](SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
     double* v = N_VGetArrayPointer(x);
     const double* rhs = N_VGetArrayPointer(b);
     if (v != rhs) std::copy(rhs, rhs + N_VGetLength(b), v);
-    block_lu(solver)->solve(v);
+    block_lu(solver)->lu.solve(v);
     return SUNLS_SUCCESS;
   };
   s->ops->free = [](SUNLinearSolver solver) {
@@ -142,6 +201,7 @@ struct CvodeIntegrator::Impl {
   SUNMatrix jac = nullptr;
   SUNLinearSolver ls = nullptr;
   void* mem = nullptr;
+  Callbacks callbacks;
   std::string last_message;
   int n = 0;
 
@@ -192,12 +252,15 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const Eigen::VectorXd& x0, d
   if (impl_->mem == nullptr) throw std::runtime_error("amtcal::plant CvodeIntegrator: CVodeCreate failed");
   check(CVodeSetErrHandlerFn(impl_->mem, error_handler, &impl_->last_message), "CVodeSetErrHandlerFn");
   check(CVodeInit(impl_->mem, rhs_trampoline, t0_s, impl_->y), "CVodeInit");
-  check(CVodeSetUserData(impl_->mem, &system), "CVodeSetUserData");
+  impl_->callbacks.system = &system;
+  impl_->callbacks.mem = impl_->mem;
+  impl_->callbacks.work.resize(static_cast<std::size_t>(impl_->n));
+  check(CVodeSetUserData(impl_->mem, &impl_->callbacks), "CVodeSetUserData");
   check(CVodeSVtolerances(impl_->mem, options.relative_tolerance, impl_->abstol), "CVodeSVtolerances");
   impl_->jac = make_dense_matrix(n, impl_->ctx);
   switch (options.linear_solver) {
     case IntegratorOptions::LinearSolver::BlockTriangularLu:
-      impl_->ls = make_block_lu_solver(impl_->ctx, impl_->n);
+      impl_->ls = make_block_lu_solver(impl_->ctx, impl_->n, &impl_->callbacks);
       break;
     case IntegratorOptions::LinearSolver::SundialsDense:
       impl_->ls = SUNLinSol_Dense(impl_->y, impl_->jac, impl_->ctx);
@@ -207,6 +270,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const Eigen::VectorXd& x0, d
     throw std::runtime_error("amtcal::plant CvodeIntegrator: dense matrix or linear solver allocation failed");
   }
   check(CVodeSetLinearSolver(impl_->mem, impl_->ls, impl_->jac), "CVodeSetLinearSolver");
+  check(CVodeSetJacFn(impl_->mem, jacobian_trampoline), "CVodeSetJacFn");
   check(CVodeSetMaxNumSteps(impl_->mem, options.max_steps_per_call), "CVodeSetMaxNumSteps");
   check(CVodeSetDeltaGammaMaxLSetup(impl_->mem, options.delta_gamma_max_lsetup), "CVodeSetDeltaGammaMaxLSetup");
   check(CVodeSetMaxOrd(impl_->mem, options.max_order), "CVodeSetMaxOrd");
@@ -297,6 +361,7 @@ SolverStats CvodeIntegrator::stats() const {
   if (CVodeGetNumNonlinSolvIters(impl_->mem, &v) == CV_SUCCESS) s.nonlinear_iterations += v;
   if (CVodeGetNumErrTestFails(impl_->mem, &v) == CV_SUCCESS) s.error_test_failures += v;
   if (CVodeGetNumNonlinSolvConvFails(impl_->mem, &v) == CV_SUCCESS) s.convergence_failures += v;
+  s.rhs_evaluations += impl_->callbacks.jacobian_rhs_evaluations;  // CVODE counts only its own
   s.roots_found = roots_;
   s.reinits = reinits_;
   return s;

@@ -24,6 +24,9 @@ class BlockTriangularLu {
 
   /// Factors the column-major n×n matrix at `a`. Returns false when a diagonal block is singular.
   bool factor(const double* a);
+  /// Same, for a matrix known to have the zeros of the last factored one (I − gamma J with the
+  /// same J): skips the search for its structure. Non-zeros outside it would be ignored.
+  bool refactor(const double* a);
   /// Solves A x = b in place (x holds b on entry). Only after a successful factor().
   void solve(double* x) const;
 
