@@ -50,11 +50,29 @@ double main_shaft_torque_Nm(const DrivelineParams& p, const DrivelineModes& m, c
   return p.main_shaft_stiffness_Nm_rad * x.main_twist_rad + damping(p, p.main_shaft_stiffness_Nm_rad) * rate;
 }
 
+double flywheel_inertia_kg_m2(const DrivelineParams& p) {
+  return p.crankshaft_compliance ? p.engine.inertia_kg_m2 - p.crank_inertia_kg_m2 : p.engine.inertia_kg_m2;
+}
+
+double crankshaft_torque_Nm(const DrivelineParams& p, const DrivelineState& x) {
+  if (!p.crankshaft_compliance) return 0.0;
+  return p.crankshaft_stiffness_Nm_rad * x.crank_twist_rad +
+         damping(p, p.crankshaft_stiffness_Nm_rad) * (x.engine_speed_rad_s - x.flywheel_speed_rad_s);
+}
+
+namespace {
+// Torque driving the clutch's engine side: the crankshaft's, or the engine's without compliance.
+double flywheel_drive_torque_Nm(const DrivelineParams& p, const DrivelineState& x, const DrivelineInputs& u) {
+  return p.crankshaft_compliance ? crankshaft_torque_Nm(p, x) : u.engine_torque_Nm;
+}
+}  // namespace
+
 double clutch_stick_torque_Nm(const DrivelineParams& p, const DrivelineState& x, const DrivelineInputs& u) {
-  // Engine and disc as one body: common acceleration a, clutch torque = T_e − J_e a.
-  const double j_e = p.engine.inertia_kg_m2;
-  const double a = (u.engine_torque_Nm - damper_torque_Nm(p, x)) / (j_e + p.clutch_disc_inertia_kg_m2);
-  return u.engine_torque_Nm - j_e * a;
+  // Flywheel and disc as one body: common acceleration a, clutch torque = T_drive − J_f a.
+  const double j_f = flywheel_inertia_kg_m2(p);
+  const double t_drive = flywheel_drive_torque_Nm(p, x, u);
+  const double a = (t_drive - damper_torque_Nm(p, x)) / (j_f + p.clutch_disc_inertia_kg_m2);
+  return t_drive - j_f * a;
 }
 
 double clutch_torque_Nm(const DrivelineParams& p, const DrivelineModes& m, const DrivelineState& x,
@@ -115,15 +133,24 @@ DrivelineState driveline_derivative(const DrivelineParams& p, const DrivelineMod
   const double t_tyre = p.tyre_stiffness_Nm_rad * x.tyre_twist_rad + damping(p, p.tyre_stiffness_Nm_rad) * tyre_rate;
   const double t_sync = u.sync_stuck ? sync_stick_torque_Nm(p, m, x, u) : u.sync_input_torque_Nm;
 
-  // Engine and clutch disc.
+  // Engine, crankshaft, flywheel and clutch disc.
+  const double j_f = flywheel_inertia_kg_m2(p);
+  const double t_drive = flywheel_drive_torque_Nm(p, x, u);
   if (m.clutch == ClutchMode::Stuck) {
-    const double a = (u.engine_torque_Nm - t_damper) / (p.engine.inertia_kg_m2 + p.clutch_disc_inertia_kg_m2);
-    d.engine_speed_rad_s = a;
+    const double a = (t_drive - t_damper) / (j_f + p.clutch_disc_inertia_kg_m2);
+    d.flywheel_speed_rad_s = a;
     d.disc_speed_rad_s = a;
   } else {
     const double t_clutch = static_cast<double>(m.slip_sign) * u.clutch_capacity_Nm;
-    d.engine_speed_rad_s = (u.engine_torque_Nm - t_clutch) / p.engine.inertia_kg_m2;
+    d.flywheel_speed_rad_s = (t_drive - t_clutch) / j_f;
     d.disc_speed_rad_s = (t_clutch - t_damper) / p.clutch_disc_inertia_kg_m2;
+  }
+  if (p.crankshaft_compliance) {
+    d.engine_speed_rad_s = (u.engine_torque_Nm - t_drive) / p.crank_inertia_kg_m2;
+    d.crank_twist_rad = x.engine_speed_rad_s - x.flywheel_speed_rad_s;
+  } else {
+    d.engine_speed_rad_s = d.flywheel_speed_rad_s;  // one rigid body, the twist stays 0
+    d.crank_twist_rad = 0.0;
   }
   d.damper_twist_rad = x.disc_speed_rad_s - x.input_speed_rad_s;
 
@@ -152,13 +179,17 @@ DrivelineState driveline_derivative(const DrivelineParams& p, const DrivelineMod
 }
 
 double driveline_energy_J(const DrivelineParams& p, const DrivelineModes& m, const DrivelineState& x) {
-  double e = 0.5 * p.engine.inertia_kg_m2 * x.engine_speed_rad_s * x.engine_speed_rad_s +
+  const double j_f = flywheel_inertia_kg_m2(p);
+  const double j_c = p.engine.inertia_kg_m2 - j_f;  // 0 without crank compliance
+  double e = 0.5 * j_c * x.engine_speed_rad_s * x.engine_speed_rad_s +
+             0.5 * j_f * x.flywheel_speed_rad_s * x.flywheel_speed_rad_s +
              0.5 * p.clutch_disc_inertia_kg_m2 * x.disc_speed_rad_s * x.disc_speed_rad_s +
              0.5 * p.input_shaft_inertia_kg_m2 * x.input_speed_rad_s * x.input_speed_rad_s +
              0.5 * p.output_shaft_inertia_kg_m2 * x.output_speed_rad_s * x.output_speed_rad_s +
              0.5 * p.driven_wheel_inertia_kg_m2 * x.wheel_speed_rad_s * x.wheel_speed_rad_s +
              0.5 * vehicle_equivalent_mass_kg(p) * x.vehicle_speed_m_s * x.vehicle_speed_m_s;
   e += torsion_damper_spring_energy_J(p.torsion_damper, x.damper_twist_rad);
+  if (p.crankshaft_compliance) e += 0.5 * p.crankshaft_stiffness_Nm_rad * x.crank_twist_rad * x.crank_twist_rad;
   if (m.engaged_gear != 0) e += 0.5 * p.main_shaft_stiffness_Nm_rad * x.main_twist_rad * x.main_twist_rad;
   e += 0.5 * p.secondary_stiffness_Nm_rad * x.secondary_twist_rad * x.secondary_twist_rad;
   e += 0.5 * p.tyre_stiffness_Nm_rad * x.tyre_twist_rad * x.tyre_twist_rad;

@@ -127,6 +127,7 @@ Plant::Plant(const PlantParams& params, const OperatingPoint& op) : model_(std::
     m.driveline.slip_sign = w_engine >= w_input ? 1 : -1;
   }
   x[kEngineSpeed] = w_engine;
+  x[kFlywheelSpeed] = w_engine;
   x[kDiscSpeed] = w_input;
   x[kInputSpeed] = w_input;
   const double r = p.driveline.vehicle.tyre_dynamic_radius_m;
@@ -311,10 +312,11 @@ std::optional<PlantError> Plant::handle_roots() {
           // function starting at zero would hide that from CVODE).
           if (std::abs(t_stick) < 0.999 * e.clutch_capacity_Nm) {
             // Speeds met and the clutch can hold: stick, with the common speed that conserves momentum.
-            const double je = p.driveline.engine.inertia_kg_m2;
+            const double jf = flywheel_inertia_kg_m2(p.driveline);
             const double jd = p.driveline.clutch_disc_inertia_kg_m2;
-            const double w = (je * x[kEngineSpeed] + jd * x[kDiscSpeed]) / (je + jd);
-            x[kEngineSpeed] = w;
+            const double w = (jf * x[kFlywheelSpeed] + jd * x[kDiscSpeed]) / (jf + jd);
+            if (!p.driveline.crankshaft_compliance) x[kEngineSpeed] = w;  // one rigid body with the flywheel
+            x[kFlywheelSpeed] = w;
             x[kDiscSpeed] = w;
             m.driveline.clutch = ClutchMode::Stuck;
           } else {

@@ -53,8 +53,9 @@ PlantEvaluation PlantModel::evaluate(const double* x, Need need) const {
   if (full) e.d_gate = gate_selection_derivative(p.gate, e.gate, inputs.sv1_on, inputs.sv2_on);
 
   // Driveline state (needed for the synchronizer's speed difference).
-  e.driveline = {x[kEngineSpeed], x[kDiscSpeed],      x[kDamperTwist], x[kInputSpeed], x[kMainTwist],
-                 x[kOutputSpeed], x[kSecondaryTwist], x[kWheelSpeed],  x[kTyreTwist],  x[kVehicleSpeed]};
+  e.driveline = {x[kEngineSpeed],    x[kCrankTwist], x[kFlywheelSpeed], x[kDiscSpeed],
+                 x[kDamperTwist],    x[kInputSpeed], x[kMainTwist],     x[kOutputSpeed],
+                 x[kSecondaryTwist], x[kWheelSpeed], x[kTyreTwist],     x[kVehicleSpeed]};
 
   // Sleeve and synchronizer (eq. 2.6-2.9, 3.4).
   const int gear = side_gear();
@@ -171,6 +172,8 @@ int PlantModel::rhs(double /*t*/, const double* x, double* xdot) {
   xdot[kClutchPistonVelocity] = e.d_clutch_actuator.piston_velocity_m_s;
   xdot[kClutchPressure] = e.d_clutch_actuator.pressure_Pa;
   xdot[kEngineSpeed] = e.d_driveline.engine_speed_rad_s;
+  xdot[kCrankTwist] = e.d_driveline.crank_twist_rad;
+  xdot[kFlywheelSpeed] = e.d_driveline.flywheel_speed_rad_s;
   xdot[kDiscSpeed] = e.d_driveline.disc_speed_rad_s;
   xdot[kDamperTwist] = e.d_driveline.damper_twist_rad;
   xdot[kInputSpeed] = e.d_driveline.input_speed_rad_s;
@@ -201,7 +204,7 @@ void PlantModel::roots(double /*t*/, const double* x, double* g) {
     // Offset: right after sticking broke loose the speeds are still equal (no zero start).
     constexpr double kSlipOffset_rad_s = 1e-6;
     g[kRootClutch] = static_cast<double>(modes.driveline.slip_sign) *
-                         (e.driveline.engine_speed_rad_s - e.driveline.disc_speed_rad_s) +
+                         (e.driveline.flywheel_speed_rad_s - e.driveline.disc_speed_rad_s) +
                      kSlipOffset_rad_s;
   } else {
     g[kRootClutch] = e.clutch_capacity_Nm - std::abs(e.clutch_stick_torque_Nm);
@@ -230,6 +233,7 @@ Eigen::VectorXd PlantModel::absolute_tolerances() {
   a[kClutchPressure] = 100.0;
   for (int i = kEngineSpeed; i <= kVehicleSpeed; ++i) a[i] = 1e-3;
   a[kDamperTwist] = 1e-6;
+  a[kCrankTwist] = 1e-7;  // rad: 10 N·m twist the crank by 1e-4 rad
   a[kMainTwist] = 1e-6;
   a[kSecondaryTwist] = 1e-6;
   a[kTyreTwist] = 1e-6;
@@ -244,7 +248,8 @@ const char* PlantModel::component_of_state(int index) {
   if (index >= kSv1 && index <= kGatePosition) return "gate selection";
   if (index == kSleeveTravel || index == kSleeveVelocity) return "shift actuator / sleeve";
   if (index >= kClutchValveCurrent && index <= kClutchPressure) return "clutch actuator";
-  if (index == kEngineSpeed || index == kDiscSpeed) return "engine / clutch";
+  if (index == kEngineSpeed || index == kCrankTwist) return "engine / crankshaft";
+  if (index == kFlywheelSpeed || index == kDiscSpeed) return "flywheel / clutch";
   if (index == kDamperTwist) return "torsion damper";
   if (index >= kInputSpeed && index <= kSecondaryTwist) return "gearbox shafts";
   if (index >= kWheelSpeed && index <= kVehicleSpeed) return "wheels / vehicle";

@@ -30,6 +30,8 @@ enum StateIndex : int {
   kClutchPistonVelocity,
   kClutchPressure,
   kEngineSpeed,
+  kCrankTwist,
+  kFlywheelSpeed,
   kDiscSpeed,
   kDamperTwist,
   kInputSpeed,

@@ -1,6 +1,7 @@
 // Engine, clutch, shafts, wheels and vehicle (thesis §2.1.2 Fig. 2.18-2.19, §2.2.2, eq. 2.13,
 // eq. 6.1). Rotational chain, all speeds in rad/s:
-//   engine + flywheel J_e  --clutch (capacity, stick/slip)--  clutch disc J_cd
+//   engine J_c (crank, rods, pistons, pulley)  --crankshaft spring-damper (twist phi_c)--
+//   flywheel J_f = J_e − J_c  --clutch (capacity, stick/slip)--  clutch disc J_cd
 //   --torsion damper (two-stage, Fig. 2.29)--  input (main) shaft J_1
 //   --engaged gear i_k: main-shaft spring-damper (twist phi_1, carries torque only in gear)--
 //   output (secondary) shaft J_2  --final drive i_0 + secondary shaft/half-shaft spring-damper
@@ -23,6 +24,19 @@ struct DrivelineParams {
   TorsionDamperParams torsion_damper;         ///< SPEC §3.9 two-stage damper
   VehicleParams vehicle;                      ///< Table A.9, tyre radius SPEC §3.9
   double clutch_disc_inertia_kg_m2 = 0.0035;  ///< SPEC §3.9
+  /// Crankshaft compliance (issue 3: "crankshaft ... as spring-dampers with split inertias").
+  /// false: engine and flywheel are one rigid inertia J_e (the twist state stays 0).
+  bool crankshaft_compliance = true;
+  /// Engine side of J_e = 0.11 kg·m² (SPEC §3.9, engine + flywheel): crank, rods, pistons and
+  /// pulley of a 1.4 l four-cylinder (assumed); the flywheel keeps J_e − J_c = 0.075 kg·m².
+  double crank_inertia_kg_m2 = 0.035;
+  /// Crankshaft torsional stiffness between the crank inertia and the flywheel (assumed; the
+  /// thesis and SPEC give none): a 48 mm journal steel crank, G J_p ≈ 42 kN·m², with the throws'
+  /// extra compliance ≈ 0.4 m equivalent length → 1e5 N·m/rad. Two-mass mode
+  /// sqrt(k (1/J_c + 1/J_f)) = 2050 rad/s ≈ 330 Hz: in the 300-600 Hz band of the first crank
+  /// torsional mode of small four-cylinder engines, 30-100 × the shuffle band (2-10 Hz).
+  /// Damped like every shaft, d = damping_time_s · k (SPEC §3.9).
+  double crankshaft_stiffness_Nm_rad = 1.0e5;
   /// Input shaft 0.0018 (SPEC §3.9) + fixed and idler gears seen at the input (assumed 0.0004):
   /// with the disc, 0.0057 kg·m² to synchronize for 1->2 (SPEC §3.9).
   double input_shaft_inertia_kg_m2 = 0.0022;
@@ -62,7 +76,9 @@ struct DrivelineModes {
 };
 
 struct DrivelineState {
-  double engine_speed_rad_s = 0.0;
+  double engine_speed_rad_s = 0.0;  ///< crank side (the engine map's speed, n_e)
+  double crank_twist_rad = 0.0;     ///< crankshaft twist, crank minus flywheel
+  double flywheel_speed_rad_s = 0.0;
   double disc_speed_rad_s = 0.0;
   double damper_twist_rad = 0.0;
   double input_speed_rad_s = 0.0;
@@ -97,7 +113,11 @@ double damper_torque_Nm(const DrivelineParams& p, const DrivelineState& x);
 /// Torque through the engaged gear's main-shaft spring-damper, at the input shaft (N·m).
 double main_shaft_torque_Nm(const DrivelineParams& p, const DrivelineModes& m, const DrivelineState& x,
                             const DrivelineInputs& u);
-/// Torque the clutch must carry to keep engine and disc stuck together (N·m).
+/// Torque through the crankshaft spring-damper (N·m, from crank to flywheel).
+double crankshaft_torque_Nm(const DrivelineParams& p, const DrivelineState& x);
+/// Inertia on the clutch's engine side: the flywheel, or all of J_e without crank compliance.
+double flywheel_inertia_kg_m2(const DrivelineParams& p);
+/// Torque the clutch must carry to keep flywheel and disc stuck together (N·m).
 double clutch_stick_torque_Nm(const DrivelineParams& p, const DrivelineState& x, const DrivelineInputs& u);
 /// Torque the clutch transmits in the current mode.
 double clutch_torque_Nm(const DrivelineParams& p, const DrivelineModes& m, const DrivelineState& x,
