@@ -93,6 +93,11 @@ int dense_copy_eigen(SUNMatrix a, SUNMatrix b) {
   return SUNMAT_SUCCESS;
 }
 
+int dense_zero_eigen(SUNMatrix a) {
+  Eigen::Map<Eigen::ArrayXd>(SUNDenseMatrix_Data(a), static_cast<Eigen::Index>(SUNDenseMatrix_LData(a))).setZero();
+  return SUNMAT_SUCCESS;
+}
+
 int dense_scale_add_identity_eigen(sunrealtype c, SUNMatrix a) {
   const auto rows = static_cast<Eigen::Index>(SUNDenseMatrix_Rows(a));
   const auto cols = static_cast<Eigen::Index>(SUNDenseMatrix_Columns(a));
@@ -171,7 +176,19 @@ sunrealtype wrmsnorm_eigen(N_Vector x, N_Vector w) {
   return std::sqrt(wsqrsum_eigen(x, w) / static_cast<double>(NV_LENGTH_S(x)));
 }
 
+// The element-wise kernels of CVODE's error weights (every step) and Newton updates.
+void const_eigen(sunrealtype c, N_Vector z) { as_array(z).setConstant(c); }
+void abs_eigen(N_Vector x, N_Vector z) { as_array(z) = as_array(x).abs(); }
+void inv_eigen(N_Vector x, N_Vector z) { as_array(z) = as_array(x).inverse(); }
+void add_const_eigen(N_Vector x, sunrealtype b, N_Vector z) { as_array(z) = as_array(x) + b; }
+void prod_eigen(N_Vector x, N_Vector y, N_Vector z) { as_array(z) = as_array(x) * as_array(y); }
+
 void use_eigen_vector_kernels(N_Vector v) {
+  v->ops->nvconst = const_eigen;
+  v->ops->nvabs = abs_eigen;
+  v->ops->nvinv = inv_eigen;
+  v->ops->nvaddconst = add_const_eigen;
+  v->ops->nvprod = prod_eigen;
   v->ops->nvlinearsum = linear_sum_eigen;
   v->ops->nvscale = scale_eigen;
   v->ops->nvwsqrsumlocal = wsqrsum_eigen;
@@ -185,6 +202,7 @@ SUNMatrix make_dense_matrix(sunindextype n, SUNContext ctx) {
   if (m == nullptr) return nullptr;
   m->ops->copy = dense_copy_eigen;
   m->ops->scaleaddi = dense_scale_add_identity_eigen;
+  m->ops->zero = dense_zero_eigen;
   m->ops->clone = clone_dense_eigen;  // CVODE's saved Jacobian gets the same kernels
   return m;
 }
