@@ -24,8 +24,38 @@ struct Callbacks {
   void* mem = nullptr;
   long jacobian_evaluations = 0;  ///< the linear solver re-plans its blocks only after a new Jacobian
   long jacobian_rhs_evaluations = 0;
-  std::vector<double> work;
+  std::vector<double> work, increment;
+  // Declared structure (OdeSystem::jacobian_structure) and its column colouring; the first
+  // Jacobian after every (re)initialization is dense and checks the structure.
+  std::vector<unsigned char> structure;
+  std::vector<std::vector<int>> colours;
+  bool structure_checked = false;
+  bool structure_holds = false;
+  long structure_violations = 0;
 };
+
+// Greedy colouring in column order (Curtis-Powell-Reid): a column joins the first group none of
+// whose columns has a possible nonzero in one of its rows.
+std::vector<std::vector<int>> colour_columns(const std::vector<unsigned char>& structure, std::size_t n) {
+  std::vector<std::vector<int>> groups;
+  std::vector<std::vector<unsigned char>> rows_used;
+  for (std::size_t j = 0; j < n; ++j) {
+    const unsigned char* nz = structure.data() + j * n;
+    std::size_t g = 0;
+    for (; g < groups.size(); ++g) {
+      bool clash = false;
+      for (std::size_t i = 0; i < n && !clash; ++i) clash = nz[i] != 0 && rows_used[g][i] != 0;
+      if (!clash) break;
+    }
+    if (g == groups.size()) {
+      groups.emplace_back();
+      rows_used.emplace_back(n, 0);
+    }
+    groups[g].push_back(static_cast<int>(j));
+    for (std::size_t i = 0; i < n; ++i) rows_used[g][i] = static_cast<unsigned char>(rows_used[g][i] | nz[i]);
+  }
+  return groups;
+}
 
 int rhs_trampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
   return static_cast<Callbacks*>(user_data)->system->rhs(t, NV_DATA_S(y), NV_DATA_S(ydot));
@@ -36,11 +66,59 @@ int root_trampoline(sunrealtype t, N_Vector y, sunrealtype* gout, void* user_dat
   return 0;
 }
 
-// Dense difference-quotient Jacobian, column by column, with CVODE's own increments
-// (cvLsDenseDQJac): inc_j = max(sqrt(uround) |y_j|, min_inc / ewt_j),
-// min_inc = 1000 |h| uround n ||f||_wrms. Written here so that the linear solver learns when
-// the Jacobian (and so possibly its pattern of zeros) is new; CVODE re-uses one Jacobian for
-// about ten linear-solver setups.
+// Difference-quotient Jacobian with CVODE's own increments (cvLsDenseDQJac):
+// inc_j = max(sqrt(uround) |y_j|, min_inc / ewt_j), min_inc = 1000 |h| uround n ||f||_wrms.
+// Dense (one RHS per column) for the first Jacobian after every (re)initialization, which also
+// checks that every nonzero lies inside the system's declared structure; while it does, the
+// following Jacobians perturb one colour of structurally independent columns per RHS call.
+// Written here also so that the linear solver learns when the Jacobian (and so possibly its
+// pattern of zeros) is new; CVODE re-uses one Jacobian for about ten linear-solver setups.
+int dense_dq(Callbacks* cb, sunrealtype t, double* yv, const double* f0, double* data, std::size_t n) {
+  double* f1 = cb->work.data();
+  for (std::size_t j = 0; j < n; ++j) {
+    const double y_j = yv[j];
+    yv[j] = y_j + cb->increment[j];
+    ++cb->jacobian_rhs_evaluations;
+    const int flag = cb->system->rhs(t, yv, f1);
+    yv[j] = y_j;
+    if (flag != 0) return flag;
+    const double inv = 1.0 / cb->increment[j];
+    double* col = data + j * n;
+    for (std::size_t i = 0; i < n; ++i) col[i] = (f1[i] - f0[i]) * inv;
+  }
+  if (!cb->structure.empty()) {
+    bool holds = true;
+    for (std::size_t k = 0; k < n * n && holds; ++k) holds = data[k] == 0.0 || cb->structure[k] != 0;
+    cb->structure_holds = holds;
+    if (!holds) ++cb->structure_violations;
+    cb->structure_checked = true;
+  }
+  return 0;
+}
+
+int coloured_dq(Callbacks* cb, sunrealtype t, double* yv, const double* f0, double* data, std::size_t n) {
+  double* f1 = cb->work.data();
+  std::fill(data, data + n * n, 0.0);
+  for (const std::vector<int>& group : cb->colours) {
+    for (int j : group) yv[j] += cb->increment[static_cast<std::size_t>(j)];
+    ++cb->jacobian_rhs_evaluations;
+    const int flag = cb->system->rhs(t, yv, f1);
+    // Restore exactly (y + inc − inc need not round back to y).
+    for (int j : group) yv[j] = cb->work[n + static_cast<std::size_t>(j)];
+    if (flag != 0) return flag;
+    for (int j : group) {
+      const auto js = static_cast<std::size_t>(j);
+      const unsigned char* nz = cb->structure.data() + js * n;
+      double* col = data + js * n;
+      const double inv = 1.0 / cb->increment[js];
+      for (std::size_t i = 0; i < n; ++i) {
+        if (nz[i] != 0) col[i] = (f1[i] - f0[i]) * inv;
+      }
+    }
+  }
+  return 0;
+}
+
 int jacobian_trampoline(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user_data, N_Vector tmp1, N_Vector,
                         N_Vector) {
   auto* cb = static_cast<Callbacks*>(user_data);
@@ -50,26 +128,17 @@ int jacobian_trampoline(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, v
   ++cb->jacobian_evaluations;
   const auto n = static_cast<std::size_t>(NV_LENGTH_S(y));
   const double* ewt = NV_DATA_S(tmp1);
-  const double* f0 = NV_DATA_S(fy);
   double* yv = NV_DATA_S(y);  // perturbed in place and restored, as CVODE does
   const double uround = SUN_UNIT_ROUNDOFF;
   const double fnorm = N_VWrmsNorm(fy, tmp1);
   const double min_inc = fnorm != 0.0 ? 1000.0 * std::abs(h) * uround * static_cast<double>(n) * fnorm : 1.0;
-  double* f1 = cb->work.data();
-  double* data = SUNDenseMatrix_Data(jac);
   for (std::size_t j = 0; j < n; ++j) {
-    const double y_j = yv[j];
-    const double inc = std::max(std::sqrt(uround) * std::abs(y_j), min_inc / ewt[j]);
-    yv[j] = y_j + inc;
-    ++cb->jacobian_rhs_evaluations;
-    const int flag = cb->system->rhs(t, yv, f1);
-    yv[j] = y_j;
-    if (flag != 0) return flag;
-    const double inv = 1.0 / inc;
-    double* col = data + j * n;
-    for (std::size_t i = 0; i < n; ++i) col[i] = (f1[i] - f0[i]) * inv;
+    cb->increment[j] = std::max(std::sqrt(uround) * std::abs(yv[j]), min_inc / ewt[j]);
+    cb->work[n + j] = yv[j];
   }
-  return 0;
+  const bool coloured = !cb->colours.empty() && cb->structure_checked && cb->structure_holds;
+  return coloured ? coloured_dq(cb, t, yv, NV_DATA_S(fy), SUNDenseMatrix_Data(jac), n)
+                  : dense_dq(cb, t, yv, NV_DATA_S(fy), SUNDenseMatrix_Data(jac), n);
 }
 
 void check(int flag, const char* what) {
@@ -272,7 +341,17 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const Eigen::VectorXd& x0, d
   check(CVodeInit(impl_->mem, rhs_trampoline, t0_s, impl_->y), "CVodeInit");
   impl_->callbacks.system = &system;
   impl_->callbacks.mem = impl_->mem;
-  impl_->callbacks.work.resize(static_cast<std::size_t>(impl_->n));
+  impl_->callbacks.work.resize(2 * static_cast<std::size_t>(impl_->n));  // f(y + inc), saved y
+  impl_->callbacks.increment.resize(static_cast<std::size_t>(impl_->n));
+  if (options.coloured_jacobian) {
+    impl_->callbacks.structure = system.jacobian_structure();
+    const auto nn = static_cast<std::size_t>(impl_->n) * static_cast<std::size_t>(impl_->n);
+    if (impl_->callbacks.structure.size() == nn) {
+      impl_->callbacks.colours = colour_columns(impl_->callbacks.structure, static_cast<std::size_t>(impl_->n));
+    } else {
+      impl_->callbacks.structure.clear();  // unknown: always dense
+    }
+  }
   check(CVodeSetUserData(impl_->mem, &impl_->callbacks), "CVodeSetUserData");
   check(CVodeSVtolerances(impl_->mem, options.relative_tolerance, impl_->abstol), "CVodeSVtolerances");
   impl_->jac = make_dense_matrix(n, impl_->ctx);
@@ -321,6 +400,7 @@ void CvodeIntegrator::reinit(double t0_s, const Eigen::VectorXd& x0) {
   accumulate_counters();
   for (int i = 0; i < impl_->n; ++i) NV_Ith_S(impl_->y, i) = x0[i];
   check(CVodeReInit(impl_->mem, t0_s, impl_->y), "CVodeReInit");
+  impl_->callbacks.structure_checked = false;  // new mode: check the declared structure again
   t_ = t0_s;
   ++reinits_;
 }
@@ -380,6 +460,8 @@ SolverStats CvodeIntegrator::stats() const {
   if (CVodeGetNumErrTestFails(impl_->mem, &v) == CV_SUCCESS) s.error_test_failures += v;
   if (CVodeGetNumNonlinSolvConvFails(impl_->mem, &v) == CV_SUCCESS) s.convergence_failures += v;
   s.rhs_evaluations += impl_->callbacks.jacobian_rhs_evaluations;  // CVODE counts only its own
+  s.jacobian_structure_violations = impl_->callbacks.structure_violations;
+  s.jacobian_colours = static_cast<long>(impl_->callbacks.colours.size());
   s.roots_found = roots_;
   s.reinits = reinits_;
   return s;

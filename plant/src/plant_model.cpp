@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 
 namespace amtcal::plant {
 
@@ -211,6 +212,66 @@ void PlantModel::roots(double /*t*/, const double* x, double* g) {
   }
   const std::array<double, 3> mid = gate_midpoints(params.gate);
   for (int k = 0; k < 3; ++k) g[kRootGate0 + k] = e.gate.position_m - mid[static_cast<std::size_t>(k)];
+}
+
+// Which state each derivative can read, in any mode (the couplings of evaluate()):
+// - the supply: its pressure, the PCV and clutch-valve metering (plunger positions, chamber and
+//   clutch pressures, clutch-valve current) and the gate cylinder (switch valves, rocker);
+// - a PCV: its own states, the supply pressure and the sleeve (chamber volume and rate);
+// - the switch valves and the gate rocker: only themselves;
+// - the sleeve: both PCVs (chamber pressures) and itself;
+// - the clutch actuator: itself and the supply;
+// - the driveline: its chain of neighbours (each inertia reads the springs at its sides), the
+//   clutch piston (capacity) on the flywheel and disc, the sleeve (ring contact force -> cone
+//   torque while locking) on the input and output shafts; a stuck cone couples every shaft
+//   torque into both. No hydraulic derivative reads a driveline state: the synchronizer's speed
+//   difference enters only the event functions.
+// The integrator checks this against a dense Jacobian after every re-initialization and
+// computes dense Jacobians while it does not hold.
+std::vector<unsigned char> PlantModel::jacobian_structure() const {
+  constexpr auto n = static_cast<std::size_t>(kStateCount);
+  std::vector<unsigned char> s(n * n, 0);
+  const auto depends = [&s](int row, std::initializer_list<int> cols) {
+    for (int c : cols) s[static_cast<std::size_t>(c) * n + static_cast<std::size_t>(row)] = 1;
+  };
+  const auto depends_on_range = [&s](int row, int first_col, int last_col) {
+    for (int c = first_col; c <= last_col; ++c) s[static_cast<std::size_t>(c) * n + static_cast<std::size_t>(row)] = 1;
+  };
+  depends(kSupplyPressure, {kSupplyPressure, kPcv1Position, kPcv1Pressure, kPcv2Position, kPcv2Pressure, kSv1, kSv2,
+                            kGatePosition, kClutchValveCurrent, kClutchPressure});
+  for (int r = kPcv1Current; r <= kPcv1Pressure; ++r) {
+    depends(r, {kSupplyPressure, kSleeveTravel, kSleeveVelocity});
+    depends_on_range(r, kPcv1Current, kPcv1Pressure);
+  }
+  for (int r = kPcv2Current; r <= kPcv2Pressure; ++r) {
+    depends(r, {kSupplyPressure, kSleeveTravel, kSleeveVelocity});
+    depends_on_range(r, kPcv2Current, kPcv2Pressure);
+  }
+  for (int r = kSv1; r <= kGatePosition; ++r) depends_on_range(r, kSv1, kGatePosition);
+  for (int r = kSleeveTravel; r <= kSleeveVelocity; ++r) {
+    depends_on_range(r, kPcv1Current, kPcv2Pressure);
+    depends(r, {kSleeveTravel, kSleeveVelocity});
+  }
+  for (int r = kClutchValveCurrent; r <= kClutchPressure; ++r) {
+    depends(r, {kSupplyPressure});
+    depends_on_range(r, kClutchValveCurrent, kClutchPressure);
+  }
+  for (int r : {kEngineSpeed, kFlywheelSpeed, kDiscSpeed}) {
+    depends(r, {kClutchPistonPosition});
+    depends_on_range(r, kEngineSpeed, kInputSpeed);
+  }
+  depends(kCrankTwist, {kEngineSpeed, kFlywheelSpeed});
+  depends(kDamperTwist, {kDiscSpeed, kInputSpeed});
+  for (int r : {kInputSpeed, kOutputSpeed}) {
+    depends(r, {kSleeveTravel, kSleeveVelocity});
+    depends_on_range(r, kDiscSpeed, kWheelSpeed);
+  }
+  depends(kMainTwist, {kInputSpeed, kOutputSpeed});
+  depends(kSecondaryTwist, {kOutputSpeed, kWheelSpeed});
+  depends(kWheelSpeed, {kOutputSpeed, kSecondaryTwist, kWheelSpeed, kTyreTwist, kVehicleSpeed});
+  depends(kTyreTwist, {kWheelSpeed, kVehicleSpeed});
+  depends(kVehicleSpeed, {kWheelSpeed, kTyreTwist, kVehicleSpeed});
+  return s;
 }
 
 Eigen::VectorXd PlantModel::absolute_tolerances() {

@@ -4,6 +4,7 @@
 #define AMTCAL_PLANT_SRC_PLANT_MODEL_HPP
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "amtcal/plant/plant.hpp"
 
@@ -109,6 +110,7 @@ class PlantModel final : public OdeSystem {
   PlantEvaluation evaluate(const double* x, Need need = Need::Everything) const;
   int rhs(double t, const double* x, double* xdot) override;
   void roots(double t, const double* x, double* g) override;
+  std::vector<unsigned char> jacobian_structure() const override;
 
   /// Absolute tolerance of each state, in its unit.
   static Eigen::VectorXd absolute_tolerances();

@@ -2,6 +2,7 @@ amtcal_add_gtest(test_plant LABEL plant
   SOURCES test_plant_io.cpp
           test_block_triangular_lu.cpp
           test_crankshaft.cpp
+          test_plant_jacobian_structure.cpp
           test_cvode_integrator.cpp
           test_hydraulic_supply.cpp
           test_pressure_control_valve.cpp

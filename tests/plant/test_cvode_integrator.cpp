@@ -68,3 +68,60 @@ TEST(CvodeIntegrator, StopsAtARootAndReportsItsDirection) {
   EXPECT_EQ(integ.advance_to(2.0).kind, IntegratorStep::Kind::ReachedStop);
   EXPECT_EQ(integ.stats().reinits, 1);
 }
+
+namespace {
+// x0' = -x0 alone; (x1, x2) a stiff coupled pair: the Jacobian is block diagonal.
+struct BlockSystem final : OdeSystem {
+  bool declare_true_structure = true;
+  int rhs(double, const double* x, double* d) override {
+    d[0] = -x[0];
+    d[1] = -1000.0 * x[1] + 10.0 * x[2];
+    d[2] = 5.0 * x[1] - 2.0 * x[2];
+    return 0;
+  }
+  void roots(double, const double*, double* g) override { g[0] = 1.0; }
+  std::vector<unsigned char> jacobian_structure() const override {
+    if (declare_true_structure) return {1, 0, 0, 0, 1, 1, 0, 1, 1};  // column-major
+    return {1, 0, 0, 0, 1, 0, 0, 0, 1};                              // wrong: claims x1 and x2 are decoupled
+  }
+};
+
+struct BlockRun {
+  Eigen::Vector3d x;
+  SolverStats stats;
+};
+
+BlockRun run_block_system(bool coloured, bool true_structure) {
+  BlockSystem sys;
+  sys.declare_true_structure = true_structure;
+  IntegratorOptions o;
+  o.absolute_tolerance = Eigen::Vector3d::Constant(1e-9);
+  o.relative_tolerance = 1e-6;
+  o.coloured_jacobian = coloured;
+  CvodeIntegrator integ(sys, Eigen::Vector3d(1.0, 1.0, -1.0), 0.0, o);
+  EXPECT_EQ(integ.advance_to(1.0).kind, IntegratorStep::Kind::ReachedStop);
+  return {integ.state(), integ.stats()};
+}
+}  // namespace
+
+TEST(CvodeIntegrator, ColouredJacobianOfADeclaredStructureEqualsTheDenseOneWithFewerEvaluations) {
+  const BlockRun dense = run_block_system(false, true);
+  const BlockRun coloured = run_block_system(true, true);
+  // Columns 0 and 1 share no row: two evaluations per Jacobian instead of three, and since no
+  // row reads both perturbed states every difference quotient is the same number.
+  EXPECT_EQ(coloured.stats.jacobian_colours, 2);
+  EXPECT_EQ(coloured.stats.jacobian_structure_violations, 0);
+  EXPECT_EQ(coloured.x, dense.x);
+  EXPECT_EQ(coloured.stats.steps, dense.stats.steps);
+  EXPECT_GT(coloured.stats.jacobian_evaluations, 1);
+  EXPECT_LT(coloured.stats.rhs_evaluations, dense.stats.rhs_evaluations);
+}
+
+TEST(CvodeIntegrator, AWrongDeclaredStructureIsDetectedAndTheJacobiansStayDense) {
+  const BlockRun dense = run_block_system(false, true);
+  const BlockRun wrong = run_block_system(true, false);
+  // Every Jacobian is dense (and finds the violation again): the very same run as without colouring.
+  EXPECT_EQ(wrong.stats.jacobian_structure_violations, dense.stats.jacobian_evaluations);
+  EXPECT_EQ(wrong.stats.rhs_evaluations, dense.stats.rhs_evaluations);
+  EXPECT_EQ(wrong.x, dense.x);
+}

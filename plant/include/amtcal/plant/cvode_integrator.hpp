@@ -23,6 +23,9 @@ class OdeSystem {
   virtual int rhs(double t, const double* x, double* xdot) = 0;
   /// Writes the event functions; a sign change of g[i] is an event.
   virtual void roots(double t, const double* x, double* g) = 0;
+  /// Which derivatives may depend on which states, in any mode: column-major n×n, 1 = may be
+  /// nonzero. Empty (the default): unknown, every Jacobian is dense.
+  virtual std::vector<unsigned char> jacobian_structure() const { return {}; }
 };
 
 /// Counters accumulated over the integrator's whole life (CVODE resets its own at re-init).
@@ -36,6 +39,11 @@ struct SolverStats {
   long convergence_failures = 0;
   long roots_found = 0;  ///< stops at an event (counted by the owner via note_root())
   long reinits = 0;
+  /// Dense Jacobians with a nonzero outside the system's declared jacobian_structure(). The
+  /// first Jacobian after every (re)initialization is dense and checks; after a violation they
+  /// stay dense (and keep checking) until the next re-initialization.
+  long jacobian_structure_violations = 0;
+  long jacobian_colours = 0;  ///< RHS evaluations per coloured Jacobian (0: always dense)
 };
 
 struct IntegratorOptions {
@@ -52,9 +60,12 @@ struct IntegratorOptions {
   LinearSolver linear_solver = LinearSolver::BlockTriangularLu;
   /// CVODE re-factors I − gamma J when gamma changed by more than this fraction (CVODE default 0.3).
   double delta_gamma_max_lsetup = 0.3;
-  int max_order = 5;                  ///< BDF order limit (CVODE default 5)
-  long jacobian_eval_frequency = 51;  ///< max steps between Jacobian evaluations (CVODE default 51)
-  long lsetup_frequency = 20;         ///< max steps between linear-solver setups (CVODE default 20)
+  /// Use the system's jacobian_structure() for coloured difference quotients (checked against
+  /// a dense Jacobian after every re-initialization; dense while it does not hold).
+  bool coloured_jacobian = true;
+  int max_order = 5;                               ///< BDF order limit (CVODE default 5)
+  long jacobian_eval_frequency = 51;               ///< max steps between Jacobian evaluations (CVODE default 51)
+  long lsetup_frequency = 20;                      ///< max steps between linear-solver setups (CVODE default 20)
   double nonlinear_convergence_coefficient = 0.1;  ///< Newton convergence test coefficient (CVODE default 0.1)
 };
 
