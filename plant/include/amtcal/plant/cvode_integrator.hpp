@@ -1,5 +1,6 @@
-// A small RAII wrapper around SUNDIALS CVODE (BDF, Newton with a dense direct linear solver)
-// for piecewise-smooth models: the model supplies its right-hand side and root functions; the
+// A small RAII wrapper around SUNDIALS CVODE (BDF, Newton with a block-triangular direct linear
+// solver and difference-quotient Jacobians, coloured when the model declares its structure) for
+// piecewise-smooth models: the model supplies its right-hand side and root functions; the
 // wrapper integrates to a stop time, stops at every root so the model can switch its mode,
 // re-initializes after such a switch and accumulates solver statistics across re-initializations.
 // No CVODE error ever aborts: every failure comes back as a flag with the time and the state
