@@ -26,8 +26,7 @@ double delivered_engine_torque_Nm(const DrivelineParams& p, double accelerator_p
     if (intervention_active) return request_Nm;
     return accelerator_pct / 100.0 * engine_full_load_torque_Nm(p.engine, engine_speed_rad_s);
   }
-  const double map = engine_torque_Nm(p.engine, accelerator_pct, engine_speed_rad_s);
-  if (!intervention_active) return map;
+  if (!intervention_active) return engine_torque_Nm(p.engine, accelerator_pct, engine_speed_rad_s);
   // The ECU honours the request between drag and full load, and never below the idle
   // governor's minimum when the engine is about to stall (assumed ECU behaviour).
   const double lower =
