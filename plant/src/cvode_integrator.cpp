@@ -1,5 +1,7 @@
 #include "amtcal/plant/cvode_integrator.hpp"
 
+#include "amtcal/plant/block_triangular_lu.hpp"
+
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -8,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -15,15 +18,127 @@ namespace amtcal::plant {
 
 namespace {
 
+// CVODE's user data: the model, and what the Jacobian tells the linear solver.
+struct Callbacks {
+  OdeSystem* system = nullptr;
+  void* mem = nullptr;
+  long jacobian_evaluations = 0;  ///< the linear solver re-plans its blocks only after a new Jacobian
+  long jacobian_rhs_evaluations = 0;
+  std::vector<double> work, increment;
+  // Declared structure (OdeSystem::jacobian_structure) and its column colouring; the first
+  // Jacobian after every (re)initialization is dense and checks the structure.
+  std::vector<unsigned char> structure;
+  std::vector<std::vector<int>> colours;
+  bool structure_checked = false;
+  bool structure_holds = false;
+  long structure_violations = 0;
+};
+
+// Greedy colouring in column order (Curtis-Powell-Reid): a column joins the first group none of
+// whose columns has a possible nonzero in one of its rows.
+std::vector<std::vector<int>> colour_columns(const std::vector<unsigned char>& structure, std::size_t n) {
+  std::vector<std::vector<int>> groups;
+  std::vector<std::vector<unsigned char>> rows_used;
+  for (std::size_t j = 0; j < n; ++j) {
+    const unsigned char* nz = structure.data() + j * n;
+    std::size_t g = 0;
+    for (; g < groups.size(); ++g) {
+      bool clash = false;
+      for (std::size_t i = 0; i < n && !clash; ++i) clash = nz[i] != 0 && rows_used[g][i] != 0;
+      if (!clash) break;
+    }
+    if (g == groups.size()) {
+      groups.emplace_back();
+      rows_used.emplace_back(n, 0);
+    }
+    groups[g].push_back(static_cast<int>(j));
+    for (std::size_t i = 0; i < n; ++i) rows_used[g][i] = static_cast<unsigned char>(rows_used[g][i] | nz[i]);
+  }
+  return groups;
+}
+
 int rhs_trampoline(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
-  auto* system = static_cast<OdeSystem*>(user_data);
-  return system->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  return static_cast<Callbacks*>(user_data)->system->rhs(t, NV_DATA_S(y), NV_DATA_S(ydot));
 }
 
 int root_trampoline(sunrealtype t, N_Vector y, sunrealtype* gout, void* user_data) {
-  auto* system = static_cast<OdeSystem*>(user_data);
-  system->roots(t, N_VGetArrayPointer(y), gout);
+  static_cast<Callbacks*>(user_data)->system->roots(t, NV_DATA_S(y), gout);
   return 0;
+}
+
+// Difference-quotient Jacobian with CVODE's own increments (cvLsDenseDQJac):
+// inc_j = max(sqrt(uround) |y_j|, min_inc / ewt_j), min_inc = 1000 |h| uround n ||f||_wrms.
+// Dense (one RHS per column) for the first Jacobian after every (re)initialization, which also
+// checks that every nonzero lies inside the system's declared structure; while it does, the
+// following Jacobians perturb one colour of structurally independent columns per RHS call.
+// Written here also so that the linear solver learns when the Jacobian (and so possibly its
+// pattern of zeros) is new; CVODE re-uses one Jacobian for about ten linear-solver setups.
+int dense_dq(Callbacks* cb, sunrealtype t, double* yv, const double* f0, double* data, std::size_t n) {
+  double* f1 = cb->work.data();
+  for (std::size_t j = 0; j < n; ++j) {
+    const double y_j = yv[j];
+    yv[j] = y_j + cb->increment[j];
+    ++cb->jacobian_rhs_evaluations;
+    const int flag = cb->system->rhs(t, yv, f1);
+    yv[j] = y_j;
+    if (flag != 0) return flag;
+    const double inv = 1.0 / cb->increment[j];
+    double* col = data + j * n;
+    for (std::size_t i = 0; i < n; ++i) col[i] = (f1[i] - f0[i]) * inv;
+  }
+  if (!cb->structure.empty()) {
+    bool holds = true;
+    for (std::size_t k = 0; k < n * n && holds; ++k) holds = data[k] == 0.0 || cb->structure[k] != 0;
+    cb->structure_holds = holds;
+    if (!holds) ++cb->structure_violations;
+    cb->structure_checked = true;
+  }
+  return 0;
+}
+
+int coloured_dq(Callbacks* cb, sunrealtype t, double* yv, const double* f0, double* data, std::size_t n) {
+  double* f1 = cb->work.data();
+  std::fill(data, data + n * n, 0.0);
+  for (const std::vector<int>& group : cb->colours) {
+    for (int j : group) yv[j] += cb->increment[static_cast<std::size_t>(j)];
+    ++cb->jacobian_rhs_evaluations;
+    const int flag = cb->system->rhs(t, yv, f1);
+    // Restore exactly (y + inc − inc need not round back to y).
+    for (int j : group) yv[j] = cb->work[n + static_cast<std::size_t>(j)];
+    if (flag != 0) return flag;
+    for (int j : group) {
+      const auto js = static_cast<std::size_t>(j);
+      const unsigned char* nz = cb->structure.data() + js * n;
+      double* col = data + js * n;
+      const double inv = 1.0 / cb->increment[js];
+      for (std::size_t i = 0; i < n; ++i) {
+        if (nz[i] != 0) col[i] = (f1[i] - f0[i]) * inv;
+      }
+    }
+  }
+  return 0;
+}
+
+int jacobian_trampoline(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* user_data, N_Vector tmp1, N_Vector,
+                        N_Vector) {
+  auto* cb = static_cast<Callbacks*>(user_data);
+  sunrealtype h = 0.0;
+  if (CVodeGetCurrentStep(cb->mem, &h) != CV_SUCCESS) return -1;
+  if (CVodeGetErrWeights(cb->mem, tmp1) != CV_SUCCESS) return -1;
+  ++cb->jacobian_evaluations;
+  const auto n = static_cast<std::size_t>(NV_LENGTH_S(y));
+  const double* ewt = NV_DATA_S(tmp1);
+  double* yv = NV_DATA_S(y);  // perturbed in place and restored, as CVODE does
+  const double uround = SUN_UNIT_ROUNDOFF;
+  const double fnorm = N_VWrmsNorm(fy, tmp1);
+  const double min_inc = fnorm != 0.0 ? 1000.0 * std::abs(h) * uround * static_cast<double>(n) * fnorm : 1.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    cb->increment[j] = std::max(std::sqrt(uround) * std::abs(yv[j]), min_inc / ewt[j]);
+    cb->work[n + j] = yv[j];
+  }
+  const bool coloured = !cb->colours.empty() && cb->structure_checked && cb->structure_holds;
+  return coloured ? coloured_dq(cb, t, yv, NV_DATA_S(fy), SUNDenseMatrix_Data(jac), n)
+                  : dense_dq(cb, t, yv, NV_DATA_S(fy), SUNDenseMatrix_Data(jac), n);
 }
 
 void check(int flag, const char* what) {
@@ -31,88 +146,6 @@ void check(int flag, const char* what) {
     throw std::runtime_error(std::string("amtcal::plant CVODE setup failed in ") + what + " (flag " +
                              std::to_string(flag) + ")");
   }
-}
-
-// Dense direct linear solver (LU with partial pivoting, the algorithm of SUNLinSol_Dense) as a
-// SUNDIALS custom linear solver, written for small systems: unblocked, column-major, inner loops
-// contiguous. callgrind on the plant: SUNDIALS's SUNDlsMat_denseGETRF/GETRS took 41 % of the run,
-// Eigen's blocked PartialPivLU still ~25 % (its blocking machinery dominates at n = 28).
-struct DenseLuContent {
-  Eigen::MatrixXd lu;               // L (unit, below the diagonal) and U, in place
-  std::vector<Eigen::Index> pivot;  // row swapped with row k at step k
-};
-
-DenseLuContent* dense_lu(SUNLinearSolver s) { return static_cast<DenseLuContent*>(s->content); }
-
-int dense_lu_setup(SUNLinearSolver solver, SUNMatrix m) {
-  DenseLuContent* c = dense_lu(solver);
-  const Eigen::Index n = c->lu.rows();
-  c->lu = Eigen::Map<const Eigen::MatrixXd>(SUNDenseMatrix_Data(m), n, n);  // column-major, like SUNDIALS
-  Eigen::MatrixXd& a = c->lu;
-  for (Eigen::Index k = 0; k < n; ++k) {
-    Eigen::Index p = k;
-    for (Eigen::Index i = k + 1; i < n; ++i) {
-      if (std::abs(a(i, k)) > std::abs(a(p, k))) p = i;
-    }
-    c->pivot[static_cast<std::size_t>(k)] = p;
-    if (!(std::abs(a(p, k)) > 0.0)) return static_cast<int>(SUNLS_LUFACT_FAIL);  // singular: CVODE retries
-    if (p != k) a.row(k).swap(a.row(p));
-    const double inv = 1.0 / a(k, k);
-    for (Eigen::Index i = k + 1; i < n; ++i) a(i, k) *= inv;
-    for (Eigen::Index j = k + 1; j < n; ++j) {
-      const double akj = a(k, j);
-      if (akj == 0.0) continue;
-      double* col_j = &a(0, j);
-      const double* col_k = &a(0, k);
-      for (Eigen::Index i = k + 1; i < n; ++i) col_j[i] -= col_k[i] * akj;
-    }
-  }
-  return SUNLS_SUCCESS;
-}
-
-int dense_lu_solve(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
-  DenseLuContent* c = dense_lu(solver);
-  const Eigen::MatrixXd& a = c->lu;
-  const Eigen::Index n = a.rows();
-  double* v = N_VGetArrayPointer(x);
-  const double* rhs = N_VGetArrayPointer(b);
-  if (v != rhs) std::copy(rhs, rhs + n, v);
-  for (Eigen::Index k = 0; k < n; ++k) std::swap(v[k], v[c->pivot[static_cast<std::size_t>(k)]]);
-  for (Eigen::Index j = 0; j < n; ++j) {  // L y = P b (unit lower), column-oriented
-    const double vj = v[j];
-    if (vj == 0.0) continue;
-    const double* col = &a(0, j);
-    for (Eigen::Index i = j + 1; i < n; ++i) v[i] -= col[i] * vj;
-  }
-  for (Eigen::Index j = n - 1; j >= 0; --j) {  // U x = y, column-oriented
-    v[j] /= a(j, j);
-    const double vj = v[j];
-    const double* col = &a(0, j);
-    for (Eigen::Index i = 0; i < j; ++i) v[i] -= col[i] * vj;
-  }
-  return SUNLS_SUCCESS;
-}
-
-SUNLinearSolver make_dense_lu_solver(SUNContext ctx, int n) {
-  SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
-  if (s == nullptr) return nullptr;
-  auto* content = new DenseLuContent;  // owned by the solver, deleted in its free op
-  content->lu.resize(n, n);
-  content->pivot.resize(static_cast<std::size_t>(n));
-  s->content = content;
-  s->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
-  s->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
-  s->ops->initialize = [](SUNLinearSolver) { return SUNLS_SUCCESS; };
-  s->ops->setup = dense_lu_setup;
-  s->ops->solve = dense_lu_solve;
-  s->ops->free = [](SUNLinearSolver solver) {
-    if (solver == nullptr) return SUNLS_SUCCESS;
-    delete dense_lu(solver);
-    solver->content = nullptr;
-    SUNLinSolFreeEmpty(solver);
-    return SUNLS_SUCCESS;
-  };
-  return s;
 }
 
 // The dense SUNMatrix of SUNDIALS with two of its kernels replaced by Eigen's vectorized ones:
@@ -129,6 +162,11 @@ int dense_copy_eigen(SUNMatrix a, SUNMatrix b) {
   return SUNMAT_SUCCESS;
 }
 
+int dense_zero_eigen(SUNMatrix a) {
+  Eigen::Map<Eigen::ArrayXd>(SUNDenseMatrix_Data(a), static_cast<Eigen::Index>(SUNDenseMatrix_LData(a))).setZero();
+  return SUNMAT_SUCCESS;
+}
+
 int dense_scale_add_identity_eigen(sunrealtype c, SUNMatrix a) {
   const auto rows = static_cast<Eigen::Index>(SUNDenseMatrix_Rows(a));
   const auto cols = static_cast<Eigen::Index>(SUNDenseMatrix_Columns(a));
@@ -138,13 +176,61 @@ int dense_scale_add_identity_eigen(sunrealtype c, SUNMatrix a) {
   return SUNMAT_SUCCESS;
 }
 
+// The block-triangular LU (block_triangular_lu.hpp) as a SUNDIALS custom linear solver. It
+// looks for a new pattern of zeros only after a new Jacobian: I − gamma J of a re-used
+// Jacobian has the same zeros.
+struct BlockLuContent {
+  explicit BlockLuContent(int n) : lu(n) {}
+  BlockTriangularLu lu;
+  const Callbacks* callbacks = nullptr;
+  long planned_for_jacobian = -1;
+};
+
+BlockLuContent* block_lu(SUNLinearSolver s) { return static_cast<BlockLuContent*>(s->content); }
+
+SUNLinearSolver make_block_lu_solver(SUNContext ctx, int n, const Callbacks* callbacks) {
+  SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
+  if (s == nullptr) return nullptr;
+  auto* content = new BlockLuContent(n);  // owned by the solver, deleted in its free op
+  content->callbacks = callbacks;
+  s->content = content;
+  s->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
+  s->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
+  s->ops->initialize = [](SUNLinearSolver) { return SUNLS_SUCCESS; };
+  s->ops->setup = [](SUNLinearSolver solver, SUNMatrix m) {
+    // Singular block: recoverable, CVODE retries with a smaller step.
+    BlockLuContent* c = block_lu(solver);
+    const bool new_jacobian = c->planned_for_jacobian != c->callbacks->jacobian_evaluations;
+    c->planned_for_jacobian = c->callbacks->jacobian_evaluations;
+    const bool ok = new_jacobian ? c->lu.factor(SUNDenseMatrix_Data(m)) : c->lu.refactor(SUNDenseMatrix_Data(m));
+    return ok ? SUNLS_SUCCESS : static_cast<int>(SUNLS_LUFACT_FAIL);
+  };
+  s->ops->solve = [](SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+    double* v = N_VGetArrayPointer(x);
+    const double* rhs = N_VGetArrayPointer(b);
+    if (v != rhs) std::copy(rhs, rhs + N_VGetLength(b), v);
+    block_lu(solver)->lu.solve(v);
+    return SUNLS_SUCCESS;
+  };
+  s->ops->free = [](SUNLinearSolver solver) {
+    if (solver == nullptr) return SUNLS_SUCCESS;
+    delete block_lu(solver);
+    solver->content = nullptr;
+    SUNLinSolFreeEmpty(solver);
+    return SUNLS_SUCCESS;
+  };
+  return s;
+}
+
 SUNMatrix make_dense_matrix(sunindextype n, SUNContext ctx);
 
 // Vector kernels CVODE calls most (callgrind: N_VLinearSum_Serial and N_VWSqrSumLocal_Serial,
 // 18 % of the run), replaced by Eigen's vectorized expressions on the same serial storage.
 // CVODE clones all its work vectors from the state vector and clones copy the ops table.
+// NV_DATA_S / NV_LENGTH_S read the serial vector's fields directly: N_VGetArrayPointer and
+// N_VGetLength are two indirect calls each, a third of these kernels' cost at n = 28.
 Eigen::Map<Eigen::ArrayXd> as_array(N_Vector v) {
-  return Eigen::Map<Eigen::ArrayXd>(N_VGetArrayPointer(v), static_cast<Eigen::Index>(N_VGetLength(v)));
+  return Eigen::Map<Eigen::ArrayXd>(NV_DATA_S(v), static_cast<Eigen::Index>(NV_LENGTH_S(v)));
 }
 
 void linear_sum_eigen(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z) {
@@ -156,10 +242,22 @@ void scale_eigen(sunrealtype c, N_Vector x, N_Vector z) { as_array(z) = c * as_a
 sunrealtype wsqrsum_eigen(N_Vector x, N_Vector w) { return (as_array(x) * as_array(w)).square().sum(); }
 
 sunrealtype wrmsnorm_eigen(N_Vector x, N_Vector w) {
-  return std::sqrt(wsqrsum_eigen(x, w) / static_cast<double>(N_VGetLength(x)));
+  return std::sqrt(wsqrsum_eigen(x, w) / static_cast<double>(NV_LENGTH_S(x)));
 }
 
+// The element-wise kernels of CVODE's error weights (every step) and Newton updates.
+void const_eigen(sunrealtype c, N_Vector z) { as_array(z).setConstant(c); }
+void abs_eigen(N_Vector x, N_Vector z) { as_array(z) = as_array(x).abs(); }
+void inv_eigen(N_Vector x, N_Vector z) { as_array(z) = as_array(x).inverse(); }
+void add_const_eigen(N_Vector x, sunrealtype b, N_Vector z) { as_array(z) = as_array(x) + b; }
+void prod_eigen(N_Vector x, N_Vector y, N_Vector z) { as_array(z) = as_array(x) * as_array(y); }
+
 void use_eigen_vector_kernels(N_Vector v) {
+  v->ops->nvconst = const_eigen;
+  v->ops->nvabs = abs_eigen;
+  v->ops->nvinv = inv_eigen;
+  v->ops->nvaddconst = add_const_eigen;
+  v->ops->nvprod = prod_eigen;
   v->ops->nvlinearsum = linear_sum_eigen;
   v->ops->nvscale = scale_eigen;
   v->ops->nvwsqrsumlocal = wsqrsum_eigen;
@@ -173,6 +271,7 @@ SUNMatrix make_dense_matrix(sunindextype n, SUNContext ctx) {
   if (m == nullptr) return nullptr;
   m->ops->copy = dense_copy_eigen;
   m->ops->scaleaddi = dense_scale_add_identity_eigen;
+  m->ops->zero = dense_zero_eigen;
   m->ops->clone = clone_dense_eigen;  // CVODE's saved Jacobian gets the same kernels
   return m;
 }
@@ -189,6 +288,7 @@ struct CvodeIntegrator::Impl {
   SUNMatrix jac = nullptr;
   SUNLinearSolver ls = nullptr;
   void* mem = nullptr;
+  Callbacks callbacks;
   std::string last_message;
   int n = 0;
 
@@ -239,18 +339,41 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const Eigen::VectorXd& x0, d
   if (impl_->mem == nullptr) throw std::runtime_error("amtcal::plant CvodeIntegrator: CVodeCreate failed");
   check(CVodeSetErrHandlerFn(impl_->mem, error_handler, &impl_->last_message), "CVodeSetErrHandlerFn");
   check(CVodeInit(impl_->mem, rhs_trampoline, t0_s, impl_->y), "CVodeInit");
-  check(CVodeSetUserData(impl_->mem, &system), "CVodeSetUserData");
+  impl_->callbacks.system = &system;
+  impl_->callbacks.mem = impl_->mem;
+  impl_->callbacks.work.resize(2 * static_cast<std::size_t>(impl_->n));  // f(y + inc), saved y
+  impl_->callbacks.increment.resize(static_cast<std::size_t>(impl_->n));
+  if (options.coloured_jacobian) {
+    impl_->callbacks.structure = system.jacobian_structure();
+    const auto nn = static_cast<std::size_t>(impl_->n) * static_cast<std::size_t>(impl_->n);
+    if (impl_->callbacks.structure.size() == nn) {
+      impl_->callbacks.colours = colour_columns(impl_->callbacks.structure, static_cast<std::size_t>(impl_->n));
+    } else {
+      impl_->callbacks.structure.clear();  // unknown: always dense
+    }
+  }
+  check(CVodeSetUserData(impl_->mem, &impl_->callbacks), "CVodeSetUserData");
   check(CVodeSVtolerances(impl_->mem, options.relative_tolerance, impl_->abstol), "CVodeSVtolerances");
   impl_->jac = make_dense_matrix(n, impl_->ctx);
-  impl_->ls = options.linear_solver == IntegratorOptions::LinearSolver::SmallDenseLu
-                  ? make_dense_lu_solver(impl_->ctx, impl_->n)
-                  : SUNLinSol_Dense(impl_->y, impl_->jac, impl_->ctx);
+  switch (options.linear_solver) {
+    case IntegratorOptions::LinearSolver::BlockTriangularLu:
+      impl_->ls = make_block_lu_solver(impl_->ctx, impl_->n, &impl_->callbacks);
+      break;
+    case IntegratorOptions::LinearSolver::SundialsDense:
+      impl_->ls = SUNLinSol_Dense(impl_->y, impl_->jac, impl_->ctx);
+      break;
+  }
   if (impl_->jac == nullptr || impl_->ls == nullptr) {
     throw std::runtime_error("amtcal::plant CvodeIntegrator: dense matrix or linear solver allocation failed");
   }
   check(CVodeSetLinearSolver(impl_->mem, impl_->ls, impl_->jac), "CVodeSetLinearSolver");
+  check(CVodeSetJacFn(impl_->mem, jacobian_trampoline), "CVodeSetJacFn");
   check(CVodeSetMaxNumSteps(impl_->mem, options.max_steps_per_call), "CVodeSetMaxNumSteps");
   check(CVodeSetDeltaGammaMaxLSetup(impl_->mem, options.delta_gamma_max_lsetup), "CVodeSetDeltaGammaMaxLSetup");
+  check(CVodeSetMaxOrd(impl_->mem, options.max_order), "CVodeSetMaxOrd");
+  check(CVodeSetJacEvalFrequency(impl_->mem, options.jacobian_eval_frequency), "CVodeSetJacEvalFrequency");
+  check(CVodeSetLSetupFrequency(impl_->mem, options.lsetup_frequency), "CVodeSetLSetupFrequency");
+  check(CVodeSetNonlinConvCoef(impl_->mem, options.nonlinear_convergence_coefficient), "CVodeSetNonlinConvCoef");
   if (options.max_step_s > 0.0) check(CVodeSetMaxStep(impl_->mem, options.max_step_s), "CVodeSetMaxStep");
   if (options.root_count > 0) {
     check(CVodeRootInit(impl_->mem, options.root_count, root_trampoline), "CVodeRootInit");
@@ -277,6 +400,7 @@ void CvodeIntegrator::reinit(double t0_s, const Eigen::VectorXd& x0) {
   accumulate_counters();
   for (int i = 0; i < impl_->n; ++i) NV_Ith_S(impl_->y, i) = x0[i];
   check(CVodeReInit(impl_->mem, t0_s, impl_->y), "CVodeReInit");
+  impl_->callbacks.structure_checked = false;  // new mode: check the declared structure again
   t_ = t0_s;
   ++reinits_;
 }
@@ -335,6 +459,9 @@ SolverStats CvodeIntegrator::stats() const {
   if (CVodeGetNumNonlinSolvIters(impl_->mem, &v) == CV_SUCCESS) s.nonlinear_iterations += v;
   if (CVodeGetNumErrTestFails(impl_->mem, &v) == CV_SUCCESS) s.error_test_failures += v;
   if (CVodeGetNumNonlinSolvConvFails(impl_->mem, &v) == CV_SUCCESS) s.convergence_failures += v;
+  s.rhs_evaluations += impl_->callbacks.jacobian_rhs_evaluations;  // CVODE counts only its own
+  s.jacobian_structure_violations = impl_->callbacks.structure_violations;
+  s.jacobian_colours = static_cast<long>(impl_->callbacks.colours.size());
   s.roots_found = roots_;
   s.reinits = reinits_;
   return s;

@@ -127,6 +127,7 @@ Plant::Plant(const PlantParams& params, const OperatingPoint& op) : model_(std::
     m.driveline.slip_sign = w_engine >= w_input ? 1 : -1;
   }
   x[kEngineSpeed] = w_engine;
+  x[kFlywheelSpeed] = w_engine;
   x[kDiscSpeed] = w_input;
   x[kInputSpeed] = w_input;
   const double r = p.driveline.vehicle.tyre_dynamic_radius_m;
@@ -148,6 +149,10 @@ Plant::Plant(const PlantParams& params, const OperatingPoint& op) : model_(std::
   options.absolute_tolerance = p.solver.absolute_tolerance_scale * PlantModel::absolute_tolerances();
   options.root_count = kRootCount;
   options.delta_gamma_max_lsetup = p.solver.delta_gamma_max_lsetup;
+  options.max_order = p.solver.max_order;
+  options.jacobian_eval_frequency = p.solver.jacobian_eval_frequency;
+  options.lsetup_frequency = p.solver.lsetup_frequency;
+  options.nonlinear_convergence_coefficient = p.solver.nonlinear_convergence_coefficient;
   integrator_ = std::make_unique<CvodeIntegrator>(*model_, x, 0.0, options);
   needs_reinit_ = false;
   t_ = 0.0;
@@ -307,10 +312,11 @@ std::optional<PlantError> Plant::handle_roots() {
           // function starting at zero would hide that from CVODE).
           if (std::abs(t_stick) < 0.999 * e.clutch_capacity_Nm) {
             // Speeds met and the clutch can hold: stick, with the common speed that conserves momentum.
-            const double je = p.driveline.engine.inertia_kg_m2;
+            const double jf = flywheel_inertia_kg_m2(p.driveline);
             const double jd = p.driveline.clutch_disc_inertia_kg_m2;
-            const double w = (je * x[kEngineSpeed] + jd * x[kDiscSpeed]) / (je + jd);
-            x[kEngineSpeed] = w;
+            const double w = (jf * x[kFlywheelSpeed] + jd * x[kDiscSpeed]) / (jf + jd);
+            if (!p.driveline.crankshaft_compliance) x[kEngineSpeed] = w;  // one rigid body with the flywheel
+            x[kFlywheelSpeed] = w;
             x[kDiscSpeed] = w;
             m.driveline.clutch = ClutchMode::Stuck;
           } else {
