@@ -70,7 +70,15 @@ double pcv_steady_pressure_Pa(const PcvParams& p, double current_A) {
 double effective_bulk_modulus_Pa(double bulk_modulus_Pa, double pressure_Pa) {
   constexpr double kKnee_Pa = -0.7e5;
   constexpr double kWidth_Pa = 0.02e5;
-  return bulk_modulus_Pa / (1.0 + std::exp(-(pressure_Pa - kKnee_Pa) / kWidth_Pa));
+  // Below the knee the pressure state stands for the void (released air and vapour) in the
+  // chamber: void = V * integral dp / K. Without a floor K falls like exp(-depth / width), so
+  // 0.3 bar below the knee one pascal would stand for V * 3e-3 of void and an error of the
+  // solver's absolute tolerance (50 Pa) for a void of several chamber volumes that no inflow
+  // refills: the chamber stayed dead after a rounding-level overshoot (docs/MODEL.md §2.2).
+  // The floor is the stiffness of oil with about 1 % undissolved air near 0.1 bar absolute
+  // (K ~ p_abs / air fraction ~ 1 MPa): the void stays what the flows made it.
+  constexpr double kFloor = 1e-3;
+  return bulk_modulus_Pa * (kFloor + (1.0 - kFloor) / (1.0 + std::exp(-(pressure_Pa - kKnee_Pa) / kWidth_Pa)));
 }
 
 PcvState pcv_derivative(const PcvParams& p, StopMode stop, const PcvState& x, const PcvInputs& u) {

@@ -98,3 +98,38 @@ TEST(PressureControlValve, StepResponsesOvershootOscillateAndSettleOnEq2_4) {
     EXPECT_NEAR(pcv_steady_pressure_Pa(params, i) * 1e-5, target, 1e-9);
   }
 }
+
+TEST(PressureControlValve, CavitationKeepsTheVoidVolumeResolvableByTheSolver) {
+  // Below the cavitation knee the chamber pressure stands for the void in the chamber:
+  // d(void) = V dp / K(p). A pressure error of the solver's absolute tolerance for the PCV
+  // chambers (50 Pa, PlantModel::absolute_tolerances) must stand for a negligible void, here
+  // < 0.1 % of the chamber volume, at every pressure the chamber can reach; otherwise a
+  // rounding-level overshoot into the knee leaves a void no valve flow refills (the chamber
+  // stayed at -1 bar with the supply port open in the SiL shift 100/233/100 ms).
+  const PcvParams p;
+  constexpr double kTolerance_Pa = 50.0;
+  for (double bar = 2.0; bar >= -3.0; bar -= 0.01) {
+    const double k = effective_bulk_modulus_Pa(p.bulk_modulus_Pa, bar * 1e5);
+    EXPECT_LT(kTolerance_Pa / k, 1e-3) << bar << " bar";
+  }
+  // Above the knee the oil keeps its bulk modulus (K_c, Table A.2) to 0.1 %.
+  for (double bar : {-0.5, 0.0, 10.0, 50.0}) {
+    EXPECT_NEAR(effective_bulk_modulus_Pa(p.bulk_modulus_Pa, bar * 1e5), p.bulk_modulus_Pa, 1e-3 * p.bulk_modulus_Pa);
+  }
+  // Integrated exactly (fine Euler here), a chamber expanded by 2 % of its volume with no inflow
+  // and compressed back by the same volume returns to its start pressure: the void is what the
+  // volume change made it, no more.
+  constexpr double kVolume_m3 = 5e-6;
+  constexpr double kDt_s = 1e-7;
+  double po = 0.5e5;
+  for (int pass = 0; pass < 2; ++pass) {
+    const double rate_m3_s = (pass == 0 ? 1.0 : -1.0) * 0.02 * kVolume_m3 / 0.01;  // over 10 ms
+    for (int k = 0; k < 100000; ++k) {
+      po -= effective_bulk_modulus_Pa(p.bulk_modulus_Pa, po) / kVolume_m3 * rate_m3_s * kDt_s;
+    }
+    if (pass == 0) {
+      EXPECT_LT(po, -0.7e5);  // it did cavitate
+    }
+  }
+  EXPECT_NEAR(po, 0.5e5, 0.05e5);
+}
