@@ -75,9 +75,9 @@ double effective_bulk_modulus_Pa(double bulk_modulus_Pa, double pressure_Pa) {
   // 0.3 bar below the knee one pascal would stand for V * 3e-3 of void and an error of the
   // solver's absolute tolerance (50 Pa) for a void of several chamber volumes that no inflow
   // refills: the chamber stayed dead after a rounding-level overshoot (docs/MODEL.md §2.2).
-  // The floor is the stiffness of oil with about 1 % undissolved air near 0.1 bar absolute
-  // (K ~ p_abs / air fraction ~ 1 MPa): the void stays what the flows made it.
-  constexpr double kFloor = 1e-3;
+  // The floor is the stiffness of oil with about 1 % undissolved air at atmospheric pressure
+  // (K ~ p_abs / air fraction ~ 10 MPa): the void stays what the flows made it.
+  constexpr double kFloor = 1e-2;
   return bulk_modulus_Pa * (kFloor + (1.0 - kFloor) / (1.0 + std::exp(-(pressure_Pa - kKnee_Pa) / kWidth_Pa)));
 }
 

@@ -87,7 +87,7 @@ double pcv_net_force_N(const PcvParams& p, const PcvState& x, const PcvInputs& u
 /// Steady-state output pressure of eq. 2.4 for a current: max(0, c_m (i − i0) / A_slider).
 double pcv_steady_pressure_Pa(const PcvParams& p, double current_A);
 /// Effective bulk modulus: K_c, falling smoothly below −0.7 bar gauge (the chamber cavitates
-/// instead of reaching negative absolute pressure) to a floor of 1e-3 K_c, so that a pressure
+/// instead of reaching negative absolute pressure) to a floor of 1e-2 K_c, so that a pressure
 /// error of the solver's tolerance never stands for a large void (docs/MODEL.md §2.2).
 double effective_bulk_modulus_Pa(double bulk_modulus_Pa, double pressure_Pa);
 /// Signed orifice flow Cd A sqrt(2 |dp| / rho) sign(dp) with a smooth square root near dp = 0.
