@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 
 namespace amtcal::plant {
 
@@ -19,9 +20,13 @@ std::array<double, 3> gate_midpoints(const GateSelectionParams& p) {
 
 int PlantModel::side_gear() const { return gear_in_gate(modes.gate, modes.sleeve.side); }
 
-PlantEvaluation PlantModel::evaluate(const double* x) const {
+PlantEvaluation PlantModel::evaluate(const double* x, Need need) const {
   const PlantParams& p = params;
   PlantEvaluation e;
+  // The event functions need positions, speeds and the forces and torques that decide a mode
+  // change, not the derivatives: CVODE calls them after every step and during every root search.
+  const bool full = need == Need::Everything;
+  const bool clutch_stuck = modes.driveline.clutch == ClutchMode::Stuck;
   e.supply_pressure_Pa = x[kSupplyPressure];
 
   // Shift-cylinder chambers are the PCV output chambers (eq. 2.12 form).
@@ -34,20 +39,24 @@ PlantEvaluation PlantModel::evaluate(const double* x) const {
                p.shift.piston_area_m2 * sleeve_rate};
   e.pcv2_in = {inputs.pcv2_voltage_V, e.supply_pressure_Pa, 0.0, pcv2_chamber_volume_m3(p.shift, e.sleeve_travel_m),
                -p.shift.piston_area_m2 * sleeve_rate};
-  e.d_pcv1 = pcv_derivative(p.pcv1, modes.pcv1_stop, e.pcv1, e.pcv1_in);
-  e.d_pcv2 = pcv_derivative(p.pcv2, modes.pcv2_stop, e.pcv2, e.pcv2_in);
-  e.pcv1_net_force_N = pcv_net_force_N(p.pcv1, e.pcv1, e.pcv1_in);
-  e.pcv2_net_force_N = pcv_net_force_N(p.pcv2, e.pcv2, e.pcv2_in);
-  e.pcv1_flows = pcv_flows(p.pcv1, e.pcv1, e.pcv1_in);
-  e.pcv2_flows = pcv_flows(p.pcv2, e.pcv2, e.pcv2_in);
+  if (full) {
+    e.d_pcv1 = pcv_derivative(p.pcv1, modes.pcv1_stop, e.pcv1, e.pcv1_in);
+    e.d_pcv2 = pcv_derivative(p.pcv2, modes.pcv2_stop, e.pcv2, e.pcv2_in);
+    e.pcv1_flows = pcv_flows(p.pcv1, e.pcv1, e.pcv1_in);
+    e.pcv2_flows = pcv_flows(p.pcv2, e.pcv2, e.pcv2_in);
+  }
+  // The stop events of a free plunger depend on its position only.
+  if (full || modes.pcv1_stop != StopMode::Free) e.pcv1_net_force_N = pcv_net_force_N(p.pcv1, e.pcv1, e.pcv1_in);
+  if (full || modes.pcv2_stop != StopMode::Free) e.pcv2_net_force_N = pcv_net_force_N(p.pcv2, e.pcv2, e.pcv2_in);
 
   // Gate selection.
   e.gate = {x[kSv1], x[kSv2], x[kGatePosition]};
-  e.d_gate = gate_selection_derivative(p.gate, e.gate, inputs.sv1_on, inputs.sv2_on);
+  if (full) e.d_gate = gate_selection_derivative(p.gate, e.gate, inputs.sv1_on, inputs.sv2_on);
 
   // Driveline state (needed for the synchronizer's speed difference).
-  e.driveline = {x[kEngineSpeed], x[kDiscSpeed],      x[kDamperTwist], x[kInputSpeed], x[kMainTwist],
-                 x[kOutputSpeed], x[kSecondaryTwist], x[kWheelSpeed],  x[kTyreTwist],  x[kVehicleSpeed]};
+  e.driveline = {x[kEngineSpeed],    x[kCrankTwist], x[kFlywheelSpeed], x[kDiscSpeed],
+                 x[kDamperTwist],    x[kInputSpeed], x[kMainTwist],     x[kOutputSpeed],
+                 x[kSecondaryTwist], x[kWheelSpeed], x[kTyreTwist],     x[kVehicleSpeed]};
 
   // Sleeve and synchronizer (eq. 2.6-2.9, 3.4).
   const int gear = side_gear();
@@ -85,18 +94,25 @@ PlantEvaluation PlantModel::evaluate(const double* x) const {
   // Clutch actuator and clutch.
   e.clutch_actuator = {x[kClutchValveCurrent], x[kClutchPistonPosition], x[kClutchPistonVelocity], x[kClutchPressure]};
   e.release_travel_m = clutch_release_travel_m(p.clutch_actuator, e.clutch_actuator.piston_position_m);
-  const ClutchCharacteristic::Forces clutch_forces =
-      clutch.forces(clutch_contact_travel_m(p.clutch_actuator, e.clutch_actuator.piston_position_m));
-  e.clutch_actuator_in = {inputs.clutch_valve_voltage_V, e.supply_pressure_Pa, 0.0, clutch_forces.release_N};
-  e.d_clutch_actuator =
-      clutch_actuator_derivative(p.clutch_actuator, modes.clutch_piston_stop, e.clutch_actuator, e.clutch_actuator_in);
-  e.piston_net_force_N = clutch_piston_net_force_N(p.clutch_actuator, e.clutch_actuator, e.clutch_actuator_in);
-  e.clutch_capacity_Nm = clutch.capacity_Nm(clutch_forces.clamp_N);
+  // Events: the piston's stop release needs its net force, the stuck clutch its capacity.
+  if (full || clutch_stuck || modes.clutch_piston_stop != StopMode::Free) {
+    const ClutchCharacteristic::Forces clutch_forces =
+        clutch.forces(clutch_contact_travel_m(p.clutch_actuator, e.clutch_actuator.piston_position_m));
+    e.clutch_actuator_in = {inputs.clutch_valve_voltage_V, e.supply_pressure_Pa, 0.0, clutch_forces.release_N};
+    if (full) {
+      e.d_clutch_actuator = clutch_actuator_derivative(p.clutch_actuator, modes.clutch_piston_stop, e.clutch_actuator,
+                                                       e.clutch_actuator_in);
+    }
+    e.piston_net_force_N = clutch_piston_net_force_N(p.clutch_actuator, e.clutch_actuator, e.clutch_actuator_in);
+    e.clutch_capacity_Nm = clutch.capacity_Nm(clutch_forces.clamp_N);
+  }
 
   // Engine and driveline.
-  e.engine_torque_Nm =
-      delivered_engine_torque_Nm(p.driveline, inputs.accelerator_pedal_pct, inputs.torque_intervention_active,
-                                 inputs.engine_torque_request_Nm, e.driveline.engine_speed_rad_s);
+  if (full || clutch_stuck) {
+    e.engine_torque_Nm =
+        delivered_engine_torque_Nm(p.driveline, inputs.accelerator_pedal_pct, inputs.torque_intervention_active,
+                                   inputs.engine_torque_request_Nm, e.driveline.engine_speed_rad_s);
+  }
   e.driveline_modes = modes.driveline;
   e.driveline_modes.engaged_gear = modes.sleeve.stage == SyncStage::Engaged ? gear : 0;
   e.driveline_in.engine_torque_Nm = e.engine_torque_Nm;
@@ -108,7 +124,7 @@ PlantEvaluation PlantModel::evaluate(const double* x) const {
   e.driveline_in.final_drive_ratio = p.gearbox.final_drive_ratio;
   e.driveline_in.brake_pedal_pct = inputs.brake_pedal_pct;
   e.driveline_in.road_grade_rad = inputs.road_grade_rad;
-  e.d_driveline = driveline_derivative(p.driveline, e.driveline_modes, e.driveline, e.driveline_in);
+  if (full) e.d_driveline = driveline_derivative(p.driveline, e.driveline_modes, e.driveline, e.driveline_in);
   // The torque the cone would need to hold delta omega: only the locking stage uses it.
   if (locking) {
     e.sleeve_context.stick_torque_Nm =
@@ -119,7 +135,8 @@ PlantEvaluation PlantModel::evaluate(const double* x) const {
     e.sync_friction_torque_Nm = std::abs(e.sleeve_context.stick_torque_Nm) /
                                 sync_torque_to_input_factor(synchronizer_of_gear(p.gearbox, gear), e.side_gear_ratio);
   }
-  e.clutch_stick_torque_Nm = clutch_stick_torque_Nm(p.driveline, e.driveline, e.driveline_in);
+  if (full || clutch_stuck) e.clutch_stick_torque_Nm = clutch_stick_torque_Nm(p.driveline, e.driveline, e.driveline_in);
+  if (!full) return e;
 
   // Hydraulic supply: everything the valves take.
   e.valve_draw_m3_s = e.pcv1_flows.from_supply_m3_s + e.pcv2_flows.from_supply_m3_s +
@@ -156,6 +173,8 @@ int PlantModel::rhs(double /*t*/, const double* x, double* xdot) {
   xdot[kClutchPistonVelocity] = e.d_clutch_actuator.piston_velocity_m_s;
   xdot[kClutchPressure] = e.d_clutch_actuator.pressure_Pa;
   xdot[kEngineSpeed] = e.d_driveline.engine_speed_rad_s;
+  xdot[kCrankTwist] = e.d_driveline.crank_twist_rad;
+  xdot[kFlywheelSpeed] = e.d_driveline.flywheel_speed_rad_s;
   xdot[kDiscSpeed] = e.d_driveline.disc_speed_rad_s;
   xdot[kDamperTwist] = e.d_driveline.damper_twist_rad;
   xdot[kInputSpeed] = e.d_driveline.input_speed_rad_s;
@@ -175,7 +194,7 @@ int PlantModel::rhs(double /*t*/, const double* x, double* xdot) {
 }
 
 void PlantModel::roots(double /*t*/, const double* x, double* g) {
-  const PlantEvaluation e = evaluate(x);
+  const PlantEvaluation e = evaluate(x, Need::EventFunctions);
   g[kRootPump] = pump_switch_root(params.supply, modes.pump, e.supply_pressure_Pa);
   end_stop_roots(params.pcv1.stops, modes.pcv1_stop, e.pcv1.position_m, e.pcv1_net_force_N, &g[kRootPcv1Lower]);
   end_stop_roots(params.pcv2.stops, modes.pcv2_stop, e.pcv2.position_m, e.pcv2_net_force_N, &g[kRootPcv2Lower]);
@@ -186,13 +205,73 @@ void PlantModel::roots(double /*t*/, const double* x, double* g) {
     // Offset: right after sticking broke loose the speeds are still equal (no zero start).
     constexpr double kSlipOffset_rad_s = 1e-6;
     g[kRootClutch] = static_cast<double>(modes.driveline.slip_sign) *
-                         (e.driveline.engine_speed_rad_s - e.driveline.disc_speed_rad_s) +
+                         (e.driveline.flywheel_speed_rad_s - e.driveline.disc_speed_rad_s) +
                      kSlipOffset_rad_s;
   } else {
     g[kRootClutch] = e.clutch_capacity_Nm - std::abs(e.clutch_stick_torque_Nm);
   }
   const std::array<double, 3> mid = gate_midpoints(params.gate);
   for (int k = 0; k < 3; ++k) g[kRootGate0 + k] = e.gate.position_m - mid[static_cast<std::size_t>(k)];
+}
+
+// Which state each derivative can read, in any mode (the couplings of evaluate()):
+// - the supply: its pressure, the PCV and clutch-valve metering (plunger positions, chamber and
+//   clutch pressures, clutch-valve current) and the gate cylinder (switch valves, rocker);
+// - a PCV: its own states, the supply pressure and the sleeve (chamber volume and rate);
+// - the switch valves and the gate rocker: only themselves;
+// - the sleeve: both PCVs (chamber pressures) and itself;
+// - the clutch actuator: itself and the supply;
+// - the driveline: its chain of neighbours (each inertia reads the springs at its sides), the
+//   clutch piston (capacity) on the flywheel and disc, the sleeve (ring contact force -> cone
+//   torque while locking) on the input and output shafts; a stuck cone couples every shaft
+//   torque into both. No hydraulic derivative reads a driveline state: the synchronizer's speed
+//   difference enters only the event functions.
+// The integrator checks this against a dense Jacobian after every re-initialization and
+// computes dense Jacobians while it does not hold.
+std::vector<unsigned char> PlantModel::jacobian_structure() const {
+  constexpr auto n = static_cast<std::size_t>(kStateCount);
+  std::vector<unsigned char> s(n * n, 0);
+  const auto depends = [&s](int row, std::initializer_list<int> cols) {
+    for (int c : cols) s[static_cast<std::size_t>(c) * n + static_cast<std::size_t>(row)] = 1;
+  };
+  const auto depends_on_range = [&s](int row, int first_col, int last_col) {
+    for (int c = first_col; c <= last_col; ++c) s[static_cast<std::size_t>(c) * n + static_cast<std::size_t>(row)] = 1;
+  };
+  depends(kSupplyPressure, {kSupplyPressure, kPcv1Position, kPcv1Pressure, kPcv2Position, kPcv2Pressure, kSv1, kSv2,
+                            kGatePosition, kClutchValveCurrent, kClutchPressure});
+  for (int r = kPcv1Current; r <= kPcv1Pressure; ++r) {
+    depends(r, {kSupplyPressure, kSleeveTravel, kSleeveVelocity});
+    depends_on_range(r, kPcv1Current, kPcv1Pressure);
+  }
+  for (int r = kPcv2Current; r <= kPcv2Pressure; ++r) {
+    depends(r, {kSupplyPressure, kSleeveTravel, kSleeveVelocity});
+    depends_on_range(r, kPcv2Current, kPcv2Pressure);
+  }
+  for (int r = kSv1; r <= kGatePosition; ++r) depends_on_range(r, kSv1, kGatePosition);
+  for (int r = kSleeveTravel; r <= kSleeveVelocity; ++r) {
+    depends_on_range(r, kPcv1Current, kPcv2Pressure);
+    depends(r, {kSleeveTravel, kSleeveVelocity});
+  }
+  for (int r = kClutchValveCurrent; r <= kClutchPressure; ++r) {
+    depends(r, {kSupplyPressure});
+    depends_on_range(r, kClutchValveCurrent, kClutchPressure);
+  }
+  for (int r : {kEngineSpeed, kFlywheelSpeed, kDiscSpeed}) {
+    depends(r, {kClutchPistonPosition});
+    depends_on_range(r, kEngineSpeed, kInputSpeed);
+  }
+  depends(kCrankTwist, {kEngineSpeed, kFlywheelSpeed});
+  depends(kDamperTwist, {kDiscSpeed, kInputSpeed});
+  for (int r : {kInputSpeed, kOutputSpeed}) {
+    depends(r, {kSleeveTravel, kSleeveVelocity});
+    depends_on_range(r, kDiscSpeed, kWheelSpeed);
+  }
+  depends(kMainTwist, {kInputSpeed, kOutputSpeed});
+  depends(kSecondaryTwist, {kOutputSpeed, kWheelSpeed});
+  depends(kWheelSpeed, {kOutputSpeed, kSecondaryTwist, kWheelSpeed, kTyreTwist, kVehicleSpeed});
+  depends(kTyreTwist, {kWheelSpeed, kVehicleSpeed});
+  depends(kVehicleSpeed, {kWheelSpeed, kTyreTwist, kVehicleSpeed});
+  return s;
 }
 
 Eigen::VectorXd PlantModel::absolute_tolerances() {
@@ -215,6 +294,7 @@ Eigen::VectorXd PlantModel::absolute_tolerances() {
   a[kClutchPressure] = 100.0;
   for (int i = kEngineSpeed; i <= kVehicleSpeed; ++i) a[i] = 1e-3;
   a[kDamperTwist] = 1e-6;
+  a[kCrankTwist] = 1e-7;  // rad: 10 N·m twist the crank by 1e-4 rad
   a[kMainTwist] = 1e-6;
   a[kSecondaryTwist] = 1e-6;
   a[kTyreTwist] = 1e-6;
@@ -229,7 +309,8 @@ const char* PlantModel::component_of_state(int index) {
   if (index >= kSv1 && index <= kGatePosition) return "gate selection";
   if (index == kSleeveTravel || index == kSleeveVelocity) return "shift actuator / sleeve";
   if (index >= kClutchValveCurrent && index <= kClutchPressure) return "clutch actuator";
-  if (index == kEngineSpeed || index == kDiscSpeed) return "engine / clutch";
+  if (index == kEngineSpeed || index == kCrankTwist) return "engine / crankshaft";
+  if (index == kFlywheelSpeed || index == kDiscSpeed) return "flywheel / clutch";
   if (index == kDamperTwist) return "torsion damper";
   if (index >= kInputSpeed && index <= kSecondaryTwist) return "gearbox shafts";
   if (index >= kWheelSpeed && index <= kVehicleSpeed) return "wheels / vehicle";

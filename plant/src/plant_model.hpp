@@ -4,6 +4,7 @@
 #define AMTCAL_PLANT_SRC_PLANT_MODEL_HPP
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "amtcal/plant/plant.hpp"
 
@@ -30,6 +31,8 @@ enum StateIndex : int {
   kClutchPistonVelocity,
   kClutchPressure,
   kEngineSpeed,
+  kCrankTwist,
+  kFlywheelSpeed,
   kDiscSpeed,
   kDamperTwist,
   kInputSpeed,
@@ -100,9 +103,14 @@ class PlantModel final : public OdeSystem {
   /// Last state index whose value or derivative was non-finite in rhs() (−1: none), for errors.
   int nonfinite_index = -1;
 
-  PlantEvaluation evaluate(const double* x) const;
+  /// What evaluate() must compute: everything (right-hand side, outputs, event handling) or
+  /// only what the event functions read (no derivatives, flows or supply draw; the clutch
+  /// characteristic and engine map only where a mode needs them). Fields not computed stay 0.
+  enum class Need { Everything, EventFunctions };
+  PlantEvaluation evaluate(const double* x, Need need = Need::Everything) const;
   int rhs(double t, const double* x, double* xdot) override;
   void roots(double t, const double* x, double* g) override;
+  std::vector<unsigned char> jacobian_structure() const override;
 
   /// Absolute tolerance of each state, in its unit.
   static Eigen::VectorXd absolute_tolerances();

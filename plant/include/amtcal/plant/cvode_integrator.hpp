@@ -1,5 +1,6 @@
-// A small RAII wrapper around SUNDIALS CVODE (BDF, Newton with a dense direct linear solver)
-// for piecewise-smooth models: the model supplies its right-hand side and root functions; the
+// A small RAII wrapper around SUNDIALS CVODE (BDF, Newton with a block-triangular direct linear
+// solver and difference-quotient Jacobians, coloured when the model declares its structure) for
+// piecewise-smooth models: the model supplies its right-hand side and root functions; the
 // wrapper integrates to a stop time, stops at every root so the model can switch its mode,
 // re-initializes after such a switch and accumulates solver statistics across re-initializations.
 // No CVODE error ever aborts: every failure comes back as a flag with the time and the state
@@ -23,6 +24,9 @@ class OdeSystem {
   virtual int rhs(double t, const double* x, double* xdot) = 0;
   /// Writes the event functions; a sign change of g[i] is an event.
   virtual void roots(double t, const double* x, double* g) = 0;
+  /// Which derivatives may depend on which states, in any mode: column-major n×n, 1 = may be
+  /// nonzero. Empty (the default): unknown, every Jacobian is dense.
+  virtual std::vector<unsigned char> jacobian_structure() const { return {}; }
 };
 
 /// Counters accumulated over the integrator's whole life (CVODE resets its own at re-init).
@@ -36,6 +40,11 @@ struct SolverStats {
   long convergence_failures = 0;
   long roots_found = 0;  ///< stops at an event (counted by the owner via note_root())
   long reinits = 0;
+  /// Dense Jacobians with a nonzero outside the system's declared jacobian_structure(). The
+  /// first Jacobian after every (re)initialization is dense and checks; after a violation they
+  /// stay dense (and keep checking) until the next re-initialization.
+  long jacobian_structure_violations = 0;
+  long jacobian_colours = 0;  ///< RHS evaluations per coloured Jacobian (0: always dense)
 };
 
 struct IntegratorOptions {
@@ -44,13 +53,21 @@ struct IntegratorOptions {
   int root_count = 0;
   long max_steps_per_call = 50000;
   double max_step_s = 0.0;  ///< 0 = unlimited
-  /// Dense direct solver for the Newton systems: an unblocked LU with partial pivoting written
-  /// for small systems, as a SUNDIALS custom linear solver (default, faster), or SUNDIALS's own
-  /// SUNLinSol_Dense (same algorithm).
-  enum class LinearSolver { SmallDenseLu, SundialsDense };
-  LinearSolver linear_solver = LinearSolver::SmallDenseLu;
+  /// Direct solver for the Newton systems: BlockTriangularLu (default, a SUNDIALS custom linear
+  /// solver, block_triangular_lu.hpp: finds the matrix's block-triangular structure from its
+  /// exact zeros and factors only the diagonal blocks with partial pivoting; a matrix without
+  /// structure is one dense block), or SUNDIALS's own SUNLinSol_Dense.
+  enum class LinearSolver { BlockTriangularLu, SundialsDense };
+  LinearSolver linear_solver = LinearSolver::BlockTriangularLu;
   /// CVODE re-factors I − gamma J when gamma changed by more than this fraction (CVODE default 0.3).
   double delta_gamma_max_lsetup = 0.3;
+  /// Use the system's jacobian_structure() for coloured difference quotients (checked against
+  /// a dense Jacobian after every re-initialization; dense while it does not hold).
+  bool coloured_jacobian = true;
+  int max_order = 5;                               ///< BDF order limit (CVODE default 5)
+  long jacobian_eval_frequency = 51;               ///< max steps between Jacobian evaluations (CVODE default 51)
+  long lsetup_frequency = 20;                      ///< max steps between linear-solver setups (CVODE default 20)
+  double nonlinear_convergence_coefficient = 0.1;  ///< Newton convergence test coefficient (CVODE default 0.1)
 };
 
 /// Result of one advance_to() call.
