@@ -24,6 +24,10 @@ add_dependencies(amtcal_lcm_types amtcal_lcm_generate)
 # SYSTEM: the generated code is LCM's, not held to amtcal's warning set.
 target_include_directories(amtcal_lcm_types SYSTEM INTERFACE ${AMTCAL_LCM_GEN_DIR})
 target_link_libraries(amtcal_lcm_types INTERFACE PkgConfig::LCM)
+# LCM 1.3.1's C++ binding (lcm-cpp-impl.hpp) calls a subscription through a pointer of the
+# wrong dynamic type, which UBSan's vptr check aborts on in the debug preset: not our code,
+# so that one check is off wherever the LCM headers are compiled.
+target_compile_options(amtcal_lcm_types INTERFACE -fno-sanitize=vptr)
 
 add_library(amtcal_bus_lcm STATIC bus/src/telemetry_messages.cpp bus/src/lcm_publisher.cpp bus/src/lcm_log_trace.cpp)
 add_library(amtcal::bus_lcm ALIAS amtcal_bus_lcm)

@@ -1,6 +1,8 @@
 // LCM between two processes without multicast: tcpq://127.0.0.1:PORT through LCM's Java
 // TCP hub. Skips (with the reason) where no Java runtime or no lcm.jar is installed.
 #include <gtest/gtest.h>
+#include <sys/prctl.h>
+#include <csignal>
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -88,6 +90,7 @@ Hub start_hub() {
   const pid_t pid = ::fork();
   if (pid < 0) return h;
   if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // the hub dies with the test, even if the test aborts
     const std::string port_arg = std::to_string(port);
     ::execlp("java", "java", "-cp", kLcmJar, "lcm.lcm.TCPService", port_arg.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
@@ -107,6 +110,7 @@ Hub start_hub() {
 pid_t spawn(std::vector<std::string> argv) {
   const pid_t pid = ::fork();
   if (pid != 0) return pid;
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive an aborted test (ctest would wait for it)
   std::vector<char*> args;
   for (std::string& a : argv) args.push_back(a.data());
   args.push_back(nullptr);
@@ -126,6 +130,7 @@ TEST(LcmTcpq, PlantStateCrossesProcessesThroughTheTcpHub) {
   const pid_t publisher_pid = ::fork();
   ASSERT_GE(publisher_pid, 0);
   if (publisher_pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     try {
       bus::LcmPublisher publisher(url);
       for (int k = 0; k < 1000; ++k) {
