@@ -6,7 +6,7 @@
 
 #include "amtcal/calib/can_bus_synthesizer.hpp"
 #include "amtcal/calib/sil_coupling.hpp"
-#include "amtcal/plant/sensors.hpp"
+#include "amtcal/tcu/dem.hpp"
 
 namespace amtcal::calib {
 namespace {
@@ -14,8 +14,51 @@ namespace {
 constexpr double kStep_s = 1e-3;
 constexpr double kSynchronizedSlip_rpm = 30.0;
 constexpr double kClutchClosed_mm = 0.3;
+constexpr int kTipHold_ms = 50;
+constexpr int kCanSettle_ms = 100;  ///< the ECUs' longest cycle time: from here on every message must be valid
+
+tcu::Gear tcu_gear(int g) { return static_cast<tcu::Gear>(std::clamp(g, 0, 5)); }
+
+/// The plant parameters of the run: faults that are properties of the hardware from the start.
+plant::PlantParams faulted_params(plant::PlantParams p, const VehicleShiftSetup& s) {
+  for (const VehicleFault& f : s.faults) {
+    if (f.kind == VehicleFault::Kind::PressureLoss) p.supply.leakage_m3_s_Pa += f.leak_m3_s_Pa;
+    if (f.kind == VehicleFault::Kind::BlockedSynchronizer) {
+      // A worn-out cone (no friction): the ring never brings delta omega to zero, so it blocks
+      // the sleeve at the synchronization point (stage 2/3) for as long as the shift force acts.
+      plant::SynchronizerParams& sync = s.target_gear <= 2   ? p.gearbox.sync12
+                                        : s.target_gear <= 4 ? p.gearbox.sync34
+                                                             : p.gearbox.sync5;
+      sync.cone_friction = 0.0;
+    }
+  }
+  return p;
+}
+
+bool active(const VehicleFault& f, VehicleFault::Kind kind, int k) { return f.kind == kind && k >= f.start_ms; }
 
 }  // namespace
+
+VehicleShiftSetup default_vehicle_shift_setup() {
+  // Thesis §2.3 / Fig. 2.33: "a flat road with a small accelerator position (positive torque)",
+  // the shift triggered at about 1650 1/min. The launch needs more pedal than the drive in 1st
+  // (30 % holds the engine at 1600 1/min while the clutch slips); at 20 % the engine still gives
+  // ~10 N.m (positive torque, the car accelerates slowly) and the comfort 1->2 line there is
+  // 15.5 km/h (shift_strategy.hpp), the thesis's shift speed.
+  VehicleShiftSetup s;
+  s.launch_from_standstill = true;
+  s.target_gear = 2;
+  s.accelerator_pedal_pct = 30.0;
+  s.pedal_after_launch_pct = 20.0;
+  s.mode = tcu::DrivingMode::Comfort;
+  s.max_ms = 12000;
+  return s;
+}
+
+std::optional<double> trigger_to_engine_sync_s(const VehicleShiftResult& r) {
+  if (!r.trigger_s || !r.engine_synchronized_s) return std::nullopt;
+  return *r.engine_synchronized_s - *r.trigger_s;
+}
 
 VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const VehicleShiftSetup& setup,
                                      TraceRecorder* recorder) {
@@ -24,17 +67,26 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
 
 VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const VehicleShiftSetup& setup,
                                      const tcu::TcuCalibration& cal, TraceRecorder* recorder) {
-  const plant::OperatingPoint op = setup.launch_from_standstill
-                                       ? plant::OperatingPoint::neutral_idle_standstill()
-                                       : plant::OperatingPoint::first_gear_driving(setup.start_engine_speed_rpm);
-  plant::Plant plant(params, op);
+  plant::OperatingPoint op = plant::OperatingPoint::neutral_idle_standstill();
+  if (!setup.launch_from_standstill) {
+    op = plant::OperatingPoint::first_gear_driving(setup.start_engine_speed_rpm);
+    op.gear = setup.start_gear;
+  }
+  plant::Plant plant(faulted_params(params, setup), op);
   plant::SensorModel sensors(setup.seed,
                              setup.noise ? plant::SensorNoiseParams{} : plant::SensorNoiseParams::noiseless());
+  for (const VehicleFault& f : setup.faults) {
+    if (f.kind == VehicleFault::Kind::Sensor) sensors.add_fault(f.sensor);
+  }
   auto st = std::make_unique<tcu::TcuState>();
   tcu::tcu_init(*st);
+  // Starting from a driving state: the TCU wakes up knowing the gear it is in (as a TCU reads
+  // its position sensors at power-up), the clutch closed and the launch unit inactive.
+  if (!setup.launch_from_standstill) tcu::gear_shift_init(st->gear_shift, tcu_gear(setup.start_gear));
+  const int from_gear = setup.launch_from_standstill ? 1 : setup.start_gear;
   CanBusSynthesizer bus;
-  const DriverAndRoad scene{setup.accelerator_pedal_pct, 0.0, setup.road_grade_rad};
   const double t0 = plant.time_s();
+  double pedal_pct = setup.accelerator_pedal_pct;
 
   VehicleShiftResult res;
   std::optional<int> end_ms;
@@ -43,12 +95,20 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
     const plant::SensorReadings r = sensors.read(truth, setup.battery_voltage_V, truth.time_s);
     tcu::TcuInputs in{};
     in.sensors = to_tcu_sensors(r);
-    in.driver = tcu::DriverInputs{tcu::SelectorLever::Drive, setup.mode, false, false};
+    const bool tip = setup.tip_at_ms >= 0 && k >= setup.tip_at_ms && k < setup.tip_at_ms + kTipHold_ms;
+    in.driver = tcu::DriverInputs{setup.lever, setup.mode, tip && setup.target_gear > from_gear,
+                                  tip && setup.target_gear < from_gear};
+    for (const VehicleFault& f : setup.faults) {
+      if (f.kind == VehicleFault::Kind::CanMessageLost) {
+        bus.set_silent(static_cast<tcu::CanMessage>(f.can_message), k >= f.start_ms);
+      }
+    }
     BusSignals sig;
     sig.engine_speed_rpm = truth.engine_speed_rpm;
     sig.engine_torque_Nm = truth.engine_torque_Nm;
-    sig.accelerator_pedal_pct = setup.accelerator_pedal_pct;
+    sig.accelerator_pedal_pct = pedal_pct;
     sig.wheel_speed_rpm = truth.wheel_speed_rpm;
+    sig.lever = setup.lever;
     sig.mode = setup.mode;
     bus.fill(static_cast<std::uint32_t>(k), sig, in);
     const tcu::TcuOutputs out = tcu::tcu_step(*st, cal, in);
@@ -56,23 +116,46 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
     const int state = static_cast<int>(out.shift_state);
     if (res.shift_states.empty() || res.shift_states.back() != state) res.shift_states.push_back(state);
     res.max_dtc_count = std::max(res.max_dtc_count, static_cast<int>(out.active_dtc_count));
-    // The ECUs' first frames arrive in this step; from the longest cycle time on all must be valid.
+    res.final_dtc_count = static_cast<int>(out.active_dtc_count);
+    res.max_fault_reaction_level = std::max(res.max_fault_reaction_level, static_cast<int>(out.fault_reaction_level));
+    res.warning_lamp = res.warning_lamp || out.warning_lamp;
+    for (std::uint8_t e = 0; e < tcu::kDemEventCount; ++e) {
+      const bool confirmed = (st->shift_management.dem.event[e].status & tcu::kDtcConfirmed) != 0U;
+      if (confirmed && std::find(res.dtc_events.begin(), res.dtc_events.end(), e) == res.dtc_events.end()) {
+        res.dtc_events.push_back(e);
+      }
+    }
     const tcu::CanInputs& can = st->shift_management_out.can;
-    if (k >= 100 && !(can.engine_message_valid && can.pedal_message_valid && can.brake_message_valid)) {
+    if (k >= kCanSettle_ms && !(can.engine_message_valid && can.pedal_message_valid && can.brake_message_valid)) {
       res.can_always_valid = false;
     }
     res.min_accumulator_pressure_bar = std::min(res.min_accumulator_pressure_bar, truth.accumulator_pressure_bar);
+    if (k > 0) res.min_engine_speed_rpm = std::min(res.min_engine_speed_rpm, truth.engine_speed_rpm);
+    // Driving in 1st after the launch: the launch unit has locked the clutch up.
+    if (setup.pedal_after_launch_pct && st->launch.phase == tcu::LaunchPhase::Closed) {
+      pedal_pct = *setup.pedal_after_launch_pct;
+    }
     const double t = truth.time_s - t0;
-    if (!res.trigger_s && out.target_gear == tcu::Gear::Second && state != 0) {
+    if (!res.trigger_s && out.target_gear == tcu_gear(setup.target_gear) && state != 0 &&
+        st->gear_shift.source_gear == tcu_gear(from_gear)) {
       res.trigger_s = t;
       res.n1_at_trigger_rpm = truth.input_shaft_speed_rpm;
+      res.ne_at_trigger_rpm = truth.engine_speed_rpm;
+      res.engine_torque_at_trigger_Nm = truth.engine_torque_Nm;
     }
-    if (res.trigger_s && !res.synchronized_s && truth.engaged_gear == 2 &&
-        truth.clutch_position_mm <= kClutchClosed_mm &&
-        std::abs(truth.engine_speed_rpm - truth.input_shaft_speed_rpm) < kSynchronizedSlip_rpm) {
-      res.synchronized_s = t;
-      res.n1_at_sync_rpm = truth.input_shaft_speed_rpm;
-      end_ms = k + setup.after_shift_ms;
+    if (res.trigger_s && !res.synchronized_s) {
+      const int stage = static_cast<int>(truth.active_sync_stage);
+      if (res.sync_stages.empty() || res.sync_stages.back() != stage) res.sync_stages.push_back(stage);
+      const bool speeds_met = std::abs(truth.engine_speed_rpm - truth.input_shaft_speed_rpm) < kSynchronizedSlip_rpm;
+      if (!res.engine_synchronized_s && truth.engaged_gear == setup.target_gear && speeds_met) {
+        res.engine_synchronized_s = t;
+        res.n1_at_engine_sync_rpm = truth.input_shaft_speed_rpm;
+      }
+      if (truth.engaged_gear == setup.target_gear && truth.clutch_position_mm <= kClutchClosed_mm && speeds_met) {
+        res.synchronized_s = t;
+        res.n1_at_sync_rpm = truth.input_shaft_speed_rpm;
+        end_ms = k + setup.after_shift_ms;
+      }
     }
     if (recorder != nullptr) {
       tcu::ActuatorControlOutput a{};
@@ -93,7 +176,15 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
     res.final_clutch_position_mm = truth.clutch_position_mm;
     res.final_slip_rpm = truth.engine_speed_rpm - truth.input_shaft_speed_rpm;
     if (end_ms && k >= *end_ms) break;
-    const plant::AdvanceResult step = plant.advance(to_plant_inputs(out, setup.battery_voltage_V, scene), kStep_s);
+    plant::PlantInputs u = to_plant_inputs(out, setup.battery_voltage_V, DriverAndRoad{pedal_pct, 0.0, setup.road_grade_rad});
+    for (const VehicleFault& f : setup.faults) {
+      if (!active(f, VehicleFault::Kind::ValveOpenCircuit, k)) continue;
+      // Open circuit: the driver's voltage never reaches the coil.
+      if (f.valve == 0) u.pcv1_voltage_V = 0.0;
+      if (f.valve == 1) u.pcv2_voltage_V = 0.0;
+      if (f.valve == 2) u.clutch_valve_voltage_V = 0.0;
+    }
+    const plant::AdvanceResult step = plant.advance(u, kStep_s);
     if (!step.ok()) {
       const plant::PlantError& e = step.error();
       res.error = SilError{e.time_s, e.component, e.solver_flag, e.message};

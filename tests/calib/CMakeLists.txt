@@ -40,9 +40,14 @@ amtcal_add_gtest(test_calib_moo LABEL calib
 
 # Closed-loop SiL tests (TCU against the plant), label sil.
 amtcal_add_gtest(test_sil LABEL sil
-  SOURCES sil/test_sync_shift.cpp sil/test_scenario_files.cpp sil/test_shift_problem.cpp sil/test_vehicle_shift.cpp
+  SOURCES sil/test_sync_shift.cpp sil/test_scenario_files.cpp sil/test_shift_problem.cpp
   LIBS amtcal::calib)
 target_compile_definitions(test_sil PRIVATE AMTCAL_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+
+# The complete TCU (tcu_step) against the plant with engine, driveline and vehicle (issue 6).
+file(GLOB AMTCAL_VEHICLE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sil/test_vehicle_*.cpp)
+amtcal_add_gtest(test_sil_vehicle LABEL sil SOURCES ${AMTCAL_VEHICLE_TESTS} LIBS amtcal::calib)
+target_compile_definitions(test_sil_vehicle PRIVATE AMTCAL_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
 amtcal_add_gtest(test_sil_cli LABEL sil
   SOURCES sil/test_sil_cli.cpp

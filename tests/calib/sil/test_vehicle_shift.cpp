@@ -2,29 +2,58 @@
 // CAN inputs as E2E-protected frames through the TCU's own codec.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include "amtcal/calib/vehicle_shift.hpp"
+#include "vehicle_test_support.hpp"
 
 using namespace amtcal::calib;
+using amtcal::calib::testing::engagement_stages_in_order;
 
-TEST(VehicleShift, CompleteTcuRunsAgainstThePlantWithValidCanFrames) {
-  // Launch from standstill with 30 % pedal, 1.5 s. What holds today: the co-simulation runs
-  // without a plant failure, the TCU accepts every synthesized frame (E2E profile 1, cycle times)
-  // and the state machine starts the launch. What does NOT hold yet (docs/SCENARIOS.md §6): the
-  // launch and the 1->2 upshift of Fig. 2.33 do not complete, because the accumulator empties
-  // within about 0.55 s (the TCU's clutch position control on this plant's proportional valve),
-  // after which no actuator can move.
-  VehicleShiftSetup s;
-  s.max_ms = 1500;
-  const VehicleShiftResult r = run_vehicle_shift(amtcal::plant::lupo_amt_parameters(), s);
+TEST(VehicleShift, ThesisDefaultLaunchAndPowerUpshift1To2CompletesAsInFig2_33) {
+  // Launch from standstill (30 % pedal), drive in 1st (20 % pedal, positive engine torque), the
+  // strategy's power upshift 1->2 at about 1660 1/min on a flat road (thesis §2.3, Fig. 2.33).
+  const amtcal::plant::PlantParams params = amtcal::plant::lupo_amt_parameters();
+  const VehicleShiftResult r = run_vehicle_shift(params, default_vehicle_shift_setup());
   ASSERT_FALSE(r.error.has_value()) << r.error->describe();
-  EXPECT_EQ(r.steps, 1500);
   EXPECT_TRUE(r.can_always_valid);
-  ASSERT_GE(r.shift_states.size(), 2U);
-  EXPECT_EQ(r.shift_states.front(), 1);  // TorqueDown: the launch into 1st starts at once
-  std::printf("states:");
-  for (int x : r.shift_states) std::printf(" %d", x);
-  std::printf("; min accumulator %.2f bar; final gear %d; DTCs %d\n", r.min_accumulator_pressure_bar,
-              r.final_engaged_gear, r.max_dtc_count);
+  ASSERT_TRUE(r.trigger_s.has_value());
+  ASSERT_TRUE(r.synchronized_s.has_value()) << "2nd engaged with the clutch closed and the engine synchronized";
+  // Launch state sequence first (TorqueDown ... Idle into 1st), then the shift.
+  EXPECT_EQ(r.shift_states.front(), 1);
+  // Completed: 2nd engaged (plant and TCU), clutch closed, engine and input shaft together, no DTC.
+  EXPECT_EQ(r.final_engaged_gear, 2);
+  EXPECT_EQ(r.final_tcu_gear, 2);
+  EXPECT_LE(r.final_clutch_position_mm, 0.3);
+  EXPECT_LT(std::abs(r.final_slip_rpm), 30.0);
+  EXPECT_EQ(r.max_dtc_count, 0);
+  EXPECT_EQ(r.max_fault_reaction_level, 0);
+  // A power shift at the thesis's shift speed: positive engine torque, n1 within 5 % of 1660 1/min.
+  EXPECT_GT(r.engine_torque_at_trigger_Nm, 0.0);
+  EXPECT_NEAR(r.n1_at_trigger_rpm, 1660.0, 0.05 * 1660.0);
+  // n1 after the shift: the output speed through i2 instead of i1 (Table A.1: 43/22, 38/11),
+  // less what the car loses while the traction is interrupted (rolling, air: < 10 % here).
+  const auto& ratio = params.gearbox.forward_ratio;
+  const double n1_through_i2_rpm = r.n1_at_trigger_rpm * ratio[1] / ratio[0];
+  EXPECT_LT(r.n1_at_engine_sync_rpm, n1_through_i2_rpm * 1.01);
+  EXPECT_GT(r.n1_at_engine_sync_rpm, n1_through_i2_rpm * 0.90);
+  // Thesis: about 920 1/min at synchronization; tolerance 10 % (the shift speed and the car's
+  // deceleration during the interruption differ slightly from the thesis's car).
+  EXPECT_NEAR(r.n1_at_engine_sync_rpm, 920.0, 92.0);
+  // Thesis: ~0.95 s from the trigger to engine-speed synchronization. Tolerance +-30 %: the
+  // sleeve follows this TCU's default trajectory and synchronizer calibration (not the commercial
+  // unit's), and the clutch re-engagement is this TCU's slip ramp.
+  const double dt_s = trigger_to_engine_sync_s(r).value();
+  EXPECT_GT(dt_s, 0.95 * 0.7);
+  EXPECT_LT(dt_s, 0.95 * 1.3);
+  // The accumulator is never the limit: well above the state machine's shift threshold.
+  EXPECT_GT(r.min_accumulator_pressure_bar, 30.0);
+  EXPECT_TRUE(engagement_stages_in_order(r.sync_stages));
+  std::printf("trigger %.3f s at n1 %.0f 1/min, engine synchronized after %.3f s at n1 %.0f 1/min, "
+              "complete after %.3f s; min accumulator %.2f bar\n",
+              *r.trigger_s, r.n1_at_trigger_rpm, dt_s, r.n1_at_engine_sync_rpm, *r.synchronized_s - *r.trigger_s,
+              r.min_accumulator_pressure_bar);
 }
 
 TEST(VehicleShift, SameSetupGivesTheSameRun) {

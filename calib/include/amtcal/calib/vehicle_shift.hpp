@@ -1,7 +1,10 @@
 // SiL run kind (b), the vehicle shift: the complete TCU (`tcu::tcu_step`: conditioning, CAN
 // reception with E2E, strategy, gear-shift state machine, launch, actuator control) against the
-// plant with engine, driveline and vehicle: launch from standstill (or start driving in 1st),
-// drive with a constant pedal until the strategy upshifts 1->2 (thesis Fig. 2.33).
+// plant with engine, driveline and vehicle. Either a launch from standstill followed by driving
+// in 1st until the strategy upshifts 1->2 (thesis Fig. 2.33), or a start in any gear from a
+// driving state (clutch closed, TCU initialized to that gear) and one shift to a target gear,
+// requested by the strategy (lever D) or by a tip (lever M). Faults (sensor, valve, supply,
+// synchronizer, CAN) can be injected at a time; docs/SCENARIOS.md §1 and §7.
 // Same coupling as the synchronizer shift (docs/SCENARIOS.md §1); the CAN inputs go in as
 // frames through the TCU's codec (CanBusSynthesizer).
 #ifndef AMTCAL_CALIB_VEHICLE_SHIFT_HPP
@@ -14,38 +17,76 @@
 #include "amtcal/calib/sil_trace_recorder.hpp"
 #include "amtcal/calib/sync_shift.hpp"
 #include "amtcal/plant/plant.hpp"
+#include "amtcal/plant/sensors.hpp"
 #include "amtcal/tcu/tcu.hpp"
 
 namespace amtcal::calib {
 
+/// A fault injected into the vehicle run (docs/DIAGNOSTICS.md for the TCU's reactions).
+struct VehicleFault {
+  enum class Kind : std::uint8_t {
+    None = 0,
+    Sensor,             ///< plant::SensorFault `sensor` (stuck, offset, noise, dropout)
+    ValveOpenCircuit,   ///< coil `valve` (0 PCV1, 1 PCV2, 2 clutch valve) disconnected: 0 V reaches it
+    PressureLoss,       ///< accumulator leak of `leak_m3_s_Pa` (a burst line), pump still running
+    BlockedSynchronizer,  ///< the target gear's synchronizer ring cannot index (plant gearbox)
+    CanMessageLost,     ///< the ECU frame `can_message` (0 engine, 1 pedal, 2 brake/wheels) stops
+  };
+  Kind kind = Kind::None;
+  int start_ms = 0;  ///< active from this step on (sensor faults use the SensorFault window)
+  plant::SensorFault sensor{};
+  int valve = 0;
+  double leak_m3_s_Pa = 0.0;
+  int can_message = 0;
+};
+
 struct VehicleShiftSetup {
-  bool launch_from_standstill = true;  ///< else start in 1st with the clutch closed at start_engine_speed_rpm
+  bool launch_from_standstill = true;  ///< else start in start_gear with the clutch closed at start_engine_speed_rpm
+  int start_gear = 1;                  ///< 1..5 (ignored for a launch: neutral at standstill)
+  int target_gear = 2;                 ///< the shift measured: the first one into this gear
   double start_engine_speed_rpm = 1200.0;
   double accelerator_pedal_pct = 30.0;
+  /// Pedal once the launch unit has locked the clutch up (driving in 1st); unset: unchanged.
+  std::optional<double> pedal_after_launch_pct;
   double road_grade_rad = 0.0;
   tcu::DrivingMode mode = tcu::DrivingMode::Middle;
+  tcu::SelectorLever lever = tcu::SelectorLever::Drive;
+  int tip_at_ms = -1;  ///< lever M: tip (up if target_gear > start gear, else down) held 50 ms from here
   double battery_voltage_V = 13.5;
   int max_ms = 8000;         ///< give up after this
-  int after_shift_ms = 300;  ///< simulated after the first 1->2 shift has ended
+  int after_shift_ms = 300;  ///< simulated after the measured shift has synchronized
   bool noise = false;
   std::uint64_t seed = 1;
+  std::vector<VehicleFault> faults;
 };
 
 struct VehicleShiftResult {
   std::optional<SilError> error;
   int steps = 0;
-  std::optional<double> trigger_s;       ///< the state machine leaves Idle for the 1->2 shift
-  std::optional<double> synchronized_s;  ///< after the trigger: 2nd engaged, clutch closed, |n_e - n1| < 30 1/min
+  std::optional<double> trigger_s;       ///< the state machine leaves Idle for the shift into target_gear
+  std::optional<double> synchronized_s;  ///< after the trigger: target engaged, clutch closed, |n_e - n1| < 30 1/min
   double n1_at_sync_rpm = 0.0;
+  /// Thesis Fig. 2.33's "engine speed synchronized": after the trigger, the first step with the
+  /// target gear engaged and |n_e - n1| < 30 1/min (the clutch may still be closing), and n1 there.
+  std::optional<double> engine_synchronized_s;
+  double n1_at_engine_sync_rpm = 0.0;
   double n1_at_trigger_rpm = 0.0;
+  double ne_at_trigger_rpm = 0.0;
+  double engine_torque_at_trigger_Nm = 0.0;  ///< plant truth: > 0 power, < 0 overrun
   int final_engaged_gear = 0;  ///< plant truth
   int final_tcu_gear = 0;      ///< TcuOutputs::current_gear
   double final_clutch_position_mm = 0.0;
   double final_slip_rpm = 0.0;  ///< n_e - n1 at the end
+  double min_engine_speed_rpm = 1e9;  ///< over the run, after the start
   int max_dtc_count = 0;
+  int final_dtc_count = 0;
+  int max_fault_reaction_level = 0;  ///< TcuOutputs::fault_reaction_level
+  bool warning_lamp = false;         ///< requested at any step
   bool can_always_valid = true;               ///< every received CAN message passed E2E and timeout, every step
   double min_accumulator_pressure_bar = 1e9;  ///< plant truth over the run
   std::vector<int> shift_states;              ///< ShiftState ids in the order seen (repeats merged)
+  std::vector<int> sync_stages;               ///< plant synchronizer stages after the trigger (repeats merged)
+  std::vector<std::uint8_t> dtc_events;       ///< DiagnosticEvent ids confirmed at any step (each once)
 };
 
 /// Runs the scenario with the TCU's default calibration; `recorder` (optional) gets every step.
@@ -54,6 +95,13 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
 /// The same with a given TCU calibration.
 VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const VehicleShiftSetup& setup,
                                      const tcu::TcuCalibration& calibration, TraceRecorder* recorder);
+
+/// The thesis's default vehicle shift (Fig. 2.33): launch from standstill with 30 % pedal,
+/// comfort mode, drive in 1st at 20 % pedal, the strategy's power upshift 1->2 on a flat road.
+VehicleShiftSetup default_vehicle_shift_setup();
+
+/// Trigger to engine-speed synchronization (Fig. 2.33), s (nullopt when either is missing).
+std::optional<double> trigger_to_engine_sync_s(const VehicleShiftResult& r);
 
 }  // namespace amtcal::calib
 

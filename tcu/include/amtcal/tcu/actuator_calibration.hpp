@@ -77,7 +77,15 @@ constexpr ActuatorCalibration default_actuator_calibration() {
   c.asmc.smpc_enabled = true;
   c.asmc.smsc_enabled = true;
   c.sync_pi = SyncPiParams{0.18F, 2.4F, 1.0F};
-  c.clutch = ClutchControllerParams{SlidingModeParams{40.0F, 0.0F, SuperTwistingParams{200.0F, 100.0F, 0.5F, 100.0F, 1.0F, -1.0F, 1.0F, true}, 0.5F},
+  // Clutch: the plant's valve is closed-centre (eq. 2.10, +-0.05 A overlap around 1.0 A) and the
+  // cylinder integrates its flow (~0.8 m/s of travel per A beyond the overlap at 30 bar). W 100,
+  // lambda 20 keep the sampled loop (1 ms, coil L/R 2 ms) from oscillating through both metering
+  // edges; c1 150 1/s with the boundary layer at 1000 mm/s lets a large error open the valve far
+  // (0 -> 7.5 mm in ~85 ms) while a held travel sits within +-0.01 mm; the 0.02 A dither stays
+  // inside the overlap. With c1 40, lambda 100, W 200, s0 100 and a 0.05 A dither it limit-cycled
+  // at ~140 Hz with +-0.55 A and drew ~1.9 l/min from a 0.8 l/min pump
+  // (tests/calib/sil/test_vehicle_clutch_hold.cpp).
+  c.clutch = ClutchControllerParams{SlidingModeParams{150.0F, 0.0F, SuperTwistingParams{100.0F, 20.0F, 0.5F, 1000.0F, 1.0F, -1.0F, 1.0F, true}, 0.5F},
                                     RobustDifferentiatorParams{2000.0F, 60.0F},
                                     1.0F,
                                     0.0F,
@@ -87,7 +95,7 @@ constexpr ActuatorCalibration default_actuator_calibration() {
                                     2.0F,
                                     8.0F};
   c.pcv_current = CurrentControllerParams{5.0F, 2500.0F, 5.0F, 0.01F, 0.05F, 120.0F, 2.5F, 6.0F};
-  c.clutch_current = CurrentControllerParams{5.0F, 2500.0F, 5.0F, 0.01F, 0.05F, 120.0F, 2.5F, 6.0F};
+  c.clutch_current = CurrentControllerParams{5.0F, 2500.0F, 5.0F, 0.01F, 0.02F, 120.0F, 2.5F, 6.0F};
   c.pcv1_increases_position = true;
   c.use_pi_baseline = false;
   return c;
