@@ -46,6 +46,7 @@ add_library(amtcal_calib STATIC
   src/tracking_comparison.cpp
   src/can_bus_synthesizer.cpp
   src/vehicle_shift.cpp
+  src/vehicle_scenario.cpp
   src/trace_csv.cpp
 )
 add_library(amtcal::calib ALIAS amtcal_calib)

@@ -39,6 +39,8 @@ void CanBusSynthesizer::fill(std::uint32_t ms, const BusSignals& v, tcu::TcuInpu
       default:  // the shifter (SCU_Driver)
         put(CanSignal::SelectorLever, static_cast<double>(v.lever));
         put(CanSignal::DrivingMode, static_cast<double>(v.mode));
+        put(CanSignal::TipUp, v.tip_up ? 1.0 : 0.0);
+        put(CanSignal::TipDown, v.tip_down ? 1.0 : 0.0);
         break;
     }
     tcu::e2e_p01_protect(def.e2e, sender_[m], f.data);

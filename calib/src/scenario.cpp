@@ -18,12 +18,12 @@ Scenario read(ConfigFile& file) {
   s.description = head.string_or("description", "");
   s.expected = head.string_or("expected", "");
   const std::string kind = head.string("kind", {"synchronizer-shift", "vehicle-shift"});
-  if (kind == "vehicle-shift") {
-    head.fail("kind", "vehicle shifts need the complete TCU step (issue 5), which this build does not have yet");
-  }
   head.finish();
+  if (kind == "vehicle-shift") s.vehicle = read_vehicle_scenario(root);
 
-  if (auto bench = root.optional_table("bench")) {
+  if (s.vehicle) {
+    // The synchronizer-bench tables do not apply to a vehicle run (finish() names them).
+  } else if (auto bench = root.optional_table("bench")) {
     SyncBenchSetup& b = s.bench;
     b.from_gear = static_cast<int>(bench->integer_or("from_gear", b.from_gear, 1, 5));
     b.to_gear = static_cast<int>(bench->integer_or("to_gear", b.to_gear, 1, 5));
@@ -36,7 +36,8 @@ Scenario read(ConfigFile& file) {
     b.settle_ms = static_cast<int>(bench->integer_or("settle_ms", b.settle_ms, 1, 5000));
     bench->finish();
   }
-  if (auto shift = root.optional_table("shift")) {
+  if (s.vehicle) {
+  } else if (auto shift = root.optional_table("shift")) {
     SyncShiftRun& r = s.run;
     r.t1_ms = shift->number_or("t1_ms", r.t1_ms, kDuration_ms);
     r.t2_ms = shift->number_or("t2_ms", r.t2_ms, kDuration_ms);
@@ -61,7 +62,8 @@ Scenario read(ConfigFile& file) {
     }
     trace->finish();
   }
-  if (auto sweep = root.optional_table("sweep")) {
+  if (s.vehicle) {
+  } else if (auto sweep = root.optional_table("sweep")) {
     Sweep w;
     w.parameter = sweep->string("parameter", {"t1_ms", "t2_ms", "t3_ms"});
     w.values_ms = sweep->numbers("values_ms", kDuration_ms, 1, 1000);

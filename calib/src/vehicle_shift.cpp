@@ -110,6 +110,8 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
     sig.wheel_speed_rpm = truth.wheel_speed_rpm;
     sig.lever = setup.lever;
     sig.mode = setup.mode;
+    sig.tip_up = in.driver.tip_up;
+    sig.tip_down = in.driver.tip_down;
     bus.fill(static_cast<std::uint32_t>(k), sig, in);
     const tcu::TcuOutputs out = tcu::tcu_step(*st, cal, in);
 
@@ -120,8 +122,10 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
     res.max_fault_reaction_level = std::max(res.max_fault_reaction_level, static_cast<int>(out.fault_reaction_level));
     res.warning_lamp = res.warning_lamp || out.warning_lamp;
     for (std::uint8_t e = 0; e < tcu::kDemEventCount; ++e) {
-      const bool confirmed = (st->shift_management.dem.event[e].status & tcu::kDtcConfirmed) != 0U;
-      if (confirmed && std::find(res.dtc_events.begin(), res.dtc_events.end(), e) == res.dtc_events.end()) {
+      // Set = qualified failed (testFailed, the reaction acts on it) or confirmed.
+      const std::uint8_t status = st->shift_management.dem.event[e].status;
+      const bool set = (status & (tcu::kDtcTestFailed | tcu::kDtcConfirmed)) != 0U;
+      if (set && std::find(res.dtc_events.begin(), res.dtc_events.end(), e) == res.dtc_events.end()) {
         res.dtc_events.push_back(e);
       }
     }
@@ -154,7 +158,7 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
       if (truth.engaged_gear == setup.target_gear && truth.clutch_position_mm <= kClutchClosed_mm && speeds_met) {
         res.synchronized_s = t;
         res.n1_at_sync_rpm = truth.input_shaft_speed_rpm;
-        end_ms = k + setup.after_shift_ms;
+        if (setup.stop_after_shift) end_ms = k + setup.after_shift_ms;
       }
     }
     if (recorder != nullptr) {

@@ -23,6 +23,8 @@ struct BusSignals {
   bool brake_pressed = false;
   tcu::SelectorLever lever = tcu::SelectorLever::Drive;
   tcu::DrivingMode mode = tcu::DrivingMode::Middle;
+  bool tip_up = false;  ///< manual shift requests (lever M)
+  bool tip_down = false;
 };
 
 class CanBusSynthesizer {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/calib/vehicle_scenario.hpp"
 
 namespace amtcal::calib {
 
@@ -28,6 +29,8 @@ struct Scenario {
   SyncShiftRun run;
   std::vector<std::string> signals;  ///< extra trace signals (TraceRecorder names, "all")
   std::optional<Sweep> sweep;
+  /// kind = "vehicle-shift": the complete TCU against the vehicle (bench, run and sweep unused).
+  std::optional<VehicleScenario> vehicle;
 
   /// The runs of this scenario: one, or one per sweep value.
   std::vector<SyncShiftRun> runs() const;

@@ -55,6 +55,7 @@ struct VehicleShiftSetup {
   double battery_voltage_V = 13.5;
   int max_ms = 8000;         ///< give up after this
   int after_shift_ms = 300;  ///< simulated after the measured shift has synchronized
+  bool stop_after_shift = true;  ///< false: always simulate max_ms (fault scenarios: the reaction takes time)
   bool noise = false;
   std::uint64_t seed = 1;
   std::vector<VehicleFault> faults;
@@ -86,7 +87,7 @@ struct VehicleShiftResult {
   double min_accumulator_pressure_bar = 1e9;  ///< plant truth over the run
   std::vector<int> shift_states;              ///< ShiftState ids in the order seen (repeats merged)
   std::vector<int> sync_stages;               ///< plant synchronizer stages after the trigger (repeats merged)
-  std::vector<std::uint8_t> dtc_events;       ///< DiagnosticEvent ids confirmed at any step (each once)
+  std::vector<std::uint8_t> dtc_events;       ///< DemEvent ids failed (testFailed) or confirmed at any step (each once)
 };
 
 /// Runs the scenario with the TCU's default calibration; `recorder` (optional) gets every step.
