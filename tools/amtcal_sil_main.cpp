@@ -60,8 +60,34 @@ int run_compare(const Options& o) {
   return all_ok ? 0 : 1;
 }
 
+/// kind = "vehicle-shift": the complete TCU against the vehicle, one trace per listed shift
+/// (OUT_<from>-<to>.csv when there are several); exit 1 when a run misses its [expect].
+int run_vehicle(const Options& o, const Scenario& s) {
+  bool all_ok = true;
+  for (std::size_t i = 0; i < s.vehicle->runs.size(); ++i) {
+    VehicleShiftSetup setup = s.vehicle->runs[i];
+    if (o.noise) setup.noise = true;
+    if (o.seed) setup.seed = *o.seed;
+    TraceRecorder recorder(s.signals);
+    const VehicleShiftResult r = run_vehicle_shift(amtcal::plant::lupo_amt_parameters(), setup, &recorder);
+    std::filesystem::path out = o.out_path;
+    const std::string& shift = s.vehicle->shift_names[i];
+    if (s.vehicle->runs.size() > 1) {
+      out.replace_filename(out.stem().string() + "_" + shift + out.extension().string());
+    }
+    write_file_atomically(out, recorder.csv(EvaluationSettings{}));
+    fmt::print("{} {} -> {}\n  {}\n", s.name, shift, out.string(), vehicle_run_summary(r));
+    for (const std::string& why : check_vehicle_run(s.vehicle->expect, r)) {
+      fmt::print(stderr, "amtcal-sil: {} {}: {}\n", s.name, shift, why);
+      all_ok = false;
+    }
+  }
+  return all_ok ? 0 : 1;
+}
+
 int run_shifts(const Options& o) {
   const Scenario s = scenario_with_overrides(o);
+  if (s.vehicle) return run_vehicle(o, s);
   SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), s.bench);
   bool all_ok = true;
   for (const SyncShiftRun& run : s.runs()) {

@@ -134,6 +134,29 @@ VehicleScenario read_vehicle_scenario(ConfigTable& root) {
   return vs;
 }
 
+std::string vehicle_run_summary(const VehicleShiftResult& r) {
+  char buf[256];
+  std::string out;
+  if (r.trigger_s) {
+    std::snprintf(buf, sizeof buf, "trigger %.3f s at n1 %.0f 1/min (engine %.1f N.m); ", *r.trigger_s,
+                  r.n1_at_trigger_rpm, r.engine_torque_at_trigger_Nm);
+    out += buf;
+  } else {
+    out += "no shift triggered; ";
+  }
+  if (const auto dt = trigger_to_engine_sync_s(r)) {
+    std::snprintf(buf, sizeof buf, "engine synchronized after %.3f s at n1 %.0f 1/min; ", *dt, r.n1_at_engine_sync_rpm);
+    out += buf;
+  }
+  std::snprintf(buf, sizeof buf, "%s; gear %d (TCU %d); min accumulator %.1f bar; reaction level %d; lamp %s; DTCs:",
+                r.synchronized_s ? "completed" : "not completed", r.final_engaged_gear, r.final_tcu_gear,
+                r.min_accumulator_pressure_bar, r.max_fault_reaction_level, r.warning_lamp ? "on" : "off");
+  out += buf;
+  if (r.dtc_events.empty()) out += " none";
+  for (std::uint8_t e : r.dtc_events) out += std::string(" ") + dem_event_name(e);
+  return out;
+}
+
 std::vector<std::string> check_vehicle_run(const VehicleExpectation& x, const VehicleShiftResult& r) {
   std::vector<std::string> why;
   char buf[160];

@@ -47,7 +47,9 @@ target_compile_definitions(test_sil PRIVATE AMTCAL_SCENARIO_DIR="${PROJECT_SOURC
 # The complete TCU (tcu_step) against the plant with engine, driveline and vehicle (issue 6).
 file(GLOB AMTCAL_VEHICLE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sil/test_vehicle_*.cpp)
 amtcal_add_gtest(test_sil_vehicle LABEL sil SOURCES ${AMTCAL_VEHICLE_TESTS} LIBS amtcal::calib)
-target_compile_definitions(test_sil_vehicle PRIVATE AMTCAL_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+target_compile_definitions(test_sil_vehicle PRIVATE AMTCAL_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+                                                    AMTCAL_SIL_EXE="$<TARGET_FILE:amtcal-sil>")
+add_dependencies(test_sil_vehicle amtcal-sil)
 
 amtcal_add_gtest(test_sil_cli LABEL sil
   SOURCES sil/test_sil_cli.cpp

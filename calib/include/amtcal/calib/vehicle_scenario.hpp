@@ -36,6 +36,9 @@ VehicleScenario read_vehicle_scenario(ConfigTable& root);
 std::optional<std::uint8_t> dem_event_from_name(const std::string& name);
 const char* dem_event_name(std::uint8_t id);
 
+/// One line about a run: trigger, engine synchronization, final gear, DTCs, reaction.
+std::string vehicle_run_summary(const VehicleShiftResult& r);
+
 /// What a run did against the expectation: empty = as expected, else the reasons.
 std::vector<std::string> check_vehicle_run(const VehicleExpectation& expect, const VehicleShiftResult& r);
 

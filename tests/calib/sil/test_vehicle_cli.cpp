@@ -1,0 +1,59 @@
+// amtcal-sil --scenario FILE runs vehicle scenarios too: trace written, summary printed, exit 0
+// when the run meets the file's [expect], 1 when not.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+std::filesystem::path temp(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("amtcal_vehicle_cli_" + std::to_string(::getpid()) + name);
+}
+
+int exit_code_of(const std::string& args, const std::filesystem::path& stdout_file) {
+  const std::string cmd = std::string(AMTCAL_SIL_EXE) + " " + args + " > " + stdout_file.string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string text_of(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST(VehicleCli, RunsAVehicleScenarioFileAndWritesItsTrace) {
+  const std::filesystem::path out = temp("trace.csv"), log = temp("log.txt");
+  const std::string file = std::string(AMTCAL_SCENARIO_DIR) + "/fault_valve_open_circuit_clutch.toml";
+  EXPECT_EQ(exit_code_of("--scenario " + file + " --signals clutch_position_mm --out " + out.string(), log), 0)
+      << text_of(log);
+  EXPECT_NE(text_of(log).find("ClutchValveOpenCircuit"), std::string::npos) << text_of(log);
+  const std::string trace = text_of(out);
+  EXPECT_NE(trace.find("clutch_position_mm"), std::string::npos);
+  EXPECT_GT(std::count(trace.begin(), trace.end(), '\n'), 2000);  // 2000 ms of 1 ms rows
+  std::filesystem::remove(out);
+  std::filesystem::remove(log);
+}
+
+TEST(VehicleCli, ExitsOneWhenTheRunMissesItsExpectation) {
+  // A blocked synchronizer cannot complete the shift the file claims.
+  const std::filesystem::path toml = temp("bad.toml"), out = temp("trace.csv"), log = temp("log.txt");
+  std::ofstream(toml) << "[scenario]\nname = \"claims-too-much\"\nkind = \"vehicle-shift\"\n"
+                         "[vehicle]\nshifts = [\"1-2\"]\nmax_ms = 1500\n[fault]\nkind = \"blocked-synchronizer\"\n"
+                         "[expect]\ncompletes = true\n";
+  EXPECT_EQ(exit_code_of("--scenario " + toml.string() + " --out " + out.string(), log), 1);
+  EXPECT_NE(text_of(log).find("did not complete"), std::string::npos) << text_of(log);
+  std::filesystem::remove(toml);
+  std::filesystem::remove(out);
+  std::filesystem::remove(log);
+}
