@@ -47,7 +47,8 @@ Scenario read(ConfigFile& file) {
     r.tail_ms = static_cast<int>(shift->integer_or("tail_ms", r.tail_ms, 0, 5000));
     shift->finish();
   }
-  if (auto sensors = root.optional_table("sensors")) {
+  if (s.vehicle) {
+  } else if (auto sensors = root.optional_table("sensors")) {
     s.run.noise = sensors->boolean_or("noise", s.run.noise);
     s.run.seed =
         static_cast<std::uint64_t>(sensors->integer_or("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
