@@ -21,11 +21,14 @@ namespace {
 
 std::filesystem::path scenario_path(const std::string& file) { return std::filesystem::path(AMTCAL_SCENARIO_DIR) / file; }
 
-// Shifts that do not complete yet (docs/SCENARIOS.md §6 says why; neither is in this helper's
-// files): 3-2 with the gate change from 3/4 to 1/2 engages 4th, because the sleeve drifts off
-// neutral (stage 1) while the gate cylinder crosses its midpoint and the plant lets the finger
-// change gates only in stage 0; 5-4 blocks at the 3/4 synchronizer and times out. For these the
-// test asserts the safe end instead: no plant failure, plant and TCU agree on the gear.
+// Shifts that do not complete yet (docs/SCENARIOS.md §6; the cause is outside this helper's
+// files): both are gate changes (3/4 -> 1/2, 5 -> 3/4). During GateSelect the TCU holds the
+// sleeve within its neutral window (+-2 mm) but it drifts to ~20.5-20.9 mm, just outside the
+// plant's neutral band (GearboxParams::travel.neutral_band_m = 0.5 mm, "assumed"), i.e. into
+// stage 1; the plant lets the finger change gates only in stage 0, so the gate cylinder moves
+// but the active gate stays: 3->2 then engages 4th, 5->4 pushes against the rigid block of the
+// 5th gate's + side and times out. With a 1.5 mm band all four complete (measured). For these
+// the test asserts the safe end instead: no plant failure, plant and TCU agree on the gear.
 const std::set<std::pair<std::string, std::string>> kKnownGaps{{"vehicle_downshifts_overrun_flat.toml", "5-4"},
                                                                 {"vehicle_downshifts_overrun_flat.toml", "3-2"},
                                                                 {"vehicle_downshifts_power_slope.toml", "5-4"},
