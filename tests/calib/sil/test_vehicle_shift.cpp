@@ -63,4 +63,20 @@ TEST(VehicleShift, SameSetupGivesTheSameRun) {
   run_vehicle_shift(amtcal::plant::lupo_amt_parameters(), s, &a);
   run_vehicle_shift(amtcal::plant::lupo_amt_parameters(), s, &b);
   EXPECT_EQ(a.csv(EvaluationSettings{}), b.csv(EvaluationSettings{}));
+  // With sensor noise (same seed) and a fault the run is still reproducible bit for bit; another
+  // seed gives another run.
+  s.noise = true;
+  s.seed = 7;
+  VehicleFault f;
+  f.kind = VehicleFault::Kind::CanMessageLost;
+  f.can_message = 2;
+  f.start_ms = 100;
+  s.faults.push_back(f);
+  TraceRecorder c({"all"}), d({"all"}), e({"all"});
+  run_vehicle_shift(amtcal::plant::lupo_amt_parameters(), s, &c);
+  run_vehicle_shift(amtcal::plant::lupo_amt_parameters(), s, &d);
+  EXPECT_EQ(c.csv(EvaluationSettings{}), d.csv(EvaluationSettings{}));
+  s.seed = 8;
+  run_vehicle_shift(amtcal::plant::lupo_amt_parameters(), s, &e);
+  EXPECT_NE(c.csv(EvaluationSettings{}), e.csv(EvaluationSettings{}));
 }
