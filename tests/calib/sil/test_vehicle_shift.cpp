@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include "amtcal/calib/vehicle_shift.hpp"
 #include "vehicle_test_support.hpp"
@@ -20,8 +21,13 @@ TEST(VehicleShift, ThesisDefaultLaunchAndPowerUpshift1To2CompletesAsInFig2_33) {
   EXPECT_TRUE(r.can_always_valid);
   ASSERT_TRUE(r.trigger_s.has_value());
   ASSERT_TRUE(r.synchronized_s.has_value()) << "2nd engaged with the clutch closed and the engine synchronized";
-  // Launch state sequence first (TorqueDown ... Idle into 1st), then the shift.
-  EXPECT_EQ(r.shift_states.front(), 1);
+  // The state machine's sequence, once for the engagement of 1st at standstill and once for the
+  // 1->2 shift: TorqueDown, ClutchOpen, SleeveToNeutral, GateSelect, Synchronize, ClutchClose,
+  // TorqueUp, Idle (ShiftState ids 1..7, 0) — no abort, no retry, no failsafe.
+  const std::vector<int> one_shift{1, 2, 3, 4, 5, 6, 7, 0};
+  std::vector<int> two_shifts(one_shift);
+  two_shifts.insert(two_shifts.end(), one_shift.begin(), one_shift.end());
+  EXPECT_EQ(r.shift_states, two_shifts);
   // Completed: 2nd engaged (plant and TCU), clutch closed, engine and input shaft together, no DTC.
   EXPECT_EQ(r.final_engaged_gear, 2);
   EXPECT_EQ(r.final_tcu_gear, 2);
