@@ -76,7 +76,12 @@ int run_vehicle(const Options& o, const Scenario& s) {
       out.replace_filename(out.stem().string() + "_" + shift + out.extension().string());
     }
     write_file_atomically(out, recorder.csv(EvaluationSettings{}));
-    fmt::print("{} {} -> {}\n  {}\n", s.name, shift, out.string(), vehicle_run_summary(r));
+    if (o.json && r.criteria) {
+      fmt::print("{}\n", criteria_to_json(*r.criteria));
+    } else {
+      fmt::print("{} {} -> {}\n  {}\n{}", s.name, shift, out.string(), vehicle_run_summary(r),
+                 r.criteria ? criteria_to_text(*r.criteria) : std::string());
+    }
     for (const std::string& why : check_vehicle_run(s.vehicle->expect, r)) {
       fmt::print(stderr, "amtcal-sil: {} {}: {}\n", s.name, shift, why);
       all_ok = false;

@@ -16,7 +16,8 @@ TEST(VehicleShift, ThesisDefaultLaunchAndPowerUpshift1To2CompletesAsInFig2_33) {
   // Launch from standstill (30 % pedal), drive in 1st (20 % pedal, positive engine torque), the
   // strategy's power upshift 1->2 at about 1660 1/min on a flat road (thesis §2.3, Fig. 2.33).
   const amtcal::plant::PlantParams params = amtcal::plant::lupo_amt_parameters();
-  const VehicleShiftResult r = run_vehicle_shift(params, default_vehicle_shift_setup());
+  TraceRecorder rec;
+  const VehicleShiftResult r = run_vehicle_shift(params, default_vehicle_shift_setup(), &rec);
   ASSERT_FALSE(r.error.has_value()) << r.error->describe();
   EXPECT_TRUE(r.can_always_valid);
   ASSERT_TRUE(r.trigger_s.has_value());
@@ -56,6 +57,14 @@ TEST(VehicleShift, ThesisDefaultLaunchAndPowerUpshift1To2CompletesAsInFig2_33) {
   // The accumulator is never the limit: well above the state machine's shift threshold.
   EXPECT_GT(r.min_accumulator_pressure_bar, 30.0);
   EXPECT_TRUE(engagement_stages_in_order(r.sync_stages));
+  // The shift-quality evaluator (chapter 4) on the vehicle trace from the trigger: an upshift
+  // (K = -1) whose synchronizer phases t1 + t2 + t3 = tsyn lie between trigger and engine sync.
+  ASSERT_TRUE(r.criteria.has_value());
+  ASSERT_TRUE(r.criteria->shift_ok) << r.criteria->failure;
+  EXPECT_EQ(r.criteria->k_sign, -1);
+  EXPECT_NEAR(r.criteria->tsyn_ms, r.criteria->t1_ms + r.criteria->t2_ms + r.criteria->t3_ms, 1.0);
+  EXPECT_GT(r.criteria->t_begin_s, *r.trigger_s);
+  EXPECT_LT(r.criteria->t_end_s, *r.engine_synchronized_s);
   std::printf("trigger %.3f s at n1 %.0f 1/min, engine synchronized after %.3f s at n1 %.0f 1/min, "
               "complete after %.3f s; min accumulator %.2f bar\n",
               *r.trigger_s, r.n1_at_trigger_rpm, dt_s, r.n1_at_engine_sync_rpm, *r.synchronized_s - *r.trigger_s,

@@ -92,6 +92,10 @@ struct PreShiftState {
   tcu::InputConditioningState conditioning;
 };
 
+/// The evaluator's settings for a shift from_gear -> to_gear with the TCU's default trajectory
+/// geometry (neutral, sync and end positions on the target's side, the engaged window, K).
+EvaluationSettings shift_evaluation_settings(int from_gear, int to_gear);
+
 class SyncShiftBench {
  public:
   /// Builds the plant at the setup's operating point and settles it in neutral with the TCU

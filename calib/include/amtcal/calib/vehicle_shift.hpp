@@ -87,6 +87,9 @@ struct VehicleShiftResult {
   double min_accumulator_pressure_bar = 1e9;  ///< plant truth over the run
   std::vector<int> shift_states;              ///< ShiftState ids in the order seen (repeats merged)
   std::vector<int> sync_stages;               ///< plant synchronizer stages after the trigger (repeats merged)
+  /// Shift-quality criteria of the measured shift (chapter 4), evaluated on the recorder's trace
+  /// from the trigger on; only when a recorder was given and the shift was triggered.
+  std::optional<ShiftCriteria> criteria;
   std::vector<std::uint8_t> dtc_events;       ///< DemEvent ids failed (testFailed) or confirmed at any step (each once)
 };
 
