@@ -48,7 +48,8 @@ add_library(amtcal_bus_can STATIC
   bus/src/socketcan_channel.cpp
   bus/src/seqpacket_can_channel.cpp
   bus/src/memory_can_channel.cpp
-  bus/src/tcu_frame_receiver.cpp)
+  bus/src/tcu_frame_receiver.cpp
+  bus/src/bench_io_codec.cpp)
 add_library(amtcal::bus_can ALIAS amtcal_bus_can)
 target_include_directories(amtcal_bus_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bus/include)
 target_link_libraries(amtcal_bus_can PUBLIC amtcal::tcu)
@@ -68,3 +69,9 @@ add_executable(amtcal-tcu-node bus/app/amtcal_tcu_node_main.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(amtcal-tcu-node PRIVATE amtcal::bus_node amtcal::bus_lcm CLI11::CLI11 fmt::fmt Threads::Threads)
 amtcal_host_flags(amtcal-tcu-node)
+
+# The plant as a CAN node: bench-I/O sensor frames out, actuator frames in (amtcal_bench_io.dbc).
+add_library(amtcal_bus_plant_node STATIC bus/src/plant_node.cpp)
+add_library(amtcal::bus_plant_node ALIAS amtcal_bus_plant_node)
+target_link_libraries(amtcal_bus_plant_node PUBLIC amtcal::bus_can amtcal::calib amtcal::plant)
+amtcal_host_flags(amtcal_bus_plant_node)

@@ -38,3 +38,15 @@ amtcal_add_gtest(test_tcu_node_lcm LABEL tools
   LIBS amtcal::bus_lcm)
 target_compile_definitions(test_tcu_node_lcm PRIVATE AMTCAL_TCU_NODE_EXE="$<TARGET_FILE:amtcal-tcu-node>")
 add_dependencies(test_tcu_node_lcm amtcal-tcu-node)
+
+# The plant node and the TCU node in lock-step over socketpair / memory channels: the 1->2
+# vehicle shift as the in-process run does it, bad frames counted.
+amtcal_add_gtest(test_plant_tcu_pair LABEL tools
+  SOURCES test_plant_tcu_pair.cpp
+  LIBS amtcal::bus_plant_node amtcal::bus_node)
+
+amtcal_add_gtest(test_bench_io_dbc LABEL tools
+  SOURCES test_bench_io_dbc.cpp
+  LIBS amtcal::bus_can amtcal::plant)
+target_include_directories(test_bench_io_dbc PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(test_bench_io_dbc PRIVATE AMTCAL_BENCH_IO_DBC_FILE="${PROJECT_SOURCE_DIR}/tools/bus/amtcal_bench_io.dbc")

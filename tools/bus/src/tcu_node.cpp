@@ -5,39 +5,78 @@
 namespace amtcal::bus {
 namespace {
 
-/// The hard-wired lever and mode switch of the node: none is wired, so Neutral/Middle. A
-/// valid SCU_Driver message takes precedence inside the TCU (tcu_io.hpp).
-constexpr tcu::DriverInputs kNeutralDriver{tcu::SelectorLever::Neutral, tcu::DrivingMode::Middle, false, false};
+/// Frames drained per step: the TCU's own capacity plus the bench I/O's sensor frames.
+constexpr uint32_t kNodeRxCapacity = tcu::kCanRxMaxFramesPerStep + 2U * kBenchIoSensorMessageCount;
 
 }  // namespace
 
-TcuNode::TcuNode() : calibration_(tcu::default_calibration()), outputs_(tcu::safe_outputs()) {
+TcuNode::TcuNode(TcuNodeOptions options)
+    : options_(options), calibration_(tcu::default_calibration()), outputs_(tcu::safe_outputs()) {
   tcu::tcu_init(state_);
-  inputs_.driver = kNeutralDriver;
+  inputs_.driver = options_.hardwired_driver;
+  running_ = !options_.bench_io;
+}
+
+void TcuNode::send(CanChannel& channel, const tcu::CanFrame& f) {
+  const CanStatus s = channel.write(from_tcu(f), std::chrono::milliseconds(0));
+  if (s.ok()) {
+    ++counters_.frames_out;
+  } else {
+    ++counters_.tx_failures;
+    counters_.last_tx_error = s;
+  }
+}
+
+void TcuNode::take_sensor_frames(const tcu::CanFrame* frames, uint32_t count) {
+  bench_rx_.step(frames, count);
+  for (uint32_t i = 0; i < kBenchIoSensorMessageCount; ++i) {
+    const auto m = static_cast<BenchIoMessage>(i);
+    if (bench_rx_.accepted_this_step(m)) {
+      decode_sensor_frame(m, bench_rx_.last_accepted(m), inputs_.sensors);
+    } else if (!bench_rx_.fresh(m)) {
+      invalidate_sensor_message(m, inputs_.sensors);
+    }  // else: the last accepted values are held until the message's timeout
+  }
+  running_ = running_ || bench_rx_.all_seen();
 }
 
 void TcuNode::step(CanChannel& channel, bool previous_step_overran) {
-  // Everything the channel holds is drained (and counted); the TCU takes its per-step
-  // capacity, in arrival order, and the rest counts as overflow.
-  tcu::CanFrame rx_frames[tcu::kCanRxMaxFramesPerStep];
-  const uint32_t n = receive_tcu_frames(channel, rx_frames, tcu::kCanRxMaxFramesPerStep, counters_.rx);
-  const uint32_t k = std::min(n, tcu::kTcuMaxRxFramesPerStep);
-  std::copy_n(rx_frames, k, inputs_.rx_frames);
+  // Everything the channel holds is drained (and counted). Bench-I/O frames go to the sensor
+  // side; the TCU takes the others up to its per-step capacity, in arrival order, and the
+  // rest counts as overflow.
+  tcu::CanFrame received[kNodeRxCapacity];
+  tcu::CanFrame bench[kNodeRxCapacity];
+  const uint32_t n = receive_tcu_frames(channel, received, kNodeRxCapacity, counters_.rx);
+  uint32_t k = 0, b = 0;
+  for (uint32_t i = 0; i < n; ++i) {
+    if (options_.bench_io && bench_rx_.receives(received[i].id)) {
+      bench[b++] = received[i];
+    } else if (k < tcu::kTcuMaxRxFramesPerStep) {
+      inputs_.rx_frames[k++] = received[i];
+    } else {
+      ++counters_.rx.overflow_frames;
+    }
+  }
   inputs_.rx_frame_count = k;
-  counters_.rx.overflow_frames += n - k;
+  if (options_.bench_io) take_sensor_frames(bench, b);
+  if (!running_) {  // bench I/O: no sensors yet, the TCU does not start
+    ++counters_.waiting_steps;
+    return;
+  }
   inputs_.step_overrun = previous_step_overran;
   outputs_ = tcu::tcu_step(state_, calibration_, inputs_);
 
   const uint32_t m = std::min(outputs_.tx_frame_count, tcu::kTcuMaxTxFramesPerStep);
-  for (uint32_t i = 0; i < m; ++i) {
-    const CanStatus s = channel.write(from_tcu(outputs_.tx_frames[i]), std::chrono::milliseconds(0));
-    if (s.ok()) {
-      ++counters_.frames_out;
-    } else {
-      ++counters_.tx_failures;
-      counters_.last_tx_error = s;
-    }
+  for (uint32_t i = 0; i < m; ++i) send(channel, outputs_.tx_frames[i]);
+  if (options_.bench_io) {
+    for (const tcu::CanFrame& f : bench_tx_.actuator_frames(outputs_)) send(channel, f);
   }
+}
+
+TcuNodeCounters TcuNode::counters() const {
+  TcuNodeCounters c = counters_;
+  c.bench_rx = bench_rx_.counters();
+  return c;
 }
 
 const tcu::CanRxState& TcuNode::can_rx() const { return state_.shift_management.rx; }

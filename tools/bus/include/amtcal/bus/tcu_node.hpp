@@ -3,13 +3,18 @@
 // frames it produced (TCU_Status 10 ms, TCU_Diag 100 ms). The node only moves frames and
 // passes the scheduler's deadline-miss flag as TcuInputs::step_overrun.
 //
-// Skeleton (issue 10): the hard-wired sensors of TcuInputs have no bus in the DBC yet, so
-// they stay at their initial (zero) readings until the plant node defines sensor frames.
+// With bench I/O (TcuNodeOptions::bench_io, for a run against amtcal-plant-node) the node also
+// takes the TCU's hard-wired sensors from the bench-I/O frames (amtcal_bench_io.dbc) and sends
+// the power-stage outputs as actuator frames; it waits (no tcu_step) until every sensor frame
+// has arrived once, and a sensor frame older than its timeout reaches the TCU as NaN (no
+// signal: the TCU's input conditioning and monitors handle it). Without bench I/O the sensors
+// stay at zero (a run against the remote ECU simulator only).
 #ifndef AMTCAL_BUS_TCU_NODE_HPP
 #define AMTCAL_BUS_TCU_NODE_HPP
 
 #include <cstdint>
 
+#include "amtcal/bus/bench_io_codec.hpp"
 #include "amtcal/bus/can_channel.hpp"
 #include "amtcal/bus/tcu_frame_receiver.hpp"
 #include "amtcal/tcu/can_rx.hpp"
@@ -17,8 +22,16 @@
 
 namespace amtcal::bus {
 
+struct TcuNodeOptions {
+  bool bench_io = false;
+  /// The hard-wired lever and mode switch (a valid SCU_Driver message takes precedence).
+  tcu::DriverInputs hardwired_driver{tcu::SelectorLever::Neutral, tcu::DrivingMode::Middle, false, false};
+};
+
 struct TcuNodeCounters {
   CanReceiveCounters rx;
+  BenchIoRxCounters bench_rx;
+  uint64_t waiting_steps = 0;  ///< bench I/O: steps before the first complete set of sensor frames
   uint64_t frames_out = 0;
   uint64_t tx_failures = 0;  ///< write did not succeed (full, down, closed)
   CanStatus last_tx_error;
@@ -26,7 +39,7 @@ struct TcuNodeCounters {
 
 class TcuNode {
  public:
-  TcuNode();
+  explicit TcuNode(TcuNodeOptions options = {});
 
   /// One 1 ms step over the channel; never throws, never blocks. previous_step_overran:
   /// the scheduler's deadline-miss flag (TcuInputs::step_overrun where the TCU takes it).
@@ -36,14 +49,25 @@ class TcuNode {
   const tcu::TcuOutputs& outputs() const { return outputs_; }
   /// The TCU's CAN reception state (counters, decoded signals): TcuState's.
   const tcu::CanRxState& can_rx() const;
-  const TcuNodeCounters& counters() const { return counters_; }
+  TcuNodeCounters counters() const;
+  /// The sensors handed to the last tcu_step (bench I/O: decoded from the frames).
+  const tcu::SensorInputs& sensors() const { return inputs_.sensors; }
+  /// Bench I/O: false while the node still waits for the plant's first sensor frames.
+  bool running() const { return running_; }
 
  private:
+  void send(CanChannel& channel, const tcu::CanFrame& f);
+  void take_sensor_frames(const tcu::CanFrame* frames, uint32_t count);
+
+  TcuNodeOptions options_;
   tcu::TcuCalibration calibration_;
   tcu::TcuState state_{};
   tcu::TcuOutputs outputs_;
   tcu::TcuInputs inputs_{};
   TcuNodeCounters counters_;
+  BenchIoReceiver bench_rx_{BenchIoReceiver::Side::Tcu};
+  BenchIoSender bench_tx_;
+  bool running_ = false;
 };
 
 }  // namespace amtcal::bus

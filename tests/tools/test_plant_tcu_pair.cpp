@@ -1,0 +1,259 @@
+// The plant node and the TCU node stepped in lock-step (not real time) over a socketpair and
+// over the in-memory channel: the default 1->2 vehicle shift, compared with the in-process
+// vehicle shift (calib::run_vehicle_shift, tcu_step against the plant in one loop). The only
+// difference between the two is the bench-I/O quantization of sensors and actuator commands
+// (amtcal_bench_io.dbc); bad frames on the bench I/O are counted and ignored.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "amtcal/bus/memory_can_channel.hpp"
+#include "amtcal/bus/plant_node.hpp"
+#include "amtcal/bus/seqpacket_can_channel.hpp"
+#include "amtcal/bus/tcu_node.hpp"
+#include "amtcal/calib/can_bus_synthesizer.hpp"
+#include "amtcal/calib/shift_quality.hpp"
+#include "amtcal/calib/sil_coupling.hpp"
+#include "amtcal/calib/sil_trace_recorder.hpp"
+#include "amtcal/calib/vehicle_shift.hpp"
+#include "amtcal/plant/plant_params.hpp"
+#include "amtcal/plant/sensors.hpp"
+
+namespace amtcal::bus {
+namespace {
+
+using calib::VehicleShiftSetup;
+
+struct PairRun {
+  calib::TraceRecorder recorder{{"all"}};
+  std::vector<int> shift_states;
+  int steps = 0;
+  int final_engaged_gear = 0;
+  int final_tcu_gear = 0;
+  int max_dtc_count = 0;
+  double min_accumulator_pressure_bar = 1e9;
+  bool plant_ok = true;
+  PlantNodeCounters plant_counters;
+  TcuNodeCounters tcu_counters;
+};
+
+/// The TCU command as the trace recorder takes it (as calib::run_vehicle_shift records it).
+tcu::ActuatorControlOutput recorded_actuator(const tcu::TcuOutputs& out, const tcu::TcuState& st) {
+  tcu::ActuatorControlOutput a{};
+  a.pcv1_duty = out.pcv1_duty;
+  a.pcv2_duty = out.pcv2_duty;
+  a.clutch_valve_duty = out.clutch_valve_duty;
+  a.pcv1_current_target_A = out.pcv1_current_target_A;
+  a.pcv2_current_target_A = out.pcv2_current_target_A;
+  a.clutch_valve_current_target_A = out.clutch_valve_current_target_A;
+  a.phase = st.actuator.reference.phase;
+  a.position_target_mm = st.actuator.reference.position_mm;
+  return a;
+}
+
+void note(PairRun& r, int k, const plant::PlantOutputs& truth, const plant::SensorReadings& readings,
+          const tcu::TcuOutputs& out, const tcu::TcuState& st) {
+  const int state = static_cast<int>(out.shift_state);
+  if (r.shift_states.empty() || r.shift_states.back() != state) r.shift_states.push_back(state);
+  r.max_dtc_count = std::max(r.max_dtc_count, static_cast<int>(out.active_dtc_count));
+  r.min_accumulator_pressure_bar = std::min(r.min_accumulator_pressure_bar, truth.accumulator_pressure_bar);
+  const tcu::ActuatorControlOutput a = recorded_actuator(out, st);
+  r.recorder.record(calib::SilSample{static_cast<double>(k) * 1e-3, &truth, &readings, &a,
+                                     out.shift_state == static_cast<std::uint8_t>(tcu::ShiftState::Synchronize)});
+  r.steps = k;
+  r.final_engaged_gear = truth.engaged_gear;
+  r.final_tcu_gear = static_cast<int>(out.current_gear);
+}
+
+/// The in-process vehicle shift's loop (calib/vehicle_shift.cpp: sensors of state k, the ECU
+/// frames of ms k, tcu_step, advance with its outputs), written out here so the bench-I/O
+/// quantization can be switched in without a bus: sensors and actuator command go through
+/// the same encode -> decode as the frames. Unquantized it must be run_vehicle_shift itself.
+PairRun run_reference(const VehicleShiftSetup& setup, int last_step, bool quantize) {
+  plant::Plant plant(plant::lupo_amt_parameters(),
+                     setup.launch_from_standstill ? plant::OperatingPoint::neutral_idle_standstill()
+                                                  : plant::OperatingPoint::first_gear_driving(setup.start_engine_speed_rpm));
+  plant::SensorModel sensors(setup.seed, setup.noise ? plant::SensorNoiseParams{} : plant::SensorNoiseParams::noiseless());
+  tcu::TcuState st{};
+  tcu::tcu_init(st);
+  const tcu::TcuCalibration cal = tcu::default_calibration();
+  calib::CanBusSynthesizer bus;
+  BenchIoSender tx;
+  BenchIoReceiver sensor_rx(BenchIoReceiver::Side::Tcu), actuator_rx(BenchIoReceiver::Side::Plant);
+  const calib::DriverAndRoad scene{setup.accelerator_pedal_pct, 0.0, setup.road_grade_rad};
+  PairRun r;
+  for (int k = 0; k <= last_step; ++k) {
+    const plant::PlantOutputs truth = plant.outputs();
+    const plant::SensorReadings readings = sensors.read(truth, setup.battery_voltage_V, truth.time_s);
+    tcu::TcuInputs in{};
+    in.sensors = calib::to_tcu_sensors(readings);
+    if (quantize) {
+      const auto f = tx.sensor_frames(in.sensors);
+      sensor_rx.step(f.data(), static_cast<uint32_t>(f.size()));
+      for (uint32_t i = 0; i < kBenchIoSensorMessageCount; ++i) {
+        const auto m = static_cast<BenchIoMessage>(i);
+        decode_sensor_frame(m, sensor_rx.last_accepted(m), in.sensors);
+      }
+    }
+    in.driver = tcu::DriverInputs{tcu::SelectorLever::Drive, setup.mode, false, false};
+    calib::BusSignals sig;
+    sig.engine_speed_rpm = truth.engine_speed_rpm;
+    sig.engine_torque_Nm = truth.engine_torque_Nm;
+    sig.accelerator_pedal_pct = setup.accelerator_pedal_pct;
+    sig.wheel_speed_rpm = truth.wheel_speed_rpm;
+    sig.mode = setup.mode;
+    bus.fill(static_cast<std::uint32_t>(k), sig, in);
+    const tcu::TcuOutputs out = tcu::tcu_step(st, cal, in);
+    note(r, k, truth, readings, out, st);
+    if (k == last_step) break;
+    tcu::TcuOutputs applied = out;
+    if (quantize) {
+      const auto f = tx.actuator_frames(out);
+      actuator_rx.step(f.data(), static_cast<uint32_t>(f.size()));
+      decode_actuator_frame(BenchIoMessage::Valves, actuator_rx.last_accepted(BenchIoMessage::Valves), applied);
+      decode_actuator_frame(BenchIoMessage::Engine, actuator_rx.last_accepted(BenchIoMessage::Engine), applied);
+    }
+    if (!plant.advance(calib::to_plant_inputs(applied, setup.battery_voltage_V, scene), 1e-3).ok()) {
+      r.plant_ok = false;
+      break;
+    }
+  }
+  return r;
+}
+
+/// Both nodes over the two ends of a channel pair, one lock-step cycle per millisecond:
+/// plant sends (sensors of its state k, ECU frames of ms k), TCU steps, plant takes the
+/// actuator frames and advances — the order of calib::run_vehicle_shift.
+PairRun run_pair(CanChannel& plant_end, CanChannel& tcu_end, const VehicleShiftSetup& setup, int last_step) {
+  PlantNode plant(plant::lupo_amt_parameters(), setup);
+  TcuNodeOptions o;
+  o.bench_io = true;
+  o.hardwired_driver = tcu::DriverInputs{tcu::SelectorLever::Drive, setup.mode, false, false};
+  TcuNode tcu_node(o);
+  PairRun r;
+  for (int k = 0; k <= last_step; ++k) {
+    const plant::PlantOutputs truth = plant.outputs();
+    plant.send_frames(plant_end);
+    tcu_node.step(tcu_end);
+    const tcu::TcuOutputs& out = tcu_node.outputs();
+    note(r, k, truth, plant.readings(), out, tcu_node.state());
+    if (k == last_step) break;
+    if (!plant.receive_and_advance(plant_end)) {
+      r.plant_ok = false;
+      break;
+    }
+  }
+  r.plant_counters = plant.counters();
+  r.tcu_counters = tcu_node.counters();
+  return r;
+}
+
+// One in-process run and its two references, shared by the tests below (each run is seconds).
+struct Runs {
+  VehicleShiftSetup setup;  // launch from standstill, 30 % pedal, Middle, 1->2 upshift
+  calib::TraceRecorder in_process{{"all"}};
+  calib::VehicleShiftResult ref;
+  PairRun pair;
+  Runs() {
+    ref = calib::run_vehicle_shift(plant::lupo_amt_parameters(), setup, &in_process);
+    auto bus = SeqpacketCanChannel::make_pair(false);
+    if (bus.status.ok()) pair = run_pair(*bus.a, *bus.b, setup, ref.steps);
+  }
+};
+
+const Runs& runs() {
+  static const Runs r;
+  return r;
+}
+
+std::string csv(const calib::TraceRecorder& r) { return r.csv(calib::EvaluationSettings{}); }
+
+TEST(PlantTcuPair, TheReferenceLoopIsTheInProcessVehicleShift) {
+  // Guards the exactness argument below: without quantization the test's loop gives the
+  // in-process run's trace bit for bit.
+  const Runs& x = runs();
+  ASSERT_FALSE(x.ref.error.has_value()) << x.ref.error->describe();
+  const PairRun plain = run_reference(x.setup, x.ref.steps, false);
+  ASSERT_TRUE(plain.plant_ok);
+  EXPECT_EQ(plain.shift_states, x.ref.shift_states);
+  EXPECT_TRUE(csv(plain.recorder) == csv(x.in_process)) << "the test's loop no longer is calib::run_vehicle_shift";
+}
+
+TEST(PlantTcuPair, NodesOverASocketpairAddNothingButTheBenchIoQuantization) {
+  // Both nodes in lock-step over socketpair(SEQPACKET) frames = the in-process loop with
+  // sensors and actuator command passed through the bench-I/O codec, bit for bit: frame
+  // transport, E2E, splitting of the DBC and bench-I/O traffic and the order of events add
+  // nothing.
+  const Runs& x = runs();
+  ASSERT_TRUE(x.pair.plant_ok);
+  const PairRun quantized = run_reference(x.setup, x.ref.steps, true);
+  EXPECT_EQ(x.pair.steps, x.ref.steps);
+  EXPECT_EQ(x.pair.shift_states, quantized.shift_states);
+  EXPECT_TRUE(csv(x.pair.recorder) == csv(quantized.recorder));
+  // Every frame arrived and passed E2E; nothing waited, timed out or was de-energized.
+  const PlantNodeCounters& p = x.pair.plant_counters;
+  const TcuNodeCounters& t = x.pair.tcu_counters;
+  EXPECT_EQ(p.bench_rx.accepted, 2U * static_cast<uint64_t>(x.ref.steps));
+  EXPECT_EQ(t.bench_rx.accepted, 4U * static_cast<uint64_t>(x.ref.steps + 1));
+  EXPECT_EQ(p.bench_rx.crc_errors + p.bench_rx.sequence_errors + p.bench_rx.wrong_dlc + p.bench_rx.timeouts, 0U);
+  EXPECT_EQ(t.bench_rx.crc_errors + t.bench_rx.sequence_errors + t.bench_rx.wrong_dlc + t.bench_rx.timeouts, 0U);
+  EXPECT_EQ(p.safe_steps + p.waiting_steps + t.waiting_steps + p.unknown_frames, 0U);
+  EXPECT_EQ(t.rx.overflow_frames + p.rx.overflow_frames, 0U);
+  // TCU_Status every 10 ms reached the plant node (the engine ECU's view of the intervention).
+  EXPECT_EQ(p.tcu_status_frames, (static_cast<uint64_t>(x.ref.steps) + 9U) / 10U);  // steps 0, 10, ..
+}
+
+TEST(PlantTcuPair, TwoNodeShiftMatchesTheInProcessRunWithinTheQuantization) {
+  // What differs from the in-process run is only the quantization (test above). Its steps
+  // (<= half an LSB: 0.0005 mm, 0.125 1/min, 5e-5 duty, ...) reach the TCU's closed loops
+  // (sliding-mode and current control switch on errors of that size), so the continuous
+  // signals are not bit-identical; every decision must be the same, and the criteria equal.
+  const Runs& x = runs();
+  ASSERT_FALSE(x.ref.error.has_value());
+  ASSERT_TRUE(x.pair.plant_ok);
+  EXPECT_EQ(x.pair.shift_states, x.ref.shift_states);
+  EXPECT_EQ(x.pair.final_engaged_gear, x.ref.final_engaged_gear);
+  EXPECT_EQ(x.pair.final_tcu_gear, x.ref.final_tcu_gear);
+  EXPECT_EQ(x.pair.max_dtc_count, x.ref.max_dtc_count);
+  // 1 bar: 20 x the pressure sensor's noise, far from the TCU's supply threshold decisions.
+  EXPECT_NEAR(x.pair.min_accumulator_pressure_bar, x.ref.min_accumulator_pressure_bar, 1.0);
+  const calib::ShiftTrace& ta = x.in_process.shift_trace();
+  const calib::ShiftTrace& tb = x.pair.recorder.shift_trace();
+  ASSERT_EQ(ta.size(), tb.size());
+  double dx = 0.0;
+  for (std::size_t i = 0; i < ta.size(); ++i) dx = std::max(dx, std::abs(ta.gear_position_mm[i] - tb.gear_position_mm[i]));
+  // 0.1 mm: 1/15 of the engaged window and 1/20 of the neutral window of the shift feedback.
+  EXPECT_LT(dx, 0.1);
+
+  const calib::EvaluationSettings settings;
+  const calib::ShiftCriteria a = calib::evaluate_shift(ta, settings);
+  const calib::ShiftCriteria b = calib::evaluate_shift(tb, settings);
+  EXPECT_EQ(a.shift_ok, b.shift_ok);
+  EXPECT_EQ(a.failure, b.failure);
+  if (a.shift_ok && b.shift_ok) {
+    // Phase instants and durations: the evaluator's own resolution is the 1 ms sample; a
+    // threshold crossing may move by one sample in each run.
+    for (const auto& [p, q] : {std::pair{a.t_begin_s, b.t_begin_s}, {a.t2_begin_s, b.t2_begin_s},
+                               {a.t3_begin_s, b.t3_begin_s}, {a.t_end_s, b.t_end_s}}) {
+      EXPECT_NEAR(p, q, 2e-3);
+    }
+    EXPECT_NEAR(a.t1_ms, b.t1_ms, 2.0);
+    EXPECT_NEAR(a.t2_ms, b.t2_ms, 2.0);
+    EXPECT_NEAR(a.t3_ms, b.t3_ms, 2.0);
+    EXPECT_NEAR(a.tsyn_ms, b.tsyn_ms, 2.0);
+    EXPECT_NEAR(a.D_m_s3, b.D_m_s3, 0.05 * std::abs(a.D_m_s3) + 1e-3);
+    EXPECT_NEAR(a.apos_m_s2, b.apos_m_s2, 0.05 * std::abs(a.apos_m_s2) + 1e-3);
+  }
+  std::printf("in-process: %s (trigger %s, synchronized %s, final gear %d, min accumulator %.3f bar); "
+              "pair: final gear %d, min accumulator %.3f bar; max |delta x| %.4f mm\n",
+              a.shift_ok ? "shift ok" : a.failure.c_str(), x.ref.trigger_s ? "yes" : "no",
+              x.ref.synchronized_s ? "yes" : "no", x.ref.final_engaged_gear, x.ref.min_accumulator_pressure_bar,
+              x.pair.final_engaged_gear, x.pair.min_accumulator_pressure_bar, dx);
+}
+
+}  // namespace
+}  // namespace amtcal::bus

@@ -1,0 +1,117 @@
+#include "amtcal/bus/plant_node.hpp"
+
+#include "amtcal/calib/sil_coupling.hpp"
+#include "amtcal/tcu/can_messages.hpp"
+
+namespace amtcal::bus {
+namespace {
+
+constexpr double kStep_s = 1e-3;
+/// Frames drained per cycle: two actuator frames and the TCU's status frames, with room for
+/// a backlog (the rest is counted as overflow by receive_tcu_frames).
+constexpr uint32_t kPlantRxCapacity = 32U;
+
+plant::OperatingPoint start_point(const calib::VehicleShiftSetup& s) {
+  return s.launch_from_standstill ? plant::OperatingPoint::neutral_idle_standstill()
+                                  : plant::OperatingPoint::first_gear_driving(s.start_engine_speed_rpm);
+}
+
+}  // namespace
+
+PlantNode::PlantNode(const plant::PlantParams& params, const calib::VehicleShiftSetup& setup)
+    : setup_(setup),
+      plant_(params, start_point(setup)),
+      sensors_(setup.seed, setup.noise ? plant::SensorNoiseParams{} : plant::SensorNoiseParams::noiseless()) {}
+
+void PlantNode::send(CanChannel& channel, const tcu::CanFrame& f) {
+  const CanStatus s = channel.write(from_tcu(f), std::chrono::milliseconds(0));
+  if (s.ok()) {
+    ++counters_.frames_out;
+  } else {
+    ++counters_.tx_failures;
+    counters_.last_tx_error = s;
+  }
+}
+
+void PlantNode::send_frames(CanChannel& channel) {
+  const plant::PlantOutputs& truth = plant_.outputs();
+  readings_ = sensors_.read(truth, setup_.battery_voltage_V, truth.time_s);
+  for (const tcu::CanFrame& f : bench_tx_.sensor_frames(calib::to_tcu_sensors(readings_))) send(channel, f);
+  // The vehicle's ECUs as the in-process vehicle shift synthesizes them.
+  calib::BusSignals sig;
+  sig.engine_speed_rpm = truth.engine_speed_rpm;
+  sig.engine_torque_Nm = truth.engine_torque_Nm;
+  sig.accelerator_pedal_pct = setup_.accelerator_pedal_pct;
+  sig.wheel_speed_rpm = truth.wheel_speed_rpm;
+  sig.mode = setup_.mode;
+  tcu::TcuInputs due{};
+  vehicle_bus_.fill(tx_cycles_, sig, due);
+  for (uint32_t i = 0; i < due.rx_frame_count; ++i) send(channel, due.rx_frames[i]);
+  ++tx_cycles_;
+}
+
+bool PlantNode::receive_and_advance(CanChannel& channel) {
+  if (error_) return false;
+  tcu::CanFrame received[kPlantRxCapacity];
+  const uint32_t n = receive_tcu_frames(channel, received, kPlantRxCapacity, counters_.rx);
+  tcu::CanFrame bench[kPlantRxCapacity];
+  uint32_t b = 0;
+  for (uint32_t i = 0; i < n; ++i) {
+    const uint32_t id = received[i].id;
+    if (bench_rx_.receives(id)) {
+      bench[b++] = received[i];
+    } else if (id == tcu::can_message(tcu::CanMessage::TcuStatus).can_id) {
+      ++counters_.tcu_status_frames;
+    } else if (id == tcu::can_message(tcu::CanMessage::TcuDiag).can_id) {
+      ++counters_.tcu_diag_frames;
+    } else {
+      ++counters_.unknown_frames;
+    }
+  }
+  bench_rx_.step(bench, b);
+  for (uint32_t i = kBenchIoSensorMessageCount; i < kBenchIoMessageCount; ++i) {
+    const auto m = static_cast<BenchIoMessage>(i);
+    if (bench_rx_.accepted_this_step(m)) decode_actuator_frame(m, bench_rx_.last_accepted(m), received_);
+  }
+  running_ = running_ || bench_rx_.all_seen();
+  if (!running_) {
+    ++counters_.waiting_steps;
+    return true;
+  }
+  // A message whose frames timed out is de-energized (the power stage's watchdog).
+  const tcu::TcuOutputs safe = tcu::safe_outputs();
+  command_ = received_;
+  bool de_energized = false;
+  if (!bench_rx_.fresh(BenchIoMessage::Valves)) {
+    command_.pcv1_duty = safe.pcv1_duty;
+    command_.pcv2_duty = safe.pcv2_duty;
+    command_.clutch_valve_duty = safe.clutch_valve_duty;
+    command_.sv1_on = safe.sv1_on;
+    command_.sv2_on = safe.sv2_on;
+    de_energized = true;
+  }
+  if (!bench_rx_.fresh(BenchIoMessage::Engine)) {
+    command_.engine_torque_request_Nm = safe.engine_torque_request_Nm;
+    command_.torque_intervention_active = safe.torque_intervention_active;
+    de_energized = true;
+  }
+  if (de_energized) ++counters_.safe_steps;
+  const calib::DriverAndRoad scene{setup_.accelerator_pedal_pct, 0.0, setup_.road_grade_rad};
+  const plant::AdvanceResult step =
+      plant_.advance(calib::to_plant_inputs(command_, setup_.battery_voltage_V, scene), kStep_s);
+  if (!step.ok()) {
+    const plant::PlantError& e = step.error();
+    error_ = calib::SilError{e.time_s, e.component, e.solver_flag, e.message};
+    return false;
+  }
+  ++advanced_ms_;
+  return true;
+}
+
+PlantNodeCounters PlantNode::counters() const {
+  PlantNodeCounters c = counters_;
+  c.bench_rx = bench_rx_.counters();
+  return c;
+}
+
+}  // namespace amtcal::bus
