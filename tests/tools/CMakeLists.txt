@@ -50,3 +50,7 @@ amtcal_add_gtest(test_bench_io_dbc LABEL tools
   LIBS amtcal::bus_can amtcal::plant)
 target_include_directories(test_bench_io_dbc PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(test_bench_io_dbc PRIVATE AMTCAL_BENCH_IO_DBC_FILE="${PROJECT_SOURCE_DIR}/tools/bus/amtcal_bench_io.dbc")
+
+amtcal_add_gtest(test_bench_io_nodes LABEL tools
+  SOURCES test_bench_io_nodes.cpp
+  LIBS amtcal::bus_plant_node amtcal::bus_node)
