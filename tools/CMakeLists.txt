@@ -29,7 +29,8 @@ target_link_libraries(amtcal_lcm_types INTERFACE PkgConfig::LCM)
 # so that one check is off wherever the LCM headers are compiled.
 target_compile_options(amtcal_lcm_types INTERFACE -fno-sanitize=vptr)
 
-add_library(amtcal_bus_lcm STATIC bus/src/telemetry_messages.cpp bus/src/lcm_publisher.cpp bus/src/lcm_log_trace.cpp)
+add_library(amtcal_bus_lcm STATIC bus/src/telemetry_messages.cpp bus/src/lcm_publisher.cpp bus/src/lcm_log_trace.cpp
+  bus/src/shift_telemetry.cpp bus/src/node_telemetry.cpp)
 add_library(amtcal::bus_lcm ALIAS amtcal_bus_lcm)
 add_dependencies(amtcal_bus_lcm amtcal_lcm_generate)
 target_include_directories(amtcal_bus_lcm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bus/include)
@@ -75,3 +76,7 @@ add_library(amtcal_bus_plant_node STATIC bus/src/plant_node.cpp)
 add_library(amtcal::bus_plant_node ALIAS amtcal_bus_plant_node)
 target_link_libraries(amtcal_bus_plant_node PUBLIC amtcal::bus_can amtcal::calib amtcal::plant)
 amtcal_host_flags(amtcal_bus_plant_node)
+
+add_executable(amtcal-plant-node bus/app/amtcal_plant_node_main.cpp)
+target_link_libraries(amtcal-plant-node PRIVATE amtcal::bus_plant_node amtcal::bus_node amtcal::bus_lcm CLI11::CLI11 fmt::fmt Threads::Threads)
+amtcal_host_flags(amtcal-plant-node)

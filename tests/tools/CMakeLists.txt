@@ -13,7 +13,10 @@ amtcal_add_gtest(test_can_channels LABEL tools
 # The real SocketCAN path: skips with the reason where the kernel has no CAN or no vcan.
 amtcal_add_gtest(test_socketcan_vcan LABEL tools
   SOURCES test_socketcan_vcan.cpp
-  LIBS amtcal::bus_can)
+  LIBS amtcal::bus_can amtcal::calib)
+target_compile_definitions(test_socketcan_vcan PRIVATE AMTCAL_TCU_NODE_EXE="$<TARGET_FILE:amtcal-tcu-node>"
+  AMTCAL_PLANT_NODE_EXE="$<TARGET_FILE:amtcal-plant-node>")
+add_dependencies(test_socketcan_vcan amtcal-tcu-node amtcal-plant-node)
 
 # Two processes over tcpq:// with LCM's Java hub; skips without java or lcm.jar.
 amtcal_add_gtest(test_lcm_tcpq LABEL tools
@@ -54,3 +57,12 @@ target_compile_definitions(test_bench_io_dbc PRIVATE AMTCAL_BENCH_IO_DBC_FILE="$
 amtcal_add_gtest(test_bench_io_nodes LABEL tools
   SOURCES test_bench_io_nodes.cpp
   LIBS amtcal::bus_plant_node amtcal::bus_node)
+
+# The plant node executable in real time with a TCU node thread over a socketpair: it starts
+# when the TCU answers, every frame is accepted, and the launch runs (TCU_Status back to Idle).
+add_test(NAME amtcal_plant_node_short_run COMMAND amtcal-plant-node --channel socketpair --duration-s 2.5)
+set_tests_properties(amtcal_plant_node_short_run PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "plant advanced 2500 ms.* 0 wrong DLC, 0 CRC errors, 0 sequence errors.*\\(0 rejected\\).*TCU_Status shift states: 0 [0-9 ]+ 0\n")
+add_test(NAME amtcal_plant_node_reports_missing_interface COMMAND amtcal-plant-node --channel socketcan --interface amtcalnone0 --duration-s 0.01)
+set_tests_properties(amtcal_plant_node_reports_missing_interface PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "this kernel has no CAN support|no such CAN interface")

@@ -106,17 +106,7 @@ Hub start_hub() {
   return h;
 }
 
-/// Runs argv as a child process (exec), or -1.
-pid_t spawn(std::vector<std::string> argv) {
-  const pid_t pid = ::fork();
-  if (pid != 0) return pid;
-  ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive an aborted test (ctest would wait for it)
-  std::vector<char*> args;
-  for (std::string& a : argv) args.push_back(a.data());
-  args.push_back(nullptr);
-  ::execvp(args[0], args.data());
-  ::_exit(127);
-}
+using test::spawn;
 
 TEST(LcmTcpq, PlantStateCrossesProcessesThroughTheTcpHub) {
   const std::string why = why_no_hub();

@@ -253,6 +253,9 @@ TEST(PlantTcuPair, TwoNodeShiftMatchesTheInProcessRunWithinTheQuantization) {
               a.shift_ok ? "shift ok" : a.failure.c_str(), x.ref.trigger_s ? "yes" : "no",
               x.ref.synchronized_s ? "yes" : "no", x.ref.final_engaged_gear, x.ref.min_accumulator_pressure_bar,
               x.pair.final_engaged_gear, x.pair.min_accumulator_pressure_bar, dx);
+  std::printf("shift states:");
+  for (int st : x.pair.shift_states) std::printf(" %d", st);
+  std::printf("\n");
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The real SocketCAN path: a raw socket on vcan0. Creates vcan0 when it can (root and the
 // vcan module); on a kernel without CAN (EAFNOSUPPORT) or without vcan it skips with the
-// reason — a skip, never a pass.
+// reason — a skip, never a pass. The last test runs amtcal-tcu-node and amtcal-plant-node as
+// two processes on vcan0 through the default vehicle shift, with candump watching the bus.
 #include <gtest/gtest.h>
 
 #include <sys/socket.h>
@@ -11,9 +12,16 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
 #include <string>
 
 #include "amtcal/bus/socketcan_channel.hpp"
+#include "amtcal/calib/vehicle_shift.hpp"
+#include "amtcal/plant/plant_params.hpp"
+#include "child_process.hpp"
 
 namespace amtcal::bus {
 namespace {
@@ -72,6 +80,61 @@ TEST(SocketCan, FramesCrossVcan0BetweenTwoSockets) {
   EXPECT_EQ(got.len, f.len);
   EXPECT_EQ(got.data, f.data);
   EXPECT_EQ(b.channel->read(got, milliseconds(20)).code, CanErrorCode::Timeout);
+}
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(SocketCan, PlantAndTcuNodesRunTheVehicleShiftOverVcan0) {
+  const std::string why_not = prepare_vcan0();
+  if (!why_not.empty()) GTEST_SKIP() << why_not;
+  // The in-process run says what the pair must show: its outcome over the same plant time.
+  const calib::VehicleShiftSetup setup;
+  const calib::VehicleShiftResult ref = calib::run_vehicle_shift(plant::lupo_amt_parameters(), setup);
+  ASSERT_FALSE(ref.error.has_value()) << ref.error->describe();
+  const double plant_s = static_cast<double>(ref.steps) / 1000.0;
+
+  const auto dir = std::filesystem::temp_directory_path() / ("amtcal_vcan_pair_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const bool have_candump = std::system("command -v candump > /dev/null 2>&1") == 0;
+  std::unique_ptr<test::ChildProcess> dump;
+  if (have_candump) dump = std::make_unique<test::ChildProcess>(test::spawn({"candump", "-L", "vcan0"}, (dir / "candump.log").string()));
+  test::ChildProcess tcu_node(test::spawn({AMTCAL_TCU_NODE_EXE, "--channel", "socketcan", "--interface", "vcan0", "--bench-io",
+                                           "--duration-s", std::to_string(plant_s + 15.0)},
+                                          (dir / "tcu.txt").string()));
+  std::vector<std::string> plant_args{AMTCAL_PLANT_NODE_EXE, "--channel", "socketcan", "--interface", "vcan0",
+                                      "--duration-s", std::to_string(plant_s), "--wait-s", "10"};
+  if (ref.synchronized_s) plant_args.push_back("--until-shift");
+  test::ChildProcess plant_node(test::spawn(plant_args, (dir / "plant.txt").string()));
+  const int status = plant_node.wait_exit(std::chrono::milliseconds(static_cast<int>(plant_s * 1000.0) + 30000));
+  tcu_node.stop();
+  if (dump) dump->stop();
+  const std::string report = read_text(dir / "plant.txt");
+  ASSERT_TRUE(WIFEXITED(status)) << report;
+  EXPECT_EQ(WEXITSTATUS(status), 0) << report;  // with --until-shift: 0 only if the 1->2 upshift completed
+  // Nothing was rejected on the bench I/O or TCU_Status.
+  EXPECT_NE(report.find(" 0 wrong DLC, 0 CRC errors, 0 sequence errors"), std::string::npos) << report;
+  EXPECT_NE(report.find("(0 rejected)"), std::string::npos) << report;
+  // The TCU ran the in-process run's state sequence (TCU_Status samples it every 10 ms, so
+  // only the launch's end, back to Idle, is certain to be seen) and ended in the same gear.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(report, m, std::regex("engaged gear (-?[0-9]+)"))) << report;
+  EXPECT_EQ(std::stoi(m[1]), ref.final_engaged_gear) << report;
+  EXPECT_NE(report.find(ref.synchronized_s ? "1->2 upshift completed" : "1->2 upshift not completed"), std::string::npos)
+      << report;
+  if (have_candump) {
+    // candump shows the DBC's messages and the bench I/O.
+    const std::string log = read_text(dir / "candump.log");
+    for (const char* id : {" vcan0 100#", " vcan0 110#", " vcan0 120#", " vcan0 130#", " vcan0 200#", " vcan0 210#",
+                           " vcan0 300#", " vcan0 301#", " vcan0 302#", " vcan0 303#", " vcan0 310#", " vcan0 311#"}) {
+      EXPECT_NE(log.find(id), std::string::npos) << id;
+    }
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

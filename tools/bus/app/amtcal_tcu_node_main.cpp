@@ -3,6 +3,8 @@
 //   --channel socketcan --interface vcan0   a raw CAN socket (needs kernel CAN support)
 //   --channel socketpair | memory           in-process bus; a simulated engine/brake/selector
 //                                           ECU thread is the peer
+//   --bench-io                              sensors and actuators over the bench-I/O frames, against
+//                                           amtcal-plant-node (lever hard-wired to Drive)
 // Exit code 0 = ran for --duration-s, 2 = the channel could not be opened (reason on stderr).
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
@@ -19,6 +21,7 @@
 
 #include "amtcal/bus/lcm_publisher.hpp"
 #include "amtcal/bus/memory_can_channel.hpp"
+#include "amtcal/bus/node_telemetry.hpp"
 #include "amtcal/bus/periodic_timer.hpp"
 #include "amtcal/bus/remote_ecu_simulator.hpp"
 #include "amtcal/bus/seqpacket_can_channel.hpp"
@@ -37,6 +40,7 @@ struct Options {
   std::string interface_name = "vcan0";
   bool fd = false;
   bool simulate_ecus = false;
+  bool bench_io = false;
   double duration_s = 10.0;
   int rt_priority = 0;
   std::string lcm_url;
@@ -89,7 +93,11 @@ int run(const Options& o) {
     return 2;
   }
   std::unique_ptr<LcmPublisher> lcm;
-  if (!o.lcm_url.empty()) lcm = std::make_unique<LcmPublisher>(o.lcm_url);
+  std::unique_ptr<TcuNodeTelemetry> telemetry;
+  if (!o.lcm_url.empty()) {
+    lcm = std::make_unique<LcmPublisher>(o.lcm_url);
+    telemetry = std::make_unique<TcuNodeTelemetry>(*lcm, static_cast<uint32_t>(o.lcm_every_ms));
+  }
 
   // The peer ECUs run in their own thread at 1 ms (not real-time: they only feed the bus).
   std::atomic<bool> stop{false};
@@ -108,7 +116,12 @@ int run(const Options& o) {
 
   const std::string scheduling = set_realtime(o.rt_priority);
   const auto steps = static_cast<uint64_t>(o.duration_s * 1000.0 + 0.5);
-  TcuNode node;
+  TcuNodeOptions node_options;
+  if (o.bench_io) {
+    node_options.bench_io = true;
+    node_options.hardwired_driver.lever = amtcal::tcu::SelectorLever::Drive;
+  }
+  TcuNode node(node_options);
   PeriodicTimer timer(kStepNs);
   timer.reserve(static_cast<std::size_t>(steps));
   SampleStats step_time_us;
@@ -119,9 +132,7 @@ int run(const Options& o) {
     const int64_t t0 = monotonic_now_ns();
     node.step(*bus.node, !on_time);
     step_time_us.add(double(monotonic_now_ns() - t0) / 1000.0);
-    if (lcm && o.lcm_every_ms > 0 && k % static_cast<uint64_t>(o.lcm_every_ms) == 0) {
-      lcm->publish(to_lcm(node.outputs(), node.state(), TcuShiftTelemetry{}, double(k + 1) * 1e-3));
-    }
+    if (telemetry && node.running()) telemetry->step(node.state().step_count, double(node.state().step_count) * 1e-3, node.outputs(), node.state());
   }
   stop.store(true);
   if (peer_thread.joinable()) peer_thread.join();
@@ -142,6 +153,14 @@ int run(const Options& o) {
              "{} bus-off, {} overflow; can_rx: {} unknown ids, EMS_Engine {} CRC errors, {} timeouts\n",
              c.rx.frames_in, c.frames_out, c.tx_failures, c.rx.bad_datagrams, c.rx.not_for_tcu, c.rx.error_frames,
              c.rx.bus_off_events, c.rx.overflow_frames, node.can_rx().unknown_frames, ems.crc_errors, ems.timeouts);
+  if (o.bench_io) {
+    fmt::print("bench I/O: waited {} steps for the plant; sensor frames {} accepted, {} wrong DLC, {} CRC errors, "
+               "{} sequence errors, {} timeouts; TCU: gear {}, shift state {}\n",
+               c.waiting_steps, c.bench_rx.accepted, c.bench_rx.wrong_dlc, c.bench_rx.crc_errors,
+               c.bench_rx.sequence_errors, c.bench_rx.timeouts, static_cast<int>(node.outputs().current_gear),
+               static_cast<int>(node.outputs().shift_state));
+  }
+  if (telemetry) fmt::print("LCM {}: {} shift events published, {} failures\n", lcm->url(), telemetry->events(), lcm->failures());
   if (bus.peer) {
     fmt::print("simulated ECUs: {} frames sent ({} failed), {} TCU_Status and {} TCU_Diag received\n",
                ecus.frames_sent(), ecus.send_failures(), ecus.tcu_status_frames(), ecus.tcu_diag_frames());
@@ -159,10 +178,11 @@ int main(int argc, char** argv) {
   app.add_option("--interface", o.interface_name, "SocketCAN interface (with --channel socketcan)");
   app.add_flag("--fd", o.fd, "enable CAN FD frames");
   app.add_flag("--simulate-ecus", o.simulate_ecus, "with socketcan: also run the simulated ECUs on the interface");
+  app.add_flag("--bench-io", o.bench_io, "sensors/actuators over the bench-I/O frames (against amtcal-plant-node)");
   app.add_option("--duration-s", o.duration_s, "run time")->check(CLI::Range(0.0, 86400.0));
   app.add_option("--rt-priority", o.rt_priority, "SCHED_FIFO priority (0: default scheduling)")
       ->check(CLI::Range(0, 99));
-  app.add_option("--lcm-url", o.lcm_url, "publish tcu_state on this LCM URL (e.g. tcpq://127.0.0.1:7700)");
+  app.add_option("--lcm-url", o.lcm_url, "publish tcu_state and shift_event on this LCM URL (memq://, file://, tcpq://)");
   app.add_option("--lcm-every-ms", o.lcm_every_ms, "tcu_state period")->check(CLI::Range(1, 1000));
   CLI11_PARSE(app, argc, argv);
   try {

@@ -2,6 +2,7 @@
 
 #include "amtcal/calib/sil_coupling.hpp"
 #include "amtcal/tcu/can_messages.hpp"
+#include "amtcal/tcu/can_signal_codec.hpp"
 
 namespace amtcal::bus {
 namespace {
@@ -21,7 +22,25 @@ plant::OperatingPoint start_point(const calib::VehicleShiftSetup& s) {
 PlantNode::PlantNode(const plant::PlantParams& params, const calib::VehicleShiftSetup& setup)
     : setup_(setup),
       plant_(params, start_point(setup)),
-      sensors_(setup.seed, setup.noise ? plant::SensorNoiseParams{} : plant::SensorNoiseParams::noiseless()) {}
+      sensors_(setup.seed, setup.noise ? plant::SensorNoiseParams{} : plant::SensorNoiseParams::noiseless()) {
+  tcu::e2e_p01_receiver_init(tcu_status_e2e_);
+}
+
+void PlantNode::take_tcu_status(const tcu::CanFrame& f) {
+  ++counters_.tcu_status_frames;
+  const tcu::CanMessageDef& def = tcu::can_message(tcu::CanMessage::TcuStatus);
+  if (!tcu::e2e_p01_data_usable(tcu::e2e_p01_check(def.e2e, tcu_status_e2e_, true, f.data, f.dlc))) {
+    ++counters_.tcu_status_rejected;
+    return;
+  }
+  const auto get = [&f](tcu::CanSignal s) { return tcu::can_decode_signal(f.data, f.dlc, tcu::can_signal(s)).value; };
+  tcu_status_.seen = true;
+  tcu_status_.current_gear = static_cast<uint8_t>(get(tcu::CanSignal::CurrentGear));
+  tcu_status_.target_gear = static_cast<uint8_t>(get(tcu::CanSignal::TargetGear));
+  tcu_status_.shift_state = static_cast<uint8_t>(get(tcu::CanSignal::ShiftState));
+  tcu_status_.torque_request_Nm = get(tcu::CanSignal::TorqueRequest);
+  tcu_status_.torque_intervention_active = get(tcu::CanSignal::TorqueInterventionActive) > 0.5F;
+}
 
 void PlantNode::send(CanChannel& channel, const tcu::CanFrame& f) {
   const CanStatus s = channel.write(from_tcu(f), std::chrono::milliseconds(0));
@@ -61,7 +80,7 @@ bool PlantNode::receive_and_advance(CanChannel& channel) {
     if (bench_rx_.receives(id)) {
       bench[b++] = received[i];
     } else if (id == tcu::can_message(tcu::CanMessage::TcuStatus).can_id) {
-      ++counters_.tcu_status_frames;
+      take_tcu_status(received[i]);
     } else if (id == tcu::can_message(tcu::CanMessage::TcuDiag).can_id) {
       ++counters_.tcu_diag_frames;
     } else {

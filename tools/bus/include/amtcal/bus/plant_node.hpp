@@ -26,12 +26,21 @@
 
 namespace amtcal::bus {
 
+/// The TCU_Status signals as the engine ECU sees them (10 ms, E2E checked).
+struct TcuStatusSignals {
+  bool seen = false;  ///< a TCU_Status frame passed E2E
+  uint8_t current_gear = 0, target_gear = 0, shift_state = 0;
+  float torque_request_Nm = 0.0F;
+  bool torque_intervention_active = false;
+};
+
 struct PlantNodeCounters {
   CanReceiveCounters rx;
   BenchIoRxCounters bench_rx;
   uint64_t unknown_frames = 0;     ///< identifiers the plant node does not receive
   uint64_t tcu_status_frames = 0;  ///< TCU_Status seen (the engine ECU's view; not used by the plant)
   uint64_t tcu_diag_frames = 0;
+  uint64_t tcu_status_rejected = 0;  ///< TCU_Status that failed E2E (DLC, CRC, sequence)
   uint64_t frames_out = 0;
   uint64_t tx_failures = 0;
   uint64_t safe_steps = 0;     ///< steps advanced with a de-energized message (its frames timed out)
@@ -56,6 +65,8 @@ class PlantNode {
   const plant::SensorReadings& readings() const { return readings_; }
   /// The TCU command applied in the last advance (decoded from the frames).
   const tcu::TcuOutputs& command() const { return command_; }
+  /// The last accepted TCU_Status (shift state and gears for telemetry on the plant side).
+  const TcuStatusSignals& tcu_status() const { return tcu_status_; }
   /// Milliseconds the plant has advanced.
   uint32_t advanced_ms() const { return advanced_ms_; }
   bool running() const { return running_; }
@@ -64,6 +75,7 @@ class PlantNode {
 
  private:
   void send(CanChannel& channel, const tcu::CanFrame& f);
+  void take_tcu_status(const tcu::CanFrame& f);
 
   calib::VehicleShiftSetup setup_;
   plant::Plant plant_;
@@ -74,6 +86,8 @@ class PlantNode {
   BenchIoReceiver bench_rx_{BenchIoReceiver::Side::Plant};
   tcu::TcuOutputs received_ = tcu::safe_outputs();  ///< the last accepted actuator signals
   tcu::TcuOutputs command_ = tcu::safe_outputs();   ///< what the power stage applied
+  tcu::E2eP01ReceiverState tcu_status_e2e_{};
+  TcuStatusSignals tcu_status_;
   uint32_t tx_cycles_ = 0;
   uint32_t advanced_ms_ = 0;
   bool running_ = false;
