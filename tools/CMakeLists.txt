@@ -3,6 +3,8 @@
 # amtcal-sil: one SiL shift, scenario files, controller comparison (docs/SCENARIOS.md).
 add_executable(amtcal-sil amtcal_sil_main.cpp)
 target_link_libraries(amtcal-sil PRIVATE amtcal::calib CLI11::CLI11 fmt::fmt)
+# --lcm-url (docs/BUSES.md); amtcal_bus_lcm is defined below.
+target_link_libraries(amtcal-sil PRIVATE amtcal_bus_lcm)
 amtcal_host_flags(amtcal-sil)
 
 # --- Buses (docs/BUSES.md): LCM telemetry types, generated at build time into the build tree.

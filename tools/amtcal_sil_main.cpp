@@ -1,6 +1,6 @@
 // amtcal-sil: one SiL run of the real TCU actuator control against the plant (docs/SCENARIOS.md).
 //   amtcal-sil [--scenario FILE] [--t1 MS --t2 MS --t3 MS] [--controller asmc|asmc-nofuzzy|asmc-nosmpc|pi]
-//              [--noise] [--seed N] [--signals LIST] [--json] --out TRACE.csv
+//              [--noise] [--seed N] [--signals LIST] [--json] [--lcm-url URL] --out TRACE.csv
 //   amtcal-sil --compare [--scenario FILE] [--noise] [--seed N]
 // Exit code 0 = every shift completed, 1 = a shift failed (the reason is printed),
 // 2 = bad input (file:line:column: field: reason).
@@ -8,8 +8,10 @@
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 
+#include "amtcal/bus/node_telemetry.hpp"
 #include "amtcal/calib/atomic_file.hpp"
 #include "amtcal/calib/criteria_report.hpp"
 #include "amtcal/calib/input_error.hpp"
@@ -22,7 +24,7 @@ namespace {
 using namespace amtcal::calib;
 
 struct Options {
-  std::string scenario_path, out_path, controller, signals;
+  std::string scenario_path, out_path, controller, signals, lcm_url;
   std::optional<double> t1, t2, t3;
   std::optional<std::uint64_t> seed;
   bool noise = false, json = false, compare = false;
@@ -63,6 +65,8 @@ int run_compare(const Options& o) {
 int run_shifts(const Options& o) {
   const Scenario s = scenario_with_overrides(o);
   SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), s.bench);
+  std::unique_ptr<amtcal::bus::LcmPublisher> lcm;  // docs/BUSES.md: plant_state, tcu_state, shift_event, shift_quality
+  if (!o.lcm_url.empty()) lcm = std::make_unique<amtcal::bus::LcmPublisher>(o.lcm_url);
   bool all_ok = true;
   for (const SyncShiftRun& run : s.runs()) {
     TraceRecorder recorder(s.signals);
@@ -75,6 +79,7 @@ int run_shifts(const Options& o) {
     }
     // The trace is written even for a failed shift: it is what explains the failure.
     write_file_atomically(out, recorder.csv(bench.evaluation_settings()));
+    if (lcm) amtcal::bus::publish_sil_shift(*lcm, recorder, r.criteria, s.bench.from_gear, s.bench.to_gear);
     const std::string why = r.failure(s.bench.to_gear);
     if (o.json) {
       fmt::print("{}\n", criteria_to_json(r.criteria));
@@ -108,6 +113,7 @@ int main(int argc, char** argv) {
   app.add_option("--signals", o.signals, "extra trace signals, comma separated, or 'all'");
   app.add_flag("--json", o.json, "print the criteria as one JSON object per shift (units in the keys)");
   app.add_option("--out", o.out_path, "CSV trace to write (docs/TRACE_FORMAT.md)");
+  app.add_option("--lcm-url", o.lcm_url, "also publish each shift on this LCM URL (memq://, file://, tcpq://; docs/BUSES.md)");
   app.add_flag("--compare", o.compare, "controller comparison (Tables 3.6/3.7, Fig. 3.26/3.27) instead of one shift");
   CLI11_PARSE(app, argc, argv);
   try {

@@ -181,10 +181,10 @@ SyncShiftBench::SyncShiftBench(const plant::PlantParams& params, const SyncBench
   plant_->restore(pre_.plant);
 }
 
-EvaluationSettings SyncShiftBench::evaluation_settings() const {
+EvaluationSettings shift_evaluation_settings(int from_gear, int to_gear) {
   const tcu::TrajectoryParams tp = tcu::default_actuator_calibration().trajectory;
   const tcu::ValveChannel main =
-      tcu::main_valve_for_gear(tcu::forward_gear(static_cast<std::uint32_t>(setup_.to_gear)));
+      tcu::main_valve_for_gear(tcu::forward_gear(static_cast<std::uint32_t>(to_gear)));
   const double d =
       static_cast<double>(tcu::valve_direction(main, tcu::default_actuator_calibration().pcv1_increases_position));
   EvaluationSettings s;
@@ -195,8 +195,12 @@ EvaluationSettings SyncShiftBench::evaluation_settings() const {
   // t_end: the sleeve inside the TCU's own "engaged" window around the end position (past the
   // dog contact at 6.1 mm); a sleeve that is in gear but not pressed onto the end stop is shifted.
   s.end_tolerance_mm = static_cast<double>(tcu::default_shift_feedback_params().sleeve_engaged_tolerance_mm);
-  s.k_sign = setup_.to_gear > setup_.from_gear ? -1 : 1;  // eq. 4.1: -1 upshift, +1 downshift
+  if (from_gear >= 1) s.k_sign = to_gear > from_gear ? -1 : 1;  // eq. 4.1: -1 upshift, +1 downshift
   return s;
+}
+
+EvaluationSettings SyncShiftBench::evaluation_settings() const {
+  return shift_evaluation_settings(setup_.from_gear, setup_.to_gear);
 }
 
 SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, bool measure_time) {

@@ -66,3 +66,10 @@ set_tests_properties(amtcal_plant_node_short_run PROPERTIES LABELS tools
 add_test(NAME amtcal_plant_node_reports_missing_interface COMMAND amtcal-plant-node --channel socketcan --interface amtcalnone0 --duration-s 0.01)
 set_tests_properties(amtcal_plant_node_reports_missing_interface PROPERTIES LABELS tools
   PASS_REGULAR_EXPRESSION "this kernel has no CAN support|no such CAN interface")
+
+# LCM telemetry of the node pair (memq://, file://) and of amtcal-sil (file://); never multicast.
+amtcal_add_gtest(test_pair_lcm LABEL tools
+  SOURCES test_pair_lcm.cpp
+  LIBS amtcal::bus_plant_node amtcal::bus_node amtcal::bus_lcm)
+target_compile_definitions(test_pair_lcm PRIVATE AMTCAL_SIL_EXE="$<TARGET_FILE:amtcal-sil>")
+add_dependencies(test_pair_lcm amtcal-sil)

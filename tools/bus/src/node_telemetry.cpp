@@ -38,8 +38,8 @@ void TcuNodeTelemetry::step(uint64_t k, double time_s, const tcu::TcuOutputs& ou
   }
 }
 
-PlantNodeTelemetry::PlantNodeTelemetry(LcmPublisher& publisher, uint32_t every_ms, calib::EvaluationSettings settings)
-    : publisher_(publisher), every_ms_(every_ms), monitor_(std::move(settings)) {}
+PlantNodeTelemetry::PlantNodeTelemetry(LcmPublisher& publisher, uint32_t every_ms)
+    : publisher_(publisher), every_ms_(every_ms) {}
 
 std::optional<calib::ShiftCriteria> PlantNodeTelemetry::step(uint64_t k, const plant::PlantOutputs& truth,
                                                              const ShiftStatus& status) {

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "amtcal/calib/sync_shift.hpp"
 #include "amtcal/tcu/gear_shift_state_machine.hpp"
 
 namespace amtcal::bus {
@@ -40,7 +41,7 @@ std::optional<amtcal_lcm::shift_event> ShiftEventDetector::step(double time_s, c
   return e;
 }
 
-ShiftQualityMonitor::ShiftQualityMonitor(calib::EvaluationSettings settings) : settings_(std::move(settings)) {}
+ShiftQualityMonitor::ShiftQualityMonitor(calib::EvaluationSettings fixed_settings) : fixed_(std::move(fixed_settings)) {}
 
 std::optional<calib::ShiftCriteria> ShiftQualityMonitor::step(double time_s, const plant::PlantOutputs& o,
                                                               bool sync_request,
@@ -49,6 +50,7 @@ std::optional<calib::ShiftCriteria> ShiftQualityMonitor::step(double time_s, con
   if (event && event->event == E::REQUESTED) {
     clear(trace_);
     recording_ = true;
+    settings_ = fixed_ ? *fixed_ : calib::shift_evaluation_settings(event->from_gear, event->to_gear);
   }
   if (!recording_) return std::nullopt;
   // The evaluator's columns as the SiL trace recorder fills them (no position reference:

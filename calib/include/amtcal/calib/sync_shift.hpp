@@ -92,6 +92,11 @@ struct PreShiftState {
   tcu::InputConditioningState conditioning;
 };
 
+/// Phase positions and K of a shift from_gear -> to_gear for the evaluator (sensor frame, the
+/// TCU's default trajectory geometry and engaged window); from_gear 0 (from neutral, a launch)
+/// leaves K to the evaluator (the sign of delta omega).
+EvaluationSettings shift_evaluation_settings(int from_gear, int to_gear);
+
 class SyncShiftBench {
  public:
   /// Builds the plant at the setup's operating point and settles it in neutral with the TCU

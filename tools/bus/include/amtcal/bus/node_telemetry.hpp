@@ -33,7 +33,7 @@ class TcuNodeTelemetry {
 
 class PlantNodeTelemetry {
  public:
-  PlantNodeTelemetry(LcmPublisher& publisher, uint32_t plant_state_every_ms, calib::EvaluationSettings settings = {});
+  PlantNodeTelemetry(LcmPublisher& publisher, uint32_t plant_state_every_ms);
   /// Each plant cycle k with the plant truth and the TCU's status as last received.
   /// Returns the criteria it published, if a shift completed in this cycle.
   std::optional<calib::ShiftCriteria> step(uint64_t k, const plant::PlantOutputs& truth, const ShiftStatus& tcu_status);

@@ -35,10 +35,13 @@ class ShiftEventDetector {
 };
 
 /// Records the evaluator's trace columns from the plant truth while a shift runs and evaluates
-/// it when the shift completes (a COMPLETED event). Aborted shifts are not evaluated.
+/// it when the shift completes (a COMPLETED event). Aborted shifts are not evaluated. The
+/// evaluator's positions are the shift's own (calib::shift_evaluation_settings of the
+/// REQUESTED event's from/to gear) unless fixed settings are given.
 class ShiftQualityMonitor {
  public:
-  explicit ShiftQualityMonitor(calib::EvaluationSettings settings = {});
+  ShiftQualityMonitor() = default;
+  explicit ShiftQualityMonitor(calib::EvaluationSettings fixed_settings);
   /// One sample at time_s; event: this step's (from ShiftEventDetector). Returns the criteria
   /// when the event completes a shift.
   std::optional<calib::ShiftCriteria> step(double time_s, const plant::PlantOutputs& truth, bool sync_request,
@@ -47,6 +50,7 @@ class ShiftQualityMonitor {
   const calib::ShiftTrace& last_trace() const { return last_; }
 
  private:
+  std::optional<calib::EvaluationSettings> fixed_;
   calib::EvaluationSettings settings_;
   bool recording_ = false;
   calib::ShiftTrace trace_, last_;
