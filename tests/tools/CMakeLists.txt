@@ -46,7 +46,7 @@ add_dependencies(test_tcu_node_lcm amtcal-tcu-node)
 # vehicle shift as the in-process run does it, bad frames counted.
 amtcal_add_gtest(test_plant_tcu_pair LABEL tools
   SOURCES test_plant_tcu_pair.cpp
-  LIBS amtcal::bus_plant_node amtcal::bus_node)
+  LIBS amtcal::bus_plant_node amtcal::bus_node amtcal::bus_lcm)
 
 amtcal_add_gtest(test_bench_io_dbc LABEL tools
   SOURCES test_bench_io_dbc.cpp

@@ -14,6 +14,7 @@
 #include "amtcal/bus/memory_can_channel.hpp"
 #include "amtcal/bus/plant_node.hpp"
 #include "amtcal/bus/seqpacket_can_channel.hpp"
+#include "amtcal/bus/shift_telemetry.hpp"
 #include "amtcal/bus/tcu_node.hpp"
 #include "amtcal/calib/can_bus_synthesizer.hpp"
 #include "amtcal/calib/shift_quality.hpp"
@@ -37,6 +38,9 @@ struct PairRun {
   int max_dtc_count = 0;
   double min_accumulator_pressure_bar = 1e9;
   bool plant_ok = true;
+  ShiftEventDetector events;
+  ShiftQualityMonitor quality;
+  std::vector<calib::ShiftCriteria> shift_criteria;  ///< per completed shift, the evaluator's
   PlantNodeCounters plant_counters;
   TcuNodeCounters tcu_counters;
 };
@@ -67,6 +71,12 @@ void note(PairRun& r, int k, const plant::PlantOutputs& truth, const plant::Sens
   r.steps = k;
   r.final_engaged_gear = truth.engaged_gear;
   r.final_tcu_gear = static_cast<int>(out.current_gear);
+  const double t = static_cast<double>(k) * 1e-3;
+  const auto e = r.events.step(t, ShiftStatus{out.shift_state, static_cast<uint8_t>(out.current_gear),
+                                              static_cast<uint8_t>(out.target_gear), static_cast<uint8_t>(st.shift_kind)});
+  if (auto c = r.quality.step(t, truth, out.shift_state == static_cast<std::uint8_t>(tcu::ShiftState::Synchronize), e)) {
+    r.shift_criteria.push_back(*c);
+  }
 }
 
 /// The in-process vehicle shift's loop (calib/vehicle_shift.cpp: sensors of state k, the ECU
@@ -157,9 +167,11 @@ struct Runs {
   VehicleShiftSetup setup;  // launch from standstill, 30 % pedal, Middle, 1->2 upshift
   calib::TraceRecorder in_process{{"all"}};
   calib::VehicleShiftResult ref;
+  PairRun plain;  ///< the test's loop without quantization (= the in-process run, asserted)
   PairRun pair;
   Runs() {
     ref = calib::run_vehicle_shift(plant::lupo_amt_parameters(), setup, &in_process);
+    plain = run_reference(setup, ref.steps, false);
     auto bus = SeqpacketCanChannel::make_pair(false);
     if (bus.status.ok()) pair = run_pair(*bus.a, *bus.b, setup, ref.steps);
   }
@@ -177,7 +189,7 @@ TEST(PlantTcuPair, TheReferenceLoopIsTheInProcessVehicleShift) {
   // in-process run's trace bit for bit.
   const Runs& x = runs();
   ASSERT_FALSE(x.ref.error.has_value()) << x.ref.error->describe();
-  const PairRun plain = run_reference(x.setup, x.ref.steps, false);
+  const PairRun& plain = x.plain;
   ASSERT_TRUE(plain.plant_ok);
   EXPECT_EQ(plain.shift_states, x.ref.shift_states);
   EXPECT_TRUE(csv(plain.recorder) == csv(x.in_process)) << "the test's loop no longer is calib::run_vehicle_shift";
@@ -229,9 +241,17 @@ TEST(PlantTcuPair, TwoNodeShiftMatchesTheInProcessRunWithinTheQuantization) {
   // 0.1 mm: 1/15 of the engaged window and 1/20 of the neutral window of the shift feedback.
   EXPECT_LT(dx, 0.1);
 
-  const calib::EvaluationSettings settings;
-  const calib::ShiftCriteria a = calib::evaluate_shift(ta, settings);
-  const calib::ShiftCriteria b = calib::evaluate_shift(tb, settings);
+  // Per completed shift (the launch N->1, then the 1->2 upshift when it completes), the
+  // evaluator with the shift's own positions on the trace from request to completion.
+  ASSERT_EQ(x.pair.shift_criteria.size(), x.plain.shift_criteria.size());
+  for (std::size_t i = 0; i < x.pair.shift_criteria.size(); ++i) {
+  SCOPED_TRACE("completed shift " + std::to_string(i));
+  const calib::ShiftCriteria& a = x.plain.shift_criteria[i];
+  const calib::ShiftCriteria& b = x.pair.shift_criteria[i];
+  std::printf("shift %zu: %s / %s; t1 %.2f/%.2f t2 %.2f/%.2f t3 %.2f/%.2f ms, D %.4f/%.4f, apos %.4f/%.4f, jpos %.3f/%.3f, jneg %.3f/%.3f, wear %.4f/%.4f\n",
+              i, a.shift_ok ? "ok" : a.failure.c_str(), b.shift_ok ? "ok" : b.failure.c_str(), a.t1_ms, b.t1_ms, a.t2_ms,
+              b.t2_ms, a.t3_ms, b.t3_ms, a.D_m_s3, b.D_m_s3, a.apos_m_s2, b.apos_m_s2, a.jpos_m_s3, b.jpos_m_s3,
+              a.jneg_m_s3, b.jneg_m_s3, a.wear_J.value_or(0), b.wear_J.value_or(0));
   EXPECT_EQ(a.shift_ok, b.shift_ok);
   EXPECT_EQ(a.failure, b.failure);
   if (a.shift_ok && b.shift_ok) {
@@ -245,12 +265,22 @@ TEST(PlantTcuPair, TwoNodeShiftMatchesTheInProcessRunWithinTheQuantization) {
     EXPECT_NEAR(a.t2_ms, b.t2_ms, 2.0);
     EXPECT_NEAR(a.t3_ms, b.t3_ms, 2.0);
     EXPECT_NEAR(a.tsyn_ms, b.tsyn_ms, 2.0);
-    EXPECT_NEAR(a.D_m_s3, b.D_m_s3, 0.05 * std::abs(a.D_m_s3) + 1e-3);
-    EXPECT_NEAR(a.apos_m_s2, b.apos_m_s2, 0.05 * std::abs(a.apos_m_s2) + 1e-3);
+    // Integrals, peaks and slopes over a phase: a phase boundary moved by up to 2 samples of
+    // the shortest phase (t2, about 36 ms in the launch) changes them by up to 2/36 = 6 %.
+    const auto rel = [](double ref, double got) { return std::abs(got - ref) <= 0.06 * std::abs(ref) + 1e-9; };
+    EXPECT_TRUE(rel(a.D_m_s3, b.D_m_s3)) << a.D_m_s3 << " vs " << b.D_m_s3;
+    EXPECT_TRUE(rel(a.apos_m_s2, b.apos_m_s2)) << a.apos_m_s2 << " vs " << b.apos_m_s2;
+    EXPECT_TRUE(rel(a.jpos_m_s3, b.jpos_m_s3)) << a.jpos_m_s3 << " vs " << b.jpos_m_s3;
+    EXPECT_TRUE(rel(a.jneg_m_s3, b.jneg_m_s3)) << a.jneg_m_s3 << " vs " << b.jneg_m_s3;
+    ASSERT_EQ(a.wear_J.has_value(), b.wear_J.has_value());
+    if (a.wear_J) {
+      EXPECT_TRUE(rel(*a.wear_J, *b.wear_J)) << *a.wear_J << " vs " << *b.wear_J;
+    }
   }
-  std::printf("in-process: %s (trigger %s, synchronized %s, final gear %d, min accumulator %.3f bar); "
+  }
+  std::printf("in-process: %zu shifts completed (1->2 trigger %s, synchronized %s, final gear %d, min accumulator %.3f bar); "
               "pair: final gear %d, min accumulator %.3f bar; max |delta x| %.4f mm\n",
-              a.shift_ok ? "shift ok" : a.failure.c_str(), x.ref.trigger_s ? "yes" : "no",
+              x.plain.shift_criteria.size(), x.ref.trigger_s ? "yes" : "no",
               x.ref.synchronized_s ? "yes" : "no", x.ref.final_engaged_gear, x.ref.min_accumulator_pressure_bar,
               x.pair.final_engaged_gear, x.pair.min_accumulator_pressure_bar, dx);
   std::printf("shift states:");
