@@ -88,7 +88,8 @@ TEST(BenchIoDbc, SignalsDoNotOverlapAndRangesAreRepresentable) {
       ASSERT_EQ(s.byte_order, tcu::CanByteOrder::Intel);
       EXPECT_EQ(used & bits, 0U);
       used |= bits;
-      const double raw_max = s.is_signed ? std::ldexp(1.0, s.length_bits - 1) - 1.0 : std::ldexp(1.0, s.length_bits) - 1.0;
+      const double raw_max =
+          s.is_signed ? std::ldexp(1.0, s.length_bits - 1) - 1.0 : std::ldexp(1.0, s.length_bits) - 1.0;
       const double raw_min = s.is_signed ? -std::ldexp(1.0, s.length_bits - 1) : 0.0;
       EXPECT_GE(s.minimum, raw_min * s.factor + s.offset - 1e-6);
       EXPECT_LE(s.maximum, raw_max * s.factor + s.offset + 1e-6);
@@ -129,8 +130,8 @@ TEST(BenchIoDbc, SensorResolutionIsAnEighthOfTheSensorNoiseOrFiner) {
 }
 
 tcu::SensorInputs some_sensors() {
-  return tcu::SensorInputs{29.12345F, 10.0004F, 4.2107F, 2345.67F, -123.4F, 1500.1F,
-                           47.333F,   1.2345F,  -0.7771F, 0.0123F, 13.5F,    -2.468F};
+  return tcu::SensorInputs{29.12345F, 10.0004F, 4.2107F,  2345.67F, -123.4F, 1500.1F,
+                           47.333F,   1.2345F,  -0.7771F, 0.0123F,  13.5F,   -2.468F};
 }
 
 TEST(BenchIoCodec, SensorsSurviveTheFramesWithinHalfARawStep) {

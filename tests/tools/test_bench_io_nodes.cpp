@@ -15,7 +15,9 @@
 namespace amtcal::bus {
 namespace {
 
-void send(CanChannel& c, const tcu::CanFrame& f) { ASSERT_TRUE(c.write(from_tcu(f), std::chrono::milliseconds(0)).ok()); }
+void send(CanChannel& c, const tcu::CanFrame& f) {
+  ASSERT_TRUE(c.write(from_tcu(f), std::chrono::milliseconds(0)).ok());
+}
 
 /// Drains what the node sent (sensor and ECU frames) so the queue never fills.
 void drain(CanChannel& c) {
@@ -67,7 +69,7 @@ TEST(PlantNode, BadActuatorFramesAreCountedAndIgnored) {
   EXPECT_EQ(c.bench_rx.wrong_dlc, 1U);
   EXPECT_EQ(c.bench_rx.crc_errors, 1U);
   EXPECT_EQ(c.unknown_frames, 1U);
-  EXPECT_EQ(c.rx.not_for_tcu, 1U);  // the FD frame: the bench I/O is classic CAN
+  EXPECT_EQ(c.rx.not_for_tcu, 1U);                      // the FD frame: the bench I/O is classic CAN
   EXPECT_NEAR(plant.command().pcv1_duty, 0.5F, 1e-4F);  // held within the 5 ms timeout
   EXPECT_TRUE(plant.command().sv1_on);
   EXPECT_EQ(c.safe_steps, 0U);

@@ -30,11 +30,15 @@ struct Sink {
   std::vector<amtcal_lcm::shift_quality> qualities;
   std::vector<amtcal_lcm::plant_state> plant;
   std::vector<amtcal_lcm::tcu_state> tcu;
-  void on_event(const lcm::ReceiveBuffer*, const std::string&, const amtcal_lcm::shift_event* m) { events.push_back(*m); }
+  void on_event(const lcm::ReceiveBuffer*, const std::string&, const amtcal_lcm::shift_event* m) {
+    events.push_back(*m);
+  }
   void on_quality(const lcm::ReceiveBuffer*, const std::string&, const amtcal_lcm::shift_quality* m) {
     qualities.push_back(*m);
   }
-  void on_plant(const lcm::ReceiveBuffer*, const std::string&, const amtcal_lcm::plant_state* m) { plant.push_back(*m); }
+  void on_plant(const lcm::ReceiveBuffer*, const std::string&, const amtcal_lcm::plant_state* m) {
+    plant.push_back(*m);
+  }
   void on_tcu(const lcm::ReceiveBuffer*, const std::string&, const amtcal_lcm::tcu_state* m) { tcu.push_back(*m); }
   void subscribe(lcm::LCM& l) {
     l.subscribe(kShiftEventChannel, &Sink::on_event, this);
@@ -54,7 +58,7 @@ std::vector<uint8_t> bytes(M m) {
 }
 
 struct PairOutcome {
-  std::vector<int> tcu_states;              ///< the TCU's shift_state, repeats merged
+  std::vector<int> tcu_states;                 ///< the TCU's shift_state, repeats merged
   std::vector<calib::ShiftCriteria> expected;  ///< the evaluator on the test's own shift traces
   calib::ShiftTrace last_trace;
 };
@@ -132,11 +136,16 @@ void expect_events_follow_the_tcu(const std::vector<amtcal_lcm::shift_event>& ev
     const int to = states[first + i];
     const int from = first + i == 0 ? 0 : states[first + i - 1];
     int8_t expected = E::STATE_CHANGED;
-    if (to == 8) expected = E::ABORTED;
-    else if (from == 0) expected = E::REQUESTED;
-    else if (to == 0) expected = E::COMPLETED;
-    else if (to == 5) expected = E::SYNC_STARTED;
-    else if (from == 5) expected = E::SYNCHRONIZED;
+    if (to == 8)
+      expected = E::ABORTED;
+    else if (from == 0)
+      expected = E::REQUESTED;
+    else if (to == 0)
+      expected = E::COMPLETED;
+    else if (to == 5)
+      expected = E::SYNC_STARTED;
+    else if (from == 5)
+      expected = E::SYNCHRONIZED;
     EXPECT_EQ(events[i].event, expected) << "transition " << from << " -> " << to;
   }
 }
@@ -154,7 +163,7 @@ TEST(PairLcm, MemqCarriesAShiftEventPerTransitionAndTheEvaluatorsShiftQuality) {
   EXPECT_EQ(bytes(sink.qualities[0]), bytes(to_lcm(r.expected[0])));
   EXPECT_FALSE(r.last_trace.time_s.empty());
   std::printf("launch N->1 criteria: %s\n", r.expected[0].shift_ok ? "shift ok" : r.expected[0].failure.c_str());
-  EXPECT_EQ(sink.plant.size(), static_cast<std::size_t>(kCycles));   // plant_state every 1 ms
+  EXPECT_EQ(sink.plant.size(), static_cast<std::size_t>(kCycles));      // plant_state every 1 ms
   EXPECT_EQ(sink.tcu.size(), static_cast<std::size_t>(kCycles) / 10U);  // tcu_state every 10 ms
 }
 
@@ -187,7 +196,8 @@ TEST(SilLcm, AmtcalSilLogGivesTheEvaluatorsCriteria) {
   const auto dir = std::filesystem::temp_directory_path() / ("amtcal_sil_lcm_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string log = (dir / "sil.lcmlog").string(), csv = (dir / "sil.csv").string();
-  const std::string cmd = std::string(AMTCAL_SIL_EXE) + " --out " + csv + " --lcm-url 'file://" + log + "?mode=w' > /dev/null";
+  const std::string cmd =
+      std::string(AMTCAL_SIL_EXE) + " --out " + csv + " --lcm-url 'file://" + log + "?mode=w' > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const calib::TraceFile file = calib::read_trace_csv(csv);
   const LogTrace t = read_lcm_log_trace(log);

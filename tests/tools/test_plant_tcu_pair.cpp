@@ -72,9 +72,11 @@ void note(PairRun& r, int k, const plant::PlantOutputs& truth, const plant::Sens
   r.final_engaged_gear = truth.engaged_gear;
   r.final_tcu_gear = static_cast<int>(out.current_gear);
   const double t = static_cast<double>(k) * 1e-3;
-  const auto e = r.events.step(t, ShiftStatus{out.shift_state, static_cast<uint8_t>(out.current_gear),
-                                              static_cast<uint8_t>(out.target_gear), static_cast<uint8_t>(st.shift_kind)});
-  if (auto c = r.quality.step(t, truth, out.shift_state == static_cast<std::uint8_t>(tcu::ShiftState::Synchronize), e)) {
+  const auto e =
+      r.events.step(t, ShiftStatus{out.shift_state, static_cast<uint8_t>(out.current_gear),
+                                   static_cast<uint8_t>(out.target_gear), static_cast<uint8_t>(st.shift_kind)});
+  if (auto c =
+          r.quality.step(t, truth, out.shift_state == static_cast<std::uint8_t>(tcu::ShiftState::Synchronize), e)) {
     r.shift_criteria.push_back(*c);
   }
 }
@@ -85,9 +87,11 @@ void note(PairRun& r, int k, const plant::PlantOutputs& truth, const plant::Sens
 /// the same encode -> decode as the frames. Unquantized it must be run_vehicle_shift itself.
 PairRun run_reference(const VehicleShiftSetup& setup, int last_step, bool quantize) {
   plant::Plant plant(plant::lupo_amt_parameters(),
-                     setup.launch_from_standstill ? plant::OperatingPoint::neutral_idle_standstill()
-                                                  : plant::OperatingPoint::first_gear_driving(setup.start_engine_speed_rpm));
-  plant::SensorModel sensors(setup.seed, setup.noise ? plant::SensorNoiseParams{} : plant::SensorNoiseParams::noiseless());
+                     setup.launch_from_standstill
+                         ? plant::OperatingPoint::neutral_idle_standstill()
+                         : plant::OperatingPoint::first_gear_driving(setup.start_engine_speed_rpm));
+  plant::SensorModel sensors(setup.seed,
+                             setup.noise ? plant::SensorNoiseParams{} : plant::SensorNoiseParams::noiseless());
   tcu::TcuState st{};
   tcu::tcu_init(st);
   const tcu::TcuCalibration cal = tcu::default_calibration();
@@ -237,7 +241,8 @@ TEST(PlantTcuPair, TwoNodeShiftMatchesTheInProcessRunWithinTheQuantization) {
   const calib::ShiftTrace& tb = x.pair.recorder.shift_trace();
   ASSERT_EQ(ta.size(), tb.size());
   double dx = 0.0;
-  for (std::size_t i = 0; i < ta.size(); ++i) dx = std::max(dx, std::abs(ta.gear_position_mm[i] - tb.gear_position_mm[i]));
+  for (std::size_t i = 0; i < ta.size(); ++i)
+    dx = std::max(dx, std::abs(ta.gear_position_mm[i] - tb.gear_position_mm[i]));
   // 0.1 mm: 1/15 of the engaged window and 1/20 of the neutral window of the shift feedback.
   EXPECT_LT(dx, 0.1);
 
@@ -245,44 +250,49 @@ TEST(PlantTcuPair, TwoNodeShiftMatchesTheInProcessRunWithinTheQuantization) {
   // evaluator with the shift's own positions on the trace from request to completion.
   ASSERT_EQ(x.pair.shift_criteria.size(), x.plain.shift_criteria.size());
   for (std::size_t i = 0; i < x.pair.shift_criteria.size(); ++i) {
-  SCOPED_TRACE("completed shift " + std::to_string(i));
-  const calib::ShiftCriteria& a = x.plain.shift_criteria[i];
-  const calib::ShiftCriteria& b = x.pair.shift_criteria[i];
-  std::printf("shift %zu: %s / %s; t1 %.2f/%.2f t2 %.2f/%.2f t3 %.2f/%.2f ms, D %.4f/%.4f, apos %.4f/%.4f, jpos %.3f/%.3f, jneg %.3f/%.3f, wear %.4f/%.4f\n",
-              i, a.shift_ok ? "ok" : a.failure.c_str(), b.shift_ok ? "ok" : b.failure.c_str(), a.t1_ms, b.t1_ms, a.t2_ms,
-              b.t2_ms, a.t3_ms, b.t3_ms, a.D_m_s3, b.D_m_s3, a.apos_m_s2, b.apos_m_s2, a.jpos_m_s3, b.jpos_m_s3,
-              a.jneg_m_s3, b.jneg_m_s3, a.wear_J.value_or(0), b.wear_J.value_or(0));
-  EXPECT_EQ(a.shift_ok, b.shift_ok);
-  EXPECT_EQ(a.failure, b.failure);
-  if (a.shift_ok && b.shift_ok) {
-    // Phase instants and durations: the evaluator's own resolution is the 1 ms sample; a
-    // threshold crossing may move by one sample in each run.
-    for (const auto& [p, q] : {std::pair{a.t_begin_s, b.t_begin_s}, {a.t2_begin_s, b.t2_begin_s},
-                               {a.t3_begin_s, b.t3_begin_s}, {a.t_end_s, b.t_end_s}}) {
-      EXPECT_NEAR(p, q, 2e-3);
-    }
-    EXPECT_NEAR(a.t1_ms, b.t1_ms, 2.0);
-    EXPECT_NEAR(a.t2_ms, b.t2_ms, 2.0);
-    EXPECT_NEAR(a.t3_ms, b.t3_ms, 2.0);
-    EXPECT_NEAR(a.tsyn_ms, b.tsyn_ms, 2.0);
-    // Integrals, peaks and slopes over a phase: a phase boundary moved by up to 2 samples of
-    // the shortest phase (t2, about 36 ms in the launch) changes them by up to 2/36 = 6 %.
-    const auto rel = [](double ref, double got) { return std::abs(got - ref) <= 0.06 * std::abs(ref) + 1e-9; };
-    EXPECT_TRUE(rel(a.D_m_s3, b.D_m_s3)) << a.D_m_s3 << " vs " << b.D_m_s3;
-    EXPECT_TRUE(rel(a.apos_m_s2, b.apos_m_s2)) << a.apos_m_s2 << " vs " << b.apos_m_s2;
-    EXPECT_TRUE(rel(a.jpos_m_s3, b.jpos_m_s3)) << a.jpos_m_s3 << " vs " << b.jpos_m_s3;
-    EXPECT_TRUE(rel(a.jneg_m_s3, b.jneg_m_s3)) << a.jneg_m_s3 << " vs " << b.jneg_m_s3;
-    ASSERT_EQ(a.wear_J.has_value(), b.wear_J.has_value());
-    if (a.wear_J) {
-      EXPECT_TRUE(rel(*a.wear_J, *b.wear_J)) << *a.wear_J << " vs " << *b.wear_J;
+    SCOPED_TRACE("completed shift " + std::to_string(i));
+    const calib::ShiftCriteria& a = x.plain.shift_criteria[i];
+    const calib::ShiftCriteria& b = x.pair.shift_criteria[i];
+    std::printf(
+        "shift %zu: %s / %s; t1 %.2f/%.2f t2 %.2f/%.2f t3 %.2f/%.2f ms, D %.4f/%.4f, apos %.4f/%.4f, jpos %.3f/%.3f, "
+        "jneg %.3f/%.3f, wear %.4f/%.4f\n",
+        i, a.shift_ok ? "ok" : a.failure.c_str(), b.shift_ok ? "ok" : b.failure.c_str(), a.t1_ms, b.t1_ms, a.t2_ms,
+        b.t2_ms, a.t3_ms, b.t3_ms, a.D_m_s3, b.D_m_s3, a.apos_m_s2, b.apos_m_s2, a.jpos_m_s3, b.jpos_m_s3, a.jneg_m_s3,
+        b.jneg_m_s3, a.wear_J.value_or(0), b.wear_J.value_or(0));
+    EXPECT_EQ(a.shift_ok, b.shift_ok);
+    EXPECT_EQ(a.failure, b.failure);
+    if (a.shift_ok && b.shift_ok) {
+      // Phase instants and durations: the evaluator's own resolution is the 1 ms sample; a
+      // threshold crossing may move by one sample in each run.
+      for (const auto& [p, q] : {std::pair{a.t_begin_s, b.t_begin_s},
+                                 {a.t2_begin_s, b.t2_begin_s},
+                                 {a.t3_begin_s, b.t3_begin_s},
+                                 {a.t_end_s, b.t_end_s}}) {
+        EXPECT_NEAR(p, q, 2e-3);
+      }
+      EXPECT_NEAR(a.t1_ms, b.t1_ms, 2.0);
+      EXPECT_NEAR(a.t2_ms, b.t2_ms, 2.0);
+      EXPECT_NEAR(a.t3_ms, b.t3_ms, 2.0);
+      EXPECT_NEAR(a.tsyn_ms, b.tsyn_ms, 2.0);
+      // Integrals, peaks and slopes over a phase: a phase boundary moved by up to 2 samples of
+      // the shortest phase (t2, about 36 ms in the launch) changes them by up to 2/36 = 6 %.
+      const auto rel = [](double ref, double got) { return std::abs(got - ref) <= 0.06 * std::abs(ref) + 1e-9; };
+      EXPECT_TRUE(rel(a.D_m_s3, b.D_m_s3)) << a.D_m_s3 << " vs " << b.D_m_s3;
+      EXPECT_TRUE(rel(a.apos_m_s2, b.apos_m_s2)) << a.apos_m_s2 << " vs " << b.apos_m_s2;
+      EXPECT_TRUE(rel(a.jpos_m_s3, b.jpos_m_s3)) << a.jpos_m_s3 << " vs " << b.jpos_m_s3;
+      EXPECT_TRUE(rel(a.jneg_m_s3, b.jneg_m_s3)) << a.jneg_m_s3 << " vs " << b.jneg_m_s3;
+      ASSERT_EQ(a.wear_J.has_value(), b.wear_J.has_value());
+      if (a.wear_J) {
+        EXPECT_TRUE(rel(*a.wear_J, *b.wear_J)) << *a.wear_J << " vs " << *b.wear_J;
+      }
     }
   }
-  }
-  std::printf("in-process: %zu shifts completed (1->2 trigger %s, synchronized %s, final gear %d, min accumulator %.3f bar); "
-              "pair: final gear %d, min accumulator %.3f bar; max |delta x| %.4f mm\n",
-              x.plain.shift_criteria.size(), x.ref.trigger_s ? "yes" : "no",
-              x.ref.synchronized_s ? "yes" : "no", x.ref.final_engaged_gear, x.ref.min_accumulator_pressure_bar,
-              x.pair.final_engaged_gear, x.pair.min_accumulator_pressure_bar, dx);
+  std::printf(
+      "in-process: %zu shifts completed (1->2 trigger %s, synchronized %s, final gear %d, min accumulator %.3f bar); "
+      "pair: final gear %d, min accumulator %.3f bar; max |delta x| %.4f mm\n",
+      x.plain.shift_criteria.size(), x.ref.trigger_s ? "yes" : "no", x.ref.synchronized_s ? "yes" : "no",
+      x.ref.final_engaged_gear, x.ref.min_accumulator_pressure_bar, x.pair.final_engaged_gear,
+      x.pair.min_accumulator_pressure_bar, dx);
   std::printf("shift states:");
   for (int st : x.pair.shift_states) std::printf(" %d", st);
   std::printf("\n");

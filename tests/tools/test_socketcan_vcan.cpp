@@ -102,12 +102,15 @@ TEST(SocketCan, PlantAndTcuNodesRunTheVehicleShiftOverVcan0) {
   std::filesystem::create_directories(dir);
   const bool have_candump = std::system("command -v candump > /dev/null 2>&1") == 0;
   std::unique_ptr<test::ChildProcess> dump;
-  if (have_candump) dump = std::make_unique<test::ChildProcess>(test::spawn({"candump", "-L", "vcan0"}, (dir / "candump.log").string()));
-  test::ChildProcess tcu_node(test::spawn({AMTCAL_TCU_NODE_EXE, "--channel", "socketcan", "--interface", "vcan0", "--bench-io",
-                                           "--duration-s", std::to_string(plant_s + 15.0)},
+  if (have_candump)
+    dump =
+        std::make_unique<test::ChildProcess>(test::spawn({"candump", "-L", "vcan0"}, (dir / "candump.log").string()));
+  test::ChildProcess tcu_node(test::spawn({AMTCAL_TCU_NODE_EXE, "--channel", "socketcan", "--interface", "vcan0",
+                                           "--bench-io", "--duration-s", std::to_string(plant_s + 15.0)},
                                           (dir / "tcu.txt").string()));
-  std::vector<std::string> plant_args{AMTCAL_PLANT_NODE_EXE, "--channel", "socketcan", "--interface", "vcan0",
-                                      "--duration-s", std::to_string(plant_s), "--wait-s", "10"};
+  std::vector<std::string> plant_args{AMTCAL_PLANT_NODE_EXE,   "--channel", "socketcan",
+                                      "--interface",           "vcan0",     "--duration-s",
+                                      std::to_string(plant_s), "--wait-s",  "10"};
   if (ref.synchronized_s) plant_args.push_back("--until-shift");
   test::ChildProcess plant_node(test::spawn(plant_args, (dir / "plant.txt").string()));
   const int status = plant_node.wait_exit(std::chrono::milliseconds(static_cast<int>(plant_s * 1000.0) + 30000));
@@ -124,7 +127,8 @@ TEST(SocketCan, PlantAndTcuNodesRunTheVehicleShiftOverVcan0) {
   std::smatch m;
   ASSERT_TRUE(std::regex_search(report, m, std::regex("engaged gear (-?[0-9]+)"))) << report;
   EXPECT_EQ(std::stoi(m[1]), ref.final_engaged_gear) << report;
-  EXPECT_NE(report.find(ref.synchronized_s ? "1->2 upshift completed" : "1->2 upshift not completed"), std::string::npos)
+  EXPECT_NE(report.find(ref.synchronized_s ? "1->2 upshift completed" : "1->2 upshift not completed"),
+            std::string::npos)
       << report;
   if (have_candump) {
     // candump shows the DBC's messages and the bench I/O.

@@ -7,10 +7,10 @@
 // Exit code 0 = ran (and, with --until-shift, the 1->2 shift completed), 1 = --until-shift
 // and no 1->2 shift completed, 2 = channel could not be opened, 3 = no TCU answered within
 // --wait-s, 4 = the plant failed.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 #include <sched.h>
 #include <sys/mman.h>
+#include <CLI/CLI.hpp>
 
 #include <atomic>
 #include <cerrno>
@@ -163,28 +163,32 @@ int run(const Options& o) {
 
   const PlantNodeCounters c = node.counters();
   const plant::PlantOutputs& p = node.outputs();
-  fmt::print("amtcal-plant-node: channel {}{}, {}, {} cycles of 1 ms, plant advanced {} ms (waited {} cycles for the TCU)\n",
-             o.channel, o.channel == "socketcan" ? " " + o.interface_name : "", scheduling, timer.cycles(),
-             node.advanced_ms(), c.waiting_steps);
+  fmt::print(
+      "amtcal-plant-node: channel {}{}, {}, {} cycles of 1 ms, plant advanced {} ms (waited {} cycles for the TCU)\n",
+      o.channel, o.channel == "socketcan" ? " " + o.interface_name : "", scheduling, timer.cycles(), node.advanced_ms(),
+      c.waiting_steps);
   fmt::print("deadline misses: {}; period error |dt - 1 ms| [us]: max {:.1f}, p99.9 {:.1f}, mean {:.2f}\n",
              timer.deadline_misses(), timer.period_error_us().max(), timer.period_error_us().percentile(99.9),
              timer.period_error_us().mean());
   fmt::print("plant cycle (rx + advance) [us]: max {:.1f}, p99.9 {:.1f}, mean {:.2f}\n", advance_us.max(),
              advance_us.percentile(99.9), advance_us.mean());
-  fmt::print("CAN: {} frames out ({} failed); in: {} actuator frames accepted, {} wrong DLC, {} CRC errors, "
-             "{} sequence errors, {} timeouts, {} unknown ids, {} TCU_Status ({} rejected), {} TCU_Diag, "
-             "{} bad datagrams, {} not classic; {} cycles de-energized\n",
-             c.frames_out, c.tx_failures, c.bench_rx.accepted, c.bench_rx.wrong_dlc, c.bench_rx.crc_errors,
-             c.bench_rx.sequence_errors, c.bench_rx.timeouts, c.unknown_frames, c.tcu_status_frames,
-             c.tcu_status_rejected, c.tcu_diag_frames, c.rx.bad_datagrams, c.rx.not_for_tcu, c.safe_steps);
+  fmt::print(
+      "CAN: {} frames out ({} failed); in: {} actuator frames accepted, {} wrong DLC, {} CRC errors, "
+      "{} sequence errors, {} timeouts, {} unknown ids, {} TCU_Status ({} rejected), {} TCU_Diag, "
+      "{} bad datagrams, {} not classic; {} cycles de-energized\n",
+      c.frames_out, c.tx_failures, c.bench_rx.accepted, c.bench_rx.wrong_dlc, c.bench_rx.crc_errors,
+      c.bench_rx.sequence_errors, c.bench_rx.timeouts, c.unknown_frames, c.tcu_status_frames, c.tcu_status_rejected,
+      c.tcu_diag_frames, c.rx.bad_datagrams, c.rx.not_for_tcu, c.safe_steps);
   std::string states;
   for (int s : states_seen) states += " " + std::to_string(s);
   fmt::print("TCU_Status shift states:{}\n", states.empty() ? " none" : states);
-  fmt::print("plant: engaged gear {}, clutch {:.3f} mm, n_e {:.1f} 1/min, n1 {:.1f} 1/min, accumulator {:.2f} bar, "
-             "v {:.2f} m/s; 1->2 upshift {}\n",
-             p.engaged_gear, p.clutch_position_mm, p.engine_speed_rpm, p.input_shaft_speed_rpm,
-             p.accumulator_pressure_bar, p.vehicle_speed_m_s, upshift_done ? "completed" : "not completed");
-  if (lcm) fmt::print("LCM {}: {} shift_quality published, {} failures\n", lcm->url(), shifts_evaluated, lcm->failures());
+  fmt::print(
+      "plant: engaged gear {}, clutch {:.3f} mm, n_e {:.1f} 1/min, n1 {:.1f} 1/min, accumulator {:.2f} bar, "
+      "v {:.2f} m/s; 1->2 upshift {}\n",
+      p.engaged_gear, p.clutch_position_mm, p.engine_speed_rpm, p.input_shaft_speed_rpm, p.accumulator_pressure_bar,
+      p.vehicle_speed_m_s, upshift_done ? "completed" : "not completed");
+  if (lcm)
+    fmt::print("LCM {}: {} shift_quality published, {} failures\n", lcm->url(), shifts_evaluated, lcm->failures());
   if (exit_code == 0 && o.until_shift && !upshift_done) exit_code = 1;
   return exit_code;
 }
@@ -197,12 +201,16 @@ int main(int argc, char** argv) {
   app.add_option("--channel", o.channel, "socketcan, socketpair or memory (the latter two with a TCU thread)")
       ->check(CLI::IsMember({"socketcan", "socketpair", "memory"}));
   app.add_option("--interface", o.interface_name, "SocketCAN interface (with --channel socketcan)");
-  app.add_option("--duration-s", o.duration_s, "plant time to run once the TCU answers")->check(CLI::Range(0.0, 86400.0));
+  app.add_option("--duration-s", o.duration_s, "plant time to run once the TCU answers")
+      ->check(CLI::Range(0.0, 86400.0));
   app.add_option("--wait-s", o.wait_s, "give up when no TCU answers within this")->check(CLI::Range(0.0, 3600.0));
-  app.add_flag("--until-shift", o.until_shift, "stop 300 ms after the 1->2 upshift has completed (exit 1 if it does not)");
+  app.add_flag("--until-shift", o.until_shift,
+               "stop 300 ms after the 1->2 upshift has completed (exit 1 if it does not)");
   app.add_option("--pedal-pct", o.pedal_pct, "accelerator pedal")->check(CLI::Range(0.0, 100.0));
-  app.add_option("--rt-priority", o.rt_priority, "SCHED_FIFO priority (0: default scheduling)")->check(CLI::Range(0, 99));
-  app.add_option("--lcm-url", o.lcm_url, "publish plant_state and shift_quality on this LCM URL (memq://, file://, tcpq://)");
+  app.add_option("--rt-priority", o.rt_priority, "SCHED_FIFO priority (0: default scheduling)")
+      ->check(CLI::Range(0, 99));
+  app.add_option("--lcm-url", o.lcm_url,
+                 "publish plant_state and shift_quality on this LCM URL (memq://, file://, tcpq://)");
   app.add_option("--lcm-every-ms", o.lcm_every_ms, "plant_state period")->check(CLI::Range(1, 1000));
   CLI11_PARSE(app, argc, argv);
   try {

@@ -89,20 +89,28 @@ void decode_sensor_frame(BenchIoMessage m, const tcu::CanFrame& f, tcu::SensorIn
       s.clutch_valve_current_A = get(f, S::ClutchValveCurrent);
       break;
     case BenchIoMessage::Valves:
-    case BenchIoMessage::Engine: break;  // actuator frames carry no sensor
+    case BenchIoMessage::Engine:
+      break;  // actuator frames carry no sensor
   }
 }
 
 void invalidate_sensor_message(BenchIoMessage m, tcu::SensorInputs& s) {
   switch (m) {
-    case BenchIoMessage::Positions: s.gear_position_mm = s.gate_position_mm = s.clutch_position_mm = kNaN; break;
-    case BenchIoMessage::Speeds: s.engine_speed_rpm = s.input_shaft_speed_rpm = s.output_shaft_speed_rpm = kNaN; break;
+    case BenchIoMessage::Positions:
+      s.gear_position_mm = s.gate_position_mm = s.clutch_position_mm = kNaN;
+      break;
+    case BenchIoMessage::Speeds:
+      s.engine_speed_rpm = s.input_shaft_speed_rpm = s.output_shaft_speed_rpm = kNaN;
+      break;
     case BenchIoMessage::Supply:
       s.accumulator_pressure_bar = s.battery_voltage_V = s.longitudinal_accel_m_s2 = kNaN;
       break;
-    case BenchIoMessage::Currents: s.pcv1_current_A = s.pcv2_current_A = s.clutch_valve_current_A = kNaN; break;
+    case BenchIoMessage::Currents:
+      s.pcv1_current_A = s.pcv2_current_A = s.clutch_valve_current_A = kNaN;
+      break;
     case BenchIoMessage::Valves:
-    case BenchIoMessage::Engine: break;
+    case BenchIoMessage::Engine:
+      break;
   }
 }
 

@@ -50,8 +50,8 @@ std::optional<calib::ShiftCriteria> PlantNodeTelemetry::step(uint64_t k, const p
   return criteria;
 }
 
-void publish_sil_shift(LcmPublisher& publisher, const calib::TraceRecorder& recorder,
-                       const calib::ShiftCriteria& c, int from_gear, int to_gear) {
+void publish_sil_shift(LcmPublisher& publisher, const calib::TraceRecorder& recorder, const calib::ShiftCriteria& c,
+                       int from_gear, int to_gear) {
   const calib::ShiftTrace& tr = recorder.shift_trace();
   tcu::TcuState blank{};
   for (std::size_t i = 0; i < tr.size(); ++i) {

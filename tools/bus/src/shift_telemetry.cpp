@@ -41,7 +41,8 @@ std::optional<amtcal_lcm::shift_event> ShiftEventDetector::step(double time_s, c
   return e;
 }
 
-ShiftQualityMonitor::ShiftQualityMonitor(calib::EvaluationSettings fixed_settings) : fixed_(std::move(fixed_settings)) {}
+ShiftQualityMonitor::ShiftQualityMonitor(calib::EvaluationSettings fixed_settings)
+    : fixed_(std::move(fixed_settings)) {}
 
 std::optional<calib::ShiftCriteria> ShiftQualityMonitor::step(double time_s, const plant::PlantOutputs& o,
                                                               bool sync_request,
