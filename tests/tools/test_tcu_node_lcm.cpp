@@ -31,6 +31,7 @@ TEST(TcuNodeLcm, PublishesTcuStateEveryTenStepsToTheGivenUrl) {
   ASSERT_TRUE(in.good());
   std::vector<amtcal_lcm::tcu_state> got;
   for (const lcm::LogEvent* e = in.readNextEvent(); e != nullptr; e = in.readNextEvent()) {
+    if (e->channel == bus::kShiftEventChannel) continue;  // state-machine transitions (test_pair_lcm)
     ASSERT_EQ(e->channel, bus::kTcuStateChannel);
     amtcal_lcm::tcu_state m;
     ASSERT_GT(m.decode(e->data, 0, e->datalen), 0);

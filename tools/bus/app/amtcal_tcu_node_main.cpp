@@ -132,7 +132,11 @@ int run(const Options& o) {
     const int64_t t0 = monotonic_now_ns();
     node.step(*bus.node, !on_time);
     step_time_us.add(double(monotonic_now_ns() - t0) / 1000.0);
-    if (telemetry && node.running()) telemetry->step(node.state().step_count, double(node.state().step_count) * 1e-3, node.outputs(), node.state());
+    // After TCU step n (step_count n): tcu_state after steps 1, 1 + N, ..; time = n ms.
+    if (telemetry && node.running()) {
+      const uint64_t n = node.state().step_count;
+      telemetry->step(n - 1U, double(n) * 1e-3, node.outputs(), node.state());
+    }
   }
   stop.store(true);
   if (peer_thread.joinable()) peer_thread.join();
