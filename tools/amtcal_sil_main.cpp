@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
   app.add_option("--signals", o.signals, "extra trace signals, comma separated, or 'all'");
   app.add_flag("--json", o.json, "print the criteria as one JSON object per shift (units in the keys)");
   app.add_option("--out", o.out_path, "CSV trace to write (docs/TRACE_FORMAT.md)");
-  app.add_option("--lcm-url", o.lcm_url, "also publish each shift on this LCM URL (memq://, file://, tcpq://; docs/BUSES.md)");
+  app.add_option("--lcm-url", o.lcm_url, "also publish each shift on this LCM URL (memq://, file://; docs/BUSES.md)");
   app.add_flag("--compare", o.compare, "controller comparison (Tables 3.6/3.7, Fig. 3.26/3.27) instead of one shift");
   CLI11_PARSE(app, argc, argv);
   try {

@@ -183,8 +183,7 @@ SyncShiftBench::SyncShiftBench(const plant::PlantParams& params, const SyncBench
 
 EvaluationSettings shift_evaluation_settings(int from_gear, int to_gear) {
   const tcu::TrajectoryParams tp = tcu::default_actuator_calibration().trajectory;
-  const tcu::ValveChannel main =
-      tcu::main_valve_for_gear(tcu::forward_gear(static_cast<std::uint32_t>(to_gear)));
+  const tcu::ValveChannel main = tcu::main_valve_for_gear(tcu::forward_gear(static_cast<std::uint32_t>(to_gear)));
   const double d =
       static_cast<double>(tcu::valve_direction(main, tcu::default_actuator_calibration().pcv1_increases_position));
   EvaluationSettings s;

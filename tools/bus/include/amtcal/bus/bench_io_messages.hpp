@@ -108,7 +108,9 @@ inline constexpr tcu::CanMessageDef kBenchIoMessages[kBenchIoMessageCount] = {
 };
 // clang-format on
 
-constexpr const tcu::CanSignalDef& bench_io_signal(BenchIoSignal s) { return kBenchIoSignals[static_cast<uint32_t>(s)]; }
+constexpr const tcu::CanSignalDef& bench_io_signal(BenchIoSignal s) {
+  return kBenchIoSignals[static_cast<uint32_t>(s)];
+}
 constexpr const tcu::CanMessageDef& bench_io_message(BenchIoMessage m) {
   return kBenchIoMessages[static_cast<uint32_t>(m)];
 }
