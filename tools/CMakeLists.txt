@@ -3,6 +3,8 @@
 # amtcal-sil: one SiL shift, scenario files, controller comparison (docs/SCENARIOS.md).
 add_executable(amtcal-sil amtcal_sil_main.cpp)
 target_link_libraries(amtcal-sil PRIVATE amtcal::calib CLI11::CLI11 fmt::fmt)
+# --lcm-url (docs/BUSES.md); amtcal_bus_lcm is defined below.
+target_link_libraries(amtcal-sil PRIVATE amtcal_bus_lcm)
 amtcal_host_flags(amtcal-sil)
 
 # --- Buses (docs/BUSES.md): LCM telemetry types, generated at build time into the build tree.
@@ -29,7 +31,8 @@ target_link_libraries(amtcal_lcm_types INTERFACE PkgConfig::LCM)
 # so that one check is off wherever the LCM headers are compiled.
 target_compile_options(amtcal_lcm_types INTERFACE -fno-sanitize=vptr)
 
-add_library(amtcal_bus_lcm STATIC bus/src/telemetry_messages.cpp bus/src/lcm_publisher.cpp bus/src/lcm_log_trace.cpp)
+add_library(amtcal_bus_lcm STATIC bus/src/telemetry_messages.cpp bus/src/lcm_publisher.cpp bus/src/lcm_log_trace.cpp
+  bus/src/shift_telemetry.cpp bus/src/node_telemetry.cpp)
 add_library(amtcal::bus_lcm ALIAS amtcal_bus_lcm)
 add_dependencies(amtcal_bus_lcm amtcal_lcm_generate)
 target_include_directories(amtcal_bus_lcm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bus/include)
@@ -48,7 +51,8 @@ add_library(amtcal_bus_can STATIC
   bus/src/socketcan_channel.cpp
   bus/src/seqpacket_can_channel.cpp
   bus/src/memory_can_channel.cpp
-  bus/src/tcu_frame_receiver.cpp)
+  bus/src/tcu_frame_receiver.cpp
+  bus/src/bench_io_codec.cpp)
 add_library(amtcal::bus_can ALIAS amtcal_bus_can)
 target_include_directories(amtcal_bus_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bus/include)
 target_link_libraries(amtcal_bus_can PUBLIC amtcal::tcu)
@@ -68,3 +72,13 @@ add_executable(amtcal-tcu-node bus/app/amtcal_tcu_node_main.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(amtcal-tcu-node PRIVATE amtcal::bus_node amtcal::bus_lcm CLI11::CLI11 fmt::fmt Threads::Threads)
 amtcal_host_flags(amtcal-tcu-node)
+
+# The plant as a CAN node: bench-I/O sensor frames out, actuator frames in (amtcal_bench_io.dbc).
+add_library(amtcal_bus_plant_node STATIC bus/src/plant_node.cpp)
+add_library(amtcal::bus_plant_node ALIAS amtcal_bus_plant_node)
+target_link_libraries(amtcal_bus_plant_node PUBLIC amtcal::bus_can amtcal::calib amtcal::plant)
+amtcal_host_flags(amtcal_bus_plant_node)
+
+add_executable(amtcal-plant-node bus/app/amtcal_plant_node_main.cpp)
+target_link_libraries(amtcal-plant-node PRIVATE amtcal::bus_plant_node amtcal::bus_node amtcal::bus_lcm CLI11::CLI11 fmt::fmt Threads::Threads)
+amtcal_host_flags(amtcal-plant-node)

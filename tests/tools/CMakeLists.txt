@@ -13,7 +13,10 @@ amtcal_add_gtest(test_can_channels LABEL tools
 # The real SocketCAN path: skips with the reason where the kernel has no CAN or no vcan.
 amtcal_add_gtest(test_socketcan_vcan LABEL tools
   SOURCES test_socketcan_vcan.cpp
-  LIBS amtcal::bus_can)
+  LIBS amtcal::bus_can amtcal::calib)
+target_compile_definitions(test_socketcan_vcan PRIVATE AMTCAL_TCU_NODE_EXE="$<TARGET_FILE:amtcal-tcu-node>"
+  AMTCAL_PLANT_NODE_EXE="$<TARGET_FILE:amtcal-plant-node>")
+add_dependencies(test_socketcan_vcan amtcal-tcu-node amtcal-plant-node)
 
 # Two processes over tcpq:// with LCM's Java hub; skips without java or lcm.jar.
 amtcal_add_gtest(test_lcm_tcpq LABEL tools
@@ -38,3 +41,36 @@ amtcal_add_gtest(test_tcu_node_lcm LABEL tools
   LIBS amtcal::bus_lcm)
 target_compile_definitions(test_tcu_node_lcm PRIVATE AMTCAL_TCU_NODE_EXE="$<TARGET_FILE:amtcal-tcu-node>")
 add_dependencies(test_tcu_node_lcm amtcal-tcu-node)
+
+# The plant node and the TCU node in lock-step over socketpair / memory channels: the 1->2
+# vehicle shift as the in-process run does it, bad frames counted.
+amtcal_add_gtest(test_plant_tcu_pair LABEL tools
+  SOURCES test_plant_tcu_pair.cpp
+  LIBS amtcal::bus_plant_node amtcal::bus_node amtcal::bus_lcm)
+
+amtcal_add_gtest(test_bench_io_dbc LABEL tools
+  SOURCES test_bench_io_dbc.cpp
+  LIBS amtcal::bus_can amtcal::plant)
+target_include_directories(test_bench_io_dbc PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(test_bench_io_dbc PRIVATE AMTCAL_BENCH_IO_DBC_FILE="${PROJECT_SOURCE_DIR}/tools/bus/amtcal_bench_io.dbc")
+
+amtcal_add_gtest(test_bench_io_nodes LABEL tools
+  SOURCES test_bench_io_nodes.cpp
+  LIBS amtcal::bus_plant_node amtcal::bus_node)
+
+# The plant node executable in real time with a TCU node thread over a socketpair: it starts
+# when the TCU answers, no frame is corrupted, and the launch runs (TCU_Status back to Idle).
+# Not asserted: sequence errors and timeouts, which a stall of this shared machine can cause.
+add_test(NAME amtcal_plant_node_short_run COMMAND amtcal-plant-node --channel socketpair --duration-s 2.5)
+set_tests_properties(amtcal_plant_node_short_run PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "plant advanced 2500 ms.* 0 wrong DLC, 0 CRC errors, .*TCU_Status shift states: 0 [0-9 ]+ 0\n")
+add_test(NAME amtcal_plant_node_reports_missing_interface COMMAND amtcal-plant-node --channel socketcan --interface amtcalnone0 --duration-s 0.01)
+set_tests_properties(amtcal_plant_node_reports_missing_interface PROPERTIES LABELS tools
+  PASS_REGULAR_EXPRESSION "this kernel has no CAN support|no such CAN interface")
+
+# LCM telemetry of the node pair (memq://, file://) and of amtcal-sil (file://); never multicast.
+amtcal_add_gtest(test_pair_lcm LABEL tools
+  SOURCES test_pair_lcm.cpp
+  LIBS amtcal::bus_plant_node amtcal::bus_node amtcal::bus_lcm)
+target_compile_definitions(test_pair_lcm PRIVATE AMTCAL_SIL_EXE="$<TARGET_FILE:amtcal-sil>")
+add_dependencies(test_pair_lcm amtcal-sil)

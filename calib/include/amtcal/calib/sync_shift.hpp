@@ -92,8 +92,9 @@ struct PreShiftState {
   tcu::InputConditioningState conditioning;
 };
 
-/// The evaluator's settings for a shift from_gear -> to_gear with the TCU's default trajectory
-/// geometry (neutral, sync and end positions on the target's side, the engaged window, K).
+/// Phase positions and K of a shift from_gear -> to_gear for the evaluator (sensor frame, the
+/// TCU's default trajectory geometry and engaged window); from_gear 0 (from neutral, a launch)
+/// leaves K to the evaluator (the sign of delta omega).
 EvaluationSettings shift_evaluation_settings(int from_gear, int to_gear);
 
 class SyncShiftBench {
