@@ -1,6 +1,7 @@
 # Calibration: SiL coupling, shift-quality evaluation, optimizers, campaigns.
 # Depends on tcu + plant + NLopt; the executable adds the CLI/config/format libraries.
 add_library(amtcal_calib STATIC
+  src/actuator_calibration_csv.cpp
   src/atomic_file.cpp
   src/jobs/compare_job.cpp
   src/map_csv.cpp

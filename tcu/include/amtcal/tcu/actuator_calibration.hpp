@@ -50,7 +50,9 @@ constexpr FuzzyRuleTable default_fuzzy_rules() {
   return t;
 }
 
-constexpr ActuatorCalibration default_actuator_calibration() {
+/// The hand-tuned (trial-and-error) calibration: Table 3.7's "tuning based ASMC", the start
+/// of the GA tuning (docs/TUNING.md).
+constexpr ActuatorCalibration hand_tuned_actuator_calibration() {
   ActuatorCalibration c{};
   // Trajectory (Fig. 3.1, SPEC §3.9: sync point 3 mm, end stop 10 mm from neutral).
   c.trajectory = TrajectoryParams{20.0F, 3.0F, 10.0F, 100.0F, 100.0F, 100.0F};
@@ -92,6 +94,9 @@ constexpr ActuatorCalibration default_actuator_calibration() {
   c.use_pi_baseline = false;
   return c;
 }
+
+/// The calibration the TCU runs with.
+constexpr ActuatorCalibration default_actuator_calibration() { return hand_tuned_actuator_calibration(); }
 
 }  // namespace tcu
 }  // namespace amtcal
