@@ -4,6 +4,7 @@ add_library(amtcal_calib STATIC
   src/actuator_calibration_csv.cpp
   src/atomic_file.cpp
   src/jobs/compare_job.cpp
+  src/jobs/tune_job.cpp
   src/map_csv.cpp
   src/config.cpp
   src/opt/batch_evaluator.cpp
@@ -13,6 +14,7 @@ add_library(amtcal_calib STATIC
   src/opt/ga_settings.cpp
   src/opt/benchmark_problems.cpp
   src/opt/chebyshev.cpp
+  src/opt/controller_tuning.cpp
   src/opt/coverage_metric.cpp
   src/opt/crowding_distance.cpp
   src/opt/front_distance_metrics.cpp
@@ -55,8 +57,9 @@ find_package(Threads REQUIRED)
 target_link_libraries(amtcal_calib PUBLIC amtcal::tcu amtcal::plant NLopt::nlopt_cxx Threads::Threads
                       PRIVATE fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 amtcal_host_flags(amtcal_calib)
+target_compile_definitions(amtcal_calib PRIVATE AMTCAL_CALIB_VERSION="${PROJECT_VERSION}")
 
-add_executable(amtcal-calib app/amtcal_calib_main.cpp app/command_evaluate.cpp app/command_compare.cpp)
+add_executable(amtcal-calib app/amtcal_calib_main.cpp app/command_evaluate.cpp app/command_compare.cpp app/command_tune.cpp)
 target_link_libraries(amtcal-calib PRIVATE amtcal::calib CLI11::CLI11 fmt::fmt)
 target_compile_definitions(amtcal-calib PRIVATE AMTCAL_VERSION="${PROJECT_VERSION}")
 amtcal_host_flags(amtcal-calib)

@@ -40,6 +40,11 @@ include(AmtcalTcuTables)
 set(AMTCAL_TCU_MAPS ${CMAKE_CURRENT_SOURCE_DIR}/maps/thesis_1_2_power_upshift.csv
     CACHE STRING "Trajectory map CSV files compiled into the tcu library (;-separated)")
 amtcal_tcu_tables(amtcal_tcu MAPS ${AMTCAL_TCU_MAPS})
+# The actuator calibration compiled in (docs/TUNING.md): the GA-tuned result of
+# configs/tune_thesis.toml; tcu::default_actuator_calibration() returns it.
+set(AMTCAL_TCU_CALIBRATION ${CMAKE_CURRENT_SOURCE_DIR}/calibration/actuator_default.csv
+    CACHE FILEPATH "Actuator calibration CSV compiled into the tcu library")
+amtcal_tcu_calibration(amtcal_tcu CALIBRATION ${AMTCAL_TCU_CALIBRATION})
 
 # Dependency rule: tcu must never include a plant or calib header (nor Eigen, SUNDIALS, ...).
 # Their include paths are not visible to this target, so such an include fails to compile;

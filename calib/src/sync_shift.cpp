@@ -215,7 +215,13 @@ SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& reco
   tcu::ActuatorControlState act = pre_.actuator;
   tcu::InputConditioningState cond = pre_.conditioning;
   plant::SensorModel sensors(run.seed, run.noise ? plant::SensorNoiseParams{} : plant::SensorNoiseParams::noiseless());
-  const tcu::ActuatorCalibration cal = actuator_calibration_for(run.controller, run.t1_ms, run.t2_ms, run.t3_ms);
+  tcu::ActuatorCalibration cal = actuator_calibration_for(run.controller, run.t1_ms, run.t2_ms, run.t3_ms);
+  if (run.calibration) {
+    cal = *run.calibration;
+    cal.trajectory.t1_ms = static_cast<float>(run.t1_ms);
+    cal.trajectory.t2_ms = static_cast<float>(run.t2_ms);
+    cal.trajectory.t3_ms = static_cast<float>(run.t3_ms);
+  }
   // The durations come from the calibration (kDefaultDurations = use cal.trajectory).
   const tcu::ActuatorCommand cmd{tcu::SyncMode::Shift,
                                  tcu::forward_gear(static_cast<std::uint32_t>(setup_.to_gear)),

@@ -3,7 +3,11 @@ amtcal_add_gtest(test_calib LABEL calib
   LIBS amtcal::calib)
 
 amtcal_add_gtest(test_map_csv LABEL calib SOURCES test_map_csv.cpp LIBS amtcal::calib)
+find_package(Python3 QUIET COMPONENTS Interpreter)
 amtcal_add_gtest(test_tune_calibration_file LABEL calib SOURCES test_tune_calibration_file.cpp LIBS amtcal::calib)
+target_compile_definitions(test_tune_calibration_file PRIVATE AMTCAL_PYTHON="${Python3_EXECUTABLE}"
+                           AMTCAL_CALGEN="${PROJECT_SOURCE_DIR}/tools/mapgen/amtcal_calgen.py"
+                           AMTCAL_TCU_CALIBRATION_FILE="${AMTCAL_TCU_CALIBRATION}")
 amtcal_add_gtest(test_compare_job LABEL calib SOURCES test_compare_job.cpp LIBS amtcal::calib)
 target_compile_definitions(test_map_csv PRIVATE AMTCAL_MAP_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/data/maps"
                                                 AMTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -115,6 +115,14 @@ TEST(CalibrationFile, BadFilesFailWithFileLineColumnFieldReason) {
   }
 }
 
+TEST(CalibrationFile, TheCompiledDefaultIsTheCalibrationFileOfTheBuild) {
+  // The TCU's default_actuator_calibration() comes from the CSV through the build-time generator;
+  // the run-time reader must give the same calibration, bit for bit.
+  const ActuatorCalibrationFile f = calib::read_actuator_calibration_csv(AMTCAL_TCU_CALIBRATION_FILE);
+  EXPECT_TRUE(calib::same_calibration(f.calibration, tcu::default_actuator_calibration()));
+  EXPECT_TRUE(tcu::actuator_calibration_valid(tcu::default_actuator_calibration()));
+}
+
 TEST(CalibrationFile, MissingFileIsAnInputError) {
   EXPECT_THROW(calib::read_actuator_calibration_csv("/nonexistent/cal.csv"), calib::InputError);
 }

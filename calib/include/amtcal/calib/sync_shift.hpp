@@ -23,6 +23,7 @@
 #include "amtcal/calib/shift_quality.hpp"
 #include "amtcal/calib/sil_trace_recorder.hpp"
 #include "amtcal/plant/plant.hpp"
+#include "amtcal/tcu/actuator_calibration.hpp"
 #include "amtcal/tcu/actuator_control.hpp"
 #include "amtcal/tcu/input_conditioning.hpp"
 
@@ -60,6 +61,10 @@ struct SyncShiftRun {
   bool noise = false;      ///< sensor noise (Fig. 3.28 position noise and the other channels)
   std::uint64_t seed = 1;  ///< sensor-noise seed
   int tail_ms = 60;        ///< simulated after the trajectory's end
+  /// A full actuator calibration (e.g. a tuned one, calib/actuator_calibration_csv): used as it
+  /// is, with only the trajectory durations replaced by t1..t3; `controller` is then ignored.
+  /// Empty: actuator_calibration_for(controller, t1, t2, t3).
+  std::optional<tcu::ActuatorCalibration> calibration;
 };
 
 /// A plant failure: where and why the run stopped.

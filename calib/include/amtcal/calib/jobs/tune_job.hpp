@@ -1,0 +1,99 @@
+// `amtcal-calib tune`: the GA controller tuning of thesis §3.3.2 as a job. The stages run in
+// sequence, each from the previous stage's result (docs/TUNING.md):
+//   1. SMSC and the SMC part of FSMPC (c1, c2, lambda, W of each), SMPC and fuzzy tuner off;
+//   2. SMPC (c1, c2, lambda, W) on deliberately perturbed trajectories (t1, t2, t3), fuzzy off;
+//   3. the 294-bit fuzzy rule base, everything on.
+// A stage's `smpc` / `fuzzy` switches hold only while it is scored; the carried calibration keeps
+// the start calibration's flags. Outputs (written into a temporary directory beside DIR, which
+// then replaces DIR in one rename; a failed or interrupted job leaves DIR as it was):
+//   calibration.csv  the tuned tcu::ActuatorCalibration (calib/actuator_calibration_csv)
+//   history.csv      per stage and generation: max and mean fitness (Fig. 3.22), best e_NRMS
+//   tracking.csv     PI / hand-tuned (start) ASMC / GA-tuned ASMC: e_max, e_RMS, e_NRMS (Table 3.7)
+//   summary.txt      stage wall times, evaluations, evaluations/s, the comparison table
+//   config.toml      the config used (with the seed)
+#ifndef AMTCAL_CALIB_JOBS_TUNE_JOB_HPP
+#define AMTCAL_CALIB_JOBS_TUNE_JOB_HPP
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "amtcal/calib/config.hpp"
+#include "amtcal/calib/opt/controller_tuning.hpp"
+#include "amtcal/calib/opt/ga.hpp"
+#include "amtcal/calib/opt/ga_settings.hpp"
+#include "amtcal/calib/tracking_comparison.hpp"
+
+namespace amtcal::calib::jobs {
+
+struct TuneStageSettings {
+  std::string name;
+  bool fuzzy_rules = false;                     ///< kind = "fuzzy-rules"
+  std::vector<opt::TunedParameter> parameters;  ///< kind = "parameters"
+  bool smpc = true, fuzzy = true;               ///< controller parts active while scoring
+  std::vector<opt::TuningCase> cases;
+  opt::GaSettings ga;
+};
+
+struct TuneSettings {
+  SyncBenchSetup bench;
+  std::string start = "hand-tuned";  ///< "hand-tuned", "default" (the compiled one) or a calibration file
+  tcu::ActuatorCalibration start_calibration{};
+  bool noise = false;
+  std::uint64_t noise_seed = 1;
+  int tail_ms = 60;
+  unsigned threads = 0;  ///< 0 = all hardware threads
+  std::uint64_t seed = 1;  ///< stage k's GA seed is seed + k - 1 unless the stage sets its own
+  std::vector<TuneStageSettings> stages;
+  bool compare = true;  ///< the Table 3.7 comparison on the default case + adaptability sweeps
+};
+
+/// Reads the [tune] table; InputError (file:line:column: field: reason) on bad input.
+TuneSettings read_tune_settings(ConfigFile& config);
+
+struct TuneProgress {
+  std::size_t stage = 0, stage_count = 0;
+  std::string stage_name;
+  opt::GaProgress ga;
+  std::uint64_t offspring_per_generation = 0;
+};
+
+struct TuneStageResult {
+  std::string name;
+  std::vector<opt::GenerationStats> history;
+  double start_e_nrms = 0.0;  ///< fraction, the stage's scenario with the stage's start calibration
+  double best_objective = 0.0;
+  std::uint64_t evaluations = 0, reused_evaluations = 0;
+  std::size_t failed_evaluations = 0;
+  std::vector<std::string> failure_samples;  ///< first few failure causes
+  double wall_s = 0.0;
+  std::size_t chromosome_bits = 0;
+};
+
+struct TuneOutcome {
+  tcu::ActuatorCalibration tuned{};
+  std::vector<TuneStageResult> stages;
+  std::vector<TrackingRow> comparison;  ///< PI, hand-tuned ASMC, GA-tuned ASMC
+  std::string summary;
+};
+
+/// Runs every stage. progress is called after every generation.
+TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneProgress&)>& progress);
+
+/// history.csv and tracking.csv text.
+std::string format_tune_history_csv(const std::vector<TuneStageResult>& stages);
+std::string format_tracking_csv(const std::vector<TrackingRow>& rows);
+
+/// Writes every output into a temporary directory beside out_dir, then swaps it in with one
+/// rename (renameat2 RENAME_EXCHANGE when out_dir exists). On any failure out_dir is untouched.
+void write_tune_outputs(const std::filesystem::path& out_dir, const TuneOutcome& outcome,
+                        const std::string& config_text, const std::string& config_name);
+
+/// The three-column labels of the comparison rows.
+const char* comparison_label(std::size_t row_kind);
+
+}  // namespace amtcal::calib::jobs
+
+#endif  // AMTCAL_CALIB_JOBS_TUNE_JOB_HPP

@@ -1,0 +1,367 @@
+#include "amtcal/calib/jobs/tune_job.hpp"
+
+#include <fmt/core.h>
+#include <stdio.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <optional>
+#include <cstdint>
+#include <fcntl.h>
+#include <set>
+#include <system_error>
+
+#include "amtcal/calib/actuator_calibration_csv.hpp"
+#include "amtcal/calib/atomic_file.hpp"
+#include "amtcal/calib/opt/batch_evaluator.hpp"
+#include "amtcal/calib/parse_number.hpp"
+#include "amtcal/plant/plant_params.hpp"
+
+namespace amtcal::calib::jobs {
+namespace {
+
+std::vector<std::string> table_parameter_names() {
+  std::vector<std::string> v;
+  for (const tcu::ActuatorParamRange& r : tcu::kActuatorParamRanges) v.emplace_back(r.name);
+  return v;
+}
+
+opt::GaSettings read_ga(ConfigTable& t, const opt::GaSettings& defaults) {
+  opt::GaSettings g = defaults;
+  g.population_size = static_cast<std::size_t>(t.integer_or("population", static_cast<std::int64_t>(g.population_size),
+                                                            opt::kGaMinPopulation, opt::kGaMaxPopulation));
+  g.max_generations = static_cast<std::size_t>(t.integer_or("generations", static_cast<std::int64_t>(g.max_generations),
+                                                            opt::kGaMinGenerations, opt::kGaMaxGenerations));
+  g.crossover_probability = t.number_or("crossover_probability", g.crossover_probability, {0.0, 1.0});
+  g.mutation_probability = t.number_or("mutation_probability", g.mutation_probability, {0.0, 1.0});
+  g.bits_per_mutation =
+      static_cast<std::size_t>(t.integer_or("bits_per_mutation", static_cast<std::int64_t>(g.bits_per_mutation), 1, 4096));
+  g.offspring_fraction = t.number_or("offspring_fraction", g.offspring_fraction, {1e-9, 1.0});
+  g.selective_pressure = t.number_or("selective_pressure", g.selective_pressure, {1.0, 2.0});
+  g.distinct_survivors = t.boolean_or("distinct_survivors", g.distinct_survivors);
+  g.reuse_evaluations = t.boolean_or("reuse_evaluations", g.reuse_evaluations);
+  g.seed = static_cast<std::uint64_t>(t.integer_or("seed", static_cast<std::int64_t>(g.seed), 0, INT64_MAX));
+  return g;
+}
+
+TuneStageSettings read_stage(ConfigTable& t, std::size_t index, std::uint64_t job_seed) {
+  TuneStageSettings s;
+  s.name = t.string("name");
+  const std::string kind = t.string("kind", {"parameters", "fuzzy-rules"});
+  s.fuzzy_rules = kind == "fuzzy-rules";
+  s.smpc = t.boolean("smpc");
+  s.fuzzy = t.boolean("fuzzy");
+  if (s.fuzzy_rules) {
+    if (t.has("parameters")) t.fail("parameters", "a fuzzy-rules stage tunes the rule base only (remove parameters)");
+    if (!s.fuzzy) t.fail("fuzzy", "a fuzzy-rules stage needs the fuzzy tuner on (fuzzy = true)");
+  } else {
+    std::set<std::string> seen;
+    for (const std::string& name : t.strings("parameters", table_parameter_names(), 1, 86)) {
+      if (!seen.insert(name).second) t.fail("parameters", "'" + name + "' is listed twice");
+      s.parameters.push_back(opt::TunedParameter::from_table(name));
+    }
+    if (auto ranges = t.has("range") ? std::optional<std::vector<ConfigTable>>(t.tables("range")) : std::nullopt) {
+      for (ConfigTable& r : *ranges) {
+        const std::string name = r.string("parameter", table_parameter_names());
+        opt::TunedParameter* p = nullptr;
+        for (opt::TunedParameter& q : s.parameters) {
+          if (q.name() == name) p = &q;
+        }
+        if (p == nullptr) r.fail("parameter", "'" + name + "' is not in this stage's parameters");
+        const opt::TunedParameter table = opt::TunedParameter::from_table(name);
+        const Range allowed{table.min, table.max};
+        p->min = r.number_or("min", table.min, allowed);
+        p->max = r.number_or("max", table.max, allowed);
+        p->precision = r.number_or("precision", table.precision, {1e-9, table.max - table.min});
+        if (!(p->min < p->max)) {
+          r.fail("min", fmt::format("{} is not below max {} (inconsistent range)", format_double_exact(p->min),
+                                    format_double_exact(p->max)));
+        }
+        r.finish();
+      }
+    }
+  }
+  const std::vector<double> t1 = t.numbers("t1_ms", {1.0, 2000.0}, 1, 64);
+  const std::vector<double> t2 = t.numbers("t2_ms", {1.0, 2000.0}, 1, 64);
+  const std::vector<double> t3 = t.numbers("t3_ms", {1.0, 2000.0}, 1, 64);
+  if (t2.size() != t1.size()) t.fail("t2_ms", fmt::format("has {} values, t1_ms has {} (one per case)", t2.size(), t1.size()));
+  if (t3.size() != t1.size()) t.fail("t3_ms", fmt::format("has {} values, t1_ms has {} (one per case)", t3.size(), t1.size()));
+  for (std::size_t i = 0; i < t1.size(); ++i) s.cases.push_back({t1[i], t2[i], t3[i]});
+  opt::GaSettings defaults;  // Table 3.2
+  defaults.seed = job_seed + index;
+  if (s.fuzzy_rules) defaults.population_size = 200;  // Table 3.2, fuzzy column
+  if (auto ga = t.optional_table("ga")) {
+    s.ga = read_ga(*ga, defaults);
+    const std::size_t bits =
+        s.fuzzy_rules ? tcu::kFuzzyRuleBits
+                      : [&] {
+                          std::size_t b = 0;
+                          for (const opt::TunedParameter& p : s.parameters) b += opt::bits_for_range(p.min, p.max, p.precision);
+                          return b;
+                        }();
+    for (const opt::SettingError& e : opt::validate(s.ga, bits)) ga->fail(e.field == "population_size" ? "population" : e.field, e.reason);
+    ga->finish();
+  } else {
+    s.ga = defaults;
+  }
+  t.finish();
+  return s;
+}
+
+std::string seconds_text(double s) {
+  if (s < 120.0) return fmt::format("{:.0f} s", s);
+  return fmt::format("{:.0f} min {:02.0f} s", std::floor(s / 60.0), std::fmod(s, 60.0));
+}
+
+}  // namespace
+
+const char* comparison_label(std::size_t row_kind) {
+  switch (row_kind) {
+    case 0:
+      return "pi";
+    case 1:
+      return "asmc-hand-tuned";
+    default:
+      return "asmc-ga-tuned";
+  }
+}
+
+TuneSettings read_tune_settings(ConfigFile& config) {
+  ConfigTable& root = config.root();
+  ConfigTable t = root.table("tune");
+  TuneSettings s;
+  s.seed = static_cast<std::uint64_t>(t.integer_or("seed", 1, 0, INT64_MAX));
+  s.threads = static_cast<unsigned>(t.integer_or("threads", 0, 0, 256));
+  s.noise = t.boolean_or("noise", false);
+  s.noise_seed = static_cast<std::uint64_t>(t.integer_or("noise_seed", 1, 0, INT64_MAX));
+  s.tail_ms = static_cast<int>(t.integer_or("tail_ms", 60, 0, 2000));
+  s.compare = t.boolean_or("compare", true);
+  s.start = t.string_or("start", "hand-tuned");
+  if (s.start == "hand-tuned") {
+    s.start_calibration = tcu::hand_tuned_actuator_calibration();
+  } else if (s.start == "default") {
+    s.start_calibration = tcu::default_actuator_calibration();
+  } else {
+    // A path relative to the config file's directory.
+    std::filesystem::path p(s.start);
+    if (p.is_relative()) p = std::filesystem::path(config.name()).parent_path() / p;
+    s.start_calibration = read_actuator_calibration_csv(p).calibration;
+  }
+  if (auto b = t.optional_table("bench")) {
+    s.bench.from_gear = static_cast<int>(b->integer_or("from_gear", s.bench.from_gear, 1, 5));
+    s.bench.to_gear = static_cast<int>(b->integer_or("to_gear", s.bench.to_gear, 1, 5));
+    if (s.bench.from_gear == s.bench.to_gear) b->fail("to_gear", "must differ from from_gear");
+    s.bench.input_shaft_speed_rpm = b->number_or("input_shaft_speed_rpm", s.bench.input_shaft_speed_rpm, {100.0, 7000.0});
+    s.bench.accumulator_pressure_bar = b->number_or("accumulator_pressure_bar", s.bench.accumulator_pressure_bar, {20.0, 60.0});
+    b->finish();
+  }
+  std::vector<ConfigTable> stages = t.tables("stage");
+  if (stages.empty() || stages.size() > 16) t.fail("stage", "needs 1 to 16 [[tune.stage]] tables");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < stages.size(); ++i) {
+    s.stages.push_back(read_stage(stages[i], i, s.seed));
+    if (!names.insert(s.stages.back().name).second) stages[i].fail("name", "'" + s.stages.back().name + "' is used twice");
+  }
+  t.finish();
+  root.finish();
+  return s;
+}
+
+TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneProgress&)>& progress) {
+  using Clock = std::chrono::steady_clock;
+  const plant::PlantParams params = plant::lupo_amt_parameters();
+  TuneOutcome out;
+  tcu::ActuatorCalibration carried = s.start_calibration;
+  for (std::size_t k = 0; k < s.stages.size(); ++k) {
+    const TuneStageSettings& st = s.stages[k];
+    opt::ControllerTuningSpec spec;
+    spec.parameters = st.parameters;
+    spec.fuzzy_rules = st.fuzzy_rules;
+    spec.base = carried;
+    spec.base.asmc.smpc_enabled = st.smpc;
+    spec.base.asmc.fuzzy_enabled = st.fuzzy;
+    spec.base.use_pi_baseline = false;
+    spec.cases = st.cases;
+    spec.noise = s.noise;
+    spec.noise_seed = s.noise_seed;
+    spec.tail_ms = s.tail_ms;
+    const opt::ControllerTuningProblem problem(params, s.bench, spec);
+    opt::BatchEvaluator evaluator(problem, s.threads);
+    const opt::Vector start_x = problem.decision_of(spec.base);
+    TuneStageResult r;
+    r.name = st.name;
+    r.chromosome_bits = problem.layout().chromosome_bits();
+    {
+      SyncShiftBench bench(params, s.bench, problem.pre_shift());
+      r.start_e_nrms = opt::score_tracking(bench, spec.base, spec).objective;
+    }
+    const std::uint64_t offspring = static_cast<std::uint64_t>(std::llround(st.ga.offspring_fraction *
+                                                                            static_cast<double>(st.ga.population_size)));
+    const auto t0 = Clock::now();
+    const opt::GaResult ga = opt::run_ga(
+        evaluator, problem.layout(), st.ga,
+        [&](const opt::GaProgress& p) {
+          if (progress) progress(TuneProgress{k + 1, s.stages.size(), st.name, p, std::max<std::uint64_t>(offspring, 1)});
+        },
+        {start_x});
+    r.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    r.history = ga.history;
+    r.best_objective = ga.best.objective;
+    r.evaluations = ga.evaluations;
+    r.reused_evaluations = ga.reused_evaluations;
+    r.failed_evaluations = ga.failed_evaluations;
+    for (const opt::FailureRecord& f : evaluator.failures()) {
+      if (r.failure_samples.size() < 5) r.failure_samples.push_back(f.cause);
+    }
+    // Carry the tuned values, keep the carried flags (the stage's switches were for scoring only).
+    tcu::ActuatorCalibration next = problem.calibration_for(ga.best.x);
+    next.asmc.smpc_enabled = carried.asmc.smpc_enabled;
+    next.asmc.fuzzy_enabled = carried.asmc.fuzzy_enabled;
+    next.use_pi_baseline = carried.use_pi_baseline;
+    carried = next;
+    out.stages.push_back(r);
+  }
+  out.tuned = carried;
+
+  std::string& sum = out.summary;
+  sum += "amtcal-calib tune: GA controller tuning (thesis §3.3.2), objective e_NRMS (eq. 3.20) as a fraction\n";
+  sum += fmt::format("bench: {} -> {}, n1 {:g} 1/min, {}; start calibration: {}; seed {}\n\n", s.bench.from_gear,
+                     s.bench.to_gear, s.bench.input_shaft_speed_rpm, s.noise ? "sensor noise" : "no sensor noise", s.start,
+                     s.seed);
+  sum += fmt::format("{:<16} {:>5} {:>5} {:>4} {:>7} {:>7} {:>8} {:>10} {:>11} {:>11}\n", "stage", "bits", "pop", "gen",
+                     "evals", "reused", "failed", "wall", "evals/s", "e_NRMS %");
+  for (std::size_t k = 0; k < out.stages.size(); ++k) {
+    const TuneStageResult& r = out.stages[k];
+    sum += fmt::format("{:<16} {:>5} {:>5} {:>4} {:>7} {:>7} {:>8} {:>10} {:>11.1f} {:>5.2f}->{:<5.2f}\n", r.name,
+                       r.chromosome_bits, s.stages[k].ga.population_size, s.stages[k].ga.max_generations, r.evaluations,
+                       r.reused_evaluations, r.failed_evaluations, seconds_text(r.wall_s),
+                       r.wall_s > 0.0 ? static_cast<double>(r.evaluations) / r.wall_s : 0.0, 100.0 * r.start_e_nrms,
+                       100.0 * r.best_objective);
+    for (const std::string& f : r.failure_samples) sum += "    failure: " + f + "\n";
+  }
+  sum += "(e_NRMS per stage: mean over the stage's own cases, with the stage's controller parts; an incomplete\n"
+         " shift adds 100 % — see docs/TUNING.md)\n";
+
+  if (s.compare) {
+    SyncShiftBench bench(params, s.bench);
+    SyncShiftRun base;
+    base.noise = s.noise;
+    base.seed = s.noise_seed;
+    base.tail_ms = s.tail_ms;
+    std::vector<TrackingCase> cases{{"default", base}};
+    for (const TrackingCase& c : adaptability_sweeps(base)) cases.push_back(c);
+    const tcu::ActuatorCalibration pi = [&] {
+      tcu::ActuatorCalibration c = s.start_calibration;
+      c.use_pi_baseline = true;
+      return c;
+    }();
+    const std::vector<tcu::ActuatorCalibration> cals{pi, s.start_calibration, out.tuned};
+    TraceRecorder recorder;
+    for (std::size_t kind = 0; kind < cals.size(); ++kind) {
+      for (const TrackingCase& c : cases) {
+        SyncShiftRun run = c.run;
+        run.calibration = cals[kind];
+        const SyncShiftResult res = bench.run(run, recorder);
+        TrackingRow row;
+        row.controller = kind == 0 ? SyncController::Pi : SyncController::Asmc;
+        row.case_name = std::string(comparison_label(kind)) + "|" + c.name;
+        row.t1_ms = run.t1_ms;
+        row.t2_ms = run.t2_ms;
+        row.t3_ms = run.t3_ms;
+        row.failure = res.failure(s.bench.to_gear);
+        row.completed = row.failure.empty();
+        if (!res.error) fixed_window_tracking(recorder.shift_trace(), row);
+        out.comparison.push_back(row);
+      }
+    }
+    sum += "\nPosition tracking (eq. 3.20, fixed window), Table 3.7 (thesis: PI 2.2/0.7/1.7, hand-tuned 0.9/0.3/0.8,\n"
+           "GA 0.7/0.2/0.6 for e_max mm / e_RMS mm / e_NRMS %):\n";
+    sum += fmt::format("{:<16} {:<16} {:>12} {:>9} {:>9} {:>9}  {}\n", "controller", "case", "t1/t2/t3 ms", "e_max mm",
+                       "e_RMS mm", "e_NRMS %", "shift");
+    for (std::size_t kind = 0; kind < cals.size(); ++kind) {
+      double mean = 0.0;
+      int n = 0, done = 0;
+      for (const TrackingRow& r : out.comparison) {
+        const std::string label = r.case_name.substr(0, r.case_name.find('|'));
+        if (label != comparison_label(kind)) continue;
+        sum += fmt::format("{:<16} {:<16} {:>12} {:>9.3f} {:>9.3f} {:>9.2f}  {}\n", label,
+                           r.case_name.substr(r.case_name.find('|') + 1),
+                           fmt::format("{:g}/{:g}/{:g}", r.t1_ms, r.t2_ms, r.t3_ms), r.e_max_mm, r.e_rms_mm, r.e_nrms_pct,
+                           r.completed ? "completed" : r.failure);
+        mean += r.e_nrms_pct;
+        ++n;
+        done += r.completed ? 1 : 0;
+      }
+      sum += fmt::format("{:<16} mean e_NRMS {:.2f} %, {} of {} shifts completed\n", comparison_label(kind),
+                         n > 0 ? mean / n : 0.0, done, n);
+    }
+  }
+  return out;
+}
+
+std::string format_tune_history_csv(const std::vector<TuneStageResult>& stages) {
+  std::string s = "stage,generation,max_fitness,mean_fitness,best_e_nrms,evaluations\n";
+  for (const TuneStageResult& r : stages) {
+    for (const opt::GenerationStats& g : r.history) {
+      s += fmt::format("{},{},{},{},{},{}\n", r.name, g.generation, format_double_exact(g.max_fitness),
+                       format_double_exact(g.mean_fitness), format_double_exact(g.best_objective), g.evaluations);
+    }
+  }
+  return s;
+}
+
+std::string format_tracking_csv(const std::vector<TrackingRow>& rows) {
+  std::string s = "controller,case,t1_ms,t2_ms,t3_ms,e_max_mm,e_rms_mm,e_nrms_pct,completed\n";
+  for (const TrackingRow& r : rows) {
+    const std::size_t bar = r.case_name.find('|');
+    s += fmt::format("{},{},{:g},{:g},{:g},{},{},{},{}\n", r.case_name.substr(0, bar), r.case_name.substr(bar + 1),
+                     r.t1_ms, r.t2_ms, r.t3_ms, format_double_exact(r.e_max_mm), format_double_exact(r.e_rms_mm),
+                     format_double_exact(r.e_nrms_pct), r.completed ? 1 : 0);
+  }
+  return s;
+}
+
+void write_tune_outputs(const std::filesystem::path& out_dir, const TuneOutcome& outcome,
+                        const std::string& config_text, const std::string& config_name) {
+  namespace fs = std::filesystem;
+  const fs::path target = fs::absolute(out_dir).lexically_normal();
+  const fs::path parent = target.parent_path();
+  fs::create_directories(parent);
+  const fs::path tmp = parent / ("." + target.filename().string() + ".tune-tmp-" + std::to_string(::getpid()));
+  fs::remove_all(tmp);
+  fs::create_directory(tmp);
+  try {
+    ActuatorCalibrationFile f;
+    f.metadata.name = "actuator_tuned";
+    f.metadata.source = "amtcal-calib tune --config " + config_name;
+    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    char iso[32];
+    std::strftime(iso, sizeof iso, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    f.metadata.created = iso;
+    f.metadata.tool_version = AMTCAL_CALIB_VERSION;
+    f.calibration = outcome.tuned;
+    write_file_atomically(tmp / "calibration.csv", format_actuator_calibration_csv(f));
+    write_file_atomically(tmp / "history.csv", format_tune_history_csv(outcome.stages));
+    write_file_atomically(tmp / "tracking.csv", format_tracking_csv(outcome.comparison));
+    write_file_atomically(tmp / "summary.txt", outcome.summary);
+    write_file_atomically(tmp / "config.toml", config_text);
+    if (fs::exists(target)) {
+      if (!fs::is_directory(target)) throw std::runtime_error(target.string() + " exists and is not a directory");
+      // One atomic swap: readers see the old directory or the new one.
+      if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) != 0) {
+        throw std::system_error(errno, std::generic_category(), "cannot replace " + target.string());
+      }
+      fs::remove_all(tmp);  // now the previous output
+    } else {
+      fs::rename(tmp, target);
+    }
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+}
+
+}  // namespace amtcal::calib::jobs

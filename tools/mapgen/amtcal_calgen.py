@@ -1,0 +1,287 @@
+#!/usr/bin/env python3
+"""Compiles an actuator calibration file (docs/TUNING.md, "Calibration file") into a C++ header
+for the tcu library: constexpr amtcal::tcu::compiled_actuator_calibration(), which
+tcu::default_actuator_calibration() returns. Constant data only; the TCU does no file I/O.
+
+  amtcal_calgen.py --out compiled_actuator_calibration.hpp actuator_default.csv
+  amtcal_calgen.py --check actuator_default.csv
+
+Sibling of amtcal_mapgen.py and shares its validation code (number parsing, error format,
+atomic writes). The parameter names, units and ranges come from the one table the TCU has,
+tcu/include/amtcal/tcu/actuator_calibration_ranges.hpp; the super-twisting form fields and the
+flags are listed here and in calib/src/actuator_calibration_csv.cpp (the C++ reader; the ctest
+CalibrationFile.GeneratorAgreesWithTheReaderOnEveryBadFile feeds both the same bad files).
+On any error the message reads  file:line:column: field: reason  and the exit code is 2.
+"""
+import argparse
+import os
+import re
+import struct
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from amtcal_mapgen import MapError, parse_number, write_atomically  # noqa: E402
+
+SCHEMA = "# amtcal-calibration 1"
+META = ["name", "source", "created", "tool_version"]
+HEADER = ["parameter", "value", "unit"]
+INPUT_SETS = ["NB", "NM", "NS", "ZO", "PS", "PM", "PB"]
+OUTPUT_SETS = ["NB", "NM", "NS", "NZ", "PZ", "PS", "PM", "PB"]
+RULE_BLOCKS = ["asmc.fuzzy.rules.dw_code", "asmc.fuzzy.rules.dlambda_code"]
+LAWS = ["asmc.fsmpc.law", "asmc.smpc.law", "asmc.smsc.law", "clutch.smc.law"]
+FLAGS = ["asmc.fuzzy_enabled", "asmc.smpc_enabled", "asmc.smsc_enabled", "pcv1_increases_position",
+         "use_pi_baseline"]
+DEFAULT_RANGES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tcu", "include", "amtcal",
+                              "tcu", "actuator_calibration_ranges.hpp")
+
+_ROW = re.compile(r'\{"([^"]+)",\s*"([^"]*)",\s*([-+0-9.eE]+)F,\s*([-+0-9.eE]+)F,\s*([-+0-9.eE]+)F,\s*ActuatorParamId::\w+\}')
+
+
+def f32(v):
+    """The float nearest to the double v (what static_cast<float> does; beyond the float range: inf)."""
+    try:
+        return struct.unpack("f", struct.pack("f", v))[0]
+    except OverflowError:
+        return float("inf") if v > 0 else float("-inf")
+
+
+def float_text(v):
+    """std::to_chars(float) shortest form: fewest significant digits that read back to the same
+    float, fixed or scientific notation, whichever is shorter (fixed on a tie)."""
+    v = f32(v)
+    if v == 0.0:
+        return "-0" if str(v).startswith("-") else "0"
+    for digits in range(1, 10):
+        sci = f"{v:.{digits - 1}e}"
+        if f32(float(sci)) == v:
+            break
+    mantissa, exponent = sci.split("e")
+    exp = int(exponent)
+    neg = mantissa.startswith("-")
+    ds = mantissa.lstrip("-").replace(".", "")
+    ds = ds.rstrip("0") or "0"
+    sci_text = ds[0] + ("." + ds[1:] if len(ds) > 1 else "") + "e" + ("-" if exp < 0 else "+") + f"{abs(exp):02d}"
+    if exp >= len(ds) - 1:
+        fixed = ds + "0" * (exp - len(ds) + 1)
+    elif exp >= 0:
+        fixed = ds[:exp + 1] + "." + ds[exp + 1:]
+    else:
+        fixed = "0." + "0" * (-exp - 1) + ds
+    text = fixed if len(fixed) <= len(sci_text) else sci_text
+    return ("-" if neg else "") + text
+
+
+def load_fields(ranges_header):
+    """(name, unit, min, max, is_bool) for every scalar row, in the C++ reader's order."""
+    with open(ranges_header, encoding="utf-8") as f:
+        text = f.read()
+    table = text[text.index("kActuatorParamRanges[kActuatorParamCount]"):]
+    table = table[:table.index("};")]
+    fields = [(n, u, f32(float(lo)), f32(float(hi)), False) for n, u, lo, hi, _ in _ROW.findall(table)]
+    count = int(re.search(r"kActuatorParamCount\s*=\s*(\d+)U", text).group(1))
+    if len(fields) != count:
+        raise SystemExit(f"amtcal_calgen: {ranges_header}: read {len(fields)} parameters, expected {count}")
+    for law in LAWS:
+        fields += [(law + ".integrator_limit", "-", 0.0, 10.0, False), (law + ".output_min", "-", -1.0, 0.0, False),
+                   (law + ".output_max", "-", 0.0, 1.0, False), (law + ".bounded", "bool", 0.0, 1.0, True)]
+    fields += [(flag, "bool", 0.0, 1.0, True) for flag in FLAGS]
+    return fields
+
+
+def split_fields(line):
+    out, start = [], 0
+    for part in line.split(","):
+        out.append((part.strip(" \t"), start + 1))
+        start += len(part) + 1
+    return out
+
+
+def read_calibration(path, fields):
+    try:
+        with open(path, "rb") as f:
+            raw = f.read()
+    except OSError as e:
+        raise MapError(path, 0, 0, "", "cannot open for reading")
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise MapError(path, 0, 0, "", f"not UTF-8 text ({e.reason} at byte {e.start})")
+    if text.startswith("\ufeff"):
+        text = text[1:]
+    lines = [l[:-1] if l.endswith("\r") else l for l in text.split("\n")]
+    index = {f[0]: i for i, f in enumerate(fields)}
+    values = [None] * len(fields)
+    seen = [0] * len(fields)
+    meta, meta_line = {}, {}
+    rules = {}
+    block_line = {}
+    schema_seen = header_seen = False
+    li = 0
+    while li < len(lines):
+        no, line = li + 1, lines[li]
+        li += 1
+        s = line.strip(" \t")
+        if s == "":
+            continue
+        if not schema_seen:
+            if s != SCHEMA:
+                raise MapError(path, no, 1, "", f"missing schema line '{SCHEMA}' (first non-empty line)")
+            schema_seen = True
+            continue
+        if s.startswith("#"):
+            body = s[1:].strip(" \t")
+            if "=" not in body:
+                continue
+            key, value = (p.strip(" \t") for p in body.split("=", 1))
+            if key not in META:
+                raise MapError(path, no, 0, key, "unknown metadata key (known: name, source, created, tool_version)")
+            if key in meta:
+                raise MapError(path, no, 0, key, f"duplicate metadata key (first on line {meta_line[key]})")
+            meta[key], meta_line[key] = value, no
+            continue
+        f = split_fields(line)
+        if not header_seen:
+            for i, want in enumerate(HEADER):
+                got = f[i][0] if i < len(f) else "end of line"
+                if got != want:
+                    raise MapError(path, no, f[i][1] if i < len(f) else 0, want,
+                                   f"header column {i + 1} must be '{want}', found '{got}'")
+            if len(f) != len(HEADER):
+                raise MapError(path, no, f[len(HEADER)][1], "", "the header has exactly 3 columns")
+            header_seen = True
+            continue
+        key = f[0][0]
+        if key in RULE_BLOCKS:
+            if key in block_line:
+                raise MapError(path, no, 1, key, f"duplicate rule table (first on line {block_line[key]})")
+            block_line[key] = no
+            if len(f) != len(INPUT_SETS) + 1:
+                raise MapError(path, no, 0, key, "rule table header needs 8 fields: name, then s_dot sets " +
+                               " ".join(INPUT_SETS))
+            for j, want in enumerate(INPUT_SETS):
+                if f[j + 1][0] != want:
+                    raise MapError(path, no, f[j + 1][1], key, f"column {j + 2} must be '{want}', found '{f[j + 1][0]}'")
+            table = []
+            for i, row_set in enumerate(INPUT_SETS):
+                if li >= len(lines) or lines[li].strip(" \t") == "" or lines[li].strip(" \t").startswith("#"):
+                    at = li + 1 if li < len(lines) else len(lines)
+                    raise MapError(path, at, 0, key, f"rule table row {row_set} missing (7 rows s = " +
+                                   " ".join(INPUT_SETS) + ")")
+                rno, rf = li + 1, split_fields(lines[li])
+                li += 1
+                if rf[0][0] != row_set:
+                    raise MapError(path, rno, rf[0][1], key, f"row {i + 1} must start with '{row_set}', found '{rf[0][0]}'")
+                if len(rf) != len(INPUT_SETS) + 1:
+                    raise MapError(path, rno, 0, key, f"row {row_set} has {len(rf)} fields, needs 8 (s set, then 7 "
+                                   "output sets)")
+                codes = []
+                for j in range(len(INPUT_SETS)):
+                    if rf[j + 1][0] not in OUTPUT_SETS:
+                        raise MapError(path, rno, rf[j + 1][1], key, f"'{rf[j + 1][0]}' is not an output set (" +
+                                       " ".join(OUTPUT_SETS) + ")")
+                    codes.append(OUTPUT_SETS.index(rf[j + 1][0]))
+                table.append(codes)
+            rules[key] = table
+            continue
+        if key not in index:
+            raise MapError(path, no, f[0][1], key, "unknown parameter")
+        i = index[key]
+        name, unit, lo, hi, is_bool = fields[i]
+        if seen[i]:
+            raise MapError(path, no, f[0][1], key, f"duplicate parameter (first on line {seen[i]})")
+        seen[i] = no
+        if len(f) != 3:
+            raise MapError(path, no, 0, key, f"row has {len(f)} fields, needs 3 (parameter, value, unit)")
+        if f[2][0] != unit:
+            raise MapError(path, no, f[2][1], key, f"unit must be '{unit}', found '{f[2][0]}'")
+        if is_bool:
+            if f[1][0] not in ("true", "false"):
+                raise MapError(path, no, f[1][1], key, f"'{f[1][0]}' is not true or false")
+            values[i] = f[1][0] == "true"
+            continue
+        v = f32(parse_number(f[1][0], path, no, f[1][1], key, float("-inf"), float("inf")))
+        if not (lo <= v <= hi):
+            raise MapError(path, no, f[1][1], key,
+                           f"{f[1][0]} is out of range (allowed {float_text(lo)} .. {float_text(hi)})")
+        values[i] = v
+    if not schema_seen:
+        raise MapError(path, 0, 0, "", f"empty file, expected '{SCHEMA}'")
+    for k in META:
+        if k not in meta:
+            raise MapError(path, 0, 0, k, "required metadata key missing")
+    if not header_seen:
+        raise MapError(path, 0, 0, "", "no header row")
+    for i, fd in enumerate(fields):
+        if not seen[i]:
+            raise MapError(path, 0, 0, fd[0], "required parameter missing")
+    for b in RULE_BLOCKS:
+        if b not in rules:
+            raise MapError(path, 0, 0, b, "rule table missing")
+    centre = [values[index[f"asmc.fuzzy.output_centre[{k}]"]] for k in range(8)]
+    for k in range(1, 8):
+        if not centre[k] > centre[k - 1]:
+            key = f"asmc.fuzzy.output_centre[{k}]"
+            raise MapError(path, seen[index[key]], 0, key, "output centres must increase strictly")
+    if values[index["clutch.min_current_A"]] > values[index["clutch.max_current_A"]]:
+        raise MapError(path, seen[index["clutch.min_current_A"]], 0, "clutch.min_current_A",
+                       "must not exceed clutch.max_current_A")
+    for law in LAWS:
+        key = law + ".output_min"
+        if not values[index[key]] < values[index[law + ".output_max"]]:
+            raise MapError(path, seen[index[key]], 0, key, f"must be below {law}.output_max")
+    return {"meta": meta, "values": values, "rules": rules}
+
+
+def cpp_float(v):
+    # The exact value of the float as a decimal literal: the compiler's rounding is then exact.
+    r = repr(f32(v))
+    if "e" not in r and "." not in r:
+        r += ".0"
+    return r + "F"
+
+
+def generate(cal, fields, source):
+    out = ["// Generated by tools/mapgen/amtcal_calgen.py. Do not edit: change the calibration CSV file.",
+           f"// Source: {os.path.basename(source)} (name={cal['meta']['name']}, source={cal['meta']['source']},",
+           f"//         created={cal['meta']['created']})",
+           "// Included by amtcal/tcu/actuator_calibration.hpp after ActuatorCalibration is complete.",
+           "#ifndef AMTCAL_TCU_COMPILED_ACTUATOR_CALIBRATION_HPP", "#define AMTCAL_TCU_COMPILED_ACTUATOR_CALIBRATION_HPP",
+           "", "namespace amtcal {", "namespace tcu {", "",
+           "constexpr ActuatorCalibration compiled_actuator_calibration() {", "  ActuatorCalibration c{};"]
+    for (name, unit, _, _, is_bool), v in zip(fields, cal["values"]):
+        value = ("true" if v else "false") if is_bool else cpp_float(v)
+        shown = "" if is_bool else float_text(v) + " "
+        out.append(f"  c.{name} = {value};  // {shown}{unit}")
+    for block in RULE_BLOCKS:
+        member = block[len("asmc.fuzzy.rules."):]
+        for i, row in enumerate(cal["rules"][block]):
+            for j, code in enumerate(row):
+                out.append(f"  c.asmc.fuzzy.rules.{member}[{i}][{j}] = {code}U;  // s {INPUT_SETS[i]}, s' {INPUT_SETS[j]}: "
+                           f"{OUTPUT_SETS[code]}")
+    out += ["  return c;", "}", "", "}  // namespace tcu", "}  // namespace amtcal", "",
+            "#endif  // AMTCAL_TCU_COMPILED_ACTUATOR_CALIBRATION_HPP", ""]
+    return "\n".join(out)
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", help="generated C++ header (omit with --check)")
+    ap.add_argument("--check", action="store_true", help="only validate the file")
+    ap.add_argument("--ranges", default=DEFAULT_RANGES, help="actuator_calibration_ranges.hpp")
+    ap.add_argument("calibration", help="calibration CSV file")
+    args = ap.parse_args(argv)
+    if not args.check and not args.out:
+        ap.error("--out is required unless --check is given")
+    fields = load_fields(args.ranges)
+    try:
+        cal = read_calibration(args.calibration, fields)
+    except MapError as e:
+        print(f"amtcal_calgen: {e}", file=sys.stderr)
+        return 2
+    if not args.check:
+        write_atomically(args.out, generate(cal, fields, args.calibration))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
