@@ -2,6 +2,8 @@
 //   amtcal-sil [--scenario FILE] [--t1 MS --t2 MS --t3 MS] [--controller asmc|asmc-nofuzzy|asmc-nosmpc|pi]
 //              [--noise] [--seed N] [--signals LIST] [--json] --out TRACE.csv
 //   amtcal-sil --compare [--scenario FILE] [--noise] [--seed N]
+//   --calibration FILE: the actuator calibration file (docs/TUNING.md) instead of the compiled-in
+//   default; --controller / --compare then switch only its controller flags.
 // Exit code 0 = every shift completed, 1 = a shift failed (the reason is printed),
 // 2 = bad input (file:line:column: field: reason).
 #include <fmt/core.h>
@@ -10,6 +12,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "amtcal/calib/actuator_calibration_csv.hpp"
 #include "amtcal/calib/atomic_file.hpp"
 #include "amtcal/calib/criteria_report.hpp"
 #include "amtcal/calib/input_error.hpp"
@@ -22,7 +25,7 @@ namespace {
 using namespace amtcal::calib;
 
 struct Options {
-  std::string scenario_path, out_path, controller, signals;
+  std::string scenario_path, out_path, controller, signals, calibration_path;
   std::optional<double> t1, t2, t3;
   std::optional<std::uint64_t> seed;
   bool noise = false, json = false, compare = false;
@@ -47,12 +50,19 @@ Scenario scenario_with_overrides(const Options& o) {
   return s;
 }
 
+/// The calibration of --calibration FILE, if given.
+std::optional<amtcal::tcu::ActuatorCalibration> file_calibration(const Options& o) {
+  if (o.calibration_path.empty()) return std::nullopt;
+  return read_actuator_calibration_csv(o.calibration_path).calibration;
+}
+
 int run_compare(const Options& o) {
   const Scenario s = scenario_with_overrides(o);
   SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), s.bench);
   std::vector<TrackingCase> cases{{"default", s.run}};
   for (const TrackingCase& c : adaptability_sweeps(s.run)) cases.push_back(c);
-  const std::vector<TrackingRow> rows = compare_controllers(bench, cases, all_controllers());
+  const auto cal = file_calibration(o);
+  const std::vector<TrackingRow> rows = compare_controllers(bench, cases, all_controllers(), cal ? &*cal : nullptr);
   fmt::print("Position tracking (eq. 3.20), {} -> {}{}:\n{}", s.bench.from_gear, s.bench.to_gear,
              s.run.noise ? ", with sensor noise" : "", tracking_table(rows));
   bool all_ok = true;
@@ -64,7 +74,9 @@ int run_shifts(const Options& o) {
   const Scenario s = scenario_with_overrides(o);
   SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), s.bench);
   bool all_ok = true;
-  for (const SyncShiftRun& run : s.runs()) {
+  const auto cal = file_calibration(o);
+  for (SyncShiftRun run : s.runs()) {
+    if (cal) run.calibration = o.controller.empty() ? *cal : actuator_calibration_for(run.controller, *cal, run.t1_ms, run.t2_ms, run.t3_ms);
     TraceRecorder recorder(s.signals);
     const SyncShiftResult r = bench.run(run, recorder);
     std::filesystem::path out = o.out_path;
@@ -108,6 +120,8 @@ int main(int argc, char** argv) {
   app.add_option("--signals", o.signals, "extra trace signals, comma separated, or 'all'");
   app.add_flag("--json", o.json, "print the criteria as one JSON object per shift (units in the keys)");
   app.add_option("--out", o.out_path, "CSV trace to write (docs/TRACE_FORMAT.md)");
+  app.add_option("--calibration", o.calibration_path,
+                 "actuator calibration file (CSV, docs/TUNING.md); default: the one compiled into the TCU");
   app.add_flag("--compare", o.compare, "controller comparison (Tables 3.6/3.7, Fig. 3.26/3.27) instead of one shift");
   CLI11_PARSE(app, argc, argv);
   try {

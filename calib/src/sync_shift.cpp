@@ -120,7 +120,12 @@ const std::vector<SyncController>& all_controllers() {
 }
 
 tcu::ActuatorCalibration actuator_calibration_for(SyncController c, double t1_ms, double t2_ms, double t3_ms) {
-  tcu::ActuatorCalibration cal = tcu::default_actuator_calibration();
+  return actuator_calibration_for(c, tcu::default_actuator_calibration(), t1_ms, t2_ms, t3_ms);
+}
+
+tcu::ActuatorCalibration actuator_calibration_for(SyncController c, const tcu::ActuatorCalibration& base, double t1_ms,
+                                                  double t2_ms, double t3_ms) {
+  tcu::ActuatorCalibration cal = base;
   cal.trajectory.t1_ms = static_cast<float>(t1_ms);
   cal.trajectory.t2_ms = static_cast<float>(t2_ms);
   cal.trajectory.t3_ms = static_cast<float>(t3_ms);

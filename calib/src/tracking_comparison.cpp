@@ -60,13 +60,15 @@ double mean_e_nrms_pct(const std::vector<TrackingRow>& rows, SyncController c) {
 }
 
 std::vector<TrackingRow> compare_controllers(SyncShiftBench& bench, const std::vector<TrackingCase>& cases,
-                                             const std::vector<SyncController>& controllers) {
+                                             const std::vector<SyncController>& controllers,
+                                             const tcu::ActuatorCalibration* base) {
   std::vector<TrackingRow> rows;
   TraceRecorder recorder;
   for (SyncController c : controllers) {
     for (const TrackingCase& tc : cases) {
       SyncShiftRun run = tc.run;
       run.controller = c;
+      if (base != nullptr) run.calibration = actuator_calibration_for(c, *base, run.t1_ms, run.t2_ms, run.t3_ms);
       const SyncShiftResult r = bench.run(run, recorder);
       TrackingRow row;
       row.controller = c;

@@ -8,6 +8,10 @@ amtcal_add_gtest(test_tune_calibration_file LABEL calib SOURCES test_tune_calibr
 target_compile_definitions(test_tune_calibration_file PRIVATE AMTCAL_PYTHON="${Python3_EXECUTABLE}"
                            AMTCAL_CALGEN="${PROJECT_SOURCE_DIR}/tools/mapgen/amtcal_calgen.py"
                            AMTCAL_TCU_CALIBRATION_FILE="${AMTCAL_TCU_CALIBRATION}")
+amtcal_add_gtest(test_tune_job LABEL calib SOURCES test_tune_job.cpp LIBS amtcal::calib)
+target_compile_definitions(test_tune_job PRIVATE AMTCAL_CALIB_EXE="$<TARGET_FILE:amtcal-calib>"
+                           AMTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_tune_job amtcal-calib)
 amtcal_add_gtest(test_compare_job LABEL calib SOURCES test_compare_job.cpp LIBS amtcal::calib)
 target_compile_definitions(test_map_csv PRIVATE AMTCAL_MAP_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/data/maps"
                                                 AMTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -33,6 +37,8 @@ set_tests_properties(amtcal_calib_rejects_unknown_subcommand PROPERTIES LABELS c
 amtcal_add_gtest(test_calib_opt LABEL calib
   SOURCES opt/test_batch_evaluator.cpp
   LIBS amtcal::calib)
+
+amtcal_add_gtest(test_controller_tuning LABEL sil SOURCES opt/test_controller_tuning.cpp LIBS amtcal::calib)
 
 amtcal_add_gtest(test_calib_ga LABEL calib
   SOURCES opt/test_binary_coding.cpp opt/test_ga_operators.cpp opt/test_ga_settings.cpp opt/test_ga.cpp

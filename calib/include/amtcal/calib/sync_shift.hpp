@@ -39,6 +39,9 @@ const std::vector<SyncController>& all_controllers();
 
 /// The TCU's default actuator calibration with this controller and trajectory.
 tcu::ActuatorCalibration actuator_calibration_for(SyncController c, double t1_ms, double t2_ms, double t3_ms);
+/// The same on another base calibration (e.g. one read from a calibration file).
+tcu::ActuatorCalibration actuator_calibration_for(SyncController c, const tcu::ActuatorCalibration& base, double t1_ms,
+                                                  double t2_ms, double t3_ms);
 
 /// Where a synchronizer shift starts.
 struct SyncBenchSetup {

@@ -34,8 +34,10 @@ struct TrackingRow {
 std::vector<TrackingCase> adaptability_sweeps(const SyncShiftRun& base);
 
 /// Every controller on every case (controller-major order).
+/// base: the calibration each controller's flags are applied to (default: the TCU's default).
 std::vector<TrackingRow> compare_controllers(SyncShiftBench& bench, const std::vector<TrackingCase>& cases,
-                                             const std::vector<SyncController>& controllers);
+                                             const std::vector<SyncController>& controllers,
+                                             const tcu::ActuatorCalibration* base = nullptr);
 
 /// e_max, e_RMS, e_NRMS over every sample of a trace (needs gear_position_ref_mm).
 void fixed_window_tracking(const ShiftTrace& trace, TrackingRow& row);
