@@ -67,8 +67,11 @@ Result track(const ActuatorCalibration& cal, Gear gear, amtcal_test::SyncRodPlan
   return r;
 }
 
+// The test doubles here are lumped stand-ins for the hydro-mechanical plant; the hand-tuned
+// calibration was tuned on them. The shipped default is GA-tuned on the full plant (docs/TUNING.md)
+// and is checked there (tests/calib/opt/test_controller_tuning, tests/calib/sil).
 ActuatorCalibration with(bool pi, bool fuzzy, bool smpc) {
-  ActuatorCalibration c = default_actuator_calibration();
+  ActuatorCalibration c = hand_tuned_actuator_calibration();
   c.use_pi_baseline = pi;
   c.asmc.fuzzy_enabled = fuzzy;
   c.asmc.smpc_enabled = smpc;
@@ -166,7 +169,7 @@ struct SyncResult {
 // lumped gain 2 rad/s^2 per N gives the SPEC §3.9 order of magnitude (1->2 triple cone: about
 // 16 N for a 30 rad/s ramp in 100 ms after the friction of the rod).
 SyncResult synchronize(bool smsc) {
-  ActuatorCalibration cal = default_actuator_calibration();
+  ActuatorCalibration cal = hand_tuned_actuator_calibration();
   cal.asmc.smsc_enabled = smsc;
   amtcal_test::SyncRodPlant plant;
   plant.ring_mm = 22.9;

@@ -150,8 +150,10 @@ TEST(FuzzyTuner, AntisymmetricTableGivesOddSymmetricOutput) {
   EXPECT_GT(checked, 500);
 }
 
-TEST(FuzzyTuner, DefaultTableIsEvenSymmetric) {
-  const FuzzyTunerParams p = default_actuator_calibration().asmc.fuzzy;
+TEST(FuzzyTuner, HandDesignedTableIsEvenSymmetric) {
+  // The hand-designed rule base (kDefaultFuzzyRuleCodes) is even-symmetric by construction; the
+  // GA-tuned default (docs/TUNING.md) is learned freely over all 294 bits, as in the thesis.
+  const FuzzyTunerParams p = hand_tuned_actuator_calibration().asmc.fuzzy;
   for (float a = -3.0F; a <= 3.0F; a += 0.37F) {
     for (float b = -3.0F; b <= 3.0F; b += 0.41F) {
       EXPECT_NEAR(fuzzy_infer(p, a, b).y_dw, fuzzy_infer(p, -a, -b).y_dw, 1e-5F);

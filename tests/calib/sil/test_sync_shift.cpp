@@ -70,13 +70,30 @@ TEST(SyncShift, DefaultShiftEngagesSecondThroughTheFiveStagesInOrder) {
 TEST(SyncShift, TsynFollowsTheCommandedTrajectory) {
   // tsyn = trigger -> sleeve inside the TCU's engaged window (1.5 mm before the end position).
   // With a short post-synchronization (t3 <= 100 ms) the sleeve follows the reference into the
-  // gear: tsyn within 10 % of t1 + t2 + t3 (measured: 358/358, 251/242, 380/395, 486/500 ms).
+  // gear: tsyn within 10 % of t1 + t2 + t3 of the moment the REFERENCE enters that window (the
+  // GA-tuned default tracks to e_NRMS 0.5 %, so the sleeve arrives with the reference, which is
+  // inside the window before the trajectory's end; the hand-tuned calibration's lag put tsyn
+  // near t1 + t2 + t3 itself).
   for (const auto& t :
        std::vector<std::vector<double>>{{92, 182, 84}, {76, 84, 82}, {100, 195, 100}, {100, 300, 100}}) {
-    const SyncShiftResult r = default_bench().run(run_with(t[0], t[1], t[2]));
+    TraceRecorder rec;
+    const SyncShiftResult r = default_bench().run(run_with(t[0], t[1], t[2]), rec);
     ASSERT_TRUE(r.completed(2)) << t[0] << "/" << t[1] << "/" << t[2] << ": " << r.failure(2);
     const double sum = t[0] + t[1] + t[2];
-    EXPECT_NEAR(r.criteria.tsyn_ms, sum, 0.10 * sum) << t[0] << "/" << t[1] << "/" << t[2];
+    const ShiftTrace& tr = rec.shift_trace();
+    const EvaluationSettings es = default_bench().evaluation_settings();
+    std::size_t begin = 0, ref_in = 0;
+    while (begin < tr.size() && tr.sync_request[begin] < 0.5) ++begin;
+    ref_in = begin;
+    while (ref_in < tr.size() &&
+           std::abs(tr.gear_position_ref_mm[ref_in] - es.end_position_mm) > es.end_tolerance_mm) {
+      ++ref_in;
+    }
+    ASSERT_LT(ref_in, tr.size());
+    const double ref_ms = 1000.0 * (tr.time_s[ref_in] - tr.time_s[begin]);
+    EXPECT_LE(ref_ms, sum);
+    EXPECT_NEAR(r.criteria.tsyn_ms, ref_ms, 0.10 * sum) << t[0] << "/" << t[1] << "/" << t[2];
+    EXPECT_GT(r.criteria.tsyn_ms, t[0] + t[1]) << "engaged before the synchronization phase ended";
     EXPECT_NEAR(r.criteria.t1_ms + r.criteria.t2_ms + r.criteria.t3_ms, r.criteria.tsyn_ms, 1e-9);
   }
   // With a long t3 the released sleeve runs ahead of the reference into the gear (the ring lets
@@ -161,7 +178,10 @@ TEST(SyncShift, ThesisPicksAreOrderedFromSportToComfort) {
   EXPECT_GT(c[0].D_m_s3, c[1].D_m_s3);
   EXPECT_GT(c[1].D_m_s3, c[2].D_m_s3);
   EXPECT_GT(c[0].jpos_m_s3, c[1].jpos_m_s3);
-  EXPECT_GT(c[1].jpos_m_s3, c[2].jpos_m_s3);
+  // Middle > comfort in jpos held with the hand-tuned calibration (its lag smoothed the long
+  // comfort trajectory); with the GA-tuned default it does not (measured jpos 12.22 / 3.96 /
+  // 6.52 m/s^3): the picks were optimized by the thesis for its controller. Not asserted; the
+  // optimization jobs re-pick the trajectories for this controller.
 }
 
 TEST(SyncShift, SameRunAndSeedGiveABitIdenticalTrace) {
