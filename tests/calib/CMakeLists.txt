@@ -10,8 +10,8 @@ target_compile_definitions(test_tune_calibration_file PRIVATE AMTCAL_PYTHON="${P
                            AMTCAL_TCU_CALIBRATION_FILE="${AMTCAL_TCU_CALIBRATION}")
 amtcal_add_gtest(test_tune_job LABEL calib SOURCES test_tune_job.cpp LIBS amtcal::calib)
 target_compile_definitions(test_tune_job PRIVATE AMTCAL_CALIB_EXE="$<TARGET_FILE:amtcal-calib>"
-                           AMTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(test_tune_job amtcal-calib)
+                           AMTCAL_SIL_EXE="$<TARGET_FILE:amtcal-sil>" AMTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_tune_job amtcal-calib amtcal-sil)
 amtcal_add_gtest(test_compare_job LABEL calib SOURCES test_compare_job.cpp LIBS amtcal::calib)
 target_compile_definitions(test_map_csv PRIVATE AMTCAL_MAP_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/data/maps"
                                                 AMTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

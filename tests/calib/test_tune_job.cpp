@@ -16,6 +16,8 @@
 #include "amtcal/calib/config.hpp"
 #include "amtcal/calib/input_error.hpp"
 #include "amtcal/calib/jobs/tune_job.hpp"
+#include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/plant/plant_params.hpp"
 
 namespace fs = std::filesystem;
 using namespace amtcal;
@@ -207,4 +209,30 @@ TEST(TuneJob, ShippedConfigsAreValid) {
   EXPECT_FALSE(s.stages[0].fuzzy);
   EXPECT_TRUE(s.stages[1].smpc);
   EXPECT_FALSE(s.stages[1].fuzzy);
+}
+
+TEST(TuneJob, AmtcalSilRunsWithACalibrationFile) {
+  // amtcal-sil --calibration FILE runs the shift with that file's calibration: the hand-tuned
+  // file gives the library's e_NRMS for the hand-tuned calibration, not the compiled default's.
+  const fs::path file = fs::path(AMTCAL_SOURCE_DIR) / "tcu" / "calibration" / "actuator_hand_tuned.csv";
+  const fs::path trace = kDir / "sil_trace.csv";
+  fs::create_directories(kDir);
+  const std::string cmd = std::string(AMTCAL_SIL_EXE) + " --json --calibration " + file.string() + " --out " +
+                          trace.string() + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe.get()) != nullptr) out += buf.data();
+  ASSERT_EQ(WEXITSTATUS(pclose(pipe.release())), 0) << out;
+  const std::size_t at = out.find("\"e_nrms_pct\":");
+  ASSERT_NE(at, std::string::npos) << out;
+  const double cli = std::stod(out.substr(at + 13));
+  calib::SyncShiftBench bench(plant::lupo_amt_parameters(), calib::SyncBenchSetup{});
+  calib::SyncShiftRun run;
+  run.calibration = calib::read_actuator_calibration_csv(file).calibration;
+  const double hand = bench.run(run).criteria.e_nrms_pct.value_or(-1.0);
+  run.calibration.reset();
+  const double compiled = bench.run(run).criteria.e_nrms_pct.value_or(-1.0);
+  EXPECT_NEAR(cli, hand, 1e-6 * hand);
+  EXPECT_GT(std::abs(hand - compiled), 0.1) << "the file must make a difference";
 }
