@@ -29,8 +29,8 @@ struct CliResult {
   std::string out;
 };
 
-CliResult run_cli(const std::string& args) {
-  const std::string cmd = std::string(AMTCAL_CALIB_EXE) + " " + args + " 2>&1";
+CliResult run_cli(const std::string& args, const std::string& exe = AMTCAL_CALIB_EXE) {
+  const std::string cmd = exe + " " + args + " 2>&1";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
   std::string out;
   std::array<char, 4096> buf{};
@@ -217,13 +217,9 @@ TEST(TuneJob, AmtcalSilRunsWithACalibrationFile) {
   const fs::path file = fs::path(AMTCAL_SOURCE_DIR) / "tcu" / "calibration" / "actuator_hand_tuned.csv";
   const fs::path trace = kDir / "sil_trace.csv";
   fs::create_directories(kDir);
-  const std::string cmd = std::string(AMTCAL_SIL_EXE) + " --json --calibration " + file.string() + " --out " +
-                          trace.string() + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe.get()) != nullptr) out += buf.data();
-  ASSERT_EQ(WEXITSTATUS(pclose(pipe.release())), 0) << out;
+  const CliResult r = run_cli("--json --calibration " + file.string() + " --out " + trace.string(), AMTCAL_SIL_EXE);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const std::string& out = r.out;
   const std::size_t at = out.find("\"e_nrms_pct\":");
   ASSERT_NE(at, std::string::npos) << out;
   const double cli = std::stod(out.substr(at + 13));
