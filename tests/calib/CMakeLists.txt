@@ -7,7 +7,7 @@ find_package(Python3 QUIET COMPONENTS Interpreter)
 amtcal_add_gtest(test_tune_calibration_file LABEL calib SOURCES test_tune_calibration_file.cpp LIBS amtcal::calib)
 target_compile_definitions(test_tune_calibration_file PRIVATE AMTCAL_PYTHON="${Python3_EXECUTABLE}"
                            AMTCAL_CALGEN="${PROJECT_SOURCE_DIR}/tools/mapgen/amtcal_calgen.py"
-                           AMTCAL_TCU_CALIBRATION_FILE="${AMTCAL_TCU_CALIBRATION}")
+                           AMTCAL_TCU_CALIBRATION_FILE="${AMTCAL_TCU_CALIBRATION}" AMTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 amtcal_add_gtest(test_tune_job LABEL calib SOURCES test_tune_job.cpp LIBS amtcal::calib)
 target_compile_definitions(test_tune_job PRIVATE AMTCAL_CALIB_EXE="$<TARGET_FILE:amtcal-calib>"
                            AMTCAL_SIL_EXE="$<TARGET_FILE:amtcal-sil>" AMTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

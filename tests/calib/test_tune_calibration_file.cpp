@@ -123,6 +123,14 @@ TEST(CalibrationFile, TheCompiledDefaultIsTheCalibrationFileOfTheBuild) {
   EXPECT_TRUE(tcu::actuator_calibration_valid(tcu::default_actuator_calibration()));
 }
 
+TEST(CalibrationFile, ShippedHandTunedFileIsTheHandTunedCalibration) {
+  // tcu/calibration/actuator_hand_tuned.csv (the tune job's start, amtcal-sil --calibration) must
+  // stay the constexpr hand_tuned_actuator_calibration().
+  const std::filesystem::path p = std::filesystem::path(AMTCAL_SOURCE_DIR) / "tcu" / "calibration" / "actuator_hand_tuned.csv";
+  EXPECT_TRUE(calib::same_calibration(calib::read_actuator_calibration_csv(p).calibration,
+                                      tcu::hand_tuned_actuator_calibration()));
+}
+
 TEST(CalibrationFile, MissingFileIsAnInputError) {
   EXPECT_THROW(calib::read_actuator_calibration_csv("/nonexistent/cal.csv"), calib::InputError);
 }
