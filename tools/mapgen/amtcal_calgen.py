@@ -20,7 +20,7 @@ import struct
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from amtcal_mapgen import MapError, parse_number, write_atomically  # noqa: E402
+from amtcal_mapgen import MapError, parse_number, read_lines, write_atomically  # noqa: E402
 
 SCHEMA = "# amtcal-calibration 1"
 META = ["name", "source", "created", "tool_version"]
@@ -97,18 +97,7 @@ def split_fields(line):
 
 
 def read_calibration(path, fields):
-    try:
-        with open(path, "rb") as f:
-            raw = f.read()
-    except OSError as e:
-        raise MapError(path, 0, 0, "", "cannot open for reading")
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as e:
-        raise MapError(path, 0, 0, "", f"not UTF-8 text ({e.reason} at byte {e.start})")
-    if text.startswith("\ufeff"):
-        text = text[1:]
-    lines = [l[:-1] if l.endswith("\r") else l for l in text.split("\n")]
+    lines = read_lines(path)
     index = {f[0]: i for i, f in enumerate(fields)}
     values = [None] * len(fields)
     seen = [0] * len(fields)

@@ -79,7 +79,9 @@ def parse_number(text, path, line, column, field, lo, hi):
     return v
 
 
-def read_map(path):
+def read_lines(path):
+    """The lines of a UTF-8 text file (shared with amtcal_calgen.py); MapError if unreadable.
+    Policy: a UTF-8 byte-order mark is skipped; LF and CRLF line ends are both accepted."""
     try:
         with open(path, "rb") as f:
             raw = f.read()
@@ -89,11 +91,13 @@ def read_map(path):
         text = raw.decode("utf-8")
     except UnicodeDecodeError as e:
         raise MapError(path, 0, 0, "", f"not UTF-8 text ({e.reason} at byte {e.start})")
-    # Policy: a UTF-8 byte-order mark is skipped; LF and CRLF line ends are both accepted.
     if text.startswith("\ufeff"):
         text = text[1:]
-    lines = text.split("\n")
-    lines = [l[:-1] if l.endswith("\r") else l for l in lines]
+    return [l[:-1] if l.endswith("\r") else l for l in text.split("\n")]
+
+
+def read_map(path):
+    lines = read_lines(path)
     meta = {}
     meta_line = {}
     header = None
