@@ -120,7 +120,12 @@ const std::vector<SyncController>& all_controllers() {
 }
 
 tcu::ActuatorCalibration actuator_calibration_for(SyncController c, double t1_ms, double t2_ms, double t3_ms) {
-  tcu::ActuatorCalibration cal = tcu::default_actuator_calibration();
+  return actuator_calibration_for(c, tcu::default_actuator_calibration(), t1_ms, t2_ms, t3_ms);
+}
+
+tcu::ActuatorCalibration actuator_calibration_for(SyncController c, const tcu::ActuatorCalibration& base, double t1_ms,
+                                                  double t2_ms, double t3_ms) {
+  tcu::ActuatorCalibration cal = base;
   cal.trajectory.t1_ms = static_cast<float>(t1_ms);
   cal.trajectory.t2_ms = static_cast<float>(t2_ms);
   cal.trajectory.t3_ms = static_cast<float>(t3_ms);
@@ -218,7 +223,13 @@ SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& reco
   tcu::ActuatorControlState act = pre_.actuator;
   tcu::InputConditioningState cond = pre_.conditioning;
   plant::SensorModel sensors(run.seed, run.noise ? plant::SensorNoiseParams{} : plant::SensorNoiseParams::noiseless());
-  const tcu::ActuatorCalibration cal = actuator_calibration_for(run.controller, run.t1_ms, run.t2_ms, run.t3_ms);
+  tcu::ActuatorCalibration cal = actuator_calibration_for(run.controller, run.t1_ms, run.t2_ms, run.t3_ms);
+  if (run.calibration) {
+    cal = *run.calibration;
+    cal.trajectory.t1_ms = static_cast<float>(run.t1_ms);
+    cal.trajectory.t2_ms = static_cast<float>(run.t2_ms);
+    cal.trajectory.t3_ms = static_cast<float>(run.t3_ms);
+  }
   // The durations come from the calibration (kDefaultDurations = use cal.trajectory).
   const tcu::ActuatorCommand cmd{tcu::SyncMode::Shift,
                                  tcu::forward_gear(static_cast<std::uint32_t>(setup_.to_gear)),
