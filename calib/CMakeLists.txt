@@ -15,6 +15,7 @@ add_library(amtcal_calib STATIC
   src/opt/coverage_metric.cpp
   src/opt/crowding_distance.cpp
   src/opt/front_distance_metrics.cpp
+  src/opt/front_picks.cpp
   src/opt/gp_hm_mutation.cpp
   src/opt/hypervolume.cpp
   src/opt/immune_selection.cpp

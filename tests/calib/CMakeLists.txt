@@ -35,7 +35,7 @@ amtcal_add_gtest(test_calib_ga LABEL calib
 
 amtcal_add_gtest(test_calib_moo LABEL calib
   SOURCES opt/test_pareto_tools.cpp opt/test_moo_metrics.cpp opt/test_variation_operators.cpp
-          opt/test_moo_algorithms.cpp
+          opt/test_moo_algorithms.cpp opt/test_front_picks.cpp
   LIBS amtcal::calib)
 
 # Closed-loop SiL tests (TCU against the plant), label sil.
