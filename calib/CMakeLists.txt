@@ -3,6 +3,8 @@
 add_library(amtcal_calib STATIC
   src/atomic_file.cpp
   src/jobs/compare_job.cpp
+  src/jobs/optimize_job.cpp
+  src/jobs/shift_job_config.cpp
   src/map_csv.cpp
   src/config.cpp
   src/opt/batch_evaluator.cpp
@@ -23,6 +25,7 @@ add_library(amtcal_calib STATIC
   src/opt/mlia.cpp
   src/opt/moo_algorithms.cpp
   src/opt/moo_comparison.cpp
+  src/opt/moo_evaluation_cache.cpp
   src/opt/moo_run.cpp
   src/opt/nlopt_local_search.cpp
   src/opt/nnia.cpp
@@ -56,7 +59,7 @@ target_link_libraries(amtcal_calib PUBLIC amtcal::tcu amtcal::plant NLopt::nlopt
                       PRIVATE fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 amtcal_host_flags(amtcal_calib)
 
-add_executable(amtcal-calib app/amtcal_calib_main.cpp app/command_evaluate.cpp app/command_compare.cpp)
+add_executable(amtcal-calib app/amtcal_calib_main.cpp app/command_evaluate.cpp app/command_compare.cpp app/command_optimize.cpp)
 target_link_libraries(amtcal-calib PRIVATE amtcal::calib CLI11::CLI11 fmt::fmt)
 target_compile_definitions(amtcal-calib PRIVATE AMTCAL_VERSION="${PROJECT_VERSION}")
 amtcal_host_flags(amtcal-calib)

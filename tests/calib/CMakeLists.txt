@@ -51,3 +51,9 @@ target_compile_definitions(test_sil_cli PRIVATE AMTCAL_SIL_EXE="$<TARGET_FILE:am
                                                 AMTCAL_CALIB_EXE="$<TARGET_FILE:amtcal-calib>"
                                                 AMTCAL_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 add_dependencies(test_sil_cli amtcal-sil amtcal-calib)
+
+# amtcal-calib optimize: small SiL runs (about 100 shifts each), resume, thread counts, config errors.
+amtcal_add_gtest(test_optimize_job LABEL sil SOURCES test_optimize_job.cpp LIBS amtcal::calib)
+target_compile_definitions(test_optimize_job PRIVATE AMTCAL_CALIB_EXE="$<TARGET_FILE:amtcal-calib>"
+                                                     AMTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_optimize_job amtcal-calib)

@@ -11,24 +11,13 @@
 
 #include "amtcal/calib/atomic_file.hpp"
 #include "amtcal/calib/trace_csv.hpp"
+#include "calib_cli_runner.hpp"
 #include "shift_trace_builder.hpp"
 
 namespace {
 
-struct CliResult {
-  int exit_code;
-  std::string out;
-};
-
-CliResult run_cli(const std::string& args) {
-  const std::string cmd = std::string(AMTCAL_CALIB_EXE) + " " + args + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe.get()) != nullptr) out += buf.data();
-  const int status = pclose(pipe.release());
-  return CliResult{WEXITSTATUS(status), out};
-}
+using amtcal::test::CliResult;
+CliResult run_cli(const std::string& args) { return amtcal::test::run_calib_cli(args); }
 
 std::filesystem::path temp_file(const std::string& name, const std::string& content) {
   const auto p = std::filesystem::temp_directory_path() / ("amtcal_cli_" + std::to_string(getpid()) + "_" + name);

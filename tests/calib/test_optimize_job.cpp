@@ -1,0 +1,259 @@
+// amtcal-calib optimize: a small MLIA (GP-HM) run on the SiL shift gives a real trade-off
+// front; resume after an interruption gives exactly the uninterrupted result; the result does
+// not depend on the thread count; bad configs name file:line: field and leave output alone.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <unistd.h>
+
+#include "amtcal/calib/atomic_file.hpp"
+#include "amtcal/calib/input_error.hpp"
+#include "amtcal/calib/jobs/optimize_job.hpp"
+#include "amtcal/calib/opt/batch_evaluator.hpp"
+#include "amtcal/calib/opt/benchmark_problems.hpp"
+#include "amtcal/calib/opt/moo_evaluation_cache.hpp"
+#include "calib_cli_runner.hpp"
+
+using namespace amtcal::calib;
+
+namespace {
+
+// Population 12 (nA 2), 3 generations: about 100 SiL shifts per run.
+const char* kSmall = R"([optimize]
+algorithm = "mlia-gp-hm"
+seed = 7
+population = 12
+generations = 3
+)";
+
+jobs::OptimizeSettings settings_of(const std::string& text, unsigned threads) {
+  ConfigFile f = ConfigFile::parse(text, "opt.toml");
+  jobs::OptimizeSettings s = jobs::read_optimize_settings(f);
+  s.threads = threads;
+  return s;
+}
+
+std::string config_error(const std::string& text) {
+  try {
+    (void)settings_of(text, 1);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "ok";
+}
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  const auto p = std::filesystem::temp_directory_path() / ("amtcal_opt_" + std::to_string(getpid()) + "_" + name);
+  std::filesystem::remove_all(p);
+  return p;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+using amtcal::test::CliResult;
+CliResult run_cli(const std::string& args) { return amtcal::test::run_calib_cli(args); }
+
+/// One uninterrupted small run, shared by the tests that compare against it.
+struct Reference {
+  jobs::OptimizeOutcome outcome;
+  std::filesystem::path dir;
+};
+
+const Reference& reference_run() {
+  static const Reference r = [] {
+    Reference ref;
+    ref.dir = fresh_dir("reference");
+    ref.outcome = jobs::run_optimize(settings_of(kSmall, 2), ref.dir, false, {});
+    jobs::write_optimize_outputs(ref.dir, ref.outcome, settings_of(kSmall, 2), kSmall);
+    return ref;
+  }();
+  return r;
+}
+
+}  // namespace
+
+TEST(OptimizeJob, ConfigErrorsNameFileLineAndField) {
+  EXPECT_EQ(config_error(kSmall), "ok");
+  EXPECT_EQ(config_error("[optimize]\npopulation = 12\n"), "opt.toml:1: optimize.seed: required key missing");
+  EXPECT_NE(config_error(std::string(kSmall) + "generatons = 3\n").find("opt.toml:6:1: optimize.generatons: unknown key"),
+            std::string::npos);
+  EXPECT_NE(config_error(std::string(kSmall) + "algorithm2 = 1\n").find("unknown key"), std::string::npos);
+  EXPECT_NE(config_error("[optimize]\nseed = 1\nalgorithm = \"mlia\"\n")
+                .find("opt.toml:3:13: optimize.algorithm: 'mlia' is not one of: nsga2"),
+            std::string::npos);
+  EXPECT_EQ(config_error("[optimize]\nseed = 1\ngenerations = 0\n"),
+            "opt.toml:3:15: optimize.generations: set generations and/or evaluations (both 0 means the run never ends)");
+  EXPECT_EQ(config_error(std::string(kSmall) + "[operating_point]\nfrom_gear = 2\nto_gear = 2\n"),
+            "opt.toml:8:11: operating_point.to_gear: must differ from from_gear");
+  EXPECT_NE(config_error(std::string(kSmall) + "[controller]\ntype = \"lqr\"\n")
+                .find("opt.toml:7:8: controller.type: 'lqr' is not one of: asmc, asmc-nofuzzy, asmc-nosmpc, pi"),
+            std::string::npos);
+  EXPECT_NE(config_error(std::string(kSmall) + "[operating_point]\ninput_shaft_speed_rpm = -5.0\n")
+                .find("opt.toml:7:25: operating_point.input_shaft_speed_rpm: -5 is out of range"),
+            std::string::npos);
+  // The shipped configs read.
+  for (const char* name : {"optimize_thesis.toml", "optimize_small.toml"}) {
+    EXPECT_EQ(config_error(slurp(std::filesystem::path(AMTCAL_SOURCE_DIR) / "configs" / name)), "ok") << name;
+  }
+}
+
+TEST(OptimizeJob, BadConfigOnTheCommandLineExitsTwoAndLeavesOutputUntouched) {
+  const auto dir = fresh_dir("badcfg");
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir / "pareto.csv", "earlier result\n");
+  write_file_atomically(dir / "bad.toml", "[optimize]\nseed = 1\npopulation = 3\n");
+  const CliResult r = run_cli("optimize --config " + (dir / "bad.toml").string() + " --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("bad.toml:3:14: optimize.population: 3 is out of range"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(dir / "pareto.csv"), "earlier result\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "checkpoint.json"));
+  // --resume without a checkpoint is bad input too.
+  write_file_atomically(dir / "ok.toml", kSmall);
+  const CliResult q = run_cli("optimize --resume --config " + (dir / "ok.toml").string() + " --out " + dir.string());
+  EXPECT_EQ(q.exit_code, 2) << q.out;
+  EXPECT_NE(q.out.find("checkpoint.json: cannot open for reading"), std::string::npos) << q.out;
+  EXPECT_EQ(slurp(dir / "pareto.csv"), "earlier result\n");
+}
+
+TEST(OptimizeJob, SmallShiftRunGivesAFrontOnWhichDFallsAsTsynRises) {
+  const Reference& ref = reference_run();
+  const jobs::OptimizeOutcome& o = ref.outcome;
+  ASSERT_FALSE(o.interrupted);
+  const std::vector<jobs::ShiftPoint>& p = o.pareto;
+  ASSERT_GE(p.size(), 3U);
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    EXPECT_GT(p[i].tsyn_ms, p[i - 1].tsyn_ms) << i;  // ascending tsyn ...
+    EXPECT_LT(p[i].D_m_s3, p[i - 1].D_m_s3) << i;    // ... falling D: a trade-off, no dominated point
+  }
+  // A real spread: the comfort end synchronizes at least 50 ms later with at least 20 % less D.
+  EXPECT_GT(p.back().tsyn_ms - p.front().tsyn_ms, 50.0);
+  EXPECT_LT(p.back().D_m_s3, 0.8 * p.front().D_m_s3);
+  for (const jobs::ShiftPoint& s : p) {
+    // Decision variables in the box on the whole-ms grid; the measured tsyn follows the
+    // commanded t1 + t2 + t3: at most 12 % longer (ShiftProblem's own test), and shorter only
+    // where the sleeve arrives before the trajectory ends; all criteria re-simulated.
+    for (double t : {s.t1_ms, s.t2_ms, s.t3_ms}) {
+      EXPECT_GE(t, 75.0);
+      EXPECT_LE(t, 250.0);
+      EXPECT_EQ(t, std::round(t));
+    }
+    const double commanded_ms = s.t1_ms + s.t2_ms + s.t3_ms;
+    EXPECT_LT(s.tsyn_ms, 1.12 * commanded_ms);
+    EXPECT_GT(s.tsyn_ms, 0.7 * commanded_ms);
+    EXPECT_GT(s.D_m_s3, 0.0);
+    EXPECT_GT(s.wear_J, 0.0);
+    EXPECT_NE(s.jpos_m_s3, 0.0);
+  }
+  // The re-simulation reproduces the search's objectives exactly (deterministic SiL).
+  ASSERT_EQ(o.result.front.size(), p.size());
+  for (const auto& ind : o.result.front) {
+    bool found = false;
+    for (const jobs::ShiftPoint& s : p) {
+      if (s.t1_ms == ind.x[0] && s.t2_ms == ind.x[1] && s.t3_ms == ind.x[2]) {
+        found = true;
+        EXPECT_EQ(s.D_m_s3, ind.f[0]);
+        EXPECT_EQ(s.tsyn_ms, ind.f[1]);
+      }
+    }
+    EXPECT_TRUE(found);
+  }
+  // Sorted by tsyn: sport is the first point, comfort the last.
+  EXPECT_EQ(o.picks.sport, 0U);
+  EXPECT_EQ(o.picks.comfort, p.size() - 1);
+  // Statistics: every evaluation either simulated or answered from the cache; 3 generations
+  // after the initial population, each with local search; history = 4 fronts.
+  const jobs::OptimizeStats& st = o.stats;
+  EXPECT_EQ(st.generations, 3U);
+  EXPECT_EQ(o.result.history.size(), 4U);
+  EXPECT_EQ(st.evaluations, st.simulations + st.cache_hits);
+  EXPECT_GT(st.local_search_evaluations, 0U);
+  EXPECT_EQ(st.final_simulations, p.size());
+  // Files: one pareto.csv row per point, picks for the three roles, every generation's front.
+  const std::string pareto = slurp(ref.dir / "pareto.csv");
+  EXPECT_EQ(static_cast<std::size_t>(std::count(pareto.begin(), pareto.end(), '\n')), p.size() + 1);
+  EXPECT_EQ(pareto.rfind("t1_ms,t2_ms,t3_ms,D_m_s3,tsyn_ms,jpos_m_s3,apos_m_s2,jneg_m_s3,wear_J,pick\n", 0), 0U);
+  const std::string picks = slurp(ref.dir / "picks.csv");
+  for (const char* role : {"\ncomfort,", "\nmiddle,", "\nsport,"}) EXPECT_NE(picks.find(role), std::string::npos);
+  std::size_t history_points = 0;
+  for (const auto& g : o.result.history) history_points += g.front.size();
+  const std::string gens = slurp(ref.dir / "generations.csv");
+  EXPECT_EQ(static_cast<std::size_t>(std::count(gens.begin(), gens.end(), '\n')), history_points + 1);
+  EXPECT_NE(slurp(ref.dir / "run.json").find("\"seed\": 7"), std::string::npos);
+  EXPECT_EQ(slurp(ref.dir / "config.toml"), kSmall);
+}
+
+TEST(OptimizeJob, ResumeAfterAnInterruptionGivesTheUninterruptedResult) {
+  const Reference& ref = reference_run();
+  const auto dir = fresh_dir("resume");
+  jobs::OptimizeHooks stop_after_1;
+  stop_after_1.keep_going = [](std::size_t generation) { return generation < 1; };
+  const jobs::OptimizeOutcome first = jobs::run_optimize(settings_of(kSmall, 1), dir, false, stop_after_1);
+  ASSERT_TRUE(first.interrupted);
+  EXPECT_EQ(first.stats.generations, 1U);
+  ASSERT_TRUE(std::filesystem::exists(dir / "checkpoint.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "pareto.csv"));
+  // Another configuration does not resume this checkpoint.
+  try {
+    (void)jobs::run_optimize(settings_of(std::string(kSmall) + "[controller]\ntype = \"pi\"\n", 1), dir, true, {});
+    ADD_FAILURE() << "resumed a checkpoint of another configuration";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("another configuration"), std::string::npos) << e.what();
+  }
+  // Resume (on another thread count than the reference): the same result.
+  const jobs::OptimizeOutcome second = jobs::run_optimize(settings_of(kSmall, 1), dir, true, {});
+  ASSERT_FALSE(second.interrupted);
+  EXPECT_TRUE(second.stats.resumed);
+  EXPECT_EQ(second.stats.resumed_after_generation, 1U);
+  jobs::write_optimize_outputs(dir, second, settings_of(kSmall, 1), kSmall);
+  EXPECT_EQ(slurp(dir / "pareto.csv"), slurp(ref.dir / "pareto.csv"));
+  EXPECT_EQ(slurp(dir / "generations.csv"), slurp(ref.dir / "generations.csv"));
+  EXPECT_EQ(second.stats.evaluations, ref.outcome.stats.evaluations);
+  EXPECT_EQ(second.stats.local_search_evaluations, ref.outcome.stats.local_search_evaluations);
+  // Only what the checkpoint did not hold was simulated: the two parts add up to the
+  // uninterrupted run's distinct points.
+  EXPECT_EQ(second.stats.checkpoint_entries, first.stats.distinct_points);
+  EXPECT_EQ(second.stats.distinct_points, ref.outcome.stats.distinct_points);
+  EXPECT_EQ(first.stats.simulations + second.stats.simulations, ref.outcome.stats.distinct_points);  // 1 thread: no race
+}
+
+TEST(OptimizeJob, ResultDoesNotDependOnTheThreadCount) {
+  const Reference& ref = reference_run();
+  const auto dir = fresh_dir("one_thread");
+  const jobs::OptimizeOutcome one = jobs::run_optimize(settings_of(kSmall, 1), dir, false, {});
+  EXPECT_EQ(one.stats.threads, 1U);
+  EXPECT_EQ(ref.outcome.stats.threads, 2U);
+  EXPECT_EQ(jobs::format_pareto_csv(one), jobs::format_pareto_csv(ref.outcome));
+  EXPECT_EQ(jobs::format_generations_csv(one.result), jobs::format_generations_csv(ref.outcome.result));
+  EXPECT_EQ(one.stats.distinct_points, ref.outcome.stats.distinct_points);
+  EXPECT_EQ(one.stats.simulations, one.stats.distinct_points);  // one thread simulates each point once
+}
+
+TEST(EvaluationCache, RepeatsAreAnsweredWithoutSimulatingAndResultsAreUnchanged) {
+  const opt::BenchmarkProblem bp = opt::make_benchmark("zdt1-3");
+  opt::EvaluationCache cache;
+  const opt::CachedProblem cached(*bp.problem, cache);
+  opt::BatchEvaluator plain(*bp.problem, 1), memo(cached, 2);
+  const std::vector<opt::Vector> xs{{0.1, 0.2, 0.3}, {0.5, 0.5, 0.5}, {0.1, 0.2, 0.3}, {0.1, 0.2, 0.30000000000000004}};
+  const std::vector<opt::Evaluation> a = plain.evaluate(xs);
+  const std::vector<opt::Evaluation> b = memo.evaluate(xs);
+  const std::vector<opt::Evaluation> c = memo.evaluate(xs);  // all from the cache now
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    EXPECT_EQ(a[i].objectives, b[i].objectives) << i;
+    EXPECT_EQ(a[i].objectives, c[i].objectives) << i;
+  }
+  // Three distinct x (the last differs from the first in the last bit); 8 evaluations.
+  EXPECT_EQ(cache.size(), 3U);
+  EXPECT_EQ(cache.simulations() + cache.hits(), 8U);
+  EXPECT_GE(cache.simulations(), 3U);  // two threads may both simulate a repeat of one batch
+  EXPECT_LE(cache.simulations(), 4U);
+  EXPECT_EQ(memo.evaluation_count(), 8U);
+}
