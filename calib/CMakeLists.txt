@@ -2,6 +2,11 @@
 # Depends on tcu + plant + NLopt; the executable adds the CLI/config/format libraries.
 add_library(amtcal_calib STATIC
   src/atomic_file.cpp
+  src/jobs/campaign_config.cpp
+  src/jobs/campaign_distribution.cpp
+  src/jobs/campaign_job.cpp
+  src/jobs/campaign_outputs.cpp
+  src/jobs/campaign_point.cpp
   src/jobs/compare_job.cpp
   src/jobs/optimize_job.cpp
   src/jobs/shift_job_config.cpp
@@ -59,7 +64,15 @@ target_link_libraries(amtcal_calib PUBLIC amtcal::tcu amtcal::plant NLopt::nlopt
                       PRIVATE fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 amtcal_host_flags(amtcal_calib)
 
-add_executable(amtcal-calib app/amtcal_calib_main.cpp app/command_evaluate.cpp app/command_compare.cpp app/command_optimize.cpp)
-target_link_libraries(amtcal-calib PRIVATE amtcal::calib CLI11::CLI11 fmt::fmt)
+# Campaigns over MPI ranks (Open MPI from Debian): a separate library, so only what runs
+# distributed links MPI.
+add_library(amtcal_calib_mpi STATIC src/jobs/campaign_mpi.cpp)
+add_library(amtcal::calib_mpi ALIAS amtcal_calib_mpi)
+target_link_libraries(amtcal_calib_mpi PUBLIC amtcal::calib MPI::MPI_CXX)
+amtcal_host_flags(amtcal_calib_mpi)
+
+add_executable(amtcal-calib app/amtcal_calib_main.cpp app/command_evaluate.cpp app/command_compare.cpp
+               app/command_optimize.cpp app/command_campaign.cpp)
+target_link_libraries(amtcal-calib PRIVATE amtcal::calib amtcal::calib_mpi CLI11::CLI11 fmt::fmt)
 target_compile_definitions(amtcal-calib PRIVATE AMTCAL_VERSION="${PROJECT_VERSION}")
 amtcal_host_flags(amtcal-calib)

@@ -42,6 +42,12 @@ amtcal_require(LCM_FOUND "LCM (pkg-config lcm; needs glib)" "liblcm-dev libglib2
 find_program(LCM_GEN_EXECUTABLE lcm-gen)
 amtcal_require(LCM_GEN_EXECUTABLE "lcm-gen" "liblcm-bin")
 
+# Distributed campaigns (mpirun -np N amtcal-calib campaign ...): Open MPI.
+find_package(MPI QUIET COMPONENTS CXX)
+amtcal_require(MPI_CXX_FOUND "MPI (C++ bindings, target MPI::MPI_CXX)" "openmpi-bin libopenmpi-dev")
+find_program(AMTCAL_MPIEXEC NAMES mpirun mpiexec)
+amtcal_require(AMTCAL_MPIEXEC "mpirun" "openmpi-bin")
+
 find_path(LINUX_CAN_INCLUDE_DIR linux/can/raw.h)
 amtcal_require(LINUX_CAN_INCLUDE_DIR "Linux CAN headers (linux/can/raw.h)" "linux-libc-dev")
 

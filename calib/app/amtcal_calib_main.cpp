@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   CLI::App app{"amtcal-calib: model-based shift-quality calibration for automated transmissions"};
   app.set_version_flag("--version", std::string("amtcal-calib ") + AMTCAL_VERSION);
   app.require_subcommand(0, 1);
-  const std::vector<Command> commands{add_evaluate_command(app), add_compare_command(app), add_optimize_command(app)};
+  const std::vector<Command> commands{add_evaluate_command(app), add_compare_command(app), add_optimize_command(app),
+                                      add_campaign_command(app)};
   CLI11_PARSE(app, argc, argv);
   try {
     for (const Command& c : commands) {

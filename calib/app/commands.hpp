@@ -19,6 +19,7 @@ struct Command {
 Command add_evaluate_command(CLI::App& parent);
 Command add_compare_command(CLI::App& parent);
 Command add_optimize_command(CLI::App& parent);
+Command add_campaign_command(CLI::App& parent);
 
 /// The whole text of a file, or InputError "file: cannot open for reading".
 std::string read_text_file(const std::string& path);

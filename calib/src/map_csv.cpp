@@ -299,6 +299,8 @@ std::string format_map_csv(const TrajectoryMapFile& m) {
   return s;
 }
 
+std::string shift_kind_name(tcu::ShiftKind kind) { return kind_name(kind); }
+
 std::string format_dcm(const std::vector<TrajectoryMapFile>& maps) {
   std::string s = "KONSERVIERUNG_FORMAT 2.0\n\n";
   for (const TrajectoryMapFile& m : maps) {

@@ -69,14 +69,15 @@ tcu::ActuatorMeasurements measurements(const tcu::SensorInputs& s, int to_gear) 
                                    s.battery_voltage_V};
 }
 
-plant::PlantInputs bench_inputs(const tcu::ActuatorControlOutput& a, int gear, double battery_V) {
+plant::PlantInputs bench_inputs(const tcu::ActuatorControlOutput& a, const SyncBenchSetup& setup) {
+  const int gear = setup.to_gear;
   tcu::TcuOutputs out = tcu::safe_outputs();
   out.pcv1_duty = a.pcv1_duty;
   out.pcv2_duty = a.pcv2_duty;
   out.pcv1_current_target_A = a.pcv1_current_target_A;
   out.pcv2_current_target_A = a.pcv2_current_target_A;
   select_gate(out, gear);
-  plant::PlantInputs in = to_plant_inputs(out, battery_V, DriverAndRoad{});
+  plant::PlantInputs in = to_plant_inputs(out, setup.battery_voltage_V, DriverAndRoad{0.0, 0.0, setup.road_grade_rad});
   in.clutch_valve_voltage_V = kClutchHeldOpen_V;
   return in;
 }
@@ -166,7 +167,7 @@ SyncShiftBench::SyncShiftBench(const plant::PlantParams& params, const SyncBench
     const tcu::SensorInputs s = tcu::input_conditioning_step(cond, to_tcu_sensors(r));
     const tcu::ActuatorControlOutput a = tcu::actuator_control_step(act, cal, hold, measurements(s, setup_.to_gear));
     const plant::AdvanceResult res =
-        plant_->advance(bench_inputs(a, setup_.to_gear, setup_.battery_voltage_V), kStep_s);
+        plant_->advance(bench_inputs(a, setup_), kStep_s);
     if (!res.ok()) throw std::runtime_error("settling before the shift: " + to_sil_error(res.error()).describe());
   }
   pre_ = PreShiftState{plant_->snapshot(), act, cond};
@@ -250,7 +251,7 @@ SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& reco
     if (k == steps) break;
 
     const plant::AdvanceResult res =
-        plant_->advance(bench_inputs(a, setup_.to_gear, setup_.battery_voltage_V), kStep_s);
+        plant_->advance(bench_inputs(a, setup_), kStep_s);
     if (measure_time) plant_time_s += thread_cpu_s() - t1;
     if (!res.ok()) {
       result.error = to_sil_error(res.error());

@@ -41,6 +41,9 @@ TrajectoryMapFile read_map_csv(const std::filesystem::path& path);
 /// The CSV text of a map (numbers round-trip exactly); write it with write_file_atomically.
 std::string format_map_csv(const TrajectoryMapFile& map);
 
+/// "power_upshift", "overrun_upshift", "power_downshift", "overrun_downshift" (the shift_kind key).
+std::string shift_kind_name(tcu::ShiftKind kind);
+
 /// Maps in ASAM DCM 2.0 (INCA, CANape): per map and mode one KENNLINIE (or KENNFELD with
 /// torque) for each of t1, t2, t3, named <map name>_<mode>_<t1|t2|t3>_ms.
 std::string format_dcm(const std::vector<TrajectoryMapFile>& maps);

@@ -51,6 +51,9 @@ struct SyncBenchSetup {
   double accumulator_pressure_bar = 45.0;
   double battery_voltage_V = 13.5;
   int settle_ms = 40;  ///< neutral hold (gate selection) before the snapshot
+  /// Road grade under the rolling vehicle (positive uphill): the body decelerates by about
+  /// g sin(grade) during the torque-free shift, which the seat acceleration and so D see.
+  double road_grade_rad = 0.0;
 };
 
 /// One shift from the pre-shift state.
