@@ -57,3 +57,15 @@ amtcal_add_gtest(test_optimize_job LABEL sil SOURCES test_optimize_job.cpp LIBS 
 target_compile_definitions(test_optimize_job PRIVATE AMTCAL_CALIB_EXE="$<TARGET_FILE:amtcal-calib>"
                                                      AMTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_optimize_job amtcal-calib)
+
+# Campaigns (docs/CALIBRATION.md): config and grid; the job on a tiny grid in SiL.
+amtcal_add_gtest(test_campaign_config LABEL calib SOURCES test_campaign_config.cpp LIBS amtcal::calib)
+amtcal_add_gtest(test_campaign_job LABEL sil SOURCES test_campaign_job.cpp LIBS amtcal::calib)
+
+# The same campaign on 2 MPI ranks (loopback only) and in one process: identical maps, fronts
+# and DCM, byte for byte (the maps' created stamp is fixed with --created).
+add_test(NAME campaign_mpi_matches_one_process
+  COMMAND ${CMAKE_COMMAND} -DCALIB=$<TARGET_FILE:amtcal-calib> -DMPIRUN=${AMTCAL_MPIEXEC}
+          -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/data/campaign/tiny.toml -DWORK=${CMAKE_CURRENT_BINARY_DIR}/campaign_mpi
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_mpi.cmake)
+set_tests_properties(campaign_mpi_matches_one_process PROPERTIES LABELS sil TIMEOUT 300)

@@ -149,7 +149,7 @@ CampaignSettings read_campaign_settings(ConfigFile& config) {
   if (auto t = root.optional_table("optimizer")) {
     CampaignOptimizer& o = s.optimizer;
     o.algorithm = t->string_or("algorithm", o.algorithm, algorithm_keys());
-    o.population = static_cast<std::size_t>(t->integer_or("population", 20, 4, 10000));
+    o.population = static_cast<std::size_t>(t->integer_or("population", 20, 5, 10000));
     o.max_generations = static_cast<std::size_t>(t->integer_or("max_generations", 5, 0, 100000));
     o.max_evaluations = static_cast<std::uint64_t>(t->integer_or("max_evaluations", 0, 0, 100000000));
     o.coverage_successive = static_cast<std::size_t>(t->integer_or("coverage_successive", 0, 0, 100));

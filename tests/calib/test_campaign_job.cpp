@@ -1,0 +1,245 @@
+// The campaign job on a tiny grid in SiL: maps that parse back and agree with the fronts and
+// a fresh SiL run, the picks' order (comfort smoothest, sport quickest), the DCM export read back
+// by a parser written here, identical files for 1 and 2 threads, resume without recomputing, and
+// a really failing point (no accumulator pressure) retried, reported and not fatal to the rest.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <unistd.h>
+
+#include "amtcal/calib/jobs/campaign_job.hpp"
+#include "amtcal/calib/map_csv.hpp"
+#include "amtcal/calib/sync_shift.hpp"
+
+using namespace amtcal::calib;
+using namespace amtcal::calib::jobs;
+namespace fs = std::filesystem;
+
+namespace {
+
+CampaignSettings tiny() {
+  CampaignSettings s;
+  s.name = "test";
+  s.seed = 3;
+  s.retries = 1;
+  s.maps = {CampaignMap{1, 2, amtcal::tcu::ShiftKind::PowerUpshift, {1500.0, 2500.0}}};
+  s.points = {CampaignPoint{1, 2, 1500.0}, CampaignPoint{1, 2, 2500.0}};
+  s.optimizer.population = 6;
+  s.optimizer.max_generations = 1;
+  s.optimizer.max_evaluations = 14;
+  return s;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("amtcal_campaign_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+CampaignRunOptions options(const fs::path& dir) {
+  return CampaignRunOptions{dir, {"2026-01-01T00:00:00Z", "test"}, "# config\n"};
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+
+/// Every output file but the summary (wall times) and the state (wall times), by relative path.
+std::map<std::string, std::string> outputs(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string rel = fs::relative(e.path(), dir).string();
+    if (e.is_regular_file() && rel != "summary.txt" && rel.rfind("state", 0) != 0) files[rel] = slurp(e.path());
+  }
+  return files;
+}
+
+/// A small DCM reader: KENNLINIE name n / ST/X values / WERT values / END.
+std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> parse_dcm(const std::string& text) {
+  std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> out;
+  std::istringstream in(text);
+  std::string line, current;
+  while (std::getline(in, line)) {
+    std::istringstream l(line);
+    std::string word;
+    l >> word;
+    if (word == "KENNLINIE") {
+      l >> current;
+    } else if (word == "ST/X" || word == "WERT") {
+      double v;
+      while (l >> v) (word == "ST/X" ? out[current].first : out[current].second).push_back(v);
+    } else if (word == "END") {
+      current.clear();
+    }
+  }
+  return out;
+}
+
+class CountingRunner {
+ public:
+  PointOutcome operator()(const CampaignSettings& s, const CampaignPoint& p) {
+    ++calls;
+    return run_campaign_point(s, p);
+  }
+  std::atomic<int> calls{0};
+};
+
+}  // namespace
+
+TEST(CampaignJob, MapsFrontsDcmAgreeWithSilAndAreIndependentOfThreadsAndResume) {
+  const CampaignSettings s = tiny();
+  const fs::path one = fresh_dir("one"), two = fresh_dir("two");
+  LocalDistribution d1(1), d2(2);
+  const CampaignReport r1 = run_campaign(s, options(one), d1, nullptr);
+  ASSERT_TRUE(r1.complete()) << r1.summary;
+  EXPECT_EQ(r1.computed, 2U);
+  EXPECT_EQ(r1.evaluations, 28U) << "the budget is per point";
+  const CampaignReport r2 = run_campaign(s, options(two), d2, nullptr);
+  ASSERT_TRUE(r2.complete());
+  const auto files = outputs(one);
+  EXPECT_EQ(files, outputs(two)) << "1 and 2 threads must give identical files";
+  ASSERT_EQ(files.count("maps/shift_1_2_power_upshift.csv"), 1U);
+  ASSERT_EQ(files.count("fronts/1-2_1500rpm.csv"), 1U);
+  ASSERT_EQ(files.count("maps.dcm"), 1U);
+
+  // The map parses with the strict reader and carries the provenance.
+  const TrajectoryMapFile map = read_map_csv(one / "maps/shift_1_2_power_upshift.csv");
+  EXPECT_EQ(map.created, "2026-01-01T00:00:00Z");
+  EXPECT_EQ(map.tool_version, "test");
+  EXPECT_NE(map.source.find("campaign test (seed 3"), std::string::npos);
+  ASSERT_EQ(map.x_shift_speed_rpm, (std::vector<double>{1500.0, 2500.0}));
+  ASSERT_EQ(map.criteria_columns.size(), 6U);
+  ASSERT_EQ(map.criteria_columns[0], "tsyn_ms");
+  ASSERT_EQ(map.criteria_columns[1], "D_m_s3");
+
+  for (std::size_t ix = 0; ix < 2; ++ix) {
+    const CampaignPoint p = s.points[ix];
+    const auto cell = [&](amtcal::tcu::DrivingMode m) { return map.at(m, 0, ix); };
+    const TrajectoryCell c = cell(amtcal::tcu::DrivingMode::Comfort), m = cell(amtcal::tcu::DrivingMode::Middle),
+                         sp = cell(amtcal::tcu::DrivingMode::Sport);
+    // Picks of a front: comfort smoothest, sport quickest (D first, tsyn second criterion).
+    EXPECT_LE(c.criteria[1], m.criteria[1]);
+    EXPECT_LE(m.criteria[1], sp.criteria[1]);
+    EXPECT_GE(c.criteria[0], m.criteria[0]);
+    EXPECT_GE(m.criteria[0], sp.criteria[0]);
+    // Each pick is a member of the point's front with the same (D, tsyn), and the front is
+    // mutually non-dominated.
+    const PointOutcome o = point_outcome_from_json(slurp(one / "state" / (p.id() + ".json")));
+    ASSERT_TRUE(o.ok);
+    for (const opt::Individual& a : o.front) {
+      for (const opt::Individual& b : o.front) EXPECT_FALSE(opt::dominates(a.f, b.f));
+    }
+    for (const TrajectoryCell* t : {&c, &m, &sp}) {
+      bool found = false;
+      for (const opt::Individual& i : o.front) {
+        if (i.x == opt::Vector{t->t1_ms, t->t2_ms, t->t3_ms}) {
+          found = true;
+          EXPECT_EQ(i.f[0], t->criteria[1]);
+          EXPECT_EQ(i.f[1], t->criteria[0]);
+        }
+      }
+      EXPECT_TRUE(found) << "pick not on the front";
+      // An independent SiL run of the pick gives the map's predicted criteria.
+      SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), s.bench_for(p));
+      SyncShiftRun run;
+      run.t1_ms = t->t1_ms;
+      run.t2_ms = t->t2_ms;
+      run.t3_ms = t->t3_ms;
+      const SyncShiftResult res = bench.run(run);
+      ASSERT_TRUE(res.completed(2)) << res.failure(2);
+      EXPECT_EQ(res.criteria.tsyn_ms, t->criteria[0]);
+      EXPECT_EQ(res.criteria.D_m_s3, t->criteria[1]);
+      EXPECT_EQ(res.criteria.jneg_m_s3, t->criteria[4]);
+      // Trajectory durations in the optimizer's box, whole milliseconds (decision grid 1 ms).
+      for (double v : {t->t1_ms, t->t2_ms, t->t3_ms}) {
+        EXPECT_GE(v, 75.0);
+        EXPECT_LE(v, 250.0);
+        EXPECT_EQ(v, std::round(v));
+      }
+    }
+  }
+
+  // The DCM export reads back to the map's values.
+  const auto dcm = parse_dcm(files.at("maps.dcm"));
+  EXPECT_EQ(dcm.size(), 9U);  // 3 modes x (t1, t2, t3)
+  const auto& comfort_t2 = dcm.at("shift_1_2_power_upshift_comfort_t2_ms");
+  EXPECT_EQ(comfort_t2.first, map.x_shift_speed_rpm);
+  EXPECT_EQ(comfort_t2.second, (std::vector<double>{map.at(amtcal::tcu::DrivingMode::Comfort, 0, 0).t2_ms,
+                                                    map.at(amtcal::tcu::DrivingMode::Comfort, 0, 1).t2_ms}));
+  const auto& sport_t3 = dcm.at("shift_1_2_power_upshift_sport_t3_ms");
+  EXPECT_EQ(sport_t3.second, (std::vector<double>{map.at(amtcal::tcu::DrivingMode::Sport, 0, 0).t3_ms,
+                                                  map.at(amtcal::tcu::DrivingMode::Sport, 0, 1).t3_ms}));
+
+  // Resume: nothing is computed again and the files are the same; a lost state file costs
+  // exactly its point.
+  CountingRunner counter;
+  const PointRunner runner = [&](const CampaignSettings& a, const CampaignPoint& b) { return counter(a, b); };
+  const CampaignReport again = run_campaign(s, options(one), d2, nullptr, runner);
+  EXPECT_EQ(again.resumed, 2U);
+  EXPECT_EQ(counter.calls.load(), 0);
+  EXPECT_EQ(outputs(one), files);
+  fs::remove(one / "state/1-2_2500rpm.json");
+  const CampaignReport partly = run_campaign(s, options(one), d2, nullptr, runner);
+  EXPECT_EQ(partly.resumed, 1U);
+  EXPECT_EQ(counter.calls.load(), 1);
+  EXPECT_EQ(outputs(one), files);
+  // A changed budget does not reuse the old results.
+  CampaignSettings changed = s;
+  changed.optimizer.max_evaluations = 12;
+  const CampaignReport recomputed = run_campaign(changed, options(one), d2, nullptr, runner);
+  EXPECT_EQ(recomputed.resumed, 0U);
+  EXPECT_EQ(counter.calls.load(), 3);
+  fs::remove_all(one);
+  fs::remove_all(two);
+}
+
+TEST(CampaignJob, AFailingPointIsRetriedReportedAndNotFatal) {
+  CampaignSettings s = tiny();
+  s.maps.push_back(CampaignMap{2, 1, amtcal::tcu::ShiftKind::PowerDownshift, {6000.0, 7000.0}});
+  s.points.push_back(CampaignPoint{2, 1, 6000.0});
+  s.points.push_back(CampaignPoint{2, 1, 7000.0});
+  s.optimizer.max_evaluations = 6;
+  // 2->1 from 7000 1/min on a bench whose accumulator holds 5 bar: the synchronizer cannot
+  // bring the input shaft up to the 1st-gear speed in time, no evaluation completes the shift.
+  const PointRunner runner = [](const CampaignSettings& a, const CampaignPoint& p) {
+    if (p.id() != "2-1_7000rpm") return run_campaign_point(a, p);
+    CampaignSettings starved = a;
+    starved.bench.accumulator_pressure_bar = 5.0;
+    return run_campaign_point(starved, p);
+  };
+  const fs::path dir = fresh_dir("fail");
+  LocalDistribution d(2);
+  std::vector<std::string> lines;
+  const CampaignReport r = run_campaign(s, options(dir), d, [&](const std::string& l) { lines.push_back(l); }, runner);
+  EXPECT_FALSE(r.complete());
+  EXPECT_EQ(r.failed, 1U);
+  EXPECT_EQ(r.computed, 4U);
+  EXPECT_EQ(r.maps_written, std::vector<std::string>{"shift_1_2_power_upshift"});
+  EXPECT_EQ(r.maps_missing, std::vector<std::string>{"shift_2_1_power_downshift"});
+  EXPECT_TRUE(fs::exists(dir / "maps/shift_1_2_power_upshift.csv"));
+  EXPECT_FALSE(fs::exists(dir / "maps/shift_2_1_power_downshift.csv"));
+  EXPECT_TRUE(fs::exists(dir / "fronts/2-1_6000rpm.csv"));
+  EXPECT_FALSE(fs::exists(dir / "state/2-1_7000rpm.json")) << "a failed point is not kept for resume";
+  // Tried 1 + retries times, each attempt's cause in the summary.
+  EXPECT_NE(r.summary.find("2-1_7000rpm attempt 1: no evaluation completed the shift (6 of 6 failed)"), std::string::npos)
+      << r.summary;
+  EXPECT_NE(r.summary.find("2-1_7000rpm attempt 2: no evaluation completed the shift"), std::string::npos);
+  EXPECT_NE(r.summary.find("maps NOT written (a point failed): shift_2_1_power_downshift"), std::string::npos);
+  // Resume tries the failed point again (and only it).
+  std::atomic<int> calls{0};
+  const CampaignReport again = run_campaign(s, options(dir), d, nullptr, [&](const CampaignSettings& a, const CampaignPoint& p) {
+    ++calls;
+    return run_campaign_point(a, p);
+  });
+  EXPECT_EQ(calls.load(), 1);
+  EXPECT_TRUE(again.complete()) << again.summary;
+  EXPECT_TRUE(fs::exists(dir / "maps/shift_2_1_power_downshift.csv"));
+  fs::remove_all(dir);
+}
