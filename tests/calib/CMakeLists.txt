@@ -78,3 +78,21 @@ add_test(NAME map_round_trip
           -DGENERATOR=${CMAKE_GENERATOR} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/sil/test_map_round_trip.cmake)
 set_tests_properties(map_round_trip PROPERTIES LABELS sil TIMEOUT 600)
+
+# Plots (tools/plots, matplotlib Agg): a python3 that has matplotlib -- Debian's lives in
+# /usr/bin, which another python3 earlier on PATH (pyenv, venv) may hide.
+set(AMTCAL_PLOT_PYTHON "")
+foreach(candidate ${Python3_EXECUTABLE} /usr/bin/python3)
+  if(NOT AMTCAL_PLOT_PYTHON AND EXISTS ${candidate})
+    execute_process(COMMAND ${candidate} -c "import matplotlib" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+    if(rc EQUAL 0)
+      set(AMTCAL_PLOT_PYTHON ${candidate})
+    endif()
+  endif()
+endforeach()
+add_test(NAME campaign_plots
+  COMMAND ${CMAKE_COMMAND} -DPYTHON=${AMTCAL_PLOT_PYTHON} -DPLOTS=${PROJECT_SOURCE_DIR}/tools/plots
+          -DSIL=$<TARGET_FILE:amtcal-sil> -DFRONT=${CMAKE_CURRENT_SOURCE_DIR}/data/campaign/front_1-2_1500rpm.csv
+          -DMAP=${PROJECT_SOURCE_DIR}/tcu/maps/thesis_1_2_power_upshift.csv -DWORK=${CMAKE_CURRENT_BINARY_DIR}/campaign_plots
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_plots.cmake)
+set_tests_properties(campaign_plots PROPERTIES LABELS calib SKIP_REGULAR_EXPRESSION "SKIP: no python3 with matplotlib")
