@@ -10,6 +10,10 @@
 //         (the sleeve reaches the end window before the reference ends, so tsyn <= the sum);
 //       * at grid points tsyn and D are the map's predicted criteria (the same deterministic run);
 //       * the mode order of D is preserved: D(comfort) <= D(middle) <= D(sport).
+//  3. The complete TCU (tcu_step with its default calibration, which points at the compiled
+//     tables) in the vehicle shift: the 1->2 power upshift's trajectory phases last the t1, t2,
+//     t3 that the CSV map gives at the latched shift speed (interpolated here independently),
+//     in comfort and in sport.
 // The bench is the campaign's default (SyncBenchSetup defaults, ASMC, 60 ms tail).
 #include <gtest/gtest.h>
 
@@ -17,7 +21,9 @@
 #include <filesystem>
 
 #include "amtcal/calib/map_csv.hpp"
+#include "amtcal/calib/sil_trace_recorder.hpp"
 #include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/calib/vehicle_shift.hpp"
 #include "amtcal/tcu/gear_ratios.hpp"
 #include "amtcal/tcu/trajectory_map.hpp"
 
@@ -128,4 +134,59 @@ TEST(MapRoundTrip, SilShiftsFollowTheMapAtAndBetweenBreakpoints) {
     }
   }
   EXPECT_GE(shifts, 18U);
+}
+
+TEST(MapRoundTrip, TcuStepTakesTheShiftsDurationsFromTheRebuiltTables) {
+  const std::vector<TrajectoryMapFile> maps = campaign_maps();
+  const auto it = std::find_if(maps.begin(), maps.end(), [](const TrajectoryMapFile& m) {
+    return m.gear_from == 1 && m.gear_to == 2 && m.kind == tcu::ShiftKind::PowerUpshift;
+  });
+  ASSERT_NE(it, maps.end()) << "the round trip's campaign must contain the 1->2 power upshift";
+  const TrajectoryMapFile& m = *it;
+  for (tcu::DrivingMode mode : {tcu::DrivingMode::Comfort, tcu::DrivingMode::Sport}) {
+    TraceRecorder recorder({"trajectory_phase"});
+    VehicleShiftSetup setup;
+    setup.mode = mode;
+    setup.launch_from_standstill = false;  // driving in 1st: the first trajectory is the 1->2 shift's
+    setup.max_ms = 12000;                  // sport shifts late (about 7.8 s at 30 % pedal)
+    const VehicleShiftResult r = run_vehicle_shift(plant::lupo_amt_parameters(), setup, &recorder);
+    ASSERT_FALSE(r.error) << r.error->describe();
+    ASSERT_TRUE(r.trigger_s.has_value()) << "no 1->2 shift";
+    // The map at the shift speed, interpolated and clamped here (not by the TCU's code).
+    const std::vector<double>& x = m.x_shift_speed_rpm;
+    const double n1 = std::clamp(r.n1_at_trigger_rpm, x.front(), x.back());
+    std::size_t i = 0;
+    while (i + 2 < x.size() && n1 > x[i + 1]) ++i;
+    const double w = (n1 - x[i]) / (x[i + 1] - x[i]);
+    const TrajectoryCell& a = m.at(mode, 0, i);
+    const TrajectoryCell& b = m.at(mode, 0, i + 1);
+    const double expected[3] = {a.t1_ms + w * (b.t1_ms - a.t1_ms), a.t2_ms + w * (b.t2_ms - a.t2_ms),
+                                a.t3_ms + w * (b.t3_ms - a.t3_ms)};
+    // Phase lengths in 1 ms steps of the first trajectory (the 1->2 shift; the strategy may
+    // go on to 3rd later) from the recorded trajectory phase (1 = t1, 2 = t2, 3 = t3, 4 done).
+    ASSERT_EQ(recorder.extra_names().size(), 1U);
+    double steps[3] = {0.0, 0.0, 0.0};
+    bool started = false;
+    const std::vector<double>& time_s = recorder.shift_trace().time_s;
+    const std::vector<double>& phases = recorder.extra_column(0);
+    for (std::size_t j = 0; j < phases.size(); ++j) {
+      if (time_s[j] < *r.trigger_s - 1e-9) continue;
+      const double phase = phases[j];
+      const bool active = phase >= 1.0 && phase <= 3.0;
+      if (started && !active) break;
+      started = started || active;
+      if (active) steps[static_cast<int>(phase) - 1] += 1.0;
+    }
+    ASSERT_TRUE(started) << "no trajectory after the trigger at " << *r.trigger_s << " s; steps " << r.steps
+                         << ", samples " << phases.size() << ", synchronized " << r.synchronized_s.value_or(-1.0)
+                         << " s, final gear " << r.final_engaged_gear;
+    // t1 and t2 run in full; t3 ends early when the state machine sees the sleeve engaged
+    // (Synchronize -> ClutchClose switches the sleeve off), so it can only be shorter.
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_NEAR(steps[k], expected[k], 2.0) << "t" << (k + 1) << " in mode " << static_cast<int>(mode) << " at n1 "
+                                              << r.n1_at_trigger_rpm << " 1/min";
+    }
+    EXPECT_GT(steps[2], 0.0);
+    EXPECT_LE(steps[2], expected[2] + 2.0);
+  }
 }
