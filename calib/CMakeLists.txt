@@ -3,7 +3,14 @@
 add_library(amtcal_calib STATIC
   src/actuator_calibration_csv.cpp
   src/atomic_file.cpp
+  src/jobs/campaign_config.cpp
+  src/jobs/campaign_distribution.cpp
+  src/jobs/campaign_job.cpp
+  src/jobs/campaign_outputs.cpp
+  src/jobs/campaign_point.cpp
   src/jobs/compare_job.cpp
+  src/jobs/optimize_job.cpp
+  src/jobs/shift_job_config.cpp
   src/jobs/tune_job.cpp
   src/map_csv.cpp
   src/config.cpp
@@ -18,6 +25,7 @@ add_library(amtcal_calib STATIC
   src/opt/coverage_metric.cpp
   src/opt/crowding_distance.cpp
   src/opt/front_distance_metrics.cpp
+  src/opt/front_picks.cpp
   src/opt/gp_hm_mutation.cpp
   src/opt/hypervolume.cpp
   src/opt/immune_selection.cpp
@@ -25,6 +33,7 @@ add_library(amtcal_calib STATIC
   src/opt/mlia.cpp
   src/opt/moo_algorithms.cpp
   src/opt/moo_comparison.cpp
+  src/opt/moo_evaluation_cache.cpp
   src/opt/moo_run.cpp
   src/opt/nlopt_local_search.cpp
   src/opt/nnia.cpp
@@ -60,7 +69,15 @@ target_link_libraries(amtcal_calib PUBLIC amtcal::tcu amtcal::plant NLopt::nlopt
 amtcal_host_flags(amtcal_calib)
 target_compile_definitions(amtcal_calib PRIVATE AMTCAL_CALIB_VERSION="${PROJECT_VERSION}")
 
-add_executable(amtcal-calib app/amtcal_calib_main.cpp app/command_evaluate.cpp app/command_compare.cpp app/command_tune.cpp)
-target_link_libraries(amtcal-calib PRIVATE amtcal::calib CLI11::CLI11 fmt::fmt)
+# Campaigns over MPI ranks (Open MPI from Debian): a separate library, so only what runs
+# distributed links MPI.
+add_library(amtcal_calib_mpi STATIC src/jobs/campaign_mpi.cpp)
+add_library(amtcal::calib_mpi ALIAS amtcal_calib_mpi)
+target_link_libraries(amtcal_calib_mpi PUBLIC amtcal::calib MPI::MPI_CXX)
+amtcal_host_flags(amtcal_calib_mpi)
+
+add_executable(amtcal-calib app/amtcal_calib_main.cpp app/command_evaluate.cpp app/command_compare.cpp
+               app/command_optimize.cpp app/command_campaign.cpp app/command_tune.cpp)
+target_link_libraries(amtcal-calib PRIVATE amtcal::calib amtcal::calib_mpi CLI11::CLI11 fmt::fmt)
 target_compile_definitions(amtcal-calib PRIVATE AMTCAL_VERSION="${PROJECT_VERSION}")
 amtcal_host_flags(amtcal-calib)

@@ -46,7 +46,7 @@ amtcal_add_gtest(test_calib_ga LABEL calib
 
 amtcal_add_gtest(test_calib_moo LABEL calib
   SOURCES opt/test_pareto_tools.cpp opt/test_moo_metrics.cpp opt/test_variation_operators.cpp
-          opt/test_moo_algorithms.cpp
+          opt/test_moo_algorithms.cpp opt/test_front_picks.cpp
   LIBS amtcal::calib)
 
 # Closed-loop SiL tests (TCU against the plant), label sil.
@@ -69,3 +69,50 @@ target_compile_definitions(test_sil_cli PRIVATE AMTCAL_SIL_EXE="$<TARGET_FILE:am
                                                 AMTCAL_CALIB_EXE="$<TARGET_FILE:amtcal-calib>"
                                                 AMTCAL_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 add_dependencies(test_sil_cli amtcal-sil amtcal-calib)
+
+# amtcal-calib optimize: small SiL runs (about 100 shifts each), resume, thread counts, config errors.
+amtcal_add_gtest(test_optimize_job LABEL sil SOURCES test_optimize_job.cpp LIBS amtcal::calib)
+target_compile_definitions(test_optimize_job PRIVATE AMTCAL_CALIB_EXE="$<TARGET_FILE:amtcal-calib>"
+                                                     AMTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_optimize_job amtcal-calib)
+
+# Campaigns (docs/CALIBRATION.md): config and grid; the job on a tiny grid in SiL.
+amtcal_add_gtest(test_campaign_config LABEL calib SOURCES test_campaign_config.cpp LIBS amtcal::calib)
+amtcal_add_gtest(test_campaign_job LABEL sil SOURCES test_campaign_job.cpp LIBS amtcal::calib)
+
+# The same campaign on 2 MPI ranks (loopback only) and in one process: identical maps, fronts
+# and DCM, byte for byte (the maps' created stamp is fixed with --created).
+add_test(NAME campaign_mpi_matches_one_process
+  COMMAND ${CMAKE_COMMAND} -DCALIB=$<TARGET_FILE:amtcal-calib> -DMPIRUN=${AMTCAL_MPIEXEC}
+          -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/data/campaign/tiny.toml -DWORK=${CMAKE_CURRENT_BINARY_DIR}/campaign_mpi
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_mpi.cmake)
+# LeakSanitizer (debug preset) reports allocations inside libmpi at exit; they are not ours.
+set_tests_properties(campaign_mpi_matches_one_process PROPERTIES LABELS sil TIMEOUT 300 ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+
+# Map round trip: campaign -> maps -> generated tables -> rebuilt TCU -> SiL shifts follow the map.
+add_test(NAME map_round_trip
+  COMMAND ${CMAKE_COMMAND} -DCALIB=$<TARGET_FILE:amtcal-calib> -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/data/campaign/tiny.toml
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/map_round_trip -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DCALIB_LIB=$<TARGET_FILE:amtcal_calib> -DPLANT_LIB=$<TARGET_FILE:amtcal_plant>
+          -DGENERATOR=${CMAKE_GENERATOR} -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -DCXX=${CMAKE_CXX_COMPILER}
+          "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/sil/test_map_round_trip.cmake)
+set_tests_properties(map_round_trip PROPERTIES LABELS sil TIMEOUT 600)
+
+# Plots (tools/plots, matplotlib Agg): a python3 that has matplotlib -- Debian's lives in
+# /usr/bin, which another python3 earlier on PATH (pyenv, venv) may hide.
+set(AMTCAL_PLOT_PYTHON "")
+foreach(candidate ${Python3_EXECUTABLE} /usr/bin/python3)
+  if(NOT AMTCAL_PLOT_PYTHON AND EXISTS ${candidate})
+    execute_process(COMMAND ${candidate} -c "import matplotlib" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+    if(rc EQUAL 0)
+      set(AMTCAL_PLOT_PYTHON ${candidate})
+    endif()
+  endif()
+endforeach()
+add_test(NAME campaign_plots
+  COMMAND ${CMAKE_COMMAND} -DPYTHON=${AMTCAL_PLOT_PYTHON} -DPLOTS=${PROJECT_SOURCE_DIR}/tools/plots
+          -DSIL=$<TARGET_FILE:amtcal-sil> -DFRONT=${CMAKE_CURRENT_SOURCE_DIR}/data/campaign/front_1-2_1500rpm.csv
+          -DMAP=${PROJECT_SOURCE_DIR}/tcu/maps/thesis_1_2_power_upshift.csv -DWORK=${CMAKE_CURRENT_BINARY_DIR}/campaign_plots
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_plots.cmake)
+set_tests_properties(campaign_plots PROPERTIES LABELS calib SKIP_REGULAR_EXPRESSION "SKIP: no python3 with matplotlib")
