@@ -45,15 +45,17 @@ function(amtcal_tcu_calibration target)
   if(NOT EXISTS ${ARG_CALIBRATION})
     message(FATAL_ERROR "amtcal_tcu_calibration: calibration file ${ARG_CALIBRATION} does not exist")
   endif()
-  set(generator ${PROJECT_SOURCE_DIR}/tools/mapgen/amtcal_calgen.py)
-  set(ranges ${PROJECT_SOURCE_DIR}/tcu/include/amtcal/tcu/actuator_calibration_ranges.hpp)
+  # Relative to this file, so a project that adds tcu/ as a subdirectory finds them too.
+  set(source_dir ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/..)
+  set(generator ${source_dir}/tools/mapgen/amtcal_calgen.py)
+  set(ranges ${source_dir}/tcu/include/amtcal/tcu/actuator_calibration_ranges.hpp)
   set(include_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/include)
   set(out ${include_dir}/amtcal/tcu/compiled_actuator_calibration.hpp)
   file(MAKE_DIRECTORY ${include_dir}/amtcal/tcu)
   add_custom_command(
     OUTPUT ${out}
     COMMAND Python3::Interpreter ${generator} --ranges ${ranges} --out ${out} ${ARG_CALIBRATION}
-    DEPENDS ${generator} ${PROJECT_SOURCE_DIR}/tools/mapgen/amtcal_mapgen.py ${ranges} ${ARG_CALIBRATION}
+    DEPENDS ${generator} ${source_dir}/tools/mapgen/amtcal_mapgen.py ${ranges} ${ARG_CALIBRATION}
     COMMENT "Compiling ${target} actuator calibration: ${ARG_CALIBRATION}"
     VERBATIM)
   add_custom_target(${target}_calibration_header DEPENDS ${out})

@@ -55,8 +55,8 @@ struct Outcome {
 /// depends on nothing but the run's own sequence of decision vectors.
 using Memo = std::map<Vector, Outcome>;
 
-Individual individual(Chromosome c, Vector x, const Outcome& o) {
-  Individual ind;
+GaIndividual individual(Chromosome c, Vector x, const Outcome& o) {
+  GaIndividual ind;
   ind.chromosome = std::move(c);
   ind.x = std::move(x);
   ind.objective = o.objective;
@@ -68,7 +68,7 @@ Individual individual(Chromosome c, Vector x, const Outcome& o) {
 /// Decodes the chromosomes and evaluates them as one BatchEvaluator call. With a memo, a
 /// decision vector evaluated before in this run (or twice in this batch) is not simulated
 /// again; `reused` counts those.
-std::vector<Individual> evaluate(BatchEvaluator& evaluator, const GeneLayout& layout,
+std::vector<GaIndividual> evaluate(BatchEvaluator& evaluator, const GeneLayout& layout,
                                  std::vector<Chromosome> chromosomes, Memo* memo, std::uint64_t& reused) {
   constexpr std::size_t kFromMemo = static_cast<std::size_t>(-1);
   const std::size_t n = chromosomes.size();
@@ -95,7 +95,7 @@ std::vector<Individual> evaluate(BatchEvaluator& evaluator, const GeneLayout& la
     pending.push_back(xs[i]);
   }
   const std::vector<Evaluation> r = evaluator.evaluate(pending);
-  std::vector<Individual> out;
+  std::vector<GaIndividual> out;
   out.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Outcome o =
@@ -108,36 +108,36 @@ std::vector<Individual> evaluate(BatchEvaluator& evaluator, const GeneLayout& la
   return out;
 }
 
-std::vector<double> fitness_of(const std::vector<Individual>& pop) {
+std::vector<double> fitness_of(const std::vector<GaIndividual>& pop) {
   std::vector<double> f(pop.size());
   for (std::size_t i = 0; i < pop.size(); ++i) f[i] = pop[i].fitness;
   return f;
 }
 
-std::vector<Chromosome> chromosomes_of(const std::vector<Individual>& pop) {
+std::vector<Chromosome> chromosomes_of(const std::vector<GaIndividual>& pop) {
   std::vector<Chromosome> c(pop.size());
   for (std::size_t i = 0; i < pop.size(); ++i) c[i] = pop[i].chromosome;
   return c;
 }
 
 /// Step 5: keeps the population_size fittest of parents + offspring, fittest first.
-std::vector<Individual> truncate(std::vector<Individual> combined, std::size_t keep, bool distinct) {
+std::vector<GaIndividual> truncate(std::vector<GaIndividual> combined, std::size_t keep, bool distinct) {
   const std::vector<std::size_t> survivors =
       distinct ? distinct_truncation_survivors(fitness_of(combined), chromosomes_of(combined), keep)
                : truncation_survivors(fitness_of(combined), keep);
-  std::vector<Individual> next;
+  std::vector<GaIndividual> next;
   next.reserve(survivors.size());
   for (std::size_t i : survivors) next.push_back(std::move(combined[i]));
   return next;
 }
 
-GenerationStats stats_of(std::size_t generation, const std::vector<Individual>& pop, std::uint64_t evaluations) {
+GenerationStats stats_of(std::size_t generation, const std::vector<GaIndividual>& pop, std::uint64_t evaluations) {
   GenerationStats st;
   st.generation = generation;
   st.max_fitness = pop.front().fitness;  // the population is kept fittest first
   st.best_objective = pop.front().objective;
   double sum = 0.0;
-  for (const Individual& ind : pop) sum += ind.fitness;
+  for (const GaIndividual& ind : pop) sum += ind.fitness;
   st.mean_fitness = sum / static_cast<double>(pop.size());
   st.evaluations = evaluations;
   return st;
@@ -156,7 +156,7 @@ GaResult run_ga(BatchEvaluator& evaluator, const GeneLayout& layout, const GaSet
   Memo memo;
   Memo* const reuse = settings.reuse_evaluations ? &memo : nullptr;
 
-  auto record = [&](std::size_t generation, const std::vector<Individual>& pop) {
+  auto record = [&](std::size_t generation, const std::vector<GaIndividual>& pop) {
     const std::uint64_t evaluations = evaluator.evaluation_count() - evaluations_before;
     result.history.push_back(stats_of(generation, pop, evaluations));
     if (progress) {
@@ -183,18 +183,18 @@ GaResult run_ga(BatchEvaluator& evaluator, const GeneLayout& layout, const GaSet
     }
   }
   // Step 2 on the initial population; sorted fittest first like every later population.
-  std::vector<Individual> pop =
+  std::vector<GaIndividual> pop =
       truncate(evaluate(evaluator, layout, std::move(first), reuse, result.reused_evaluations),
                settings.population_size, settings.distinct_survivors);
   record(0, pop);
 
   const std::size_t count = offspring_count(settings);
   for (std::size_t generation = 1; generation <= settings.max_generations; ++generation) {
-    std::vector<Individual> offspring =
+    std::vector<GaIndividual> offspring =
         evaluate(evaluator, layout, make_offspring(chromosomes_of(pop), fitness_of(pop), settings, count, rng), reuse,
                  result.reused_evaluations);
     // Step 5: parents first, so a tie keeps the incumbent.
-    for (Individual& ind : offspring) pop.push_back(std::move(ind));
+    for (GaIndividual& ind : offspring) pop.push_back(std::move(ind));
     pop = truncate(std::move(pop), settings.population_size, settings.distinct_survivors);
     record(generation, pop);
   }

@@ -205,7 +205,7 @@ TEST(Ga, FailedEvaluationsAreScoredAsWorstAndTheRunCompletes) {
   EXPECT_EQ(r.failed_evaluations, be.failures().size());
   EXPECT_TRUE(r.best.ok);
   EXPECT_GE(r.best.x[0], 0.0);
-  for (const Individual& ind : r.population) {
+  for (const GaIndividual& ind : r.population) {
     if (!ind.ok) {
       EXPECT_EQ(ind.objective, problem.worst_objectives()[0]);
     }

@@ -29,7 +29,9 @@
 
 namespace amtcal::calib::opt {
 
-struct Individual {
+/// One GA member (binary chromosome, single objective); not the multi-objective
+/// opt::Individual of individual.hpp.
+struct GaIndividual {
   Chromosome chromosome;
   Vector x;                ///< decoded (eq. 3.19)
   double objective = 0.0;  ///< e, minimized (worst_objectives() for a failed evaluation)
@@ -59,9 +61,9 @@ struct GaProgress {
 using GaProgressCallback = std::function<void(const GaProgress&)>;
 
 struct GaResult {
-  Individual best;
+  GaIndividual best;
   std::vector<GenerationStats> history;  ///< max_generations + 1 entries
-  std::vector<Individual> population;    ///< the final population, fittest first
+  std::vector<GaIndividual> population;    ///< the final population, fittest first
   /// Evaluations run; evaluations + reused_evaluations = n + max_generations x offspring_count.
   std::uint64_t evaluations = 0;
   std::uint64_t reused_evaluations = 0;  ///< individuals that took an earlier result (reuse_evaluations)
