@@ -57,7 +57,7 @@ TEST(CompareJob, ConfigErrorsNameTheField) {
             "cmp.toml:8:1: compare.populaton: unknown key (known keys: algorithms, equal_evaluations, equal_generations, "
             "mutation, population, problems, seeds, threads)");
   EXPECT_EQ(config_error("[compare]\nproblems = [\"zdt9\"]\nalgorithms = [\"nsga2\"]\nseeds = [1]\nequal_evaluations = 10\n"),
-            "cmp.toml:2:13: compare.problems[0]: 'zdt9' is not one of: zdt1, zdt2, zdt3, zdt4, zdt6, dtlz2, zdt1-3");
+            "cmp.toml:2:13: compare.problems[0]: 'zdt9' is not one of: zdt1, zdt2, zdt3, zdt4, zdt6, dtlz2, zdt1-3, sil-shift");
   EXPECT_NE(config_error("[compare]\nproblems = [\"zdt1\"]\nalgorithms = [\"nsga3\"]\nseeds = [1]\nequal_evaluations = 10\n")
                 .find("cmp.toml:3:15: compare.algorithms[0]: 'nsga3' is not one of: nsga2, spea2, nnia"),
             std::string::npos);

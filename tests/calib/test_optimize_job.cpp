@@ -12,7 +12,9 @@
 
 #include "amtcal/calib/atomic_file.hpp"
 #include "amtcal/calib/input_error.hpp"
+#include "amtcal/calib/jobs/compare_job.hpp"
 #include "amtcal/calib/jobs/optimize_job.hpp"
+#include "amtcal/calib/opt/hypervolume.hpp"
 #include "amtcal/calib/opt/batch_evaluator.hpp"
 #include "amtcal/calib/opt/benchmark_problems.hpp"
 #include "amtcal/calib/opt/moo_evaluation_cache.hpp"
@@ -256,4 +258,51 @@ TEST(EvaluationCache, RepeatsAreAnsweredWithoutSimulatingAndResultsAreUnchanged)
   EXPECT_GE(cache.simulations(), 3U);  // two threads may both simulate a repeat of one batch
   EXPECT_LE(cache.simulations(), 4U);
   EXPECT_EQ(memo.evaluation_count(), 8U);
+}
+
+TEST(CompareJob, ShiftProblemAtEqualEvaluationsAndEqualGenerationsAgainstPStar) {
+  ConfigFile f = ConfigFile::parse(R"([compare]
+problems = ["sil-shift"]
+algorithms = ["nsga2", "mlia-gp-hm"]
+seeds = [3]
+population = 8
+mutation = "table-5.1"
+equal_evaluations = 40
+equal_generations = 1
+[operating_point]
+input_shaft_speed_rpm = 1660.0
+)",
+                                   "cmp.toml");
+  const jobs::CompareSettings s = jobs::read_compare_settings(f);
+  const jobs::CompareOutcome o = jobs::run_compare(s, {});
+  ASSERT_EQ(o.records.size(), 4U);  // 2 algorithms x 1 seed x 2 budgets
+  for (const jobs::CompareRecord& r : o.records) {
+    EXPECT_EQ(r.row.problem, "sil-shift");
+    if (r.budget == "evaluations=40") {
+      EXPECT_EQ(r.row.evaluations, 40U) << r.row.algorithm;
+    } else {
+      EXPECT_EQ(r.budget, "generations=1");
+      EXPECT_EQ(r.generations, 1U);
+    }
+    // No analytic front: HV* is P*'s hypervolume, which no single run exceeds; the fronts lie
+    // inside the stated reference point, so every run has some hypervolume.
+    EXPECT_GT(r.hv_fraction, 0.0) << r.row.algorithm;
+    EXPECT_LE(r.hv_fraction, 1.0 + 1e-12) << r.row.algorithm;
+    EXPECT_GT(r.row.hypervolume, 0.0);
+    EXPECT_LT(r.row.hypervolume, (1.2 - 0.0) * (700.0 - 200.0));  // tsyn >= 200 ms for any p in the box
+    EXPECT_GE(r.row.igd, 0.0);
+  }
+  // At equal generations MLIA's local search costs more evaluations than NSGA-II's 8 + 8.
+  for (const jobs::CompareRecord& r : o.records) {
+    if (r.budget != "generations=1") continue;
+    if (r.row.algorithm == "NSGA-II") {
+      EXPECT_EQ(r.row.evaluations, 16U);
+    } else {
+      EXPECT_GT(r.row.evaluations, 16U) << r.row.algorithm;
+    }
+  }
+  EXPECT_NE(o.summary.find("sil-shift at equal evaluations (evaluations=40)"), std::string::npos) << o.summary;
+  EXPECT_NE(o.summary.find("sil-shift at equal generations (generations=1)"), std::string::npos);
+  EXPECT_NE(o.summary.find("reference point (1.2, 700)"), std::string::npos);
+  EXPECT_EQ(jobs::kShiftReferencePoint, (opt::Vector{1.2, 700.0}));
 }

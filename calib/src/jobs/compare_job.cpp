@@ -8,7 +8,11 @@
 
 #include "amtcal/calib/atomic_file.hpp"
 #include "amtcal/calib/opt/benchmark_problems.hpp"
+#include "amtcal/calib/opt/hypervolume.hpp"
 #include "amtcal/calib/opt/moo_algorithms.hpp"
+#include "amtcal/calib/opt/moo_evaluation_cache.hpp"
+#include "amtcal/calib/opt/pareto_archive.hpp"
+#include "amtcal/calib/opt/shift_problem.hpp"
 #include "amtcal/calib/parse_number.hpp"
 
 namespace amtcal::calib::jobs {
@@ -40,13 +44,56 @@ std::string cell(const Spread& s, const char* format) {
          fmt::format(fmt::runtime(format), s.max) + "]";
 }
 
+std::vector<std::string> problem_names() {
+  std::vector<std::string> names = opt::benchmark_names();
+  names.emplace_back(kShiftProblemName);
+  return names;
+}
+
+/// What a comparison needs of a problem. Benchmarks have an analytic front (IGD and HV*
+/// from it); the shift problem has none: both are taken against P*, the non-dominated set of
+/// all runs at that budget. The shift problem runs on the whole-ms grid, each run with its
+/// own evaluation cache (repeated grid points are not simulated twice within a run; runs
+/// share nothing, so wall times compare).
+struct ComparedProblem {
+  std::unique_ptr<opt::Problem> problem;
+  opt::Vector reference_point;
+  std::vector<opt::Vector> analytic;  ///< empty for the shift problem
+  double optimal_hypervolume = 0.0;   ///< 0 for the shift problem
+  opt::Vector decision_step;
+  bool cached = false;
+};
+
+ComparedProblem make_compared(const std::string& name, const CompareSettings& s) {
+  ComparedProblem c;
+  if (name == kShiftProblemName) {
+    c.problem = std::make_unique<opt::ShiftProblem>(plant::lupo_amt_parameters(), s.shift.setup, s.shift.run);
+    c.reference_point = kShiftReferencePoint;
+    c.decision_step = {1.0};
+    c.cached = true;
+    return c;
+  }
+  opt::BenchmarkProblem bp = opt::make_benchmark(name);
+  c.analytic = bp.sample_front(1000);
+  c.reference_point = bp.reference_point;
+  c.optimal_hypervolume = bp.optimal_hypervolume;
+  c.problem = std::move(bp.problem);
+  return c;
+}
+
+std::string reference_text(const opt::Vector& r) {
+  std::string s = "(";
+  for (std::size_t i = 0; i < r.size(); ++i) s += (i ? ", " : "") + fmt::format("{:g}", r[i]);
+  return s + ")";
+}
+
 }  // namespace
 
 CompareSettings read_compare_settings(ConfigFile& config) {
   ConfigTable& root = config.root();
   ConfigTable t = root.table("compare");
   CompareSettings s;
-  s.problems = t.strings("problems", opt::benchmark_names(), 1, 16);
+  s.problems = t.strings("problems", problem_names(), 1, 16);
   s.algorithms = t.strings("algorithms", algorithm_keys(), 1, 16);
   for (std::int64_t seed : t.integers("seeds", 0, INT64_MAX, 1, 1000)) s.seeds.push_back(static_cast<std::uint64_t>(seed));
   s.population = static_cast<std::size_t>(t.integer_or("population", 100, 4, 100000));
@@ -60,6 +107,7 @@ CompareSettings read_compare_settings(ConfigFile& config) {
   if (evaluations > 0) s.budgets.push_back({"evaluations", static_cast<std::uint64_t>(evaluations)});
   if (generations > 0) s.budgets.push_back({"generations", static_cast<std::uint64_t>(generations)});
   t.finish();
+  s.shift = read_shift_job_config(root);
   root.finish();
   return s;
 }
@@ -71,13 +119,16 @@ CompareOutcome run_compare(const CompareSettings& s, const std::function<void(co
   std::string& sum = out.summary;
   sum += "amtcal-calib compare: median [min, max] over seeds";
   for (std::uint64_t seed : s.seeds) sum += " " + std::to_string(seed);
-  sum += "\nhypervolume reference point: 1.1 in every objective; HV* = hypervolume of the analytic front;\n";
+  sum += "\nhypervolume reference point: 1.1 in every objective for the benchmarks, (D, tsyn) = " +
+         reference_text(kShiftReferencePoint) + " (m/s^3, ms) for sil-shift;\n";
+  sum += "HV* = hypervolume of the analytic front (benchmarks) or of P*, the non-dominated set of all runs at that\n";
+  sum += "budget (sil-shift, which has no analytic front; its IGD is against P* as well);\n";
   sum += "convergence (eq. 5.18) against the non-dominated set of all runs of that problem and budget;\n";
   sum += "coverage (eq. 5.16): share of the other algorithms' final points this run's front weakly dominates.\n";
+  sum += "'equal evaluations' runs every algorithm to the same evaluation count (local search included);\n";
+  sum += "'equal generations' to the same generation count, where the MLIAs spend more evaluations.\n";
   for (const std::string& problem : s.problems) {
-    const opt::BenchmarkProblem bp = opt::make_benchmark(problem);
-    const std::vector<opt::Vector> analytic = bp.sample_front(1000);
-    opt::BatchEvaluator evaluator(*bp.problem, s.threads);
+    const ComparedProblem cp = make_compared(problem, s);
     for (const CompareBudget& budget : s.budgets) {
       std::vector<opt::ComparisonRun> runs;
       for (const std::string& key : s.algorithms) {
@@ -86,25 +137,40 @@ CompareOutcome run_compare(const CompareSettings& s, const std::function<void(co
           rc.seed = seed;
           rc.max_evaluations = budget.kind == "evaluations" ? budget.value : 0;
           rc.max_generations = budget.kind == "generations" ? budget.value : 0;
+          rc.decision_step = cp.decision_step;
           rc.record_history = false;
           const auto t0 = std::chrono::steady_clock::now();
+          opt::EvaluationCache cache;
+          const opt::CachedProblem cached(*cp.problem, cache);
+          opt::BatchEvaluator evaluator(cp.cached ? static_cast<const opt::Problem&>(cached) : *cp.problem, s.threads);
           opt::MooResult r = opt::run_moo(opt::parse_algorithm(key), evaluator, s.population, preset, rc);
           const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           if (progress) {
-            progress(fmt::format("{} {} seed {} ({}): {} evaluations, {} generations, {:.2f} s", problem, key, seed,
-                                 budget.label(), r.evaluations, r.generations, wall_s));
+            progress(fmt::format("{} {} seed {} ({}): {} evaluations{}, {} generations, {:.2f} s", problem, key, seed,
+                                 budget.label(), r.evaluations,
+                                 cp.cached ? fmt::format(" ({} simulated)", cache.simulations()) : std::string(),
+                                 r.generations, wall_s));
           }
           runs.push_back({problem, seed, std::move(r), wall_s});
         }
       }
-      const std::vector<opt::ComparisonRow> rows = opt::score_runs(runs, bp.reference_point, analytic);
+      std::vector<opt::Vector> reference_front = cp.analytic;
+      double optimal_hypervolume = cp.optimal_hypervolume;
+      if (reference_front.empty()) {  // no analytic front: P* of all runs at this budget
+        std::vector<std::vector<opt::Vector>> fronts;
+        for (const opt::ComparisonRun& run : runs) fronts.push_back(opt::objectives_of(run.result.front));
+        reference_front = opt::combined_front(fronts);
+        optimal_hypervolume = opt::hypervolume(reference_front, cp.reference_point);
+      }
+      const std::vector<opt::ComparisonRow> rows = opt::score_runs(runs, cp.reference_point, reference_front);
       const std::size_t first = out.records.size();
       for (std::size_t i = 0; i < rows.size(); ++i) {
         out.records.push_back({budget.label(), rows[i], runs[i].result.generations,
-                               rows[i].hypervolume / bp.optimal_hypervolume});
+                               optimal_hypervolume > 0.0 ? rows[i].hypervolume / optimal_hypervolume : 0.0});
       }
-      sum += fmt::format("\n{} at equal {} ({}), HV* = {:.6f}\n", problem, budget.kind, budget.label(),
-                         bp.optimal_hypervolume);
+      sum += fmt::format("\n{} at equal {} ({}), HV* = {:.6g}{}, reference point {}\n", problem, budget.kind,
+                         budget.label(), optimal_hypervolume, cp.analytic.empty() ? " (of P*)" : "",
+                         reference_text(cp.reference_point));
       sum += fmt::format("{:<18} {:<30} {:<30} {:<30} {:<22} {:<26} {}\n", "algorithm", "HV/HV*", "IGD", "convergence",
                          "coverage", "evaluations", "wall s");
       std::vector<std::string> names;  // display names in run order
