@@ -17,7 +17,5 @@ add_executable(amtcal-ga-study ga_study.cpp)
 target_link_libraries(amtcal-ga-study PRIVATE amtcal::calib)
 amtcal_host_flags(amtcal-ga-study)
 
-# Solution quality of the multi-objective algorithms on the benchmark problems (not a timing benchmark).
-add_executable(amtcal-moo-quality moo_quality.cpp)
-target_link_libraries(amtcal-moo-quality PRIVATE amtcal::calib CLI11::CLI11)
-amtcal_host_flags(amtcal-moo-quality)
+# Solution quality of the multi-objective algorithms: `amtcal-calib compare` with the
+# configs/compare_*.toml job files (docs/MOO.md).

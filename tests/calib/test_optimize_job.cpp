@@ -3,20 +3,20 @@
 // not depend on the thread count; bad configs name file:line: field and leave output alone.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
-#include <unistd.h>
 
 #include "amtcal/calib/atomic_file.hpp"
 #include "amtcal/calib/input_error.hpp"
 #include "amtcal/calib/jobs/compare_job.hpp"
 #include "amtcal/calib/jobs/optimize_job.hpp"
-#include "amtcal/calib/opt/hypervolume.hpp"
 #include "amtcal/calib/opt/batch_evaluator.hpp"
 #include "amtcal/calib/opt/benchmark_problems.hpp"
+#include "amtcal/calib/opt/hypervolume.hpp"
 #include "amtcal/calib/opt/moo_evaluation_cache.hpp"
 #include "calib_cli_runner.hpp"
 
@@ -86,14 +86,16 @@ const Reference& reference_run() {
 TEST(OptimizeJob, ConfigErrorsNameFileLineAndField) {
   EXPECT_EQ(config_error(kSmall), "ok");
   EXPECT_EQ(config_error("[optimize]\npopulation = 12\n"), "opt.toml:1: optimize.seed: required key missing");
-  EXPECT_NE(config_error(std::string(kSmall) + "generatons = 3\n").find("opt.toml:6:1: optimize.generatons: unknown key"),
-            std::string::npos);
+  EXPECT_NE(
+      config_error(std::string(kSmall) + "generatons = 3\n").find("opt.toml:6:1: optimize.generatons: unknown key"),
+      std::string::npos);
   EXPECT_NE(config_error(std::string(kSmall) + "algorithm2 = 1\n").find("unknown key"), std::string::npos);
   EXPECT_NE(config_error("[optimize]\nseed = 1\nalgorithm = \"mlia\"\n")
                 .find("opt.toml:3:13: optimize.algorithm: 'mlia' is not one of: nsga2"),
             std::string::npos);
-  EXPECT_EQ(config_error("[optimize]\nseed = 1\ngenerations = 0\n"),
-            "opt.toml:3:15: optimize.generations: set generations and/or evaluations (both 0 means the run never ends)");
+  EXPECT_EQ(
+      config_error("[optimize]\nseed = 1\ngenerations = 0\n"),
+      "opt.toml:3:15: optimize.generations: set generations and/or evaluations (both 0 means the run never ends)");
   EXPECT_EQ(config_error(std::string(kSmall) + "[operating_point]\nfrom_gear = 2\nto_gear = 2\n"),
             "opt.toml:8:11: operating_point.to_gear: must differ from from_gear");
   EXPECT_NE(config_error(std::string(kSmall) + "[controller]\ntype = \"lqr\"\n")
@@ -224,7 +226,8 @@ TEST(OptimizeJob, ResumeAfterAnInterruptionGivesTheUninterruptedResult) {
   // uninterrupted run's distinct points.
   EXPECT_EQ(second.stats.checkpoint_entries, first.stats.distinct_points);
   EXPECT_EQ(second.stats.distinct_points, ref.outcome.stats.distinct_points);
-  EXPECT_EQ(first.stats.simulations + second.stats.simulations, ref.outcome.stats.distinct_points);  // 1 thread: no race
+  EXPECT_EQ(first.stats.simulations + second.stats.simulations,
+            ref.outcome.stats.distinct_points);  // 1 thread: no race
 }
 
 TEST(OptimizeJob, ResultDoesNotDependOnTheThreadCount) {

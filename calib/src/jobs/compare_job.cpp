@@ -95,7 +95,8 @@ CompareSettings read_compare_settings(ConfigFile& config) {
   CompareSettings s;
   s.problems = t.strings("problems", problem_names(), 1, 16);
   s.algorithms = t.strings("algorithms", algorithm_keys(), 1, 16);
-  for (std::int64_t seed : t.integers("seeds", 0, INT64_MAX, 1, 1000)) s.seeds.push_back(static_cast<std::uint64_t>(seed));
+  for (std::int64_t seed : t.integers("seeds", 0, INT64_MAX, 1, 1000))
+    s.seeds.push_back(static_cast<std::uint64_t>(seed));
   s.population = static_cast<std::size_t>(t.integer_or("population", 100, 4, 100000));
   s.mutation = t.string_or("mutation", "one-over-n", {"one-over-n", "table-5.1"});
   s.threads = static_cast<unsigned>(t.integer_or("threads", 0, 0, 256));
@@ -201,7 +202,8 @@ CompareOutcome run_compare(const CompareSettings& s, const std::function<void(co
 }
 
 std::string format_compare_csv(const std::vector<CompareRecord>& records) {
-  std::string s = "algorithm,problem,seed,evaluations,hypervolume,igd,convergence,coverage,wall_s,budget,generations,hv_fraction\n";
+  std::string s =
+      "algorithm,problem,seed,evaluations,hypervolume,igd,convergence,coverage,wall_s,budget,generations,hv_fraction\n";
   for (const CompareRecord& r : records) {
     const opt::ComparisonRow& w = r.row;
     s += w.algorithm + "," + w.problem + "," + std::to_string(w.seed) + "," + std::to_string(w.evaluations) + "," +

@@ -24,9 +24,9 @@ constexpr const char* kCheckpointFile = "checkpoint.json";
 
 std::vector<std::string> algorithm_keys() {
   std::vector<std::string> keys;
-  for (opt::MooAlgorithm a : {opt::MooAlgorithm::nsga2, opt::MooAlgorithm::spea2, opt::MooAlgorithm::nnia,
-                              opt::MooAlgorithm::mlia_original, opt::MooAlgorithm::mlia_gp_hm,
-                              opt::MooAlgorithm::mlia_nlopt_bobyqa, opt::MooAlgorithm::mlia_nlopt_praxis}) {
+  for (opt::MooAlgorithm a :
+       {opt::MooAlgorithm::nsga2, opt::MooAlgorithm::spea2, opt::MooAlgorithm::nnia, opt::MooAlgorithm::mlia_original,
+        opt::MooAlgorithm::mlia_gp_hm, opt::MooAlgorithm::mlia_nlopt_bobyqa, opt::MooAlgorithm::mlia_nlopt_praxis}) {
     keys.push_back(opt::algorithm_key(a));
   }
   return keys;
@@ -126,7 +126,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const OptimizeSett
     if (j.at("fingerprint").get<std::string>() != s.fingerprint()) {
       throw InputError(file, 0, 0, "fingerprint",
                        "the checkpoint was written for another configuration (only threads may change on resume): "
-                       "checkpoint '" + j.at("fingerprint").get<std::string>() + "', config '" + s.fingerprint() + "'");
+                       "checkpoint '" +
+                           j.at("fingerprint").get<std::string>() + "', config '" + s.fingerprint() + "'");
     }
     c.generation = j.at("generation").get<std::size_t>();
     c.wall_s = j.at("wall_s").get<double>();
@@ -144,10 +145,10 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const OptimizeSett
 }
 
 std::string point_fields(const ShiftPoint& p) {
-  return format_double_exact(p.t1_ms) + "," + format_double_exact(p.t2_ms) + "," + format_double_exact(p.t3_ms) +
-         "," + format_double_exact(p.D_m_s3) + "," + format_double_exact(p.tsyn_ms) + "," +
-         format_double_exact(p.jpos_m_s3) + "," + format_double_exact(p.apos_m_s2) + "," +
-         format_double_exact(p.jneg_m_s3) + "," + format_double_exact(p.wear_J);
+  return format_double_exact(p.t1_ms) + "," + format_double_exact(p.t2_ms) + "," + format_double_exact(p.t3_ms) + "," +
+         format_double_exact(p.D_m_s3) + "," + format_double_exact(p.tsyn_ms) + "," + format_double_exact(p.jpos_m_s3) +
+         "," + format_double_exact(p.apos_m_s2) + "," + format_double_exact(p.jneg_m_s3) + "," +
+         format_double_exact(p.wear_J);
 }
 
 constexpr const char* kPointHeader = "t1_ms,t2_ms,t3_ms,D_m_s3,tsyn_ms,jpos_m_s3,apos_m_s2,jneg_m_s3,wear_J";
@@ -248,8 +249,8 @@ OptimizeOutcome run_optimize(const OptimizeSettings& s, const std::filesystem::p
   rc.on_generation = [&](const opt::Progress& p) {
     const bool replayed = st.resumed && p.generation <= st.resumed_after_generation;
     if (!replayed) {
-      const nlohmann::json j = checkpoint_json(s, cache, p.generation, p.evaluations,
-                                               st.wall_s_before_resume + elapsed_s());
+      const nlohmann::json j =
+          checkpoint_json(s, cache, p.generation, p.evaluations, st.wall_s_before_resume + elapsed_s());
       write_file_atomically(checkpoint_path, j.dump());
     }
     std::string coverage = p.coverage >= 0.0 ? fmt::format(", coverage {:.3f}", p.coverage) : "";
@@ -308,9 +309,9 @@ OptimizeOutcome run_optimize(const OptimizeSettings& s, const std::filesystem::p
   out.picks = opt::pick_front(f);
   st.wall_s = elapsed_s();
   // The finished checkpoint: a later --resume reproduces the result without simulating.
-  write_file_atomically(checkpoint_path,
-                        checkpoint_json(s, cache, r.generations, r.evaluations, st.wall_s_before_resume + st.wall_s)
-                            .dump());
+  write_file_atomically(
+      checkpoint_path,
+      checkpoint_json(s, cache, r.generations, r.evaluations, st.wall_s_before_resume + st.wall_s).dump());
   return out;
 }
 
@@ -332,17 +333,16 @@ std::string format_generations_csv(const opt::MooResult& r) {
   std::string s = "generation,evaluations,coverage,t1_ms,t2_ms,t3_ms,D_m_s3,tsyn_ms\n";
   for (const opt::GenerationRecord& g : r.history) {
     for (const opt::Individual& i : g.front) {
-      s += std::to_string(g.generation) + "," + std::to_string(g.evaluations) + "," +
-           format_double_exact(g.coverage) + "," + format_double_exact(i.x[0]) + "," + format_double_exact(i.x[1]) +
-           "," + format_double_exact(i.x[2]) + "," + format_double_exact(i.f[0]) + "," +
-           format_double_exact(i.f[1]) + "\n";
+      s += std::to_string(g.generation) + "," + std::to_string(g.evaluations) + "," + format_double_exact(g.coverage) +
+           "," + format_double_exact(i.x[0]) + "," + format_double_exact(i.x[1]) + "," + format_double_exact(i.x[2]) +
+           "," + format_double_exact(i.f[0]) + "," + format_double_exact(i.f[1]) + "\n";
     }
   }
   return s;
 }
 
-void write_optimize_outputs(const std::filesystem::path& out_dir, const OptimizeOutcome& o,
-                            const OptimizeSettings& s, const std::string& config_text) {
+void write_optimize_outputs(const std::filesystem::path& out_dir, const OptimizeOutcome& o, const OptimizeSettings& s,
+                            const std::string& config_text) {
   const OptimizeStats& st = o.stats;
   nlohmann::json j;
   j["algorithm"] = s.algorithm;
@@ -379,14 +379,14 @@ void write_optimize_outputs(const std::filesystem::path& out_dir, const Optimize
   if (st.resumed) sum += fmt::format(" (+ {:.1f} s before the resume)", st.wall_s_before_resume);
   sum += fmt::format("\nfinal Pareto set: {} points\npick rule: {}\n", o.pareto.size(), opt::kFrontPickRule);
   for (const char* role : {"comfort", "middle", "sport"}) {
-    const std::size_t i = std::string(role) == "comfort" ? o.picks.comfort
+    const std::size_t i = std::string(role) == "comfort"  ? o.picks.comfort
                           : std::string(role) == "middle" ? o.picks.middle
                                                           : o.picks.sport;
     const ShiftPoint& p = o.pareto[i];
-    sum += fmt::format("{:<8} t = ({:.0f}, {:.0f}, {:.0f}) ms: D {:.2f} m/s^3, tsyn {:.1f} ms, jpos {:.2f} m/s^3, "
-                       "apos {:.3f} m/s^2, jneg {:.2f} m/s^3, Wear {:.3f} J\n",
-                       role, p.t1_ms, p.t2_ms, p.t3_ms, p.D_m_s3, p.tsyn_ms, p.jpos_m_s3, p.apos_m_s2, p.jneg_m_s3,
-                       p.wear_J);
+    sum += fmt::format(
+        "{:<8} t = ({:.0f}, {:.0f}, {:.0f}) ms: D {:.2f} m/s^3, tsyn {:.1f} ms, jpos {:.2f} m/s^3, "
+        "apos {:.3f} m/s^2, jneg {:.2f} m/s^3, Wear {:.3f} J\n",
+        role, p.t1_ms, p.t2_ms, p.t3_ms, p.D_m_s3, p.tsyn_ms, p.jpos_m_s3, p.apos_m_s2, p.jneg_m_s3, p.wear_J);
   }
   sum += fmt::format("knee distance (normalized): {:.4f}\n", o.picks.knee_distance);
 

@@ -49,9 +49,10 @@ std::string describe(const ShiftJobConfig& c) {
          " input_shaft_speed_rpm=" + format_double_exact(s.input_shaft_speed_rpm) +
          " output_speed_held=" + (s.output_speed_held ? "true" : "false") +
          " accumulator_pressure_bar=" + format_double_exact(s.accumulator_pressure_bar) +
-         " battery_voltage_V=" + format_double_exact(s.battery_voltage_V) + " settle_ms=" + std::to_string(s.settle_ms) +
-         " controller=" + controller_name(r.controller) + " noise=" + (r.noise ? "true" : "false") +
-         " noise_seed=" + std::to_string(r.seed) + " tail_ms=" + std::to_string(r.tail_ms);
+         " battery_voltage_V=" + format_double_exact(s.battery_voltage_V) +
+         " settle_ms=" + std::to_string(s.settle_ms) + " controller=" + controller_name(r.controller) +
+         " noise=" + (r.noise ? "true" : "false") + " noise_seed=" + std::to_string(r.seed) +
+         " tail_ms=" + std::to_string(r.tail_ms);
 }
 
 }  // namespace amtcal::calib::jobs

@@ -22,8 +22,8 @@ void check_input(const std::vector<Vector>& f) {
   if (f.empty()) throw std::invalid_argument("front picks: the front is empty");
   for (std::size_t i = 0; i < f.size(); ++i) {
     if (f[i].size() != 2) {
-      throw std::invalid_argument("front picks: point " + std::to_string(i) + " has " +
-                                  std::to_string(f[i].size()) + " objectives, expected 2 (D, tsyn)");
+      throw std::invalid_argument("front picks: point " + std::to_string(i) + " has " + std::to_string(f[i].size()) +
+                                  " objectives, expected 2 (D, tsyn)");
     }
     if (!std::isfinite(f[i][0]) || !std::isfinite(f[i][1])) {
       throw std::invalid_argument("front picks: point " + std::to_string(i) + " has a non-finite objective");

@@ -46,7 +46,8 @@ void EvaluationCache::count_simulation() {
 
 class CachingEvaluator : public Evaluator {
  public:
-  CachingEvaluator(std::unique_ptr<Evaluator> inner, EvaluationCache& cache) : inner_(std::move(inner)), cache_(cache) {}
+  CachingEvaluator(std::unique_ptr<Evaluator> inner, EvaluationCache& cache)
+      : inner_(std::move(inner)), cache_(cache) {}
 
   Evaluation evaluate(const Vector& x) override {
     if (std::optional<Evaluation> hit = cache_.find(x)) {

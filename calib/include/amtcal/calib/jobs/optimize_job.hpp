@@ -28,14 +28,14 @@ namespace amtcal::calib::jobs {
 struct OptimizeSettings {
   std::string algorithm = "mlia-gp-hm";  ///< a key of opt::parse_algorithm
   std::uint64_t seed = 1;
-  std::size_t population = 220;          ///< Table 5.1: nD = nC = 220 (archive for SPEA2), nA = population / 5
-  std::string mutation = "table-5.1";    ///< NSGA-II/SPEA2 rate: "table-5.1" (0.1) or "one-over-n"
-  std::size_t generations = 22;          ///< Table 5.1; 0 = no generation limit
-  std::uint64_t evaluations = 0;         ///< evaluation budget; 0 = none
-  std::size_t coverage_successive = 0;   ///< coverage rule (§5.1.6; thesis 2); 0 = off
+  std::size_t population = 220;         ///< Table 5.1: nD = nC = 220 (archive for SPEA2), nA = population / 5
+  std::string mutation = "table-5.1";   ///< NSGA-II/SPEA2 rate: "table-5.1" (0.1) or "one-over-n"
+  std::size_t generations = 22;         ///< Table 5.1; 0 = no generation limit
+  std::uint64_t evaluations = 0;        ///< evaluation budget; 0 = none
+  std::size_t coverage_successive = 0;  ///< coverage rule (§5.1.6; thesis 2); 0 = off
   double coverage_threshold = 0.96;
-  double decision_step_ms = 1.0;         ///< grid of t1, t2, t3 (thesis: whole ms); 0 = continuous
-  unsigned threads = 0;                  ///< 0 = all hardware threads; does not change the result
+  double decision_step_ms = 1.0;  ///< grid of t1, t2, t3 (thesis: whole ms); 0 = continuous
+  unsigned threads = 0;           ///< 0 = all hardware threads; does not change the result
   ShiftJobConfig shift;
   /// Everything that determines the result (all but threads), exactly; a checkpoint is only
   /// resumed with the same fingerprint.
@@ -50,14 +50,14 @@ OptimizeSettings read_optimize_settings(ConfigFile& config);
 /// One point of the final Pareto set, re-simulated with every criterion.
 struct ShiftPoint {
   double t1_ms = 0.0, t2_ms = 0.0, t3_ms = 0.0;
-  double D_m_s3 = 0.0, tsyn_ms = 0.0;    ///< the objectives
+  double D_m_s3 = 0.0, tsyn_ms = 0.0;  ///< the objectives
   double jpos_m_s3 = 0.0, apos_m_s2 = 0.0, jneg_m_s3 = 0.0, wear_J = 0.0;
 };
 
 struct OptimizeStats {
   std::uint64_t evaluations = 0;               ///< the algorithm's, local search included
   std::uint64_t local_search_evaluations = 0;  ///< part of evaluations
-  std::uint64_t simulations = 0;  ///< SiL shifts run by this invocation
+  std::uint64_t simulations = 0;               ///< SiL shifts run by this invocation
   /// Evaluations answered without a simulation: a repeated x (the grid makes repeats common)
   /// or, on resume, one recorded in the checkpoint. evaluations = simulations + cache_hits.
   std::uint64_t cache_hits = 0;
@@ -66,12 +66,12 @@ struct OptimizeStats {
   /// simulate a repeated point of one batch at once, so simulations can exceed the distinct
   /// count of this invocation by a few; this figure is the same for any thread count.
   std::uint64_t distinct_points = 0;
-  std::uint64_t final_simulations = 0;         ///< re-simulation of the final set for all criteria
+  std::uint64_t final_simulations = 0;  ///< re-simulation of the final set for all criteria
   std::size_t generations = 0;
   std::size_t failures = 0;  ///< evaluations scored as failed shifts
   std::string stop_reason;
-  double wall_s = 0.0;                  ///< this invocation
-  double wall_s_before_resume = 0.0;    ///< the checkpoint's invocations (0 without resume)
+  double wall_s = 0.0;                ///< this invocation
+  double wall_s_before_resume = 0.0;  ///< the checkpoint's invocations (0 without resume)
   bool resumed = false;
   std::size_t resumed_after_generation = 0;
   unsigned threads = 0;
@@ -82,7 +82,7 @@ struct OptimizeOutcome {
   std::vector<ShiftPoint> pareto;  ///< the final set, ascending tsyn (sport first)
   opt::FrontPicks picks;           ///< indices into pareto
   OptimizeStats stats;
-  bool interrupted = false;        ///< stopped by hooks.keep_going; only the checkpoint was written
+  bool interrupted = false;  ///< stopped by hooks.keep_going; only the checkpoint was written
 };
 
 struct OptimizeHooks {
@@ -98,8 +98,8 @@ OptimizeOutcome run_optimize(const OptimizeSettings& s, const std::filesystem::p
 
 /// pareto.csv, picks.csv, generations.csv, run.json, summary.txt and config.toml (the job
 /// file as given), each atomically.
-void write_optimize_outputs(const std::filesystem::path& out_dir, const OptimizeOutcome& o,
-                            const OptimizeSettings& s, const std::string& config_text);
+void write_optimize_outputs(const std::filesystem::path& out_dir, const OptimizeOutcome& o, const OptimizeSettings& s,
+                            const std::string& config_text);
 
 std::string format_pareto_csv(const OptimizeOutcome& o);
 std::string format_picks_csv(const OptimizeOutcome& o);
