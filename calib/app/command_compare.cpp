@@ -1,6 +1,7 @@
 // amtcal-calib compare --config FILE --out DIR: the multi-objective algorithms side by side.
 #include <fmt/core.h>
 
+#include <cstdio>
 #include <memory>
 
 #include "amtcal/calib/config.hpp"
@@ -19,8 +20,10 @@ int run_compare_command(const CompareOptions& o) {
   const std::string text = read_text_file(o.config_path);
   ConfigFile config = ConfigFile::parse(text, o.config_path);
   const jobs::CompareSettings settings = jobs::read_compare_settings(config);
-  const jobs::CompareOutcome outcome =
-      jobs::run_compare(settings, [](const std::string& line) { fmt::print("compare: {}\n", line); });
+  const jobs::CompareOutcome outcome = jobs::run_compare(settings, [](const std::string& line) {
+    fmt::print("compare: {}\n", line);
+    std::fflush(stdout);  // progress shows in a log file as it happens
+  });
   jobs::write_compare_outputs(o.out_dir, outcome, text);
   fmt::print("{}\ncompare: wrote {}/compare.csv, summary.txt, config.toml\n", outcome.summary, o.out_dir);
   return 0;

@@ -193,6 +193,7 @@ TEST(OptimizeJob, SmallShiftRunGivesAFrontOnWhichDFallsAsTsynRises) {
   EXPECT_EQ(static_cast<std::size_t>(std::count(gens.begin(), gens.end(), '\n')), history_points + 1);
   EXPECT_NE(slurp(ref.dir / "run.json").find("\"seed\": 7"), std::string::npos);
   EXPECT_EQ(slurp(ref.dir / "config.toml"), kSmall);
+  EXPECT_EQ(slurp(ref.dir / "failures.csv").rfind("t1_ms,t2_ms,t3_ms,cause\n", 0), 0U);
 }
 
 TEST(OptimizeJob, ResumeAfterAnInterruptionGivesTheUninterruptedResult) {
@@ -308,4 +309,11 @@ input_shaft_speed_rpm = 1660.0
   EXPECT_NE(o.summary.find("sil-shift at equal generations (generations=1)"), std::string::npos);
   EXPECT_NE(o.summary.find("reference point (1.2, 700)"), std::string::npos);
   EXPECT_EQ(jobs::kShiftReferencePoint, (opt::Vector{1.2, 700.0}));
+}
+
+TEST(OptimizeJob, FailuresCsvListsEachFailedPointWithItsCause) {
+  jobs::OptimizeOutcome o;
+  o.failed.push_back({{75.0, 80.0, 90.5}, "plant failed: \"mode logic\", 201 changes"});
+  EXPECT_EQ(jobs::format_failures_csv(o),
+            "t1_ms,t2_ms,t3_ms,cause\n75,80,90.5,\"plant failed: 'mode logic', 201 changes\"\n");
 }

@@ -172,7 +172,7 @@ CompareOutcome run_compare(const CompareSettings& s, const std::function<void(co
       sum += fmt::format("\n{} at equal {} ({}), HV* = {:.6g}{}, reference point {}\n", problem, budget.kind,
                          budget.label(), optimal_hypervolume, cp.analytic.empty() ? " (of P*)" : "",
                          reference_text(cp.reference_point));
-      sum += fmt::format("{:<18} {:<30} {:<30} {:<30} {:<22} {:<26} {}\n", "algorithm", "HV/HV*", "IGD", "convergence",
+      sum += fmt::format("{:<27} {:<30} {:<30} {:<30} {:<22} {:<26} {}\n", "algorithm", "HV/HV*", "IGD", "convergence",
                          "coverage", "evaluations", "wall s");
       std::vector<std::string> names;  // display names in run order
       for (std::size_t i = first; i < out.records.size(); ++i) {
@@ -192,7 +192,7 @@ CompareOutcome run_compare(const CompareSettings& s, const std::function<void(co
           evals.push_back(static_cast<double>(r.row.evaluations));
           wall.push_back(r.row.wall_s);
         }
-        sum += fmt::format("{:<18} {:<30} {:<30} {:<30} {:<22} {:<26} {}\n", name, cell(spread(hv), "{:.4f}"),
+        sum += fmt::format("{:<27} {:<30} {:<30} {:<30} {:<22} {:<26} {}\n", name, cell(spread(hv), "{:.4f}"),
                            cell(spread(igd), "{:.4f}"), cell(spread(conv), "{:.4f}"), cell(spread(cov), "{:.2f}"),
                            cell(spread(evals), "{:.0f}"), cell(spread(wall), "{:.2f}"));
       }

@@ -279,6 +279,9 @@ OptimizeOutcome run_optimize(const OptimizeSettings& s, const std::filesystem::p
   st.simulations = cache.simulations();
   st.cache_hits = cache.hits();
   st.distinct_points = cache.size();
+  for (const auto& [x, e] : cache.entries()) {
+    if (!e.ok) out.failed.push_back({x, e.failure});
+  }
   st.generations = r.generations;
   st.failures = r.failures;
   st.stop_reason = r.stop_reason;
@@ -341,6 +344,17 @@ std::string format_generations_csv(const opt::MooResult& r) {
   return s;
 }
 
+std::string format_failures_csv(const OptimizeOutcome& o) {
+  std::string s = "t1_ms,t2_ms,t3_ms,cause\n";
+  for (const FailedShift& f : o.failed) {
+    std::string cause = f.cause;
+    std::replace(cause.begin(), cause.end(), '"', '\'');
+    s += format_double_exact(f.x[0]) + "," + format_double_exact(f.x[1]) + "," + format_double_exact(f.x[2]) + ",\"" +
+         cause + "\"\n";
+  }
+  return s;
+}
+
 void write_optimize_outputs(const std::filesystem::path& out_dir, const OptimizeOutcome& o, const OptimizeSettings& s,
                             const std::string& config_text) {
   const OptimizeStats& st = o.stats;
@@ -358,6 +372,7 @@ void write_optimize_outputs(const std::filesystem::path& out_dir, const Optimize
   j["final_set_simulations"] = st.final_simulations;
   j["generations"] = st.generations;
   j["failures"] = st.failures;
+  j["failed_points"] = o.failed.size();
   j["stop_reason"] = st.stop_reason;
   j["wall_s"] = st.wall_s;
   j["wall_s_before_resume"] = st.wall_s_before_resume;
@@ -374,7 +389,10 @@ void write_optimize_outputs(const std::filesystem::path& out_dir, const Optimize
                      st.stop_reason, st.generations, st.evaluations, st.local_search_evaluations, st.simulations);
   sum += fmt::format(", {} answered from the cache (repeated points", st.cache_hits);
   sum += st.resumed ? fmt::format(" and the checkpoint's {} recorded ones)", st.checkpoint_entries) : std::string(")");
-  sum += fmt::format(", {} more to re-simulate the final set; {} failed shifts\n", st.final_simulations, st.failures);
+  sum += fmt::format(
+      ", {} more to re-simulate the final set; {} evaluations of {} distinct points failed "
+      "(failures.csv)\n",
+      st.final_simulations, st.failures, o.failed.size());
   sum += fmt::format("wall time {:.1f} s on {} threads", st.wall_s, st.threads);
   if (st.resumed) sum += fmt::format(" (+ {:.1f} s before the resume)", st.wall_s_before_resume);
   sum += fmt::format("\nfinal Pareto set: {} points\npick rule: {}\n", o.pareto.size(), opt::kFrontPickRule);
@@ -394,6 +412,7 @@ void write_optimize_outputs(const std::filesystem::path& out_dir, const Optimize
   write_file_atomically(out_dir / "pareto.csv", format_pareto_csv(o));
   write_file_atomically(out_dir / "picks.csv", format_picks_csv(o));
   write_file_atomically(out_dir / "generations.csv", format_generations_csv(o.result));
+  write_file_atomically(out_dir / "failures.csv", format_failures_csv(o));
   write_file_atomically(out_dir / "run.json", j.dump(2) + "\n");
   write_file_atomically(out_dir / "summary.txt", sum);
   write_file_atomically(out_dir / "config.toml", config_text);

@@ -77,10 +77,17 @@ struct OptimizeStats {
   unsigned threads = 0;
 };
 
+/// A point whose shift failed (scored with the worst objectives), and why.
+struct FailedShift {
+  opt::Vector x;
+  std::string cause;
+};
+
 struct OptimizeOutcome {
-  opt::MooResult result;           ///< history = every generation's front
-  std::vector<ShiftPoint> pareto;  ///< the final set, ascending tsyn (sport first)
-  opt::FrontPicks picks;           ///< indices into pareto
+  opt::MooResult result;            ///< history = every generation's front
+  std::vector<FailedShift> failed;  ///< every distinct failed point of the run, ordered by x
+  std::vector<ShiftPoint> pareto;   ///< the final set, ascending tsyn (sport first)
+  opt::FrontPicks picks;            ///< indices into pareto
   OptimizeStats stats;
   bool interrupted = false;  ///< stopped by hooks.keep_going; only the checkpoint was written
 };
@@ -96,14 +103,15 @@ struct OptimizeHooks {
 OptimizeOutcome run_optimize(const OptimizeSettings& s, const std::filesystem::path& out_dir, bool resume,
                              const OptimizeHooks& hooks);
 
-/// pareto.csv, picks.csv, generations.csv, run.json, summary.txt and config.toml (the job
-/// file as given), each atomically.
+/// pareto.csv, picks.csv, generations.csv, failures.csv, run.json, summary.txt and config.toml
+/// (the job file as given), each atomically.
 void write_optimize_outputs(const std::filesystem::path& out_dir, const OptimizeOutcome& o, const OptimizeSettings& s,
                             const std::string& config_text);
 
 std::string format_pareto_csv(const OptimizeOutcome& o);
 std::string format_picks_csv(const OptimizeOutcome& o);
 std::string format_generations_csv(const opt::MooResult& r);
+std::string format_failures_csv(const OptimizeOutcome& o);
 
 }  // namespace amtcal::calib::jobs
 
