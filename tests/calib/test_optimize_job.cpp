@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 
+#include "amtcal/calib/actuator_calibration_csv.hpp"
 #include "amtcal/calib/atomic_file.hpp"
 #include "amtcal/calib/input_error.hpp"
 #include "amtcal/calib/jobs/compare_job.hpp"
@@ -316,4 +317,43 @@ TEST(OptimizeJob, FailuresCsvListsEachFailedPointWithItsCause) {
   o.failed.push_back({{75.0, 80.0, 90.5}, "plant failed: \"mode logic\", 201 changes"});
   EXPECT_EQ(jobs::format_failures_csv(o),
             "t1_ms,t2_ms,t3_ms,cause\n75,80,90.5,\"plant failed: 'mode logic', 201 changes\"\n");
+}
+
+TEST(OptimizeJob, CalibrationFileRelativeToTheConfigAndInTheFingerprint) {
+  const auto dir = fresh_dir("calibration");
+  std::filesystem::create_directories(dir);
+  ActuatorCalibrationFile file;
+  file.metadata.source = "test";
+  file.metadata.created = "2026-12-12T00:00:00Z";
+  file.metadata.tool_version = "0";
+  file.calibration = amtcal::tcu::hand_tuned_actuator_calibration();
+  write_file_atomically(dir / "cal.csv", format_actuator_calibration_csv(file));
+  auto read = [&](const std::string& controller_table) {
+    write_file_atomically(dir / "opt.toml", std::string(kSmall) + controller_table);
+    ConfigFile f = ConfigFile::load(dir / "opt.toml");
+    return jobs::read_optimize_settings(f);
+  };
+  const jobs::OptimizeSettings plain = read("");
+  EXPECT_FALSE(plain.shift.run.calibration.has_value());  // the TCU's compiled-in default
+  const jobs::OptimizeSettings with_file = read("[controller]\ncalibration = \"cal.csv\"\n");
+  ASSERT_TRUE(with_file.shift.run.calibration.has_value());
+  EXPECT_TRUE(same_calibration(*with_file.shift.run.calibration, file.calibration));  // used as it is
+  EXPECT_EQ(with_file.shift.calibration_file, (dir / "cal.csv").string());
+  EXPECT_NE(with_file.fingerprint(), plain.fingerprint());  // a checkpoint does not resume across calibrations
+  // With an explicit type the file's controller flags are switched (as amtcal-sil --controller).
+  const jobs::OptimizeSettings pi = read("[controller]\ntype = \"asmc-nofuzzy\"\ncalibration = \"cal.csv\"\n");
+  ASSERT_TRUE(pi.shift.run.calibration.has_value());
+  EXPECT_FALSE(pi.shift.run.calibration->asmc.fuzzy_enabled);
+  EXPECT_TRUE(
+      same_calibration(*pi.shift.run.calibration,
+                       actuator_calibration_for(SyncController::AsmcNoFuzzy, file.calibration, 92.0, 182.0, 84.0)));
+  EXPECT_NE(pi.fingerprint(), with_file.fingerprint());
+  // A missing file is an error at the key.
+  try {
+    (void)read("[controller]\ncalibration = \"missing.csv\"\n");
+    ADD_FAILURE() << "missing calibration file accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("opt.toml:7:15: controller.calibration: cannot open"), std::string::npos)
+        << e.what();
+  }
 }

@@ -108,7 +108,7 @@ CompareSettings read_compare_settings(ConfigFile& config) {
   if (evaluations > 0) s.budgets.push_back({"evaluations", static_cast<std::uint64_t>(evaluations)});
   if (generations > 0) s.budgets.push_back({"generations", static_cast<std::uint64_t>(generations)});
   t.finish();
-  s.shift = read_shift_job_config(root);
+  s.shift = read_shift_job_config(config);
   root.finish();
   return s;
 }

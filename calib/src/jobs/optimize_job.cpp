@@ -209,7 +209,7 @@ OptimizeSettings read_optimize_settings(ConfigFile& config) {
     t.fail("population", "must be even for nsga2 and spea2");
   }
   t.finish();
-  s.shift = read_shift_job_config(root);
+  s.shift = read_shift_job_config(config);
   root.finish();
   return s;
 }

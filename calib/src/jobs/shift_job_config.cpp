@@ -1,8 +1,10 @@
 #include "amtcal/calib/jobs/shift_job_config.hpp"
 
+#include <filesystem>
 #include <optional>
 #include <vector>
 
+#include "amtcal/calib/actuator_calibration_csv.hpp"
 #include "amtcal/calib/parse_number.hpp"
 
 namespace amtcal::calib::jobs {
@@ -14,9 +16,20 @@ std::vector<std::string> controller_names() {
   return names;
 }
 
+/// 64-bit FNV-1a: a stable fingerprint of a calibration's canonical text.
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (unsigned char ch : text) {
+    h ^= ch;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
 }  // namespace
 
-ShiftJobConfig read_shift_job_config(ConfigTable& root) {
+ShiftJobConfig read_shift_job_config(ConfigFile& config) {
+  ConfigTable& root = config.root();
   ShiftJobConfig c;
   if (std::optional<ConfigTable> t = root.optional_table("operating_point")) {
     SyncBenchSetup& s = c.setup;
@@ -37,6 +50,15 @@ ShiftJobConfig read_shift_job_config(ConfigTable& root) {
     r.noise = t->boolean_or("noise", r.noise);
     r.seed = static_cast<std::uint64_t>(t->integer_or("noise_seed", static_cast<std::int64_t>(r.seed), 0, INT64_MAX));
     r.tail_ms = static_cast<int>(t->integer_or("tail_ms", r.tail_ms, 0, 10000));
+    if (t->has("calibration")) {
+      std::filesystem::path p(t->string("calibration"));
+      if (p.is_relative()) p = std::filesystem::path(config.name()).parent_path() / p;
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(p, ec)) t->fail("calibration", "cannot open '" + p.string() + "'");
+      c.calibration_file = p.string();
+      const tcu::ActuatorCalibration base = read_actuator_calibration_csv(p).calibration;
+      r.calibration = t->has("type") ? actuator_calibration_for(r.controller, base, r.t1_ms, r.t2_ms, r.t3_ms) : base;
+    }
     t->finish();
   }
   return c;
@@ -45,6 +67,9 @@ ShiftJobConfig read_shift_job_config(ConfigTable& root) {
 std::string describe(const ShiftJobConfig& c) {
   const SyncBenchSetup& s = c.setup;
   const SyncShiftRun& r = c.run;
+  // The calibration the shifts really use (a changed compiled-in default changes it too).
+  const tcu::ActuatorCalibration effective =
+      r.calibration ? *r.calibration : actuator_calibration_for(r.controller, r.t1_ms, r.t2_ms, r.t3_ms);
   return "from_gear=" + std::to_string(s.from_gear) + " to_gear=" + std::to_string(s.to_gear) +
          " input_shaft_speed_rpm=" + format_double_exact(s.input_shaft_speed_rpm) +
          " output_speed_held=" + (s.output_speed_held ? "true" : "false") +
@@ -52,7 +77,8 @@ std::string describe(const ShiftJobConfig& c) {
          " battery_voltage_V=" + format_double_exact(s.battery_voltage_V) +
          " settle_ms=" + std::to_string(s.settle_ms) + " controller=" + controller_name(r.controller) +
          " noise=" + (r.noise ? "true" : "false") + " noise_seed=" + std::to_string(r.seed) +
-         " tail_ms=" + std::to_string(r.tail_ms);
+         " tail_ms=" + std::to_string(r.tail_ms) + " calibration=" + (r.calibration ? "file:" : "tcu-default:") +
+         std::to_string(fnv1a(format_actuator_calibration_csv({CalibrationMetadata{}, effective})));
 }
 
 }  // namespace amtcal::calib::jobs
