@@ -294,7 +294,9 @@ input_shaft_speed_rpm = 1660.0
     EXPECT_GT(r.hv_fraction, 0.0) << r.row.algorithm;
     EXPECT_LE(r.hv_fraction, 1.0 + 1e-12) << r.row.algorithm;
     EXPECT_GT(r.row.hypervolume, 0.0);
-    EXPECT_LT(r.row.hypervolume, (1.2 - 0.0) * (700.0 - 200.0));  // tsyn >= 200 ms for any p in the box
+    // Bounded by the box: D > 0 and tsyn > 0.7 x the shortest commanded 3 x 75 ms (the bound
+    // of the optimize test above).
+    EXPECT_LT(r.row.hypervolume, 1.2 * (700.0 - 0.7 * 225.0));
     EXPECT_GE(r.row.igd, 0.0);
   }
   // At equal generations MLIA's local search costs more evaluations than NSGA-II's 8 + 8.
