@@ -1,5 +1,5 @@
 // amtcal-calib: the one calibration executable. Subcommands (one file each, commands.hpp):
-// evaluate, compare; tune, optimize and campaign follow. Exit code 0 = success, 1 = the job
+// evaluate, compare, tune, optimize, campaign. Exit code 0 = success, 1 = the job
 // ran but its result is a failure, 2 = bad input (file, line, field in the message).
 #include <fmt/core.h>
 

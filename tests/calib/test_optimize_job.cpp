@@ -3,18 +3,21 @@
 // not depend on the thread count; bad configs name file:line: field and leave output alone.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
-#include <unistd.h>
 
+#include "amtcal/calib/actuator_calibration_csv.hpp"
 #include "amtcal/calib/atomic_file.hpp"
 #include "amtcal/calib/input_error.hpp"
+#include "amtcal/calib/jobs/compare_job.hpp"
 #include "amtcal/calib/jobs/optimize_job.hpp"
 #include "amtcal/calib/opt/batch_evaluator.hpp"
 #include "amtcal/calib/opt/benchmark_problems.hpp"
+#include "amtcal/calib/opt/hypervolume.hpp"
 #include "amtcal/calib/opt/moo_evaluation_cache.hpp"
 #include "calib_cli_runner.hpp"
 
@@ -84,14 +87,16 @@ const Reference& reference_run() {
 TEST(OptimizeJob, ConfigErrorsNameFileLineAndField) {
   EXPECT_EQ(config_error(kSmall), "ok");
   EXPECT_EQ(config_error("[optimize]\npopulation = 12\n"), "opt.toml:1: optimize.seed: required key missing");
-  EXPECT_NE(config_error(std::string(kSmall) + "generatons = 3\n").find("opt.toml:6:1: optimize.generatons: unknown key"),
-            std::string::npos);
+  EXPECT_NE(
+      config_error(std::string(kSmall) + "generatons = 3\n").find("opt.toml:6:1: optimize.generatons: unknown key"),
+      std::string::npos);
   EXPECT_NE(config_error(std::string(kSmall) + "algorithm2 = 1\n").find("unknown key"), std::string::npos);
   EXPECT_NE(config_error("[optimize]\nseed = 1\nalgorithm = \"mlia\"\n")
                 .find("opt.toml:3:13: optimize.algorithm: 'mlia' is not one of: nsga2"),
             std::string::npos);
-  EXPECT_EQ(config_error("[optimize]\nseed = 1\ngenerations = 0\n"),
-            "opt.toml:3:15: optimize.generations: set generations and/or evaluations (both 0 means the run never ends)");
+  EXPECT_EQ(
+      config_error("[optimize]\nseed = 1\ngenerations = 0\n"),
+      "opt.toml:3:15: optimize.generations: set generations and/or evaluations (both 0 means the run never ends)");
   EXPECT_EQ(config_error(std::string(kSmall) + "[operating_point]\nfrom_gear = 2\nto_gear = 2\n"),
             "opt.toml:8:11: operating_point.to_gear: must differ from from_gear");
   EXPECT_NE(config_error(std::string(kSmall) + "[controller]\ntype = \"lqr\"\n")
@@ -189,6 +194,7 @@ TEST(OptimizeJob, SmallShiftRunGivesAFrontOnWhichDFallsAsTsynRises) {
   EXPECT_EQ(static_cast<std::size_t>(std::count(gens.begin(), gens.end(), '\n')), history_points + 1);
   EXPECT_NE(slurp(ref.dir / "run.json").find("\"seed\": 7"), std::string::npos);
   EXPECT_EQ(slurp(ref.dir / "config.toml"), kSmall);
+  EXPECT_EQ(slurp(ref.dir / "failures.csv").rfind("t1_ms,t2_ms,t3_ms,cause\n", 0), 0U);
 }
 
 TEST(OptimizeJob, ResumeAfterAnInterruptionGivesTheUninterruptedResult) {
@@ -222,7 +228,8 @@ TEST(OptimizeJob, ResumeAfterAnInterruptionGivesTheUninterruptedResult) {
   // uninterrupted run's distinct points.
   EXPECT_EQ(second.stats.checkpoint_entries, first.stats.distinct_points);
   EXPECT_EQ(second.stats.distinct_points, ref.outcome.stats.distinct_points);
-  EXPECT_EQ(first.stats.simulations + second.stats.simulations, ref.outcome.stats.distinct_points);  // 1 thread: no race
+  EXPECT_EQ(first.stats.simulations + second.stats.simulations,
+            ref.outcome.stats.distinct_points);  // 1 thread: no race
 }
 
 TEST(OptimizeJob, ResultDoesNotDependOnTheThreadCount) {
@@ -256,4 +263,99 @@ TEST(EvaluationCache, RepeatsAreAnsweredWithoutSimulatingAndResultsAreUnchanged)
   EXPECT_GE(cache.simulations(), 3U);  // two threads may both simulate a repeat of one batch
   EXPECT_LE(cache.simulations(), 4U);
   EXPECT_EQ(memo.evaluation_count(), 8U);
+}
+
+TEST(CompareJob, ShiftProblemAtEqualEvaluationsAndEqualGenerationsAgainstPStar) {
+  ConfigFile f = ConfigFile::parse(R"([compare]
+problems = ["sil-shift"]
+algorithms = ["nsga2", "mlia-gp-hm"]
+seeds = [3]
+population = 8
+mutation = "table-5.1"
+equal_evaluations = 40
+equal_generations = 1
+[operating_point]
+input_shaft_speed_rpm = 1660.0
+)",
+                                   "cmp.toml");
+  const jobs::CompareSettings s = jobs::read_compare_settings(f);
+  const jobs::CompareOutcome o = jobs::run_compare(s, {});
+  ASSERT_EQ(o.records.size(), 4U);  // 2 algorithms x 1 seed x 2 budgets
+  for (const jobs::CompareRecord& r : o.records) {
+    EXPECT_EQ(r.row.problem, "sil-shift");
+    if (r.budget == "evaluations=40") {
+      EXPECT_EQ(r.row.evaluations, 40U) << r.row.algorithm;
+    } else {
+      EXPECT_EQ(r.budget, "generations=1");
+      EXPECT_EQ(r.generations, 1U);
+    }
+    // No analytic front: HV* is P*'s hypervolume, which no single run exceeds; the fronts lie
+    // inside the stated reference point, so every run has some hypervolume.
+    EXPECT_GT(r.hv_fraction, 0.0) << r.row.algorithm;
+    EXPECT_LE(r.hv_fraction, 1.0 + 1e-12) << r.row.algorithm;
+    EXPECT_GT(r.row.hypervolume, 0.0);
+    // Bounded by the box: D > 0 and tsyn > 0.7 x the shortest commanded 3 x 75 ms (the bound
+    // of the optimize test above).
+    EXPECT_LT(r.row.hypervolume, 1.2 * (700.0 - 0.7 * 225.0));
+    EXPECT_GE(r.row.igd, 0.0);
+  }
+  // At equal generations MLIA's local search costs more evaluations than NSGA-II's 8 + 8.
+  for (const jobs::CompareRecord& r : o.records) {
+    if (r.budget != "generations=1") continue;
+    if (r.row.algorithm == "NSGA-II") {
+      EXPECT_EQ(r.row.evaluations, 16U);
+    } else {
+      EXPECT_GT(r.row.evaluations, 16U) << r.row.algorithm;
+    }
+  }
+  EXPECT_NE(o.summary.find("sil-shift at equal evaluations (evaluations=40)"), std::string::npos) << o.summary;
+  EXPECT_NE(o.summary.find("sil-shift at equal generations (generations=1)"), std::string::npos);
+  EXPECT_NE(o.summary.find("reference point (1.2, 700)"), std::string::npos);
+  EXPECT_EQ(jobs::kShiftReferencePoint, (opt::Vector{1.2, 700.0}));
+}
+
+TEST(OptimizeJob, FailuresCsvListsEachFailedPointWithItsCause) {
+  jobs::OptimizeOutcome o;
+  o.failed.push_back({{75.0, 80.0, 90.5}, "plant failed: \"mode logic\", 201 changes"});
+  EXPECT_EQ(jobs::format_failures_csv(o),
+            "t1_ms,t2_ms,t3_ms,cause\n75,80,90.5,\"plant failed: 'mode logic', 201 changes\"\n");
+}
+
+TEST(OptimizeJob, CalibrationFileRelativeToTheConfigAndInTheFingerprint) {
+  const auto dir = fresh_dir("calibration");
+  std::filesystem::create_directories(dir);
+  ActuatorCalibrationFile file;
+  file.metadata.source = "test";
+  file.metadata.created = "2026-12-12T00:00:00Z";
+  file.metadata.tool_version = "0";
+  file.calibration = amtcal::tcu::hand_tuned_actuator_calibration();
+  write_file_atomically(dir / "cal.csv", format_actuator_calibration_csv(file));
+  auto read = [&](const std::string& controller_table) {
+    write_file_atomically(dir / "opt.toml", std::string(kSmall) + controller_table);
+    ConfigFile f = ConfigFile::load(dir / "opt.toml");
+    return jobs::read_optimize_settings(f);
+  };
+  const jobs::OptimizeSettings plain = read("");
+  EXPECT_FALSE(plain.shift.run.calibration.has_value());  // the TCU's compiled-in default
+  const jobs::OptimizeSettings with_file = read("[controller]\ncalibration = \"cal.csv\"\n");
+  ASSERT_TRUE(with_file.shift.run.calibration.has_value());
+  EXPECT_TRUE(same_calibration(*with_file.shift.run.calibration, file.calibration));  // used as it is
+  EXPECT_EQ(with_file.shift.calibration_file, (dir / "cal.csv").string());
+  EXPECT_NE(with_file.fingerprint(), plain.fingerprint());  // a checkpoint does not resume across calibrations
+  // With an explicit type the file's controller flags are switched (as amtcal-sil --controller).
+  const jobs::OptimizeSettings pi = read("[controller]\ntype = \"asmc-nofuzzy\"\ncalibration = \"cal.csv\"\n");
+  ASSERT_TRUE(pi.shift.run.calibration.has_value());
+  EXPECT_FALSE(pi.shift.run.calibration->asmc.fuzzy_enabled);
+  EXPECT_TRUE(
+      same_calibration(*pi.shift.run.calibration,
+                       actuator_calibration_for(SyncController::AsmcNoFuzzy, file.calibration, 92.0, 182.0, 84.0)));
+  EXPECT_NE(pi.fingerprint(), with_file.fingerprint());
+  // A missing file is an error at the key.
+  try {
+    (void)read("[controller]\ncalibration = \"missing.csv\"\n");
+    ADD_FAILURE() << "missing calibration file accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("opt.toml:7:15: controller.calibration: cannot open"), std::string::npos)
+        << e.what();
+  }
 }

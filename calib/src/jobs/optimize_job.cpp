@@ -24,9 +24,9 @@ constexpr const char* kCheckpointFile = "checkpoint.json";
 
 std::vector<std::string> algorithm_keys() {
   std::vector<std::string> keys;
-  for (opt::MooAlgorithm a : {opt::MooAlgorithm::nsga2, opt::MooAlgorithm::spea2, opt::MooAlgorithm::nnia,
-                              opt::MooAlgorithm::mlia_original, opt::MooAlgorithm::mlia_gp_hm,
-                              opt::MooAlgorithm::mlia_nlopt_bobyqa, opt::MooAlgorithm::mlia_nlopt_praxis}) {
+  for (opt::MooAlgorithm a :
+       {opt::MooAlgorithm::nsga2, opt::MooAlgorithm::spea2, opt::MooAlgorithm::nnia, opt::MooAlgorithm::mlia_original,
+        opt::MooAlgorithm::mlia_gp_hm, opt::MooAlgorithm::mlia_nlopt_bobyqa, opt::MooAlgorithm::mlia_nlopt_praxis}) {
     keys.push_back(opt::algorithm_key(a));
   }
   return keys;
@@ -126,7 +126,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const OptimizeSett
     if (j.at("fingerprint").get<std::string>() != s.fingerprint()) {
       throw InputError(file, 0, 0, "fingerprint",
                        "the checkpoint was written for another configuration (only threads may change on resume): "
-                       "checkpoint '" + j.at("fingerprint").get<std::string>() + "', config '" + s.fingerprint() + "'");
+                       "checkpoint '" +
+                           j.at("fingerprint").get<std::string>() + "', config '" + s.fingerprint() + "'");
     }
     c.generation = j.at("generation").get<std::size_t>();
     c.wall_s = j.at("wall_s").get<double>();
@@ -144,10 +145,10 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const OptimizeSett
 }
 
 std::string point_fields(const ShiftPoint& p) {
-  return format_double_exact(p.t1_ms) + "," + format_double_exact(p.t2_ms) + "," + format_double_exact(p.t3_ms) +
-         "," + format_double_exact(p.D_m_s3) + "," + format_double_exact(p.tsyn_ms) + "," +
-         format_double_exact(p.jpos_m_s3) + "," + format_double_exact(p.apos_m_s2) + "," +
-         format_double_exact(p.jneg_m_s3) + "," + format_double_exact(p.wear_J);
+  return format_double_exact(p.t1_ms) + "," + format_double_exact(p.t2_ms) + "," + format_double_exact(p.t3_ms) + "," +
+         format_double_exact(p.D_m_s3) + "," + format_double_exact(p.tsyn_ms) + "," + format_double_exact(p.jpos_m_s3) +
+         "," + format_double_exact(p.apos_m_s2) + "," + format_double_exact(p.jneg_m_s3) + "," +
+         format_double_exact(p.wear_J);
 }
 
 constexpr const char* kPointHeader = "t1_ms,t2_ms,t3_ms,D_m_s3,tsyn_ms,jpos_m_s3,apos_m_s2,jneg_m_s3,wear_J";
@@ -208,7 +209,7 @@ OptimizeSettings read_optimize_settings(ConfigFile& config) {
     t.fail("population", "must be even for nsga2 and spea2");
   }
   t.finish();
-  s.shift = read_shift_job_config(root);
+  s.shift = read_shift_job_config(config);
   root.finish();
   return s;
 }
@@ -248,8 +249,8 @@ OptimizeOutcome run_optimize(const OptimizeSettings& s, const std::filesystem::p
   rc.on_generation = [&](const opt::Progress& p) {
     const bool replayed = st.resumed && p.generation <= st.resumed_after_generation;
     if (!replayed) {
-      const nlohmann::json j = checkpoint_json(s, cache, p.generation, p.evaluations,
-                                               st.wall_s_before_resume + elapsed_s());
+      const nlohmann::json j =
+          checkpoint_json(s, cache, p.generation, p.evaluations, st.wall_s_before_resume + elapsed_s());
       write_file_atomically(checkpoint_path, j.dump());
     }
     std::string coverage = p.coverage >= 0.0 ? fmt::format(", coverage {:.3f}", p.coverage) : "";
@@ -278,6 +279,9 @@ OptimizeOutcome run_optimize(const OptimizeSettings& s, const std::filesystem::p
   st.simulations = cache.simulations();
   st.cache_hits = cache.hits();
   st.distinct_points = cache.size();
+  for (const auto& [x, e] : cache.entries()) {
+    if (!e.ok) out.failed.push_back({x, e.failure});
+  }
   st.generations = r.generations;
   st.failures = r.failures;
   st.stop_reason = r.stop_reason;
@@ -308,9 +312,9 @@ OptimizeOutcome run_optimize(const OptimizeSettings& s, const std::filesystem::p
   out.picks = opt::pick_front(f);
   st.wall_s = elapsed_s();
   // The finished checkpoint: a later --resume reproduces the result without simulating.
-  write_file_atomically(checkpoint_path,
-                        checkpoint_json(s, cache, r.generations, r.evaluations, st.wall_s_before_resume + st.wall_s)
-                            .dump());
+  write_file_atomically(
+      checkpoint_path,
+      checkpoint_json(s, cache, r.generations, r.evaluations, st.wall_s_before_resume + st.wall_s).dump());
   return out;
 }
 
@@ -332,17 +336,27 @@ std::string format_generations_csv(const opt::MooResult& r) {
   std::string s = "generation,evaluations,coverage,t1_ms,t2_ms,t3_ms,D_m_s3,tsyn_ms\n";
   for (const opt::GenerationRecord& g : r.history) {
     for (const opt::Individual& i : g.front) {
-      s += std::to_string(g.generation) + "," + std::to_string(g.evaluations) + "," +
-           format_double_exact(g.coverage) + "," + format_double_exact(i.x[0]) + "," + format_double_exact(i.x[1]) +
-           "," + format_double_exact(i.x[2]) + "," + format_double_exact(i.f[0]) + "," +
-           format_double_exact(i.f[1]) + "\n";
+      s += std::to_string(g.generation) + "," + std::to_string(g.evaluations) + "," + format_double_exact(g.coverage) +
+           "," + format_double_exact(i.x[0]) + "," + format_double_exact(i.x[1]) + "," + format_double_exact(i.x[2]) +
+           "," + format_double_exact(i.f[0]) + "," + format_double_exact(i.f[1]) + "\n";
     }
   }
   return s;
 }
 
-void write_optimize_outputs(const std::filesystem::path& out_dir, const OptimizeOutcome& o,
-                            const OptimizeSettings& s, const std::string& config_text) {
+std::string format_failures_csv(const OptimizeOutcome& o) {
+  std::string s = "t1_ms,t2_ms,t3_ms,cause\n";
+  for (const FailedShift& f : o.failed) {
+    std::string cause = f.cause;
+    std::replace(cause.begin(), cause.end(), '"', '\'');
+    s += format_double_exact(f.x[0]) + "," + format_double_exact(f.x[1]) + "," + format_double_exact(f.x[2]) + ",\"" +
+         cause + "\"\n";
+  }
+  return s;
+}
+
+void write_optimize_outputs(const std::filesystem::path& out_dir, const OptimizeOutcome& o, const OptimizeSettings& s,
+                            const std::string& config_text) {
   const OptimizeStats& st = o.stats;
   nlohmann::json j;
   j["algorithm"] = s.algorithm;
@@ -358,6 +372,7 @@ void write_optimize_outputs(const std::filesystem::path& out_dir, const Optimize
   j["final_set_simulations"] = st.final_simulations;
   j["generations"] = st.generations;
   j["failures"] = st.failures;
+  j["failed_points"] = o.failed.size();
   j["stop_reason"] = st.stop_reason;
   j["wall_s"] = st.wall_s;
   j["wall_s_before_resume"] = st.wall_s_before_resume;
@@ -374,19 +389,22 @@ void write_optimize_outputs(const std::filesystem::path& out_dir, const Optimize
                      st.stop_reason, st.generations, st.evaluations, st.local_search_evaluations, st.simulations);
   sum += fmt::format(", {} answered from the cache (repeated points", st.cache_hits);
   sum += st.resumed ? fmt::format(" and the checkpoint's {} recorded ones)", st.checkpoint_entries) : std::string(")");
-  sum += fmt::format(", {} more to re-simulate the final set; {} failed shifts\n", st.final_simulations, st.failures);
+  sum += fmt::format(
+      ", {} more to re-simulate the final set; {} evaluations of {} distinct points failed "
+      "(failures.csv)\n",
+      st.final_simulations, st.failures, o.failed.size());
   sum += fmt::format("wall time {:.1f} s on {} threads", st.wall_s, st.threads);
   if (st.resumed) sum += fmt::format(" (+ {:.1f} s before the resume)", st.wall_s_before_resume);
   sum += fmt::format("\nfinal Pareto set: {} points\npick rule: {}\n", o.pareto.size(), opt::kFrontPickRule);
   for (const char* role : {"comfort", "middle", "sport"}) {
-    const std::size_t i = std::string(role) == "comfort" ? o.picks.comfort
+    const std::size_t i = std::string(role) == "comfort"  ? o.picks.comfort
                           : std::string(role) == "middle" ? o.picks.middle
                                                           : o.picks.sport;
     const ShiftPoint& p = o.pareto[i];
-    sum += fmt::format("{:<8} t = ({:.0f}, {:.0f}, {:.0f}) ms: D {:.2f} m/s^3, tsyn {:.1f} ms, jpos {:.2f} m/s^3, "
-                       "apos {:.3f} m/s^2, jneg {:.2f} m/s^3, Wear {:.3f} J\n",
-                       role, p.t1_ms, p.t2_ms, p.t3_ms, p.D_m_s3, p.tsyn_ms, p.jpos_m_s3, p.apos_m_s2, p.jneg_m_s3,
-                       p.wear_J);
+    sum += fmt::format(
+        "{:<8} t = ({:.0f}, {:.0f}, {:.0f}) ms: D {:.2f} m/s^3, tsyn {:.1f} ms, jpos {:.2f} m/s^3, "
+        "apos {:.3f} m/s^2, jneg {:.2f} m/s^3, Wear {:.3f} J\n",
+        role, p.t1_ms, p.t2_ms, p.t3_ms, p.D_m_s3, p.tsyn_ms, p.jpos_m_s3, p.apos_m_s2, p.jneg_m_s3, p.wear_J);
   }
   sum += fmt::format("knee distance (normalized): {:.4f}\n", o.picks.knee_distance);
 
@@ -394,6 +412,7 @@ void write_optimize_outputs(const std::filesystem::path& out_dir, const Optimize
   write_file_atomically(out_dir / "pareto.csv", format_pareto_csv(o));
   write_file_atomically(out_dir / "picks.csv", format_picks_csv(o));
   write_file_atomically(out_dir / "generations.csv", format_generations_csv(o.result));
+  write_file_atomically(out_dir / "failures.csv", format_failures_csv(o));
   write_file_atomically(out_dir / "run.json", j.dump(2) + "\n");
   write_file_atomically(out_dir / "summary.txt", sum);
   write_file_atomically(out_dir / "config.toml", config_text);
