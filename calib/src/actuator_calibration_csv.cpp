@@ -161,15 +161,14 @@ ActuatorCalibrationFile parse_actuator_calibration_csv(const std::string& text, 
       continue;
     }
     if (s.front() == '#') {
-      const std::string_view body = trim_blanks(s.substr(1));
-      const std::size_t eq = body.find('=');
-      if (eq == std::string_view::npos) continue;  // free comment
-      const std::string key(trim_blanks(body.substr(0, eq)));
+      const std::optional<MetadataComment> m = parse_metadata_comment(s);
+      if (!m) continue;  // free comment
+      const std::string& key = m->key;
       if (index_of(kMeta, key) < 0) r.fail(l.number, 0, key, "unknown metadata key (known: name, source, created, tool_version)");
       if (meta.count(key) != 0) {
         r.fail(l.number, 0, key, "duplicate metadata key (first on line " + std::to_string(meta[key].second) + ")");
       }
-      meta[key] = {std::string(trim_blanks(body.substr(eq + 1))), l.number};
+      meta[key] = {m->value, l.number};
       continue;
     }
     const std::vector<CsvField> f = split_csv_fields(l.text);

@@ -36,4 +36,11 @@ std::vector<CsvField> split_csv_fields(std::string_view line) {
   return out;
 }
 
+std::optional<MetadataComment> parse_metadata_comment(std::string_view trimmed_line) {
+  const std::string_view body = trim_blanks(trimmed_line.substr(1));
+  const std::size_t eq = body.find('=');
+  if (eq == std::string_view::npos) return std::nullopt;
+  return MetadataComment{std::string(trim_blanks(body.substr(0, eq))), std::string(trim_blanks(body.substr(eq + 1)))};
+}
+
 }  // namespace amtcal::calib

@@ -114,10 +114,9 @@ TrajectoryMapFile parse_map_csv(const std::string& text, const std::string& name
       continue;
     }
     if (s.front() == '#') {
-      const std::string_view body = trim_blanks(s.substr(1));
-      const std::size_t eq = body.find('=');
-      if (eq == std::string_view::npos) continue;  // free comment
-      const std::string key(trim_blanks(body.substr(0, eq)));
+      const std::optional<MetadataComment> m = parse_metadata_comment(s);
+      if (!m) continue;  // free comment
+      const std::string& key = m->key;
       const bool known = std::find(kRequiredMeta.begin(), kRequiredMeta.end(), key) != kRequiredMeta.end() ||
                          key == "y_axis" || key == "y_breakpoints";
       if (!known) {
@@ -128,7 +127,7 @@ TrajectoryMapFile parse_map_csv(const std::string& text, const std::string& name
       if (meta.count(key) != 0) {
         r.fail(l.number, 0, key, "duplicate metadata key (first on line " + std::to_string(meta[key].second) + ")");
       }
-      meta[key] = {std::string(trim_blanks(body.substr(eq + 1))), l.number};
+      meta[key] = {m->value, l.number};
       continue;
     }
     if (!header) {

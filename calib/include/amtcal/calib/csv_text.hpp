@@ -5,6 +5,8 @@
 #ifndef AMTCAL_CALIB_CSV_TEXT_HPP
 #define AMTCAL_CALIB_CSV_TEXT_HPP
 
+#include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -26,6 +28,13 @@ std::vector<CsvLine> csv_lines(std::string_view text);
 std::vector<CsvField> split_csv_fields(std::string_view line);
 
 std::string_view trim_blanks(std::string_view s);
+
+/// A metadata comment `# key=value` of the map and calibration files, key and value trimmed.
+struct MetadataComment {
+  std::string key, value;
+};
+/// `trimmed_line` starts with '#'; nullopt for a free comment (no '=').
+std::optional<MetadataComment> parse_metadata_comment(std::string_view trimmed_line);
 
 }  // namespace amtcal::calib
 
