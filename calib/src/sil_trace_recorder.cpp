@@ -41,6 +41,7 @@ const Signal kSignals[] = {
     {"output_shaft_speed_rpm", [](const SilSample& s) { return s.truth->output_shaft_speed_rpm; }},
     {"vehicle_speed_m_s", [](const SilSample& s) { return s.truth->vehicle_speed_m_s; }},
     {"vehicle_accel_m_s2", [](const SilSample& s) { return s.truth->vehicle_accel_m_s2; }},
+    {"gate_position_mm", [](const SilSample& s) { return s.truth->gate_position_mm; }},
 };
 constexpr std::size_t kSignalCount = sizeof(kSignals) / sizeof(kSignals[0]);
 

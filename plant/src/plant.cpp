@@ -333,7 +333,11 @@ std::optional<PlantError> Plant::handle_roots() {
       case kRootGate1:
       case kRootGate2:
         if (m.sleeve.stage == SyncStage::Free) {
-          m.gate = nearest_gate(p.gate, x[kGatePosition]);
+          // The root lies on the midpoint between two gates, where nearest_gate() is a tie (and
+          // CVODE may leave the cylinder a rounding error short of it): the new gate is the one
+          // the cylinder crosses towards (dir = sign of its velocity), 1 um past the midpoint.
+          constexpr double kPastMidpoint_m = 1e-6;
+          m.gate = nearest_gate(p.gate, x[kGatePosition] + static_cast<double>(dir) * kPastMidpoint_m);
           changed = true;
         }
         break;

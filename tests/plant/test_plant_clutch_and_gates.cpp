@@ -82,6 +82,29 @@ TEST(PlantGates, SwitchValvesSelectTheGateOfTable2_1) {
   }
 }
 
+TEST(PlantGates, EveryGateChangeInNeutralEndsInTheSelectedGateWhicheverWayTheCylinderMoves) {
+  // The gate changes where the cylinder crosses the midpoint between two gates; there the two
+  // are equally near. The change must go to the gate it moves towards, up (1/2 -> 3/4 -> 5)
+  // and down (5 -> 3/4 -> 1/2 -> R): the downshifts 5-4 and 3-2 once stayed in the old gate.
+  const PlantParams p = lupo_amt_parameters();
+  struct Step {
+    bool sv1, sv2;
+    Gate gate;
+  };
+  const Step steps[] = {{true, true, Gate::G34},   {false, true, Gate::G5},  {true, true, Gate::G34},
+                        {false, false, Gate::G12}, {true, false, Gate::GR}, {false, false, Gate::G12}};
+  Plant plant(p, bench_neutral_before_second(p));
+  PlantInputs in;
+  in.clutch_valve_voltage_V = 10.0;
+  for (const Step& s : steps) {
+    in.sv1_on = s.sv1;
+    in.sv2_on = s.sv2;
+    for (int k = 0; k < 100; ++k) ASSERT_TRUE(plant.advance(in, 1e-3).ok());
+    EXPECT_NEAR(plant.outputs().gate_position_mm, 1e3 * p.gate.gate_position_m[static_cast<std::size_t>(s.gate)], 0.1);
+    EXPECT_EQ(plant.modes().gate, s.gate) << "switch valves " << s.sv1 << s.sv2;
+  }
+}
+
 TEST(PlantGates, ScheduleOfTable2_1) {
   // SV1 / SV2 per gear (Table 2.1): 1/2 - -, 3/4 + +, 5 - +, R + -.
   EXPECT_EQ(gate_from_switch_valves(false, false), Gate::G12);

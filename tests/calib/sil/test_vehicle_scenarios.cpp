@@ -7,9 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <set>
 #include <string>
-#include <utility>
 
 #include "amtcal/calib/scenario.hpp"
 #include "vehicle_test_support.hpp"
@@ -21,19 +19,6 @@ namespace {
 
 std::filesystem::path scenario_path(const std::string& file) { return std::filesystem::path(AMTCAL_SCENARIO_DIR) / file; }
 
-// Shifts that do not complete yet (docs/SCENARIOS.md §6; the cause is outside this helper's
-// files): both are gate changes (3/4 -> 1/2, 5 -> 3/4). During GateSelect the TCU holds the
-// sleeve within its neutral window (+-2 mm) but it drifts to ~20.5-20.9 mm, just outside the
-// plant's neutral band (GearboxParams::travel.neutral_band_m = 0.5 mm, "assumed"), i.e. into
-// stage 1; the plant lets the finger change gates only in stage 0, so the gate cylinder moves
-// but the active gate stays: 3->2 then engages 4th, 5->4 pushes against the rigid block of the
-// 5th gate's + side and times out. With a 1.5 mm band all four complete (measured). For these
-// the test asserts the safe end instead: no plant failure, plant and TCU agree on the gear.
-const std::set<std::pair<std::string, std::string>> kKnownGaps{{"vehicle_downshifts_overrun_flat.toml", "5-4"},
-                                                                {"vehicle_downshifts_overrun_flat.toml", "3-2"},
-                                                                {"vehicle_downshifts_power_slope.toml", "5-4"},
-                                                                {"vehicle_downshifts_overrun_slope.toml", "5-4"}};
-
 void run_file(const std::string& file) {
   const Scenario s = load_scenario(scenario_path(file));
   ASSERT_TRUE(s.vehicle.has_value()) << file;
@@ -44,14 +29,6 @@ void run_file(const std::string& file) {
     const std::vector<std::string> why = check_vehicle_run(s.vehicle->expect, r);
     std::string reasons;
     for (const std::string& w : why) reasons += "\n  " + w;
-    if (kKnownGaps.count({file, shift}) != 0) {
-      ASSERT_FALSE(r.error.has_value()) << file << " " << shift << ": " << r.error->describe();
-      EXPECT_EQ(r.final_engaged_gear, r.final_tcu_gear) << file << " " << shift;
-      EXPECT_FALSE(why.empty()) << file << " " << shift << " completes now: take it off kKnownGaps";
-      std::printf("%s %s: KNOWN GAP, does not complete (ends in gear %d, DTCs %d)\n", file.c_str(), shift.c_str(),
-                  r.final_engaged_gear, r.max_dtc_count);
-      continue;
-    }
     EXPECT_TRUE(why.empty()) << file << " " << shift << ":" << reasons;
     if (s.vehicle->expect.completes) {
       EXPECT_TRUE(engagement_stages_in_order(r.sync_stages)) << file << " " << shift;
