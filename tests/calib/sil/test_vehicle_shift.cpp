@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "amtcal/calib/vehicle_shift.hpp"
+#include "amtcal/plant/driveline.hpp"
 #include "vehicle_test_support.hpp"
 
 using namespace amtcal::calib;
@@ -43,8 +44,25 @@ TEST(VehicleShift, ThesisDefaultLaunchAndPowerUpshift1To2CompletesAsInFig2_33) {
   // less what the car loses while the traction is interrupted (rolling, air: < 10 % here).
   const auto& ratio = params.gearbox.forward_ratio;
   const double n1_through_i2_rpm = r.n1_at_trigger_rpm * ratio[1] / ratio[0];
-  EXPECT_LT(r.n1_at_engine_sync_rpm, n1_through_i2_rpm * 1.01);
   EXPECT_GT(r.n1_at_engine_sync_rpm, n1_through_i2_rpm * 0.90);
+  // Upper bound: the car can gain speed before the engine is synchronized, because this TCU
+  // re-engages the clutch with slip (ClutchClose slip ramp) while the engine still turns
+  // faster than n1: the engine (zero torque during the intervention) gives the car the
+  // momentum J_e * delta omega_e through the clutch. With the clutch closed at the trigger
+  // n_e = n1, and n_e does not rise during the intervention, so delta n_e <= n1_trigger -
+  // n1_through_i2. Loss-free, that impulse through i2 * i0 to the wheels raises n1 by at most
+  // delta n1 = J_e * delta n_e * (i2 i0)^2 / (r^2 m_eq) (m_eq: car, undriven and driven wheels;
+  // the shafts' own inertia and the road load only lower it): about 43 1/min (4.5 %) here.
+  // The 1 % on top: the torque ramp-down after the trigger still drives the car (0.09 m/s^2
+  // for ~15 ms) and the shuffle mode swings n1 by a few 1/min around n2 * i2.
+  const amtcal::plant::DrivelineParams& dl = params.driveline;
+  const double r_m = dl.vehicle.tyre_dynamic_radius_m;
+  const double i2_i0 = ratio[1] * params.gearbox.final_drive_ratio;
+  const double m_eq_kg = amtcal::plant::vehicle_equivalent_mass_kg(dl) + dl.driven_wheel_inertia_kg_m2 / (r_m * r_m);
+  const double engine_speed_drop_rpm = r.n1_at_trigger_rpm - n1_through_i2_rpm;
+  const double n1_gain_by_reengagement_rpm =
+      dl.engine.inertia_kg_m2 * engine_speed_drop_rpm * i2_i0 * i2_i0 / (r_m * r_m * m_eq_kg);
+  EXPECT_LT(r.n1_at_engine_sync_rpm, n1_through_i2_rpm * 1.01 + n1_gain_by_reengagement_rpm);
   // Thesis: about 920 1/min at synchronization; tolerance 10 % (the shift speed and the car's
   // deceleration during the interruption differ slightly from the thesis's car).
   EXPECT_NEAR(r.n1_at_engine_sync_rpm, 920.0, 92.0);
