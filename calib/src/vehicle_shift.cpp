@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "amtcal/calib/can_bus_synthesizer.hpp"
+#include "amtcal/calib/driver_pedal.hpp"
 #include "amtcal/calib/sil_coupling.hpp"
 #include "amtcal/tcu/dem.hpp"
 
@@ -86,7 +87,7 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
   const int from_gear = setup.launch_from_standstill ? 1 : setup.start_gear;
   CanBusSynthesizer bus;
   const double t0 = plant.time_s();
-  double pedal_pct = setup.accelerator_pedal_pct;
+  DriverPedal driver_pedal(setup.accelerator_pedal_pct, setup.pedal_after_launch_pct, cal.launch);
 
   VehicleShiftResult res;
   std::optional<int> end_ms;
@@ -106,7 +107,7 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
     BusSignals sig;
     sig.engine_speed_rpm = truth.engine_speed_rpm;
     sig.engine_torque_Nm = truth.engine_torque_Nm;
-    sig.accelerator_pedal_pct = pedal_pct;
+    sig.accelerator_pedal_pct = driver_pedal.pedal_pct();
     sig.wheel_speed_rpm = truth.wheel_speed_rpm;
     sig.lever = setup.lever;
     sig.mode = setup.mode;
@@ -135,10 +136,8 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
     }
     res.min_accumulator_pressure_bar = std::min(res.min_accumulator_pressure_bar, truth.accumulator_pressure_bar);
     if (k > 0) res.min_engine_speed_rpm = std::min(res.min_engine_speed_rpm, truth.engine_speed_rpm);
-    // Driving in 1st after the launch: the launch unit has locked the clutch up.
-    if (setup.pedal_after_launch_pct && st->launch.phase == tcu::LaunchPhase::Closed) {
-      pedal_pct = *setup.pedal_after_launch_pct;
-    }
+    // Driving in 1st after the launch: the driver lifts the pedal once the clutch has locked up.
+    driver_pedal.step(truth);
     const double t = truth.time_s - t0;
     if (!res.trigger_s && out.target_gear == tcu_gear(setup.target_gear) && state != 0 &&
         st->gear_shift.source_gear == tcu_gear(from_gear)) {
@@ -180,7 +179,7 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
     res.final_clutch_position_mm = truth.clutch_position_mm;
     res.final_slip_rpm = truth.engine_speed_rpm - truth.input_shaft_speed_rpm;
     if (end_ms && k >= *end_ms) break;
-    plant::PlantInputs u = to_plant_inputs(out, setup.battery_voltage_V, DriverAndRoad{pedal_pct, 0.0, setup.road_grade_rad});
+    plant::PlantInputs u = to_plant_inputs(out, setup.battery_voltage_V, DriverAndRoad{driver_pedal.pedal_pct(), 0.0, setup.road_grade_rad});
     for (const VehicleFault& f : setup.faults) {
       if (!active(f, VehicleFault::Kind::ValveOpenCircuit, k)) continue;
       // Open circuit: the driver's voltage never reaches the coil.

@@ -17,6 +17,7 @@
 #include "amtcal/bus/shift_telemetry.hpp"
 #include "amtcal/bus/tcu_node.hpp"
 #include "amtcal/calib/can_bus_synthesizer.hpp"
+#include "amtcal/calib/driver_pedal.hpp"
 #include "amtcal/calib/shift_quality.hpp"
 #include "amtcal/calib/sil_coupling.hpp"
 #include "amtcal/calib/sil_trace_recorder.hpp"
@@ -98,7 +99,7 @@ PairRun run_reference(const VehicleShiftSetup& setup, int last_step, bool quanti
   calib::CanBusSynthesizer bus;
   BenchIoSender tx;
   BenchIoReceiver sensor_rx(BenchIoReceiver::Side::Tcu), actuator_rx(BenchIoReceiver::Side::Plant);
-  const calib::DriverAndRoad scene{setup.accelerator_pedal_pct, 0.0, setup.road_grade_rad};
+  calib::DriverPedal driver_pedal(setup.accelerator_pedal_pct, setup.pedal_after_launch_pct, cal.launch);
   PairRun r;
   for (int k = 0; k <= last_step; ++k) {
     const plant::PlantOutputs truth = plant.outputs();
@@ -117,13 +118,15 @@ PairRun run_reference(const VehicleShiftSetup& setup, int last_step, bool quanti
     calib::BusSignals sig;
     sig.engine_speed_rpm = truth.engine_speed_rpm;
     sig.engine_torque_Nm = truth.engine_torque_Nm;
-    sig.accelerator_pedal_pct = setup.accelerator_pedal_pct;
+    sig.accelerator_pedal_pct = driver_pedal.pedal_pct();
     sig.wheel_speed_rpm = truth.wheel_speed_rpm;
     sig.mode = setup.mode;
     bus.fill(static_cast<std::uint32_t>(k), sig, in);
     const tcu::TcuOutputs out = tcu::tcu_step(st, cal, in);
     note(r, k, truth, readings, out, st);
     if (k == last_step) break;
+    driver_pedal.step(truth);
+    const calib::DriverAndRoad scene{driver_pedal.pedal_pct(), 0.0, setup.road_grade_rad};
     tcu::TcuOutputs applied = out;
     if (quantize) {
       const auto f = tx.actuator_frames(out);
@@ -168,7 +171,8 @@ PairRun run_pair(CanChannel& plant_end, CanChannel& tcu_end, const VehicleShiftS
 
 // One in-process run and its two references, shared by the tests below (each run is seconds).
 struct Runs {
-  VehicleShiftSetup setup;  // launch from standstill, 30 % pedal, Middle, 1->2 upshift
+  // The thesis default (Fig. 2.33): launch at 30 % pedal, 20 % in 1st, Comfort, power upshift 1->2.
+  VehicleShiftSetup setup = calib::default_vehicle_shift_setup();
   calib::TraceRecorder in_process{{"all"}};
   calib::VehicleShiftResult ref;
   PairRun plain;  ///< the test's loop without quantization (= the in-process run, asserted)
@@ -231,6 +235,13 @@ TEST(PlantTcuPair, TwoNodeShiftMatchesTheInProcessRunWithinTheQuantization) {
   const Runs& x = runs();
   ASSERT_FALSE(x.ref.error.has_value());
   ASSERT_TRUE(x.pair.plant_ok);
+  // Launch N->1 and the 1->2 upshift, each TorqueDown .. TorqueUp, Idle, in both runs; 2nd engaged.
+  const std::vector<int> one_shift{1, 2, 3, 4, 5, 6, 7, 0};
+  std::vector<int> two_shifts(one_shift);
+  two_shifts.insert(two_shifts.end(), one_shift.begin(), one_shift.end());
+  EXPECT_TRUE(x.ref.synchronized_s.has_value()) << "in-process 1->2 completes";
+  EXPECT_EQ(x.ref.final_engaged_gear, 2);
+  EXPECT_EQ(x.ref.shift_states, two_shifts);
   EXPECT_EQ(x.pair.shift_states, x.ref.shift_states);
   EXPECT_EQ(x.pair.final_engaged_gear, x.ref.final_engaged_gear);
   EXPECT_EQ(x.pair.final_tcu_gear, x.ref.final_tcu_gear);

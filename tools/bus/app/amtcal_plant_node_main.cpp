@@ -93,7 +93,8 @@ int run(const Options& o) {
     lcm = std::make_unique<LcmPublisher>(o.lcm_url);
     telemetry = std::make_unique<PlantNodeTelemetry>(*lcm, static_cast<uint32_t>(o.lcm_every_ms));
   }
-  calib::VehicleShiftSetup setup;
+  // The thesis default (Fig. 2.33): launch, drive in 1st at 20 % pedal, power upshift 1->2.
+  calib::VehicleShiftSetup setup = calib::default_vehicle_shift_setup();
   setup.accelerator_pedal_pct = o.pedal_pct;
 
   // In-process bus: the TCU node runs in its own thread at 1 ms.

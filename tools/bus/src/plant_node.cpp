@@ -21,6 +21,7 @@ plant::OperatingPoint start_point(const calib::VehicleShiftSetup& s) {
 
 PlantNode::PlantNode(const plant::PlantParams& params, const calib::VehicleShiftSetup& setup)
     : setup_(setup),
+      driver_pedal_(setup.accelerator_pedal_pct, setup.pedal_after_launch_pct, tcu::default_calibration().launch),
       plant_(params, start_point(setup)),
       sensors_(setup.seed, setup.noise ? plant::SensorNoiseParams{} : plant::SensorNoiseParams::noiseless()) {
   tcu::e2e_p01_receiver_init(tcu_status_e2e_);
@@ -60,7 +61,7 @@ void PlantNode::send_frames(CanChannel& channel) {
   calib::BusSignals sig;
   sig.engine_speed_rpm = truth.engine_speed_rpm;
   sig.engine_torque_Nm = truth.engine_torque_Nm;
-  sig.accelerator_pedal_pct = setup_.accelerator_pedal_pct;
+  sig.accelerator_pedal_pct = driver_pedal_.pedal_pct();
   sig.wheel_speed_rpm = truth.wheel_speed_rpm;
   sig.mode = setup_.mode;
   tcu::TcuInputs due{};
@@ -115,7 +116,8 @@ bool PlantNode::receive_and_advance(CanChannel& channel) {
     de_energized = true;
   }
   if (de_energized) ++counters_.safe_steps;
-  const calib::DriverAndRoad scene{setup_.accelerator_pedal_pct, 0.0, setup_.road_grade_rad};
+  driver_pedal_.step(plant_.outputs());  // sees the state the sensors of this cycle reported
+  const calib::DriverAndRoad scene{driver_pedal_.pedal_pct(), 0.0, setup_.road_grade_rad};
   const plant::AdvanceResult step =
       plant_.advance(calib::to_plant_inputs(command_, setup_.battery_voltage_V, scene), kStep_s);
   if (!step.ok()) {

@@ -20,6 +20,7 @@
 #include "amtcal/bus/tcu_frame_receiver.hpp"
 #include "amtcal/calib/can_bus_synthesizer.hpp"
 #include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/calib/driver_pedal.hpp"
 #include "amtcal/calib/vehicle_shift.hpp"
 #include "amtcal/plant/plant.hpp"
 #include "amtcal/plant/sensors.hpp"
@@ -78,6 +79,9 @@ class PlantNode {
   void take_tcu_status(const tcu::CanFrame& f);
 
   calib::VehicleShiftSetup setup_;
+  /// The driver: launch pedal, then setup.pedal_after_launch_pct once the clutch has locked up
+  /// (the default TCU calibration's lock-up rule, as calib::run_vehicle_shift).
+  calib::DriverPedal driver_pedal_;
   plant::Plant plant_;
   plant::SensorModel sensors_;
   plant::SensorReadings readings_{};
