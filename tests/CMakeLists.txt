@@ -17,6 +17,13 @@ else()
 endif()
 include(GoogleTest)
 
+# Per-test timeout: a hung test fails after 5 minutes instead of holding CI for ctest's default
+# 25; under AddressSanitizer (debug preset) the SiL jobs run ~10x slower, so 15 minutes there.
+set(AMTCAL_TEST_TIMEOUT_S 300)
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  set(AMTCAL_TEST_TIMEOUT_S 900)
+endif()
+
 # amtcal_add_gtest(<name> LABEL <label> SOURCES ... LIBS ...)
 function(amtcal_add_gtest name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
@@ -24,13 +31,8 @@ function(amtcal_add_gtest name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   amtcal_host_flags(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
-  # A hung test fails after 5 minutes instead of holding CI for ctest's default 25; under
-  # AddressSanitizer (debug preset) the SiL jobs run ~10x slower, so 15 minutes there.
-  set(timeout_s 300)
-  if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
-    set(timeout_s 900)
-  endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${timeout_s} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${AMTCAL_TEST_TIMEOUT_S} DISCOVERY_MODE PRE_TEST
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # The allocation counter of docs/CODING_RULES.md rule 1 (replaces the global allocator of

@@ -87,7 +87,7 @@ add_test(NAME campaign_mpi_matches_one_process
           -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/data/campaign/tiny.toml -DWORK=${CMAKE_CURRENT_BINARY_DIR}/campaign_mpi
           -P ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_mpi.cmake)
 # LeakSanitizer (debug preset) reports allocations inside libmpi at exit; they are not ours.
-set_tests_properties(campaign_mpi_matches_one_process PROPERTIES LABELS sil TIMEOUT 300 ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+set_tests_properties(campaign_mpi_matches_one_process PROPERTIES LABELS sil TIMEOUT ${AMTCAL_TEST_TIMEOUT_S} ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
 
 # Map round trip: campaign -> maps -> generated tables -> rebuilt TCU -> SiL shifts follow the map.
 add_test(NAME map_round_trip
@@ -97,7 +97,8 @@ add_test(NAME map_round_trip
           -DGENERATOR=${CMAKE_GENERATOR} -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -DCXX=${CMAKE_CXX_COMPILER}
           "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/sil/test_map_round_trip.cmake)
-set_tests_properties(map_round_trip PROPERTIES LABELS sil TIMEOUT 600)
+math(EXPR round_trip_timeout_s "2 * ${AMTCAL_TEST_TIMEOUT_S}")  # it builds a TCU from source first
+set_tests_properties(map_round_trip PROPERTIES LABELS sil TIMEOUT ${round_trip_timeout_s})
 
 # Plots (tools/plots, matplotlib Agg): a python3 that has matplotlib -- Debian's lives in
 # /usr/bin, which another python3 earlier on PATH (pyenv, venv) may hide.
