@@ -8,13 +8,9 @@
 // and no 1->2 shift completed, 2 = channel could not be opened, 3 = no TCU answered within
 // --wait-s, 4 = the plant failed.
 #include <fmt/core.h>
-#include <sched.h>
-#include <sys/mman.h>
 #include <CLI/CLI.hpp>
 
 #include <atomic>
-#include <cerrno>
-#include <cstring>
 #include <memory>
 #include <string>
 #include <thread>
@@ -70,15 +66,6 @@ Bus open_bus(const Options& o) {
     b.node = std::move(r.channel);
   }
   return b;
-}
-
-std::string set_realtime(int priority) {
-  if (priority <= 0) return "SCHED_OTHER (default)";
-  if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) return std::string("mlockall failed: ") + std::strerror(errno);
-  sched_param p{};
-  p.sched_priority = priority;
-  if (sched_setscheduler(0, SCHED_FIFO, &p) != 0) return std::string("SCHED_FIFO refused: ") + std::strerror(errno);
-  return "SCHED_FIFO priority " + std::to_string(priority) + ", memory locked";
 }
 
 int run(const Options& o) {

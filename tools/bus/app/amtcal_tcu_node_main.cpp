@@ -8,12 +8,8 @@
 // Exit code 0 = ran for --duration-s, 2 = the channel could not be opened (reason on stderr).
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
-#include <sched.h>
-#include <sys/mman.h>
 
 #include <atomic>
-#include <cerrno>
-#include <cstring>
 #include <memory>
 #include <optional>
 #include <string>
@@ -74,16 +70,6 @@ Bus open_bus(const Options& o) {
     }
   }
   return b;
-}
-
-/// Real-time scheduling where permitted; the report says whether it took.
-std::string set_realtime(int priority) {
-  if (priority <= 0) return "SCHED_OTHER (default)";
-  if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) return std::string("mlockall failed: ") + std::strerror(errno);
-  sched_param p{};
-  p.sched_priority = priority;
-  if (sched_setscheduler(0, SCHED_FIFO, &p) != 0) return std::string("SCHED_FIFO refused: ") + std::strerror(errno);
-  return "SCHED_FIFO priority " + std::to_string(priority) + ", memory locked";
 }
 
 int run(const Options& o) {

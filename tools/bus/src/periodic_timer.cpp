@@ -1,9 +1,12 @@
 #include "amtcal/bus/periodic_timer.hpp"
 
+#include <sched.h>
+#include <sys/mman.h>
 #include <time.h>
 
 #include <cerrno>
 #include <cstdlib>
+#include <cstring>
 
 namespace amtcal::bus {
 namespace {
@@ -23,6 +26,15 @@ int64_t monotonic_now_ns() {
   timespec t{};
   clock_gettime(CLOCK_MONOTONIC, &t);
   return static_cast<int64_t>(t.tv_sec) * kNsPerS + t.tv_nsec;
+}
+
+std::string set_realtime(int priority) {
+  if (priority <= 0) return "SCHED_OTHER (default)";
+  if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) return std::string("mlockall failed: ") + std::strerror(errno);
+  sched_param p{};
+  p.sched_priority = priority;
+  if (sched_setscheduler(0, SCHED_FIFO, &p) != 0) return std::string("SCHED_FIFO refused: ") + std::strerror(errno);
+  return "SCHED_FIFO priority " + std::to_string(priority) + ", memory locked";
 }
 
 PeriodicTimer::PeriodicTimer(int64_t period_ns) : period_ns_(period_ns) {}

@@ -6,6 +6,7 @@
 #define AMTCAL_BUS_PERIODIC_TIMER_HPP
 
 #include <cstdint>
+#include <string>
 
 #include "amtcal/bus/period_stats.hpp"
 
@@ -13,6 +14,10 @@ namespace amtcal::bus {
 
 /// CLOCK_MONOTONIC in nanoseconds.
 int64_t monotonic_now_ns();
+
+/// For a node's 1 ms loop: priority > 0 locks memory and asks for SCHED_FIFO at that priority
+/// (both need privileges); returns what took effect, or why not, for the node's report.
+std::string set_realtime(int priority);
 
 class PeriodicTimer {
  public:
