@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "amtcal/calib/fnv1a.hpp"
 #include "amtcal/calib/map_csv.hpp"
 #include "amtcal/calib/opt/moo_algorithms.hpp"
 #include "amtcal/calib/parse_number.hpp"
@@ -53,16 +54,6 @@ std::uint64_t mix(std::uint64_t z) {
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
   return z ^ (z >> 31);
-}
-
-/// FNV-1a of the text: stable across platforms and standard libraries (std::hash is not).
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 0xCBF29CE484222325ULL;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 0x100000001B3ULL;
-  }
-  return h;
 }
 
 }  // namespace

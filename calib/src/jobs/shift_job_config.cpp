@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "amtcal/calib/actuator_calibration_csv.hpp"
+#include "amtcal/calib/fnv1a.hpp"
 #include "amtcal/calib/parse_number.hpp"
 
 namespace amtcal::calib::jobs {
@@ -14,16 +15,6 @@ std::vector<std::string> controller_names() {
   std::vector<std::string> names;
   for (SyncController c : all_controllers()) names.emplace_back(controller_name(c));
   return names;
-}
-
-/// 64-bit FNV-1a: a stable fingerprint of a calibration's canonical text.
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ULL;
-  for (unsigned char ch : text) {
-    h ^= ch;
-    h *= 1099511628211ULL;
-  }
-  return h;
 }
 
 }  // namespace
