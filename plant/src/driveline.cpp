@@ -77,6 +77,7 @@ double clutch_stick_torque_Nm(const DrivelineParams& p, const DrivelineState& x,
 double clutch_torque_Nm(const DrivelineParams& p, const DrivelineModes& m, const DrivelineState& x,
                         const DrivelineInputs& u) {
   if (m.clutch == ClutchMode::Stuck) return clutch_stick_torque_Nm(p, x, u);
+  if (m.clutch == ClutchMode::Open) return 0.0;
   return static_cast<double>(m.slip_sign) * u.clutch_capacity_Nm;  // kinetic friction at full capacity
 }
 
@@ -140,7 +141,7 @@ DrivelineState driveline_derivative(const DrivelineParams& p, const DrivelineMod
     d.flywheel_speed_rad_s = a;
     d.disc_speed_rad_s = a;
   } else {
-    const double t_clutch = static_cast<double>(m.slip_sign) * u.clutch_capacity_Nm;
+    const double t_clutch = clutch_torque_Nm(p, m, x, u);
     d.flywheel_speed_rad_s = (t_drive - t_clutch) / j_f;
     d.disc_speed_rad_s = (t_clutch - t_damper) / p.clutch_disc_inertia_kg_m2;
   }

@@ -51,6 +51,23 @@ std::string check_inputs(const PlantInputs& u, double dt_s, double max_dt_s) {
   return {};
 }
 
+// Stick: flywheel and disc take the common speed that conserves their momentum.
+void stick_clutch(const DrivelineParams& p, Eigen::VectorXd& x, DrivelineModes& m) {
+  const double jf = flywheel_inertia_kg_m2(p);
+  const double jd = p.clutch_disc_inertia_kg_m2;
+  const double w = (jf * x[kFlywheelSpeed] + jd * x[kDiscSpeed]) / (jf + jd);
+  if (!p.crankshaft_compliance) x[kEngineSpeed] = w;  // one rigid body with the flywheel
+  x[kFlywheelSpeed] = w;
+  x[kDiscSpeed] = w;
+  m.clutch = ClutchMode::Stuck;
+}
+
+// Slip the way the torque needed to stick points; with the plate lifted off the clutch is open.
+void slip_clutch(DrivelineModes& m, double t_stick_Nm, double lift_off_m) {
+  m.clutch = lift_off_m >= kClutchOpenHysteresis_m ? ClutchMode::Open : ClutchMode::Slipping;
+  m.slip_sign = t_stick_Nm > 0.0 ? 1 : -1;
+}
+
 }  // namespace
 
 OperatingPoint OperatingPoint::first_gear_driving(double engine_speed_rpm) {
@@ -143,6 +160,11 @@ Plant::Plant(const PlantParams& params, const OperatingPoint& op) : model_(std::
   }
   m.driveline.output_speed_held = op.output_speed_held;
   m.driveline.engaged_gear = op.gear;
+
+  // A clutch whose plate is lifted off starts Open: no slip direction to track.
+  if (m.driveline.clutch == ClutchMode::Slipping && model_->evaluate(x.data()).clutch_lift_off_m > 0.0) {
+    m.driveline.clutch = ClutchMode::Open;
+  }
 
   IntegratorOptions options;
   options.relative_tolerance = p.solver.relative_tolerance;
@@ -307,28 +329,44 @@ std::optional<PlantError> Plant::handle_roots() {
       case kRootClutch: {
         if (dir > 0) break;
         const double t_stick = e.clutch_stick_torque_Nm;
-        if (m.driveline.clutch == ClutchMode::Slipping) {
-          // Margin: a clutch that could only just hold would slip again at once (and a root
-          // function starting at zero would hide that from CVODE).
-          if (std::abs(t_stick) < 0.999 * e.clutch_capacity_Nm) {
-            // Speeds met and the clutch can hold: stick, with the common speed that conserves momentum.
-            const double jf = flywheel_inertia_kg_m2(p.driveline);
-            const double jd = p.driveline.clutch_disc_inertia_kg_m2;
-            const double w = (jf * x[kFlywheelSpeed] + jd * x[kDiscSpeed]) / (jf + jd);
-            if (!p.driveline.crankshaft_compliance) x[kEngineSpeed] = w;  // one rigid body with the flywheel
-            x[kFlywheelSpeed] = w;
-            x[kDiscSpeed] = w;
-            m.driveline.clutch = ClutchMode::Stuck;
-          } else {
-            m.driveline.slip_sign = t_stick > 0.0 ? 1 : -1;
+        // Margin: a clutch that could only just hold would slip again at once (and a root
+        // function starting at zero would hide that from CVODE).
+        const bool can_hold = std::abs(t_stick) < 0.999 * e.clutch_capacity_Nm;
+        const double slip_rad_s = x[kFlywheelSpeed] - x[kDiscSpeed];
+        switch (m.driveline.clutch) {
+          case ClutchMode::Slipping:
+            if (can_hold) {
+              stick_clutch(p.driveline, x, m.driveline);  // speeds met and the clutch can hold
+            } else {
+              slip_clutch(m.driveline, t_stick, e.clutch_lift_off_m);
+            }
+            break;
+          case ClutchMode::Stuck:
+            slip_clutch(m.driveline, t_stick, e.clutch_lift_off_m);
+            break;
+          case ClutchMode::Open: {
+            // The plate touches again: it slips the way the speeds differ, or holds at once if
+            // they are equal (the 1e-6 rad/s of the slip root's offset) and it can.
+            constexpr double kEqualSpeeds_rad_s = 1e-6;
+            if (std::abs(slip_rad_s) <= kEqualSpeeds_rad_s && can_hold) {
+              stick_clutch(p.driveline, x, m.driveline);
+            } else {
+              m.driveline.clutch = ClutchMode::Slipping;
+              m.driveline.slip_sign = std::abs(slip_rad_s) > kEqualSpeeds_rad_s ? (slip_rad_s > 0.0 ? 1 : -1)
+                                                                               : (t_stick > 0.0 ? 1 : -1);
+            }
+            break;
           }
-        } else {
-          m.driveline.clutch = ClutchMode::Slipping;
-          m.driveline.slip_sign = t_stick > 0.0 ? 1 : -1;
         }
         changed = true;
         break;
       }
+      case kRootClutchOpen:
+        if (dir < 0 && m.driveline.clutch == ClutchMode::Slipping) {
+          m.driveline.clutch = ClutchMode::Open;
+          changed = true;
+        }
+        break;
       case kRootGate0:
       case kRootGate1:
       case kRootGate2:
@@ -396,7 +434,7 @@ void Plant::update_outputs() {
   o.sync_friction_torque_Nm = e.sync_friction_torque_Nm;
   o.clutch_position_mm = 1e3 * e.release_travel_m;
   o.clutch_capacity_Nm = e.clutch_capacity_Nm;
-  o.clutch_slipping = model_->modes.driveline.clutch == ClutchMode::Slipping;
+  o.clutch_slipping = model_->modes.driveline.clutch != ClutchMode::Stuck;
   o.engine_speed_rpm = e.driveline.engine_speed_rad_s * kRpmPerRadS;
   o.engine_torque_Nm = e.engine_torque_Nm;
   o.input_shaft_speed_rpm = e.driveline.input_speed_rad_s * kRpmPerRadS;

@@ -94,6 +94,7 @@ PlantEvaluation PlantModel::evaluate(const double* x, Need need) const {
   // Clutch actuator and clutch.
   e.clutch_actuator = {x[kClutchValveCurrent], x[kClutchPistonPosition], x[kClutchPistonVelocity], x[kClutchPressure]};
   e.release_travel_m = clutch_release_travel_m(p.clutch_actuator, e.clutch_actuator.piston_position_m);
+  e.clutch_lift_off_m = e.release_travel_m - clutch.kiss_point_travel_m();
   // Events: the piston's stop release needs its net force, the stuck clutch its capacity.
   if (full || clutch_stuck || modes.clutch_piston_stop != StopMode::Free) {
     const ClutchCharacteristic::Forces clutch_forces =
@@ -201,14 +202,23 @@ void PlantModel::roots(double /*t*/, const double* x, double* g) {
   sleeve_stage_roots(params.gearbox.travel, modes.sleeve, e.sleeve_context, &g[kRootSleeve0]);
   end_stop_roots(params.clutch_actuator.stops, modes.clutch_piston_stop, e.clutch_actuator.piston_position_m,
                  e.piston_net_force_N, &g[kRootPistonLower]);
-  if (modes.driveline.clutch == ClutchMode::Slipping) {
-    // Offset: right after sticking broke loose the speeds are still equal (no zero start).
-    constexpr double kSlipOffset_rad_s = 1e-6;
-    g[kRootClutch] = static_cast<double>(modes.driveline.slip_sign) *
-                         (e.driveline.flywheel_speed_rad_s - e.driveline.disc_speed_rad_s) +
-                     kSlipOffset_rad_s;
-  } else {
-    g[kRootClutch] = e.clutch_capacity_Nm - std::abs(e.clutch_stick_torque_Nm);
+  g[kRootClutchOpen] = 1.0;
+  switch (modes.driveline.clutch) {
+    case ClutchMode::Slipping: {
+      // Offset: right after sticking broke loose the speeds are still equal (no zero start).
+      constexpr double kSlipOffset_rad_s = 1e-6;
+      g[kRootClutch] = static_cast<double>(modes.driveline.slip_sign) *
+                           (e.driveline.flywheel_speed_rad_s - e.driveline.disc_speed_rad_s) +
+                       kSlipOffset_rad_s;
+      g[kRootClutchOpen] = kClutchOpenHysteresis_m - e.clutch_lift_off_m;  // the plate lifts off
+      break;
+    }
+    case ClutchMode::Stuck:
+      g[kRootClutch] = e.clutch_capacity_Nm - std::abs(e.clutch_stick_torque_Nm);
+      break;
+    case ClutchMode::Open:
+      g[kRootClutch] = e.clutch_lift_off_m;  // the plate touches again at the kiss point
+      break;
   }
   const std::array<double, 3> mid = gate_midpoints(params.gate);
   for (int k = 0; k < 3; ++k) g[kRootGate0 + k] = e.gate.position_m - mid[static_cast<std::size_t>(k)];

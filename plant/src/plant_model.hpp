@@ -61,11 +61,16 @@ enum RootIndex : int {
   kRootGate0,
   kRootGate1,
   kRootGate2,
+  kRootClutchOpen,  ///< slipping clutch whose capacity vanishes (plate lifted off)
   kRootCount
 };
 
 /// Everything the right-hand side computes at one (t, x): component states, their derivatives
 /// and the algebraic coupling quantities (forces, flows, torques) the outputs report.
+/// A slipping clutch counts as open once its release travel is this far beyond the kiss point
+/// (Open again becomes Slipping at the kiss point itself: hysteresis against chattering).
+constexpr double kClutchOpenHysteresis_m = 1e-6;
+
 struct PlantEvaluation {
   double supply_pressure_Pa = 0.0;
   PcvState pcv1, pcv2, d_pcv1, d_pcv2;
@@ -82,6 +87,7 @@ struct PlantEvaluation {
   ClutchActuatorInputs clutch_actuator_in;
   double piston_net_force_N = 0.0;
   double release_travel_m = 0.0;
+  double clutch_lift_off_m = 0.0;  ///< release travel beyond the kiss point (> 0: plate lifted off, no capacity)
   double clutch_capacity_Nm = 0.0;
   double clutch_stick_torque_Nm = 0.0;
   DrivelineState driveline, d_driveline;

@@ -2,6 +2,7 @@
 // gate selection by the switch valves (Table 2.1) choosing which gear a PCV engages.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "amtcal/plant/clutch_characteristics.hpp"
@@ -49,6 +50,40 @@ TEST(PlantClutch, ValveOpensTheClutchToSlipAndClosingItSticksAgain) {
   EXPECT_NEAR(mean_difference_rpm, 0.0, 3.0);
   EXPECT_LT(plant.outputs().clutch_position_mm, 0.2);
   EXPECT_NEAR(plant.outputs().clutch_capacity_Nm, closed_capacity, 0.05 * closed_capacity);
+}
+
+TEST(PlantClutch, AnOpenClutchDecouplesEngineAndInputShaftWhateverTheirSpeeds) {
+  // Plate lifted off: capacity nil (eq. 2.13), so the input shaft runs down the same way whether
+  // the engine turns at exactly its speed (the speeds cross at once and then run side by side) or
+  // far above it, and the clutch stays Open: no slip direction, no stick/slip events.
+  const PlantParams p = lupo_amt_parameters();
+  OperatingPoint equal = bench_neutral_before_second(p);
+  equal.output_speed_held = false;
+  equal.engine_speed_rpm = equal.input_shaft_speed_rpm;
+  OperatingPoint apart = equal;
+  apart.engine_speed_rpm = 2500.0;
+  Plant a(p, equal);
+  Plant b(p, apart);
+  ASSERT_EQ(a.modes().driveline.clutch, ClutchMode::Open);
+  ASSERT_EQ(b.modes().driveline.clutch, ClutchMode::Open);
+  const PlantInputs in = constant_pcv1_current(p, 0.0);
+  const long roots_a = a.solver_stats().roots_found;
+  double largest_difference_rpm = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    const AdvanceResult ra = a.advance(in, 1e-3);
+    const AdvanceResult rb = b.advance(in, 1e-3);
+    ASSERT_TRUE(ra.ok()) << ra.error().message;
+    ASSERT_TRUE(rb.ok()) << rb.error().message;
+    ASSERT_EQ(a.modes().driveline.clutch, ClutchMode::Open) << k << " ms";
+    ASSERT_EQ(b.modes().driveline.clutch, ClutchMode::Open) << k << " ms";
+    largest_difference_rpm = std::max(largest_difference_rpm, std::abs(ra.outputs().input_shaft_speed_rpm -
+                                                                       rb.outputs().input_shaft_speed_rpm));
+  }
+  EXPECT_EQ(a.outputs().clutch_capacity_Nm, 0.0);
+  // Only the integration error (rtol 1e-4 of ~1650 1/min) separates the two runs.
+  EXPECT_LT(largest_difference_rpm, 0.2);
+  EXPECT_LT(a.outputs().input_shaft_speed_rpm, equal.input_shaft_speed_rpm);  // drag runs it down
+  EXPECT_EQ(a.solver_stats().roots_found, roots_a);  // no mode change at all
 }
 
 TEST(PlantGates, SwitchValvesSelectTheGateOfTable2_1) {

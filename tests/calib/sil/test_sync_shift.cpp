@@ -107,6 +107,17 @@ TEST(SyncShift, TsynFollowsTheCommandedTrajectory) {
   }
 }
 
+TEST(SyncShift, ShortPreSynchronizationWithEngineAndDiscSpeedsRunningSideBySideCompletes) {
+  // With t1 = 80 ms the idling engine and the open clutch's disc pass 1500 1/min together at
+  // nearly the same deceleration: the former slip-direction tracking of the open clutch
+  // chattered there ("more than 200 mode changes", 48 grid points of the Table 5.1 run failed).
+  for (const auto& t : std::vector<std::vector<double>>{{80, 106, 110}, {80, 110, 75}, {80, 127, 75}}) {
+    const SyncShiftResult r = default_bench().run(run_with(t[0], t[1], t[2]));
+    ASSERT_TRUE(r.completed(2)) << t[0] << "/" << t[1] << "/" << t[2] << ": " << r.failure(2);
+    EXPECT_GT(r.criteria.tsyn_ms, 0.5 * (t[0] + t[1] + t[2]));
+  }
+}
+
 TEST(SyncShift, DurationsOutsideTheOptimizerBoxWork) {
   // Below 75 ms and above 250 ms: the shift is run and evaluated like any other.
   for (const auto& t :

@@ -65,11 +65,14 @@ struct DrivelineParams {
   bool losses_enabled = true;
 };
 
-enum class ClutchMode : std::uint8_t { Slipping = 0, Stuck = 1 };
+// Open: the plate is lifted off (release travel beyond the kiss point), the capacity (eq. 2.13) is nil and the clutch transmits nothing
+// whichever way the speeds differ, so no slip direction is tracked (engine and disc speeds may
+// cross or run side by side at rounding distance without a mode change).
+enum class ClutchMode : std::uint8_t { Slipping = 0, Stuck = 1, Open = 2 };
 
 struct DrivelineModes {
   ClutchMode clutch = ClutchMode::Stuck;
-  int slip_sign = 1;     ///< sign of omega_e − omega_cd while slipping
+  int slip_sign = 1;     ///< sign of omega_e − omega_cd while slipping (kept, unused, while open)
   int engaged_gear = 0;  ///< gear whose dog clutch carries torque (0: none)
   bool output_speed_held =
       false;  ///< bench "speed mode" load motor: wheels and vehicle held at constant speed (§6.2.1)
