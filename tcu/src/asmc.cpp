@@ -21,8 +21,10 @@ void asmc_init(AsmcState& state) {
 
 AsmcOutput asmc_step(AsmcState& state, const AsmcParams& params, const AsmcInputs& in) {
   const float d = (in.main_direction < 0.0F) ? -1.0F : 1.0F;
+  const bool locking = params.smsc_enabled && in.locking;
   // eq. 3.2 in the gear's frame: e > 0 = the sleeve is ahead of the reference.
-  const float e = finite_or(d * (in.position_mm - in.position_target_mm), 0.0F);
+  const float e_raw = finite_or(d * (in.position_mm - in.position_target_mm), 0.0F);
+  const float e = (locking && (e_raw > 0.0F)) ? 0.0F : e_raw;
   const float e_dot = robust_differentiator_step(state.position_diff, params.position_diff, e);
 
   // FSMPC (Fig. 3.8): s, fuzzy adaptation of W and lambda on (s, s'), super-twisting.
@@ -43,7 +45,6 @@ AsmcOutput asmc_step(AsmcState& state, const AsmcParams& params, const AsmcInput
   // error says nothing about the force needed: the FSMPC's integral part is held (W = 0),
   // otherwise it winds up against the ring and throws the sleeve forward when the ring
   // releases it.
-  const bool locking = params.smsc_enabled && in.locking;
   const float fsmpc_A = sliding_mode_step_gains(state.fsmpc, params.fsmpc, s, locking ? 0.0F : w, lambda);
 
   // SMPC: only while |e| > s_trigger, through the -1 gain onto the opposite valve.

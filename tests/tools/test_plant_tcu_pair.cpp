@@ -86,7 +86,14 @@ void note(PairRun& r, int k, const plant::PlantOutputs& truth, const plant::Sens
 /// frames of ms k, tcu_step, advance with its outputs), written out here so the bench-I/O
 /// quantization can be switched in without a bus: sensors and actuator command go through
 /// the same encode -> decode as the frames. Unquantized it must be run_vehicle_shift itself.
-PairRun run_reference(const VehicleShiftSetup& setup, int last_step, bool quantize) {
+/// A constant sensor error of +-half the bench-I/O LSB on the signals that time a shift: gear
+/// position (LSB 0.001 mm) and the three speeds (LSB 0.25 1/min).
+struct SensorOffset {
+  float position_mm = 0.0F;
+  float speed_rpm = 0.0F;
+};
+
+PairRun run_reference(const VehicleShiftSetup& setup, int last_step, bool quantize, SensorOffset offset = {}) {
   plant::Plant plant(plant::lupo_amt_parameters(),
                      setup.launch_from_standstill
                          ? plant::OperatingPoint::neutral_idle_standstill()
@@ -106,6 +113,10 @@ PairRun run_reference(const VehicleShiftSetup& setup, int last_step, bool quanti
     const plant::SensorReadings readings = sensors.read(truth, setup.battery_voltage_V, truth.time_s);
     tcu::TcuInputs in{};
     in.sensors = calib::to_tcu_sensors(readings);
+    in.sensors.gear_position_mm += offset.position_mm;
+    in.sensors.engine_speed_rpm += offset.speed_rpm;
+    in.sensors.input_shaft_speed_rpm += offset.speed_rpm;
+    in.sensors.output_shaft_speed_rpm += offset.speed_rpm;
     if (quantize) {
       const auto f = tx.sensor_frames(in.sensors);
       sensor_rx.step(f.data(), static_cast<uint32_t>(f.size()));
@@ -177,9 +188,15 @@ struct Runs {
   calib::VehicleShiftResult ref;
   PairRun plain;  ///< the test's loop without quantization (= the in-process run, asserted)
   PairRun pair;
+  /// The loop with constant sensor offsets of -/+ half the bench-I/O LSB (SensorOffset): how far
+  /// a sub-LSB perturbation alone moves each shift's phase boundaries.
+  std::vector<PairRun> offset;
   Runs() {
     ref = calib::run_vehicle_shift(plant::lupo_amt_parameters(), setup, &in_process);
     plain = run_reference(setup, ref.steps, false);
+    for (const float sign : {-1.0F, 1.0F}) {
+      offset.push_back(run_reference(setup, ref.steps, false, SensorOffset{sign * 0.5e-3F, sign * 0.125F}));
+    }
     auto bus = SeqpacketCanChannel::make_pair(false);
     if (bus.status.ok()) pair = run_pair(*bus.a, *bus.b, setup, ref.steps);
   }
@@ -232,9 +249,9 @@ TEST(PlantTcuPair, TwoNodeRunMakesTheInProcessDecisionsAndShiftsWithinTheQuantiz
   // (<= half an LSB: 0.0005 mm, 0.125 1/min, 5e-5 duty, ...) reach the TCU's sliding-mode and
   // current loops, which switch on errors of that size, so the continuous signals differ. Every
   // decision must be the same; the criteria of each shift, measured from its own start, stay
-  // within the measured sensitivity of the shift to sub-LSB sensor perturbations
-  // (docs/BUSES.md "Lock-step comparison": a constant +-0.5 um position offset moves t2 by up to
-  // 3.1 ms, t3 by 1.8 ms, tsyn by 1.9 ms). Absolute instants are not compared: the driver's pedal
+  // within twice the shift's sensitivity to a sub-LSB sensor perturbation, measured here: the
+  // same loop with constant offsets of +-half an LSB on the gear position and the three speeds
+  // (docs/BUSES.md "Lock-step comparison"; at least 1 ms). Absolute instants are not compared: the driver's pedal
   // change at lock-up (calib::DriverPedal) moves with the launch, and the 1->2 trigger with it.
   const Runs& x = runs();
   ASSERT_FALSE(x.ref.error.has_value());
@@ -257,6 +274,7 @@ TEST(PlantTcuPair, TwoNodeRunMakesTheInProcessDecisionsAndShiftsWithinTheQuantiz
   // own positions on the trace from request to completion.
   ASSERT_EQ(x.pair.shift_criteria.size(), 2U);
   ASSERT_EQ(x.plain.shift_criteria.size(), 2U);
+  for (const PairRun& o : x.offset) ASSERT_EQ(o.shift_criteria.size(), 2U);
   for (std::size_t i = 0; i < x.pair.shift_criteria.size(); ++i) {
     SCOPED_TRACE("completed shift " + std::to_string(i));
     const calib::ShiftCriteria& a = x.plain.shift_criteria[i];
@@ -270,12 +288,24 @@ TEST(PlantTcuPair, TwoNodeRunMakesTheInProcessDecisionsAndShiftsWithinTheQuantiz
     ASSERT_TRUE(a.shift_ok) << a.failure;
     ASSERT_TRUE(b.shift_ok) << b.failure;
     // Twice the single-offset sensitivity: quantization perturbs every sample by up to half an LSB.
-    EXPECT_NEAR(a.t1_ms, b.t1_ms, 2.0 * 1.9);
-    EXPECT_NEAR(a.t2_ms, b.t2_ms, 2.0 * 3.1);
-    EXPECT_NEAR(a.t3_ms, b.t3_ms, 2.0 * 3.1);  // t2 and t3 share the moving boundary
-    EXPECT_NEAR(a.tsyn_ms, b.tsyn_ms, 2.0 * 1.9);
-    // D (eq. 4.5) and wear (eq. 4.12) integrate over the phases: a boundary moved by 6.2 ms in the
-    // shortest phase (the launch's t2, ~63 ms) changes them by up to ~10 %.
+    const auto bound_ms = [&](double calib::ShiftCriteria::*field) {
+      double worst = 0.0;
+      for (const PairRun& o : x.offset) worst = std::max(worst, std::abs(o.shift_criteria[i].*field - a.*field));
+      return std::max(2.0 * worst, 1.0);
+    };
+    const double t2_t3_ms = std::max(bound_ms(&calib::ShiftCriteria::t2_ms), bound_ms(&calib::ShiftCriteria::t3_ms));
+    std::printf("  bounds from the +-half-LSB runs: t1 %.2f, t2/t3 %.2f, tsyn %.2f ms\n",
+                bound_ms(&calib::ShiftCriteria::t1_ms), t2_t3_ms, bound_ms(&calib::ShiftCriteria::tsyn_ms));
+    EXPECT_NEAR(a.t1_ms, b.t1_ms, bound_ms(&calib::ShiftCriteria::t1_ms));
+    EXPECT_NEAR(a.tsyn_ms, b.tsyn_ms, bound_ms(&calib::ShiftCriteria::tsyn_ms));
+    // The t2/t3 boundary (|delta omega| below the synchronized threshold) is ill-conditioned: delta
+    // omega creeps to zero at the end of locking, so half an LSB moves it by 4-9 ms (the sum t2 + t3
+    // = tsyn - t1 does not move). The quantization error differs sample by sample, which two
+    // constant offsets bound only sparsely: 1.5 x the doubled constant-offset spread.
+    EXPECT_NEAR(a.t2_ms, b.t2_ms, 1.5 * t2_t3_ms);
+    EXPECT_NEAR(a.t3_ms, b.t3_ms, 1.5 * t2_t3_ms);
+    // D (eq. 4.5) and wear (eq. 4.12) integrate over the phases: a boundary moved by several ms in
+    // the shortest phase (the launch's t2, ~60-110 ms) changes them by up to ~10 %.
     const auto rel = [](double ref, double got) { return std::abs(got - ref) <= 0.10 * std::abs(ref); };
     EXPECT_TRUE(rel(a.D_m_s3, b.D_m_s3)) << a.D_m_s3 << " vs " << b.D_m_s3;
     ASSERT_EQ(a.wear_J.has_value(), b.wear_J.has_value());

@@ -59,8 +59,11 @@ constexpr ActuatorCalibration hand_tuned_actuator_calibration() {
   // FSMPC: e in mm, s in mm/s.
   c.asmc.fsmpc = SlidingModeParams{38.4F, 0.61F, SuperTwistingParams{1690.0F, 5.0F, 0.5F, 290.0F, 1.0F, 0.0F, 1.0F, true}, 1.0F};
   c.asmc.smpc = SlidingModeParams{270.0F, 5.6F, SuperTwistingParams{2000.0F, 15.2F, 0.5F, 100.0F, 1.0F, -1.0F, 0.0F, true}, 1.0F};
-  // SMSC: e in rad/s, s in rad/s^2.
-  c.asmc.smsc = SlidingModeParams{65.0F, 0.002F, SuperTwistingParams{3.7F, 16.8F, 0.5F, 2440.0F, 1.0F, -1.0F, 1.0F, true}, 2.3F};
+  // SMSC: e in rad/s, s in rad/s^2. One-sided, output in [0, 1]: the synchronizer can only brake
+  // delta omega, and the least friction torque is the FSMPC's held force that keeps the sleeve
+  // at the ring; taking more off only lifts the sleeve off the ring (the detent pulls it back),
+  // a dead zone that made the SMSC limit-cycle (ring lift-off and re-impact every 50-70 ms).
+  c.asmc.smsc = SlidingModeParams{65.0F, 0.002F, SuperTwistingParams{3.7F, 16.8F, 0.5F, 2440.0F, 1.0F, 0.0F, 1.0F, true}, 2.3F};
   c.asmc.position_diff = RobustDifferentiatorParams{111.0F, 59.5F};
   c.asmc.surface_diff = RobustDifferentiatorParams{50000.0F, 300.0F};
   c.asmc.speed_diff = RobustDifferentiatorParams{1333.0F, 37.3F};
