@@ -19,3 +19,8 @@ amtcal_host_flags(amtcal-ga-study)
 
 # Solution quality of the multi-objective algorithms: `amtcal-calib compare` with the
 # configs/compare_*.toml job files (docs/MOO.md).
+
+# Where the SiL shift's plant time goes, per trajectory phase (docs/MODEL.md §7).
+add_executable(amtcal-sil-solver-profile sil_solver_profile.cpp)
+target_link_libraries(amtcal-sil-solver-profile PRIVATE amtcal::calib amtcal::tcu amtcal::plant)
+amtcal_host_flags(amtcal-sil-solver-profile)

@@ -13,7 +13,7 @@ endmacro()
 find_package(Eigen3 3.4 QUIET NO_MODULE)
 amtcal_require(Eigen3_FOUND "Eigen3 >= 3.4" "libeigen3-dev")
 
-find_package(SUNDIALS 6.4 QUIET COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+find_package(SUNDIALS 6.4 QUIET COMPONENTS cvode arkode nvecserial sunmatrixdense sunlinsoldense)
 amtcal_require(SUNDIALS_FOUND "SUNDIALS >= 6.4 (CVODE)" "libsundials-dev")
 
 # Pin the C++ flavour of NLopt: a plain find_package(NLopt) may pick the C-only config.

@@ -19,6 +19,6 @@ add_library(amtcal_plant STATIC
   src/plant.cpp)
 add_library(amtcal::plant ALIAS amtcal_plant)
 target_include_directories(amtcal_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(amtcal_plant PUBLIC Eigen3::Eigen SUNDIALS::cvode SUNDIALS::nvecserial
+target_link_libraries(amtcal_plant PUBLIC Eigen3::Eigen SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial
                       SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 amtcal_host_flags(amtcal_plant)

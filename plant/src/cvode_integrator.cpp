@@ -2,6 +2,7 @@
 
 #include "amtcal/plant/block_triangular_lu.hpp"
 
+#include <arkode/arkode_arkstep.h>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -22,6 +24,9 @@ namespace {
 struct Callbacks {
   OdeSystem* system = nullptr;
   void* mem = nullptr;
+  // The integrator's current step and error weights (CVODE's or ARKStep's getter: same signatures).
+  int (*get_current_step)(void*, sunrealtype*) = CVodeGetCurrentStep;
+  int (*get_error_weights)(void*, N_Vector) = CVodeGetErrWeights;
   long jacobian_evaluations = 0;  ///< the linear solver re-plans its blocks only after a new Jacobian
   long jacobian_rhs_evaluations = 0;
   std::vector<double> work, increment;
@@ -123,8 +128,8 @@ int jacobian_trampoline(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix jac, v
                         N_Vector) {
   auto* cb = static_cast<Callbacks*>(user_data);
   sunrealtype h = 0.0;
-  if (CVodeGetCurrentStep(cb->mem, &h) != CV_SUCCESS) return -1;
-  if (CVodeGetErrWeights(cb->mem, tmp1) != CV_SUCCESS) return -1;
+  if (cb->get_current_step(cb->mem, &h) != 0) return -1;
+  if (cb->get_error_weights(cb->mem, tmp1) != 0) return -1;
   ++cb->jacobian_evaluations;
   const auto n = static_cast<std::size_t>(NV_LENGTH_S(y));
   const double* ewt = NV_DATA_S(tmp1);
@@ -288,12 +293,19 @@ struct CvodeIntegrator::Impl {
   SUNMatrix jac = nullptr;
   SUNLinearSolver ls = nullptr;
   void* mem = nullptr;
+  bool ark = false;  ///< mem is an ARKStep memory (IntegrationMethod::ArkodeDirk), else CVODE's
   Callbacks callbacks;
   std::string last_message;
   int n = 0;
 
   ~Impl() {
-    if (mem != nullptr) CVodeFree(&mem);
+    if (mem != nullptr) {
+      if (ark) {
+        ARKStepFree(&mem);
+      } else {
+        CVodeFree(&mem);
+      }
+    }
     if (ls != nullptr) SUNLinSolFree(ls);
     if (jac != nullptr) SUNMatDestroy(jac);
     if (scratch2 != nullptr) N_VDestroy(scratch2);
@@ -303,15 +315,102 @@ struct CvodeIntegrator::Impl {
     if (ctx != nullptr) SUNContext_Free(&ctx);
   }
 };
-
 namespace {
-// CVODE reports errors through this handler instead of printing to stderr; the text is kept
-// and returned with the failure.
+// CVODE and ARKODE report errors through this handler instead of printing to stderr; the text
+// is kept and returned with the failure.
 void error_handler(int error_code, const char* module, const char* function, char* msg, void* eh_data) {
   auto* message = static_cast<std::string*>(eh_data);
   *message = std::string(module) + "::" + function + " (" + std::to_string(error_code) + "): " + msg;
 }
+
+// The counters of the current CVODE run (CVODE resets them at every re-initialization).
+SolverStats cvode_counters(void* mem) {
+  SolverStats s;
+  long v = 0;
+  if (CVodeGetNumSteps(mem, &v) == CV_SUCCESS) s.steps = v;
+  if (CVodeGetNumRhsEvals(mem, &v) == CV_SUCCESS) s.rhs_evaluations = v;
+  if (CVodeGetNumLinRhsEvals(mem, &v) == CV_SUCCESS) s.rhs_evaluations += v;
+  if (CVodeGetNumJacEvals(mem, &v) == CV_SUCCESS) s.jacobian_evaluations = v;
+  if (CVodeGetNumLinSolvSetups(mem, &v) == CV_SUCCESS) s.linear_solver_setups = v;
+  if (CVodeGetNumNonlinSolvIters(mem, &v) == CV_SUCCESS) s.nonlinear_iterations = v;
+  if (CVodeGetNumErrTestFails(mem, &v) == CV_SUCCESS) s.error_test_failures = v;
+  if (CVodeGetNumNonlinSolvConvFails(mem, &v) == CV_SUCCESS) s.convergence_failures = v;
+  return s;
+}
+
+// The counters of the current ARKStep run (ARKStepReInit resets them).
+SolverStats arkstep_counters(void* mem) {
+  SolverStats s;
+  long v = 0, explicit_rhs = 0;
+  if (ARKStepGetNumSteps(mem, &v) == ARK_SUCCESS) s.steps = v;
+  if (ARKStepGetNumRhsEvals(mem, &explicit_rhs, &v) == ARK_SUCCESS) s.rhs_evaluations = v;
+  if (ARKStepGetNumLinRhsEvals(mem, &v) == ARK_SUCCESS) s.rhs_evaluations += v;
+  if (ARKStepGetNumJacEvals(mem, &v) == ARK_SUCCESS) s.jacobian_evaluations = v;
+  if (ARKStepGetNumLinSolvSetups(mem, &v) == ARK_SUCCESS) s.linear_solver_setups = v;
+  if (ARKStepGetNumNonlinSolvIters(mem, &v) == ARK_SUCCESS) s.nonlinear_iterations = v;
+  if (ARKStepGetNumErrTestFails(mem, &v) == ARK_SUCCESS) s.error_test_failures = v;
+  if (ARKStepGetNumNonlinSolvConvFails(mem, &v) == ARK_SUCCESS) s.convergence_failures = v;
+  return s;
+}
+
+void add_counters(SolverStats& to, const SolverStats& s) {
+  to.steps += s.steps;
+  to.rhs_evaluations += s.rhs_evaluations;
+  to.jacobian_evaluations += s.jacobian_evaluations;
+  to.linear_solver_setups += s.linear_solver_setups;
+  to.nonlinear_iterations += s.nonlinear_iterations;
+  to.error_test_failures += s.error_test_failures;
+  to.convergence_failures += s.convergence_failures;
+}
 }  // namespace
+
+void CvodeIntegrator::setup_cvode(const IntegratorOptions& options, double t0_s) {
+  Impl& m = *impl_;
+  m.mem = CVodeCreate(CV_BDF, m.ctx);
+  if (m.mem == nullptr) throw std::runtime_error("amtcal::plant CvodeIntegrator: CVodeCreate failed");
+  check(CVodeSetErrHandlerFn(m.mem, error_handler, &m.last_message), "CVodeSetErrHandlerFn");
+  check(CVodeInit(m.mem, rhs_trampoline, t0_s, m.y), "CVodeInit");
+  check(CVodeSetUserData(m.mem, &m.callbacks), "CVodeSetUserData");
+  check(CVodeSVtolerances(m.mem, options.relative_tolerance, m.abstol), "CVodeSVtolerances");
+  check(CVodeSetLinearSolver(m.mem, m.ls, m.jac), "CVodeSetLinearSolver");
+  check(CVodeSetJacFn(m.mem, jacobian_trampoline), "CVodeSetJacFn");
+  check(CVodeSetMaxNumSteps(m.mem, options.max_steps_per_call), "CVodeSetMaxNumSteps");
+  check(CVodeSetDeltaGammaMaxLSetup(m.mem, options.delta_gamma_max_lsetup), "CVodeSetDeltaGammaMaxLSetup");
+  check(CVodeSetMaxOrd(m.mem, options.max_order), "CVodeSetMaxOrd");
+  check(CVodeSetJacEvalFrequency(m.mem, options.jacobian_eval_frequency), "CVodeSetJacEvalFrequency");
+  check(CVodeSetLSetupFrequency(m.mem, options.lsetup_frequency), "CVodeSetLSetupFrequency");
+  check(CVodeSetNonlinConvCoef(m.mem, options.nonlinear_convergence_coefficient), "CVodeSetNonlinConvCoef");
+  if (options.max_step_s > 0.0) check(CVodeSetMaxStep(m.mem, options.max_step_s), "CVodeSetMaxStep");
+  if (options.root_count > 0) {
+    check(CVodeRootInit(m.mem, options.root_count, root_trampoline), "CVodeRootInit");
+    // Root functions of inactive modes are held constant on purpose.
+    check(CVodeSetNoInactiveRootWarn(m.mem), "CVodeSetNoInactiveRootWarn");
+  }
+}
+
+void CvodeIntegrator::setup_arkstep(const IntegratorOptions& options, double t0_s) {
+  Impl& m = *impl_;
+  m.ark = true;
+  m.callbacks.get_current_step = ARKStepGetCurrentStep;
+  m.callbacks.get_error_weights = ARKStepGetErrWeights;
+  m.mem = ARKStepCreate(nullptr, rhs_trampoline, t0_s, m.y, m.ctx);  // fully implicit
+  if (m.mem == nullptr) throw std::runtime_error("amtcal::plant CvodeIntegrator: ARKStepCreate failed");
+  check(ARKStepSetErrHandlerFn(m.mem, error_handler, &m.last_message), "ARKStepSetErrHandlerFn");
+  check(ARKStepSetUserData(m.mem, &m.callbacks), "ARKStepSetUserData");
+  check(ARKStepSVtolerances(m.mem, options.relative_tolerance, m.abstol), "ARKStepSVtolerances");
+  check(ARKStepSetLinearSolver(m.mem, m.ls, m.jac), "ARKStepSetLinearSolver");
+  check(ARKStepSetJacFn(m.mem, jacobian_trampoline), "ARKStepSetJacFn");
+  check(ARKStepSetTableNum(m.mem, static_cast<ARKODE_DIRKTableID>(options.dirk_table), ARKODE_ERK_NONE),
+        "ARKStepSetTableNum");
+  check(ARKStepSetMaxNumSteps(m.mem, options.max_steps_per_call), "ARKStepSetMaxNumSteps");
+  check(ARKStepSetPredictorMethod(m.mem, options.dirk_predictor), "ARKStepSetPredictorMethod");
+  check(ARKStepSetMaxNonlinIters(m.mem, options.dirk_max_nonlinear_iterations), "ARKStepSetMaxNonlinIters");
+  if (options.max_step_s > 0.0) check(ARKStepSetMaxStep(m.mem, options.max_step_s), "ARKStepSetMaxStep");
+  if (options.root_count > 0) {
+    check(ARKStepRootInit(m.mem, options.root_count, root_trampoline), "ARKStepRootInit");
+    check(ARKStepSetNoInactiveRootWarn(m.mem), "ARKStepSetNoInactiveRootWarn");
+  }
+}
 
 CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const Eigen::VectorXd& x0, double t0_s,
                                  const IntegratorOptions& options)
@@ -330,17 +429,12 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const Eigen::VectorXd& x0, d
   if (impl_->y == nullptr || impl_->abstol == nullptr || impl_->scratch == nullptr || impl_->scratch2 == nullptr) {
     throw std::runtime_error("amtcal::plant CvodeIntegrator: N_VNew_Serial failed");
   }
-  use_eigen_vector_kernels(impl_->y);  // before CVodeInit clones its work vectors from y
+  use_eigen_vector_kernels(impl_->y);  // before the integrator clones its work vectors from y
   for (sunindextype i = 0; i < n; ++i) {
     NV_Ith_S(impl_->y, i) = x0[static_cast<Eigen::Index>(i)];
     NV_Ith_S(impl_->abstol, i) = options.absolute_tolerance[static_cast<Eigen::Index>(i)];
   }
-  impl_->mem = CVodeCreate(CV_BDF, impl_->ctx);
-  if (impl_->mem == nullptr) throw std::runtime_error("amtcal::plant CvodeIntegrator: CVodeCreate failed");
-  check(CVodeSetErrHandlerFn(impl_->mem, error_handler, &impl_->last_message), "CVodeSetErrHandlerFn");
-  check(CVodeInit(impl_->mem, rhs_trampoline, t0_s, impl_->y), "CVodeInit");
   impl_->callbacks.system = &system;
-  impl_->callbacks.mem = impl_->mem;
   impl_->callbacks.work.resize(2 * static_cast<std::size_t>(impl_->n));  // f(y + inc), saved y
   impl_->callbacks.increment.resize(static_cast<std::size_t>(impl_->n));
   if (options.coloured_jacobian) {
@@ -352,8 +446,6 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const Eigen::VectorXd& x0, d
       impl_->callbacks.structure.clear();  // unknown: always dense
     }
   }
-  check(CVodeSetUserData(impl_->mem, &impl_->callbacks), "CVodeSetUserData");
-  check(CVodeSVtolerances(impl_->mem, options.relative_tolerance, impl_->abstol), "CVodeSVtolerances");
   impl_->jac = make_dense_matrix(n, impl_->ctx);
   switch (options.linear_solver) {
     case IntegratorOptions::LinearSolver::BlockTriangularLu:
@@ -366,40 +458,29 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const Eigen::VectorXd& x0, d
   if (impl_->jac == nullptr || impl_->ls == nullptr) {
     throw std::runtime_error("amtcal::plant CvodeIntegrator: dense matrix or linear solver allocation failed");
   }
-  check(CVodeSetLinearSolver(impl_->mem, impl_->ls, impl_->jac), "CVodeSetLinearSolver");
-  check(CVodeSetJacFn(impl_->mem, jacobian_trampoline), "CVodeSetJacFn");
-  check(CVodeSetMaxNumSteps(impl_->mem, options.max_steps_per_call), "CVodeSetMaxNumSteps");
-  check(CVodeSetDeltaGammaMaxLSetup(impl_->mem, options.delta_gamma_max_lsetup), "CVodeSetDeltaGammaMaxLSetup");
-  check(CVodeSetMaxOrd(impl_->mem, options.max_order), "CVodeSetMaxOrd");
-  check(CVodeSetJacEvalFrequency(impl_->mem, options.jacobian_eval_frequency), "CVodeSetJacEvalFrequency");
-  check(CVodeSetLSetupFrequency(impl_->mem, options.lsetup_frequency), "CVodeSetLSetupFrequency");
-  check(CVodeSetNonlinConvCoef(impl_->mem, options.nonlinear_convergence_coefficient), "CVodeSetNonlinConvCoef");
-  if (options.max_step_s > 0.0) check(CVodeSetMaxStep(impl_->mem, options.max_step_s), "CVodeSetMaxStep");
-  if (options.root_count > 0) {
-    check(CVodeRootInit(impl_->mem, options.root_count, root_trampoline), "CVodeRootInit");
-    // Root functions of inactive modes are held constant on purpose.
-    check(CVodeSetNoInactiveRootWarn(impl_->mem), "CVodeSetNoInactiveRootWarn");
+  if (options.method == IntegrationMethod::ArkodeDirk) {
+    setup_arkstep(options, t0_s);
+  } else {
+    setup_cvode(options, t0_s);
   }
+  impl_->callbacks.mem = impl_->mem;
 }
 
 CvodeIntegrator::~CvodeIntegrator() = default;
 
-void CvodeIntegrator::accumulate_counters() {
-  long v = 0;
-  if (CVodeGetNumSteps(impl_->mem, &v) == CV_SUCCESS) accumulated_.steps += v;
-  if (CVodeGetNumRhsEvals(impl_->mem, &v) == CV_SUCCESS) accumulated_.rhs_evaluations += v;
-  if (CVodeGetNumLinRhsEvals(impl_->mem, &v) == CV_SUCCESS) accumulated_.rhs_evaluations += v;
-  if (CVodeGetNumJacEvals(impl_->mem, &v) == CV_SUCCESS) accumulated_.jacobian_evaluations += v;
-  if (CVodeGetNumLinSolvSetups(impl_->mem, &v) == CV_SUCCESS) accumulated_.linear_solver_setups += v;
-  if (CVodeGetNumNonlinSolvIters(impl_->mem, &v) == CV_SUCCESS) accumulated_.nonlinear_iterations += v;
-  if (CVodeGetNumErrTestFails(impl_->mem, &v) == CV_SUCCESS) accumulated_.error_test_failures += v;
-  if (CVodeGetNumNonlinSolvConvFails(impl_->mem, &v) == CV_SUCCESS) accumulated_.convergence_failures += v;
-}
-
 void CvodeIntegrator::reinit(double t0_s, const Eigen::VectorXd& x0) {
-  accumulate_counters();
   for (int i = 0; i < impl_->n; ++i) NV_Ith_S(impl_->y, i) = x0[i];
-  check(CVodeReInit(impl_->mem, t0_s, impl_->y), "CVodeReInit");
+  if (impl_->ark) {
+    // A full re-initialization, like CVODE's (new first-step estimate, new Jacobian, counters
+    // restart): ARKStepReset would keep the Jacobian, step-size and convergence-rate history,
+    // so a run from a restored snapshot would depend on what the integrator did before it (not
+    // bit-identical).
+    add_counters(accumulated_, arkstep_counters(impl_->mem));
+    check(ARKStepReInit(impl_->mem, nullptr, rhs_trampoline, t0_s, impl_->y), "ARKStepReInit");
+  } else {
+    add_counters(accumulated_, cvode_counters(impl_->mem));
+    check(CVodeReInit(impl_->mem, t0_s, impl_->y), "CVodeReInit");
+  }
   impl_->callbacks.structure_checked = false;  // new mode: check the declared structure again
   t_ = t0_s;
   ++reinits_;
@@ -408,22 +489,34 @@ void CvodeIntegrator::reinit(double t0_s, const Eigen::VectorXd& x0) {
 IntegratorStep CvodeIntegrator::advance_to(double t_stop_s) {
   IntegratorStep out;
   impl_->last_message.clear();
-  int flag = CVodeSetStopTime(impl_->mem, t_stop_s);
-  if (flag == CV_SUCCESS) {
+  void* mem = impl_->mem;
+  int flag = impl_->ark ? ARKStepSetStopTime(mem, t_stop_s) : CVodeSetStopTime(mem, t_stop_s);
+  if (flag == 0) {
     sunrealtype t_reached = t_;
-    flag = CVode(impl_->mem, t_stop_s, impl_->y, &t_reached, CV_NORMAL);
+    flag = impl_->ark ? ARKStepEvolve(mem, t_stop_s, impl_->y, &t_reached, ARK_NORMAL)
+                      : CVode(mem, t_stop_s, impl_->y, &t_reached, CV_NORMAL);
     t_ = t_reached;
   }
   out.t_s = t_;
   out.cvode_flag = flag;
+  // CV_ROOT_RETURN == ARK_ROOT_RETURN, CV_TSTOP_RETURN == ARK_TSTOP_RETURN, failures < 0.
   if (flag == CV_ROOT_RETURN) {
     out.kind = IntegratorStep::Kind::Root;
-    if (!roots_found_.empty()) CVodeGetRootInfo(impl_->mem, roots_found_.data());
+    if (!roots_found_.empty()) {
+      if (impl_->ark) {
+        ARKStepGetRootInfo(mem, roots_found_.data());
+      } else {
+        CVodeGetRootInfo(mem, roots_found_.data());
+      }
+    }
   } else if (flag >= 0) {
     out.kind = IntegratorStep::Kind::ReachedStop;
   } else {
     out.kind = IntegratorStep::Kind::Failure;
-    out.message = impl_->last_message.empty() ? std::string(CVodeGetReturnFlagName(flag)) : impl_->last_message;
+    // Both return a malloc'ed name.
+    char* name = impl_->ark ? ARKStepGetReturnFlagName(flag) : CVodeGetReturnFlagName(flag);
+    out.message = impl_->last_message.empty() && name != nullptr ? std::string(name) : impl_->last_message;
+    std::free(name);
   }
   return out;
 }
@@ -433,8 +526,11 @@ Eigen::Map<const Eigen::VectorXd> CvodeIntegrator::state() const {
 }
 
 int CvodeIntegrator::largest_error_index() const {
-  if (CVodeGetErrWeights(impl_->mem, impl_->scratch) != CV_SUCCESS) return -1;
-  if (CVodeGetEstLocalErrors(impl_->mem, impl_->scratch2) != CV_SUCCESS) return -1;
+  const bool ok = impl_->ark ? ARKStepGetErrWeights(impl_->mem, impl_->scratch) == ARK_SUCCESS &&
+                                   ARKStepGetEstLocalErrors(impl_->mem, impl_->scratch2) == ARK_SUCCESS
+                             : CVodeGetErrWeights(impl_->mem, impl_->scratch) == CV_SUCCESS &&
+                                   CVodeGetEstLocalErrors(impl_->mem, impl_->scratch2) == CV_SUCCESS;
+  if (!ok) return -1;
   int best = -1;
   double best_value = -1.0;
   for (int i = 0; i < impl_->n; ++i) {
@@ -450,20 +546,16 @@ int CvodeIntegrator::largest_error_index() const {
 
 SolverStats CvodeIntegrator::stats() const {
   SolverStats s = accumulated_;
-  long v = 0;
-  if (CVodeGetNumSteps(impl_->mem, &v) == CV_SUCCESS) s.steps += v;
-  if (CVodeGetNumRhsEvals(impl_->mem, &v) == CV_SUCCESS) s.rhs_evaluations += v;
-  if (CVodeGetNumLinRhsEvals(impl_->mem, &v) == CV_SUCCESS) s.rhs_evaluations += v;
-  if (CVodeGetNumJacEvals(impl_->mem, &v) == CV_SUCCESS) s.jacobian_evaluations += v;
-  if (CVodeGetNumLinSolvSetups(impl_->mem, &v) == CV_SUCCESS) s.linear_solver_setups += v;
-  if (CVodeGetNumNonlinSolvIters(impl_->mem, &v) == CV_SUCCESS) s.nonlinear_iterations += v;
-  if (CVodeGetNumErrTestFails(impl_->mem, &v) == CV_SUCCESS) s.error_test_failures += v;
-  if (CVodeGetNumNonlinSolvConvFails(impl_->mem, &v) == CV_SUCCESS) s.convergence_failures += v;
-  s.rhs_evaluations += impl_->callbacks.jacobian_rhs_evaluations;  // CVODE counts only its own
+  add_counters(s, impl_->ark ? arkstep_counters(impl_->mem) : cvode_counters(impl_->mem));
+  s.rhs_evaluations += impl_->callbacks.jacobian_rhs_evaluations;  // the integrators count only their own
   s.jacobian_structure_violations = impl_->callbacks.structure_violations;
   s.jacobian_colours = static_cast<long>(impl_->callbacks.colours.size());
   s.roots_found = roots_;
   s.reinits = reinits_;
+  s.last_step_limiting_state = largest_error_index();
+  sunrealtype h = 0.0;
+  const int flag = impl_->ark ? ARKStepGetLastStep(impl_->mem, &h) : CVodeGetLastStep(impl_->mem, &h);
+  if (flag == 0) s.last_step_size_s = h;
   return s;
 }
 

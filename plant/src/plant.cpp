@@ -153,6 +153,8 @@ Plant::Plant(const PlantParams& params, const OperatingPoint& op) : model_(std::
   options.jacobian_eval_frequency = p.solver.jacobian_eval_frequency;
   options.lsetup_frequency = p.solver.lsetup_frequency;
   options.nonlinear_convergence_coefficient = p.solver.nonlinear_convergence_coefficient;
+  options.method = p.solver.method;
+  options.dirk_table = p.solver.dirk_table;
   integrator_ = std::make_unique<CvodeIntegrator>(*model_, x, 0.0, options);
   needs_reinit_ = false;
   t_ = 0.0;

@@ -45,9 +45,31 @@ struct SolverStats {
   /// stay dense (and keep checking) until the next re-initialization.
   long jacobian_structure_violations = 0;
   long jacobian_colours = 0;  ///< RHS evaluations per coloured Jacobian (0: always dense)
+  /// Diagnostics: the state with the largest weighted local error estimate of the last step
+  /// (the one that limits the step size; −1 before the first step).
+  int last_step_limiting_state = -1;
+  double last_step_size_s = 0.0;  ///< size of the last step taken
 };
 
+/// The SUNDIALS integrator behind CvodeIntegrator.
+/// CvodeBdf:   CVODE, variable-order BDF (1..max_order).
+/// ArkodeDirk: ARKODE ARKStep, a (E)SDIRK method (IntegratorOptions::dirk_table), fully implicit.
+///             A one-step method: a step that starts at an input change uses no history from
+///             before it, so the zero-order-hold inputs of every 1 ms cost no order ramp-up
+///             and no error-test failures on the kink (docs/MODEL.md §7).
+enum class IntegrationMethod : int { CvodeBdf, ArkodeDirk };
+
 struct IntegratorOptions {
+  IntegrationMethod method = IntegrationMethod::CvodeBdf;
+  /// ARKODE DIRK Butcher table (ARKODE_DIRKTableID; ArkodeDirk only). 104 =
+  /// ARKODE_ARK324L2SA_DIRK_4_2_3 (ESDIRK, 4 stages, order 3, embedded 2, L-stable, stiffly accurate).
+  int dirk_table = 104;
+  /// ArkodeDirk: stage predictor (ARKStepSetPredictorMethod; 3 = "cutoff order": the maximum-order
+  /// interpolant for stages close to the last step, the first-order one beyond) and Newton
+  /// iterations per stage before a convergence failure (ARKODE default 3). Measured on the SiL
+  /// shift (docs/MODEL.md §7): 3 / 5 need 35 % fewer RHS evaluations than ARKODE's 0 / 3.
+  int dirk_predictor = 3;
+  int dirk_max_nonlinear_iterations = 5;
   double relative_tolerance = 1e-4;    ///< like the thesis's DASSL tolerance (SPEC §3.7)
   Eigen::VectorXd absolute_tolerance;  ///< one per state, in the state's unit
   int root_count = 0;
@@ -111,7 +133,8 @@ class CvodeIntegrator {
   long roots_ = 0;
   long reinits_ = 0;
   SolverStats accumulated_{};  ///< counters of CVODE runs before the last re-init
-  void accumulate_counters();
+  void setup_cvode(const IntegratorOptions& options, double t0_s);
+  void setup_arkstep(const IntegratorOptions& options, double t0_s);
 };
 
 }  // namespace amtcal::plant

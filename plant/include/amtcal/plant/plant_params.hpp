@@ -6,6 +6,7 @@
 
 #include "amtcal/plant/clutch_actuator.hpp"
 #include "amtcal/plant/clutch_characteristics.hpp"
+#include "amtcal/plant/cvode_integrator.hpp"
 #include "amtcal/plant/driveline.hpp"
 #include "amtcal/plant/gate_selection.hpp"
 #include "amtcal/plant/gearbox.hpp"
@@ -37,6 +38,9 @@ struct SolverParams {
   ///                restore() always re-initialize. See docs/MODEL.md for the measured difference.
   enum class InputChange { Reinitialize, Continue };
   InputChange input_change = InputChange::Continue;
+  /// Integrator (docs/MODEL.md §3, §7): CVODE BDF or an ARKODE (E)SDIRK method with this table.
+  IntegrationMethod method = IntegrationMethod::CvodeBdf;
+  int dirk_table = 104;  ///< ARKODE_ARK324L2SA_DIRK_4_2_3 (see IntegratorOptions::dirk_table)
 };
 
 struct PlantParams {

@@ -1,0 +1,220 @@
+// Why a SiL shift costs what it costs in the plant (docs/MODEL.md §7): runs the default 1->2
+// synchronizer-shift evaluation (thesis middle pick 92/182/84 ms, ASMC) once, recovers the plant
+// inputs of every 1 ms step from the recorded duties, replays them on a plant restored from the
+// same pre-shift state (bit-identical to the closed loop, checked) and prints, per trajectory
+// phase (t1, t2, t3, tail), CVODE steps, RHS evaluations, Jacobians, error-test and convergence
+// failures, roots, and which state limited the step (largest weighted local error of the last
+// step of every ms), plus the size of the per-ms coil-voltage jumps.
+//
+//   amtcal-sil-solver-profile [--rtol R] [--atol-scale S] [--replay N] [--quiet]
+// --replay N: replay the recorded window N more times (for callgrind: the plant alone on the
+// SiL inputs, `--toggle-collect='*replay_window*'`).
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "amtcal/calib/sil_coupling.hpp"
+#include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/plant/plant.hpp"
+#include "amtcal/tcu/tcu.hpp"
+
+namespace {
+
+using namespace amtcal;
+
+const char* kStateNames[] = {"supply_p",      "pcv1_i",       "pcv1_x",         "pcv1_v",       "pcv1_p",
+                             "pcv2_i",        "pcv2_x",       "pcv2_v",         "pcv2_p",       "sv1",
+                             "sv2",           "gate_x",       "sleeve_x",       "sleeve_v",     "clutch_valve_i",
+                             "clutch_piston_x", "clutch_piston_v", "clutch_p",    "engine_w",     "crank_twist",
+                             "flywheel_w",    "disc_w",       "damper_twist",   "input_w",      "main_twist",
+                             "output_w",      "secondary_twist", "wheel_w",     "tyre_twist",   "vehicle_v"};
+
+struct MsRecord {
+  long steps = 0, rhs = 0, jac = 0, setups = 0, etf = 0, ncf = 0, roots = 0;
+  int limiting = -1;
+  double dv1 = 0.0, dv2 = 0.0;  // |coil voltage change| at this ms, V
+};
+
+// The plant inputs of one SiL step from the recorded duties (calib/src/sync_shift.cpp's
+// bench_inputs: gate 1/2 switch valves off, clutch held open at 10 V, 13.5 V battery).
+plant::PlantInputs inputs_from_duties(double pcv1_duty, double pcv2_duty) {
+  tcu::TcuOutputs out = tcu::safe_outputs();
+  out.pcv1_duty = static_cast<float>(pcv1_duty);
+  out.pcv2_duty = static_cast<float>(pcv2_duty);
+  out.sv1_on = false;
+  out.sv2_on = false;
+  plant::PlantInputs in = calib::to_plant_inputs(out, 13.5, calib::DriverAndRoad{});
+  in.clutch_valve_voltage_V = 10.0;
+  return in;
+}
+
+// Kept out of line so callgrind can collect exactly this.
+__attribute__((noinline)) double replay_window(plant::Plant& plant, const plant::PlantSnapshot& pre,
+                                               const std::vector<plant::PlantInputs>& inputs,
+                                               std::vector<MsRecord>* records, std::vector<double>* gear_mm) {
+  plant.restore(pre);
+  plant::SolverStats last = plant.solver_stats();
+  double sum = 0.0;
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    const plant::AdvanceResult r = plant.advance(inputs[k], 1e-3);
+    if (!r.ok()) {
+      std::fprintf(stderr, "replay failed at %zu ms: %s\n", k, r.error().message.c_str());
+      std::exit(2);
+    }
+    sum += r.outputs().gear_position_mm;
+    if (gear_mm != nullptr) gear_mm->push_back(r.outputs().gear_position_mm);
+    if (records != nullptr) {
+      const plant::SolverStats s = plant.solver_stats();
+      MsRecord m;
+      m.steps = s.steps - last.steps;
+      m.rhs = s.rhs_evaluations - last.rhs_evaluations;
+      m.jac = s.jacobian_evaluations - last.jacobian_evaluations;
+      m.setups = s.linear_solver_setups - last.linear_solver_setups;
+      m.etf = s.error_test_failures - last.error_test_failures;
+      m.ncf = s.convergence_failures - last.convergence_failures;
+      m.roots = s.roots_found - last.roots_found;
+      m.limiting = s.last_step_limiting_state;
+      if (k > 0) {
+        m.dv1 = std::abs(inputs[k].pcv1_voltage_V - inputs[k - 1].pcv1_voltage_V);
+        m.dv2 = std::abs(inputs[k].pcv2_voltage_V - inputs[k - 1].pcv2_voltage_V);
+      }
+      records->push_back(m);
+      last = s;
+    }
+  }
+  return sum;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double rtol = -1.0, atol_scale = -1.0;
+  int replays = 0;
+  bool quiet = false, reinit = false;
+  int max_order = 0, dirk_table = 0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--rtol" && i + 1 < argc) rtol = std::atof(argv[++i]);
+    else if (a == "--atol-scale" && i + 1 < argc) atol_scale = std::atof(argv[++i]);
+    else if (a == "--replay" && i + 1 < argc) replays = std::atoi(argv[++i]);
+    else if (a == "--quiet") quiet = true;
+    else if (a == "--reinit") reinit = true;
+    else if (a == "--dirk" && i + 1 < argc) dirk_table = std::atoi(argv[++i]);
+    else if (a == "--max-order" && i + 1 < argc) max_order = std::atoi(argv[++i]);
+    else {
+      std::fprintf(stderr, "usage: %s [--rtol R] [--atol-scale S] [--replay N] [--quiet] [--reinit] [--max-order Q] [--dirk TABLE]\n", argv[0]);
+      return 1;
+    }
+  }
+  plant::PlantParams params = plant::lupo_amt_parameters();
+  if (rtol > 0.0) params.solver.relative_tolerance = rtol;
+  if (atol_scale > 0.0) params.solver.absolute_tolerance_scale = atol_scale;
+  if (reinit) params.solver.input_change = plant::SolverParams::InputChange::Reinitialize;
+  if (max_order > 0) params.solver.max_order = max_order;
+  if (dirk_table > 0) {
+    params.solver.method = plant::IntegrationMethod::ArkodeDirk;
+    params.solver.dirk_table = dirk_table;
+  }
+
+  calib::SyncShiftBench bench(params, calib::SyncBenchSetup{});
+  calib::TraceRecorder recorder({"pcv1_duty", "pcv2_duty", "trajectory_phase"});
+  const calib::SyncShiftRun run;
+  const calib::SyncShiftResult res = bench.run(run, recorder);
+  const calib::ShiftCriteria& c = res.criteria;
+  std::printf("criteria: ok %d tsyn %.3f ms D %.5f jpos %.4f apos %.5f jneg %.4f wear %.6f J e_nrms %.4f %% gear %d\n",
+              c.shift_ok ? 1 : 0, c.tsyn_ms, c.D_m_s3, c.jpos_m_s3, c.apos_m_s2, c.jneg_m_s3, c.wear_J.value_or(-1.0),
+              c.e_nrms_pct.value_or(-1.0), res.final_engaged_gear);
+
+  const auto column = [&recorder](const char* name) -> const std::vector<double>& {
+    for (std::size_t i = 0; i < recorder.extra_names().size(); ++i) {
+      if (recorder.extra_names()[i] == name) return recorder.extra_column(i);
+    }
+    std::fprintf(stderr, "no column %s\n", name);
+    std::exit(2);
+  };
+  if (const char* dump = std::getenv("SIL_PROFILE_TRACE")) {
+    FILE* f = std::fopen(dump, "w");
+    const calib::ShiftTrace& tr = recorder.shift_trace();
+    for (std::size_t k = 0; k < tr.size(); ++k) {
+      std::fprintf(f, "%.3f %.6f %.6f %.6f\n", tr.time_s[k], tr.gear_position_mm[k], tr.seat_accel_m_s2[k],
+                   tr.sync_speed_difference_rad_s[k]);
+    }
+    std::fclose(f);
+  }
+  const std::vector<double>& d1 = column("pcv1_duty");
+  const std::vector<double>& d2 = column("pcv2_duty");
+  const std::vector<double>& phase = column("trajectory_phase");
+  std::vector<plant::PlantInputs> inputs;
+  for (std::size_t k = 0; k + 1 < d1.size(); ++k) inputs.push_back(inputs_from_duties(d1[k], d2[k]));
+
+  plant::Plant plant(params, plant::OperatingPoint::neutral_idle_standstill());
+  std::vector<MsRecord> rec;
+  std::vector<double> gear_mm;
+  replay_window(plant, bench.pre_shift().plant, inputs, &rec, &gear_mm);
+  const std::vector<double>& traced = recorder.shift_trace().gear_position_mm;
+  double max_diff = 0.0;
+  for (std::size_t k = 0; k < gear_mm.size(); ++k) max_diff = std::max(max_diff, std::abs(gear_mm[k] - traced[k + 1]));
+  std::printf("replay vs closed loop: max |sleeve difference| %.3g mm over %zu ms\n", max_diff, gear_mm.size());
+
+  // Phases from the TCU's trajectory phase (enum values) as recorded.
+  std::map<int, std::vector<std::size_t>> by_phase;
+  for (std::size_t k = 0; k < rec.size(); ++k) by_phase[static_cast<int>(phase[k])].push_back(k);
+  std::printf("%-6s %5s %6s %6s %5s %6s %4s %4s %5s %7s %9s %9s  limiting states (ms count)\n", "phase", "ms", "steps",
+              "st/ms", "rhs", "setups", "jac", "etf", "ncf", "roots", "|dV1|avg", "|dV2|avg");
+  MsRecord total;
+  for (const auto& [ph, ks] : by_phase) {
+    MsRecord s;
+    double dv1 = 0.0, dv2 = 0.0;
+    std::map<int, int> limit;
+    for (std::size_t k : ks) {
+      const MsRecord& m = rec[k];
+      s.steps += m.steps;
+      s.rhs += m.rhs;
+      s.jac += m.jac;
+      s.setups += m.setups;
+      s.etf += m.etf;
+      s.ncf += m.ncf;
+      s.roots += m.roots;
+      dv1 += m.dv1;
+      dv2 += m.dv2;
+      ++limit[m.limiting];
+    }
+    total.steps += s.steps;
+    total.rhs += s.rhs;
+    total.jac += s.jac;
+    total.etf += s.etf;
+    total.ncf += s.ncf;
+    total.setups += s.setups;
+    total.roots += s.roots;
+    const double n = static_cast<double>(ks.size());
+    std::printf("%-6d %5zu %6ld %6.2f %5ld %6ld %4ld %4ld %5ld %7ld %9.3f %9.3f ", ph, ks.size(), s.steps,
+                static_cast<double>(s.steps) / n, s.rhs, s.setups, s.jac, s.etf, s.ncf, s.roots, dv1 / n, dv2 / n);
+    for (const auto& [idx, count] : limit) {
+      std::printf(" %s:%d", idx >= 0 && idx < 30 ? kStateNames[idx] : "?", count);
+    }
+    std::printf("\n");
+  }
+  std::printf("total  %5zu %6ld %6.2f %5ld %6ld %4ld %4ld %5ld %7ld\n", rec.size(), total.steps,
+              static_cast<double>(total.steps) / static_cast<double>(rec.size()), total.rhs, total.setups, total.jac,
+              total.etf, total.ncf, total.roots);
+  if (!quiet) {
+    std::printf("per ms: k phase steps etf ncf roots limiting dV1 dV2\n");
+    for (std::size_t k = 0; k < rec.size(); ++k) {
+      const MsRecord& m = rec[k];
+      std::printf("%zu %d %ld %ld %ld %ld %s %.3f %.3f\n", k, static_cast<int>(phase[k]), m.steps, m.etf, m.ncf,
+                  m.roots, m.limiting >= 0 && m.limiting < 30 ? kStateNames[m.limiting] : "?", m.dv1, m.dv2);
+    }
+  }
+  double sink = 0.0;
+  for (int i = 0; i < replays; ++i) sink += replay_window(plant, bench.pre_shift().plant, inputs, nullptr, nullptr);
+  if (replays > 0) std::printf("replayed %d times (%g)\n", replays, sink);
+  const plant::SolverStats st = plant.solver_stats();
+  std::printf("lifetime: steps %ld rhs %ld nli %ld jac %ld setups %ld etf %ld ncf %ld\n", st.steps, st.rhs_evaluations,
+              st.nonlinear_iterations, st.jacobian_evaluations, st.linear_solver_setups, st.error_test_failures,
+              st.convergence_failures);
+  return 0;
+}
