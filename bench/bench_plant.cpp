@@ -34,7 +34,8 @@ PlantInputs shift_window_inputs(const PlantParams& p, int k) {
 }
 
 void BM_PlantShiftWindow(benchmark::State& state) {
-  const PlantParams p = lupo_amt_parameters();
+  PlantParams p = lupo_amt_parameters();
+  p.solver.method = static_cast<IntegrationMethod>(state.range(0));
   Plant plant(p, OperatingPoint::first_gear_driving(1650.0));
   // Settle in 1st before the window and keep that state (what an optimizer would do).
   PlantInputs cruise;
@@ -66,6 +67,11 @@ void BM_PlantShiftWindow(benchmark::State& state) {
   state.counters["cvode_steps_total"] = static_cast<double>(s.steps);
   state.counters["rhs_total"] = static_cast<double>(s.rhs_evaluations);
 }
-BENCHMARK(BM_PlantShiftWindow)->Unit(benchmark::kMillisecond);
+// Argument: the integrator (0 = CVODE BDF, 1 = ARKODE ESDIRK, the default).
+BENCHMARK(BM_PlantShiftWindow)
+    ->ArgName("method")
+    ->Arg(static_cast<long>(IntegrationMethod::ArkodeDirk))
+    ->Arg(static_cast<long>(IntegrationMethod::CvodeBdf))
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

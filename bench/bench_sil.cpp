@@ -12,7 +12,9 @@ namespace {
 using namespace amtcal::calib;
 
 void BM_SilShiftEvaluation(benchmark::State& state) {
-  SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), SyncBenchSetup{});
+  amtcal::plant::PlantParams params = amtcal::plant::lupo_amt_parameters();
+  params.solver.method = static_cast<amtcal::plant::IntegrationMethod>(state.range(1));
+  SyncShiftBench bench(params, SyncBenchSetup{});
   const SyncShiftRun run;  // thesis middle pick (92, 182, 84) ms, ASMC, no noise
   const bool split = state.range(0) != 0;
   double tcu_s = 0.0, plant_s = 0.0;
@@ -33,7 +35,13 @@ void BM_SilShiftEvaluation(benchmark::State& state) {
   }
   state.counters["failures"] = static_cast<double>(failures);
 }
-// Arg 0: no timing inside the loop (the plain figure); Arg 1: with the TCU/plant split.
-BENCHMARK(BM_SilShiftEvaluation)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+// First argument 0: no timing inside the loop (the plain figure); 1: with the TCU/plant split.
+// Second argument: the plant's integrator (0 = CVODE BDF, 1 = ARKODE ESDIRK, the default).
+BENCHMARK(BM_SilShiftEvaluation)
+    ->ArgNames({"split", "method"})
+    ->Args({0, static_cast<long>(amtcal::plant::IntegrationMethod::ArkodeDirk)})
+    ->Args({1, static_cast<long>(amtcal::plant::IntegrationMethod::ArkodeDirk)})
+    ->Args({0, static_cast<long>(amtcal::plant::IntegrationMethod::CvodeBdf)})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

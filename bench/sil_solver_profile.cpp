@@ -6,9 +6,15 @@
 // failures, roots, and which state limited the step (largest weighted local error of the last
 // step of every ms), plus the size of the per-ms coil-voltage jumps.
 //
-//   amtcal-sil-solver-profile [--rtol R] [--atol-scale S] [--replay N] [--quiet]
+//   amtcal-sil-solver-profile [--rtol R] [--atol-scale S] [--replay N] [--quiet] [--reinit]
+//                             [--max-order Q] [--dirk TABLE] [--bdf] [--t T1 T2 T3]
+// --rtol/--atol-scale: SolverParams::relative_tolerance / absolute_tolerance_scale;
+// --bdf: CVODE BDF instead of the default ARKODE ESDIRK; --dirk TABLE: ESDIRK with that ARKODE
+// DIRK table id; --reinit: InputChange::Reinitialize; --max-order: BDF order limit;
+// --t: trajectory durations in ms (default the middle pick 92 182 84);
 // --replay N: replay the recorded window N more times (for callgrind: the plant alone on the
-// SiL inputs, `--toggle-collect='*replay_window*'`).
+// SiL inputs, `--toggle-collect='*replay_window*'`); SIL_PROFILE_TRACE=file writes time, sleeve
+// position, seat acceleration and delta omega per ms.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -37,6 +43,17 @@ struct MsRecord {
   long steps = 0, rhs = 0, jac = 0, setups = 0, etf = 0, ncf = 0, roots = 0;
   int limiting = -1;
   double dv1 = 0.0, dv2 = 0.0;  // |coil voltage change| at this ms, V
+  void add(const MsRecord& m) {
+    steps += m.steps;
+    rhs += m.rhs;
+    jac += m.jac;
+    setups += m.setups;
+    etf += m.etf;
+    ncf += m.ncf;
+    roots += m.roots;
+    dv1 += m.dv1;
+    dv2 += m.dv2;
+  }
 };
 
 // The plant inputs of one SiL step from the recorded duties (calib/src/sync_shift.cpp's
@@ -94,7 +111,8 @@ __attribute__((noinline)) double replay_window(plant::Plant& plant, const plant:
 int main(int argc, char** argv) {
   double rtol = -1.0, atol_scale = -1.0;
   int replays = 0;
-  bool quiet = false, reinit = false;
+  bool quiet = false, reinit = false, bdf = false;
+  double t_ms[3] = {92.0, 182.0, 84.0};  // thesis middle pick
   int max_order = 0, dirk_table = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -103,10 +121,16 @@ int main(int argc, char** argv) {
     else if (a == "--replay" && i + 1 < argc) replays = std::atoi(argv[++i]);
     else if (a == "--quiet") quiet = true;
     else if (a == "--reinit") reinit = true;
+    else if (a == "--bdf") bdf = true;
+    else if (a == "--t" && i + 3 < argc) {
+      t_ms[0] = std::atof(argv[++i]);
+      t_ms[1] = std::atof(argv[++i]);
+      t_ms[2] = std::atof(argv[++i]);
+    }
     else if (a == "--dirk" && i + 1 < argc) dirk_table = std::atoi(argv[++i]);
     else if (a == "--max-order" && i + 1 < argc) max_order = std::atoi(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: %s [--rtol R] [--atol-scale S] [--replay N] [--quiet] [--reinit] [--max-order Q] [--dirk TABLE]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--rtol R] [--atol-scale S] [--replay N] [--quiet] [--reinit] [--max-order Q] [--dirk TABLE] [--bdf] [--t T1 T2 T3]\n", argv[0]);
       return 1;
     }
   }
@@ -115,6 +139,7 @@ int main(int argc, char** argv) {
   if (atol_scale > 0.0) params.solver.absolute_tolerance_scale = atol_scale;
   if (reinit) params.solver.input_change = plant::SolverParams::InputChange::Reinitialize;
   if (max_order > 0) params.solver.max_order = max_order;
+  if (bdf) params.solver.method = plant::IntegrationMethod::CvodeBdf;
   if (dirk_table > 0) {
     params.solver.method = plant::IntegrationMethod::ArkodeDirk;
     params.solver.dirk_table = dirk_table;
@@ -122,7 +147,10 @@ int main(int argc, char** argv) {
 
   calib::SyncShiftBench bench(params, calib::SyncBenchSetup{});
   calib::TraceRecorder recorder({"pcv1_duty", "pcv2_duty", "trajectory_phase"});
-  const calib::SyncShiftRun run;
+  calib::SyncShiftRun run;
+  run.t1_ms = t_ms[0];
+  run.t2_ms = t_ms[1];
+  run.t3_ms = t_ms[2];
   const calib::SyncShiftResult res = bench.run(run, recorder);
   const calib::ShiftCriteria& c = res.criteria;
   std::printf("criteria: ok %d tsyn %.3f ms D %.5f jpos %.4f apos %.5f jneg %.4f wear %.6f J e_nrms %.4f %% gear %d\n",
@@ -168,31 +196,15 @@ int main(int argc, char** argv) {
   MsRecord total;
   for (const auto& [ph, ks] : by_phase) {
     MsRecord s;
-    double dv1 = 0.0, dv2 = 0.0;
     std::map<int, int> limit;
     for (std::size_t k : ks) {
-      const MsRecord& m = rec[k];
-      s.steps += m.steps;
-      s.rhs += m.rhs;
-      s.jac += m.jac;
-      s.setups += m.setups;
-      s.etf += m.etf;
-      s.ncf += m.ncf;
-      s.roots += m.roots;
-      dv1 += m.dv1;
-      dv2 += m.dv2;
-      ++limit[m.limiting];
+      s.add(rec[k]);
+      ++limit[rec[k].limiting];
     }
-    total.steps += s.steps;
-    total.rhs += s.rhs;
-    total.jac += s.jac;
-    total.etf += s.etf;
-    total.ncf += s.ncf;
-    total.setups += s.setups;
-    total.roots += s.roots;
+    total.add(s);
     const double n = static_cast<double>(ks.size());
     std::printf("%-6d %5zu %6ld %6.2f %5ld %6ld %4ld %4ld %5ld %7ld %9.3f %9.3f ", ph, ks.size(), s.steps,
-                static_cast<double>(s.steps) / n, s.rhs, s.setups, s.jac, s.etf, s.ncf, s.roots, dv1 / n, dv2 / n);
+                static_cast<double>(s.steps) / n, s.rhs, s.setups, s.jac, s.etf, s.ncf, s.roots, s.dv1 / n, s.dv2 / n);
     for (const auto& [idx, count] : limit) {
       std::printf(" %s:%d", idx >= 0 && idx < 30 ? kStateNames[idx] : "?", count);
     }

@@ -18,6 +18,16 @@ std::array<double, 3> gate_midpoints(const GateSelectionParams& p) {
 
 }  // namespace
 
+const ClutchCharacteristic::Forces& PlantModel::clutch_forces_at(double contact_travel_m) const {
+  // The piston rests on a stop for most of a shift (clutch held open or closed): the same travel
+  // every evaluation, and eq. 2.18's lift solve is the dearest part of the right-hand side.
+  if (!(contact_travel_m == clutch_cache_travel_m_)) {
+    clutch_cache_forces_ = clutch.forces(contact_travel_m);
+    clutch_cache_travel_m_ = contact_travel_m;
+  }
+  return clutch_cache_forces_;
+}
+
 int PlantModel::side_gear() const { return gear_in_gate(modes.gate, modes.sleeve.side); }
 
 PlantEvaluation PlantModel::evaluate(const double* x, Need need) const {
@@ -39,15 +49,16 @@ PlantEvaluation PlantModel::evaluate(const double* x, Need need) const {
                p.shift.piston_area_m2 * sleeve_rate};
   e.pcv2_in = {inputs.pcv2_voltage_V, e.supply_pressure_Pa, 0.0, pcv2_chamber_volume_m3(p.shift, e.sleeve_travel_m),
                -p.shift.piston_area_m2 * sleeve_rate};
-  if (full) {
-    e.d_pcv1 = pcv_derivative(p.pcv1, modes.pcv1_stop, e.pcv1, e.pcv1_in);
-    e.d_pcv2 = pcv_derivative(p.pcv2, modes.pcv2_stop, e.pcv2, e.pcv2_in);
-    e.pcv1_flows = pcv_flows(p.pcv1, e.pcv1, e.pcv1_in);
-    e.pcv2_flows = pcv_flows(p.pcv2, e.pcv2, e.pcv2_in);
-  }
   // The stop events of a free plunger depend on its position only.
   if (full || modes.pcv1_stop != StopMode::Free) e.pcv1_net_force_N = pcv_net_force_N(p.pcv1, e.pcv1, e.pcv1_in);
   if (full || modes.pcv2_stop != StopMode::Free) e.pcv2_net_force_N = pcv_net_force_N(p.pcv2, e.pcv2, e.pcv2_in);
+  if (full) {
+    // Force and flows once per evaluation (the derivative needs both, the outputs and the supply too).
+    e.pcv1_flows = pcv_flows(p.pcv1, e.pcv1, e.pcv1_in);
+    e.pcv2_flows = pcv_flows(p.pcv2, e.pcv2, e.pcv2_in);
+    e.d_pcv1 = pcv_derivative(p.pcv1, modes.pcv1_stop, e.pcv1, e.pcv1_in, e.pcv1_net_force_N, e.pcv1_flows);
+    e.d_pcv2 = pcv_derivative(p.pcv2, modes.pcv2_stop, e.pcv2, e.pcv2_in, e.pcv2_net_force_N, e.pcv2_flows);
+  }
 
   // Gate selection.
   e.gate = {x[kSv1], x[kSv2], x[kGatePosition]};
@@ -97,7 +108,7 @@ PlantEvaluation PlantModel::evaluate(const double* x, Need need) const {
   // Events: the piston's stop release needs its net force, the stuck clutch its capacity.
   if (full || clutch_stuck || modes.clutch_piston_stop != StopMode::Free) {
     const ClutchCharacteristic::Forces clutch_forces =
-        clutch.forces(clutch_contact_travel_m(p.clutch_actuator, e.clutch_actuator.piston_position_m));
+        clutch_forces_at(clutch_contact_travel_m(p.clutch_actuator, e.clutch_actuator.piston_position_m));
     e.clutch_actuator_in = {inputs.clutch_valve_voltage_V, e.supply_pressure_Pa, 0.0, clutch_forces.release_N};
     if (full) {
       e.d_clutch_actuator = clutch_actuator_derivative(p.clutch_actuator, modes.clutch_piston_stop, e.clutch_actuator,

@@ -4,6 +4,7 @@
 #define AMTCAL_PLANT_SRC_PLANT_MODEL_HPP
 
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "amtcal/plant/plant.hpp"
@@ -118,6 +119,13 @@ class PlantModel final : public OdeSystem {
   static const char* component_of_state(int index);
   /// Gear on the sleeve's current side in the current gate.
   int side_gear() const;
+
+ private:
+  /// clutch.forces(travel), recomputed only when the travel differs from the last call's (a pure
+  /// function of the travel: the cache changes no result, bit for bit).
+  const ClutchCharacteristic::Forces& clutch_forces_at(double contact_travel_m) const;
+  mutable double clutch_cache_travel_m_ = std::numeric_limits<double>::quiet_NaN();
+  mutable ClutchCharacteristic::Forces clutch_cache_forces_{};
 };
 
 }  // namespace amtcal::plant

@@ -82,11 +82,15 @@ double effective_bulk_modulus_Pa(double bulk_modulus_Pa, double pressure_Pa) {
 }
 
 PcvState pcv_derivative(const PcvParams& p, StopMode stop, const PcvState& x, const PcvInputs& u) {
+  return pcv_derivative(p, stop, x, u, pcv_net_force_N(p, x, u), pcv_flows(p, x, u));
+}
+
+PcvState pcv_derivative(const PcvParams& p, StopMode stop, const PcvState& x, const PcvInputs& u, double net_force_N,
+                        const PcvFlows& f) {
   PcvState d;
   d.current_A = (u.coil_voltage_V - p.coil_resistance_Ohm * x.current_A) / p.coil_inductance_H;
   d.position_m = stop == StopMode::Free ? x.velocity_m_s : 0.0;
-  d.velocity_m_s = end_stop_acceleration(stop, pcv_net_force_N(p, x, u) / p.plunger_mass_kg);
-  const PcvFlows f = pcv_flows(p, x, u);
+  d.velocity_m_s = end_stop_acceleration(stop, net_force_N / p.plunger_mass_kg);
   const double k = effective_bulk_modulus_Pa(p.bulk_modulus_Pa, x.output_pressure_Pa);
   d.output_pressure_Pa = k / u.chamber_volume_m3 *
                          (f.from_supply_m3_s - f.to_release_m3_s - f.chamber_leakage_m3_s - u.chamber_volume_rate_m3_s);

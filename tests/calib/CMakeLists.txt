@@ -117,3 +117,6 @@ add_test(NAME campaign_plots
           -DMAP=${PROJECT_SOURCE_DIR}/tcu/maps/thesis_1_2_power_upshift.csv -DWORK=${CMAKE_CURRENT_BINARY_DIR}/campaign_plots
           -P ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_plots.cmake)
 set_tests_properties(campaign_plots PROPERTIES LABELS calib SKIP_REGULAR_EXPRESSION "SKIP: no python3 with matplotlib")
+
+# Accuracy guard of the plant's integrator settings against a tight reference (docs/MODEL.md §7).
+amtcal_add_gtest(test_sil_solver_accuracy LABEL sil SOURCES sil/test_sil_solver_accuracy.cpp LIBS amtcal::calib)

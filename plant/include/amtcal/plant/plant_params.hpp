@@ -38,8 +38,11 @@ struct SolverParams {
   ///                restore() always re-initialize. See docs/MODEL.md for the measured difference.
   enum class InputChange { Reinitialize, Continue };
   InputChange input_change = InputChange::Continue;
-  /// Integrator (docs/MODEL.md §3, §7): CVODE BDF or an ARKODE (E)SDIRK method with this table.
-  IntegrationMethod method = IntegrationMethod::CvodeBdf;
+  /// Integrator (docs/MODEL.md §3, §7): an ARKODE (E)SDIRK method with this table (default: a
+  /// one-step method has no history across the 1 ms input steps, so it meets the rtol 1e-6
+  /// reference's shift criteria at rtol 1e-4) or CVODE BDF (fewer instructions per simulated ms,
+  /// but with `Continue` its error estimate misses the input kinks: another shift outcome).
+  IntegrationMethod method = IntegrationMethod::ArkodeDirk;
   int dirk_table = 104;  ///< ARKODE_ARK324L2SA_DIRK_4_2_3 (see IntegratorOptions::dirk_table)
 };
 

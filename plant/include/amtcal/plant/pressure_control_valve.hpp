@@ -97,6 +97,10 @@ double orifice_flow_m3_s(double discharge_coefficient, double area_m2, double dp
 /// Time derivative of the PCV state: coil, plunger (held at a stop when the mode says so) and
 /// output-chamber pressure (eq. 2.12 form: Po' = K/V (q_in − q_out − V')).
 PcvState pcv_derivative(const PcvParams& p, StopMode stop, const PcvState& x, const PcvInputs& u);
+/// The same from pcv_net_force_N(p, x, u) and pcv_flows(p, x, u) already computed at (x, u)
+/// (the plant needs both anyway: evaluating them once per right-hand side).
+PcvState pcv_derivative(const PcvParams& p, StopMode stop, const PcvState& x, const PcvInputs& u, double net_force_N,
+                        const PcvFlows& flows);
 
 }  // namespace amtcal::plant
 

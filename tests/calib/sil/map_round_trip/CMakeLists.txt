@@ -21,7 +21,7 @@ add_library(round_trip_plant STATIC IMPORTED)
 set_target_properties(round_trip_plant PROPERTIES
   IMPORTED_LOCATION ${PLANT_LIB}
   INTERFACE_INCLUDE_DIRECTORIES ${AMTCAL_SOURCE_DIR}/plant/include
-  INTERFACE_LINK_LIBRARIES "Eigen3::Eigen;SUNDIALS::cvode;SUNDIALS::nvecserial;SUNDIALS::sunmatrixdense;SUNDIALS::sunlinsoldense")
+  INTERFACE_LINK_LIBRARIES "Eigen3::Eigen;SUNDIALS::cvode;SUNDIALS::arkode;SUNDIALS::nvecserial;SUNDIALS::sunmatrixdense;SUNDIALS::sunlinsoldense")
 add_library(round_trip_calib STATIC IMPORTED)
 set_target_properties(round_trip_calib PROPERTIES
   IMPORTED_LOCATION ${CALIB_LIB}
