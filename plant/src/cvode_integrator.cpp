@@ -405,6 +405,8 @@ void CvodeIntegrator::setup_arkstep(const IntegratorOptions& options, double t0_
   check(ARKStepSetMaxNumSteps(m.mem, options.max_steps_per_call), "ARKStepSetMaxNumSteps");
   check(ARKStepSetPredictorMethod(m.mem, options.dirk_predictor), "ARKStepSetPredictorMethod");
   check(ARKStepSetMaxNonlinIters(m.mem, options.dirk_max_nonlinear_iterations), "ARKStepSetMaxNonlinIters");
+  check(ARKStepSetDeduceImplicitRhs(m.mem, options.dirk_deduce_implicit_rhs ? SUNTRUE : SUNFALSE),
+        "ARKStepSetDeduceImplicitRhs");
   if (options.max_step_s > 0.0) check(ARKStepSetMaxStep(m.mem, options.max_step_s), "ARKStepSetMaxStep");
   if (options.root_count > 0) {
     check(ARKStepRootInit(m.mem, options.root_count, root_trampoline), "ARKStepRootInit");

@@ -70,6 +70,9 @@ struct IntegratorOptions {
   /// shift (docs/MODEL.md §7): 3 / 5 need 35 % fewer RHS evaluations than ARKODE's 0 / 3.
   int dirk_predictor = 3;
   int dirk_max_nonlinear_iterations = 5;
+  /// ArkodeDirk: take each stage's f(z_i) from its converged Newton solution instead of a further
+  /// RHS evaluation (ARKStepSetDeduceImplicitRhs).
+  bool dirk_deduce_implicit_rhs = true;
   double relative_tolerance = 1e-4;    ///< like the thesis's DASSL tolerance (SPEC §3.7)
   Eigen::VectorXd absolute_tolerance;  ///< one per state, in the state's unit
   int root_count = 0;
