@@ -125,3 +125,87 @@ TEST(CvodeIntegrator, AWrongDeclaredStructureIsDetectedAndTheJacobiansStayDense)
   EXPECT_EQ(wrong.stats.rhs_evaluations, dense.stats.rhs_evaluations);
   EXPECT_EQ(wrong.x, dense.x);
 }
+
+TEST(CvodeIntegrator, EsdirkMatchesTheMatrixExponentialAndFindsTheRoot) {
+  const Eigen::Matrix3d v = similarity();
+  const Eigen::Vector3d lambda(-1.0, -30.0, -3000.0);
+  LinearSystem sys;
+  sys.a = v * lambda.asDiagonal() * v.inverse();
+  const Eigen::Vector3d x0(1.0, 0.5, -0.2);
+  IntegratorOptions o;
+  o.method = IntegrationMethod::ArkodeDirk;
+  o.absolute_tolerance = Eigen::Vector3d::Constant(1e-8);
+  o.relative_tolerance = 1e-6;
+  CvodeIntegrator integ(sys, x0, 0.0, o);
+  for (double t : {0.01, 0.1, 0.5, 1.0}) {
+    const IntegratorStep step = integ.advance_to(t);
+    ASSERT_EQ(step.kind, IntegratorStep::Kind::ReachedStop) << step.message;
+    EXPECT_EQ(step.t_s, t);  // the stop time is hit exactly
+    const Eigen::Vector3d exact = v * (lambda * t).array().exp().matrix().asDiagonal() * v.inverse() * x0;
+    EXPECT_LT((Eigen::Vector3d(integ.state()) - exact).norm(), 1e-4 * exact.norm() + 1e-7) << "t = " << t;
+  }
+  // An L-stable one-step method takes steps set by the slow modes once the fast one has decayed.
+  EXPECT_LT(integ.stats().steps, 400);
+
+  LinearSystem decay;
+  decay.a = -Eigen::Matrix3d::Identity();  // x0 = 1 crosses 0.5 at ln 2
+  o.absolute_tolerance = Eigen::Vector3d::Constant(1e-10);
+  o.relative_tolerance = 1e-8;
+  o.root_count = 1;
+  CvodeIntegrator roots(decay, Eigen::Vector3d(1.0, 0.0, 0.0), 0.0, o);
+  const IntegratorStep step = roots.advance_to(2.0);
+  ASSERT_EQ(step.kind, IntegratorStep::Kind::Root);
+  EXPECT_NEAR(step.t_s, std::log(2.0), 1e-6);
+  EXPECT_EQ(roots.roots_found()[0], -1);
+}
+
+namespace {
+// A first-order lag driven by a voltage that changes every millisecond (like a PCV coil on the
+// TCU's power stage): x' = (u(t) - x) / tau with u held over each ms.
+struct HeldInputLag final : OdeSystem {
+  double u = 0.0;
+  int rhs(double, const double* x, double* d) override {
+    d[0] = (u - x[0]) / 2e-3;
+    d[1] = x[0];
+    return 0;
+  }
+  void roots(double, const double*, double*) override {}
+};
+
+double held_input(int k) { return (k % 3 == 0 ? 10.0 : 0.0) + 0.5 * static_cast<double>(k % 7); }
+
+// Runs 40 ms from x = 0, re-initializing once at 20 ms; returns the state.
+Eigen::Vector2d run_held_input(CvodeIntegrator& integ, HeldInputLag& sys) {
+  integ.reinit(0.0, Eigen::Vector2d::Zero());
+  for (int k = 0; k < 40; ++k) {
+    sys.u = held_input(k);
+    EXPECT_EQ(integ.advance_to(1e-3 * (k + 1)).kind, IntegratorStep::Kind::ReachedStop);
+    if (k == 19) integ.reinit(integ.time_s(), Eigen::VectorXd(integ.state()));
+  }
+  return integ.state();
+}
+}  // namespace
+
+TEST(CvodeIntegrator, EsdirkFollowsHeldInputsExactlyEnoughAndRepeatsBitForBitAfterReinit) {
+  HeldInputLag sys;
+  IntegratorOptions o;
+  o.method = IntegrationMethod::ArkodeDirk;
+  o.absolute_tolerance = Eigen::Vector2d::Constant(1e-6);
+  o.relative_tolerance = 1e-4;
+  CvodeIntegrator integ(sys, Eigen::Vector2d::Zero(), 0.0, o);
+  const Eigen::Vector2d first = run_held_input(integ, sys);
+  // Exact solution: over each ms x relaxes towards u with e^(-dt/tau); its integral likewise.
+  double x = 0.0, integral = 0.0;
+  const double a = std::exp(-1e-3 / 2e-3);
+  for (int k = 0; k < 40; ++k) {
+    const double u = held_input(k);
+    integral += u * 1e-3 + (x - u) * 2e-3 * (1.0 - a);
+    x = u + (x - u) * a;
+  }
+  EXPECT_NEAR(first[0], x, 1e-3 * 10.0);
+  EXPECT_NEAR(first[1], integral, 1e-4 * std::abs(integral) + 1e-6);
+  // A second run from the same initial state after everything the first did: bit-identical
+  // (a re-initialization keeps no step-size, Jacobian or convergence history).
+  const Eigen::Vector2d second = run_held_input(integ, sys);
+  EXPECT_EQ(second, first);
+}

@@ -12,9 +12,10 @@
 //   seat acceleration (20 Hz low-pass, 1 ms samples) and of its difference quotient; jpos of the
 //   middle and comfort picks differ by 33 %.
 // * jneg 40 %: the steepest fall in t3 follows the timing of the dog engagement to the
-//   microsecond; even the reference is not converged (rtol 1e-6 against 1e-7: -4.8 against
-//   -4.0 m/s3), so only a gross error is detectable.
-// * e_NRMS 0.2 percentage points: the thesis's sweep criterion is "below 3 %".
+//   microsecond; even the reference is not converged (rtol 1e-6 against 1e-7: -3.98 against
+//   -4.56 m/s3), so only a gross error is detectable.
+// * e_NRMS 0.2 percentage points: the thesis's sweep criterion is "below 3 %"; the reference
+//   moves by 0.13 points from rtol 1e-6 to 1e-7.
 // Measured (docs/MODEL.md §7): the production settings (ARKODE ESDIRK) stay inside all bands;
 // CVODE BDF with the same tolerances misses jpos by 57 %, apos by a factor 2 and Wear by 3.5 %.
 #include <gtest/gtest.h>
