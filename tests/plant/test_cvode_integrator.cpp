@@ -52,10 +52,13 @@ TEST(CvodeIntegrator, StiffLinearSystemMatchesTheMatrixExponentialWithBothLinear
   }
 }
 
-TEST(CvodeIntegrator, StopsAtARootAndReportsItsDirection) {
+namespace {
+// x(t) = x0 e^-t: x0 = 1 crosses 0.5 at ln 2; then on to t = 2 after a re-initialization.
+void expect_root_at_ln2_and_continue(IntegrationMethod method) {
   LinearSystem sys;
-  sys.a = -Eigen::Matrix3d::Identity();  // x(t) = x0 e^-t: x0 = 1 crosses 0.5 at ln 2
+  sys.a = -Eigen::Matrix3d::Identity();
   IntegratorOptions o;
+  o.method = method;
   o.absolute_tolerance = Eigen::Vector3d::Constant(1e-10);
   o.relative_tolerance = 1e-8;
   o.root_count = 1;
@@ -66,8 +69,12 @@ TEST(CvodeIntegrator, StopsAtARootAndReportsItsDirection) {
   EXPECT_EQ(integ.roots_found()[0], -1);
   integ.reinit(step.t_s, Eigen::VectorXd(integ.state()));
   EXPECT_EQ(integ.advance_to(2.0).kind, IntegratorStep::Kind::ReachedStop);
+  EXPECT_NEAR(integ.state()[0], std::exp(-2.0), 1e-6);
   EXPECT_EQ(integ.stats().reinits, 1);
 }
+}  // namespace
+
+TEST(CvodeIntegrator, StopsAtARootAndReportsItsDirection) { expect_root_at_ln2_and_continue(IntegrationMethod::CvodeBdf); }
 
 namespace {
 // x0' = -x0 alone; (x1, x2) a stiff coupled pair: the Jacobian is block diagonal.
@@ -146,17 +153,7 @@ TEST(CvodeIntegrator, EsdirkMatchesTheMatrixExponentialAndFindsTheRoot) {
   }
   // An L-stable one-step method takes steps set by the slow modes once the fast one has decayed.
   EXPECT_LT(integ.stats().steps, 400);
-
-  LinearSystem decay;
-  decay.a = -Eigen::Matrix3d::Identity();  // x0 = 1 crosses 0.5 at ln 2
-  o.absolute_tolerance = Eigen::Vector3d::Constant(1e-10);
-  o.relative_tolerance = 1e-8;
-  o.root_count = 1;
-  CvodeIntegrator roots(decay, Eigen::Vector3d(1.0, 0.0, 0.0), 0.0, o);
-  const IntegratorStep step = roots.advance_to(2.0);
-  ASSERT_EQ(step.kind, IntegratorStep::Kind::Root);
-  EXPECT_NEAR(step.t_s, std::log(2.0), 1e-6);
-  EXPECT_EQ(roots.roots_found()[0], -1);
+  expect_root_at_ln2_and_continue(IntegrationMethod::ArkodeDirk);
 }
 
 namespace {
