@@ -16,8 +16,11 @@
 //   -4.56 m/s3), so only a gross error is detectable.
 // * e_NRMS 0.2 percentage points: the thesis's sweep criterion is "below 3 %"; the reference
 //   moves by 0.13 points from rtol 1e-6 to 1e-7.
-// Measured (docs/MODEL.md §7): the production settings (ARKODE ESDIRK) stay inside all bands;
-// CVODE BDF with the same tolerances misses jpos by 57 %, apos by a factor 2 and Wear by 3.5 %.
+// Measured (docs/MODEL.md §7.1): the production settings (ARKODE ESDIRK) stay inside all bands;
+// CVODE BDF with the same tolerances misses jpos by 57 %, apos by a factor 2 and Wear by 4 %.
+// The shift has more than one outcome under small perturbations (the sleeve's rebound from the
+// ring): if this test trips after a change elsewhere, check the criteria at a tighter tolerance
+// before widening a band.
 #include <gtest/gtest.h>
 
 #include <algorithm>
