@@ -244,6 +244,17 @@ void linear_sum_eigen(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Ve
 
 void scale_eigen(sunrealtype c, N_Vector x, N_Vector z) { as_array(z) = c * as_array(x); }
 
+// z = sum c_i X_i (ARKODE's stage right-hand sides and solution updates), one pass per term
+// instead of SUNDIALS's fallback chain of scale and linear sums. SUNDIALS allows z to be X[0]
+// only (its own fallback overwrites z first), which the first term handles.
+int linear_combination_eigen(int nvec, sunrealtype* c, N_Vector* x, N_Vector z) {
+  if (nvec < 1) return -1;
+  auto out = as_array(z);
+  out = c[0] * as_array(x[0]);
+  for (int i = 1; i < nvec; ++i) out += c[i] * as_array(x[i]);
+  return 0;
+}
+
 sunrealtype wsqrsum_eigen(N_Vector x, N_Vector w) { return (as_array(x) * as_array(w)).square().sum(); }
 
 sunrealtype wrmsnorm_eigen(N_Vector x, N_Vector w) {
@@ -258,6 +269,7 @@ void add_const_eigen(N_Vector x, sunrealtype b, N_Vector z) { as_array(z) = as_a
 void prod_eigen(N_Vector x, N_Vector y, N_Vector z) { as_array(z) = as_array(x) * as_array(y); }
 
 void use_eigen_vector_kernels(N_Vector v) {
+  v->ops->nvlinearcombination = linear_combination_eigen;
   v->ops->nvconst = const_eigen;
   v->ops->nvabs = abs_eigen;
   v->ops->nvinv = inv_eigen;
