@@ -14,6 +14,7 @@ void asmc_init(AsmcState& state) {
   sliding_mode_init(state.smsc);
   state.smpc_active = false;
   state.locking_active = false;
+  state.synchronized = false;
   state.speed_sign = 1.0F;
   state.w_pm_s = 0.0F;
   state.lambda_pm = 0.0F;
@@ -21,7 +22,16 @@ void asmc_init(AsmcState& state) {
 
 AsmcOutput asmc_step(AsmcState& state, const AsmcParams& params, const AsmcInputs& in) {
   const float d = (in.main_direction < 0.0F) ? -1.0F : 1.0F;
+  // Phase t2 with the SMSC: the ring blocks the sleeve (FSMPC held, no pull-back on the ring's
+  // deflection); the SMSC itself acts only until the synchronizer is synchronized.
   const bool locking = params.smsc_enabled && in.locking;
+  const float speed_diff_rad_s = finite_or(in.speed_diff_rad_s, 0.0F);
+  if (!locking) {
+    state.synchronized = false;
+  } else if (abs_f(speed_diff_rad_s) < kSynchronizedSpeed_rad_s) {
+    state.synchronized = true;
+  }
+  const bool smsc_on = locking && !state.synchronized;
   // eq. 3.2 in the gear's frame: e > 0 = the sleeve is ahead of the reference.
   const float e_raw = finite_or(d * (in.position_mm - in.position_target_mm), 0.0F);
   const float e = (locking && (e_raw > 0.0F)) ? 0.0F : e_raw;
@@ -58,9 +68,9 @@ AsmcOutput asmc_step(AsmcState& state, const AsmcParams& params, const AsmcInput
 
   // SMSC: speed-difference ramp during locking, added to the main valve.
   float smsc_A = 0.0F;
-  if (locking) {
+  if (smsc_on) {
     if (!state.locking_active) {
-      state.speed_sign = (finite_or(in.speed_diff_rad_s, 0.0F) < 0.0F) ? -1.0F : 1.0F;
+      state.speed_sign = (speed_diff_rad_s < 0.0F) ? -1.0F : 1.0F;
     }
     const float e_w = finite_or(-state.speed_sign * (in.speed_diff_rad_s - in.speed_diff_target_rad_s), 0.0F);
     const float e_w_dot = robust_differentiator_step(state.speed_diff, params.speed_diff, e_w);

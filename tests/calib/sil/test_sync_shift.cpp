@@ -133,25 +133,26 @@ TEST(SyncShift, DurationsOutsideTheOptimizerBoxWork) {
 
 TEST(SyncShift, AsmcAndPiTrackOnTheAmtPlantWithTheDefaultCalibrations) {
   // Noise-free, the default shift and the adaptability sweeps, fixed-window e_NRMS (eq. 3.20).
-  // The thesis (Table 3.7) has the ASMC ahead of the PI; with the default calibrations (tuned on
-  // the TCU's kinematic test plant, docs/TCU_CONTROL.md §5) it is NOT here: measured mean
-  // e_NRMS ASMC 9.63 %, PI 6.45 %, every shift completing with both. Asserted is what is reached
-  // (all complete, the means below 10 % and 7 %); the gap is the controllers' tuning on this
-  // plant (GA in SiL, not done yet).
+  // Thesis Table 3.7 / SPEC §9: the GA-tuned ASMC at 0.6 % on the default shift and at least
+  // 2.5 x better than the PI. Asserted: every shift completes with both; the ASMC's mean over
+  // the 11 cases at least 2.5 x below the PI's; the default shift below 1 % (the tuned default
+  // reaches 0.5-0.6 %, docs/TUNING.md; 1 % leaves room for a re-tune's spread).
   std::vector<TrackingCase> cases{{"default", SyncShiftRun{}}};
   for (const TrackingCase& c : adaptability_sweeps(SyncShiftRun{})) cases.push_back(c);
   const std::vector<TrackingRow> rows =
       compare_controllers(default_bench(), cases, {SyncController::Asmc, SyncController::Pi});
   for (const TrackingRow& r : rows) EXPECT_TRUE(r.completed) << controller_name(r.controller) << " " << r.case_name;
-  EXPECT_LT(mean_e_nrms_pct(rows, SyncController::Asmc), 10.0);
-  EXPECT_LT(mean_e_nrms_pct(rows, SyncController::Pi), 7.0);
+  EXPECT_LT(2.5 * mean_e_nrms_pct(rows, SyncController::Asmc), mean_e_nrms_pct(rows, SyncController::Pi));
+  for (const TrackingRow& r : rows) {
+    if (r.controller == SyncController::Asmc && r.case_name == "default") EXPECT_LT(r.e_nrms_pct, 1.0);
+  }
   std::printf("%s", tracking_table(rows).c_str());
 }
 
 TEST(SyncShift, AdaptabilitySweepsTrackWithinWhatTheControllerReaches) {
-  // Thesis Fig. 3.26-3.27: e_NRMS < 3 %. Reached here with the default ASMC calibration, every
-  // shift completing: t3 sweep (t1 200, t2 100) 4.6-10.0 %, t2 sweep (t1 100, t3 100)
-  // 10.8-14.0 %. The gap to 3 % is the controller's tuning on this plant.
+  // Thesis Fig. 3.26-3.27: e_NRMS (eq. 3.20, fixed window) below 3 % on every sweep case with the
+  // GA-tuned ASMC, every shift completing; the shortest post-synchronization of the t3 sweep is
+  // harder to follow than the longest.
   std::vector<double> e3;
   for (const TrackingCase& c : adaptability_sweeps(SyncShiftRun{})) {
     TraceRecorder rec;
@@ -159,23 +160,21 @@ TEST(SyncShift, AdaptabilitySweepsTrackWithinWhatTheControllerReaches) {
     EXPECT_TRUE(r.completed(2)) << c.name << ": " << r.failure(2);
     TrackingRow row;
     fixed_window_tracking(rec.shift_trace(), row);
-    if (c.run.t1_ms == 200.0) {
-      EXPECT_LT(row.e_nrms_pct, 10.5) << c.name;
-      e3.push_back(row.e_nrms_pct);
-    } else {
-      EXPECT_LT(row.e_nrms_pct, 14.5) << c.name;
-    }
+    EXPECT_LT(row.e_nrms_pct, 3.0) << c.name;
+    if (c.run.t1_ms == 200.0) e3.push_back(row.e_nrms_pct);
   }
-  // A longer post-synchronization is easier to follow: e_NRMS falls along the t3 sweep.
-  EXPECT_TRUE(std::is_sorted(e3.rbegin(), e3.rend()));
+  ASSERT_EQ(e3.size(), 5U);
+  EXPECT_GT(e3.front(), e3.back()) << "t3 80 ms against 233 ms";
 }
 
 TEST(SyncShift, ThesisPicksAreOrderedFromSportToComfort) {
   // Thesis §5.3 / Table 6.3: sport (76, 84, 82), middle (92, 182, 84), comfort (216, 242, 227):
-  // tsyn rises, D, apos and jpos fall. Reached here: tsyn, D and jpos are ordered; apos is NOT
-  // (measured -0.129, 0.002, -0.001 m/s^2: the synchronizing torque barely lifts the seat
-  // acceleration above the road load of -0.23 m/s^2 in the measured t2 window). Not asserted;
-  // see docs/SCENARIOS.md.
+  // tsyn rises, D, apos and jpos fall. The magnitudes are the simulated seat's, not the bench's
+  // (SPEC §6.3): apos stays near or below zero because the road load (about -0.13 m/s^2 here)
+  // outweighs the synchronizing torque's push, but it falls from sport to comfort as the
+  // friction torque needed for a longer t2 falls. (With the former two-sided SMSC the sleeve
+  // lifted off the ring and hit it again 2-5 times per t2; those re-impacts set jpos and the
+  // middle pick's came out below the comfort pick's.)
   std::vector<ShiftCriteria> c;
   for (const auto& t : std::vector<std::vector<double>>{{76, 84, 82}, {92, 182, 84}, {216, 242, 227}}) {
     const SyncShiftResult r = default_bench().run(run_with(t[0], t[1], t[2]));
@@ -184,15 +183,13 @@ TEST(SyncShift, ThesisPicksAreOrderedFromSportToComfort) {
     std::printf("%g/%g/%g: tsyn %.1f ms D %.4f apos %.4f jpos %.3f jneg %.3f\n", t[0], t[1], t[2], r.criteria.tsyn_ms,
                 r.criteria.D_m_s3, r.criteria.apos_m_s2, r.criteria.jpos_m_s3, r.criteria.jneg_m_s3);
   }
-  EXPECT_LT(c[0].tsyn_ms, c[1].tsyn_ms);
-  EXPECT_LT(c[1].tsyn_ms, c[2].tsyn_ms);
-  EXPECT_GT(c[0].D_m_s3, c[1].D_m_s3);
-  EXPECT_GT(c[1].D_m_s3, c[2].D_m_s3);
-  EXPECT_GT(c[0].jpos_m_s3, c[1].jpos_m_s3);
-  // Middle > comfort in jpos held with the hand-tuned calibration (its lag smoothed the long
-  // comfort trajectory); with the GA-tuned default it does not (measured jpos 12.22 / 3.96 /
-  // 6.52 m/s^3): the picks were optimized by the thesis for its controller. Not asserted; the
-  // optimization jobs re-pick the trajectories for this controller.
+  for (std::size_t k = 0; k + 1 < c.size(); ++k) {
+    SCOPED_TRACE("pick " + std::to_string(k) + " against pick " + std::to_string(k + 1));
+    EXPECT_LT(c[k].tsyn_ms, c[k + 1].tsyn_ms);
+    EXPECT_GT(c[k].D_m_s3, c[k + 1].D_m_s3);
+    EXPECT_GT(c[k].jpos_m_s3, c[k + 1].jpos_m_s3);
+    EXPECT_GT(c[k].apos_m_s2, c[k + 1].apos_m_s2);
+  }
 }
 
 TEST(SyncShift, SameRunAndSeedGiveABitIdenticalTrace) {

@@ -38,11 +38,11 @@ struct SolverParams {
   ///                restore() always re-initialize. See docs/MODEL.md for the measured difference.
   enum class InputChange { Reinitialize, Continue };
   InputChange input_change = InputChange::Continue;
-  /// Integrator (docs/MODEL.md §3, §7): an ARKODE (E)SDIRK method with this table (default: a
-  /// one-step method has no history across the 1 ms input steps, so it meets the rtol 1e-6
-  /// reference's shift criteria at rtol 1e-4) or CVODE BDF (fewer instructions per simulated ms,
-  /// but with `Continue` its error estimate misses the input kinks: another shift outcome).
-  IntegrationMethod method = IntegrationMethod::ArkodeDirk;
+  /// Integrator (docs/MODEL.md §3, §7): CVODE BDF (default: fewest instructions per simulated
+  /// ms) or an ARKODE (E)SDIRK method with this table (a one-step method, no history across the
+  /// 1 ms input steps; it met the tight reference better with the former two-sided SMSC, whose
+  /// ring lift-offs made the shift ill-conditioned, and does not with the one-sided one).
+  IntegrationMethod method = IntegrationMethod::CvodeBdf;
   int dirk_table = 104;  ///< ARKODE_ARK324L2SA_DIRK_4_2_3 (see IntegratorOptions::dirk_table)
 };
 
