@@ -9,11 +9,11 @@
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <unistd.h>
 
 #include "amtcal/calib/jobs/campaign_job.hpp"
 #include "amtcal/calib/map_csv.hpp"
 #include "amtcal/calib/sync_shift.hpp"
+#include "scratch_dir.hpp"
 
 using namespace amtcal::calib;
 using namespace amtcal::calib::jobs;
@@ -34,10 +34,10 @@ CampaignSettings tiny() {
   return s;
 }
 
+/// A path in this process's scratch directory (removed at exit); not created.
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("amtcal_campaign_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  return d;
+  static const amtcal::test::ScratchDir scratch("campaign");
+  return scratch / name;
 }
 
 CampaignRunOptions options(const fs::path& dir) {
@@ -196,8 +196,6 @@ TEST(CampaignJob, MapsFrontsDcmAgreeWithSilAndAreIndependentOfThreadsAndResume) 
   const CampaignReport recomputed = run_campaign(changed, options(one), d2, nullptr, runner);
   EXPECT_EQ(recomputed.resumed, 0U);
   EXPECT_EQ(counter.calls.load(), 3);
-  fs::remove_all(one);
-  fs::remove_all(two);
 }
 
 TEST(CampaignJob, AFailingPointIsRetriedReportedAndNotFatal) {
@@ -241,5 +239,4 @@ TEST(CampaignJob, AFailingPointIsRetriedReportedAndNotFatal) {
   EXPECT_EQ(calls.load(), 1);
   EXPECT_TRUE(again.complete()) << again.summary;
   EXPECT_TRUE(fs::exists(dir / "maps/shift_2_1_power_downshift.csv"));
-  fs::remove_all(dir);
 }

@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "amtcal/calib/input_error.hpp"
 #include "amtcal/calib/jobs/compare_job.hpp"
+#include "scratch_dir.hpp"
 
 using namespace amtcal::calib;
 
@@ -96,8 +96,8 @@ TEST(CompareJob, OneRowPerRunBothBudgetsAndDeterministic) {
 }
 
 TEST(CompareJob, OutputsAreWrittenOnlyForAFinishedJob) {
-  const auto dir = std::filesystem::temp_directory_path() / ("amtcal_compare_" + std::to_string(getpid()));
-  std::filesystem::remove_all(dir);
+  const amtcal::test::ScratchDir scratch("compare");
+  const auto dir = scratch / "out";
   jobs::CompareOutcome outcome;
   outcome.summary = "first\n";
   jobs::write_compare_outputs(dir, outcome, "# config\n");
@@ -111,5 +111,4 @@ TEST(CompareJob, OutputsAreWrittenOnlyForAFinishedJob) {
   std::ifstream again(dir / "summary.txt");
   std::getline(again, line);
   EXPECT_EQ(line, "first");
-  std::filesystem::remove_all(dir);
 }

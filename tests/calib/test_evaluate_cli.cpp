@@ -6,12 +6,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include "amtcal/calib/atomic_file.hpp"
 #include "amtcal/calib/trace_csv.hpp"
 #include "calib_cli_runner.hpp"
+#include "scratch_dir.hpp"
 #include "shift_trace_builder.hpp"
 
 namespace {
@@ -20,7 +20,8 @@ using amtcal::test::CliResult;
 CliResult run_cli(const std::string& args) { return amtcal::test::run_calib_cli(args); }
 
 std::filesystem::path temp_file(const std::string& name, const std::string& content) {
-  const auto p = std::filesystem::temp_directory_path() / ("amtcal_cli_" + std::to_string(getpid()) + "_" + name);
+  static const amtcal::test::ScratchDir scratch("cli");  // removed at exit
+  const auto p = scratch / name;
   amtcal::calib::write_file_atomically(p, content);
   return p;
 }
@@ -47,7 +48,6 @@ TEST(EvaluateCli, JsonMatchesTheLibrary) {
   for (const char* key : {"t1_ms", "t2_ms", "t3_ms", "jpos_m_s3", "apos_m_s2", "e_nrms_pct"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
-  std::filesystem::remove(path);
 }
 
 TEST(EvaluateCli, FailedShiftExitsOneAndBadFileExitsTwo) {
@@ -64,6 +64,4 @@ TEST(EvaluateCli, FailedShiftExitsOneAndBadFileExitsTwo) {
   r = run_cli("evaluate " + bad.string());
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find(bad.string() + ":2:3: gear_position_mm: 'x' is not a number"), std::string::npos) << r.out;
-  std::filesystem::remove(blocked);
-  std::filesystem::remove(bad);
 }

@@ -3,7 +3,6 @@
 // not depend on the thread count; bad configs name file:line: field and leave output alone.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +19,7 @@
 #include "amtcal/calib/opt/hypervolume.hpp"
 #include "amtcal/calib/opt/moo_evaluation_cache.hpp"
 #include "calib_cli_runner.hpp"
+#include "scratch_dir.hpp"
 
 using namespace amtcal::calib;
 
@@ -49,10 +49,10 @@ std::string config_error(const std::string& text) {
   return "ok";
 }
 
+/// A path in this process's scratch directory (removed at exit); not created.
 std::filesystem::path fresh_dir(const std::string& name) {
-  const auto p = std::filesystem::temp_directory_path() / ("amtcal_opt_" + std::to_string(getpid()) + "_" + name);
-  std::filesystem::remove_all(p);
-  return p;
+  static const amtcal::test::ScratchDir scratch("opt");
+  return scratch / name;
 }
 
 std::string slurp(const std::filesystem::path& p) {

@@ -3,12 +3,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "amtcal/calib/atomic_file.hpp"
 #include "amtcal/calib/input_error.hpp"
 #include "amtcal/calib/parse_number.hpp"
 #include "amtcal/calib/trace_csv.hpp"
+#include "scratch_dir.hpp"
 #include "shift_trace_builder.hpp"
 
 using namespace amtcal::calib;
@@ -93,10 +93,8 @@ TEST(TraceCsv, MissingFileIsAnInputError) {
 }
 
 TEST(AtomicFile, ReplacesWholeAndLeavesNoTemporaryBehind) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("amtcal_atomic_test_" + std::to_string(getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const amtcal::test::ScratchDir scratch("atomic_test");
+  const std::filesystem::path& dir = scratch.path();
   const std::filesystem::path p = dir / "out.csv";
   write_file_atomically(p, "old\n");
   write_file_atomically(p, "new content\n");
@@ -107,5 +105,4 @@ TEST(AtomicFile, ReplacesWholeAndLeavesNoTemporaryBehind) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1);
   // A failing write (directory missing) throws and does not touch anything else.
   EXPECT_THROW(write_file_atomically(dir / "missing" / "x.csv", "x"), std::runtime_error);
-  std::filesystem::remove_all(dir);
 }

@@ -12,6 +12,7 @@
 #include "amtcal/calib/actuator_calibration_csv.hpp"
 #include "amtcal/calib/input_error.hpp"
 #include "amtcal/tcu/actuator_calibration_ranges.hpp"
+#include "scratch_dir.hpp"
 #include "test_tune_calibration_edits.hpp"
 
 using namespace amtcal;
@@ -139,8 +140,8 @@ TEST(CalibrationFile, MissingFileIsAnInputError) {
 // The build-time generator (python) gives the same verdict, message for message.
 TEST(CalibrationFile, GeneratorAgreesWithTheReaderOnEveryBadFile) {
   const std::string good = calib::format_actuator_calibration_csv(hand_tuned_file());
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "amtcal_calgen_agreement";
-  std::filesystem::create_directories(dir);
+  const test::ScratchDir scratch("calgen_agreement");
+  const std::filesystem::path& dir = scratch.path();
   int n = 0;
   auto run = [&](const std::string& text, std::string& message) {
     const std::filesystem::path p = dir / "cal.csv";
@@ -165,6 +166,5 @@ TEST(CalibrationFile, GeneratorAgreesWithTheReaderOnEveryBadFile) {
     ++n;
   }
   EXPECT_GE(n, 15);
-  std::filesystem::remove_all(dir);
 }
 #endif

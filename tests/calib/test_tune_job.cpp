@@ -2,7 +2,6 @@
 // and leave the output directory untouched; a small job replaces it as a whole with a readable
 // calibration, the fitness history per stage and generation, and the config used.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -18,6 +17,7 @@
 #include "amtcal/calib/jobs/tune_job.hpp"
 #include "amtcal/calib/sync_shift.hpp"
 #include "amtcal/plant/plant_params.hpp"
+#include "scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace amtcal;
@@ -46,7 +46,11 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-const fs::path kDir = fs::temp_directory_path() / ("amtcal_tune_job_" + std::to_string(getpid()));
+/// This process's scratch directory (removed at exit).
+const fs::path& scratch() {
+  static const test::ScratchDir dir("tune_job");
+  return dir.path();
+}
 
 /// A valid one-stage config; `stage_extra` lands in [[tune.stage]], `ga` in [tune.stage.ga].
 std::string config(const std::string& tune_extra = "", const std::string& stage_extra = "",
@@ -71,7 +75,7 @@ std::string read_error(const std::string& text) {
 
 /// An existing output directory with a marker, to see that a failed job leaves it alone.
 fs::path prepared_out(const std::string& name) {
-  const fs::path out = kDir / name;
+  const fs::path out = scratch() / name;
   fs::create_directories(out);
   calib::write_file_atomically(out / "marker.txt", "previous result\n");
   return out;
@@ -136,14 +140,14 @@ TEST(TuneJob, BadConfigsExitTwoAndLeaveTheOutputUntouched) {
       {"empty.toml", ""},
   };
   for (const auto& [name, text] : cfgs) {
-    const fs::path cfg = kDir / name;
+    const fs::path cfg = scratch() / name;
     calib::write_file_atomically(cfg, text);
     const CliResult r = run_cli("tune --config " + cfg.string() + " --out " + out.string());
     EXPECT_EQ(r.exit_code, 2) << r.out;
     EXPECT_NE(r.out.find(cfg.string() + ":"), std::string::npos) << r.out;
     expect_untouched(out);
   }
-  const CliResult missing = run_cli("tune --config " + (kDir / "missing.toml").string() + " --out " + out.string());
+  const CliResult missing = run_cli("tune --config " + (scratch() / "missing.toml").string() + " --out " + out.string());
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.out.find("missing.toml: cannot open for reading"), std::string::npos) << missing.out;
   expect_untouched(out);
@@ -151,7 +155,7 @@ TEST(TuneJob, BadConfigsExitTwoAndLeaveTheOutputUntouched) {
 
 TEST(TuneJob, SmallJobReplacesTheOutputDirectoryAsAWhole) {
   const fs::path out = prepared_out("good");
-  const fs::path cfg = kDir / "small.toml";
+  const fs::path cfg = scratch() / "small.toml";
   calib::write_file_atomically(cfg, config("", "", "population = 4\ngenerations = 2\n"));
   const CliResult r = run_cli("tune --config " + cfg.string() + " --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
@@ -180,7 +184,7 @@ TEST(TuneJob, SmallJobReplacesTheOutputDirectoryAsAWhole) {
   EXPECT_EQ(rows, 3);
   EXPECT_NE(slurp(out / "config.toml").find("# amtcal-calib tune: GA seeds used: fsmpc=2"), std::string::npos);
   EXPECT_NE(slurp(out / "summary.txt").find("fsmpc"), std::string::npos);
-  for (const auto& e : fs::directory_iterator(kDir)) {
+  for (const auto& e : fs::directory_iterator(scratch())) {
     EXPECT_EQ(e.path().filename().string().find(".tune-tmp-"), std::string::npos) << e.path();
   }
 }
@@ -215,8 +219,7 @@ TEST(TuneJob, AmtcalSilRunsWithACalibrationFile) {
   // amtcal-sil --calibration FILE runs the shift with that file's calibration: the hand-tuned
   // file gives the library's e_NRMS for the hand-tuned calibration, not the compiled default's.
   const fs::path file = fs::path(AMTCAL_SOURCE_DIR) / "tcu" / "calibration" / "actuator_hand_tuned.csv";
-  const fs::path trace = kDir / "sil_trace.csv";
-  fs::create_directories(kDir);
+  const fs::path trace = scratch() / "sil_trace.csv";
   const CliResult r = run_cli("--json --calibration " + file.string() + " --out " + trace.string(), AMTCAL_SIL_EXE);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const std::string& out = r.out;

@@ -24,6 +24,7 @@
 #include "amtcal/bus/telemetry_messages.hpp"
 #include "child_process.hpp"
 #include "lcm_test_messages.hpp"
+#include "scratch_dir.hpp"
 
 namespace amtcal {
 namespace {
@@ -160,10 +161,7 @@ TEST(LcmTcpq, LcmLoggerRecordsAndLcmLogplayerReplaysThroughTheHub) {
   }
   const Hub hub = start_hub();
   ASSERT_GT(hub.port, 0) << "LCM TCP hub did not start";
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("amtcal_test_tools_logger_" + std::to_string(getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const test::ScratchDir dir("test_tools_logger");
   const std::filesystem::path log = dir / "rec.lcmlog";
 
   // Record: lcm-logger (1.3.1 needs --lcm-url=) while this process publishes.
@@ -200,7 +198,6 @@ TEST(LcmTcpq, LcmLoggerRecordsAndLcmLogplayerReplaysThroughTheHub) {
   for (int i = 0; i < 300 && rx.count < static_cast<int>(recorded.plant_messages); ++i) subscriber.handleTimeout(50);
   EXPECT_EQ(rx.count, static_cast<int>(recorded.plant_messages));
   EXPECT_EQ(rx.last.time_s, recorded.trace.time_s.back());
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -17,6 +16,7 @@
 #include "amtcal/calib/trace_csv.hpp"
 #include "lcm_test_messages.hpp"
 #include "shift_trace_builder.hpp"
+#include "scratch_dir.hpp"
 
 namespace amtcal {
 namespace {
@@ -77,21 +77,7 @@ void expect_criteria_equal(const calib::ShiftCriteria& a, const calib::ShiftCrit
   EXPECT_EQ(a.input_speed_drop_rpm, b.input_speed_drop_rpm);
 }
 
-/// A per-test scratch directory under the system temp directory, removed afterwards.
-struct ScratchDir {
-  explicit ScratchDir(const std::string& name)
-      : path(fs::temp_directory_path() / ("amtcal_test_tools_" + name + "_" + std::to_string(getpid()))) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  fs::path path;
-};
+using test::ScratchDir;
 
 template <typename Message>
 std::vector<uint8_t> encoded(const Message& m) {
@@ -199,7 +185,7 @@ TEST(LcmTelemetry, ShiftQualityConvertsBothWaysIncludingUnknownCriteria) {
 
 TEST(LcmTelemetry, EveryTypeSurvivesEncodeLogDecodeUnchanged) {
   const ScratchDir scratch("file_roundtrip");
-  const fs::path log = scratch.path / "telemetry.lcmlog";
+  const fs::path log = scratch / "telemetry.lcmlog";
   amtcal_lcm::plant_state plant = bus::to_lcm(test::distinct_plant_outputs(2.0));
   plant.utime = 1000001;
   tcu::TcuState s{};
@@ -283,7 +269,7 @@ test::SyntheticShift shift_with_bursts() {
 TEST(LcmTelemetry, LogOfASyntheticShiftGivesTheInProcessCriteria) {
   const test::SyntheticShift shape = shift_with_bursts();
   const ScratchDir scratch("synthetic");
-  const fs::path log = scratch.path / "shift.lcmlog";
+  const fs::path log = scratch / "shift.lcmlog";
   log_synthetic_shift(shape, log);
   const calib::ShiftTrace original = shape.build();
 
@@ -309,7 +295,7 @@ TEST(LcmTelemetry, LogOfASyntheticShiftGivesTheInProcessCriteria) {
 TEST(LcmTelemetry, Lcm2CsvToolWritesATraceTheEvaluatorReads) {
   const test::SyntheticShift shape = shift_with_bursts();
   const ScratchDir scratch("lcm2csv");
-  const fs::path& dir = scratch.path;
+  const fs::path& dir = scratch.path();
   log_synthetic_shift(shape, dir / "shift.lcmlog");
   const std::string cmd = std::string(AMTCAL_LCM2CSV_EXE) + " " + (dir / "shift.lcmlog").string() + " --out " +
                           (dir / "shift.csv").string() + " --sync-mm 23 > " + (dir / "stdout.txt").string();
@@ -329,7 +315,7 @@ TEST(LcmTelemetry, Lcm2CsvToolWritesATraceTheEvaluatorReads) {
 
 TEST(LcmTelemetry, PlantSamplesBeforeTheFirstTcuStateAreDroppedAndCounted) {
   const ScratchDir scratch("join");
-  const fs::path log = scratch.path / "join.lcmlog";
+  const fs::path log = scratch / "join.lcmlog";
   {
     bus::LcmPublisher publisher("file://" + log.string() + "?mode=w");
     for (int i = 0; i < 5; ++i) {

@@ -21,6 +21,7 @@
 #include "amtcal/calib/trace_csv.hpp"
 #include "amtcal/plant/plant_params.hpp"
 #include "amtcal/tcu/gear_shift_state_machine.hpp"
+#include "scratch_dir.hpp"
 
 namespace amtcal::bus {
 namespace {
@@ -168,8 +169,7 @@ TEST(PairLcm, MemqCarriesAShiftEventPerTransitionAndTheEvaluatorsShiftQuality) {
 }
 
 TEST(PairLcm, FileLogHoldsTheSameMessages) {
-  const auto dir = std::filesystem::temp_directory_path() / ("amtcal_pair_lcm_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const test::ScratchDir dir("pair_lcm");
   const std::string log = (dir / "pair.lcmlog").string();
   const PairOutcome r = run_pair_with_telemetry("file://" + log + "?mode=w", nullptr, kCycles);
   ASSERT_EQ(r.expected.size(), 1U);
@@ -187,14 +187,12 @@ TEST(PairLcm, FileLogHoldsTheSameMessages) {
   const LogTrace t = read_lcm_log_trace(log);
   EXPECT_EQ(t.plant_messages, static_cast<std::size_t>(kCycles));
   EXPECT_EQ(t.tcu_messages, static_cast<std::size_t>(kCycles) / 10U);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(SilLcm, AmtcalSilLogGivesTheEvaluatorsCriteria) {
   // amtcal-sil --lcm-url file://: the log's plant_state/tcu_state make the same trace as the
   // CSV, and the logged shift_quality equals the evaluator on it with the bench's settings.
-  const auto dir = std::filesystem::temp_directory_path() / ("amtcal_sil_lcm_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const test::ScratchDir dir("sil_lcm");
   const std::string log = (dir / "sil.lcmlog").string(), csv = (dir / "sil.csv").string();
   const std::string cmd =
       std::string(AMTCAL_SIL_EXE) + " --out " + csv + " --lcm-url 'file://" + log + "?mode=w' > /dev/null";
@@ -221,7 +219,6 @@ TEST(SilLcm, AmtcalSilLogGivesTheEvaluatorsCriteria) {
   EXPECT_EQ(sink.events[0].time_s, c.t_begin_s);
   EXPECT_EQ(sink.events[2].event, int8_t{amtcal_lcm::shift_event::COMPLETED});
   EXPECT_EQ(sink.events[2].time_s, c.t_end_s);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

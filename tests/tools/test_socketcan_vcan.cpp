@@ -22,6 +22,7 @@
 #include "amtcal/calib/vehicle_shift.hpp"
 #include "amtcal/plant/plant_params.hpp"
 #include "child_process.hpp"
+#include "scratch_dir.hpp"
 
 namespace amtcal::bus {
 namespace {
@@ -98,8 +99,8 @@ TEST(SocketCan, PlantAndTcuNodesRunTheVehicleShiftOverVcan0) {
   ASSERT_FALSE(ref.error.has_value()) << ref.error->describe();
   const double plant_s = static_cast<double>(ref.steps) / 1000.0;
 
-  const auto dir = std::filesystem::temp_directory_path() / ("amtcal_vcan_pair_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const test::ScratchDir scratch("vcan_pair");  // outlives the child processes writing into it
+  const std::filesystem::path& dir = scratch.path();
   const bool have_candump = std::system("command -v candump > /dev/null 2>&1") == 0;
   std::unique_ptr<test::ChildProcess> dump;
   if (have_candump)
@@ -137,7 +138,6 @@ TEST(SocketCan, PlantAndTcuNodesRunTheVehicleShiftOverVcan0) {
       EXPECT_NE(log.find(id), std::string::npos) << id;
     }
   }
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

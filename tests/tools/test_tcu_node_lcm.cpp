@@ -1,8 +1,6 @@
 // amtcal-tcu-node publishes tcu_state on the LCM URL it is given: a file:// log read back.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -12,6 +10,7 @@
 
 #include "amtcal/bus/lcm_channels.hpp"
 #include "amtcal_lcm/tcu_state.hpp"
+#include "scratch_dir.hpp"
 
 namespace amtcal {
 namespace {
@@ -19,9 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(TcuNodeLcm, PublishesTcuStateEveryTenStepsToTheGivenUrl) {
-  const fs::path dir = fs::temp_directory_path() / ("amtcal_test_tools_node_lcm_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const test::ScratchDir dir("test_tools_node_lcm");
   const fs::path log = dir / "node.lcmlog";
   const std::string cmd = std::string(AMTCAL_TCU_NODE_EXE) + " --channel memory --duration-s 0.1 --lcm-url 'file://" +
                           log.string() + "?mode=w' --lcm-every-ms 10 > " + (dir / "report.txt").string();
@@ -44,7 +41,6 @@ TEST(TcuNodeLcm, PublishesTcuStateEveryTenStepsToTheGivenUrl) {
     EXPECT_DOUBLE_EQ(got[i].time_s, 0.001 * static_cast<double>(10 * i + 1));
     EXPECT_GT(got[i].utime, 0);
   }
-  fs::remove_all(dir);
 }
 
 }  // namespace

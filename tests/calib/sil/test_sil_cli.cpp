@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "scratch_dir.hpp"
+
 namespace {
 
 struct Result {
@@ -28,14 +30,16 @@ Result run(const std::string& cmd) {
   return r;
 }
 
+/// A file in this process's scratch directory (removed at exit).
 std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("amtcal_sil_cli_" + std::to_string(::getpid()) + name)).string();
+  static const amtcal::test::ScratchDir scratch("sil_cli");
+  return (scratch / name).string();
 }
 
 }  // namespace
 
 TEST(SilCli, TraceEvaluatesToTheSameCriteriaInAmtcalCalib) {
-  const std::string trace = temp_path("_default.csv");
+  const std::string trace = temp_path("default.csv");
   const Result sil = run(std::string(AMTCAL_SIL_EXE) + " --json --noise --seed 3 --out " + trace);
   ASSERT_EQ(sil.code, 0) << sil.out;
   const Result eval = run(std::string(AMTCAL_CALIB_EXE) + " evaluate --json " + trace);
@@ -48,13 +52,12 @@ TEST(SilCli, TraceEvaluatesToTheSameCriteriaInAmtcalCalib) {
     EXPECT_TRUE(a.contains(key)) << key;
   }
   EXPECT_TRUE(a["shift_ok"].get<bool>());
-  std::filesystem::remove(trace);
 }
 
 TEST(SilCli, FailedShiftExitsOneBadScenarioExitsTwo) {
-  const std::string trace = temp_path("_fail.csv");
+  const std::string trace = temp_path("fail.csv");
   // A 1 ms post-synchronization with no tail: the run ends before the sleeve can be in gear.
-  const std::string scenario = temp_path("_cut.toml");
+  const std::string scenario = temp_path("cut.toml");
   {
     std::FILE* f = std::fopen(scenario.c_str(), "w");
     ASSERT_NE(f, nullptr);
@@ -62,14 +65,12 @@ TEST(SilCli, FailedShiftExitsOneBadScenarioExitsTwo) {
     std::fclose(f);
   }
   EXPECT_EQ(run(std::string(AMTCAL_SIL_EXE) + " --scenario " + scenario + " --out " + trace).code, 1);
-  std::filesystem::remove(scenario);
   EXPECT_TRUE(std::filesystem::exists(trace));  // the trace explains the failure
   EXPECT_EQ(run(std::string(AMTCAL_SIL_EXE) + " --scenario /nonexistent/x.toml --out " + trace).code, 2);
-  std::filesystem::remove(trace);
 }
 
 TEST(SilCli, SweepWritesOneTracePerPointAndPrintsOneJsonObjectEach) {
-  const std::string out = temp_path("_sweep.csv");
+  const std::string out = temp_path("sweep.csv");
   const Result sil = run(std::string(AMTCAL_SIL_EXE) + " --json --scenario " + AMTCAL_SCENARIO_DIR +
                          "/sweep_t3_fig3_26.toml --out " + out);
   ASSERT_EQ(sil.code, 0) << sil.out;
@@ -86,7 +87,6 @@ TEST(SilCli, SweepWritesOneTracePerPointAndPrintsOneJsonObjectEach) {
     const std::filesystem::path p =
         std::filesystem::path(out).replace_filename(std::filesystem::path(out).stem().string() + "_t3_ms" + v + ".csv");
     EXPECT_TRUE(std::filesystem::exists(p)) << p;
-    std::filesystem::remove(p);
   }
 }
 

@@ -2,7 +2,6 @@
 // when the run meets the file's [expect], 1 when not.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -11,10 +10,14 @@
 #include <sstream>
 #include <string>
 
+#include "scratch_dir.hpp"
+
 namespace {
 
+/// A file in this process's scratch directory (removed at exit).
 std::filesystem::path temp(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("amtcal_vehicle_cli_" + std::to_string(::getpid()) + name);
+  static const amtcal::test::ScratchDir scratch("vehicle_cli");
+  return scratch / name;
 }
 
 int exit_code_of(const std::string& args, const std::filesystem::path& stdout_file) {
@@ -41,8 +44,6 @@ TEST(VehicleCli, RunsAVehicleScenarioFileAndWritesItsTrace) {
   const std::string trace = text_of(out);
   EXPECT_NE(trace.find("clutch_position_mm"), std::string::npos);
   EXPECT_GT(std::count(trace.begin(), trace.end(), '\n'), 2000);  // 2000 ms of 1 ms rows
-  std::filesystem::remove(out);
-  std::filesystem::remove(log);
 }
 
 TEST(VehicleCli, ExitsOneWhenTheRunMissesItsExpectation) {
@@ -53,7 +54,4 @@ TEST(VehicleCli, ExitsOneWhenTheRunMissesItsExpectation) {
                          "[expect]\ncompletes = true\n";
   EXPECT_EQ(exit_code_of("--scenario " + toml.string() + " --out " + out.string(), log), 1);
   EXPECT_NE(text_of(log).find("did not complete"), std::string::npos) << text_of(log);
-  std::filesystem::remove(toml);
-  std::filesystem::remove(out);
-  std::filesystem::remove(log);
 }
