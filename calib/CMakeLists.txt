@@ -77,7 +77,7 @@ target_link_libraries(amtcal_calib_mpi PUBLIC amtcal::calib MPI::MPI_CXX)
 amtcal_host_flags(amtcal_calib_mpi)
 
 add_executable(amtcal-calib app/amtcal_calib_main.cpp app/command_evaluate.cpp app/command_compare.cpp
-               app/command_optimize.cpp app/command_campaign.cpp app/command_tune.cpp)
+               app/command_optimize.cpp app/command_campaign.cpp app/command_tune.cpp app/stop_signals.cpp)
 target_link_libraries(amtcal-calib PRIVATE amtcal::calib amtcal::calib_mpi CLI11::CLI11 fmt::fmt)
 target_compile_definitions(amtcal-calib PRIVATE AMTCAL_VERSION="${PROJECT_VERSION}")
 amtcal_host_flags(amtcal-calib)

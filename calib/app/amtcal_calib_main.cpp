@@ -1,14 +1,18 @@
 // amtcal-calib: the one calibration executable. Subcommands (one file each, commands.hpp):
 // evaluate, compare, tune, optimize, campaign. Exit code 0 = success, 1 = the job
-// ran but its result is a failure, 2 = bad input (file, line, field in the message).
+// ran but its result is a failure, 2 = bad input (file, line, field in the message), 128 + n =
+// a long job stopped by signal n at a safe point (130 SIGINT, 143 SIGTERM; stop_signals.hpp).
 #include <fmt/core.h>
 
+#include <csignal>
 #include <fstream>
 #include <sstream>
 #include <vector>
 
 #include "amtcal/calib/input_error.hpp"
+#include "amtcal/calib/jobs/stop_request.hpp"
 #include "commands.hpp"
+#include "stop_signals.hpp"
 
 namespace amtcal::calib::app {
 
@@ -34,6 +38,11 @@ int main(int argc, char** argv) {
     for (const Command& c : commands) {
       if (c.app->parsed()) return c.run();
     }
+  } catch (const amtcal::calib::jobs::Interrupted& e) {
+    const int sig = e.signal_number();
+    const std::string name = sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "signal " + std::to_string(sig);
+    fmt::print(stderr, "amtcal-calib: interrupted by {}: {}\n", name, e.what());
+    return interrupted_exit_code(sig);
   } catch (const amtcal::calib::InputError& e) {
     fmt::print(stderr, "amtcal-calib: {}\n", e.what());
     return 2;

@@ -13,6 +13,7 @@
 #include "amtcal/calib/jobs/campaign_job.hpp"
 #include "amtcal/calib/jobs/campaign_mpi.hpp"
 #include "commands.hpp"
+#include "stop_signals.hpp"
 
 namespace amtcal::calib::app {
 namespace {
@@ -34,12 +35,14 @@ std::string utc_now_iso8601() {
   return buf;
 }
 
-int run_campaign_job(const CampaignOptions& o, jobs::PointDistribution& distribution, unsigned threads) {
+int run_campaign_job(const CampaignOptions& o, jobs::PointDistribution& distribution, unsigned threads,
+                     const jobs::StopPoll& stop) {
   const std::string text = read_text_file(o.config_path);
   ConfigFile config = ConfigFile::parse(text, o.config_path);
   jobs::CampaignSettings settings = jobs::read_campaign_settings(config);
   settings.threads = threads;
-  jobs::CampaignRunOptions run{o.out_dir, {o.created.empty() ? utc_now_iso8601() : o.created, AMTCAL_VERSION}, text};
+  jobs::CampaignRunOptions run{o.out_dir, {o.created.empty() ? utc_now_iso8601() : o.created, AMTCAL_VERSION}, text,
+                               stop};
   if (distribution.is_writer()) {
     fmt::print("campaign '{}': {} maps, {} operating points, {} ({}), output {}\n", settings.name, settings.maps.size(),
                settings.points.size(), settings.optimizer.algorithm, distribution.describe(), o.out_dir);
@@ -67,7 +70,8 @@ int run_campaign_command(const CampaignOptions& o) {
       threads = jobs::read_campaign_settings(config).threads;
     }
     jobs::LocalDistribution local(*threads);
-    return run_campaign_job(o, local, *threads);
+    const StopSignals signals;  // SIGINT/SIGTERM: no new point starts, maps etc. as they were
+    return run_campaign_job(o, local, *threads, StopSignals::poll());
   }
   jobs::MpiSession session;
   try {
@@ -77,7 +81,7 @@ int run_campaign_command(const CampaignOptions& o) {
       threads = jobs::read_campaign_settings(config).threads;
     }
     jobs::MpiDistribution mpi(session, threads);
-    return run_campaign_job(o, mpi, threads);
+    return run_campaign_job(o, mpi, threads, {});  // mpirun's own signal handling
   } catch (const InputError& e) {
     // Every rank reads the same config, so every rank fails the same way: no abort needed.
     if (session.rank() == 0) fmt::print(stderr, "amtcal-calib: {}\n", e.what());

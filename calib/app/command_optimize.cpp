@@ -2,11 +2,13 @@
 #include <fmt/core.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "amtcal/calib/config.hpp"
 #include "amtcal/calib/jobs/optimize_job.hpp"
 #include "commands.hpp"
+#include "stop_signals.hpp"
 
 namespace amtcal::calib::app {
 namespace {
@@ -21,12 +23,26 @@ int run_optimize_command(const OptimizeOptions& o) {
   const std::string text = read_text_file(o.config_path);
   ConfigFile config = ConfigFile::parse(text, o.config_path);
   const jobs::OptimizeSettings settings = jobs::read_optimize_settings(config);
+  const StopSignals signals;  // SIGINT/SIGTERM: stop after the next checkpoint, outputs as they were
   jobs::OptimizeHooks hooks;
+  hooks.keep_going = [](std::size_t) { return StopSignals::received() == 0; };
   hooks.progress = [](const std::string& line) {
     fmt::print("optimize: {}\n", line);
     std::fflush(stdout);
   };
   const jobs::OptimizeOutcome outcome = jobs::run_optimize(settings, o.out_dir, o.resume, hooks);
+  const std::string checkpoint = (std::filesystem::path(o.out_dir) / "checkpoint.json").string();
+  if (outcome.interrupted) {
+    throw jobs::Interrupted(StopSignals::received(),
+                            fmt::format("optimize stopped after generation {}; {} kept (--resume continues), the "
+                                        "other outputs as they were",
+                                        outcome.stats.generations, checkpoint));
+  }
+  if (const int sig = StopSignals::received()) {  // during the final re-simulation: the search is complete
+    throw jobs::Interrupted(sig, fmt::format("optimize stopped before writing its outputs; {} holds the finished "
+                                             "search (--resume writes them without simulating)",
+                                             checkpoint));
+  }
   jobs::write_optimize_outputs(o.out_dir, outcome, settings, text);
   fmt::print("optimize: wrote {}/pareto.csv, picks.csv, generations.csv, run.json, summary.txt, config.toml\n",
              o.out_dir);

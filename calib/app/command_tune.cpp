@@ -8,6 +8,7 @@
 #include "amtcal/calib/config.hpp"
 #include "amtcal/calib/jobs/tune_job.hpp"
 #include "commands.hpp"
+#include "stop_signals.hpp"
 
 namespace amtcal::calib::app {
 namespace {
@@ -34,14 +35,15 @@ int run_tune_command(const TuneOptions& o) {
   const std::string text = read_text_file(o.config_path);
   ConfigFile config = ConfigFile::parse(text, o.config_path);
   const jobs::TuneSettings settings = jobs::read_tune_settings(config);
-  const jobs::TuneOutcome outcome = jobs::run_tune(settings, o.quiet ? nullptr : print_progress);
+  const StopSignals signals;  // SIGINT/SIGTERM: stop at a safe point, DIR as it was
+  const jobs::TuneOutcome outcome = jobs::run_tune(settings, o.quiet ? nullptr : print_progress, StopSignals::poll());
   // The config as given, plus the seeds the stages used (defaults included).
   std::string used = text;
   if (!used.empty() && used.back() != '\n') used += "\n";
   used += "# amtcal-calib tune: GA seeds used:";
   for (const jobs::TuneStageSettings& st : settings.stages) used += fmt::format(" {}={}", st.name, st.ga.seed);
   used += "\n";
-  jobs::write_tune_outputs(o.out_dir, outcome, used, o.config_path);
+  jobs::write_tune_outputs(o.out_dir, outcome, used, o.config_path, StopSignals::poll());
   fmt::print("{}\ntune: wrote {}/calibration.csv, history.csv, tracking.csv, summary.txt, config.toml\n",
              outcome.summary, o.out_dir);
   return 0;

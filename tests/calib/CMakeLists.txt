@@ -117,3 +117,9 @@ add_test(NAME campaign_plots
           -DMAP=${PROJECT_SOURCE_DIR}/tcu/maps/thesis_1_2_power_upshift.csv -DWORK=${CMAKE_CURRENT_BINARY_DIR}/campaign_plots
           -P ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_plots.cmake)
 set_tests_properties(campaign_plots PROPERTIES LABELS calib SKIP_REGULAR_EXPRESSION "SKIP: no python3 with matplotlib")
+
+# SIGINT/SIGTERM during tune, optimize and campaign (the executable as a child process).
+amtcal_add_gtest(test_job_interrupt LABEL sil SOURCES test_job_interrupt.cpp LIBS amtcal::calib)
+target_compile_definitions(test_job_interrupt PRIVATE AMTCAL_CALIB_EXE="$<TARGET_FILE:amtcal-calib>"
+                           AMTCAL_CAMPAIGN_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/data/campaign/tiny.toml")
+add_dependencies(test_job_interrupt amtcal-calib)

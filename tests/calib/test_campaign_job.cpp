@@ -14,12 +14,15 @@
 #include "amtcal/calib/map_csv.hpp"
 #include "amtcal/calib/sync_shift.hpp"
 #include "scratch_dir.hpp"
+#include "text_file.hpp"
 
 using namespace amtcal::calib;
 using namespace amtcal::calib::jobs;
 namespace fs = std::filesystem;
 
 namespace {
+
+using amtcal::test::read_text;
 
 CampaignSettings tiny() {
   CampaignSettings s;
@@ -41,14 +44,7 @@ fs::path fresh_dir(const std::string& name) {
 }
 
 CampaignRunOptions options(const fs::path& dir) {
-  return CampaignRunOptions{dir, {"2026-01-01T00:00:00Z", "test"}, "# config\n"};
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream b;
-  b << in.rdbuf();
-  return b.str();
+  return CampaignRunOptions{dir, {"2026-01-01T00:00:00Z", "test"}, "# config\n", {}};
 }
 
 /// Every output file but the summary (wall times) and the state (wall times), by relative path.
@@ -56,7 +52,7 @@ std::map<std::string, std::string> outputs(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     const std::string rel = fs::relative(e.path(), dir).string();
-    if (e.is_regular_file() && rel != "summary.txt" && rel.rfind("state", 0) != 0) files[rel] = slurp(e.path());
+    if (e.is_regular_file() && rel != "summary.txt" && rel.rfind("state", 0) != 0) files[rel] = read_text(e.path());
   }
   return files;
 }
@@ -131,7 +127,7 @@ TEST(CampaignJob, MapsFrontsDcmAgreeWithSilAndAreIndependentOfThreadsAndResume) 
     EXPECT_GE(m.criteria[0], sp.criteria[0]);
     // Each pick is a member of the point's front with the same (D, tsyn), and the front is
     // mutually non-dominated.
-    const PointOutcome o = point_outcome_from_json(slurp(one / "state" / (p.id() + ".json")));
+    const PointOutcome o = point_outcome_from_json(read_text(one / "state" / (p.id() + ".json")));
     ASSERT_TRUE(o.ok);
     for (const opt::Individual& a : o.front) {
       for (const opt::Individual& b : o.front) EXPECT_FALSE(opt::dominates(a.f, b.f));

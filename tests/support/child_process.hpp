@@ -1,6 +1,6 @@
 // A child process owned by a test: killed (SIGTERM, then SIGKILL) and reaped on destruction.
-#ifndef AMTCAL_TESTS_TOOLS_CHILD_PROCESS_HPP
-#define AMTCAL_TESTS_TOOLS_CHILD_PROCESS_HPP
+#ifndef AMTCAL_TESTS_SUPPORT_CHILD_PROCESS_HPP
+#define AMTCAL_TESTS_SUPPORT_CHILD_PROCESS_HPP
 
 #include <fcntl.h>
 #include <signal.h>
@@ -64,9 +64,10 @@ class ChildProcess {
   pid_t pid_;
 };
 
-/// Runs argv as a child process (execvp), its stdout into stdout_path when given; the pid, or
-/// -1. The child dies with the test (PR_SET_PDEATHSIG), even if the test aborts.
-inline pid_t spawn(std::vector<std::string> argv, const std::string& stdout_path = "") {
+/// Runs argv as a child process (execvp), its stdout into stdout_path when given (and its
+/// stderr too with merge_stderr); the pid, or -1. The child dies with the test
+/// (PR_SET_PDEATHSIG), even if the test aborts.
+inline pid_t spawn(std::vector<std::string> argv, const std::string& stdout_path = "", bool merge_stderr = false) {
   const pid_t pid = ::fork();
   if (pid != 0) return pid;
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -74,6 +75,7 @@ inline pid_t spawn(std::vector<std::string> argv, const std::string& stdout_path
     const int fd = ::open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) {
       ::dup2(fd, STDOUT_FILENO);
+      if (merge_stderr) ::dup2(fd, STDERR_FILENO);
       ::close(fd);
     }
   }

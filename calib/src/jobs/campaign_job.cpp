@@ -101,10 +101,13 @@ CampaignReport run_campaign(const CampaignSettings& settings, const CampaignRunO
     }
   }
   pending = distribution.share(pending);
+  // Safe point: before a point starts. A point not started on a stop request gives "".
   const ComputePoint compute = [&](std::size_t i) {
+    if (stop_requested(options.stop) != 0) return std::string();
     return point_outcome_to_json(runner(settings, settings.points[i]));
   };
   const PointDone done = [&](std::size_t i, const std::string& text) {
+    if (text.empty()) return;
     PointOutcome o = point_outcome_from_json(text);
     if (o.ok) write_file_atomically(state_dir / (o.point_id + ".json"), text);
     ++report.computed;
@@ -117,6 +120,11 @@ CampaignReport run_campaign(const CampaignSettings& settings, const CampaignRunO
     outcomes[i] = std::move(o);
   };
   distribution.run(pending, compute, done);
+  if (const int sig = stop_requested(options.stop)) {
+    throw Interrupted(sig, fmt::format("campaign stopped after {} of {} pending points (kept in {}; run again to "
+                                       "resume); maps, fronts and summary as they were",
+                                       report.computed, pending.size(), state_dir.string()));
+  }
   if (!distribution.is_writer()) return report;
 
   std::vector<TrajectoryMapFile> maps;

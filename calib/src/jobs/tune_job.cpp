@@ -169,7 +169,8 @@ TuneSettings read_tune_settings(ConfigFile& config) {
   return s;
 }
 
-TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneProgress&)>& progress) {
+TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneProgress&)>& progress,
+                     const StopPoll& stop) {
   using Clock = std::chrono::steady_clock;
   const plant::PlantParams params = plant::lupo_amt_parameters();
   TuneOutcome out;
@@ -204,6 +205,11 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
         evaluator, problem.layout(), st.ga,
         [&](const opt::GaProgress& p) {
           if (progress) progress(TuneProgress{k + 1, s.stages.size(), st.name, p, std::max<std::uint64_t>(offspring, 1)});
+          // Safe point: between generations, nothing written yet.
+          if (const int sig = stop_requested(stop)) {
+            throw Interrupted(sig, fmt::format("tune stopped after generation {}/{} of stage {}/{} ({}); nothing written",
+                                               p.generation, p.max_generations, k + 1, s.stages.size(), st.name));
+          }
         },
         {start_x});
     r.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -324,7 +330,7 @@ std::string format_tracking_csv(const std::vector<TrackingRow>& rows) {
 }
 
 void write_tune_outputs(const std::filesystem::path& out_dir, const TuneOutcome& outcome,
-                        const std::string& config_text, const std::string& config_name) {
+                        const std::string& config_text, const std::string& config_name, const StopPoll& stop) {
   namespace fs = std::filesystem;
   const fs::path target = fs::absolute(out_dir).lexically_normal();
   const fs::path parent = target.parent_path();
@@ -347,6 +353,10 @@ void write_tune_outputs(const std::filesystem::path& out_dir, const TuneOutcome&
     write_file_atomically(tmp / "tracking.csv", format_tracking_csv(outcome.comparison));
     write_file_atomically(tmp / "summary.txt", outcome.summary);
     write_file_atomically(tmp / "config.toml", config_text);
+    // Safe point: everything is in tmp, nothing swapped yet (catch below removes tmp).
+    if (const int sig = stop_requested(stop)) {
+      throw Interrupted(sig, "tune stopped before replacing " + target.string() + "; it is as it was");
+    }
     if (fs::exists(target)) {
       if (!fs::is_directory(target)) throw std::runtime_error(target.string() + " exists and is not a directory");
       // One atomic swap: readers see the old directory or the new one.

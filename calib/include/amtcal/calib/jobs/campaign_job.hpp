@@ -18,6 +18,7 @@
 
 #include "amtcal/calib/jobs/campaign_distribution.hpp"
 #include "amtcal/calib/jobs/campaign_outputs.hpp"
+#include "amtcal/calib/jobs/stop_request.hpp"
 
 namespace amtcal::calib::jobs {
 
@@ -25,6 +26,10 @@ struct CampaignRunOptions {
   std::filesystem::path out_dir;
   MapProvenance provenance;
   std::string config_text;  ///< copied to DIR/config.toml
+  /// Polled before each point starts. On a request no further point starts, the running ones
+  /// finish and are kept in DIR/state, and run_campaign throws Interrupted before writing maps,
+  /// fronts or the summary. Local distribution only (under MPI the ranks would disagree).
+  StopPoll stop;
 };
 
 using PointRunner = std::function<PointOutcome(const CampaignSettings&, const CampaignPoint&)>;

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "amtcal/calib/config.hpp"
+#include "amtcal/calib/jobs/stop_request.hpp"
 #include "amtcal/calib/opt/controller_tuning.hpp"
 #include "amtcal/calib/opt/ga.hpp"
 #include "amtcal/calib/opt/ga_settings.hpp"
@@ -79,8 +80,10 @@ struct TuneOutcome {
   std::string summary;
 };
 
-/// Runs every stage. progress is called after every generation.
-TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneProgress&)>& progress);
+/// Runs every stage. progress is called after every generation; then stop is polled, and a
+/// request throws Interrupted (nothing is written).
+TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneProgress&)>& progress,
+                     const StopPoll& stop = {});
 
 /// history.csv and tracking.csv text.
 std::string format_tune_history_csv(const std::vector<TuneStageResult>& stages);
@@ -88,8 +91,10 @@ std::string format_tracking_csv(const std::vector<TrackingRow>& rows);
 
 /// Writes every output into a temporary directory beside out_dir, then swaps it in with one
 /// rename (renameat2 RENAME_EXCHANGE when out_dir exists). On any failure out_dir is untouched.
+/// stop is polled before the swap: a request removes the temporary directory and throws
+/// Interrupted, out_dir untouched.
 void write_tune_outputs(const std::filesystem::path& out_dir, const TuneOutcome& outcome,
-                        const std::string& config_text, const std::string& config_name);
+                        const std::string& config_text, const std::string& config_name, const StopPoll& stop = {});
 
 /// The three-column labels of the comparison rows.
 const char* comparison_label(std::size_t row_kind);
