@@ -23,7 +23,7 @@ function(amtcal_tcu_tables target)
   add_custom_command(
     OUTPUT ${out}
     COMMAND Python3::Interpreter ${generator} --out ${out} ${ARG_MAPS}
-    DEPENDS ${generator} ${ARG_MAPS}
+    DEPENDS ${generator} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../tools/mapgen/amtcal_csv_file.py ${ARG_MAPS}
     COMMENT "Compiling ${target} trajectory maps: ${ARG_MAPS}"
     VERBATIM)
   target_sources(${target} PRIVATE ${out})
@@ -55,7 +55,7 @@ function(amtcal_tcu_calibration target)
   add_custom_command(
     OUTPUT ${out}
     COMMAND Python3::Interpreter ${generator} --ranges ${ranges} --out ${out} ${ARG_CALIBRATION}
-    DEPENDS ${generator} ${source_dir}/tools/mapgen/amtcal_mapgen.py ${ranges} ${ARG_CALIBRATION}
+    DEPENDS ${generator} ${source_dir}/tools/mapgen/amtcal_csv_file.py ${ranges} ${ARG_CALIBRATION}
     COMMENT "Compiling ${target} actuator calibration: ${ARG_CALIBRATION}"
     VERBATIM)
   add_custom_target(${target}_calibration_header DEPENDS ${out})

@@ -10,20 +10,16 @@
 #include "amtcal/calib/input_error.hpp"
 #include "amtcal/calib/map_csv.hpp"
 #include "amtcal/calib/parse_number.hpp"
+#include "text_file.hpp"
 
 using namespace amtcal;
 using calib::TrajectoryMapFile;
 
 namespace {
 
-const std::filesystem::path kFixtures = AMTCAL_MAP_FIXTURES;
+using amtcal::test::read_text;
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+const std::filesystem::path kFixtures = AMTCAL_MAP_FIXTURES;
 
 // A small DCM reader for the test: label -> (x, y, values row-major by y).
 struct DcmEntry {
@@ -97,10 +93,10 @@ TEST(MapCsv, EveryBadFixtureFailsWithTheMessageTheGeneratorGives) {
   for (const auto& entry : std::filesystem::directory_iterator(kFixtures)) {
     const std::string name = entry.path().filename().string();
     if (name.rfind("bad_", 0) != 0 || entry.path().extension() != ".csv") continue;
-    std::string expected = slurp(std::filesystem::path(entry.path()).replace_extension(".expected"));
+    std::string expected = read_text(std::filesystem::path(entry.path()).replace_extension(".expected"));
     while (!expected.empty() && expected.back() == '\n') expected.pop_back();
     try {
-      (void)calib::parse_map_csv(slurp(entry.path()), name);
+      (void)calib::parse_map_csv(read_text(entry.path()), name);
       ADD_FAILURE() << name << " was accepted";
     } catch (const calib::InputError& e) {
       EXPECT_EQ(std::string(e.what()), expected) << name;

@@ -20,10 +20,13 @@
 #include "amtcal/calib/opt/moo_evaluation_cache.hpp"
 #include "calib_cli_runner.hpp"
 #include "scratch_dir.hpp"
+#include "text_file.hpp"
 
 using namespace amtcal::calib;
 
 namespace {
+
+using amtcal::test::read_text;
 
 // Population 12 (nA 2), 3 generations: about 100 SiL shifts per run.
 const char* kSmall = R"([optimize]
@@ -53,13 +56,6 @@ std::string config_error(const std::string& text) {
 std::filesystem::path fresh_dir(const std::string& name) {
   static const amtcal::test::ScratchDir scratch("opt");
   return scratch / name;
-}
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 using amtcal::test::CliResult;
@@ -107,7 +103,7 @@ TEST(OptimizeJob, ConfigErrorsNameFileLineAndField) {
             std::string::npos);
   // The shipped configs read.
   for (const char* name : {"optimize_thesis.toml", "optimize_small.toml"}) {
-    EXPECT_EQ(config_error(slurp(std::filesystem::path(AMTCAL_SOURCE_DIR) / "configs" / name)), "ok") << name;
+    EXPECT_EQ(config_error(read_text(std::filesystem::path(AMTCAL_SOURCE_DIR) / "configs" / name)), "ok") << name;
   }
 }
 
@@ -119,14 +115,14 @@ TEST(OptimizeJob, BadConfigOnTheCommandLineExitsTwoAndLeavesOutputUntouched) {
   const CliResult r = run_cli("optimize --config " + (dir / "bad.toml").string() + " --out " + dir.string());
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find("bad.toml:3:14: optimize.population: 3 is out of range"), std::string::npos) << r.out;
-  EXPECT_EQ(slurp(dir / "pareto.csv"), "earlier result\n");
+  EXPECT_EQ(read_text(dir / "pareto.csv"), "earlier result\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "checkpoint.json"));
   // --resume without a checkpoint is bad input too.
   write_file_atomically(dir / "ok.toml", kSmall);
   const CliResult q = run_cli("optimize --resume --config " + (dir / "ok.toml").string() + " --out " + dir.string());
   EXPECT_EQ(q.exit_code, 2) << q.out;
   EXPECT_NE(q.out.find("checkpoint.json: cannot open for reading"), std::string::npos) << q.out;
-  EXPECT_EQ(slurp(dir / "pareto.csv"), "earlier result\n");
+  EXPECT_EQ(read_text(dir / "pareto.csv"), "earlier result\n");
 }
 
 TEST(OptimizeJob, SmallShiftRunGivesAFrontOnWhichDFallsAsTsynRises) {
@@ -183,18 +179,18 @@ TEST(OptimizeJob, SmallShiftRunGivesAFrontOnWhichDFallsAsTsynRises) {
   EXPECT_GT(st.local_search_evaluations, 0U);
   EXPECT_EQ(st.final_simulations, p.size());
   // Files: one pareto.csv row per point, picks for the three roles, every generation's front.
-  const std::string pareto = slurp(ref.dir / "pareto.csv");
+  const std::string pareto = read_text(ref.dir / "pareto.csv");
   EXPECT_EQ(static_cast<std::size_t>(std::count(pareto.begin(), pareto.end(), '\n')), p.size() + 1);
   EXPECT_EQ(pareto.rfind("t1_ms,t2_ms,t3_ms,D_m_s3,tsyn_ms,jpos_m_s3,apos_m_s2,jneg_m_s3,wear_J,pick\n", 0), 0U);
-  const std::string picks = slurp(ref.dir / "picks.csv");
+  const std::string picks = read_text(ref.dir / "picks.csv");
   for (const char* role : {"\ncomfort,", "\nmiddle,", "\nsport,"}) EXPECT_NE(picks.find(role), std::string::npos);
   std::size_t history_points = 0;
   for (const auto& g : o.result.history) history_points += g.front.size();
-  const std::string gens = slurp(ref.dir / "generations.csv");
+  const std::string gens = read_text(ref.dir / "generations.csv");
   EXPECT_EQ(static_cast<std::size_t>(std::count(gens.begin(), gens.end(), '\n')), history_points + 1);
-  EXPECT_NE(slurp(ref.dir / "run.json").find("\"seed\": 7"), std::string::npos);
-  EXPECT_EQ(slurp(ref.dir / "config.toml"), kSmall);
-  EXPECT_EQ(slurp(ref.dir / "failures.csv").rfind("t1_ms,t2_ms,t3_ms,cause\n", 0), 0U);
+  EXPECT_NE(read_text(ref.dir / "run.json").find("\"seed\": 7"), std::string::npos);
+  EXPECT_EQ(read_text(ref.dir / "config.toml"), kSmall);
+  EXPECT_EQ(read_text(ref.dir / "failures.csv").rfind("t1_ms,t2_ms,t3_ms,cause\n", 0), 0U);
 }
 
 TEST(OptimizeJob, ResumeAfterAnInterruptionGivesTheUninterruptedResult) {
@@ -220,8 +216,8 @@ TEST(OptimizeJob, ResumeAfterAnInterruptionGivesTheUninterruptedResult) {
   EXPECT_TRUE(second.stats.resumed);
   EXPECT_EQ(second.stats.resumed_after_generation, 1U);
   jobs::write_optimize_outputs(dir, second, settings_of(kSmall, 1), kSmall);
-  EXPECT_EQ(slurp(dir / "pareto.csv"), slurp(ref.dir / "pareto.csv"));
-  EXPECT_EQ(slurp(dir / "generations.csv"), slurp(ref.dir / "generations.csv"));
+  EXPECT_EQ(read_text(dir / "pareto.csv"), read_text(ref.dir / "pareto.csv"));
+  EXPECT_EQ(read_text(dir / "generations.csv"), read_text(ref.dir / "generations.csv"));
   EXPECT_EQ(second.stats.evaluations, ref.outcome.stats.evaluations);
   EXPECT_EQ(second.stats.local_search_evaluations, ref.outcome.stats.local_search_evaluations);
   // Only what the checkpoint did not hold was simulated: the two parts add up to the

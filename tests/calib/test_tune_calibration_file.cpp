@@ -14,6 +14,7 @@
 #include "amtcal/tcu/actuator_calibration_ranges.hpp"
 #include "scratch_dir.hpp"
 #include "test_tune_calibration_edits.hpp"
+#include "run_command.hpp"
 
 using namespace amtcal;
 using calib::ActuatorCalibrationFile;
@@ -146,16 +147,11 @@ TEST(CalibrationFile, GeneratorAgreesWithTheReaderOnEveryBadFile) {
   auto run = [&](const std::string& text, std::string& message) {
     const std::filesystem::path p = dir / "cal.csv";
     std::ofstream(p, std::ios::binary) << text;
-    const std::string cmd = std::string(AMTCAL_PYTHON) + " " + AMTCAL_CALGEN + " --check cal.csv 2>&1";
-    const std::string full = "cd " + dir.string() + " && " + cmd;
-    FILE* pipe = popen(full.c_str(), "r");
-    std::string out;
-    char buf[512];
-    while (pipe != nullptr && fgets(buf, sizeof buf, pipe) != nullptr) out += buf;
-    const int rc = pipe != nullptr ? pclose(pipe) : -1;
-    while (!out.empty() && out.back() == '\n') out.pop_back();
-    message = out;
-    return rc;
+    const std::string cmd = std::string(AMTCAL_PYTHON) + " " + AMTCAL_CALGEN + " --check cal.csv";
+    const test::CliResult r = test::run_command("cd " + dir.string() + " && " + cmd);
+    message = r.out;
+    while (!message.empty() && message.back() == '\n') message.pop_back();
+    return r.exit_code;
   };
   std::string msg;
   EXPECT_EQ(run(good, msg), 0) << msg;

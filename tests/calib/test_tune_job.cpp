@@ -18,32 +18,19 @@
 #include "amtcal/calib/sync_shift.hpp"
 #include "amtcal/plant/plant_params.hpp"
 #include "scratch_dir.hpp"
+#include "text_file.hpp"
+#include "run_command.hpp"
 
 namespace fs = std::filesystem;
 using namespace amtcal;
 
 namespace {
 
-struct CliResult {
-  int exit_code;
-  std::string out;
-};
+using amtcal::test::read_text;
 
+using amtcal::test::CliResult;
 CliResult run_cli(const std::string& args, const std::string& exe = AMTCAL_CALIB_EXE) {
-  const std::string cmd = exe + " " + args + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe.get()) != nullptr) out += buf.data();
-  const int status = pclose(pipe.release());
-  return CliResult{WEXITSTATUS(status), out};
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return amtcal::test::run_command(exe + " " + args);
 }
 
 /// This process's scratch directory (removed at exit).
@@ -82,7 +69,7 @@ fs::path prepared_out(const std::string& name) {
 }
 
 void expect_untouched(const fs::path& out) {
-  EXPECT_EQ(slurp(out / "marker.txt"), "previous result\n");
+  EXPECT_EQ(read_text(out / "marker.txt"), "previous result\n");
   std::size_t entries = 0;
   for (const auto& e : fs::directory_iterator(out)) entries += e.path().filename() == "marker.txt" ? 1U : 100U;
   EXPECT_EQ(entries, 1U) << "files appeared in " << out;
@@ -168,7 +155,7 @@ TEST(TuneJob, SmallJobReplacesTheOutputDirectoryAsAWhole) {
   EXPECT_TRUE(cal.calibration.asmc.smpc_enabled);
   EXPECT_TRUE(cal.calibration.asmc.fuzzy_enabled);
   // history: header + generations 0..2 of the one stage, max fitness never falls (truncation).
-  std::istringstream h(slurp(out / "history.csv"));
+  std::istringstream h(read_text(out / "history.csv"));
   std::string line;
   std::getline(h, line);
   EXPECT_EQ(line, "stage,generation,max_fitness,mean_fitness,best_e_nrms,evaluations");
@@ -182,8 +169,8 @@ TEST(TuneJob, SmallJobReplacesTheOutputDirectoryAsAWhole) {
     ++rows;
   }
   EXPECT_EQ(rows, 3);
-  EXPECT_NE(slurp(out / "config.toml").find("# amtcal-calib tune: GA seeds used: fsmpc=2"), std::string::npos);
-  EXPECT_NE(slurp(out / "summary.txt").find("fsmpc"), std::string::npos);
+  EXPECT_NE(read_text(out / "config.toml").find("# amtcal-calib tune: GA seeds used: fsmpc=2"), std::string::npos);
+  EXPECT_NE(read_text(out / "summary.txt").find("fsmpc"), std::string::npos);
   for (const auto& e : fs::directory_iterator(scratch())) {
     EXPECT_EQ(e.path().filename().string().find(".tune-tmp-"), std::string::npos) << e.path();
   }

@@ -106,7 +106,7 @@ TEST(TcuNode, BenchIoSensorsHeldOverABadFrameAndNaNAfterTheTimeout) {
   EXPECT_NEAR(node.sensors().gear_position_mm, 20.0F, 1e-3F);
   drain(*bus.b);
   // It answered with both actuator frames besides its DBC traffic.
-  EXPECT_EQ(node.counters().frames_out, 2U + 2U);  // TCU_Status + TCU_Diag are due in step 0
+  EXPECT_EQ(node.counters().tx.frames_out, 2U + 2U);  // TCU_Status + TCU_Diag are due in step 0
 
   tcu::SensorInputs moved = s;
   moved.gear_position_mm = 30.0F;

@@ -23,9 +23,12 @@
 #include "amtcal/plant/plant_params.hpp"
 #include "child_process.hpp"
 #include "scratch_dir.hpp"
+#include "text_file.hpp"
 
 namespace amtcal::bus {
 namespace {
+
+using amtcal::test::read_text;
 
 using std::chrono::milliseconds;
 
@@ -81,13 +84,6 @@ TEST(SocketCan, FramesCrossVcan0BetweenTwoSockets) {
   EXPECT_EQ(got.len, f.len);
   EXPECT_EQ(got.data, f.data);
   EXPECT_EQ(b.channel->read(got, milliseconds(20)).code, CanErrorCode::Timeout);
-}
-
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 TEST(SocketCan, PlantAndTcuNodesRunTheVehicleShiftOverVcan0) {

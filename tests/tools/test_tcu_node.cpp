@@ -75,7 +75,7 @@ TEST(TcuNode, ReceivesTheEcusAndSendsStatusAndDiagAtTheirDbcCycles) {
   // TCU_Status every 10 ms and TCU_Diag every 100 ms, both due in the first step.
   EXPECT_EQ(t.ecus.tcu_status_frames(), 10U);
   EXPECT_EQ(t.ecus.tcu_diag_frames(), 1U);
-  EXPECT_EQ(t.node.counters().frames_out, 11U);
+  EXPECT_EQ(t.node.counters().tx.frames_out, 11U);
   EXPECT_EQ(t.node.state().step_count, 100U);
   // The last TCU_Status is E2E protected and carries the step's gear.
   const tcu::CanFrame& st = t.ecus.last_tcu_status();

@@ -6,8 +6,8 @@ tcu::default_actuator_calibration() returns. Constant data only; the TCU does no
   amtcal_calgen.py --out compiled_actuator_calibration.hpp actuator_default.csv
   amtcal_calgen.py --check actuator_default.csv
 
-Sibling of amtcal_mapgen.py and shares its validation code (number parsing, error format,
-atomic writes). The parameter names, units and ranges come from the one table the TCU has,
+Sibling of amtcal_mapgen.py; both use amtcal_csv_file.py (number parsing, error format, schema and
+metadata lines, atomic writes). The parameter names, units and ranges come from the one table the TCU has,
 tcu/include/amtcal/tcu/actuator_calibration_ranges.hpp; the super-twisting form fields and the
 flags are listed here and in calib/src/actuator_calibration_csv.cpp (the C++ reader; the ctest
 CalibrationFile.GeneratorAgreesWithTheReaderOnEveryBadFile feeds both the same bad files).
@@ -20,7 +20,7 @@ import struct
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from amtcal_mapgen import MapError, parse_number, read_lines, write_atomically  # noqa: E402
+from amtcal_csv_file import BLANKS, FileError, Metadata, parse_number, read_lines, split_fields, write_atomically  # noqa: E402,E501
 
 SCHEMA = "# amtcal-calibration 1"
 META = ["name", "source", "created", "tool_version"]
@@ -88,137 +88,111 @@ def load_fields(ranges_header):
     return fields
 
 
-def split_fields(line):
-    out, start = [], 0
-    for part in line.split(","):
-        out.append((part.strip(" \t"), start + 1))
-        start += len(part) + 1
-    return out
-
-
 def read_calibration(path, fields):
     lines = read_lines(path)
     index = {f[0]: i for i, f in enumerate(fields)}
     values = [None] * len(fields)
     seen = [0] * len(fields)
-    meta, meta_line = {}, {}
+    metadata = Metadata(path, SCHEMA, META)
     rules = {}
     block_line = {}
-    schema_seen = header_seen = False
+    header_seen = False
     li = 0
     while li < len(lines):
         no, line = li + 1, lines[li]
         li += 1
-        s = line.strip(" \t")
+        s = line.strip(BLANKS)
         if s == "":
             continue
-        if not schema_seen:
-            if s != SCHEMA:
-                raise MapError(path, no, 1, "", f"missing schema line '{SCHEMA}' (first non-empty line)")
-            schema_seen = True
-            continue
-        if s.startswith("#"):
-            body = s[1:].strip(" \t")
-            if "=" not in body:
-                continue
-            key, value = (p.strip(" \t") for p in body.split("=", 1))
-            if key not in META:
-                raise MapError(path, no, 0, key, "unknown metadata key (known: name, source, created, tool_version)")
-            if key in meta:
-                raise MapError(path, no, 0, key, f"duplicate metadata key (first on line {meta_line[key]})")
-            meta[key], meta_line[key] = value, no
+        if metadata.take(no, s):
             continue
         f = split_fields(line)
         if not header_seen:
             for i, want in enumerate(HEADER):
                 got = f[i][0] if i < len(f) else "end of line"
                 if got != want:
-                    raise MapError(path, no, f[i][1] if i < len(f) else 0, want,
+                    raise FileError(path, no, f[i][1] if i < len(f) else 0, want,
                                    f"header column {i + 1} must be '{want}', found '{got}'")
             if len(f) != len(HEADER):
-                raise MapError(path, no, f[len(HEADER)][1], "", "the header has exactly 3 columns")
+                raise FileError(path, no, f[len(HEADER)][1], "", "the header has exactly 3 columns")
             header_seen = True
             continue
         key = f[0][0]
         if key in RULE_BLOCKS:
             if key in block_line:
-                raise MapError(path, no, 1, key, f"duplicate rule table (first on line {block_line[key]})")
+                raise FileError(path, no, 1, key, f"duplicate rule table (first on line {block_line[key]})")
             block_line[key] = no
             if len(f) != len(INPUT_SETS) + 1:
-                raise MapError(path, no, 0, key, "rule table header needs 8 fields: name, then s_dot sets " +
+                raise FileError(path, no, 0, key, "rule table header needs 8 fields: name, then s_dot sets " +
                                " ".join(INPUT_SETS))
             for j, want in enumerate(INPUT_SETS):
                 if f[j + 1][0] != want:
-                    raise MapError(path, no, f[j + 1][1], key, f"column {j + 2} must be '{want}', found '{f[j + 1][0]}'")
+                    raise FileError(path, no, f[j + 1][1], key, f"column {j + 2} must be '{want}', found '{f[j + 1][0]}'")
             table = []
             for i, row_set in enumerate(INPUT_SETS):
-                if li >= len(lines) or lines[li].strip(" \t") == "" or lines[li].strip(" \t").startswith("#"):
+                if li >= len(lines) or lines[li].strip(BLANKS) == "" or lines[li].strip(BLANKS).startswith("#"):
                     at = li + 1 if li < len(lines) else len(lines)
-                    raise MapError(path, at, 0, key, f"rule table row {row_set} missing (7 rows s = " +
+                    raise FileError(path, at, 0, key, f"rule table row {row_set} missing (7 rows s = " +
                                    " ".join(INPUT_SETS) + ")")
                 rno, rf = li + 1, split_fields(lines[li])
                 li += 1
                 if rf[0][0] != row_set:
-                    raise MapError(path, rno, rf[0][1], key, f"row {i + 1} must start with '{row_set}', found '{rf[0][0]}'")
+                    raise FileError(path, rno, rf[0][1], key, f"row {i + 1} must start with '{row_set}', found '{rf[0][0]}'")
                 if len(rf) != len(INPUT_SETS) + 1:
-                    raise MapError(path, rno, 0, key, f"row {row_set} has {len(rf)} fields, needs 8 (s set, then 7 "
+                    raise FileError(path, rno, 0, key, f"row {row_set} has {len(rf)} fields, needs 8 (s set, then 7 "
                                    "output sets)")
                 codes = []
                 for j in range(len(INPUT_SETS)):
                     if rf[j + 1][0] not in OUTPUT_SETS:
-                        raise MapError(path, rno, rf[j + 1][1], key, f"'{rf[j + 1][0]}' is not an output set (" +
+                        raise FileError(path, rno, rf[j + 1][1], key, f"'{rf[j + 1][0]}' is not an output set (" +
                                        " ".join(OUTPUT_SETS) + ")")
                     codes.append(OUTPUT_SETS.index(rf[j + 1][0]))
                 table.append(codes)
             rules[key] = table
             continue
         if key not in index:
-            raise MapError(path, no, f[0][1], key, "unknown parameter")
+            raise FileError(path, no, f[0][1], key, "unknown parameter")
         i = index[key]
         name, unit, lo, hi, is_bool = fields[i]
         if seen[i]:
-            raise MapError(path, no, f[0][1], key, f"duplicate parameter (first on line {seen[i]})")
+            raise FileError(path, no, f[0][1], key, f"duplicate parameter (first on line {seen[i]})")
         seen[i] = no
         if len(f) != 3:
-            raise MapError(path, no, 0, key, f"row has {len(f)} fields, needs 3 (parameter, value, unit)")
+            raise FileError(path, no, 0, key, f"row has {len(f)} fields, needs 3 (parameter, value, unit)")
         if f[2][0] != unit:
-            raise MapError(path, no, f[2][1], key, f"unit must be '{unit}', found '{f[2][0]}'")
+            raise FileError(path, no, f[2][1], key, f"unit must be '{unit}', found '{f[2][0]}'")
         if is_bool:
             if f[1][0] not in ("true", "false"):
-                raise MapError(path, no, f[1][1], key, f"'{f[1][0]}' is not true or false")
+                raise FileError(path, no, f[1][1], key, f"'{f[1][0]}' is not true or false")
             values[i] = f[1][0] == "true"
             continue
         v = f32(parse_number(f[1][0], path, no, f[1][1], key, float("-inf"), float("inf")))
         if not (lo <= v <= hi):
-            raise MapError(path, no, f[1][1], key,
+            raise FileError(path, no, f[1][1], key,
                            f"{f[1][0]} is out of range (allowed {float_text(lo)} .. {float_text(hi)})")
         values[i] = v
-    if not schema_seen:
-        raise MapError(path, 0, 0, "", f"empty file, expected '{SCHEMA}'")
-    for k in META:
-        if k not in meta:
-            raise MapError(path, 0, 0, k, "required metadata key missing")
+    metadata.finish(META)
     if not header_seen:
-        raise MapError(path, 0, 0, "", "no header row")
+        raise FileError(path, 0, 0, "", "no header row")
     for i, fd in enumerate(fields):
         if not seen[i]:
-            raise MapError(path, 0, 0, fd[0], "required parameter missing")
+            raise FileError(path, 0, 0, fd[0], "required parameter missing")
     for b in RULE_BLOCKS:
         if b not in rules:
-            raise MapError(path, 0, 0, b, "rule table missing")
+            raise FileError(path, 0, 0, b, "rule table missing")
     centre = [values[index[f"asmc.fuzzy.output_centre[{k}]"]] for k in range(8)]
     for k in range(1, 8):
         if not centre[k] > centre[k - 1]:
             key = f"asmc.fuzzy.output_centre[{k}]"
-            raise MapError(path, seen[index[key]], 0, key, "output centres must increase strictly")
+            raise FileError(path, seen[index[key]], 0, key, "output centres must increase strictly")
     if values[index["clutch.min_current_A"]] > values[index["clutch.max_current_A"]]:
-        raise MapError(path, seen[index["clutch.min_current_A"]], 0, "clutch.min_current_A",
+        raise FileError(path, seen[index["clutch.min_current_A"]], 0, "clutch.min_current_A",
                        "must not exceed clutch.max_current_A")
     for law in LAWS:
         key = law + ".output_min"
         if not values[index[key]] < values[index[law + ".output_max"]]:
-            raise MapError(path, seen[index[key]], 0, key, f"must be below {law}.output_max")
-    return {"meta": meta, "values": values, "rules": rules}
+            raise FileError(path, seen[index[key]], 0, key, f"must be below {law}.output_max")
+    return {"meta": metadata.values, "values": values, "rules": rules}
 
 
 def cpp_float(v):
@@ -264,7 +238,7 @@ def main(argv):
     fields = load_fields(args.ranges)
     try:
         cal = read_calibration(args.calibration, fields)
-    except MapError as e:
+    except FileError as e:
         print(f"amtcal_calgen: {e}", file=sys.stderr)
         return 2
     if not args.check:

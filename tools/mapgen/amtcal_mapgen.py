@@ -11,11 +11,11 @@ The run-time loader for SiL (calib/map_csv) implements the same format; a ctest 
 accept and reject the same files.
 """
 import argparse
-import math
 import os
-import re
 import sys
-import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from amtcal_csv_file import BLANKS, FileError, Metadata, parse_number, read_lines, split_fields, write_atomically  # noqa: E402,E501
 
 SCHEMA = "# amtcal-map 1"
 MODES = ["comfort", "middle", "sport"]
@@ -44,110 +44,31 @@ OPTIONAL_META = ["y_axis", "y_breakpoints"]
 MAX_BREAKPOINTS = 16
 
 
-class MapError(Exception):
-    def __init__(self, path, line, column, field, reason):
-        where = path
-        if line:
-            where += f":{line}"
-            if column:
-                where += f":{column}"
-        super().__init__(f"{where}: {field + ': ' if field else ''}{reason}")
-
-
-# The longest prefix std::from_chars (C++, calib/parse_number.cpp) accepts as a double.
-_NUMBER_PREFIX = re.compile(r"-?(?:(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?|(?i:nan|inf(?:inity)?))")
-
-
-def parse_number(text, path, line, column, field, lo, hi):
-    """Mirrors calib's parse_finite_double, message for message."""
-    t = text.strip()
-    if t == "":
-        raise MapError(path, line, column, field, "empty field, a number is required")
-    digits = t[1:] if t.startswith("+") else t
-    m = _NUMBER_PREFIX.match(digits)
-    if m is None:
-        raise MapError(path, line, column, field, f"'{t}' is not a number")
-    if m.end() != len(digits):
-        raise MapError(path, line, column, field, f"trailing characters '{digits[m.end():]}' after {digits[:m.end()]}")
-    v = float(m.group(0))
-    if math.isinf(v) and "n" not in m.group(0).lower():
-        raise MapError(path, line, column, field, f"'{t}' is out of the range of a double")
-    if not math.isfinite(v):
-        raise MapError(path, line, column, field, f"'{t}' is not a finite number")
-    if v < lo or v > hi:
-        raise MapError(path, line, column, field, f"{t} is out of range (allowed {lo:g} .. {hi:g})")
-    return v
-
-
-def read_lines(path):
-    """The lines of a UTF-8 text file (shared with amtcal_calgen.py); MapError if unreadable.
-    Policy: a UTF-8 byte-order mark is skipped; LF and CRLF line ends are both accepted."""
-    try:
-        with open(path, "rb") as f:
-            raw = f.read()
-    except OSError as e:
-        raise MapError(path, 0, 0, "", f"cannot open for reading: {e.strerror}")
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as e:
-        raise MapError(path, 0, 0, "", f"not UTF-8 text ({e.reason} at byte {e.start})")
-    if text.startswith("\ufeff"):
-        text = text[1:]
-    return [l[:-1] if l.endswith("\r") else l for l in text.split("\n")]
-
-
 def read_map(path):
     lines = read_lines(path)
-    meta = {}
-    meta_line = {}
+    metadata = Metadata(path, SCHEMA, REQUIRED_META + OPTIONAL_META)
     header = None
     rows = []
-    schema_seen = False
     for no, line in enumerate(lines, start=1):
-        s = line.strip()
-        if s == "":
+        s = line.strip(BLANKS)
+        if s == "" or metadata.take(no, s):
             continue
-        if not schema_seen:
-            if s != SCHEMA:
-                raise MapError(path, no, 1, "", f"missing schema line '{SCHEMA}' (first non-empty line)")
-            schema_seen = True
-            continue
-        if s.startswith("#"):
-            body = s[1:].strip()
-            if "=" not in body:
-                continue  # free comment
-            key, value = (p.strip() for p in body.split("=", 1))
-            if key not in REQUIRED_META and key not in OPTIONAL_META:
-                raise MapError(path, no, 0, key, "unknown metadata key (known: " +
-                               ", ".join(REQUIRED_META + OPTIONAL_META) + ")")
-            if key in meta:
-                raise MapError(path, no, 0, key, f"duplicate metadata key (first on line {meta_line[key]})")
-            meta[key] = value
-            meta_line[key] = no
-            continue
-        fields = []
-        start = 0
-        for part in line.split(","):
-            fields.append((part.strip(), start + 1))
-            start += len(part) + 1
+        fields = split_fields(line)
         if header is None:
             header = (no, fields)
         else:
             rows.append((no, fields))
-    if not schema_seen:
-        raise MapError(path, 0, 0, "", f"empty file, expected '{SCHEMA}'")
-    for key in REQUIRED_META:
-        if key not in meta:
-            raise MapError(path, 0, 0, key, "required metadata key missing")
+    metadata.finish(REQUIRED_META)
+    meta, meta_line = metadata.values, metadata.line
     if ("y_axis" in meta) != ("y_breakpoints" in meta):
-        raise MapError(path, 0, 0, "y_breakpoints" if "y_axis" in meta else "y_axis",
+        raise FileError(path, 0, 0, "y_breakpoints" if "y_axis" in meta else "y_axis",
                        "y_axis and y_breakpoints come together")
     if header is None:
-        raise MapError(path, 0, 0, "", "no header row")
+        raise FileError(path, 0, 0, "", "no header row")
 
     def meta_choice(key, choices):
         if meta[key] not in choices:
-            raise MapError(path, meta_line[key], 0, key, f"'{meta[key]}' is not one of: " + ", ".join(choices))
+            raise FileError(path, meta_line[key], 0, key, f"'{meta[key]}' is not one of: " + ", ".join(choices))
         return meta[key]
 
     gear_from = meta_choice("gear_from", list(GEARS))
@@ -155,7 +76,7 @@ def read_map(path):
     kind = meta_choice("shift_kind", list(KINDS))
     direction = KINDS[kind][1]
     if (int(gear_to) - int(gear_from)) * direction <= 0:
-        raise MapError(path, meta_line["shift_kind"], 0, "shift_kind",
+        raise FileError(path, meta_line["shift_kind"], 0, "shift_kind",
                        f"{kind} does not fit gear_from {gear_from} -> gear_to {gear_to}")
     if meta_choice("x_axis", [X_AXIS]) and "y_axis" in meta:
         meta_choice("y_axis", [Y_AXIS])
@@ -164,13 +85,13 @@ def read_map(path):
         lo, hi = AXES[axis]
         parts = meta[key].split()
         if len(parts) < 2:
-            raise MapError(path, meta_line[key], 0, key, f"needs at least two breakpoints, has {len(parts)}")
+            raise FileError(path, meta_line[key], 0, key, f"needs at least two breakpoints, has {len(parts)}")
         if len(parts) > MAX_BREAKPOINTS:
-            raise MapError(path, meta_line[key], 0, key, f"at most {MAX_BREAKPOINTS} breakpoints")
+            raise FileError(path, meta_line[key], 0, key, f"at most {MAX_BREAKPOINTS} breakpoints")
         values = [parse_number(p, path, meta_line[key], 0, key, lo, hi) for p in parts]
         for a, b in zip(values, values[1:]):
             if not b > a:
-                raise MapError(path, meta_line[key], 0, key, f"breakpoints must increase strictly ({a:g} then {b:g})")
+                raise FileError(path, meta_line[key], 0, key, f"breakpoints must increase strictly ({a:g} then {b:g})")
         return values
 
     xs = breakpoints("x_breakpoints", X_AXIS)
@@ -184,36 +105,36 @@ def read_map(path):
         if i >= len(names) or names[i] != want:
             col = hfields[i][1] if i < len(hfields) else 0
             got = names[i] if i < len(names) else "end of line"
-            raise MapError(path, hno, col, want, f"header column {i + 1} must be '{want}', found '{got}'")
+            raise FileError(path, hno, col, want, f"header column {i + 1} must be '{want}', found '{got}'")
     criteria = names[len(expected_lead):]
     for (n, col) in hfields[len(expected_lead):]:
         if n not in CRITERIA:
-            raise MapError(path, hno, col, n, "unknown column (criteria columns: " + ", ".join(CRITERIA) + ")")
+            raise FileError(path, hno, col, n, "unknown column (criteria columns: " + ", ".join(CRITERIA) + ")")
     if len(set(criteria)) != len(criteria):
-        raise MapError(path, hno, 0, "", "duplicate column in the header")
+        raise FileError(path, hno, 0, "", "duplicate column in the header")
 
     values = {}
     for no, fields in rows:
         if len(fields) != len(names):
-            raise MapError(path, no, 0, "", f"row has {len(fields)} fields, the header has {len(names)}")
+            raise FileError(path, no, 0, "", f"row has {len(fields)} fields, the header has {len(names)}")
         k = 0
         x = parse_number(fields[k][0], path, no, fields[k][1], X_AXIS, *AXES[X_AXIS])
         if x not in xs:
-            raise MapError(path, no, fields[k][1], X_AXIS, f"{fields[k][0]} is not one of the x_breakpoints")
+            raise FileError(path, no, fields[k][1], X_AXIS, f"{fields[k][0]} is not one of the x_breakpoints")
         k += 1
         y = 0.0
         if has_y:
             y = parse_number(fields[k][0], path, no, fields[k][1], Y_AXIS, *AXES[Y_AXIS])
             if y not in ys:
-                raise MapError(path, no, fields[k][1], Y_AXIS, f"{fields[k][0]} is not one of the y_breakpoints")
+                raise FileError(path, no, fields[k][1], Y_AXIS, f"{fields[k][0]} is not one of the y_breakpoints")
             k += 1
         mode = fields[k][0]
         if mode not in MODES:
-            raise MapError(path, no, fields[k][1], "mode", f"'{mode}' is not one of: " + ", ".join(MODES))
+            raise FileError(path, no, fields[k][1], "mode", f"'{mode}' is not one of: " + ", ".join(MODES))
         k += 1
         key = (x, y, mode)
         if key in values:
-            raise MapError(path, no, 1, "", f"duplicate entry for {X_AXIS} {x:g}" +
+            raise FileError(path, no, 1, "", f"duplicate entry for {X_AXIS} {x:g}" +
                            (f", {Y_AXIS} {y:g}" if has_y else "") + f", mode {mode}")
         durations = []
         for name in ("t1_ms", "t2_ms", "t3_ms"):
@@ -227,7 +148,7 @@ def read_map(path):
     if len(values) != expected:
         missing = [(x, y, m) for m in MODES for y in ys for x in xs if (x, y, m) not in values]
         x, y, m = missing[0]
-        raise MapError(path, 0, 0, "", f"table has {len(values)} entries, the axes need {expected} "
+        raise FileError(path, 0, 0, "", f"table has {len(values)} entries, the axes need {expected} "
                        f"(first missing: {X_AXIS} {x:g}" + (f", {Y_AXIS} {y:g}" if has_y else "") + f", mode {m})")
     return {"path": path, "name": meta["name"], "gear_from": gear_from, "gear_to": gear_to, "kind": kind,
             "xs": xs, "ys": ys, "values": values}
@@ -278,19 +199,6 @@ def generate(maps, sources):
     return "\n".join(out)
 
 
-def write_atomically(path, text):
-    directory = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", dir=directory)
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", help="generated C++ source (omit with --check)")
@@ -305,10 +213,10 @@ def main(argv):
         for m in maps:
             key = (m["gear_from"], m["gear_to"], m["kind"])
             if key in seen:
-                raise MapError(m["path"], 0, 0, "", f"second map for {key[0]}->{key[1]} {key[2]} "
+                raise FileError(m["path"], 0, 0, "", f"second map for {key[0]}->{key[1]} {key[2]} "
                                f"(also in {seen[key]})")
             seen[key] = m["path"]
-    except MapError as e:
+    except FileError as e:
         print(f"amtcal_mapgen: {e}", file=sys.stderr)
         return 2
     if not args.check:

@@ -11,24 +11,14 @@
 #include <string>
 
 #include "scratch_dir.hpp"
+#include "run_command.hpp"
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out;
-};
+using Result = amtcal::test::CliResult;
 
-Result run(const std::string& cmd) {
-  Result r{-1, {}};
-  FILE* p = popen((cmd + " 2>/dev/null").c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p) != nullptr) r.out += buf.data();
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+/// stdout only (stderr dropped): the JSON is parsed.
+Result run(const std::string& cmd) { return amtcal::test::run_command(cmd, amtcal::test::Stderr::Discard); }
 
 /// A file in this process's scratch directory (removed at exit).
 std::string temp_path(const std::string& name) {
@@ -41,9 +31,9 @@ std::string temp_path(const std::string& name) {
 TEST(SilCli, TraceEvaluatesToTheSameCriteriaInAmtcalCalib) {
   const std::string trace = temp_path("default.csv");
   const Result sil = run(std::string(AMTCAL_SIL_EXE) + " --json --noise --seed 3 --out " + trace);
-  ASSERT_EQ(sil.code, 0) << sil.out;
+  ASSERT_EQ(sil.exit_code, 0) << sil.out;
   const Result eval = run(std::string(AMTCAL_CALIB_EXE) + " evaluate --json " + trace);
-  ASSERT_EQ(eval.code, 0) << eval.out;
+  ASSERT_EQ(eval.exit_code, 0) << eval.out;
   const nlohmann::json a = nlohmann::json::parse(sil.out);
   const nlohmann::json b = nlohmann::json::parse(eval.out);
   EXPECT_EQ(a, b);
@@ -64,16 +54,16 @@ TEST(SilCli, FailedShiftExitsOneBadScenarioExitsTwo) {
     std::fputs("[scenario]\nname = \"cut\"\nkind = \"synchronizer-shift\"\n[shift]\nt3_ms = 1\ntail_ms = 0\n", f);
     std::fclose(f);
   }
-  EXPECT_EQ(run(std::string(AMTCAL_SIL_EXE) + " --scenario " + scenario + " --out " + trace).code, 1);
+  EXPECT_EQ(run(std::string(AMTCAL_SIL_EXE) + " --scenario " + scenario + " --out " + trace).exit_code, 1);
   EXPECT_TRUE(std::filesystem::exists(trace));  // the trace explains the failure
-  EXPECT_EQ(run(std::string(AMTCAL_SIL_EXE) + " --scenario /nonexistent/x.toml --out " + trace).code, 2);
+  EXPECT_EQ(run(std::string(AMTCAL_SIL_EXE) + " --scenario /nonexistent/x.toml --out " + trace).exit_code, 2);
 }
 
 TEST(SilCli, SweepWritesOneTracePerPointAndPrintsOneJsonObjectEach) {
   const std::string out = temp_path("sweep.csv");
   const Result sil = run(std::string(AMTCAL_SIL_EXE) + " --json --scenario " + AMTCAL_SCENARIO_DIR +
                          "/sweep_t3_fig3_26.toml --out " + out);
-  ASSERT_EQ(sil.code, 0) << sil.out;
+  ASSERT_EQ(sil.exit_code, 0) << sil.out;
   std::istringstream lines(sil.out);
   std::string line;
   int objects = 0;
@@ -92,7 +82,7 @@ TEST(SilCli, SweepWritesOneTracePerPointAndPrintsOneJsonObjectEach) {
 
 TEST(SilCli, CompareListsEveryControllerOnTheDefaultShiftAndTheSweeps) {
   const Result r = run(std::string(AMTCAL_SIL_EXE) + " --compare");
-  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_EQ(r.exit_code, 0) << r.out;
   for (const char* c : {"asmc ", "asmc-nofuzzy", "asmc-nosmpc", "pi "}) {
     EXPECT_NE(r.out.find(std::string(c)), std::string::npos) << c;
   }

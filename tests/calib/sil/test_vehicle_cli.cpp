@@ -11,8 +11,11 @@
 #include <string>
 
 #include "scratch_dir.hpp"
+#include "text_file.hpp"
 
 namespace {
+
+using amtcal::test::read_text;
 
 /// A file in this process's scratch directory (removed at exit).
 std::filesystem::path temp(const std::string& name) {
@@ -26,22 +29,15 @@ int exit_code_of(const std::string& args, const std::filesystem::path& stdout_fi
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string text_of(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 }  // namespace
 
 TEST(VehicleCli, RunsAVehicleScenarioFileAndWritesItsTrace) {
   const std::filesystem::path out = temp("trace.csv"), log = temp("log.txt");
   const std::string file = std::string(AMTCAL_SCENARIO_DIR) + "/fault_valve_open_circuit_clutch.toml";
   EXPECT_EQ(exit_code_of("--scenario " + file + " --signals clutch_position_mm --out " + out.string(), log), 0)
-      << text_of(log);
-  EXPECT_NE(text_of(log).find("ClutchValveOpenCircuit"), std::string::npos) << text_of(log);
-  const std::string trace = text_of(out);
+      << read_text(log);
+  EXPECT_NE(read_text(log).find("ClutchValveOpenCircuit"), std::string::npos) << read_text(log);
+  const std::string trace = read_text(out);
   EXPECT_NE(trace.find("clutch_position_mm"), std::string::npos);
   EXPECT_GT(std::count(trace.begin(), trace.end(), '\n'), 2000);  // 2000 ms of 1 ms rows
 }
@@ -53,5 +49,5 @@ TEST(VehicleCli, ExitsOneWhenTheRunMissesItsExpectation) {
                          "[vehicle]\nshifts = [\"1-2\"]\nmax_ms = 1500\n[fault]\nkind = \"blocked-synchronizer\"\n"
                          "[expect]\ncompletes = true\n";
   EXPECT_EQ(exit_code_of("--scenario " + toml.string() + " --out " + out.string(), log), 1);
-  EXPECT_NE(text_of(log).find("did not complete"), std::string::npos) << text_of(log);
+  EXPECT_NE(read_text(log).find("did not complete"), std::string::npos) << read_text(log);
 }

@@ -16,12 +16,10 @@
 #include <thread>
 #include <vector>
 
-#include "amtcal/bus/memory_can_channel.hpp"
+#include "amtcal/bus/node_bus.hpp"
 #include "amtcal/bus/node_telemetry.hpp"
 #include "amtcal/bus/periodic_timer.hpp"
 #include "amtcal/bus/plant_node.hpp"
-#include "amtcal/bus/seqpacket_can_channel.hpp"
-#include "amtcal/bus/socketcan_channel.hpp"
 #include "amtcal/bus/tcu_node.hpp"
 #include "amtcal/plant/plant_params.hpp"
 
@@ -44,32 +42,8 @@ struct Options {
   int lcm_every_ms = 10;
 };
 
-struct Bus {
-  std::unique_ptr<CanChannel> node, peer;  ///< peer null: the TCU node is another process
-  CanStatus status;
-};
-
-Bus open_bus(const Options& o) {
-  Bus b;
-  if (o.channel == "memory") {
-    auto p = MemoryCanChannel::make_pair(1024, false);
-    b.node = std::move(p.a);
-    b.peer = std::move(p.b);
-  } else if (o.channel == "socketpair") {
-    auto p = SeqpacketCanChannel::make_pair(false);
-    b.status = p.status;
-    b.node = std::move(p.a);
-    b.peer = std::move(p.b);
-  } else {
-    auto r = SocketCanChannel::open(o.interface_name, false);
-    b.status = r.status;
-    b.node = std::move(r.channel);
-  }
-  return b;
-}
-
 int run(const Options& o) {
-  Bus bus = open_bus(o);
+  NodeBus bus = open_node_bus(o.channel, o.interface_name, false, false);
   if (!bus.status.ok()) {
     fmt::print(stderr, "amtcal-plant-node: {} ({})\n", bus.status.message, to_string(bus.status.code));
     return 2;
@@ -164,7 +138,7 @@ int run(const Options& o) {
       "CAN: {} frames out ({} failed); in: {} actuator frames accepted, {} wrong DLC, {} CRC errors, "
       "{} sequence errors, {} timeouts, {} unknown ids, {} TCU_Status ({} rejected), {} TCU_Diag, "
       "{} bad datagrams, {} not classic; {} cycles de-energized\n",
-      c.frames_out, c.tx_failures, c.bench_rx.accepted, c.bench_rx.wrong_dlc, c.bench_rx.crc_errors,
+      c.tx.frames_out, c.tx.tx_failures, c.bench_rx.accepted, c.bench_rx.wrong_dlc, c.bench_rx.crc_errors,
       c.bench_rx.sequence_errors, c.bench_rx.timeouts, c.unknown_frames, c.tcu_status_frames, c.tcu_status_rejected,
       c.tcu_diag_frames, c.rx.bad_datagrams, c.rx.not_for_tcu, c.safe_steps);
   std::string states;

@@ -16,12 +16,10 @@
 #include <thread>
 
 #include "amtcal/bus/lcm_publisher.hpp"
-#include "amtcal/bus/memory_can_channel.hpp"
+#include "amtcal/bus/node_bus.hpp"
 #include "amtcal/bus/node_telemetry.hpp"
 #include "amtcal/bus/periodic_timer.hpp"
 #include "amtcal/bus/remote_ecu_simulator.hpp"
-#include "amtcal/bus/seqpacket_can_channel.hpp"
-#include "amtcal/bus/socketcan_channel.hpp"
 #include "amtcal/bus/tcu_node.hpp"
 #include "amtcal/bus/telemetry_messages.hpp"
 
@@ -43,37 +41,8 @@ struct Options {
   int lcm_every_ms = 10;
 };
 
-struct Bus {
-  std::unique_ptr<CanChannel> node, peer;  ///< peer null: the real bus has the partners
-  CanStatus status;
-};
-
-Bus open_bus(const Options& o) {
-  Bus b;
-  if (o.channel == "memory") {
-    auto p = MemoryCanChannel::make_pair(1024, o.fd);
-    b.node = std::move(p.a);
-    b.peer = std::move(p.b);
-  } else if (o.channel == "socketpair") {
-    auto p = SeqpacketCanChannel::make_pair(o.fd);
-    b.status = p.status;
-    b.node = std::move(p.a);
-    b.peer = std::move(p.b);
-  } else {
-    auto r = SocketCanChannel::open(o.interface_name, o.fd);
-    b.status = r.status;
-    b.node = std::move(r.channel);
-    if (b.status.ok() && o.simulate_ecus) {
-      auto s = SocketCanChannel::open(o.interface_name, o.fd);
-      b.status = s.status;
-      b.peer = std::move(s.channel);
-    }
-  }
-  return b;
-}
-
 int run(const Options& o) {
-  Bus bus = open_bus(o);
+  NodeBus bus = open_node_bus(o.channel, o.interface_name, o.fd, o.simulate_ecus);
   if (!bus.status.ok()) {
     fmt::print(stderr, "amtcal-tcu-node: {} ({})\n", bus.status.message, to_string(bus.status.code));
     return 2;
@@ -141,7 +110,7 @@ int run(const Options& o) {
              step_time_us.percentile(99.9), step_time_us.mean());
   fmt::print("CAN: {} frames in, {} out, {} tx failures, {} bad datagrams, {} not for the TCU, {} error frames, "
              "{} bus-off, {} overflow; can_rx: {} unknown ids, EMS_Engine {} CRC errors, {} timeouts\n",
-             c.rx.frames_in, c.frames_out, c.tx_failures, c.rx.bad_datagrams, c.rx.not_for_tcu, c.rx.error_frames,
+             c.rx.frames_in, c.tx.frames_out, c.tx.tx_failures, c.rx.bad_datagrams, c.rx.not_for_tcu, c.rx.error_frames,
              c.rx.bus_off_events, c.rx.overflow_frames, node.can_rx().unknown_frames, ems.crc_errors, ems.timeouts);
   if (o.bench_io) {
     fmt::print("bench I/O: waited {} steps for the plant; sensor frames {} accepted, {} wrong DLC, {} CRC errors, "

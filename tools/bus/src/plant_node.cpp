@@ -43,20 +43,12 @@ void PlantNode::take_tcu_status(const tcu::CanFrame& f) {
   tcu_status_.torque_intervention_active = get(tcu::CanSignal::TorqueInterventionActive) > 0.5F;
 }
 
-void PlantNode::send(CanChannel& channel, const tcu::CanFrame& f) {
-  const CanStatus s = channel.write(from_tcu(f), std::chrono::milliseconds(0));
-  if (s.ok()) {
-    ++counters_.frames_out;
-  } else {
-    ++counters_.tx_failures;
-    counters_.last_tx_error = s;
-  }
-}
-
 void PlantNode::send_frames(CanChannel& channel) {
   const plant::PlantOutputs& truth = plant_.outputs();
   readings_ = sensors_.read(truth, setup_.battery_voltage_V, truth.time_s);
-  for (const tcu::CanFrame& f : bench_tx_.sensor_frames(calib::to_tcu_sensors(readings_))) send(channel, f);
+  for (const tcu::CanFrame& f : bench_tx_.sensor_frames(calib::to_tcu_sensors(readings_))) {
+    send_counted(channel, f, counters_.tx);
+  }
   // The vehicle's ECUs as the in-process vehicle shift synthesizes them.
   calib::BusSignals sig;
   sig.engine_speed_rpm = truth.engine_speed_rpm;
@@ -66,7 +58,7 @@ void PlantNode::send_frames(CanChannel& channel) {
   sig.mode = setup_.mode;
   tcu::TcuInputs due{};
   vehicle_bus_.fill(tx_cycles_, sig, due);
-  for (uint32_t i = 0; i < due.rx_frame_count; ++i) send(channel, due.rx_frames[i]);
+  for (uint32_t i = 0; i < due.rx_frame_count; ++i) send_counted(channel, due.rx_frames[i], counters_.tx);
   ++tx_cycles_;
 }
 

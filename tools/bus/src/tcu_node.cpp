@@ -17,16 +17,6 @@ TcuNode::TcuNode(TcuNodeOptions options)
   running_ = !options_.bench_io;
 }
 
-void TcuNode::send(CanChannel& channel, const tcu::CanFrame& f) {
-  const CanStatus s = channel.write(from_tcu(f), std::chrono::milliseconds(0));
-  if (s.ok()) {
-    ++counters_.frames_out;
-  } else {
-    ++counters_.tx_failures;
-    counters_.last_tx_error = s;
-  }
-}
-
 void TcuNode::take_sensor_frames(const tcu::CanFrame* frames, uint32_t count) {
   bench_rx_.step(frames, count);
   for (uint32_t i = 0; i < kBenchIoSensorMessageCount; ++i) {
@@ -67,9 +57,9 @@ void TcuNode::step(CanChannel& channel, bool previous_step_overran) {
   outputs_ = tcu::tcu_step(state_, calibration_, inputs_);
 
   const uint32_t m = std::min(outputs_.tx_frame_count, tcu::kTcuMaxTxFramesPerStep);
-  for (uint32_t i = 0; i < m; ++i) send(channel, outputs_.tx_frames[i]);
+  for (uint32_t i = 0; i < m; ++i) send_counted(channel, outputs_.tx_frames[i], counters_.tx);
   if (options_.bench_io) {
-    for (const tcu::CanFrame& f : bench_tx_.actuator_frames(outputs_)) send(channel, f);
+    for (const tcu::CanFrame& f : bench_tx_.actuator_frames(outputs_)) send_counted(channel, f, counters_.tx);
   }
 }
 

@@ -17,6 +17,7 @@
 
 #include "amtcal/bus/bench_io_codec.hpp"
 #include "amtcal/bus/can_channel.hpp"
+#include "amtcal/bus/can_transmit.hpp"
 #include "amtcal/bus/tcu_frame_receiver.hpp"
 #include "amtcal/calib/can_bus_synthesizer.hpp"
 #include "amtcal/calib/sync_shift.hpp"
@@ -42,11 +43,9 @@ struct PlantNodeCounters {
   uint64_t tcu_status_frames = 0;  ///< TCU_Status seen (the engine ECU's view; not used by the plant)
   uint64_t tcu_diag_frames = 0;
   uint64_t tcu_status_rejected = 0;  ///< TCU_Status that failed E2E (DLC, CRC, sequence)
-  uint64_t frames_out = 0;
-  uint64_t tx_failures = 0;
+  CanTransmitCounters tx;
   uint64_t safe_steps = 0;     ///< steps advanced with a de-energized message (its frames timed out)
   uint64_t waiting_steps = 0;  ///< cycles before the TCU's first actuator frames
-  CanStatus last_tx_error;
 };
 
 class PlantNode {
@@ -75,7 +74,6 @@ class PlantNode {
   PlantNodeCounters counters() const;
 
  private:
-  void send(CanChannel& channel, const tcu::CanFrame& f);
   void take_tcu_status(const tcu::CanFrame& f);
 
   calib::VehicleShiftSetup setup_;

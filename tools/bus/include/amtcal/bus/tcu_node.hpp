@@ -16,6 +16,7 @@
 
 #include "amtcal/bus/bench_io_codec.hpp"
 #include "amtcal/bus/can_channel.hpp"
+#include "amtcal/bus/can_transmit.hpp"
 #include "amtcal/bus/tcu_frame_receiver.hpp"
 #include "amtcal/tcu/can_rx.hpp"
 #include "amtcal/tcu/tcu.hpp"
@@ -32,9 +33,7 @@ struct TcuNodeCounters {
   CanReceiveCounters rx;
   BenchIoRxCounters bench_rx;
   uint64_t waiting_steps = 0;  ///< bench I/O: steps before the first complete set of sensor frames
-  uint64_t frames_out = 0;
-  uint64_t tx_failures = 0;  ///< write did not succeed (full, down, closed)
-  CanStatus last_tx_error;
+  CanTransmitCounters tx;
 };
 
 class TcuNode {
@@ -56,7 +55,6 @@ class TcuNode {
   bool running() const { return running_; }
 
  private:
-  void send(CanChannel& channel, const tcu::CanFrame& f);
   void take_sensor_frames(const tcu::CanFrame* frames, uint32_t count);
 
   TcuNodeOptions options_;

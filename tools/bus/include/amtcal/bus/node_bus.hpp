@@ -1,0 +1,54 @@
+// The bus of a node executable (amtcal-tcu-node, amtcal-plant-node), chosen by --channel:
+//   "memory"     an in-memory queue pair; `peer` is the other end (a partner thread)
+//   "socketpair" socketpair(AF_UNIX, SOCK_SEQPACKET); `peer` is the other end
+//   otherwise    a raw CAN socket on interface_name; with socketcan_peer a second socket on the
+//                same interface as `peer` (partners simulated in-process), else peer stays null
+// status says why a channel could not be opened; the node then exits 2 with it.
+#ifndef AMTCAL_BUS_NODE_BUS_HPP
+#define AMTCAL_BUS_NODE_BUS_HPP
+
+#include <memory>
+#include <string>
+
+#include "amtcal/bus/can_channel.hpp"
+#include "amtcal/bus/can_status.hpp"
+#include "amtcal/bus/memory_can_channel.hpp"
+#include "amtcal/bus/seqpacket_can_channel.hpp"
+#include "amtcal/bus/socketcan_channel.hpp"
+
+namespace amtcal::bus {
+
+struct NodeBus {
+  std::unique_ptr<CanChannel> node, peer;
+  CanStatus status;
+};
+
+inline NodeBus open_node_bus(const std::string& channel, const std::string& interface_name, bool fd,
+                             bool socketcan_peer) {
+  constexpr std::size_t kMemoryQueueFrames = 1024;
+  NodeBus b;
+  if (channel == "memory") {
+    auto p = MemoryCanChannel::make_pair(kMemoryQueueFrames, fd);
+    b.node = std::move(p.a);
+    b.peer = std::move(p.b);
+  } else if (channel == "socketpair") {
+    auto p = SeqpacketCanChannel::make_pair(fd);
+    b.status = p.status;
+    b.node = std::move(p.a);
+    b.peer = std::move(p.b);
+  } else {
+    auto r = SocketCanChannel::open(interface_name, fd);
+    b.status = r.status;
+    b.node = std::move(r.channel);
+    if (b.status.ok() && socketcan_peer) {
+      auto s = SocketCanChannel::open(interface_name, fd);
+      b.status = s.status;
+      b.peer = std::move(s.channel);
+    }
+  }
+  return b;
+}
+
+}  // namespace amtcal::bus
+
+#endif  // AMTCAL_BUS_NODE_BUS_HPP
