@@ -84,7 +84,7 @@ amtcal_add_gtest(test_campaign_job LABEL sil SOURCES test_campaign_job.cpp LIBS 
 # and DCM, byte for byte (the maps' created stamp is fixed with --created).
 add_test(NAME campaign_mpi_matches_one_process
   COMMAND ${CMAKE_COMMAND} -DCALIB=$<TARGET_FILE:amtcal-calib> -DMPIRUN=${AMTCAL_MPIEXEC}
-          -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/data/campaign/tiny.toml -DWORK=${CMAKE_CURRENT_BINARY_DIR}/campaign_mpi
+          -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/data/campaign/mpi.toml -DWORK=${CMAKE_CURRENT_BINARY_DIR}/campaign_mpi
           -P ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_mpi.cmake)
 # LeakSanitizer (debug preset) reports allocations inside libmpi at exit; they are not ours.
 set_tests_properties(campaign_mpi_matches_one_process PROPERTIES LABELS sil TIMEOUT ${AMTCAL_TEST_TIMEOUT_S} ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)

@@ -132,6 +132,7 @@ TEST(CampaignJob, MapsFrontsDcmAgreeWithSilAndAreIndependentOfThreadsAndResume) 
     for (const opt::Individual& a : o.front) {
       for (const opt::Individual& b : o.front) EXPECT_FALSE(opt::dominates(a.f, b.f));
     }
+    SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), s.bench_for(p));  // one settle per point
     for (const TrajectoryCell* t : {&c, &m, &sp}) {
       bool found = false;
       for (const opt::Individual& i : o.front) {
@@ -143,7 +144,6 @@ TEST(CampaignJob, MapsFrontsDcmAgreeWithSilAndAreIndependentOfThreadsAndResume) 
       }
       EXPECT_TRUE(found) << "pick not on the front";
       // An independent SiL run of the pick gives the map's predicted criteria.
-      SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), s.bench_for(p));
       SyncShiftRun run;
       run.t1_ms = t->t1_ms;
       run.t2_ms = t->t2_ms;
@@ -186,9 +186,9 @@ TEST(CampaignJob, MapsFrontsDcmAgreeWithSilAndAreIndependentOfThreadsAndResume) 
   EXPECT_EQ(partly.resumed, 1U);
   EXPECT_EQ(counter.calls.load(), 1);
   EXPECT_EQ(outputs(one), files);
-  // A changed budget does not reuse the old results.
+  // A changed budget does not reuse the old results (the smallest budget: one population).
   CampaignSettings changed = s;
-  changed.optimizer.max_evaluations = 12;
+  changed.optimizer.max_evaluations = changed.optimizer.population;
   const CampaignReport recomputed = run_campaign(changed, options(one), d2, nullptr, runner);
   EXPECT_EQ(recomputed.resumed, 0U);
   EXPECT_EQ(counter.calls.load(), 3);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -28,13 +29,14 @@ namespace {
 
 using amtcal::test::read_text;
 
+/// A 5-line job file (the config-error tests count lines after it).
+std::string mlia_config(int population, int generations) {
+  return "[optimize]\nalgorithm = \"mlia-gp-hm\"\nseed = 7\npopulation = " + std::to_string(population) +
+         "\ngenerations = " + std::to_string(generations) + "\n";
+}
+
 // Population 12 (nA 2), 3 generations: about 100 SiL shifts per run.
-const char* kSmall = R"([optimize]
-algorithm = "mlia-gp-hm"
-seed = 7
-population = 12
-generations = 3
-)";
+const std::string kSmall = mlia_config(12, 3);
 
 jobs::OptimizeSettings settings_of(const std::string& text, unsigned threads) {
   ConfigFile f = ConfigFile::parse(text, "opt.toml");
@@ -61,21 +63,31 @@ std::filesystem::path fresh_dir(const std::string& name) {
 using amtcal::test::CliResult;
 CliResult run_cli(const std::string& args) { return amtcal::test::run_calib_cli(args); }
 
-/// One uninterrupted small run, shared by the tests that compare against it.
+// For the tests whose assertion is an identity between two runs (resume, thread count): it
+// holds at any size, so they use the smallest runs that exercise it; kSmall's front is for
+// the physics. Population 10 is the minimum; the resume needs a second generation to resume
+// into (about 75 SiL shifts), the thread count test only batches on 2 threads (about 45).
+const std::string kTiny = mlia_config(10, 2);
+const std::string kOneGeneration = mlia_config(10, 1);
+
+/// An uninterrupted run on 2 threads, shared by the tests (of one process) that compare
+/// against it; computed once per config and process.
 struct Reference {
   jobs::OptimizeOutcome outcome;
   std::filesystem::path dir;
 };
 
-const Reference& reference_run() {
-  static const Reference r = [] {
+const Reference& reference_run(const std::string& config) {
+  static std::map<std::string, Reference> runs;
+  auto it = runs.find(config);
+  if (it == runs.end()) {
     Reference ref;
-    ref.dir = fresh_dir("reference");
-    ref.outcome = jobs::run_optimize(settings_of(kSmall, 2), ref.dir, false, {});
-    jobs::write_optimize_outputs(ref.dir, ref.outcome, settings_of(kSmall, 2), kSmall);
-    return ref;
-  }();
-  return r;
+    ref.dir = fresh_dir("reference_" + std::to_string(runs.size()));
+    ref.outcome = jobs::run_optimize(settings_of(config, 2), ref.dir, false, {});
+    jobs::write_optimize_outputs(ref.dir, ref.outcome, settings_of(config, 2), config);
+    it = runs.emplace(config, std::move(ref)).first;
+  }
+  return it->second;
 }
 
 }  // namespace
@@ -126,7 +138,7 @@ TEST(OptimizeJob, BadConfigOnTheCommandLineExitsTwoAndLeavesOutputUntouched) {
 }
 
 TEST(OptimizeJob, SmallShiftRunGivesAFrontOnWhichDFallsAsTsynRises) {
-  const Reference& ref = reference_run();
+  const Reference& ref = reference_run(kSmall);
   const jobs::OptimizeOutcome& o = ref.outcome;
   ASSERT_FALSE(o.interrupted);
   const std::vector<jobs::ShiftPoint>& p = o.pareto;
@@ -194,28 +206,28 @@ TEST(OptimizeJob, SmallShiftRunGivesAFrontOnWhichDFallsAsTsynRises) {
 }
 
 TEST(OptimizeJob, ResumeAfterAnInterruptionGivesTheUninterruptedResult) {
-  const Reference& ref = reference_run();
+  const Reference& ref = reference_run(kTiny);
   const auto dir = fresh_dir("resume");
   jobs::OptimizeHooks stop_after_1;
   stop_after_1.keep_going = [](std::size_t generation) { return generation < 1; };
-  const jobs::OptimizeOutcome first = jobs::run_optimize(settings_of(kSmall, 1), dir, false, stop_after_1);
+  const jobs::OptimizeOutcome first = jobs::run_optimize(settings_of(kTiny, 1), dir, false, stop_after_1);
   ASSERT_TRUE(first.interrupted);
   EXPECT_EQ(first.stats.generations, 1U);
   ASSERT_TRUE(std::filesystem::exists(dir / "checkpoint.json"));
   EXPECT_FALSE(std::filesystem::exists(dir / "pareto.csv"));
   // Another configuration does not resume this checkpoint.
   try {
-    (void)jobs::run_optimize(settings_of(std::string(kSmall) + "[controller]\ntype = \"pi\"\n", 1), dir, true, {});
+    (void)jobs::run_optimize(settings_of(std::string(kTiny) + "[controller]\ntype = \"pi\"\n", 1), dir, true, {});
     ADD_FAILURE() << "resumed a checkpoint of another configuration";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("another configuration"), std::string::npos) << e.what();
   }
   // Resume (on another thread count than the reference): the same result.
-  const jobs::OptimizeOutcome second = jobs::run_optimize(settings_of(kSmall, 1), dir, true, {});
+  const jobs::OptimizeOutcome second = jobs::run_optimize(settings_of(kTiny, 1), dir, true, {});
   ASSERT_FALSE(second.interrupted);
   EXPECT_TRUE(second.stats.resumed);
   EXPECT_EQ(second.stats.resumed_after_generation, 1U);
-  jobs::write_optimize_outputs(dir, second, settings_of(kSmall, 1), kSmall);
+  jobs::write_optimize_outputs(dir, second, settings_of(kTiny, 1), kTiny);
   EXPECT_EQ(read_text(dir / "pareto.csv"), read_text(ref.dir / "pareto.csv"));
   EXPECT_EQ(read_text(dir / "generations.csv"), read_text(ref.dir / "generations.csv"));
   EXPECT_EQ(second.stats.evaluations, ref.outcome.stats.evaluations);
@@ -229,9 +241,9 @@ TEST(OptimizeJob, ResumeAfterAnInterruptionGivesTheUninterruptedResult) {
 }
 
 TEST(OptimizeJob, ResultDoesNotDependOnTheThreadCount) {
-  const Reference& ref = reference_run();
+  const Reference& ref = reference_run(kOneGeneration);
   const auto dir = fresh_dir("one_thread");
-  const jobs::OptimizeOutcome one = jobs::run_optimize(settings_of(kSmall, 1), dir, false, {});
+  const jobs::OptimizeOutcome one = jobs::run_optimize(settings_of(kOneGeneration, 1), dir, false, {});
   EXPECT_EQ(one.stats.threads, 1U);
   EXPECT_EQ(ref.outcome.stats.threads, 2U);
   EXPECT_EQ(jobs::format_pareto_csv(one), jobs::format_pareto_csv(ref.outcome));
