@@ -9,17 +9,20 @@
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <unistd.h>
 
 #include "amtcal/calib/jobs/campaign_job.hpp"
 #include "amtcal/calib/map_csv.hpp"
 #include "amtcal/calib/sync_shift.hpp"
+#include "scratch_dir.hpp"
+#include "text_file.hpp"
 
 using namespace amtcal::calib;
 using namespace amtcal::calib::jobs;
 namespace fs = std::filesystem;
 
 namespace {
+
+using amtcal::test::read_text;
 
 CampaignSettings tiny() {
   CampaignSettings s;
@@ -34,21 +37,14 @@ CampaignSettings tiny() {
   return s;
 }
 
+/// A path in this process's scratch directory (removed at exit); not created.
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("amtcal_campaign_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  return d;
+  static const amtcal::test::ScratchDir scratch("campaign");
+  return scratch / name;
 }
 
 CampaignRunOptions options(const fs::path& dir) {
-  return CampaignRunOptions{dir, {"2026-01-01T00:00:00Z", "test"}, "# config\n"};
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream b;
-  b << in.rdbuf();
-  return b.str();
+  return CampaignRunOptions{dir, {"2026-01-01T00:00:00Z", "test"}, "# config\n", {}};
 }
 
 /// Every output file but the summary (wall times) and the state (wall times), by relative path.
@@ -56,7 +52,7 @@ std::map<std::string, std::string> outputs(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     const std::string rel = fs::relative(e.path(), dir).string();
-    if (e.is_regular_file() && rel != "summary.txt" && rel.rfind("state", 0) != 0) files[rel] = slurp(e.path());
+    if (e.is_regular_file() && rel != "summary.txt" && rel.rfind("state", 0) != 0) files[rel] = read_text(e.path());
   }
   return files;
 }
@@ -131,11 +127,12 @@ TEST(CampaignJob, MapsFrontsDcmAgreeWithSilAndAreIndependentOfThreadsAndResume) 
     EXPECT_GE(m.criteria[0], sp.criteria[0]);
     // Each pick is a member of the point's front with the same (D, tsyn), and the front is
     // mutually non-dominated.
-    const PointOutcome o = point_outcome_from_json(slurp(one / "state" / (p.id() + ".json")));
+    const PointOutcome o = point_outcome_from_json(read_text(one / "state" / (p.id() + ".json")));
     ASSERT_TRUE(o.ok);
     for (const opt::Individual& a : o.front) {
       for (const opt::Individual& b : o.front) EXPECT_FALSE(opt::dominates(a.f, b.f));
     }
+    SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), s.bench_for(p));  // one settle per point
     for (const TrajectoryCell* t : {&c, &m, &sp}) {
       bool found = false;
       for (const opt::Individual& i : o.front) {
@@ -147,7 +144,6 @@ TEST(CampaignJob, MapsFrontsDcmAgreeWithSilAndAreIndependentOfThreadsAndResume) 
       }
       EXPECT_TRUE(found) << "pick not on the front";
       // An independent SiL run of the pick gives the map's predicted criteria.
-      SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), s.bench_for(p));
       SyncShiftRun run;
       run.t1_ms = t->t1_ms;
       run.t2_ms = t->t2_ms;
@@ -190,14 +186,12 @@ TEST(CampaignJob, MapsFrontsDcmAgreeWithSilAndAreIndependentOfThreadsAndResume) 
   EXPECT_EQ(partly.resumed, 1U);
   EXPECT_EQ(counter.calls.load(), 1);
   EXPECT_EQ(outputs(one), files);
-  // A changed budget does not reuse the old results.
+  // A changed budget does not reuse the old results (the smallest budget: one population).
   CampaignSettings changed = s;
-  changed.optimizer.max_evaluations = 12;
+  changed.optimizer.max_evaluations = changed.optimizer.population;
   const CampaignReport recomputed = run_campaign(changed, options(one), d2, nullptr, runner);
   EXPECT_EQ(recomputed.resumed, 0U);
   EXPECT_EQ(counter.calls.load(), 3);
-  fs::remove_all(one);
-  fs::remove_all(two);
 }
 
 TEST(CampaignJob, AFailingPointIsRetriedReportedAndNotFatal) {
@@ -241,5 +235,4 @@ TEST(CampaignJob, AFailingPointIsRetriedReportedAndNotFatal) {
   EXPECT_EQ(calls.load(), 1);
   EXPECT_TRUE(again.complete()) << again.summary;
   EXPECT_TRUE(fs::exists(dir / "maps/shift_2_1_power_downshift.csv"));
-  fs::remove_all(dir);
 }

@@ -3,10 +3,10 @@
 // not depend on the thread count; bad configs name file:line: field and leave output alone.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -20,18 +20,23 @@
 #include "amtcal/calib/opt/hypervolume.hpp"
 #include "amtcal/calib/opt/moo_evaluation_cache.hpp"
 #include "calib_cli_runner.hpp"
+#include "scratch_dir.hpp"
+#include "text_file.hpp"
 
 using namespace amtcal::calib;
 
 namespace {
 
+using amtcal::test::read_text;
+
+/// A 5-line job file (the config-error tests count lines after it).
+std::string mlia_config(int population, int generations) {
+  return "[optimize]\nalgorithm = \"mlia-gp-hm\"\nseed = 7\npopulation = " + std::to_string(population) +
+         "\ngenerations = " + std::to_string(generations) + "\n";
+}
+
 // Population 12 (nA 2), 3 generations: about 100 SiL shifts per run.
-const char* kSmall = R"([optimize]
-algorithm = "mlia-gp-hm"
-seed = 7
-population = 12
-generations = 3
-)";
+const std::string kSmall = mlia_config(12, 3);
 
 jobs::OptimizeSettings settings_of(const std::string& text, unsigned threads) {
   ConfigFile f = ConfigFile::parse(text, "opt.toml");
@@ -49,37 +54,40 @@ std::string config_error(const std::string& text) {
   return "ok";
 }
 
+/// A path in this process's scratch directory (removed at exit); not created.
 std::filesystem::path fresh_dir(const std::string& name) {
-  const auto p = std::filesystem::temp_directory_path() / ("amtcal_opt_" + std::to_string(getpid()) + "_" + name);
-  std::filesystem::remove_all(p);
-  return p;
-}
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  static const amtcal::test::ScratchDir scratch("opt");
+  return scratch / name;
 }
 
 using amtcal::test::CliResult;
 CliResult run_cli(const std::string& args) { return amtcal::test::run_calib_cli(args); }
 
-/// One uninterrupted small run, shared by the tests that compare against it.
+// For the tests whose assertion is an identity between two runs (resume, thread count): it
+// holds at any size, so they use the smallest runs that exercise it; kSmall's front is for
+// the physics. Population 10 is the minimum; the resume needs a second generation to resume
+// into (about 75 SiL shifts), the thread count test only batches on 2 threads (about 45).
+const std::string kTiny = mlia_config(10, 2);
+const std::string kOneGeneration = mlia_config(10, 1);
+
+/// An uninterrupted run on 2 threads, shared by the tests (of one process) that compare
+/// against it; computed once per config and process.
 struct Reference {
   jobs::OptimizeOutcome outcome;
   std::filesystem::path dir;
 };
 
-const Reference& reference_run() {
-  static const Reference r = [] {
+const Reference& reference_run(const std::string& config) {
+  static std::map<std::string, Reference> runs;
+  auto it = runs.find(config);
+  if (it == runs.end()) {
     Reference ref;
-    ref.dir = fresh_dir("reference");
-    ref.outcome = jobs::run_optimize(settings_of(kSmall, 2), ref.dir, false, {});
-    jobs::write_optimize_outputs(ref.dir, ref.outcome, settings_of(kSmall, 2), kSmall);
-    return ref;
-  }();
-  return r;
+    ref.dir = fresh_dir("reference_" + std::to_string(runs.size()));
+    ref.outcome = jobs::run_optimize(settings_of(config, 2), ref.dir, false, {});
+    jobs::write_optimize_outputs(ref.dir, ref.outcome, settings_of(config, 2), config);
+    it = runs.emplace(config, std::move(ref)).first;
+  }
+  return it->second;
 }
 
 }  // namespace
@@ -107,7 +115,7 @@ TEST(OptimizeJob, ConfigErrorsNameFileLineAndField) {
             std::string::npos);
   // The shipped configs read.
   for (const char* name : {"optimize_thesis.toml", "optimize_small.toml"}) {
-    EXPECT_EQ(config_error(slurp(std::filesystem::path(AMTCAL_SOURCE_DIR) / "configs" / name)), "ok") << name;
+    EXPECT_EQ(config_error(read_text(std::filesystem::path(AMTCAL_SOURCE_DIR) / "configs" / name)), "ok") << name;
   }
 }
 
@@ -119,18 +127,18 @@ TEST(OptimizeJob, BadConfigOnTheCommandLineExitsTwoAndLeavesOutputUntouched) {
   const CliResult r = run_cli("optimize --config " + (dir / "bad.toml").string() + " --out " + dir.string());
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find("bad.toml:3:14: optimize.population: 3 is out of range"), std::string::npos) << r.out;
-  EXPECT_EQ(slurp(dir / "pareto.csv"), "earlier result\n");
+  EXPECT_EQ(read_text(dir / "pareto.csv"), "earlier result\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "checkpoint.json"));
   // --resume without a checkpoint is bad input too.
   write_file_atomically(dir / "ok.toml", kSmall);
   const CliResult q = run_cli("optimize --resume --config " + (dir / "ok.toml").string() + " --out " + dir.string());
   EXPECT_EQ(q.exit_code, 2) << q.out;
   EXPECT_NE(q.out.find("checkpoint.json: cannot open for reading"), std::string::npos) << q.out;
-  EXPECT_EQ(slurp(dir / "pareto.csv"), "earlier result\n");
+  EXPECT_EQ(read_text(dir / "pareto.csv"), "earlier result\n");
 }
 
 TEST(OptimizeJob, SmallShiftRunGivesAFrontOnWhichDFallsAsTsynRises) {
-  const Reference& ref = reference_run();
+  const Reference& ref = reference_run(kSmall);
   const jobs::OptimizeOutcome& o = ref.outcome;
   ASSERT_FALSE(o.interrupted);
   const std::vector<jobs::ShiftPoint>& p = o.pareto;
@@ -183,45 +191,45 @@ TEST(OptimizeJob, SmallShiftRunGivesAFrontOnWhichDFallsAsTsynRises) {
   EXPECT_GT(st.local_search_evaluations, 0U);
   EXPECT_EQ(st.final_simulations, p.size());
   // Files: one pareto.csv row per point, picks for the three roles, every generation's front.
-  const std::string pareto = slurp(ref.dir / "pareto.csv");
+  const std::string pareto = read_text(ref.dir / "pareto.csv");
   EXPECT_EQ(static_cast<std::size_t>(std::count(pareto.begin(), pareto.end(), '\n')), p.size() + 1);
   EXPECT_EQ(pareto.rfind("t1_ms,t2_ms,t3_ms,D_m_s3,tsyn_ms,jpos_m_s3,apos_m_s2,jneg_m_s3,wear_J,pick\n", 0), 0U);
-  const std::string picks = slurp(ref.dir / "picks.csv");
+  const std::string picks = read_text(ref.dir / "picks.csv");
   for (const char* role : {"\ncomfort,", "\nmiddle,", "\nsport,"}) EXPECT_NE(picks.find(role), std::string::npos);
   std::size_t history_points = 0;
   for (const auto& g : o.result.history) history_points += g.front.size();
-  const std::string gens = slurp(ref.dir / "generations.csv");
+  const std::string gens = read_text(ref.dir / "generations.csv");
   EXPECT_EQ(static_cast<std::size_t>(std::count(gens.begin(), gens.end(), '\n')), history_points + 1);
-  EXPECT_NE(slurp(ref.dir / "run.json").find("\"seed\": 7"), std::string::npos);
-  EXPECT_EQ(slurp(ref.dir / "config.toml"), kSmall);
-  EXPECT_EQ(slurp(ref.dir / "failures.csv").rfind("t1_ms,t2_ms,t3_ms,cause\n", 0), 0U);
+  EXPECT_NE(read_text(ref.dir / "run.json").find("\"seed\": 7"), std::string::npos);
+  EXPECT_EQ(read_text(ref.dir / "config.toml"), kSmall);
+  EXPECT_EQ(read_text(ref.dir / "failures.csv").rfind("t1_ms,t2_ms,t3_ms,cause\n", 0), 0U);
 }
 
 TEST(OptimizeJob, ResumeAfterAnInterruptionGivesTheUninterruptedResult) {
-  const Reference& ref = reference_run();
+  const Reference& ref = reference_run(kTiny);
   const auto dir = fresh_dir("resume");
   jobs::OptimizeHooks stop_after_1;
   stop_after_1.keep_going = [](std::size_t generation) { return generation < 1; };
-  const jobs::OptimizeOutcome first = jobs::run_optimize(settings_of(kSmall, 1), dir, false, stop_after_1);
+  const jobs::OptimizeOutcome first = jobs::run_optimize(settings_of(kTiny, 1), dir, false, stop_after_1);
   ASSERT_TRUE(first.interrupted);
   EXPECT_EQ(first.stats.generations, 1U);
   ASSERT_TRUE(std::filesystem::exists(dir / "checkpoint.json"));
   EXPECT_FALSE(std::filesystem::exists(dir / "pareto.csv"));
   // Another configuration does not resume this checkpoint.
   try {
-    (void)jobs::run_optimize(settings_of(std::string(kSmall) + "[controller]\ntype = \"pi\"\n", 1), dir, true, {});
+    (void)jobs::run_optimize(settings_of(std::string(kTiny) + "[controller]\ntype = \"pi\"\n", 1), dir, true, {});
     ADD_FAILURE() << "resumed a checkpoint of another configuration";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("another configuration"), std::string::npos) << e.what();
   }
   // Resume (on another thread count than the reference): the same result.
-  const jobs::OptimizeOutcome second = jobs::run_optimize(settings_of(kSmall, 1), dir, true, {});
+  const jobs::OptimizeOutcome second = jobs::run_optimize(settings_of(kTiny, 1), dir, true, {});
   ASSERT_FALSE(second.interrupted);
   EXPECT_TRUE(second.stats.resumed);
   EXPECT_EQ(second.stats.resumed_after_generation, 1U);
-  jobs::write_optimize_outputs(dir, second, settings_of(kSmall, 1), kSmall);
-  EXPECT_EQ(slurp(dir / "pareto.csv"), slurp(ref.dir / "pareto.csv"));
-  EXPECT_EQ(slurp(dir / "generations.csv"), slurp(ref.dir / "generations.csv"));
+  jobs::write_optimize_outputs(dir, second, settings_of(kTiny, 1), kTiny);
+  EXPECT_EQ(read_text(dir / "pareto.csv"), read_text(ref.dir / "pareto.csv"));
+  EXPECT_EQ(read_text(dir / "generations.csv"), read_text(ref.dir / "generations.csv"));
   EXPECT_EQ(second.stats.evaluations, ref.outcome.stats.evaluations);
   EXPECT_EQ(second.stats.local_search_evaluations, ref.outcome.stats.local_search_evaluations);
   // Only what the checkpoint did not hold was simulated: the two parts add up to the
@@ -233,9 +241,9 @@ TEST(OptimizeJob, ResumeAfterAnInterruptionGivesTheUninterruptedResult) {
 }
 
 TEST(OptimizeJob, ResultDoesNotDependOnTheThreadCount) {
-  const Reference& ref = reference_run();
+  const Reference& ref = reference_run(kOneGeneration);
   const auto dir = fresh_dir("one_thread");
-  const jobs::OptimizeOutcome one = jobs::run_optimize(settings_of(kSmall, 1), dir, false, {});
+  const jobs::OptimizeOutcome one = jobs::run_optimize(settings_of(kOneGeneration, 1), dir, false, {});
   EXPECT_EQ(one.stats.threads, 1U);
   EXPECT_EQ(ref.outcome.stats.threads, 2U);
   EXPECT_EQ(jobs::format_pareto_csv(one), jobs::format_pareto_csv(ref.outcome));

@@ -12,7 +12,9 @@
 #include "amtcal/calib/actuator_calibration_csv.hpp"
 #include "amtcal/calib/input_error.hpp"
 #include "amtcal/tcu/actuator_calibration_ranges.hpp"
+#include "scratch_dir.hpp"
 #include "test_tune_calibration_edits.hpp"
+#include "run_command.hpp"
 
 using namespace amtcal;
 using calib::ActuatorCalibrationFile;
@@ -139,22 +141,17 @@ TEST(CalibrationFile, MissingFileIsAnInputError) {
 // The build-time generator (python) gives the same verdict, message for message.
 TEST(CalibrationFile, GeneratorAgreesWithTheReaderOnEveryBadFile) {
   const std::string good = calib::format_actuator_calibration_csv(hand_tuned_file());
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "amtcal_calgen_agreement";
-  std::filesystem::create_directories(dir);
+  const test::ScratchDir scratch("calgen_agreement");
+  const std::filesystem::path& dir = scratch.path();
   int n = 0;
   auto run = [&](const std::string& text, std::string& message) {
     const std::filesystem::path p = dir / "cal.csv";
     std::ofstream(p, std::ios::binary) << text;
-    const std::string cmd = std::string(AMTCAL_PYTHON) + " " + AMTCAL_CALGEN + " --check cal.csv 2>&1";
-    const std::string full = "cd " + dir.string() + " && " + cmd;
-    FILE* pipe = popen(full.c_str(), "r");
-    std::string out;
-    char buf[512];
-    while (pipe != nullptr && fgets(buf, sizeof buf, pipe) != nullptr) out += buf;
-    const int rc = pipe != nullptr ? pclose(pipe) : -1;
-    while (!out.empty() && out.back() == '\n') out.pop_back();
-    message = out;
-    return rc;
+    const std::string cmd = std::string(AMTCAL_PYTHON) + " " + AMTCAL_CALGEN + " --check cal.csv";
+    const test::CliResult r = test::run_command("cd " + dir.string() + " && " + cmd);
+    message = r.out;
+    while (!message.empty() && message.back() == '\n') message.pop_back();
+    return r.exit_code;
   };
   std::string msg;
   EXPECT_EQ(run(good, msg), 0) << msg;
@@ -165,6 +162,5 @@ TEST(CalibrationFile, GeneratorAgreesWithTheReaderOnEveryBadFile) {
     ++n;
   }
   EXPECT_GE(n, 15);
-  std::filesystem::remove_all(dir);
 }
 #endif

@@ -22,9 +22,13 @@
 #include "amtcal/calib/vehicle_shift.hpp"
 #include "amtcal/plant/plant_params.hpp"
 #include "child_process.hpp"
+#include "scratch_dir.hpp"
+#include "text_file.hpp"
 
 namespace amtcal::bus {
 namespace {
+
+using amtcal::test::read_text;
 
 using std::chrono::milliseconds;
 
@@ -82,13 +86,6 @@ TEST(SocketCan, FramesCrossVcan0BetweenTwoSockets) {
   EXPECT_EQ(b.channel->read(got, milliseconds(20)).code, CanErrorCode::Timeout);
 }
 
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 TEST(SocketCan, PlantAndTcuNodesRunTheVehicleShiftOverVcan0) {
   const std::string why_not = prepare_vcan0();
   if (!why_not.empty()) GTEST_SKIP() << why_not;
@@ -98,8 +95,8 @@ TEST(SocketCan, PlantAndTcuNodesRunTheVehicleShiftOverVcan0) {
   ASSERT_FALSE(ref.error.has_value()) << ref.error->describe();
   const double plant_s = static_cast<double>(ref.steps) / 1000.0;
 
-  const auto dir = std::filesystem::temp_directory_path() / ("amtcal_vcan_pair_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const test::ScratchDir scratch("vcan_pair");  // outlives the child processes writing into it
+  const std::filesystem::path& dir = scratch.path();
   const bool have_candump = std::system("command -v candump > /dev/null 2>&1") == 0;
   std::unique_ptr<test::ChildProcess> dump;
   if (have_candump)
@@ -137,7 +134,6 @@ TEST(SocketCan, PlantAndTcuNodesRunTheVehicleShiftOverVcan0) {
       EXPECT_NE(log.find(id), std::string::npos) << id;
     }
   }
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
