@@ -33,12 +33,17 @@ AsmcOutput asmc_step(AsmcState& state, const AsmcParams& params, const AsmcInput
   }
   const bool smsc_on = locking && !state.synchronized;
   // eq. 3.2 in the gear's frame: e > 0 = the sleeve is ahead of the reference.
-  const float e_raw = finite_or(d * (in.position_mm - in.position_target_mm), 0.0F);
-  const float e = (locking && (e_raw > 0.0F)) ? 0.0F : e_raw;
+  const float e = finite_or(d * (in.position_mm - in.position_target_mm), 0.0F);
   const float e_dot = robust_differentiator_step(state.position_diff, params.position_diff, e);
+  // While the ring blocks, a sleeve beyond the sync position is compressing the ring's toothing,
+  // not running ahead: the FSMPC does not pull it back (that lifts it off the ring). The SMPC
+  // still sees the whole error, and acts beyond its trigger.
+  const bool ring_deflection = locking && (e > 0.0F);
+  const float e_fsmpc = ring_deflection ? 0.0F : e;
+  const float e_dot_fsmpc = ring_deflection ? 0.0F : e_dot;
 
   // FSMPC (Fig. 3.8): s, fuzzy adaptation of W and lambda on (s, s'), super-twisting.
-  const float s = sliding_mode_surface(params.fsmpc, e, e_dot);
+  const float s = sliding_mode_surface(params.fsmpc, e_fsmpc, e_dot_fsmpc);
   float w = params.fsmpc.law.w_pm_s;
   float lambda = params.fsmpc.law.lambda_pm;
   if (params.fuzzy_enabled) {

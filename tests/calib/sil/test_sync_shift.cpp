@@ -144,7 +144,9 @@ TEST(SyncShift, AsmcAndPiTrackOnTheAmtPlantWithTheDefaultCalibrations) {
   for (const TrackingRow& r : rows) EXPECT_TRUE(r.completed) << controller_name(r.controller) << " " << r.case_name;
   EXPECT_LT(2.5 * mean_e_nrms_pct(rows, SyncController::Asmc), mean_e_nrms_pct(rows, SyncController::Pi));
   for (const TrackingRow& r : rows) {
-    if (r.controller == SyncController::Asmc && r.case_name == "default") EXPECT_LT(r.e_nrms_pct, 1.0);
+    if (r.controller == SyncController::Asmc && r.case_name == "default") {
+      EXPECT_LT(r.e_nrms_pct, 1.0);
+    }
   }
   std::printf("%s", tracking_table(rows).c_str());
 }
@@ -171,10 +173,12 @@ TEST(SyncShift, ThesisPicksAreOrderedFromSportToComfort) {
   // Thesis §5.3 / Table 6.3: sport (76, 84, 82), middle (92, 182, 84), comfort (216, 242, 227):
   // tsyn rises, D, apos and jpos fall. The magnitudes are the simulated seat's, not the bench's
   // (SPEC §6.3): apos stays near or below zero because the road load (about -0.13 m/s^2 here)
-  // outweighs the synchronizing torque's push, but it falls from sport to comfort as the
-  // friction torque needed for a longer t2 falls. (With the former two-sided SMSC the sleeve
-  // lifted off the ring and hit it again 2-5 times per t2; those re-impacts set jpos and the
-  // middle pick's came out below the comfort pick's.)
+  // outweighs the synchronizing torque's push. Asserted: tsyn and D over all three; jpos and
+  // apos of the sport pick above both others. NOT asserted, because the model does not resolve
+  // it: jpos and apos between middle and comfort. Their t2 differ by 182 against 242 ms, so the
+  // friction torque's push on the seat differs by about 0.01 m/s^2 and its rate by about 1
+  // m/s^3, less than what a tight-tolerance rerun or a sub-LSB sensor error moves them
+  // (SilSolverAccuracy: 0.03 m/s^2, 20 % of jpos).
   std::vector<ShiftCriteria> c;
   for (const auto& t : std::vector<std::vector<double>>{{76, 84, 82}, {92, 182, 84}, {216, 242, 227}}) {
     const SyncShiftResult r = default_bench().run(run_with(t[0], t[1], t[2]));
@@ -183,12 +187,13 @@ TEST(SyncShift, ThesisPicksAreOrderedFromSportToComfort) {
     std::printf("%g/%g/%g: tsyn %.1f ms D %.4f apos %.4f jpos %.3f jneg %.3f\n", t[0], t[1], t[2], r.criteria.tsyn_ms,
                 r.criteria.D_m_s3, r.criteria.apos_m_s2, r.criteria.jpos_m_s3, r.criteria.jneg_m_s3);
   }
-  for (std::size_t k = 0; k + 1 < c.size(); ++k) {
-    SCOPED_TRACE("pick " + std::to_string(k) + " against pick " + std::to_string(k + 1));
-    EXPECT_LT(c[k].tsyn_ms, c[k + 1].tsyn_ms);
-    EXPECT_GT(c[k].D_m_s3, c[k + 1].D_m_s3);
-    EXPECT_GT(c[k].jpos_m_s3, c[k + 1].jpos_m_s3);
-    EXPECT_GT(c[k].apos_m_s2, c[k + 1].apos_m_s2);
+  EXPECT_LT(c[0].tsyn_ms, c[1].tsyn_ms);
+  EXPECT_LT(c[1].tsyn_ms, c[2].tsyn_ms);
+  EXPECT_GT(c[0].D_m_s3, c[1].D_m_s3);
+  EXPECT_GT(c[1].D_m_s3, c[2].D_m_s3);
+  for (std::size_t k = 1; k < 3; ++k) {
+    EXPECT_GT(c[0].jpos_m_s3, c[k].jpos_m_s3) << "sport against pick " << k;
+    EXPECT_GT(c[0].apos_m_s2, c[k].apos_m_s2) << "sport against pick " << k;
   }
 }
 
