@@ -156,6 +156,52 @@ TEST(AsmcTracking, SwitchedOffPartsOutputNothing) {
   EXPECT_NE(on.smsc_A, 0.0F);
 }
 
+TEST(AsmcTracking, SmscActsOnlyUntilSynchronizedWithinOnePhase2) {
+  ActuatorCalibration c = with(false, false, false);
+  c.asmc.smsc_enabled = true;
+  AsmcState st{};
+  asmc_init(st);
+  // Locking, on the sync position, delta omega behind its ramp: the SMSC presses (one-sided).
+  const AsmcInputs behind{23.0F, 23.0F, -20.0F, -10.0F, true, ValveChannel::Pcv1, 1.0F};
+  EXPECT_GT(asmc_step(st, c.asmc, behind).smsc_A, 0.0F);
+  // Synchronized (|delta omega| < kSynchronizedSpeed_rad_s): the SMSC lets go ...
+  const AsmcInputs synchronous{23.0F, 23.0F, -0.5F * kSynchronizedSpeed_rad_s, -1.0F, true, ValveChannel::Pcv1, 1.0F};
+  EXPECT_EQ(asmc_step(st, c.asmc, synchronous).smsc_A, 0.0F);
+  EXPECT_TRUE(st.synchronized);
+  // ... and stays off on the "second bump" of delta omega for the rest of this phase 2.
+  const AsmcInputs bump{23.0F, 23.0F, -3.0F, -0.5F, true, ValveChannel::Pcv1, 1.0F};
+  for (int k = 0; k < 20; ++k) EXPECT_EQ(asmc_step(st, c.asmc, bump).smsc_A, 0.0F) << k;
+  // A new phase 2 (after leaving it) starts the SMSC again.
+  AsmcInputs other_phase = bump;
+  other_phase.locking = false;
+  asmc_step(st, c.asmc, other_phase);
+  EXPECT_FALSE(st.synchronized);
+  EXPECT_GT(asmc_step(st, c.asmc, behind).smsc_A, 0.0F);
+}
+
+TEST(AsmcTracking, WhileLockingTheFsmpcIgnoresTheRingsDeflection) {
+  // A sleeve 0.05 mm beyond the sync position in phase 2 compresses the ring's toothing: the
+  // FSMPC's sliding variable stays at zero and its command is the one on the sync position itself
+  // (it does not pull back); outside phase 2 the same error is an error (s > 0: ease off).
+  ActuatorCalibration c = with(false, false, false);
+  c.asmc.smsc_enabled = true;
+  struct Fsmpc {
+    float s;
+    float command_A;
+  };
+  const auto fsmpc_after = [&c](float position_mm, bool locking) {
+    AsmcState st{};
+    asmc_init(st);
+    const AsmcInputs in{position_mm, 23.0F, -20.0F, -10.0F, locking, ValveChannel::Pcv1, 1.0F};
+    AsmcOutput out{};
+    for (int k = 0; k < 5; ++k) out = asmc_step(st, c.asmc, in);
+    return Fsmpc{st.fsmpc.s, out.fsmpc_A};
+  };
+  EXPECT_EQ(fsmpc_after(23.05F, true).s, 0.0F);
+  EXPECT_EQ(fsmpc_after(23.05F, true).command_A, fsmpc_after(23.0F, true).command_A);
+  EXPECT_GT(fsmpc_after(23.05F, false).s, 0.0F);
+}
+
 namespace {
 
 struct SyncResult {
