@@ -56,6 +56,29 @@ VehicleShiftSetup default_vehicle_shift_setup() {
   return s;
 }
 
+BusSignals vehicle_bus_signals(const plant::PlantOutputs& truth, double accelerator_pedal_pct, tcu::DrivingMode mode) {
+  BusSignals sig;
+  sig.engine_speed_rpm = truth.engine_speed_rpm;
+  sig.engine_torque_Nm = truth.engine_torque_Nm;
+  sig.accelerator_pedal_pct = accelerator_pedal_pct;
+  sig.wheel_speed_rpm = truth.wheel_speed_rpm;
+  sig.mode = mode;
+  return sig;
+}
+
+tcu::ActuatorControlOutput recorded_actuator(const tcu::TcuOutputs& out, const tcu::TcuState& st) {
+  tcu::ActuatorControlOutput a{};
+  a.pcv1_duty = out.pcv1_duty;
+  a.pcv2_duty = out.pcv2_duty;
+  a.clutch_valve_duty = out.clutch_valve_duty;
+  a.pcv1_current_target_A = out.pcv1_current_target_A;
+  a.pcv2_current_target_A = out.pcv2_current_target_A;
+  a.clutch_valve_current_target_A = out.clutch_valve_current_target_A;
+  a.phase = st.actuator.reference.phase;
+  a.position_target_mm = st.actuator.reference.position_mm;
+  return a;
+}
+
 std::optional<double> trigger_to_engine_sync_s(const VehicleShiftResult& r) {
   if (!r.trigger_s || !r.engine_synchronized_s) return std::nullopt;
   return *r.engine_synchronized_s - *r.trigger_s;
@@ -104,13 +127,8 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
         bus.set_silent(static_cast<tcu::CanMessage>(f.can_message), k >= f.start_ms);
       }
     }
-    BusSignals sig;
-    sig.engine_speed_rpm = truth.engine_speed_rpm;
-    sig.engine_torque_Nm = truth.engine_torque_Nm;
-    sig.accelerator_pedal_pct = driver_pedal.pedal_pct();
-    sig.wheel_speed_rpm = truth.wheel_speed_rpm;
+    BusSignals sig = vehicle_bus_signals(truth, driver_pedal.pedal_pct(), setup.mode);
     sig.lever = setup.lever;
-    sig.mode = setup.mode;
     sig.tip_up = in.driver.tip_up;
     sig.tip_down = in.driver.tip_down;
     bus.fill(static_cast<std::uint32_t>(k), sig, in);
@@ -161,15 +179,7 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
       }
     }
     if (recorder != nullptr) {
-      tcu::ActuatorControlOutput a{};
-      a.pcv1_duty = out.pcv1_duty;
-      a.pcv2_duty = out.pcv2_duty;
-      a.clutch_valve_duty = out.clutch_valve_duty;
-      a.pcv1_current_target_A = out.pcv1_current_target_A;
-      a.pcv2_current_target_A = out.pcv2_current_target_A;
-      a.clutch_valve_current_target_A = out.clutch_valve_current_target_A;
-      a.phase = st->actuator.reference.phase;
-      a.position_target_mm = st->actuator.reference.position_mm;
+      const tcu::ActuatorControlOutput a = recorded_actuator(out, *st);
       recorder->record(SilSample{static_cast<double>(k) * kStep_s, &truth, &r, &a,
                                  out.shift_state == static_cast<std::uint8_t>(tcu::ShiftState::Synchronize)});
     }

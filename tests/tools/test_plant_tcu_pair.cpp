@@ -46,27 +46,13 @@ struct PairRun {
   TcuNodeCounters tcu_counters;
 };
 
-/// The TCU command as the trace recorder takes it (as calib::run_vehicle_shift records it).
-tcu::ActuatorControlOutput recorded_actuator(const tcu::TcuOutputs& out, const tcu::TcuState& st) {
-  tcu::ActuatorControlOutput a{};
-  a.pcv1_duty = out.pcv1_duty;
-  a.pcv2_duty = out.pcv2_duty;
-  a.clutch_valve_duty = out.clutch_valve_duty;
-  a.pcv1_current_target_A = out.pcv1_current_target_A;
-  a.pcv2_current_target_A = out.pcv2_current_target_A;
-  a.clutch_valve_current_target_A = out.clutch_valve_current_target_A;
-  a.phase = st.actuator.reference.phase;
-  a.position_target_mm = st.actuator.reference.position_mm;
-  return a;
-}
-
 void note(PairRun& r, int k, const plant::PlantOutputs& truth, const plant::SensorReadings& readings,
           const tcu::TcuOutputs& out, const tcu::TcuState& st) {
   const int state = static_cast<int>(out.shift_state);
   if (r.shift_states.empty() || r.shift_states.back() != state) r.shift_states.push_back(state);
   r.max_dtc_count = std::max(r.max_dtc_count, static_cast<int>(out.active_dtc_count));
   r.min_accumulator_pressure_bar = std::min(r.min_accumulator_pressure_bar, truth.accumulator_pressure_bar);
-  const tcu::ActuatorControlOutput a = recorded_actuator(out, st);
+  const tcu::ActuatorControlOutput a = calib::recorded_actuator(out, st);
   r.recorder.record(calib::SilSample{static_cast<double>(k) * 1e-3, &truth, &readings, &a,
                                      out.shift_state == static_cast<std::uint8_t>(tcu::ShiftState::Synchronize)});
   r.steps = k;
@@ -126,12 +112,7 @@ PairRun run_reference(const VehicleShiftSetup& setup, int last_step, bool quanti
       }
     }
     in.driver = tcu::DriverInputs{tcu::SelectorLever::Drive, setup.mode, false, false};
-    calib::BusSignals sig;
-    sig.engine_speed_rpm = truth.engine_speed_rpm;
-    sig.engine_torque_Nm = truth.engine_torque_Nm;
-    sig.accelerator_pedal_pct = driver_pedal.pedal_pct();
-    sig.wheel_speed_rpm = truth.wheel_speed_rpm;
-    sig.mode = setup.mode;
+    const calib::BusSignals sig = calib::vehicle_bus_signals(truth, driver_pedal.pedal_pct(), setup.mode);
     bus.fill(static_cast<std::uint32_t>(k), sig, in);
     const tcu::TcuOutputs out = tcu::tcu_step(st, cal, in);
     note(r, k, truth, readings, out, st);

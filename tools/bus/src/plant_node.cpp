@@ -50,12 +50,7 @@ void PlantNode::send_frames(CanChannel& channel) {
     send_counted(channel, f, counters_.tx);
   }
   // The vehicle's ECUs as the in-process vehicle shift synthesizes them.
-  calib::BusSignals sig;
-  sig.engine_speed_rpm = truth.engine_speed_rpm;
-  sig.engine_torque_Nm = truth.engine_torque_Nm;
-  sig.accelerator_pedal_pct = driver_pedal_.pedal_pct();
-  sig.wheel_speed_rpm = truth.wheel_speed_rpm;
-  sig.mode = setup_.mode;
+  const calib::BusSignals sig = calib::vehicle_bus_signals(truth, driver_pedal_.pedal_pct(), setup_.mode);
   tcu::TcuInputs due{};
   vehicle_bus_.fill(tx_cycles_, sig, due);
   for (uint32_t i = 0; i < due.rx_frame_count; ++i) send_counted(channel, due.rx_frames[i], counters_.tx);

@@ -14,6 +14,7 @@
 #include <optional>
 #include <vector>
 
+#include "amtcal/calib/can_bus_synthesizer.hpp"
 #include "amtcal/calib/sil_trace_recorder.hpp"
 #include "amtcal/calib/sync_shift.hpp"
 #include "amtcal/plant/plant.hpp"
@@ -106,6 +107,13 @@ VehicleShiftSetup default_vehicle_shift_setup();
 
 /// Trigger to engine-speed synchronization (Fig. 2.33), s (nullopt when either is missing).
 std::optional<double> trigger_to_engine_sync_s(const VehicleShiftResult& r);
+
+/// The vehicle ECUs' signals synthesized from the plant (engine speed and torque, wheel speed)
+/// with the driver's pedal and mode; lever Drive, no tip requests.
+BusSignals vehicle_bus_signals(const plant::PlantOutputs& truth, double accelerator_pedal_pct, tcu::DrivingMode mode);
+
+/// The TCU's actuator command and trajectory reference as the trace recorder takes them.
+tcu::ActuatorControlOutput recorded_actuator(const tcu::TcuOutputs& out, const tcu::TcuState& st);
 
 }  // namespace amtcal::calib
 
