@@ -3,6 +3,7 @@
 #include <time.h>
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "amtcal/calib/sil_coupling.hpp"
@@ -242,6 +243,10 @@ SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& reco
   // The trajectory advances in whole 1 ms steps.
   const int steps = static_cast<int>(std::ceil(run.t1_ms + run.t2_ms + run.t3_ms)) + run.tail_ms;
 
+  const EvaluationSettings settings = evaluation_settings();
+  const double end_progress_mm = std::abs(settings.end_position_mm - settings.neutral_position_mm) - settings.end_tolerance_mm;
+  std::optional<double> stop_at_s;  // set once the criteria are known (stop_once_evaluated)
+
   SyncShiftResult result;
   recorder.clear();
   recorder.reserve(static_cast<std::size_t>(steps) + 1U);
@@ -263,6 +268,17 @@ SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& reco
     result.final_engaged_gear = truth.engaged_gear;
     result.steps = k;
     if (k == steps) break;
+    if (run.stop_once_evaluated) {
+      // Cheap test first (sleeve in the end window, gear in); then the evaluator says whether and
+      // where t_end is. It is called again only if the phases were not complete yet.
+      const double t_s = static_cast<double>(k) * kStep_s;
+      if (!stop_at_s && truth.engaged_gear == setup_.to_gear &&
+          std::abs(recorder.shift_trace().gear_position_mm.back() - settings.neutral_position_mm) >= end_progress_mm) {
+        const ShiftCriteria c = evaluate_shift(recorder.shift_trace(), settings);
+        if (c.shift_ok) stop_at_s = c.t_end_s + 1e-3 * kEvaluatedMargin_ms;
+      }
+      if (stop_at_s && t_s >= *stop_at_s) break;
+    }
 
     const plant::AdvanceResult res =
         plant_->advance(bench_inputs(a, setup_), kStep_s);
@@ -274,7 +290,7 @@ SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& reco
   }
   result.tcu_cpu_s = tcu_time_s;
   result.plant_cpu_s = plant_time_s;
-  if (!result.error) result.criteria = evaluate_shift(recorder.shift_trace(), evaluation_settings());
+  if (!result.error) result.criteria = evaluate_shift(recorder.shift_trace(), settings);
   return result;
 }
 

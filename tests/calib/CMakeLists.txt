@@ -51,7 +51,7 @@ amtcal_add_gtest(test_calib_moo LABEL calib
 
 # Closed-loop SiL tests (TCU against the plant), label sil.
 amtcal_add_gtest(test_sil LABEL sil
-  SOURCES sil/test_sync_shift.cpp sil/test_scenario_files.cpp sil/test_shift_problem.cpp
+  SOURCES sil/test_sync_shift.cpp sil/test_sync_shift_early_stop.cpp sil/test_scenario_files.cpp sil/test_shift_problem.cpp
   LIBS amtcal::calib)
 target_compile_definitions(test_sil PRIVATE AMTCAL_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 

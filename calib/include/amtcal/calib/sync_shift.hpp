@@ -66,12 +66,23 @@ struct SyncShiftRun {
   SyncController controller = SyncController::Asmc;
   bool noise = false;      ///< sensor noise (Fig. 3.28 position noise and the other channels)
   std::uint64_t seed = 1;  ///< sensor-noise seed
-  int tail_ms = 60;        ///< simulated after the trajectory's end
+  int tail_ms = 60;        ///< simulated after the trajectory's end (unless stop_once_evaluated ends the run earlier)
+  /// End the run as soon as the criteria are known: kEvaluatedMargin_ms after the evaluator's
+  /// t_end (the sleeve in the end window) with the target gear engaged, instead of simulating the
+  /// rest of the trajectory and the tail. The criteria are then the same bit for bit: every one of
+  /// them reads the trace only up to the sample after t_end (calib/shift_quality.hpp), and the
+  /// run up to there is the same. The trace and stage_sequence end there, so what writes a trace
+  /// for people to look at (amtcal-sil) sets this false.
+  bool stop_once_evaluated = true;
   /// A full actuator calibration (e.g. a tuned one, calib/actuator_calibration_csv): used as it
   /// is, with only the trajectory durations replaced by t1..t3; `controller` is then ignored.
   /// Empty: actuator_calibration_for(controller, t1, t2, t3).
   std::optional<tcu::ActuatorCalibration> calibration;
 };
+
+/// Samples recorded after t_end when a run stops once evaluated: the evaluator reads the first
+/// sample at or after t_end (interpolated crossing) and the one after it (central-difference jerk).
+inline constexpr int kEvaluatedMargin_ms = 2;
 
 /// A plant failure: where and why the run stopped.
 struct SilError {

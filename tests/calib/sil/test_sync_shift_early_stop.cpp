@@ -1,0 +1,125 @@
+// A synchronizer shift that stops once evaluated (SyncShiftRun::stop_once_evaluated, the default
+// of every optimizer, tuning and benchmark run) must give exactly the criteria of the full run
+// (trajectory plus tail): the evaluator reads nothing after the sample following t_end, and the
+// shortened run is the full run's beginning, bit for bit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/calib/tracking_comparison.hpp"
+
+using namespace amtcal::calib;
+
+namespace {
+
+struct EarlyStopCase {
+  std::string name;
+  SyncShiftRun run;
+  SyncBenchSetup setup;
+};
+
+SyncShiftRun run_with(double t1, double t2, double t3) {
+  SyncShiftRun r;
+  r.t1_ms = t1;
+  r.t2_ms = t2;
+  r.t3_ms = t3;
+  return r;
+}
+
+std::vector<EarlyStopCase> cases() {
+  std::vector<EarlyStopCase> out{
+      {"sport pick", run_with(76, 84, 82), {}},
+      {"middle pick", run_with(92, 182, 84), {}},
+      {"comfort pick", run_with(216, 242, 227), {}},
+      {"short, outside the box", run_with(50, 40, 50), {}},
+      {"long, the thesis's real-time test", run_with(200, 500, 400), {}},
+  };
+  SyncShiftRun noisy = run_with(92, 182, 84);
+  noisy.noise = true;
+  noisy.seed = 7;
+  out.push_back({"middle pick with sensor noise", noisy, {}});
+  SyncShiftRun pi = run_with(92, 182, 84);
+  pi.controller = SyncController::Pi;
+  out.push_back({"middle pick, PI", pi, {}});
+  SyncBenchSetup down;
+  down.from_gear = 3;
+  down.to_gear = 2;
+  down.input_shaft_speed_rpm = 1800.0;
+  out.push_back({"3->2 downshift", run_with(92, 182, 84), down});
+  for (const TrackingCase& c : adaptability_sweeps(SyncShiftRun{})) out.push_back({c.name, c.run, {}});
+  return out;
+}
+
+void expect_same_criteria(const ShiftCriteria& a, const ShiftCriteria& b) {
+  EXPECT_EQ(a.shift_ok, b.shift_ok);
+  EXPECT_EQ(a.k_sign, b.k_sign);
+  EXPECT_EQ(a.t_begin_s, b.t_begin_s);
+  EXPECT_EQ(a.t2_begin_s, b.t2_begin_s);
+  EXPECT_EQ(a.t3_begin_s, b.t3_begin_s);
+  EXPECT_EQ(a.t_end_s, b.t_end_s);
+  EXPECT_EQ(a.tsyn_ms, b.tsyn_ms);
+  EXPECT_EQ(a.D_m_s3, b.D_m_s3);
+  EXPECT_EQ(a.apos_m_s2, b.apos_m_s2);
+  EXPECT_EQ(a.jpos_m_s3, b.jpos_m_s3);
+  EXPECT_EQ(a.jneg_m_s3, b.jneg_m_s3);
+  EXPECT_EQ(a.wear_J, b.wear_J);
+  EXPECT_EQ(a.e_nrms_pct, b.e_nrms_pct);
+  EXPECT_EQ(a.e_max_mm, b.e_max_mm);
+  EXPECT_EQ(a.e_rms_mm, b.e_rms_mm);
+  EXPECT_EQ(a.engine_speed_drop_rpm, b.engine_speed_drop_rpm);
+  EXPECT_EQ(a.input_speed_drop_rpm, b.input_speed_drop_rpm);
+}
+
+void expect_prefix(const std::vector<double>& shorter, const std::vector<double>& longer, const char* column) {
+  ASSERT_LT(shorter.size(), longer.size()) << column;
+  for (std::size_t i = 0; i < shorter.size(); ++i) ASSERT_EQ(shorter[i], longer[i]) << column << " sample " << i;
+}
+
+}  // namespace
+
+TEST(SyncShiftEarlyStop, StoppingOnceEvaluatedGivesTheFullRunsCriteriaBitForBit) {
+  for (const EarlyStopCase& c : cases()) {
+    SCOPED_TRACE(c.name);
+    SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), c.setup);
+    SyncShiftRun full_run = c.run;
+    full_run.stop_once_evaluated = false;
+    TraceRecorder full_trace, early_trace;
+    const SyncShiftResult full = bench.run(full_run, full_trace);
+    const SyncShiftResult early = bench.run(c.run, early_trace);
+    ASSERT_TRUE(full.completed(c.setup.to_gear)) << full.failure(c.setup.to_gear);
+    ASSERT_TRUE(early.completed(c.setup.to_gear)) << early.failure(c.setup.to_gear);
+    expect_same_criteria(full.criteria, early.criteria);
+    EXPECT_EQ(early.final_engaged_gear, c.setup.to_gear);
+
+    // The early run is the full run's beginning and ends kEvaluatedMargin_ms (+ the sample
+    // grid) after t_end; the full run covers the trajectory and the tail.
+    const ShiftTrace& e = early_trace.shift_trace();
+    const ShiftTrace& f = full_trace.shift_trace();
+    expect_prefix(e.time_s, f.time_s, "time_s");
+    expect_prefix(e.gear_position_mm, f.gear_position_mm, "gear_position_mm");
+    expect_prefix(e.seat_accel_m_s2, f.seat_accel_m_s2, "seat_accel_m_s2");
+    expect_prefix(e.sync_speed_difference_rad_s, f.sync_speed_difference_rad_s, "sync_speed_difference_rad_s");
+    EXPECT_GE(e.time_s.back(), early.criteria.t_end_s + 1e-3 * kEvaluatedMargin_ms);
+    EXPECT_LT(e.time_s.back(), early.criteria.t_end_s + 1e-3 * (kEvaluatedMargin_ms + 1) + 1e-12);
+    EXPECT_NEAR(f.time_s.back(), 1e-3 * (std::ceil(c.run.t1_ms + c.run.t2_ms + c.run.t3_ms) + c.run.tail_ms), 1e-12);
+    EXPECT_LT(early.steps, full.steps);
+  }
+}
+
+TEST(SyncShiftEarlyStop, AShiftThatNeverReachesTheEndPositionRunsToTheEndOfItsTail) {
+  // t3 = 1 ms and no tail: the run ends before the sleeve can be in gear, with or without the
+  // early stop, and both report the same failure.
+  SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), SyncBenchSetup{});
+  SyncShiftRun cut = run_with(92, 182, 1);
+  cut.tail_ms = 0;
+  const SyncShiftResult early = bench.run(cut);
+  cut.stop_once_evaluated = false;
+  const SyncShiftResult full = bench.run(cut);
+  EXPECT_FALSE(early.completed(2));
+  EXPECT_EQ(early.failure(2), full.failure(2));
+  EXPECT_EQ(early.steps, full.steps);
+  EXPECT_EQ(early.steps, 92 + 182 + 1);
+}
