@@ -18,11 +18,12 @@ double gate_target_position_m(const GateSelectionParams& p, double sv1, double s
 }
 
 GateSelectionState gate_selection_derivative(const GateSelectionParams& p, const GateSelectionState& x, bool sv1_on,
-                                             bool sv2_on) {
+                                             bool sv2_on, bool finger_in_neutral) {
   GateSelectionState d;
   d.sv1 = ((sv1_on ? 1.0 : 0.0) - x.sv1) / p.switch_valve_time_constant_s;
   d.sv2 = ((sv2_on ? 1.0 : 0.0) - x.sv2) / p.switch_valve_time_constant_s;
-  d.position_m = (gate_target_position_m(p, x.sv1, x.sv2) - x.position_m) / p.cylinder_time_constant_s;
+  d.position_m =
+      finger_in_neutral ? (gate_target_position_m(p, x.sv1, x.sv2) - x.position_m) / p.cylinder_time_constant_s : 0.0;
   return d;
 }
 

@@ -140,6 +140,26 @@ TEST(PlantGates, EveryGateChangeInNeutralEndsInTheSelectedGateWhicheverWayTheCyl
   }
 }
 
+TEST(PlantGates, TheRockerCannotLeaveTheRailOfAnEngagedGear) {
+  // Interlock: with 2nd engaged the finger sits in the 1/2 rail's slot. Switch valves selecting
+  // 3/4 (the TCU may switch them before the sleeve is back in neutral) leave the rocker, the gate
+  // and the gear where they are; in neutral the same command moves it (test above).
+  const PlantParams p = lupo_amt_parameters();
+  OperatingPoint op = OperatingPoint::first_gear_driving(2000.0);
+  op.gear = 2;
+  Plant plant(p, op);
+  ASSERT_EQ(plant.outputs().engaged_gear, 2);
+  const double rocker_mm = plant.outputs().gate_position_mm;
+  EXPECT_NEAR(rocker_mm, 1e3 * p.gate.gate_position_m[static_cast<std::size_t>(Gate::G12)], 1e-9);
+  PlantInputs in;
+  in.sv1_on = true;
+  in.sv2_on = true;
+  for (int k = 0; k < 200; ++k) ASSERT_TRUE(plant.advance(in, 1e-3).ok());
+  EXPECT_EQ(plant.outputs().gate_position_mm, rocker_mm);
+  EXPECT_EQ(plant.modes().gate, Gate::G12);
+  EXPECT_EQ(plant.outputs().engaged_gear, 2);
+}
+
 TEST(PlantGates, ScheduleOfTable2_1) {
   // SV1 / SV2 per gear (Table 2.1): 1/2 - -, 3/4 + +, 5 - +, R + -.
   EXPECT_EQ(gate_from_switch_valves(false, false), Gate::G12);

@@ -33,8 +33,12 @@ Gate gate_from_switch_valves(bool sv1_on, bool sv2_on);
 /// Target position of the selection rocker for the current valve openings: the four gate
 /// positions blended bilinearly by the openings (exact at the corners).
 double gate_target_position_m(const GateSelectionParams& p, double sv1, double sv2);
+/// finger_in_neutral: the shift rail is in neutral (sleeve stage Free), so the finger can leave
+/// its rail's slot. Otherwise the finger sits in the slot of an engaged or synchronizing rail and
+/// the rocker cannot move (the gearbox's interlock; the slot's clearance is neglected): the TCU
+/// may switch the valves early, the rocker follows once the sleeve is back in neutral.
 GateSelectionState gate_selection_derivative(const GateSelectionParams& p, const GateSelectionState& x, bool sv1_on,
-                                             bool sv2_on);
+                                             bool sv2_on, bool finger_in_neutral);
 /// Gate the shift finger currently sits in: the nearest gate position.
 Gate nearest_gate(const GateSelectionParams& p, double position_m);
 /// Flow the moving selection cylinder draws from the supply.
