@@ -48,10 +48,20 @@ void settle(const Biquad& c, double& z1, double& z2, double x) {
 
 }  // namespace
 
+LowpassState lowpass_steady_state(const SeatFilterParams& p, double input, double dt_s) {
+  LowpassState s;
+  settle(lowpass_stage(p, dt_s), s.z1, s.z2, input);
+  return s;
+}
+
+double lowpass_step(const SeatFilterParams& p, LowpassState& state, double input, double dt_s) {
+  return advance(lowpass_stage(p, dt_s), state.z1, state.z2, input);
+}
+
 SeatFilterState seat_filter_steady_state(const SeatFilterParams& p, double body_accel_m_s2, double dt_s) {
   SeatFilterState s;
   settle(seat_stage(p, dt_s), s.seat_z1, s.seat_z2, body_accel_m_s2);
-  settle(lowpass_stage(p, dt_s), s.lowpass_z1, s.lowpass_z2, body_accel_m_s2);
+  s.lowpass = lowpass_steady_state(p, body_accel_m_s2, dt_s);
   s.seat_accel_m_s2 = body_accel_m_s2;
   s.output_m_s2 = body_accel_m_s2;
   return s;
@@ -59,7 +69,7 @@ SeatFilterState seat_filter_steady_state(const SeatFilterParams& p, double body_
 
 double seat_filter_step(const SeatFilterParams& p, SeatFilterState& state, double body_accel_m_s2, double dt_s) {
   state.seat_accel_m_s2 = advance(seat_stage(p, dt_s), state.seat_z1, state.seat_z2, body_accel_m_s2);
-  state.output_m_s2 = advance(lowpass_stage(p, dt_s), state.lowpass_z1, state.lowpass_z2, state.seat_accel_m_s2);
+  state.output_m_s2 = lowpass_step(p, state.lowpass, state.seat_accel_m_s2, dt_s);
   return state.output_m_s2;
 }
 

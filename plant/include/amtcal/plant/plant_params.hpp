@@ -60,6 +60,13 @@ struct PlantParams {
   SolverParams solver;
 };
 
+/// r_v / i_0: metres of road per radian of the gearbox output shaft. With a stiff driveline the
+/// vehicle accelerates by this times the output shaft's angular acceleration (how the thesis's
+/// bench derives its acceleration, §6.2.2; calib's output-speed acceleration source).
+inline double output_speed_to_road_m_rad(const PlantParams& p) {
+  return p.driveline.vehicle.tyre_dynamic_radius_m / p.gearbox.final_drive_ratio;
+}
+
 /// The default Lupo FSI AMT parameter set.
 inline PlantParams lupo_amt_parameters() { return PlantParams{}; }
 
