@@ -49,12 +49,14 @@ add_library(amtcal_calib STATIC
   src/opt/spea2.cpp
   src/criteria_report.cpp
   src/csv_text.cpp
+  src/output_speed_acceleration.cpp
   src/parse_number.cpp
   src/shift_quality.cpp
   src/sil_coupling.cpp
   src/sil_trace_recorder.cpp
   src/sync_shift.cpp
   src/scenario.cpp
+  src/time_derivative.cpp
   src/tracking_comparison.cpp
   src/can_bus_synthesizer.cpp
   src/vehicle_shift.cpp

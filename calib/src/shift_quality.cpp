@@ -5,6 +5,9 @@
 #include <functional>
 #include <stdexcept>
 
+#include "amtcal/calib/output_speed_acceleration.hpp"
+#include "amtcal/calib/time_derivative.hpp"
+
 namespace amtcal::calib {
 namespace {
 
@@ -60,16 +63,6 @@ double integrate(const std::vector<double>& t, const std::vector<double>& f, dou
   return sum;
 }
 
-// Time derivative by central differences (one-sided at both ends).
-std::vector<double> derivative(const std::vector<double>& t, const std::vector<double>& v) {
-  const std::size_t n = t.size();
-  std::vector<double> d(n);
-  d[0] = (v[1] - v[0]) / (t[1] - t[0]);
-  d[n - 1] = (v[n - 1] - v[n - 2]) / (t[n - 1] - t[n - 2]);
-  for (std::size_t i = 1; i + 1 < n; ++i) d[i] = (v[i + 1] - v[i - 1]) / (t[i + 1] - t[i - 1]);
-  return d;
-}
-
 // Index range of the samples with a <= t <= b (may be empty: first > last).
 struct Window {
   std::size_t first, last;
@@ -99,22 +92,36 @@ void check_column(const std::vector<double>& c, std::size_t n, const char* name,
   }
 }
 
-void validate(const ShiftTrace& tr) {
+void validate(const ShiftTrace& tr, const EvaluationSettings& s) {
   const std::size_t n = tr.size();
   if (n < 3) throw std::invalid_argument("trace has fewer than 3 samples");
-  check_column(tr.gear_position_mm, n, "gear_position_mm", false);
-  check_column(tr.sync_speed_difference_rad_s, n, "sync_speed_difference_rad_s", false);
-  check_column(tr.seat_accel_m_s2, n, "seat_accel_m_s2", false);
-  check_column(tr.gear_position_ref_mm, n, "gear_position_ref_mm", true);
-  check_column(tr.sync_friction_torque_Nm, n, "sync_friction_torque_Nm", true);
-  check_column(tr.engine_speed_rpm, n, "engine_speed_rpm", true);
-  check_column(tr.input_shaft_speed_rpm, n, "input_shaft_speed_rpm", true);
-  check_column(tr.sync_request, n, "sync_request", true);
+  for (const ShiftTraceColumn& col : kShiftTraceColumns) check_column(tr.*col.member, n, col.name, !col.required);
+  if (s.acceleration_source == AccelerationSource::Seat && tr.seat_accel_m_s2.empty()) {
+    throw std::invalid_argument("trace column seat_accel_m_s2 is missing (needed by the seat acceleration source)");
+  }
+  if (s.acceleration_source == AccelerationSource::OutputSpeed) {
+    if (tr.output_shaft_speed_rpm.empty()) {
+      throw std::invalid_argument(
+          "trace column output_shaft_speed_rpm is missing (needed by the output-speed acceleration source)");
+    }
+    if (!s.output_speed_to_road_m_rad) {
+      throw std::invalid_argument(
+          "output_speed_to_road_m_rad (r_wheel / i_final, m/rad) is not set (needed by the output-speed acceleration "
+          "source)");
+    }
+  }
   for (std::size_t i = 1; i < n; ++i) {
     if (!(tr.time_s[i] > tr.time_s[i - 1])) {
       throw std::invalid_argument("time_s is not strictly increasing at sample " + std::to_string(i));
     }
   }
+}
+
+/// a(t) of the chosen source: the seat column itself, or derived from the output shaft speed into out.
+const std::vector<double>& acceleration(const ShiftTrace& tr, const EvaluationSettings& s, std::vector<double>& out) {
+  if (s.acceleration_source == AccelerationSource::Seat) return tr.seat_accel_m_s2;
+  out = output_speed_acceleration_m_s2(tr.time_s, tr.output_shaft_speed_rpm, *s.output_speed_to_road_m_rad);
+  return out;
 }
 
 ShiftCriteria failed(ShiftCriteria c, std::string why) {
@@ -132,10 +139,23 @@ double speed_drop(const std::vector<double>& t, const std::vector<double>& n, do
 
 }  // namespace
 
+const char* acceleration_source_name(AccelerationSource s) {
+  return s == AccelerationSource::OutputSpeed ? "output_speed" : "seat";
+}
+
+std::optional<AccelerationSource> acceleration_source_from_name(std::string_view name) {
+  if (name == "seat") return AccelerationSource::Seat;
+  if (name == "output_speed" || name == "output-speed") return AccelerationSource::OutputSpeed;
+  return std::nullopt;
+}
+
 ShiftCriteria evaluate_shift(const ShiftTrace& tr, const EvaluationSettings& s) {
-  validate(tr);
+  validate(tr, s);
   const std::vector<double>& t = tr.time_s;
+  std::vector<double> derived;
+  const std::vector<double>& a = acceleration(tr, s, derived);
   ShiftCriteria c;
+  c.acceleration_source = s.acceleration_source;
 
   // Progress towards the target side, 0 at neutral.
   const double dir = (s.end_position_mm >= s.neutral_position_mm) ? 1.0 : -1.0;
@@ -185,22 +205,21 @@ ShiftCriteria evaluate_shift(const ShiftTrace& tr, const EvaluationSettings& s) 
 
   // eq. 4.5: D = (1/tsyn) * ((1/tsyn) * integral a^4 dt)^(1/4).
   std::vector<double> a4(tr.size());
-  std::transform(tr.seat_accel_m_s2.begin(), tr.seat_accel_m_s2.end(), a4.begin(),
-                 [](double a) { return a * a * a * a; });
+  std::transform(a.begin(), a.end(), a4.begin(), [](double x) { return x * x * x * x; });
   c.D_m_s3 = std::pow(integrate(t, a4, c.t_begin_s, c.t_end_s) / tsyn_s, 0.25) / tsyn_s;
 
   // apos/jpos in t2, jneg in t3 (eq. 4.6-4.10). The friction torque pushes the acceleration in
   // the direction -K (eq. 4.4), engagement in t3 in the direction +K.
-  const std::vector<double> jerk = derivative(t, tr.seat_accel_m_s2);
+  const std::vector<double> jerk = time_derivative(t, a);
   const double towards_peak = -static_cast<double>(c.k_sign);
   const Window w2 = samples_in(t, c.t2_begin_s, c.t3_begin_s);
   if (!w2.empty()) {
-    const std::size_t peak = arg_max(w2, [&](std::size_t i) { return towards_peak * tr.seat_accel_m_s2[i]; });
-    c.apos_m_s2 = tr.seat_accel_m_s2[peak];
+    const std::size_t peak = arg_max(w2, [&](std::size_t i) { return towards_peak * a[i]; });
+    c.apos_m_s2 = a[peak];
     const std::size_t rise = arg_max({w2.first, peak}, [&](std::size_t i) { return towards_peak * jerk[i]; });
     c.jpos_m_s3 = jerk[rise];
   } else {
-    c.apos_m_s2 = sample_at(t, tr.seat_accel_m_s2, c.t2_begin_s);
+    c.apos_m_s2 = sample_at(t, a, c.t2_begin_s);
     c.jpos_m_s3 = sample_at(t, jerk, c.t2_begin_s);
   }
   const Window w3 = samples_in(t, c.t3_begin_s, c.t_end_s);

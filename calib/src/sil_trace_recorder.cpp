@@ -38,7 +38,6 @@ const Signal kSignals[] = {
     {"clutch_pressure_bar", [](const SilSample& s) { return s.truth->clutch_pressure_bar; }},
     {"clutch_valve_current_A", [](const SilSample& s) { return s.truth->clutch_valve_current_A; }},
     {"engine_torque_Nm", [](const SilSample& s) { return s.truth->engine_torque_Nm; }},
-    {"output_shaft_speed_rpm", [](const SilSample& s) { return s.truth->output_shaft_speed_rpm; }},
     {"vehicle_speed_m_s", [](const SilSample& s) { return s.truth->vehicle_speed_m_s; }},
     {"vehicle_accel_m_s2", [](const SilSample& s) { return s.truth->vehicle_accel_m_s2; }},
     {"gate_position_mm", [](const SilSample& s) { return s.truth->gate_position_mm; }},
@@ -75,6 +74,12 @@ std::vector<std::string> TraceRecorder::parse_signal_list(const std::string& tex
 TraceRecorder::TraceRecorder(const std::vector<std::string>& extra_signals) {
   std::vector<bool> selected(kSignalCount, false);
   for (const std::string& name : extra_signals) {
+    // An evaluator column (e.g. output_shaft_speed_rpm, an extra signal before it became one) is
+    // always recorded: asking for it is not an error.
+    if (std::any_of(kShiftTraceColumns.begin(), kShiftTraceColumns.end(),
+                    [&name](const ShiftTraceColumn& c) { return name == c.name; })) {
+      continue;
+    }
     if (name == "all") {
       std::fill(selected.begin(), selected.end(), true);
       continue;
@@ -94,11 +99,7 @@ TraceRecorder::TraceRecorder(const std::vector<std::string>& extra_signals) {
 }
 
 void TraceRecorder::reserve(std::size_t rows) {
-  for (std::vector<double>* c : {&trace_.time_s, &trace_.gear_position_mm, &trace_.sync_speed_difference_rad_s,
-                                 &trace_.seat_accel_m_s2, &trace_.gear_position_ref_mm, &trace_.sync_friction_torque_Nm,
-                                 &trace_.engine_speed_rpm, &trace_.input_shaft_speed_rpm, &trace_.sync_request}) {
-    c->reserve(rows);
-  }
+  for (const ShiftTraceColumn& c : kShiftTraceColumns) (trace_.*c.member).reserve(rows);
   for (std::vector<double>& c : extra_) c.reserve(rows);
 }
 
@@ -118,6 +119,7 @@ void TraceRecorder::record(const SilSample& s) {
   trace_.engine_speed_rpm.push_back(o.engine_speed_rpm);
   trace_.input_shaft_speed_rpm.push_back(o.input_shaft_speed_rpm);
   trace_.sync_request.push_back(s.sync_request ? 1.0 : 0.0);
+  trace_.output_shaft_speed_rpm.push_back(o.output_shaft_speed_rpm);
   for (std::size_t k = 0; k < extra_ids_.size(); ++k) extra_[k].push_back(kSignals[extra_ids_[k]].get(s));
 }
 

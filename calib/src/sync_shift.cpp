@@ -204,8 +204,14 @@ EvaluationSettings shift_evaluation_settings(int from_gear, int to_gear) {
   return s;
 }
 
+EvaluationSettings shift_evaluation_settings(const plant::PlantParams& params, int from_gear, int to_gear) {
+  EvaluationSettings s = shift_evaluation_settings(from_gear, to_gear);
+  s.output_speed_to_road_m_rad = plant::output_speed_to_road_m_rad(params);
+  return s;
+}
+
 EvaluationSettings SyncShiftBench::evaluation_settings() const {
-  return shift_evaluation_settings(setup_.from_gear, setup_.to_gear);
+  return shift_evaluation_settings(params_, setup_.from_gear, setup_.to_gear);
 }
 
 SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, bool measure_time) {

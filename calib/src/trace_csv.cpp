@@ -16,24 +16,7 @@ namespace {
 
 using Column = std::vector<double> ShiftTrace::*;
 
-struct ColumnSpec {
-  const char* name;
-  Column member;
-  bool required;
-};
-
-// The documented columns (docs/TRACE_FORMAT.md), in the order the writer emits them.
-constexpr std::array<ColumnSpec, 9> kColumns{{
-    {"time_s", &ShiftTrace::time_s, true},
-    {"gear_position_mm", &ShiftTrace::gear_position_mm, true},
-    {"sync_speed_difference_rad_s", &ShiftTrace::sync_speed_difference_rad_s, true},
-    {"seat_accel_m_s2", &ShiftTrace::seat_accel_m_s2, true},
-    {"gear_position_ref_mm", &ShiftTrace::gear_position_ref_mm, false},
-    {"sync_friction_torque_Nm", &ShiftTrace::sync_friction_torque_Nm, false},
-    {"engine_speed_rpm", &ShiftTrace::engine_speed_rpm, false},
-    {"input_shaft_speed_rpm", &ShiftTrace::input_shaft_speed_rpm, false},
-    {"sync_request", &ShiftTrace::sync_request, false},
-}};
+constexpr const char* kFactorKey = "output_speed_to_road_m_rad";
 
 // Metadata lines "# key=value" set evaluation settings.
 using SettingField = double EvaluationSettings::*;
@@ -60,6 +43,12 @@ void read_metadata(const std::string& file, int line_no, std::string_view body, 
   if (eq == std::string_view::npos) return;  // a free comment
   const std::string key(trim_blanks(body.substr(0, eq)));
   const std::string_view value = trim_blanks(body.substr(eq + 1));
+  if (key == kFactorKey) {
+    const double f = number_or_throw(file, line_no, 0, key, value);
+    if (!(f > 0.0)) throw InputError(file, line_no, 0, key, "must be positive (r_wheel / i_final in m/rad)");
+    settings.output_speed_to_road_m_rad = f;
+    return;
+  }
   if (key == "k_sign") {
     const double k = number_or_throw(file, line_no, 0, key, value);
     if (k != 1.0 && k != -1.0) throw InputError(file, line_no, 0, key, "must be -1 (upshift) or +1 (downshift)");
@@ -69,7 +58,7 @@ void read_metadata(const std::string& file, int line_no, std::string_view body, 
   const auto& fields = metadata_fields();
   const auto it = fields.find(key);
   if (it == fields.end()) {
-    std::string known = "k_sign";
+    std::string known = std::string("k_sign, ") + kFactorKey;
     for (const auto& [name, member] : fields) known += ", " + name;
     throw InputError(file, line_no, 0, key, "unknown metadata key (known: " + known + ")");
   }
@@ -83,6 +72,7 @@ TraceFile parse_trace_csv(const std::string& text, const std::string& name) {
     throw InputError(name, 0, 0, "", "empty file, expected a CSV trace with a header row");
   }
   TraceFile out;
+  out.name = name;
   std::vector<Column> column_of_field;  // per CSV column: where it goes (nullptr: ignored column)
   std::vector<std::string> field_names;
   bool have_header = false;
@@ -103,17 +93,23 @@ TraceFile parse_trace_csv(const std::string& text, const std::string& name) {
         if (seen.count(col) != 0) throw InputError(name, line_no, f.column, col, "duplicate column");
         seen[col] = f.column;
         Column member = nullptr;
-        for (const ColumnSpec& spec : kColumns) {
+        for (const ShiftTraceColumn& spec : kShiftTraceColumns) {
           if (col == spec.name) member = spec.member;
         }
         column_of_field.push_back(member);
         field_names.push_back(col);
       }
-      for (const ColumnSpec& spec : kColumns) {
+      for (const ShiftTraceColumn& spec : kShiftTraceColumns) {
         if (spec.required && seen.count(spec.name) == 0) {
           throw InputError(name, line_no, 0, spec.name, "required column missing from the header");
         }
       }
+      if (seen.count("seat_accel_m_s2") == 0 && seen.count("output_shaft_speed_rpm") == 0) {
+        throw InputError(name, line_no, 0, "seat_accel_m_s2",
+                         "required column missing from the header (or output_shaft_speed_rpm for the output-speed "
+                         "acceleration source)");
+      }
+      out.header_line = line_no;
       have_header = true;
       continue;
     }
@@ -136,6 +132,27 @@ TraceFile parse_trace_csv(const std::string& text, const std::string& name) {
   return out;
 }
 
+void check_acceleration_source(const TraceFile& file) {
+  const EvaluationSettings& s = file.settings;
+  if (s.acceleration_source == AccelerationSource::Seat) {
+    if (file.trace.seat_accel_m_s2.empty()) {
+      throw InputError(file.name, file.header_line, 0, "seat_accel_m_s2",
+                       "column missing from the header, needed by the seat acceleration source "
+                       "(--acceleration output-speed uses output_shaft_speed_rpm instead)");
+    }
+    return;
+  }
+  if (file.trace.output_shaft_speed_rpm.empty()) {
+    throw InputError(file.name, file.header_line, 0, "output_shaft_speed_rpm",
+                     "column missing from the header, needed by the output-speed acceleration source");
+  }
+  if (!s.output_speed_to_road_m_rad) {
+    throw InputError(file.name, 0, 0, kFactorKey,
+                     std::string("metadata line '# ") + kFactorKey +
+                         "=VALUE' (r_wheel / i_final, m/rad) missing, needed by the output-speed acceleration source");
+  }
+}
+
 TraceFile read_trace_csv(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), 0, 0, "", "cannot open for reading");
@@ -154,16 +171,19 @@ std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& 
   std::string s = "# amtcal-trace 1 (docs/TRACE_FORMAT.md)\n";
   for (const auto& [key, member] : metadata_fields()) s += "# " + key + "=" + format_double_exact(settings.*member) + "\n";
   if (settings.k_sign) s += "# k_sign=" + std::to_string(*settings.k_sign) + "\n";
+  if (settings.output_speed_to_road_m_rad) {
+    s += std::string("# ") + kFactorKey + "=" + format_double_exact(*settings.output_speed_to_road_m_rad) + "\n";
+  }
   std::vector<const std::vector<double>*> cols;
   std::string header;
-  for (const ColumnSpec& spec : kColumns) {
+  for (const ShiftTraceColumn& spec : kShiftTraceColumns) {
     const std::vector<double>& c = trace.*(spec.member);
     if (!spec.required && c.empty()) continue;
     cols.push_back(&c);
     header += (header.empty() ? "" : ",") + std::string(spec.name);
   }
   for (const ExtraColumn& e : extra) {
-    for (const ColumnSpec& spec : kColumns) {
+    for (const ShiftTraceColumn& spec : kShiftTraceColumns) {
       if (e.name == spec.name) throw std::invalid_argument("extra column " + e.name + " clashes with a trace column");
     }
     if (e.values == nullptr || e.values->size() != trace.size()) {

@@ -213,17 +213,11 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
       return first < v.size() ? std::vector<double>(v.begin() + static_cast<std::ptrdiff_t>(first), v.end())
                               : std::vector<double>{};
     };
-    tail.time_s = crop(all.time_s);
-    tail.gear_position_mm = crop(all.gear_position_mm);
-    tail.sync_speed_difference_rad_s = crop(all.sync_speed_difference_rad_s);
-    tail.seat_accel_m_s2 = crop(all.seat_accel_m_s2);
-    tail.gear_position_ref_mm = crop(all.gear_position_ref_mm);
-    tail.sync_friction_torque_Nm = crop(all.sync_friction_torque_Nm);
-    tail.engine_speed_rpm = crop(all.engine_speed_rpm);
-    tail.input_shaft_speed_rpm = crop(all.input_shaft_speed_rpm);
-    tail.sync_request = crop(all.sync_request);
+    for (const ShiftTraceColumn& c : kShiftTraceColumns) tail.*c.member = crop(all.*c.member);
     const int from = setup.launch_from_standstill ? 1 : setup.start_gear;
-    res.criteria = evaluate_shift(tail, shift_evaluation_settings(from, setup.target_gear));
+    EvaluationSettings settings = shift_evaluation_settings(params, from, setup.target_gear);
+    settings.acceleration_source = setup.acceleration_source;
+    res.criteria = evaluate_shift(tail, settings);
   }
   return res;
 }

@@ -88,6 +88,71 @@ TEST(TraceCsv, ErrorsNameFileLineColumnAndField) {
   EXPECT_EQ(error_of(std::string(kHeader) + "0,20,-40,0\n"), "t.csv: a trace needs at least 3 rows of samples");
 }
 
+TEST(TraceCsv, OutputSpeedColumnAndFactorRoundTrip) {
+  amtcal::test::SyntheticShift s;
+  s.dt_s = 1e-3;
+  ShiftTrace tr = s.build();
+  for (double t : tr.time_s) tr.output_shaft_speed_rpm.push_back(1200.0 + 300.0 * t * t);
+  EvaluationSettings st = amtcal::test::SyntheticShift::settings();
+  st.output_speed_to_road_m_rad = 0.271 / (60.0 / 18.0);
+  const std::string text = format_trace_csv(tr, st);
+  EXPECT_NE(text.find("\n# output_speed_to_road_m_rad=0.0813"), std::string::npos) << text.substr(0, 400);
+  TraceFile back = parse_trace_csv(text, "mem.csv");
+  EXPECT_EQ(back.trace.output_shaft_speed_rpm, tr.output_shaft_speed_rpm);
+  EXPECT_EQ(back.settings.output_speed_to_road_m_rad, st.output_speed_to_road_m_rad);
+  // The file evaluates like the trace in memory with either source.
+  for (AccelerationSource src : {AccelerationSource::Seat, AccelerationSource::OutputSpeed}) {
+    st.acceleration_source = src;
+    back.settings.acceleration_source = src;
+    EXPECT_NO_THROW(check_acceleration_source(back));
+    const ShiftCriteria a = evaluate_shift(tr, st), b = evaluate_shift(back.trace, back.settings);
+    EXPECT_EQ(a.D_m_s3, b.D_m_s3);
+    EXPECT_EQ(a.jpos_m_s3, b.jpos_m_s3);
+    EXPECT_EQ(a.apos_m_s2, b.apos_m_s2);
+    EXPECT_EQ(a.jneg_m_s3, b.jneg_m_s3);
+  }
+  // Without the factor the writer leaves the line out.
+  EXPECT_EQ(format_trace_csv(tr, amtcal::test::SyntheticShift::settings()).find("output_speed_to_road_m_rad"),
+            std::string::npos);
+}
+
+TEST(TraceCsv, AccelerationSourceNeedsItsColumnAndField) {
+  const auto check_error = [](const std::string& text, AccelerationSource src) -> std::string {
+    try {
+      TraceFile f = parse_trace_csv(text, "bench.csv");
+      f.settings.acceleration_source = src;
+      check_acceleration_source(f);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  const std::string rows = "0,20,-40,0\n0.001,20.1,-40,0\n0.002,20.2,-39,0\n";
+  // A seat-only trace (header on line 2) asked for the output speed: the column is missing.
+  const std::string seat_only = "# sync_position_mm=23\n" + std::string(kHeader) + rows;
+  EXPECT_EQ(check_error(seat_only, AccelerationSource::OutputSpeed),
+            "bench.csv:2: output_shaft_speed_rpm: column missing from the header, needed by the output-speed "
+            "acceleration source");
+  EXPECT_EQ(check_error(seat_only, AccelerationSource::Seat), "no error");
+  // A bench log: output speed but no seat accelerometer, and no factor in the header.
+  const std::string bench = "time_s,gear_position_mm,sync_speed_difference_rad_s,output_shaft_speed_rpm\n" + rows;
+  EXPECT_EQ(check_error(bench, AccelerationSource::OutputSpeed),
+            "bench.csv: output_speed_to_road_m_rad: metadata line '# output_speed_to_road_m_rad=VALUE' (r_wheel / "
+            "i_final, m/rad) missing, needed by the output-speed acceleration source");
+  EXPECT_EQ(check_error("# output_speed_to_road_m_rad=0.0813\n" + bench, AccelerationSource::OutputSpeed), "no error");
+  EXPECT_EQ(check_error(bench, AccelerationSource::Seat),
+            "bench.csv:1: seat_accel_m_s2: column missing from the header, needed by the seat acceleration source "
+            "(--acceleration output-speed uses output_shaft_speed_rpm instead)");
+  // The factor must be a positive number; a header with neither acceleration column is rejected.
+  EXPECT_EQ(error_of("# output_speed_to_road_m_rad=-0.08\n" + bench),
+            "t.csv:1: output_speed_to_road_m_rad: must be positive (r_wheel / i_final in m/rad)");
+  EXPECT_EQ(error_of("# output_speed_to_road_m_rad=0.08 m/rad\n" + bench),
+            "t.csv:1: output_speed_to_road_m_rad: trailing characters ' m/rad' after 0.08");
+  EXPECT_EQ(error_of("time_s,gear_position_mm,sync_speed_difference_rad_s\n" + rows),
+            "t.csv:1: seat_accel_m_s2: required column missing from the header (or output_shaft_speed_rpm for the "
+            "output-speed acceleration source)");
+}
+
 TEST(TraceCsv, MissingFileIsAnInputError) {
   EXPECT_THROW(read_trace_csv("/nonexistent/dir/trace.csv"), InputError);
 }

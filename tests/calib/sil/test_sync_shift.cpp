@@ -44,7 +44,8 @@ std::vector<int> first_appearances(const std::vector<int>& seq) {
 }  // namespace
 
 TEST(SyncShift, DefaultShiftEngagesSecondThroughTheFiveStagesInOrder) {
-  TraceRecorder rec({"output_shaft_speed_rpm"});
+  TraceRecorder rec({"output_shaft_speed_rpm"});  // an evaluator column now: accepted, always recorded
+  EXPECT_TRUE(rec.extra_names().empty());
   const SyncShiftResult r = default_bench().run(SyncShiftRun{}, rec);
   ASSERT_TRUE(r.completed(2)) << r.failure(2);
   EXPECT_EQ(r.final_engaged_gear, 2);
@@ -59,12 +60,12 @@ TEST(SyncShift, DefaultShiftEngagesSecondThroughTheFiveStagesInOrder) {
   EXPECT_TRUE(std::is_sorted(first3, r.stage_sequence.end())) << "stages after unlocking must not go back";
   // In 2nd the input shaft turns with the output shaft through i2 = 43/22 (Table A.1).
   const double n1 = rec.shift_trace().input_shaft_speed_rpm.back();
-  const double n2 = rec.extra_column(0).back();
+  const double n2 = rec.shift_trace().output_shaft_speed_rpm.back();
   EXPECT_NEAR(n1, n2 * 43.0 / 22.0, 0.01 * n1);
   // Before the shift n1 was at the 1st-gear speed: n1 = n2 * 38/11 (the setup), so the
   // synchronizer pulled it down by the ratio step.
-  EXPECT_NEAR(rec.shift_trace().input_shaft_speed_rpm.front(), rec.extra_column(0).front() * 38.0 / 11.0,
-              0.02 * 1660.0);
+  EXPECT_NEAR(rec.shift_trace().input_shaft_speed_rpm.front(),
+              rec.shift_trace().output_shaft_speed_rpm.front() * 38.0 / 11.0, 0.02 * 1660.0);
 }
 
 TEST(SyncShift, TsynFollowsTheCommandedTrajectory) {
@@ -195,6 +196,48 @@ TEST(SyncShift, ThesisPicksAreOrderedFromSportToComfort) {
     EXPECT_GT(c[0].jpos_m_s3, c[k].jpos_m_s3) << "sport against pick " << k;
     EXPECT_GT(c[0].apos_m_s2, c[k].apos_m_s2) << "sport against pick " << k;
   }
+}
+
+TEST(SyncShift, ThesisPicksWithTheBenchOutputSpeedAccelerationOrderAposAndJposLikeTable63) {
+  // Table 6.3 was measured on the bench with a derived from the output shaft speed (§6.2.2); the
+  // same source here: a = r_v / i_0 * d(omega_out)/dt, 20 Hz low-passed. It sees the driveline's
+  // torsional swing that the body and the seat smooth away, so apos and jpos, which the seat
+  // leaves unordered between middle and comfort (ThesisPicksAreOrderedFromSportToComfort), fall
+  // strictly from sport over middle to comfort, as tsyn rises. Magnitudes are this plant's (the
+  // bench's output is a load motor, ours the vehicle), not Table 6.3's.
+  // D: asserted only that sport is the highest. NOT asserted: middle above comfort, which this
+  // model reverses (5.2 against 9.4 m/s^3). The comfort pick's D is set in t3, not t2: its long
+  // post-synchronization lets the sleeve run ahead of the reference into the gear (docs/SCENARIOS.md
+  // §6), the engagement swings the driveline (|a| up to 16 m/s^2, jneg -3200 against -1100 m/s^3
+  // for the middle pick; the seat sees it too, jneg -9.9 against -3.1) and t3 holds all of its
+  // integral of a^4, against 56 % for the middle pick. Nothing is tuned to hide that.
+  const EvaluationSettings seat = default_bench().evaluation_settings();
+  ASSERT_TRUE(seat.output_speed_to_road_m_rad.has_value());
+  EXPECT_DOUBLE_EQ(*seat.output_speed_to_road_m_rad, 0.271 / (60.0 / 18.0));  // r_v / i_0 (SPEC §3.9, Table A.1)
+  EvaluationSettings bench = seat;
+  bench.acceleration_source = AccelerationSource::OutputSpeed;
+  std::vector<ShiftCriteria> c;
+  for (const auto& t : std::vector<std::vector<double>>{{76, 84, 82}, {92, 182, 84}, {216, 242, 227}}) {
+    TraceRecorder rec;
+    const SyncShiftResult r = default_bench().run(run_with(t[0], t[1], t[2]), rec);
+    ASSERT_TRUE(r.completed(2)) << t[0] << "/" << t[1] << "/" << t[2] << ": " << r.failure(2);
+    const ShiftCriteria o = evaluate_shift(rec.shift_trace(), bench);
+    ASSERT_TRUE(o.shift_ok) << o.failure;
+    // The phases do not depend on the acceleration source.
+    EXPECT_EQ(o.tsyn_ms, r.criteria.tsyn_ms);
+    c.push_back(o);
+    std::printf("%g/%g/%g output speed: tsyn %.1f ms D %.4f apos %.4f jpos %.3f jneg %.3f\n", t[0], t[1], t[2],
+                o.tsyn_ms, o.D_m_s3, o.apos_m_s2, o.jpos_m_s3, o.jneg_m_s3);
+  }
+  for (std::size_t k = 0; k + 1 < c.size(); ++k) {
+    EXPECT_LT(c[k].tsyn_ms, c[k + 1].tsyn_ms) << k;
+    EXPECT_GT(c[k].apos_m_s2, c[k + 1].apos_m_s2) << k;
+    EXPECT_GT(c[k].jpos_m_s3, c[k + 1].jpos_m_s3) << k;
+  }
+  EXPECT_GT(c[0].D_m_s3, c[1].D_m_s3);
+  EXPECT_GT(c[0].D_m_s3, c[2].D_m_s3);
+  // An upshift: the synchronizing torque pushes the output forward (eq. 4.4, K = -1).
+  EXPECT_GT(c[2].apos_m_s2, 0.0);
 }
 
 TEST(SyncShift, SameRunAndSeedGiveABitIdenticalTrace) {

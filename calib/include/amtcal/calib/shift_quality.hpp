@@ -9,10 +9,23 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "amtcal/calib/shift_trace.hpp"
 
 namespace amtcal::calib {
+
+/// Where the acceleration a(t) of D, apos, jpos and jneg comes from.
+/// Seat: the trace's seat_accel_m_s2 (the MiL way: the body through the seat and the seat
+/// accelerometer's 20 Hz low-pass). OutputSpeed: the thesis's test bench (§6.2.2, Table 6.3),
+/// a = (r_wheel / i_final) * d(omega_out)/dt from output_shaft_speed_rpm, through the same 20 Hz
+/// low-pass (output_speed_acceleration.hpp).
+enum class AccelerationSource { Seat, OutputSpeed };
+
+/// "seat", "output_speed" (the JSON value and the trace metadata's spelling).
+const char* acceleration_source_name(AccelerationSource s);
+/// "seat", "output_speed" or "output-speed" (the command-line spelling); nullopt otherwise.
+std::optional<AccelerationSource> acceleration_source_from_name(std::string_view name);
 
 /// Where the phases begin and end. Positions in the trace's sensor frame; the side of the
 /// shift follows from sign(end - neutral).
@@ -29,12 +42,18 @@ struct EvaluationSettings {
   /// K of eq. 4.1-4.4: sign(omega_driving - omega_driven), -1 for upshifts, +1 for downshifts.
   /// Unset: taken from the sign of delta omega when t2 begins.
   std::optional<int> k_sign;
+  /// Seat (default) or OutputSpeed, see AccelerationSource.
+  AccelerationSource acceleration_source = AccelerationSource::Seat;
+  /// r_wheel / i_final: metres of road per radian of the output shaft (m/rad), > 0. Needed by the
+  /// OutputSpeed source; SiL sets it from the plant parameters, a CSV trace from its metadata.
+  std::optional<double> output_speed_to_road_m_rad;
 };
 
 struct ShiftCriteria {
   bool shift_ok = false;
   std::string failure;  ///< why the shift could not be evaluated (empty when shift_ok)
   int k_sign = 0;       ///< K used (eq. 4.1): -1 upshift, +1 downshift
+  AccelerationSource acceleration_source = AccelerationSource::Seat;  ///< what a(t) was
   double t_begin_s = 0.0, t2_begin_s = 0.0, t3_begin_s = 0.0, t_end_s = 0.0;
   double t1_ms = 0.0, t2_ms = 0.0, t3_ms = 0.0;
   double tsyn_ms = 0.0;    ///< eq. 4.11
@@ -51,7 +70,8 @@ struct ShiftCriteria {
 
 /// Never throws for a well-formed trace: a shift whose phases cannot be found gives
 /// shift_ok = false with the reason. Throws std::invalid_argument for malformed traces
-/// (column length mismatch, fewer than 3 samples, non-increasing time).
+/// (column length mismatch, fewer than 3 samples, non-increasing time, the chosen acceleration
+/// source's column or factor missing, a trace the output-speed source cannot filter).
 ShiftCriteria evaluate_shift(const ShiftTrace& trace, const EvaluationSettings& settings);
 
 }  // namespace amtcal::calib

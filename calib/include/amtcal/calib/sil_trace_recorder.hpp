@@ -31,7 +31,8 @@ class TraceRecorder {
   static const std::vector<std::string>& available_signals();
   /// "a, b,c" -> {"a", "b", "c"} (blanks trimmed, empty entries dropped).
   static std::vector<std::string> parse_signal_list(const std::string& comma_separated);
-  /// Throws std::invalid_argument naming an unknown signal. "all" selects every signal.
+  /// Throws std::invalid_argument naming an unknown signal. "all" selects every signal; the name
+  /// of an evaluator column (always recorded, e.g. output_shaft_speed_rpm) is accepted and adds nothing.
   explicit TraceRecorder(const std::vector<std::string>& extra_signals = {});
 
   void reserve(std::size_t rows);

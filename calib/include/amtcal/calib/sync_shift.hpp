@@ -107,6 +107,9 @@ struct PreShiftState {
 /// TCU's default trajectory geometry and engaged window); from_gear 0 (from neutral, a launch)
 /// leaves K to the evaluator (the sign of delta omega).
 EvaluationSettings shift_evaluation_settings(int from_gear, int to_gear);
+/// The same with the plant's output_speed_to_road_m_rad (r_wheel / i_final), so the output-speed
+/// acceleration source can evaluate the shift; the source itself stays the default (seat).
+EvaluationSettings shift_evaluation_settings(const plant::PlantParams& params, int from_gear, int to_gear);
 
 class SyncShiftBench {
  public:
@@ -119,7 +122,7 @@ class SyncShiftBench {
 
   const PreShiftState& pre_shift() const { return pre_; }
   const SyncBenchSetup& setup() const { return setup_; }
-  /// Phase positions and K of this shift for the evaluator (sensor frame).
+  /// Phase positions, K and the output-speed factor of this shift for the evaluator (sensor frame).
   EvaluationSettings evaluation_settings() const;
 
   /// Runs one shift from the pre-shift state, recording into recorder (cleared first).

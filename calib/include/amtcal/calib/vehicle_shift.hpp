@@ -60,6 +60,8 @@ struct VehicleShiftSetup {
   bool noise = false;
   std::uint64_t seed = 1;
   std::vector<VehicleFault> faults;
+  /// a(t) of the measured shift's criteria (shift_quality.hpp); seat by default.
+  AccelerationSource acceleration_source = AccelerationSource::Seat;
 };
 
 struct VehicleShiftResult {
