@@ -1,6 +1,7 @@
 // amtcal-sil: one SiL run of the real TCU actuator control against the plant (docs/SCENARIOS.md).
 //   amtcal-sil [--scenario FILE] [--t1 MS --t2 MS --t3 MS] [--controller asmc|asmc-nofuzzy|asmc-nosmpc|pi]
-//              [--noise] [--seed N] [--signals LIST] [--json] [--lcm-url URL] --out TRACE.csv
+//              [--noise] [--seed N] [--signals LIST] [--json] [--lcm-url URL] [--acceleration seat|output-speed]
+//              --out TRACE.csv
 //   amtcal-sil --compare [--scenario FILE] [--noise] [--seed N]
 //   --calibration FILE: the actuator calibration file (docs/TUNING.md) instead of the compiled-in
 //   default; --controller / --compare then switch only its controller flags.
@@ -28,6 +29,7 @@ using namespace amtcal::calib;
 
 struct Options {
   std::string scenario_path, out_path, controller, signals, lcm_url, calibration_path;
+  std::string acceleration = "seat";  ///< a(t) of the criteria: seat or output-speed
   std::optional<double> t1, t2, t3;
   std::optional<std::uint64_t> seed;
   bool noise = false, json = false, compare = false;
@@ -51,6 +53,8 @@ Scenario scenario_with_overrides(const Options& o) {
   if (!o.signals.empty()) s.signals = TraceRecorder::parse_signal_list(o.signals);
   return s;
 }
+
+AccelerationSource acceleration_source(const Options& o) { return *acceleration_source_from_name(o.acceleration); }
 
 /// The calibration of --calibration FILE, if given.
 std::optional<amtcal::tcu::ActuatorCalibration> file_calibration(const Options& o) {
@@ -80,14 +84,18 @@ int run_vehicle(const Options& o, const Scenario& s) {
     VehicleShiftSetup setup = s.vehicle->runs[i];
     if (o.noise) setup.noise = true;
     if (o.seed) setup.seed = *o.seed;
+    setup.acceleration_source = acceleration_source(o);
+    const amtcal::plant::PlantParams params = amtcal::plant::lupo_amt_parameters();
     TraceRecorder recorder(s.signals);
-    const VehicleShiftResult r = run_vehicle_shift(amtcal::plant::lupo_amt_parameters(), setup, &recorder);
+    const VehicleShiftResult r = run_vehicle_shift(params, setup, &recorder);
     std::filesystem::path out = o.out_path;
     const std::string& shift = s.vehicle->shift_names[i];
     if (s.vehicle->runs.size() > 1) {
       out.replace_filename(out.stem().string() + "_" + shift + out.extension().string());
     }
-    write_file_atomically(out, recorder.csv(EvaluationSettings{}));
+    EvaluationSettings trace_settings;
+    trace_settings.output_speed_to_road_m_rad = amtcal::plant::output_speed_to_road_m_rad(params);
+    write_file_atomically(out, recorder.csv(trace_settings));
     if (o.json && r.criteria) {
       fmt::print("{}\n", criteria_to_json(*r.criteria));
     } else {
@@ -113,7 +121,13 @@ int run_shifts(const Options& o) {
   for (SyncShiftRun run : s.runs()) {
     if (cal) run.calibration = o.controller.empty() ? *cal : actuator_calibration_for(run.controller, *cal, run.t1_ms, run.t2_ms, run.t3_ms);
     TraceRecorder recorder(s.signals);
-    const SyncShiftResult r = bench.run(run, recorder);
+    SyncShiftResult r = bench.run(run, recorder);
+    if (!r.error && acceleration_source(o) != AccelerationSource::Seat) {
+      // The bench scores with the seat; the same recorded trace scored with the chosen source.
+      EvaluationSettings es = bench.evaluation_settings();
+      es.acceleration_source = acceleration_source(o);
+      r.criteria = evaluate_shift(recorder.shift_trace(), es);
+    }
     std::filesystem::path out = o.out_path;
     if (s.sweep) {
       const double v =
@@ -159,6 +173,10 @@ int main(int argc, char** argv) {
   app.add_option("--lcm-url", o.lcm_url, "also publish each shift on this LCM URL (memq://, file://; docs/BUSES.md)");
   app.add_option("--calibration", o.calibration_path,
                  "actuator calibration file (CSV, docs/TUNING.md); default: the one compiled into the TCU");
+  app.add_option("--acceleration", o.acceleration,
+                 "a(t) of D, apos, jpos, jneg: seat (default) or output-speed (derived from the output shaft speed "
+                 "as on the thesis's bench, Table 6.3)")
+      ->check(CLI::IsMember({"seat", "output-speed"}));
   app.add_flag("--compare", o.compare, "controller comparison (Tables 3.6/3.7, Fig. 3.26/3.27) instead of one shift");
   CLI11_PARSE(app, argc, argv);
   try {

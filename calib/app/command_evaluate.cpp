@@ -16,6 +16,7 @@ struct EvaluateOptions {
   bool json = false;
   std::optional<double> neutral_mm, sync_mm, end_mm, synchronized_rad_s;
   std::optional<int> k_sign;
+  std::string acceleration = "seat";
 };
 
 int run_evaluate(const EvaluateOptions& o) {
@@ -26,6 +27,8 @@ int run_evaluate(const EvaluateOptions& o) {
   if (o.end_mm) s.end_position_mm = *o.end_mm;
   if (o.synchronized_rad_s) s.synchronized_speed_rad_s = *o.synchronized_rad_s;
   if (o.k_sign) s.k_sign = *o.k_sign;
+  s.acceleration_source = *acceleration_source_from_name(o.acceleration);
+  check_acceleration_source(file);
   const ShiftCriteria c = evaluate_shift(file.trace, s);
   if (o.json) {
     fmt::print("{}\n", criteria_to_json(c));
@@ -49,6 +52,10 @@ Command add_evaluate_command(CLI::App& parent) {
   cmd->add_option("--synchronized-rad-s", o->synchronized_rad_s, "|delta omega| counted as synchronized");
   cmd->add_option("--k-sign", o->k_sign, "-1 upshift, +1 downshift (default: from the sign of delta omega)")
       ->check(CLI::IsMember({-1, 1}));
+  cmd->add_option("--acceleration", o->acceleration,
+                  "a(t) of D, apos, jpos, jneg: seat (seat_accel_m_s2, default) or output-speed (the thesis bench: "
+                  "output_speed_to_road_m_rad * d(output_shaft_speed)/dt, 20 Hz low-passed)")
+      ->check(CLI::IsMember({"seat", "output-speed"}));
   return {cmd, [o] { return run_evaluate(*o); }};
 }
 

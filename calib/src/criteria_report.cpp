@@ -18,6 +18,7 @@ std::string text_or_dash(const std::optional<double>& v, const char* format) {
 std::string criteria_to_json(const ShiftCriteria& c) {
   nlohmann::json j;
   j["shift_ok"] = c.shift_ok;
+  j["acceleration_source"] = acceleration_source_name(c.acceleration_source);
   if (!c.shift_ok) {
     j["failure"] = c.failure;
     return j.dump();
@@ -48,7 +49,8 @@ std::string criteria_to_text(const ShiftCriteria& c) {
   s += fmt::format("{} from {:.4f} s to {:.4f} s\n", c.k_sign < 0 ? "upshift" : "downshift", c.t_begin_s, c.t_end_s);
   s += fmt::format("  t1 {:8.1f} ms   t2 {:8.1f} ms   t3 {:8.1f} ms   tsyn {:8.1f} ms\n", c.t1_ms, c.t2_ms, c.t3_ms,
                    c.tsyn_ms);
-  s += fmt::format("  D    {:10.4f} m/s^3   (discomfort, eq. 4.5)\n", c.D_m_s3);
+  s += fmt::format("  D    {:10.4f} m/s^3   (discomfort, eq. 4.5; acceleration from {})\n", c.D_m_s3,
+                   c.acceleration_source == AccelerationSource::OutputSpeed ? "the output shaft speed" : "the seat");
   s += fmt::format("  apos {:10.4f} m/s^2   jpos {:10.4f} m/s^3   jneg {:10.4f} m/s^3\n", c.apos_m_s2, c.jpos_m_s3,
                    c.jneg_m_s3);
   s += "  wear " + text_or_dash(c.wear_J, "{:10.4f}") + " J   (eq. 4.12)\n";

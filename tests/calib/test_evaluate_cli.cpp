@@ -65,3 +65,39 @@ TEST(EvaluateCli, FailedShiftExitsOneAndBadFileExitsTwo) {
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find(bad.string() + ":2:3: gear_position_mm: 'x' is not a number"), std::string::npos) << r.out;
 }
+
+TEST(EvaluateCli, OutputSpeedAccelerationNeedsTheColumnAndTheHeaderField) {
+  amtcal::test::SyntheticShift s;
+  s.dt_s = 1e-3;
+  amtcal::calib::ShiftTrace tr = s.build();
+  for (double t : tr.time_s) tr.output_shaft_speed_rpm.push_back(1500.0 + 400.0 * t);  // 41.9 rad/s^2
+  auto st = amtcal::test::SyntheticShift::settings();
+  const auto no_factor = temp_file("no_factor.csv", amtcal::calib::format_trace_csv(tr, st));
+  st.output_speed_to_road_m_rad = 0.0813;
+  const auto path = temp_file("bench.csv", amtcal::calib::format_trace_csv(tr, st));
+
+  CliResult r = run_cli("evaluate --json --acceleration output-speed " + path.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["acceleration_source"], "output_speed");
+  // Constant alpha: a = factor * alpha throughout, D = a / tsyn (eq. 4.5).
+  const double a = 0.0813 * 400.0 * 3.14159265358979323846 / 30.0;
+  EXPECT_NEAR(j["apos_m_s2"].get<double>(), a, 1e-9 * a);
+  EXPECT_NEAR(j["D_m_s3"].get<double>(), a / (j["tsyn_ms"].get<double>() * 1e-3), 1e-6);
+  // The default is the seat, and the text report says which source it read.
+  r = run_cli("evaluate --json " + path.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["acceleration_source"], "seat");
+  EXPECT_EQ(j["apos_m_s2"].get<double>(), 0.0);
+  r = run_cli("evaluate --acceleration output-speed " + path.string());
+  EXPECT_NE(r.out.find("acceleration from the output shaft speed"), std::string::npos) << r.out;
+  r = run_cli("evaluate " + path.string());
+  EXPECT_NE(r.out.find("acceleration from the seat"), std::string::npos) << r.out;
+
+  r = run_cli("evaluate --acceleration output-speed " + no_factor.string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find(no_factor.string() + ": output_speed_to_road_m_rad: metadata line"), std::string::npos) << r.out;
+  r = run_cli("evaluate --acceleration wheel " + path.string());
+  EXPECT_NE(r.exit_code, 0) << r.out;
+}

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -26,22 +27,56 @@ std::string temp_path(const std::string& name) {
   return (scratch / name).string();
 }
 
+struct SilAndEvaluate {
+  nlohmann::json sil, evaluate;  ///< the JSON criteria each printed
+};
+
+/// `amtcal-sil ARGS --json --out TRACE`, then `amtcal-calib evaluate ARGS --json TRACE`; nullopt
+/// (with the failure recorded) when either does not exit 0.
+std::optional<SilAndEvaluate> sil_then_evaluate(const std::string& trace, const std::string& sil_args,
+                                                const std::string& evaluate_args) {
+  const Result sil = run(std::string(AMTCAL_SIL_EXE) + " --json " + sil_args + " --out " + trace);
+  if (sil.exit_code != 0) {
+    ADD_FAILURE() << "amtcal-sil exit " << sil.exit_code << ": " << sil.out;
+    return std::nullopt;
+  }
+  const Result eval = run(std::string(AMTCAL_CALIB_EXE) + " evaluate --json " + evaluate_args + " " + trace);
+  if (eval.exit_code != 0) {
+    ADD_FAILURE() << "amtcal-calib evaluate exit " << eval.exit_code << ": " << eval.out;
+    return std::nullopt;
+  }
+  return SilAndEvaluate{nlohmann::json::parse(sil.out), nlohmann::json::parse(eval.out)};
+}
+
 }  // namespace
 
 TEST(SilCli, TraceEvaluatesToTheSameCriteriaInAmtcalCalib) {
-  const std::string trace = temp_path("default.csv");
-  const Result sil = run(std::string(AMTCAL_SIL_EXE) + " --json --noise --seed 3 --out " + trace);
-  ASSERT_EQ(sil.exit_code, 0) << sil.out;
-  const Result eval = run(std::string(AMTCAL_CALIB_EXE) + " evaluate --json " + trace);
-  ASSERT_EQ(eval.exit_code, 0) << eval.out;
-  const nlohmann::json a = nlohmann::json::parse(sil.out);
-  const nlohmann::json b = nlohmann::json::parse(eval.out);
-  EXPECT_EQ(a, b);
+  const auto r = sil_then_evaluate(temp_path("default.csv"), "--noise --seed 3", "");
+  ASSERT_TRUE(r);
+  const nlohmann::json& a = r->sil;
+  EXPECT_EQ(a, r->evaluate);
   for (const char* key : {"t1_ms", "t2_ms", "t3_ms", "tsyn_ms", "D_m_s3", "jpos_m_s3", "apos_m_s2", "jneg_m_s3",
                           "wear_J", "e_nrms_pct", "shift_ok"}) {
     EXPECT_TRUE(a.contains(key)) << key;
   }
   EXPECT_TRUE(a["shift_ok"].get<bool>());
+}
+
+TEST(SilCli, OutputSpeedAccelerationEvaluatesTheSameInAmtcalCalib) {
+  // The trace carries output_shaft_speed_rpm and the plant's r_wheel / i_final in its header,
+  // so amtcal-calib derives the same acceleration from the file as amtcal-sil did in memory.
+  const std::string trace = temp_path("output_speed.csv");
+  const auto r = sil_then_evaluate(trace, "--acceleration output-speed", "--acceleration output-speed");
+  ASSERT_TRUE(r);
+  const nlohmann::json& a = r->sil;
+  EXPECT_EQ(a, r->evaluate);
+  EXPECT_EQ(a["acceleration_source"], "output_speed");
+  // The seat scoring of the same file is another signal: other comfort figures, same phases.
+  const nlohmann::json seat =
+      nlohmann::json::parse(run(std::string(AMTCAL_CALIB_EXE) + " evaluate --json " + trace).out);
+  EXPECT_EQ(seat["acceleration_source"], "seat");
+  EXPECT_EQ(seat["tsyn_ms"], a["tsyn_ms"]);
+  EXPECT_NE(seat["D_m_s3"], a["D_m_s3"]);
 }
 
 TEST(SilCli, FailedShiftExitsOneBadScenarioExitsTwo) {
