@@ -93,6 +93,12 @@ TEST(SyncShiftEarlyStop, StoppingOnceEvaluatedGivesTheFullRunsCriteriaBitForBit)
     ASSERT_TRUE(early.completed(c.setup.to_gear)) << early.failure(c.setup.to_gear);
     expect_same_criteria(full.criteria, early.criteria);
     EXPECT_EQ(early.final_engaged_gear, c.setup.to_gear);
+    // The bench's acceleration source reads one sample further (a central difference of the
+    // output speed before the jerk's): still inside the margin.
+    EvaluationSettings bench_source = bench.evaluation_settings();
+    bench_source.acceleration_source = AccelerationSource::OutputSpeed;
+    expect_same_criteria(evaluate_shift(full_trace.shift_trace(), bench_source),
+                         evaluate_shift(early_trace.shift_trace(), bench_source));
 
     // The early run is the full run's beginning and ends kEvaluatedMargin_ms (+ the sample
     // grid) after t_end; the full run covers the trajectory and the tail.
