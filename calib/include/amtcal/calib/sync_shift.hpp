@@ -81,7 +81,8 @@ struct SyncShiftRun {
 };
 
 /// Samples recorded after t_end when a run stops once evaluated: the evaluator reads the first
-/// sample at or after t_end (interpolated crossing) and the one after it (central-difference jerk).
+/// sample at or after t_end (interpolated crossing) and the one after it (central-difference
+/// jerk); the output-speed acceleration source one more (the speed's central difference).
 inline constexpr int kEvaluatedMargin_ms = 2;
 
 /// A plant failure: where and why the run stopped.
