@@ -139,7 +139,7 @@ tcu::ActuatorCalibration actuator_calibration_for(SyncController c, const tcu::A
 
 std::string SilError::describe() const {
   std::string s = "plant failed at t = " + std::to_string(time_s) + " s in " + component;
-  if (solver_flag != 0) s += " (CVODE flag " + std::to_string(solver_flag) + ")";
+  if (solver_flag != 0) s += " (solver flag " + std::to_string(solver_flag) + ")";  // CVODE or ARKODE (SolverParams::method)
   return s + ": " + message;
 }
 
