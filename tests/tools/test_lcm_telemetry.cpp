@@ -16,6 +16,7 @@
 #include "amtcal/calib/trace_csv.hpp"
 #include "lcm_test_messages.hpp"
 #include "shift_trace_builder.hpp"
+#include "criteria_equality.hpp"
 #include "scratch_dir.hpp"
 
 namespace amtcal {
@@ -51,30 +52,6 @@ void expect_plant_equal(const plant::PlantOutputs& a, const plant::PlantOutputs&
   EXPECT_EQ(a.vehicle_speed_m_s, b.vehicle_speed_m_s);
   EXPECT_EQ(a.vehicle_accel_m_s2, b.vehicle_accel_m_s2);
   EXPECT_EQ(a.seat_accel_m_s2, b.seat_accel_m_s2);
-}
-
-void expect_criteria_equal(const calib::ShiftCriteria& a, const calib::ShiftCriteria& b) {
-  EXPECT_EQ(a.shift_ok, b.shift_ok);
-  EXPECT_EQ(a.failure, b.failure);
-  EXPECT_EQ(a.k_sign, b.k_sign);
-  EXPECT_EQ(a.t_begin_s, b.t_begin_s);
-  EXPECT_EQ(a.t2_begin_s, b.t2_begin_s);
-  EXPECT_EQ(a.t3_begin_s, b.t3_begin_s);
-  EXPECT_EQ(a.t_end_s, b.t_end_s);
-  EXPECT_EQ(a.t1_ms, b.t1_ms);
-  EXPECT_EQ(a.t2_ms, b.t2_ms);
-  EXPECT_EQ(a.t3_ms, b.t3_ms);
-  EXPECT_EQ(a.tsyn_ms, b.tsyn_ms);
-  EXPECT_EQ(a.D_m_s3, b.D_m_s3);
-  EXPECT_EQ(a.apos_m_s2, b.apos_m_s2);
-  EXPECT_EQ(a.jpos_m_s3, b.jpos_m_s3);
-  EXPECT_EQ(a.jneg_m_s3, b.jneg_m_s3);
-  EXPECT_EQ(a.wear_J, b.wear_J);
-  EXPECT_EQ(a.e_nrms_pct, b.e_nrms_pct);
-  EXPECT_EQ(a.e_max_mm, b.e_max_mm);
-  EXPECT_EQ(a.e_rms_mm, b.e_rms_mm);
-  EXPECT_EQ(a.engine_speed_drop_rpm, b.engine_speed_drop_rpm);
-  EXPECT_EQ(a.input_speed_drop_rpm, b.input_speed_drop_rpm);
 }
 
 using test::ScratchDir;
@@ -170,7 +147,7 @@ TEST(LcmTelemetry, ShiftQualityConvertsBothWaysIncludingUnknownCriteria) {
   const test::SyntheticShift shape{};
   calib::ShiftCriteria c = calib::evaluate_shift(shape.build(), test::SyntheticShift::settings());
   ASSERT_TRUE(c.shift_ok) << c.failure;
-  expect_criteria_equal(bus::from_lcm(bus::to_lcm(c)), c);
+  test::expect_identical_criteria(bus::from_lcm(bus::to_lcm(c)), c);
   c.wear_J.reset();
   c.e_nrms_pct.reset();
   c.e_max_mm.reset();
@@ -180,7 +157,7 @@ TEST(LcmTelemetry, ShiftQualityConvertsBothWaysIncludingUnknownCriteria) {
   const calib::ShiftCriteria back = bus::from_lcm(bus::to_lcm(c));
   EXPECT_FALSE(back.wear_J.has_value());
   EXPECT_FALSE(back.e_rms_mm.has_value());
-  expect_criteria_equal(back, c);
+  test::expect_identical_criteria(back, c);
 }
 
 TEST(LcmTelemetry, EveryTypeSurvivesEncodeLogDecodeUnchanged) {
@@ -231,7 +208,7 @@ TEST(LcmTelemetry, EveryTypeSurvivesEncodeLogDecodeUnchanged) {
     if (i == 3) {
       amtcal_lcm::shift_quality back;
       ASSERT_GT(back.decode(e->data, 0, e->datalen), 0);
-      expect_criteria_equal(bus::from_lcm(back), criteria);
+      test::expect_identical_criteria(bus::from_lcm(back), criteria);
     }
   }
   EXPECT_EQ(in.readNextEvent(), nullptr);
@@ -289,7 +266,7 @@ TEST(LcmTelemetry, LogOfASyntheticShiftGivesTheInProcessCriteria) {
   // The builder's analytic phase instants confirm the evaluator saw the intended shift.
   EXPECT_NEAR(expected.t_begin_s, shape.t_request_s, 1e-9);
   EXPECT_NEAR(expected.t_end_s, shape.t_end(), 1e-6);
-  expect_criteria_equal(calib::evaluate_shift(csv.trace, csv.settings), expected);
+  test::expect_identical_criteria(calib::evaluate_shift(csv.trace, csv.settings), expected);
 }
 
 TEST(LcmTelemetry, Lcm2CsvToolWritesATraceTheEvaluatorReads) {
@@ -302,7 +279,7 @@ TEST(LcmTelemetry, Lcm2CsvToolWritesATraceTheEvaluatorReads) {
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const calib::TraceFile csv = calib::read_trace_csv(dir / "shift.csv");
   EXPECT_EQ(csv.settings.sync_position_mm, 23.0);
-  expect_criteria_equal(calib::evaluate_shift(csv.trace, csv.settings),
+  test::expect_identical_criteria(calib::evaluate_shift(csv.trace, csv.settings),
                         calib::evaluate_shift(shape.build(), test::SyntheticShift::settings()));
 
   // A file that is not an LCM log: exit code 2, no output file.

@@ -10,6 +10,7 @@
 
 #include "amtcal/calib/sync_shift.hpp"
 #include "amtcal/calib/tracking_comparison.hpp"
+#include "criteria_equality.hpp"
 
 using namespace amtcal::calib;
 
@@ -53,26 +54,6 @@ std::vector<EarlyStopCase> cases() {
   return out;
 }
 
-void expect_same_criteria(const ShiftCriteria& a, const ShiftCriteria& b) {
-  EXPECT_EQ(a.shift_ok, b.shift_ok);
-  EXPECT_EQ(a.k_sign, b.k_sign);
-  EXPECT_EQ(a.t_begin_s, b.t_begin_s);
-  EXPECT_EQ(a.t2_begin_s, b.t2_begin_s);
-  EXPECT_EQ(a.t3_begin_s, b.t3_begin_s);
-  EXPECT_EQ(a.t_end_s, b.t_end_s);
-  EXPECT_EQ(a.tsyn_ms, b.tsyn_ms);
-  EXPECT_EQ(a.D_m_s3, b.D_m_s3);
-  EXPECT_EQ(a.apos_m_s2, b.apos_m_s2);
-  EXPECT_EQ(a.jpos_m_s3, b.jpos_m_s3);
-  EXPECT_EQ(a.jneg_m_s3, b.jneg_m_s3);
-  EXPECT_EQ(a.wear_J, b.wear_J);
-  EXPECT_EQ(a.e_nrms_pct, b.e_nrms_pct);
-  EXPECT_EQ(a.e_max_mm, b.e_max_mm);
-  EXPECT_EQ(a.e_rms_mm, b.e_rms_mm);
-  EXPECT_EQ(a.engine_speed_drop_rpm, b.engine_speed_drop_rpm);
-  EXPECT_EQ(a.input_speed_drop_rpm, b.input_speed_drop_rpm);
-}
-
 void expect_prefix(const std::vector<double>& shorter, const std::vector<double>& longer, const char* column) {
   ASSERT_LT(shorter.size(), longer.size()) << column;
   for (std::size_t i = 0; i < shorter.size(); ++i) ASSERT_EQ(shorter[i], longer[i]) << column << " sample " << i;
@@ -91,13 +72,13 @@ TEST(SyncShiftEarlyStop, StoppingOnceEvaluatedGivesTheFullRunsCriteriaBitForBit)
     const SyncShiftResult early = bench.run(c.run, early_trace);
     ASSERT_TRUE(full.completed(c.setup.to_gear)) << full.failure(c.setup.to_gear);
     ASSERT_TRUE(early.completed(c.setup.to_gear)) << early.failure(c.setup.to_gear);
-    expect_same_criteria(full.criteria, early.criteria);
+    amtcal::test::expect_identical_criteria(full.criteria, early.criteria);
     EXPECT_EQ(early.final_engaged_gear, c.setup.to_gear);
     // The bench's acceleration source reads one sample further (a central difference of the
     // output speed before the jerk's): still inside the margin.
     EvaluationSettings bench_source = bench.evaluation_settings();
     bench_source.acceleration_source = AccelerationSource::OutputSpeed;
-    expect_same_criteria(evaluate_shift(full_trace.shift_trace(), bench_source),
+    amtcal::test::expect_identical_criteria(evaluate_shift(full_trace.shift_trace(), bench_source),
                          evaluate_shift(early_trace.shift_trace(), bench_source));
 
     // The early run is the full run's beginning and ends kEvaluatedMargin_ms (+ the sample
