@@ -8,6 +8,7 @@
 
 #include "amtcal/calib/input_error.hpp"
 #include "amtcal/calib/scenario.hpp"
+#include "vehicle_test_support.hpp"
 
 using namespace amtcal::calib;
 
@@ -88,6 +89,7 @@ TEST(ScenarioFiles, EveryNeighbouringSynchronizerUpAndDownshiftCompletes) {
       if (std::find(firsts.begin(), firsts.end(), st) == firsts.end()) firsts.push_back(st);
     }
     EXPECT_EQ(firsts, (std::vector<int>{0, 1, 2, 3, 4, 5})) << name;
+    EXPECT_EQ(amtcal::calib::testing::ring_locks_in_engagement(r.stage_sequence), 1) << name << ": lifted off the ring";
   }
   EXPECT_EQ(count, 8);
 }

@@ -12,6 +12,7 @@
 #include "amtcal/calib/sync_shift.hpp"
 #include "amtcal/calib/trace_csv.hpp"
 #include "amtcal/calib/tracking_comparison.hpp"
+#include "vehicle_test_support.hpp"
 
 using namespace amtcal::calib;
 
@@ -186,6 +187,8 @@ TEST(SyncShift, ThesisPicksAreOrderedFromSportToComfort) {
   for (const auto& t : std::vector<std::vector<double>>{{76, 84, 82}, {92, 182, 84}, {216, 242, 227}}) {
     const SyncShiftResult r = default_bench().run(run_with(t[0], t[1], t[2]));
     ASSERT_TRUE(r.completed(2)) << t[0] << "/" << t[1] << "/" << t[2] << ": " << r.failure(2);
+    // Each pick locks on the ring once (no lift-off and re-impact, docs/TCU_CONTROL.md).
+    EXPECT_EQ(amtcal::calib::testing::ring_locks_in_engagement(r.stage_sequence), 1) << t[0] << "/" << t[1] << "/" << t[2];
     c.push_back(r.criteria);
     std::printf("%g/%g/%g: tsyn %.1f ms D %.4f apos %.4f jpos %.3f jneg %.3f\n", t[0], t[1], t[2], r.criteria.tsyn_ms,
                 r.criteria.D_m_s3, r.criteria.apos_m_s2, r.criteria.jpos_m_s3, r.criteria.jneg_m_s3);

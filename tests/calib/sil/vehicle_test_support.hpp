@@ -24,6 +24,19 @@ inline bool engagement_stages_in_order(const std::vector<int>& stages) {
   return std::is_sorted(unlocked, engagement.end()) && engagement.back() == 5;
 }
 
+/// How often the sleeve locks on the ring (enters stage 2 from stage 1) in the engagement, i.e.
+/// from the last time it was free in neutral on. 1 for a clean shift; more means it lifted off
+/// the ring during the synchronization and hit it again.
+inline int ring_locks_in_engagement(const std::vector<int>& stages) {
+  const auto last_free = std::find(stages.rbegin(), stages.rend(), 0);
+  if (last_free == stages.rend()) return 0;
+  int locks = 0;
+  for (auto it = last_free.base(); it != stages.end(); ++it) {
+    if (*it == 2 && it != stages.begin() && *(it - 1) == 1) ++locks;
+  }
+  return locks;
+}
+
 }  // namespace amtcal::calib::testing
 
 #endif  // AMTCAL_TESTS_VEHICLE_TEST_SUPPORT_HPP
