@@ -151,6 +151,7 @@ int main(int argc, char** argv) {
   run.t1_ms = t_ms[0];
   run.t2_ms = t_ms[1];
   run.t3_ms = t_ms[2];
+  run.stop_once_evaluated = true;  // what the optimizers simulate
   const calib::SyncShiftResult res = bench.run(run, recorder);
   const calib::ShiftCriteria& c = res.criteria;
   std::printf("criteria: ok %d tsyn %.3f ms D %.5f jpos %.4f apos %.5f jneg %.4f wear %.6f J e_nrms %.4f %% gear %d\n",

@@ -73,6 +73,7 @@ void attempt(const CampaignSettings& s, const CampaignPoint& point, int attempt_
     run.t1_ms = x[0];
     run.t2_ms = x[1];
     run.t3_ms = x[2];
+    run.stop_once_evaluated = true;  // only the criteria are needed
     const SyncShiftResult res = bench.run(run);
     const std::string why = res.failure(setup.to_gear);
     if (!why.empty()) throw std::runtime_error("re-run of a pick failed: " + why);

@@ -59,6 +59,7 @@ class ShiftCriteriaEvaluator : public opt::Evaluator {
     run.t1_ms = x[0];
     run.t2_ms = x[1];
     run.t3_ms = x[2];
+    run.stop_once_evaluated = true;  // only the criteria are needed
     const SyncShiftResult r = bench_.run(run);
     opt::Evaluation e;
     e.failure = r.failure(bench_.setup().to_gear);

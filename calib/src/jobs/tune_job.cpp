@@ -269,6 +269,7 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
       for (const TrackingCase& c : cases) {
         SyncShiftRun run = c.run;
         run.calibration = cals[kind];
+        run.stop_once_evaluated = false;  // the fixed window is the whole trajectory and tail
         const SyncShiftResult res = bench.run(run, recorder);
         TrackingRow row;
         row.controller = kind == 0 ? SyncController::Pi : SyncController::Asmc;

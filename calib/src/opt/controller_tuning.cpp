@@ -75,6 +75,7 @@ TrackingScore score_tracking(SyncShiftBench& bench, const tcu::ActuatorCalibrati
     run.noise = spec.noise;
     run.seed = spec.noise_seed;
     run.tail_ms = spec.tail_ms;
+    run.stop_once_evaluated = false;  // the objective's fixed window is the whole trajectory and tail
     run.calibration = cal;
     const SyncShiftResult r = bench.run(run, recorder);
     if (r.error) {

@@ -17,6 +17,7 @@ class ShiftEvaluator : public Evaluator {
     run.t1_ms = x[0];
     run.t2_ms = x[1];
     run.t3_ms = x[2];
+    run.stop_once_evaluated = true;  // only D and tsyn are needed
     const SyncShiftResult r = bench_.run(run);
     Evaluation e;
     const std::string why = r.failure(bench_.setup().to_gear);

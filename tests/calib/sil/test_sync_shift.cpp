@@ -126,7 +126,6 @@ TEST(SyncShift, DurationsOutsideTheOptimizerBoxWork) {
        std::vector<std::vector<double>>{{60, 60, 60}, {50, 40, 50}, {300, 80, 300}, {100, 300, 100}, {200, 500, 400}}) {
     TraceRecorder rec;
     SyncShiftRun run = run_with(t[0], t[1], t[2]);
-    run.stop_once_evaluated = false;
     const SyncShiftResult r = default_bench().run(run, rec);
     ASSERT_TRUE(r.completed(2)) << t[0] << "/" << t[1] << "/" << t[2] << ": " << r.failure(2);
     // The run covers the commanded trajectory plus the tail.

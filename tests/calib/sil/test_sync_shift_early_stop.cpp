@@ -1,13 +1,14 @@
-// A synchronizer shift that stops once evaluated (SyncShiftRun::stop_once_evaluated, the default
-// of every optimizer, tuning and benchmark run) must give exactly the criteria of the full run
-// (trajectory plus tail): the evaluator reads nothing after the sample following t_end, and the
-// shortened run is the full run's beginning, bit for bit.
+// A synchronizer shift that stops once evaluated (SyncShiftRun::stop_once_evaluated, set by the
+// optimizers' shift problems, the campaign's pick re-runs and the benchmark) must give exactly
+// the criteria of the full run (trajectory plus tail): the evaluator reads nothing after the
+// sample following t_end, and the shortened run is the full run's beginning, bit for bit.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "amtcal/calib/opt/controller_tuning.hpp"
 #include "amtcal/calib/sync_shift.hpp"
 #include "amtcal/calib/tracking_comparison.hpp"
 #include "criteria_equality.hpp"
@@ -27,6 +28,7 @@ SyncShiftRun run_with(double t1, double t2, double t3) {
   r.t1_ms = t1;
   r.t2_ms = t2;
   r.t3_ms = t3;
+  r.stop_once_evaluated = true;
   return r;
 }
 
@@ -50,7 +52,9 @@ std::vector<EarlyStopCase> cases() {
   down.to_gear = 2;
   down.input_shaft_speed_rpm = 1800.0;
   out.push_back({"3->2 downshift", run_with(92, 182, 84), down});
-  for (const TrackingCase& c : adaptability_sweeps(SyncShiftRun{})) out.push_back({c.name, c.run, {}});
+  SyncShiftRun early;
+  early.stop_once_evaluated = true;
+  for (const TrackingCase& c : adaptability_sweeps(early)) out.push_back({c.name, c.run, {}});
   return out;
 }
 
@@ -109,4 +113,31 @@ TEST(SyncShiftEarlyStop, AShiftThatNeverReachesTheEndPositionRunsToTheEndOfItsTa
   EXPECT_EQ(early.failure(2), full.failure(2));
   EXPECT_EQ(early.steps, full.steps);
   EXPECT_EQ(early.steps, 92 + 182 + 1);
+}
+
+TEST(SyncShiftEarlyStop, FixedWindowTrackingStillCoversTheWholeTrajectoryAndTail) {
+  // The tracking comparison (Tables 3.6/3.7) and the GA's objective score eq. 3.20 over the whole
+  // recorded run, not the evaluator's t_begin..t_end: they must not stop once evaluated. The
+  // independent figure: fixed_window_tracking of a full run; an early-stopped run differs.
+  SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), SyncBenchSetup{});
+  SyncShiftRun full_run = run_with(92, 182, 84);
+  full_run.stop_once_evaluated = false;
+  TraceRecorder full_trace, early_trace;
+  ASSERT_TRUE(bench.run(full_run, full_trace).completed(2));
+  ASSERT_TRUE(bench.run(run_with(92, 182, 84), early_trace).completed(2));
+  TrackingRow full, early;
+  fixed_window_tracking(full_trace.shift_trace(), full);
+  fixed_window_tracking(early_trace.shift_trace(), early);
+  ASSERT_NE(full.e_nrms_pct, early.e_nrms_pct) << "the two windows must differ for this test to mean something";
+
+  const std::vector<TrackingRow> rows =
+      compare_controllers(bench, {{"default", run_with(92, 182, 84)}}, {SyncController::Asmc});
+  ASSERT_EQ(rows.size(), 1U);
+  EXPECT_EQ(rows[0].e_nrms_pct, full.e_nrms_pct);
+  EXPECT_EQ(rows[0].e_rms_mm, full.e_rms_mm);
+
+  opt::ControllerTuningSpec spec;
+  spec.base = actuator_calibration_for(SyncController::Asmc, 92, 182, 84);
+  const opt::TrackingScore score = opt::score_tracking(bench, spec.base, spec);
+  EXPECT_EQ(score.e_nrms, full.e_nrms_pct / 100.0);
 }

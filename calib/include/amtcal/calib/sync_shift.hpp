@@ -71,9 +71,11 @@ struct SyncShiftRun {
   /// t_end (the sleeve in the end window) with the target gear engaged, instead of simulating the
   /// rest of the trajectory and the tail. The criteria are then the same bit for bit: every one of
   /// them reads the trace only up to the sample after t_end (calib/shift_quality.hpp), and the
-  /// run up to there is the same. The trace and stage_sequence end there, so what writes a trace
-  /// for people to look at (amtcal-sil) sets this false.
-  bool stop_once_evaluated = true;
+  /// run up to there is the same. Set by what needs only the criteria (the optimizers' shift
+  /// problems, the campaign's pick re-runs, the benchmark). Off by default: the trace,
+  /// stage_sequence and the fixed-window tracking figures (tracking_comparison.hpp, the GA's
+  /// objective) cover the whole trajectory and tail only without it.
+  bool stop_once_evaluated = false;
   /// A full actuator calibration (e.g. a tuned one, calib/actuator_calibration_csv): used as it
   /// is, with only the trajectory durations replaced by t1..t3; `controller` is then ignored.
   /// Empty: actuator_calibration_for(controller, t1, t2, t3).
