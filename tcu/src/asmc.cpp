@@ -38,9 +38,8 @@ AsmcOutput asmc_step(AsmcState& state, const AsmcParams& params, const AsmcInput
   // While the ring blocks, a sleeve beyond the sync position is compressing the ring's toothing,
   // not running ahead: the FSMPC does not pull it back (that lifts it off the ring). The SMPC
   // still sees the whole error, and acts beyond its trigger.
-  const float e_locking = e - kLockingPressDepth_mm;
-  const bool ring_deflection = locking && (e_locking > 0.0F);
-  const float e_fsmpc = ring_deflection ? 0.0F : (locking ? e_locking : e);
+  const bool ring_deflection = locking && (e > 0.0F);
+  const float e_fsmpc = ring_deflection ? 0.0F : e;
   const float e_dot_fsmpc = ring_deflection ? 0.0F : e_dot;
 
   // FSMPC (Fig. 3.8): s, fuzzy adaptation of W and lambda on (s, s'), super-twisting.

@@ -210,11 +210,12 @@ TEST(SyncShift, ThesisPicksWithTheBenchOutputSpeedAccelerationOrderAposAndJposLi
   // strictly from sport over middle to comfort, as tsyn rises. Magnitudes are this plant's (the
   // bench's output is a load motor, ours the vehicle), not Table 6.3's.
   // D: asserted only that sport is the highest. NOT asserted: middle above comfort, which this
-  // model reverses (5.5 against 9.1 m/s^3). The comfort pick's D is set at the engagement: the
-  // synchronizer is synchronized 112 ms into its 242 ms t2, the held sleeve waits at the sync
-  // position while delta omega drifts back to +16 rad/s, and the dogs engaging with that swing the
-  // driveline (|a| up to 16 m/s^2, jneg -2800 against -1100 m/s^3 for the middle pick; the seat
-  // sees it too, jneg -10 against -2.6) — docs/SCENARIOS.md §6. Nothing is tuned to hide that.
+  // model reverses (5.2 against 9.4 m/s^3). The comfort pick's D is set at the engagement: the
+  // synchronizer is synchronized about 110 ms into its 242 ms t2, the held sleeve waits at the
+  // sync position while delta omega drifts back to +14 rad/s, and the dogs engaging with that
+  // swing the driveline (|a| up to 16 m/s^2, jneg -3200 against -1100 m/s^3 for the middle pick;
+  // the seat sees it too, jneg -9.9 against -3.1) — docs/SCENARIOS.md §6. Nothing is tuned to
+  // hide that.
   const EvaluationSettings seat = default_bench().evaluation_settings();
   ASSERT_TRUE(seat.output_speed_to_road_m_rad.has_value());
   EXPECT_DOUBLE_EQ(*seat.output_speed_to_road_m_rad, 0.271 / (60.0 / 18.0));  // r_v / i_0 (SPEC §3.9, Table A.1)

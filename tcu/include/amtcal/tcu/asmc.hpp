@@ -29,13 +29,6 @@ namespace tcu {
 /// of delta omega (seen: 2.5 A, the sleeve 2 mm ahead of the held reference).
 constexpr float kSynchronizedSpeed_rad_s = 1.0F;
 
-/// While the ring blocks (phase t2), how deep into the ring's toothing the FSMPC keeps the
-/// sleeve: deflection beyond it is ignored (pulling back lifts the sleeve off the ring), a sleeve
-/// that the unloading toothing pushes back above it is pressed again before it leaves the ring.
-/// Seen without it (0 mm) on the 2->3 shift: the held force was less than the toothing's
-/// spring-back, the sleeve lifted off every ~60 ms and hit the ring again (4 locks per shift).
-constexpr float kLockingPressDepth_mm = 0.020F;
-
 struct AsmcParams {
   SlidingModeParams fsmpc;                      ///< position, e in mm, s in mm/s
   SlidingModeParams smpc;                       ///< position correction, e in mm
