@@ -250,7 +250,8 @@ SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& reco
   const int steps = static_cast<int>(std::ceil(run.t1_ms + run.t2_ms + run.t3_ms)) + run.tail_ms;
 
   const EvaluationSettings settings = evaluation_settings();
-  const double end_progress_mm = std::abs(settings.end_position_mm - settings.neutral_position_mm) - settings.end_tolerance_mm;
+  const double end_progress_mm =
+      std::abs(settings.end_position_mm - settings.neutral_position_mm) - settings.end_tolerance_mm;
   std::optional<double> stop_at_s;  // set once the criteria are known (stop_once_evaluated)
 
   SyncShiftResult result;
