@@ -1,5 +1,7 @@
 #include "amtcal/calib/csv_text.hpp"
 
+#include <algorithm>
+
 namespace amtcal::calib {
 
 std::string_view trim_blanks(std::string_view s) {
@@ -41,6 +43,12 @@ std::optional<MetadataComment> parse_metadata_comment(std::string_view trimmed_l
   const std::size_t eq = body.find('=');
   if (eq == std::string_view::npos) return std::nullopt;
   return MetadataComment{std::string(trim_blanks(body.substr(0, eq))), std::string(trim_blanks(body.substr(eq + 1)))};
+}
+
+std::string csv_quoted_text(std::string_view text) {
+  std::string s(text);
+  std::replace(s.begin(), s.end(), '"', '\'');
+  return "\"" + s + "\"";
 }
 
 }  // namespace amtcal::calib

@@ -222,3 +222,35 @@ TEST(TuneJob, AmtcalSilRunsWithACalibrationFile) {
   EXPECT_NEAR(cli, hand, 1e-6 * hand);
   EXPECT_GT(std::abs(hand - compiled), 0.1) << "the file must make a difference";
 }
+
+TEST(TuneJob, FailedEvaluationsAreSavedAsCalibrationFilesThatReadBackExactly) {
+  // Each failed evaluation's calibration goes to failures/<stage>_<evaluation>.csv and is listed
+  // in failures.csv with its cause, so the failure can be replayed with amtcal-sil --calibration.
+  calib::jobs::TuneOutcome outcome;
+  outcome.tuned = tcu::hand_tuned_actuator_calibration();
+  calib::jobs::TuneStageResult stage;
+  stage.name = "smsc-fsmpc";
+  tcu::ActuatorCalibration failed = tcu::hand_tuned_actuator_calibration();
+  failed.asmc.fsmpc.law.lambda_pm *= 3.0F;
+  failed.asmc.smpc_enabled = false;  // as evaluated: the stage's switches
+  const std::string cause = "case 92/182/84 ms: plant failed at t = 0.229750 s in mode logic: more than 200 \"mode\" changes";
+  stage.failures.push_back(calib::jobs::TuneFailure{117, cause, failed});
+  outcome.stages.push_back(stage);
+  const fs::path out = scratch() / "with_failures";
+  calib::jobs::write_tune_outputs(out, outcome, "# config\n", "cfg.toml");
+  EXPECT_EQ(read_text(out / "failures.csv"),
+            "stage,evaluation,calibration_file,cause\n"
+            "smsc-fsmpc,117,failures/smsc-fsmpc_000117.csv,\"case 92/182/84 ms: plant failed at t = 0.229750 s in mode "
+            "logic: more than 200 'mode' changes\"\n");
+  const calib::ActuatorCalibrationFile back = calib::read_actuator_calibration_csv(out / "failures/smsc-fsmpc_000117.csv");
+  EXPECT_TRUE(calib::same_calibration(back.calibration, failed));
+  EXPECT_FALSE(calib::same_calibration(back.calibration, outcome.tuned));
+  EXPECT_EQ(back.metadata.name, "failed_smsc-fsmpc_000117");
+
+  // No failure, no failures.csv and no failures/ directory.
+  outcome.stages[0].failures.clear();
+  calib::jobs::write_tune_outputs(out, outcome, "# config\n", "cfg.toml");
+  EXPECT_FALSE(fs::exists(out / "failures.csv"));
+  EXPECT_FALSE(fs::exists(out / "failures"));
+  EXPECT_TRUE(fs::exists(out / "calibration.csv"));
+}

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "amtcal/calib/atomic_file.hpp"
+#include "amtcal/calib/csv_text.hpp"
 #include "amtcal/calib/input_error.hpp"
 #include "amtcal/calib/opt/batch_evaluator.hpp"
 #include "amtcal/calib/opt/moo_algorithms.hpp"
@@ -348,10 +349,8 @@ std::string format_generations_csv(const opt::MooResult& r) {
 std::string format_failures_csv(const OptimizeOutcome& o) {
   std::string s = "t1_ms,t2_ms,t3_ms,cause\n";
   for (const FailedShift& f : o.failed) {
-    std::string cause = f.cause;
-    std::replace(cause.begin(), cause.end(), '"', '\'');
-    s += format_double_exact(f.x[0]) + "," + format_double_exact(f.x[1]) + "," + format_double_exact(f.x[2]) + ",\"" +
-         cause + "\"\n";
+    s += format_double_exact(f.x[0]) + "," + format_double_exact(f.x[1]) + "," + format_double_exact(f.x[2]) + "," +
+         csv_quoted_text(f.cause) + "\n";
   }
   return s;
 }

@@ -15,6 +15,7 @@
 
 #include "amtcal/calib/actuator_calibration_csv.hpp"
 #include "amtcal/calib/atomic_file.hpp"
+#include "amtcal/calib/csv_text.hpp"
 #include "amtcal/calib/opt/batch_evaluator.hpp"
 #include "amtcal/calib/parse_number.hpp"
 #include "amtcal/plant/plant_params.hpp"
@@ -220,6 +221,9 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
     r.failed_evaluations = ga.failed_evaluations;
     for (const opt::FailureRecord& f : evaluator.failures()) {
       if (r.failure_samples.size() < 5) r.failure_samples.push_back(f.cause);
+      if (r.failures.size() < kMaxSavedFailures) {
+        r.failures.push_back(TuneFailure{f.evaluation_index, f.cause, problem.calibration_for(f.x)});
+      }
     }
     // Carry the tuned values, keep the carried flags (the stage's switches were for scoring only).
     tcu::ActuatorCalibration next = problem.calibration_for(ga.best.x);
@@ -246,6 +250,9 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
                        r.wall_s > 0.0 ? static_cast<double>(r.evaluations) / r.wall_s : 0.0, 100.0 * r.start_e_nrms,
                        100.0 * r.best_objective);
     for (const std::string& f : r.failure_samples) sum += "    failure: " + f + "\n";
+    if (!r.failures.empty()) {
+      sum += fmt::format("    ({} failed calibration(s) saved: failures.csv, failures/)\n", r.failures.size());
+    }
   }
   sum += "(e_NRMS per stage: mean over the stage's own cases, with the stage's controller parts; an incomplete\n"
          " shift adds 100 % — see docs/TUNING.md)\n";
@@ -330,6 +337,33 @@ std::string format_tracking_csv(const std::vector<TrackingRow>& rows) {
   return s;
 }
 
+namespace {
+
+// failures.csv (stage, evaluation, calibration file, cause) and failures/<stage>_<evaluation>.csv,
+// the calibration each failed evaluation ran with; nothing when no evaluation failed.
+void write_tune_failures(const std::filesystem::path& dir, const std::vector<TuneStageResult>& stages,
+                         const CalibrationMetadata& tuned_metadata) {
+  std::string list = "stage,evaluation,calibration_file,cause\n";
+  bool any = false;
+  for (const TuneStageResult& st : stages) {
+    for (const TuneFailure& f : st.failures) {
+      if (!any) std::filesystem::create_directory(dir / "failures");
+      any = true;
+      const std::string file = fmt::format("failures/{}_{:06d}.csv", st.name, f.evaluation_index);
+      ActuatorCalibrationFile c;
+      c.metadata = tuned_metadata;
+      c.metadata.name = fmt::format("failed_{}_{:06d}", st.name, f.evaluation_index);
+      c.metadata.source += fmt::format(" (stage {}, evaluation {}, failed: {})", st.name, f.evaluation_index, f.cause);
+      c.calibration = f.calibration;
+      write_file_atomically(dir / file, format_actuator_calibration_csv(c));
+      list += fmt::format("{},{},{},{}\n", st.name, f.evaluation_index, file, csv_quoted_text(f.cause));
+    }
+  }
+  if (any) write_file_atomically(dir / "failures.csv", list);
+}
+
+}  // namespace
+
 void write_tune_outputs(const std::filesystem::path& out_dir, const TuneOutcome& outcome,
                         const std::string& config_text, const std::string& config_name, const StopPoll& stop) {
   namespace fs = std::filesystem;
@@ -354,6 +388,7 @@ void write_tune_outputs(const std::filesystem::path& out_dir, const TuneOutcome&
     write_file_atomically(tmp / "tracking.csv", format_tracking_csv(outcome.comparison));
     write_file_atomically(tmp / "summary.txt", outcome.summary);
     write_file_atomically(tmp / "config.toml", config_text);
+    write_tune_failures(tmp, outcome.stages, f.metadata);
     // Safe point: everything is in tmp, nothing swapped yet (catch below removes tmp).
     if (const int sig = stop_requested(stop)) {
       throw Interrupted(sig, "tune stopped before replacing " + target.string() + "; it is as it was");

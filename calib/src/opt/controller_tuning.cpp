@@ -5,6 +5,8 @@
 #include <set>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "amtcal/calib/sil_trace_recorder.hpp"
 #include "amtcal/calib/tracking_comparison.hpp"
 
@@ -81,7 +83,7 @@ TrackingScore score_tracking(SyncShiftBench& bench, const tcu::ActuatorCalibrati
     if (r.error) {
       score.plant_failed = true;
       score.all_completed = false;
-      score.failure = r.error->describe();
+      score.failure = fmt::format("case {:g}/{:g}/{:g} ms: {}", c.t1_ms, c.t2_ms, c.t3_ms, r.error->describe());
       return score;
     }
     TrackingRow row;

@@ -29,6 +29,10 @@ std::vector<CsvField> split_csv_fields(std::string_view line);
 
 std::string_view trim_blanks(std::string_view s);
 
+/// A free-text field for the CSV files the jobs write (failure causes): in double quotes, with
+/// any double quote inside turned into a single one, so a cause with commas stays one field.
+std::string csv_quoted_text(std::string_view text);
+
 /// A metadata comment `# key=value` of the map and calibration files, key and value trimmed.
 struct MetadataComment {
   std::string key, value;

@@ -61,6 +61,15 @@ struct TuneProgress {
   std::uint64_t offspring_per_generation = 0;
 };
 
+/// A failed evaluation of a tuning stage.
+struct TuneFailure {
+  std::uint64_t evaluation_index = 0;  ///< in the stage's evaluation sequence (0-based)
+  std::string cause;                   ///< the case (t1/t2/t3) and why it failed
+  tcu::ActuatorCalibration calibration{};
+};
+/// Failed evaluations saved per stage (failures.csv lists them, failures/ holds their files).
+inline constexpr std::size_t kMaxSavedFailures = 20;
+
 struct TuneStageResult {
   std::string name;
   std::vector<opt::GenerationStats> history;
@@ -69,6 +78,9 @@ struct TuneStageResult {
   std::uint64_t evaluations = 0, reused_evaluations = 0;
   std::size_t failed_evaluations = 0;
   std::vector<std::string> failure_samples;  ///< first few failure causes
+  /// The calibrations of the first kMaxSavedFailures failed evaluations, as evaluated (with the
+  /// stage's switches), so a failure can be replayed: `amtcal-sil --calibration FILE --t1 ..`.
+  std::vector<TuneFailure> failures;
   double wall_s = 0.0;
   std::size_t chromosome_bits = 0;
 };
