@@ -3,6 +3,18 @@
 #include <cmath>
 
 namespace amtcal::plant {
+namespace {
+
+// A stuck cone breaks loose only once the torque it must hold exceeds its sliding capacity by
+// this factor (static friction slightly above sliding friction). Without the gap a cone that
+// could hold just under its capacity (0.999-1x) was sent slipping in the direction the held
+// torque pointed, its excess friction drove delta omega straight back through zero and the
+// event fired again at once: > 200 mode changes in one ms (a GA tuning evaluation at 100/80/100
+// ms, tests/calib/data/tune_failure_cone_stick_slip.csv). With it, a cone that can hold sticks
+// and its break-loose function starts at least 0.1 % of the capacity above zero.
+constexpr double kConeBreakawayFactor = 1.001;
+
+}  // namespace
 
 double ring_contact_force_N(const SleeveTravelParams& p, const SleeveMode& mode, double travel_m, double velocity_m_s) {
   const double side = static_cast<double>(mode.side);
@@ -39,7 +51,7 @@ void sleeve_stage_roots(const SleeveTravelParams& p, const SleeveMode& mode, con
     case SyncStage::Locking:
       g[0] = d - p.sync_point_m + kEps;  // sleeve leaves the ring (the contact force is clipped at 0 before)
       if (mode.cone_stuck) {
-        g[1] = c.cone_capacity_Nm - std::abs(c.stick_torque_Nm);    // cone breaks loose again
+        g[1] = kConeBreakawayFactor * c.cone_capacity_Nm - std::abs(c.stick_torque_Nm);  // cone breaks loose again
         g[2] = std::abs(c.stick_torque_Nm) - c.indexing_torque_Nm;  // ring no longer blocks
       } else {
         // delta omega reaches zero (offset: after the cone broke loose it starts at zero)
@@ -114,8 +126,8 @@ SleeveTransition sleeve_stage_transition(const SleeveTravelParams& p, const Slee
         // delta omega reached zero.
         if (need < c.indexing_torque_Nm) {
           unlock(SyncStage::Unlocking);
-        } else if (need < 0.999 * c.cone_capacity_Nm) {
-          t.mode.cone_stuck = true;
+        } else if (need < c.cone_capacity_Nm) {
+          t.mode.cone_stuck = true;  // it can hold (see kConeBreakawayFactor)
         } else {
           t.mode.lock_sign = need_sign;  // the cone cannot hold: it slips on the other way
         }

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "amtcal/calib/actuator_calibration_csv.hpp"
 #include "amtcal/calib/sync_shift.hpp"
 #include "amtcal/calib/trace_csv.hpp"
 #include "amtcal/calib/tracking_comparison.hpp"
@@ -322,4 +323,19 @@ TEST(SyncShift, PlantFailureDuringTheShiftEndsTheRunWithTimeComponentAndFlag) {
   EXPECT_NE(why.find("plant failed at t = "), std::string::npos) << why;
   EXPECT_NE(why.find(r.error->component), std::string::npos) << why;
   std::printf("%s\n", why.c_str());
+}
+
+TEST(SyncShift, ACalibrationWhoseConeHoldsJustUnderItsCapacityCompletes) {
+  // A GA tuning evaluation that failed with "more than 200 mode changes in one advance" (the
+  // stuck/slipping cone of the synchronizer at delta omega = 0 with the torque to hold at
+  // 0.999-1x its capacity; plant/src/sleeve_stages.cpp kConeBreakawayFactor): the same
+  // calibration and trajectory now synchronize and engage.
+  const amtcal::calib::ActuatorCalibrationFile f = amtcal::calib::read_actuator_calibration_csv(
+      std::string(AMTCAL_TEST_DATA_DIR) + "/tune_failure_cone_stick_slip.csv");
+  SyncShiftRun run = run_with(100, 80, 100);
+  run.calibration = f.calibration;
+  const SyncShiftResult r = default_bench().run(run);
+  EXPECT_FALSE(r.error) << r.failure(2);
+  EXPECT_TRUE(r.completed(2)) << r.failure(2);
+  EXPECT_EQ(first_appearances(r.stage_sequence), (std::vector<int>{0, 1, 2, 3, 4, 5}));
 }
