@@ -5,12 +5,11 @@
 #include <string>
 
 #include "amtcal/calib/time_derivative.hpp"
+#include "amtcal/plant/engine_map.hpp"
 #include "amtcal/plant/seat_filter.hpp"
 
 namespace amtcal::calib {
 namespace {
-
-constexpr double kRadSPerRpm = 3.14159265358979323846 / 30.0;
 
 /// The mean sample period, after checking that every period is close to it.
 double uniform_sample_period_s(const std::vector<double>& t) {
@@ -47,7 +46,7 @@ std::vector<double> output_speed_acceleration_m_s2(const std::vector<double>& ti
                                 " s is too long for the 20 Hz low-pass (the sample rate must exceed 40 Hz)");
   }
   std::vector<double> a = time_derivative(time_s, output_shaft_speed_rpm);
-  for (double& x : a) x *= kRadSPerRpm * output_speed_to_road_m_rad;
+  for (double& x : a) x *= plant::kRadPerSecPerRpm * output_speed_to_road_m_rad;
   plant::LowpassState state = plant::lowpass_steady_state(lowpass, a.front(), dt_s);
   for (double& x : a) x = plant::lowpass_step(lowpass, state, x, dt_s);
   return a;

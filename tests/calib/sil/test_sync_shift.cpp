@@ -13,6 +13,7 @@
 #include "amtcal/calib/sync_shift.hpp"
 #include "amtcal/calib/trace_csv.hpp"
 #include "amtcal/calib/tracking_comparison.hpp"
+#include "sync_run.hpp"
 #include "vehicle_test_support.hpp"
 
 using namespace amtcal::calib;
@@ -25,14 +26,7 @@ SyncShiftBench& default_bench() {
   return bench;
 }
 
-SyncShiftRun run_with(double t1, double t2, double t3, SyncController c = SyncController::Asmc) {
-  SyncShiftRun r;
-  r.t1_ms = t1;
-  r.t2_ms = t2;
-  r.t3_ms = t3;
-  r.controller = c;
-  return r;
-}
+using amtcal::calib::testing::run_with;
 
 // Stages in the order of their first appearance.
 std::vector<int> first_appearances(const std::vector<int>& seq) {

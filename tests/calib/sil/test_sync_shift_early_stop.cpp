@@ -12,6 +12,7 @@
 #include "amtcal/calib/sync_shift.hpp"
 #include "amtcal/calib/tracking_comparison.hpp"
 #include "criteria_equality.hpp"
+#include "sync_run.hpp"
 
 using namespace amtcal::calib;
 
@@ -23,11 +24,9 @@ struct EarlyStopCase {
   SyncBenchSetup setup;
 };
 
+// A run that stops once evaluated.
 SyncShiftRun run_with(double t1, double t2, double t3) {
-  SyncShiftRun r;
-  r.t1_ms = t1;
-  r.t2_ms = t2;
-  r.t3_ms = t3;
+  SyncShiftRun r = amtcal::calib::testing::run_with(t1, t2, t3);
   r.stop_once_evaluated = true;
   return r;
 }

@@ -11,10 +11,16 @@ namespace amtcal::calib::testing {
 /// disengagement first (5, 4, ..., 0 free in neutral). From the last 0 on, the engagement must
 /// show the five stages of thesis §2.1.2 first appearing in order 1..5, end engaged, and never go
 /// back once unlocked (stage 3); lifting off the ring and locking again inside 1-2 is allowed.
-inline bool engagement_stages_in_order(const std::vector<int>& stages) {
+/// The stages after the last time the sleeve was free in neutral (empty if it never was).
+inline std::vector<int> engagement_stages(const std::vector<int>& stages) {
   const auto last_free = std::find(stages.rbegin(), stages.rend(), 0);
-  if (last_free == stages.rend()) return false;
-  const std::vector<int> engagement(last_free.base(), stages.end());
+  if (last_free == stages.rend()) return {};
+  return std::vector<int>(last_free.base(), stages.end());
+}
+
+inline bool engagement_stages_in_order(const std::vector<int>& stages) {
+  const std::vector<int> engagement = engagement_stages(stages);
+  if (engagement.empty()) return false;
   std::vector<int> first;
   for (int s : engagement) {
     if (std::find(first.begin(), first.end(), s) == first.end()) first.push_back(s);
@@ -28,11 +34,10 @@ inline bool engagement_stages_in_order(const std::vector<int>& stages) {
 /// from the last time it was free in neutral on. 1 for a clean shift; more means it lifted off
 /// the ring during the synchronization and hit it again.
 inline int ring_locks_in_engagement(const std::vector<int>& stages) {
-  const auto last_free = std::find(stages.rbegin(), stages.rend(), 0);
-  if (last_free == stages.rend()) return 0;
+  const std::vector<int> engagement = engagement_stages(stages);
   int locks = 0;
-  for (auto it = last_free.base(); it != stages.end(); ++it) {
-    if (*it == 2 && it != stages.begin() && *(it - 1) == 1) ++locks;
+  for (std::size_t i = 1; i < engagement.size(); ++i) {
+    if (engagement[i] == 2 && engagement[i - 1] == 1) ++locks;
   }
   return locks;
 }
