@@ -8,10 +8,12 @@
 //
 //   amtcal-sil-solver-profile [--rtol R] [--atol-scale S] [--replay N] [--quiet] [--reinit]
 //                             [--max-order Q] [--dirk TABLE] [--bdf] [--t T1 T2 T3]
+//                             [--calibration FILE]
 // --rtol/--atol-scale: SolverParams::relative_tolerance / absolute_tolerance_scale;
 // --bdf: CVODE BDF instead of the default ARKODE ESDIRK; --dirk TABLE: ESDIRK with that ARKODE
 // DIRK table id; --reinit: InputChange::Reinitialize; --max-order: BDF order limit;
-// --t: trajectory durations in ms (default the middle pick 92 182 84);
+// --t: trajectory durations in ms (default the middle pick 92 182 84); --calibration: an actuator
+// calibration file (docs/TUNING.md) instead of the compiled-in default;
 // --replay N: replay the recorded window N more times (for callgrind: the plant alone on the
 // SiL inputs, `--toggle-collect='*replay_window*'`); SIL_PROFILE_TRACE=file writes time, sleeve
 // position, seat acceleration and delta omega per ms.
@@ -23,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "amtcal/calib/actuator_calibration_csv.hpp"
 #include "amtcal/calib/sil_coupling.hpp"
 #include "amtcal/calib/sync_shift.hpp"
 #include "amtcal/plant/plant.hpp"
@@ -114,6 +117,7 @@ int main(int argc, char** argv) {
   bool quiet = false, reinit = false, bdf = false;
   double t_ms[3] = {92.0, 182.0, 84.0};  // thesis middle pick
   int max_order = 0, dirk_table = 0;
+  std::string calibration_path;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--rtol" && i + 1 < argc) rtol = std::atof(argv[++i]);
@@ -122,6 +126,7 @@ int main(int argc, char** argv) {
     else if (a == "--quiet") quiet = true;
     else if (a == "--reinit") reinit = true;
     else if (a == "--bdf") bdf = true;
+    else if (a == "--calibration" && i + 1 < argc) calibration_path = argv[++i];
     else if (a == "--t" && i + 3 < argc) {
       t_ms[0] = std::atof(argv[++i]);
       t_ms[1] = std::atof(argv[++i]);
@@ -130,7 +135,7 @@ int main(int argc, char** argv) {
     else if (a == "--dirk" && i + 1 < argc) dirk_table = std::atoi(argv[++i]);
     else if (a == "--max-order" && i + 1 < argc) max_order = std::atoi(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: %s [--rtol R] [--atol-scale S] [--replay N] [--quiet] [--reinit] [--max-order Q] [--dirk TABLE] [--bdf] [--t T1 T2 T3]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--rtol R] [--atol-scale S] [--replay N] [--quiet] [--reinit] [--max-order Q] [--dirk TABLE] [--bdf] [--t T1 T2 T3] [--calibration FILE]\n", argv[0]);
       return 1;
     }
   }
@@ -152,6 +157,9 @@ int main(int argc, char** argv) {
   run.t2_ms = t_ms[1];
   run.t3_ms = t_ms[2];
   run.stop_once_evaluated = true;  // what the optimizers simulate
+  if (!calibration_path.empty()) {
+    run.calibration = calib::read_actuator_calibration_csv(calibration_path).calibration;  // durations: run's
+  }
   const calib::SyncShiftResult res = bench.run(run, recorder);
   const calib::ShiftCriteria& c = res.criteria;
   std::printf("criteria: ok %d tsyn %.3f ms D %.5f jpos %.4f apos %.5f jneg %.4f wear %.6f J e_nrms %.4f %% gear %d\n",

@@ -1,6 +1,6 @@
 // amtcal-calib tune --config FILE --out DIR: the GA controller tuning of thesis §3.3.2
 // (docs/TUNING.md). Progress: one line per generation (stage, generation, best fitness and
-// e_NRMS, evaluations/s, ETA of the stage).
+// objective — e_NRMS plus the valve-effort term if it is weighted —, evaluations/s, ETA of the stage).
 #include <fmt/core.h>
 
 #include <memory>
@@ -25,7 +25,7 @@ void print_progress(const jobs::TuneProgress& p) {
                            ? static_cast<double>(left * p.offspring_per_generation) / p.ga.evaluations_per_second
                            : 0.0;
   const double best_e = p.ga.best_fitness > 0.0 ? 1.0 / p.ga.best_fitness - 1.0 : 0.0;  // eq. 3.21 inverted
-  fmt::print("tune: stage {}/{} {:<14} gen {:>3}/{:<3} best F {:.5f} (e_NRMS {:.3f} %) mean F {:.5f}  {:6.1f} eval/s  ETA {:.0f} s\n",
+  fmt::print("tune: stage {}/{} {:<14} gen {:>3}/{:<3} best F {:.5f} (objective {:.3f} %) mean F {:.5f}  {:6.1f} eval/s  ETA {:.0f} s\n",
              p.stage, p.stage_count, p.stage_name, p.ga.generation, p.ga.max_generations, p.ga.best_fitness,
              100.0 * best_e, p.ga.mean_fitness, p.ga.evaluations_per_second, eta_s);
   std::fflush(stdout);

@@ -79,6 +79,7 @@ std::vector<TrackingRow> compare_controllers(SyncShiftBench& bench, const std::v
       row.t3_ms = run.t3_ms;
       row.failure = r.failure(bench.setup().to_gear);
       row.completed = row.failure.empty();
+      row.effort_A_s = r.current_target_variation_A_s();
       if (recorder.shift_trace().size() > 0) fixed_window_tracking(recorder.shift_trace(), row);
       rows.push_back(row);
     }
@@ -87,12 +88,12 @@ std::vector<TrackingRow> compare_controllers(SyncShiftBench& bench, const std::v
 }
 
 std::string tracking_table(const std::vector<TrackingRow>& rows) {
-  std::string s = fmt::format("{:<14} {:<16} {:>12} {:>9} {:>9} {:>9}  {}\n", "controller", "case", "t1/t2/t3 ms",
-                              "e_max mm", "e_RMS mm", "e_NRMS %", "shift");
+  std::string s = fmt::format("{:<14} {:<16} {:>12} {:>9} {:>9} {:>9} {:>10}  {}\n", "controller", "case",
+                              "t1/t2/t3 ms", "e_max mm", "e_RMS mm", "e_NRMS %", "effort A/s", "shift");
   for (const TrackingRow& r : rows) {
-    s += fmt::format("{:<14} {:<16} {:>12} {:>9.3f} {:>9.3f} {:>9.2f}  {}\n", controller_name(r.controller),
+    s += fmt::format("{:<14} {:<16} {:>12} {:>9.3f} {:>9.3f} {:>9.2f} {:>10.1f}  {}\n", controller_name(r.controller),
                      r.case_name, fmt::format("{:g}/{:g}/{:g}", r.t1_ms, r.t2_ms, r.t3_ms), r.e_max_mm, r.e_rms_mm,
-                     r.e_nrms_pct, r.completed ? "completed" : r.failure);
+                     r.e_nrms_pct, r.effort_A_s, r.completed ? "completed" : r.failure);
   }
   std::vector<SyncController> seen;
   for (const TrackingRow& r : rows) {

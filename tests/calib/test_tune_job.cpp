@@ -101,6 +101,8 @@ TEST(TuneJob, ConfigErrorsNameFileLineFieldAndReason) {
       {"decimal comma", config("", "", "population = 4\ngenerations = 1\ncrossover_probability = 0,95\n"), "tune.toml:18:26:"},
       {"hexadecimal", config("", "", "population = 0x10\ngenerations = 1\n"), "tune.stage[0].ga.population:"},
       {"unit glued to the number", config("tail_ms = 60ms\n"), "tune.toml:5:"},
+      {"negative valve-effort weight", config("effort_weight_pct_per_A_s = -0.005\n"),
+       "tune.toml:5:29: tune.effort_weight_pct_per_A_s: -0.005 is out of range"},
       {"unknown parameter", config("", "").replace(config().find("asmc.fsmpc.c1_per_s"), 19, "asmc.fsmpc.c3_per_s"),
        "tune.stage[0].parameters"},
       {"inconsistent case lists", config().replace(config().find("t2_ms = [182]"), 13, "t2_ms = [182, 100]"),
@@ -200,6 +202,9 @@ TEST(TuneJob, ShippedConfigsAreValid) {
   EXPECT_FALSE(s.stages[0].fuzzy);
   EXPECT_TRUE(s.stages[1].smpc);
   EXPECT_FALSE(s.stages[1].fuzzy);
+  EXPECT_EQ(s.effort_weight_pct_per_A_s, 0.005);  // the shipped default was tuned with it (docs/TUNING.md)
+  calib::ConfigFile small = calib::ConfigFile::load(fs::path(AMTCAL_SOURCE_DIR) / "configs" / "tune_small.toml");
+  EXPECT_EQ(calib::jobs::read_tune_settings(small).effort_weight_pct_per_A_s, 0.0);  // the thesis's objective
 }
 
 TEST(TuneJob, AmtcalSilRunsWithACalibrationFile) {

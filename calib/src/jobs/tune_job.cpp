@@ -138,6 +138,7 @@ TuneSettings read_tune_settings(ConfigFile& config) {
   s.noise = t.boolean_or("noise", false);
   s.noise_seed = static_cast<std::uint64_t>(t.integer_or("noise_seed", 1, 0, INT64_MAX));
   s.tail_ms = static_cast<int>(t.integer_or("tail_ms", 60, 0, 2000));
+  s.effort_weight_pct_per_A_s = t.number_or("effort_weight_pct_per_A_s", 0.0, {0.0, 1.0});
   s.compare = t.boolean_or("compare", true);
   s.start = t.string_or("start", "hand-tuned");
   if (s.start == "hand-tuned") {
@@ -189,6 +190,7 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
     spec.noise = s.noise;
     spec.noise_seed = s.noise_seed;
     spec.tail_ms = s.tail_ms;
+    spec.effort_weight_pct_per_A_s = s.effort_weight_pct_per_A_s;
     const opt::ControllerTuningProblem problem(params, s.bench, spec);
     opt::BatchEvaluator evaluator(problem, s.threads);
     const opt::Vector start_x = problem.decision_of(spec.base);
@@ -197,7 +199,8 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
     r.chromosome_bits = problem.layout().chromosome_bits();
     {
       SyncShiftBench bench(params, s.bench, problem.pre_shift());
-      r.start_e_nrms = opt::score_tracking(bench, spec.base, spec).objective;
+      r.start_score = opt::score_tracking(bench, spec.base, spec);
+      r.start_e_nrms = r.start_score.objective;
     }
     const std::uint64_t offspring = static_cast<std::uint64_t>(std::llround(st.ga.offspring_fraction *
                                                                             static_cast<double>(st.ga.population_size)));
@@ -227,6 +230,10 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
     }
     // Carry the tuned values, keep the carried flags (the stage's switches were for scoring only).
     tcu::ActuatorCalibration next = problem.calibration_for(ga.best.x);
+    {
+      SyncShiftBench bench(params, s.bench, problem.pre_shift());
+      r.best_score = opt::score_tracking(bench, next, spec);
+    }
     next.asmc.smpc_enabled = carried.asmc.smpc_enabled;
     next.asmc.fuzzy_enabled = carried.asmc.fuzzy_enabled;
     next.use_pi_baseline = carried.use_pi_baseline;
@@ -237,25 +244,32 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
 
   std::string& sum = out.summary;
   sum += "amtcal-calib tune: GA controller tuning (thesis §3.3.2), objective e_NRMS (eq. 3.20) as a fraction\n";
+  if (s.effort_weight_pct_per_A_s > 0.0) {
+    sum += fmt::format("  + valve effort: {:g} % per A/s of PCV current-target variation (docs/TUNING.md)\n",
+                       s.effort_weight_pct_per_A_s);
+  }
   sum += fmt::format("bench: {} -> {}, n1 {:g} 1/min, {}; start calibration: {}; seed {}\n\n", s.bench.from_gear,
                      s.bench.to_gear, s.bench.input_shaft_speed_rpm, s.noise ? "sensor noise" : "no sensor noise", s.start,
                      s.seed);
-  sum += fmt::format("{:<16} {:>5} {:>5} {:>4} {:>7} {:>7} {:>8} {:>10} {:>11} {:>11}\n", "stage", "bits", "pop", "gen",
-                     "evals", "reused", "failed", "wall", "evals/s", "e_NRMS %");
+  sum += fmt::format("{:<16} {:>5} {:>5} {:>4} {:>7} {:>7} {:>8} {:>10} {:>11} {:>13} {:>13} {:>13}\n", "stage", "bits",
+                     "pop", "gen", "evals", "reused", "failed", "wall", "evals/s", "objective %", "e_NRMS %",
+                     "effort A/s");
   for (std::size_t k = 0; k < out.stages.size(); ++k) {
     const TuneStageResult& r = out.stages[k];
-    sum += fmt::format("{:<16} {:>5} {:>5} {:>4} {:>7} {:>7} {:>8} {:>10} {:>11.1f} {:>5.2f}->{:<5.2f}\n", r.name,
-                       r.chromosome_bits, s.stages[k].ga.population_size, s.stages[k].ga.max_generations, r.evaluations,
-                       r.reused_evaluations, r.failed_evaluations, seconds_text(r.wall_s),
+    sum += fmt::format("{:<16} {:>5} {:>5} {:>4} {:>7} {:>7} {:>8} {:>10} {:>11.1f} {:>6.2f}->{:<6.2f} {:>6.2f}->{:<6.2f} "
+                       "{:>6.1f}->{:<6.1f}\n",
+                       r.name, r.chromosome_bits, s.stages[k].ga.population_size, s.stages[k].ga.max_generations,
+                       r.evaluations, r.reused_evaluations, r.failed_evaluations, seconds_text(r.wall_s),
                        r.wall_s > 0.0 ? static_cast<double>(r.evaluations) / r.wall_s : 0.0, 100.0 * r.start_e_nrms,
-                       100.0 * r.best_objective);
+                       100.0 * r.best_objective, 100.0 * r.start_score.e_nrms, 100.0 * r.best_score.e_nrms,
+                       r.start_score.effort_A_s, r.best_score.effort_A_s);
     for (const std::string& f : r.failure_samples) sum += "    failure: " + f + "\n";
     if (!r.failures.empty()) {
       sum += fmt::format("    ({} failed calibration(s) saved: failures.csv, failures/)\n", r.failures.size());
     }
   }
-  sum += "(e_NRMS per stage: mean over the stage's own cases, with the stage's controller parts; an incomplete\n"
-         " shift adds 100 % — see docs/TUNING.md)\n";
+  sum += "(per stage: means over the stage's own cases, with the stage's controller parts; an incomplete shift\n"
+         " adds 100 % to the objective — see docs/TUNING.md)\n";
 
   if (s.compare) {
     SyncShiftBench bench(params, s.bench);
@@ -286,24 +300,25 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
         row.t3_ms = run.t3_ms;
         row.failure = res.failure(s.bench.to_gear);
         row.completed = row.failure.empty();
+        row.effort_A_s = res.current_target_variation_A_s();
         if (!res.error) fixed_window_tracking(recorder.shift_trace(), row);
         out.comparison.push_back(row);
       }
     }
     sum += "\nPosition tracking (eq. 3.20, fixed window), Table 3.7 (thesis: PI 2.2/0.7/1.7, hand-tuned 0.9/0.3/0.8,\n"
            "GA 0.7/0.2/0.6 for e_max mm / e_RMS mm / e_NRMS %):\n";
-    sum += fmt::format("{:<16} {:<16} {:>12} {:>9} {:>9} {:>9}  {}\n", "controller", "case", "t1/t2/t3 ms", "e_max mm",
-                       "e_RMS mm", "e_NRMS %", "shift");
+    sum += fmt::format("{:<16} {:<16} {:>12} {:>9} {:>9} {:>9} {:>10}  {}\n", "controller", "case", "t1/t2/t3 ms",
+                       "e_max mm", "e_RMS mm", "e_NRMS %", "effort A/s", "shift");
     for (std::size_t kind = 0; kind < cals.size(); ++kind) {
       double mean = 0.0;
       int n = 0, done = 0;
       for (const TrackingRow& r : out.comparison) {
         const std::string label = r.case_name.substr(0, r.case_name.find('|'));
         if (label != comparison_label(kind)) continue;
-        sum += fmt::format("{:<16} {:<16} {:>12} {:>9.3f} {:>9.3f} {:>9.2f}  {}\n", label,
+        sum += fmt::format("{:<16} {:<16} {:>12} {:>9.3f} {:>9.3f} {:>9.2f} {:>10.1f}  {}\n", label,
                            r.case_name.substr(r.case_name.find('|') + 1),
                            fmt::format("{:g}/{:g}/{:g}", r.t1_ms, r.t2_ms, r.t3_ms), r.e_max_mm, r.e_rms_mm, r.e_nrms_pct,
-                           r.completed ? "completed" : r.failure);
+                           r.effort_A_s, r.completed ? "completed" : r.failure);
         mean += r.e_nrms_pct;
         ++n;
         done += r.completed ? 1 : 0;
@@ -327,12 +342,12 @@ std::string format_tune_history_csv(const std::vector<TuneStageResult>& stages) 
 }
 
 std::string format_tracking_csv(const std::vector<TrackingRow>& rows) {
-  std::string s = "controller,case,t1_ms,t2_ms,t3_ms,e_max_mm,e_rms_mm,e_nrms_pct,completed\n";
+  std::string s = "controller,case,t1_ms,t2_ms,t3_ms,e_max_mm,e_rms_mm,e_nrms_pct,effort_A_s,completed\n";
   for (const TrackingRow& r : rows) {
     const std::size_t bar = r.case_name.find('|');
-    s += fmt::format("{},{},{:g},{:g},{:g},{},{},{},{}\n", r.case_name.substr(0, bar), r.case_name.substr(bar + 1),
+    s += fmt::format("{},{},{:g},{:g},{:g},{},{},{},{},{}\n", r.case_name.substr(0, bar), r.case_name.substr(bar + 1),
                      r.t1_ms, r.t2_ms, r.t3_ms, format_double_exact(r.e_max_mm), format_double_exact(r.e_rms_mm),
-                     format_double_exact(r.e_nrms_pct), r.completed ? 1 : 0);
+                     format_double_exact(r.e_nrms_pct), format_double_exact(r.effort_A_s), r.completed ? 1 : 0);
   }
   return s;
 }

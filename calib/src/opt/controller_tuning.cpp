@@ -68,7 +68,7 @@ TrackingScore score_tracking(SyncShiftBench& bench, const tcu::ActuatorCalibrati
                              const ControllerTuningSpec& spec) {
   TrackingScore score;
   TraceRecorder recorder;
-  double sum = 0.0, penalty = 0.0;
+  double sum = 0.0, penalty = 0.0, effort_sum = 0.0;
   for (const TuningCase& c : spec.cases) {
     SyncShiftRun run;
     run.t1_ms = c.t1_ms;
@@ -89,6 +89,7 @@ TrackingScore score_tracking(SyncShiftBench& bench, const tcu::ActuatorCalibrati
     TrackingRow row;
     fixed_window_tracking(recorder.shift_trace(), row);  // eq. 3.20
     sum += row.e_nrms_pct / 100.0;
+    effort_sum += r.current_target_variation_A_s();
     const std::string why = r.failure(bench.setup().to_gear);
     if (!why.empty()) {
       penalty += kIncompleteShiftPenalty;
@@ -98,7 +99,8 @@ TrackingScore score_tracking(SyncShiftBench& bench, const tcu::ActuatorCalibrati
   }
   const double n = static_cast<double>(spec.cases.size());
   score.e_nrms = sum / n;
-  score.objective = (sum + penalty) / n;
+  score.effort_A_s = effort_sum / n;
+  score.objective = (sum + penalty) / n + spec.effort_weight_pct_per_A_s / 100.0 * score.effort_A_s;
   return score;
 }
 
@@ -106,6 +108,9 @@ ControllerTuningProblem::ControllerTuningProblem(const plant::PlantParams& param
                                                  ControllerTuningSpec spec)
     : params_(params), setup_(setup), spec_(std::move(spec)) {
   if (spec_.cases.empty()) throw std::invalid_argument("a tuning stage needs at least one trajectory case");
+  if (!(spec_.effort_weight_pct_per_A_s >= 0.0 && std::isfinite(spec_.effort_weight_pct_per_A_s))) {
+    throw std::invalid_argument("the valve-effort weight must be a finite number >= 0");
+  }
   for (const TuningCase& c : spec_.cases) {
     for (double t : {c.t1_ms, c.t2_ms, c.t3_ms}) {
       if (!(t >= 1.0 && t <= 2000.0)) throw std::invalid_argument("trajectory durations must lie in [1, 2000] ms");

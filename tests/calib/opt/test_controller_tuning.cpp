@@ -3,6 +3,8 @@
 // the position-tracking e_NRMS (eq. 3.20) of the hand-tuned calibration.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "amtcal/calib/opt/batch_evaluator.hpp"
 #include "amtcal/calib/opt/controller_tuning.hpp"
 #include "amtcal/calib/opt/ga.hpp"
@@ -100,6 +102,41 @@ TEST(ControllerTuning, ObjectiveIsTheTrackingComparisonsENrmsAsAFraction) {
   EXPECT_NEAR(e.objectives[0], row.e_nrms_pct / 100.0, 1e-12);
   EXPECT_GT(e.objectives[0], 0.0);
   EXPECT_LT(e.objectives[0], 1.0);  // a fraction, not percent
+}
+
+TEST(ControllerTuning, ValveEffortIsTheTotalVariationOfBothCurrentTargetsPerSecond) {
+  // Independent path: the recorded current-target columns of the same run, summed by hand.
+  const plant::PlantParams params = plant::lupo_amt_parameters();
+  SyncShiftBench bench(params, SyncBenchSetup{});
+  TraceRecorder rec({"pcv1_current_target_A", "pcv2_current_target_A"});
+  const SyncShiftResult r = bench.run(SyncShiftRun{}, rec);
+  ASSERT_TRUE(r.completed(2)) << r.failure(2);
+  double variation_A = 0.0;
+  for (std::size_t c = 0; c < 2; ++c) {
+    const std::vector<double>& i = rec.extra_column(c);
+    for (std::size_t k = 1; k < i.size(); ++k) variation_A += std::abs(i[k] - i[k - 1]);
+  }
+  EXPECT_NEAR(r.current_target_variation_A, variation_A, 1e-9 * variation_A);
+  const double run_s = 1e-3 * static_cast<double>(r.steps);
+  EXPECT_NEAR(r.current_target_variation_A_s(), variation_A / run_s, 1e-9 * variation_A / run_s);
+  EXPECT_GT(variation_A, 1.0);  // the valves do move: at least 1 A of current-target travel
+}
+
+TEST(ControllerTuning, EffortWeightAddsPercentPerAmpPerSecondToTheObjective) {
+  const plant::PlantParams params = plant::lupo_amt_parameters();
+  ControllerTuningSpec spec = stage1_spec();
+  SyncShiftBench bench(params, SyncBenchSetup{});
+  const TrackingScore plain = score_tracking(bench, spec.base, spec);
+  spec.effort_weight_pct_per_A_s = 0.02;
+  const TrackingScore weighted = score_tracking(bench, spec.base, spec);
+  ASSERT_TRUE(plain.all_completed && weighted.all_completed) << weighted.failure;
+  EXPECT_EQ(weighted.e_nrms, plain.e_nrms);          // the runs are the same
+  EXPECT_EQ(weighted.effort_A_s, plain.effort_A_s);
+  EXPECT_GT(plain.effort_A_s, 0.0);
+  EXPECT_EQ(plain.objective, plain.e_nrms);          // weight 0: eq. 3.20 alone, as the thesis
+  EXPECT_NEAR(weighted.objective, plain.e_nrms + 0.02 / 100.0 * plain.effort_A_s, 1e-15);
+  spec.effort_weight_pct_per_A_s = -0.01;
+  EXPECT_THROW(ControllerTuningProblem(params, SyncBenchSetup{}, spec), std::invalid_argument);
 }
 
 TEST(ControllerTuning, ShortGaRunLowersTheTrackingErrorOfTheHandTunedCalibration) {

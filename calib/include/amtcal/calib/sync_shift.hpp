@@ -104,6 +104,11 @@ struct SyncShiftResult {
   int steps = 0;             ///< TCU steps run
   double tcu_cpu_s = 0.0;    ///< thread CPU time in the TCU code (sensors, conditioning, control), if measured
   double plant_cpu_s = 0.0;  ///< thread CPU time in Plant::advance, if measured
+  /// Valve effort: sum of |change of the current target| of PCV1 and PCV2 over every TCU step
+  /// of the run, A. The sliding-mode limit cycle shows here (0.6 <-> 1.5 A every few ms).
+  double current_target_variation_A = 0.0;
+  /// current_target_variation_A per second of the run (steps ms), A/s; 0 for an empty run.
+  double current_target_variation_A_s() const;
   /// No plant failure, the evaluator found every phase and the target gear is engaged.
   bool completed(int to_gear) const;
   /// Why not completed (empty when it was).

@@ -27,6 +27,7 @@ struct TrackingRow {
   bool completed = false;
   std::string failure;  ///< why the shift did not complete (empty when it did)
   double e_max_mm = 0.0, e_rms_mm = 0.0, e_nrms_pct = 0.0;
+  double effort_A_s = 0.0;  ///< valve effort: SyncShiftResult::current_target_variation_A_s
 };
 
 /// Fig. 3.26: t3 from 80 to 233 ms with t1 200, t2 100; Fig. 3.27: t2 from 80 to 233 ms with

@@ -45,6 +45,7 @@ struct TuneSettings {
   bool noise = false;
   std::uint64_t noise_seed = 1;
   int tail_ms = 60;
+  double effort_weight_pct_per_A_s = 0.0;  ///< valve-effort term of the objective (opt/controller_tuning.hpp)
   unsigned threads = 0;  ///< 0 = all hardware threads
   std::uint64_t seed = 1;  ///< stage k's GA seed is seed + k - 1 unless the stage sets its own
   std::vector<TuneStageSettings> stages;
@@ -73,8 +74,9 @@ inline constexpr std::size_t kMaxSavedFailures = 20;
 struct TuneStageResult {
   std::string name;
   std::vector<opt::GenerationStats> history;
-  double start_e_nrms = 0.0;  ///< fraction, the stage's scenario with the stage's start calibration
+  double start_e_nrms = 0.0;  ///< objective (fraction), the stage's cases with the stage's start calibration
   double best_objective = 0.0;
+  opt::TrackingScore start_score, best_score;  ///< e_NRMS and valve effort of both
   std::uint64_t evaluations = 0, reused_evaluations = 0;
   std::size_t failed_evaluations = 0;
   std::vector<std::string> failure_samples;  ///< first few failure causes

@@ -14,6 +14,12 @@
 // does not complete (sleeve blocked, target gear not engaged) keeps its e_NRMS plus a penalty of
 // 1 (100 %), so the GA still sees which of two bad calibrations is less bad but never prefers it to
 // a completed one; a plant failure is a scored failure (worst objective, cause logged).
+//
+// Optional valve-effort term (not in the thesis): effort_weight_pct_per_A_s x the mean total
+// variation of the PCV current targets per second (SyncShiftResult::current_target_variation_A_s)
+// is added, as e_NRMS percent. e_NRMS alone rewards the highest sliding-mode gains, and those run
+// the valves in a limit cycle (0.6 <-> 1.5 A every ~8 ms) that wears them and costs the plant
+// solver most of its steps; the weight says how much tracking an A/s of valve travel is worth.
 #ifndef AMTCAL_CALIB_OPT_CONTROLLER_TUNING_HPP
 #define AMTCAL_CALIB_OPT_CONTROLLER_TUNING_HPP
 
@@ -50,6 +56,8 @@ struct ControllerTuningSpec {
   bool noise = false;
   std::uint64_t noise_seed = 1;
   int tail_ms = 60;
+  /// e_NRMS percent added per A/s of current-target variation (0: e_NRMS alone, as the thesis).
+  double effort_weight_pct_per_A_s = 0.0;
 };
 
 /// Penalty added to the e_NRMS fraction of a shift that did not complete.
@@ -59,7 +67,10 @@ constexpr double kIncompleteShiftPenalty = 1.0;
 /// completed; shared by the evaluator and the job's before/after report.
 struct TrackingScore {
   double e_nrms = 0.0;     ///< mean fixed-window e_NRMS over the cases, fraction
-  double objective = 0.0;  ///< e_nrms + kIncompleteShiftPenalty per incomplete case / cases
+  double effort_A_s = 0.0;  ///< mean current-target variation over the cases, A/s
+  /// e_nrms + effort_weight_pct_per_A_s / 100 x effort_A_s + kIncompleteShiftPenalty per
+  /// incomplete case / cases
+  double objective = 0.0;
   bool all_completed = true;
   std::string failure;  ///< first plant failure (then no score) or first incomplete shift
   bool plant_failed = false;
