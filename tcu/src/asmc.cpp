@@ -86,8 +86,17 @@ AsmcOutput asmc_step(AsmcState& state, const AsmcParams& params, const AsmcInput
   }
   state.locking_active = locking;
 
+  // While the ring blocks and the speeds still differ, the main valve presses with at least
+  // locking_min_current_A above i0. A synchronization running ahead of its ramp makes the SMSC
+  // (which can only add) and the held FSMPC ask for less force than the detent and the ring's
+  // toothing spring-back leave; the sleeve then lifts off, the cone runs free and the sleeve hits
+  // the ring again (2-3 locks per shift on the vehicle's upshifts before this floor).
+  float main_A = fsmpc_A + smsc_A;
+  if (smsc_on && (main_A < params.locking_min_current_A)) {
+    main_A = params.locking_min_current_A;
+  }
   AsmcOutput out{};
-  out.currents = compose_valve_currents(params.valves, in.main_valve, fsmpc_A + smsc_A, smpc_A);
+  out.currents = compose_valve_currents(params.valves, in.main_valve, main_A, smpc_A);
   out.fsmpc_A = fsmpc_A;
   out.smpc_A = smpc_A;
   out.smsc_A = smsc_A;

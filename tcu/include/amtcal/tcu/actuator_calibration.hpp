@@ -77,6 +77,7 @@ constexpr ActuatorCalibration hand_tuned_actuator_calibration() {
   c.asmc.w_max_pm_s = 5000.0F;
   c.asmc.lambda_max_pm = 100.0F;
   c.asmc.smpc_trigger_mm = 0.09F;
+  c.asmc.locking_min_current_A = 0.2F;
   c.asmc.valves = SyncValveParams{0.6F, 2.5F};
   c.asmc.fuzzy_enabled = true;
   c.asmc.smpc_enabled = true;

@@ -40,6 +40,9 @@ struct AsmcParams {
   float w_max_pm_s;                            ///< W = clamp(W0 + dW, 0, w_max)
   float lambda_max_pm;                         ///< lambda = clamp(lambda0 + dlambda, 0, lambda_max)
   float smpc_trigger_mm;                        ///< s_trigger
+  /// Least main-valve current above i0 while the ring is locked and not yet synchronized (A):
+  /// keeps the sleeve pressed on the ring when the SMSC asks for less (docs/TCU_CONTROL.md).
+  float locking_min_current_A;
   SyncValveParams valves;
   bool fuzzy_enabled;
   bool smpc_enabled;
