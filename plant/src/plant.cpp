@@ -52,13 +52,18 @@ std::string check_inputs(const PlantInputs& u, double dt_s, double max_dt_s) {
 }
 
 // Stick: flywheel and disc take the common speed that conserves their momentum.
-void stick_clutch(const DrivelineParams& p, Eigen::VectorXd& x, DrivelineModes& m) {
+// Flywheel and disc at their common speed, angular momentum kept.
+void join_clutch_speeds(const DrivelineParams& p, Eigen::VectorXd& x) {
   const double jf = flywheel_inertia_kg_m2(p);
   const double jd = p.clutch_disc_inertia_kg_m2;
   const double w = (jf * x[kFlywheelSpeed] + jd * x[kDiscSpeed]) / (jf + jd);
   if (!p.crankshaft_compliance) x[kEngineSpeed] = w;  // one rigid body with the flywheel
   x[kFlywheelSpeed] = w;
   x[kDiscSpeed] = w;
+}
+
+void stick_clutch(const DrivelineParams& p, Eigen::VectorXd& x, DrivelineModes& m) {
+  join_clutch_speeds(p, x);
   m.clutch = ClutchMode::Stuck;
 }
 
@@ -340,7 +345,15 @@ std::optional<PlantError> Plant::handle_roots() {
             if (can_hold) {
               stick_clutch(p.driveline, x, m.driveline);  // speeds met and the clutch can hold
             } else {
+              const int slip_sign_before = m.driveline.slip_sign;
               slip_clutch(m.driveline, t_stick, e.clutch_lift_off_m);
+              // Slipping on the way it came: the torque to stick points where the slip came from,
+              // so the slip grows again and the speeds met only within the integration error.
+              // Left there, the slip root would sit on zero and fire again at once. Join the
+              // speeds: the root starts at its offset and the slip grows from zero.
+              if (m.driveline.clutch == ClutchMode::Slipping && m.driveline.slip_sign == slip_sign_before) {
+                join_clutch_speeds(p.driveline, x);
+              }
             }
             break;
           case ClutchMode::Stuck:
@@ -348,13 +361,12 @@ std::optional<PlantError> Plant::handle_roots() {
             break;
           case ClutchMode::Open: {
             // The plate touches again: it slips the way the speeds differ, or holds at once if
-            // they are equal (the 1e-6 rad/s of the slip root's offset) and it can.
-            constexpr double kEqualSpeeds_rad_s = 1e-6;
-            if (std::abs(slip_rad_s) <= kEqualSpeeds_rad_s && can_hold) {
+            // they are equal (within the slip root's offset) and it can.
+            if (std::abs(slip_rad_s) <= kClutchSlipRootOffset_rad_s && can_hold) {
               stick_clutch(p.driveline, x, m.driveline);
             } else {
               m.driveline.clutch = ClutchMode::Slipping;
-              m.driveline.slip_sign = std::abs(slip_rad_s) > kEqualSpeeds_rad_s ? (slip_rad_s > 0.0 ? 1 : -1)
+              m.driveline.slip_sign = std::abs(slip_rad_s) > kClutchSlipRootOffset_rad_s ? (slip_rad_s > 0.0 ? 1 : -1)
                                                                                : (t_stick > 0.0 ? 1 : -1);
             }
             break;

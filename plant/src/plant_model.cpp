@@ -219,11 +219,9 @@ void PlantModel::roots(double /*t*/, const double* x, double* g) {
   g[kRootClutchOpen] = 1.0;
   switch (modes.driveline.clutch) {
     case ClutchMode::Slipping: {
-      // Offset: right after sticking broke loose the speeds are still equal (no zero start).
-      constexpr double kSlipOffset_rad_s = 1e-6;
       g[kRootClutch] = static_cast<double>(modes.driveline.slip_sign) *
                            (e.driveline.flywheel_speed_rad_s - e.driveline.disc_speed_rad_s) +
-                       kSlipOffset_rad_s;
+                       kClutchSlipRootOffset_rad_s;
       g[kRootClutchOpen] = kClutchOpenHysteresis_m - e.clutch_lift_off_m;  // the plate lifts off
       break;
     }

@@ -71,6 +71,12 @@ enum RootIndex : int {
 /// A slipping clutch counts as open once its release travel is this far beyond the kiss point
 /// (Open again becomes Slipping at the kiss point itself: hysteresis against chattering).
 constexpr double kClutchOpenHysteresis_m = 1e-6;
+// The slipping clutch's speeds "meet" this far past equal: right after sticking broke loose they
+// are still equal (no zero start), and the slip is the difference of two ~200 rad/s states whose
+// integration error is ~1e-2 rad/s. At 1e-6 rad/s that error alone made the root fire again
+// every 47 ns (> 200 mode changes in one ms on a vehicle 3->4 upshift, the clutch closing at
+// just above its capacity); 1e-4 rad/s (0.001 1/min) is still nothing physically.
+constexpr double kClutchSlipRootOffset_rad_s = 1e-4;
 
 struct PlantEvaluation {
   double supply_pressure_Pa = 0.0;

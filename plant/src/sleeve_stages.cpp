@@ -5,14 +5,21 @@
 namespace amtcal::plant {
 namespace {
 
-// A stuck cone breaks loose only once the torque it must hold exceeds its sliding capacity by
-// this factor (static friction slightly above sliding friction). Without the gap a cone that
-// could hold just under its capacity (0.999-1x) was sent slipping in the direction the held
-// torque pointed, its excess friction drove delta omega straight back through zero and the
-// event fired again at once: > 200 mode changes in one ms (a GA tuning evaluation at 100/80/100
-// ms, tests/calib/data/tune_failure_cone_stick_slip.csv). With it, a cone that can hold sticks
-// and its break-loose function starts at least 0.1 % of the capacity above zero.
+// Static friction of the cone: slightly above its sliding capacity. A cone whose delta omega
+// reaches zero sticks if the torque it must hold is below this factor times the capacity, and a
+// stuck cone breaks loose only above it. Without static friction a cone that had to hold 0.999-1x
+// its capacity (tests/calib/data/tune_failure_cone_stick_slip.csv) or 1.0002x
+// (tune_failure_cone_reversal_200_100_80.csv) was sent slipping, delta omega barely moved (the
+// friction and the torque it must hold are equal to 0.1 %) and the event fired again within
+// 40 ns: > 200 mode changes in one ms, both found by GA tuning. Sticking, the break-loose
+// function starts at or above zero and the cone leaves only decisively.
 constexpr double kConeBreakawayFactor = 1.001;
+
+// Delta omega "reaches zero" this far past it: right after the cone broke loose delta omega is
+// still zero (no zero start), and it is the difference of two ~100-300 rad/s states whose
+// integration error is ~1e-2 rad/s (1e-6, as before, was within that noise). 1e-4 rad/s is
+// still nothing physically.
+constexpr double kZeroSpeedOffset_rad_s = 1e-4;
 
 }  // namespace
 
@@ -55,7 +62,7 @@ void sleeve_stage_roots(const SleeveTravelParams& p, const SleeveMode& mode, con
         g[2] = std::abs(c.stick_torque_Nm) - c.indexing_torque_Nm;  // ring no longer blocks
       } else {
         // delta omega reaches zero (offset: after the cone broke loose it starts at zero)
-        g[1] = static_cast<double>(mode.lock_sign) * c.speed_difference_rad_s + 1e-6;
+        g[1] = static_cast<double>(mode.lock_sign) * c.speed_difference_rad_s + kZeroSpeedOffset_rad_s;
       }
       break;
     case SyncStage::Unlocking:
@@ -126,8 +133,8 @@ SleeveTransition sleeve_stage_transition(const SleeveTravelParams& p, const Slee
         // delta omega reached zero.
         if (need < c.indexing_torque_Nm) {
           unlock(SyncStage::Unlocking);
-        } else if (need < c.cone_capacity_Nm) {
-          t.mode.cone_stuck = true;  // it can hold (see kConeBreakawayFactor)
+        } else if (need < kConeBreakawayFactor * c.cone_capacity_Nm) {
+          t.mode.cone_stuck = true;  // it can hold (static friction, see kConeBreakawayFactor)
         } else {
           t.mode.lock_sign = need_sign;  // the cone cannot hold: it slips on the other way
         }

@@ -179,6 +179,38 @@ TEST(AsmcTracking, SmscActsOnlyUntilSynchronizedWithinOnePhase2) {
   EXPECT_GT(asmc_step(st, c.asmc, behind).smsc_A, 0.0F);
 }
 
+TEST(AsmcTracking, WhileLockingTheMainValvePressesWithAtLeastTheLockingMinimum) {
+  // Delta omega ahead of its ramp (-5 against -10 rad/s): the one-sided SMSC adds nothing and the
+  // FSMPC on the sync position commands nothing, so only the floor keeps the sleeve on the ring.
+  ActuatorCalibration c = with(false, false, false);
+  c.asmc.smsc_enabled = true;
+  ASSERT_EQ(c.asmc.locking_min_current_A, 0.2F);
+  const float i0 = c.asmc.valves.opening_current_A;
+  const auto main_valve_A = [&c](float speed_diff_rad_s, bool locking) {
+    AsmcState st{};
+    asmc_init(st);
+    const AsmcInputs in{23.0F, 23.0F, speed_diff_rad_s, -10.0F, locking, ValveChannel::Pcv1, 1.0F};
+    AsmcOutput out{};
+    for (int k = 0; k < 5; ++k) out = asmc_step(st, c.asmc, in);
+    EXPECT_EQ(out.smsc_A, 0.0F);
+    return out.currents.pcv1_A;
+  };
+  EXPECT_FLOAT_EQ(main_valve_A(-5.0F, true), i0 + 0.2F);
+  EXPECT_FLOAT_EQ(main_valve_A(-5.0F, false), i0);  // not locking: no floor
+  EXPECT_FLOAT_EQ(main_valve_A(-0.5F * kSynchronizedSpeed_rad_s, true), i0);  // synchronized: the ring releases
+  c.asmc.locking_min_current_A = 0.0F;
+  EXPECT_FLOAT_EQ(main_valve_A(-5.0F, true), i0);
+  // Behind its ramp the SMSC presses harder than the floor, and the floor adds nothing to it.
+  c.asmc.locking_min_current_A = 0.2F;
+  AsmcState st{};
+  asmc_init(st);
+  const AsmcInputs behind{23.0F, 23.0F, -40.0F, -10.0F, true, ValveChannel::Pcv1, 1.0F};
+  AsmcOutput out{};
+  for (int k = 0; k < 20; ++k) out = asmc_step(st, c.asmc, behind);
+  ASSERT_GT(out.smsc_A + out.fsmpc_A, 0.2F);
+  EXPECT_FLOAT_EQ(out.currents.pcv1_A, i0 + out.smsc_A + out.fsmpc_A);
+}
+
 TEST(AsmcTracking, WhileLockingTheFsmpcIgnoresTheRingsDeflection) {
   // A sleeve 0.05 mm beyond the sync position in phase 2 compresses the ring's toothing: the
   // FSMPC's sliding variable stays at zero and its command is the one on the sync position itself

@@ -319,17 +319,25 @@ TEST(SyncShift, PlantFailureDuringTheShiftEndsTheRunWithTimeComponentAndFlag) {
   std::printf("%s\n", why.c_str());
 }
 
-TEST(SyncShift, ACalibrationWhoseConeHoldsJustUnderItsCapacityCompletes) {
-  // A GA tuning evaluation that failed with "more than 200 mode changes in one advance" (the
-  // stuck/slipping cone of the synchronizer at delta omega = 0 with the torque to hold at
-  // 0.999-1x its capacity; plant/src/sleeve_stages.cpp kConeBreakawayFactor): the same
-  // calibration and trajectory now synchronize and engage.
-  const amtcal::calib::ActuatorCalibrationFile f = amtcal::calib::read_actuator_calibration_csv(
-      std::string(AMTCAL_TEST_DATA_DIR) + "/tune_failure_cone_stick_slip.csv");
-  SyncShiftRun run = run_with(100, 80, 100);
-  run.calibration = f.calibration;
-  const SyncShiftResult r = default_bench().run(run);
-  EXPECT_FALSE(r.error) << r.failure(2);
-  EXPECT_TRUE(r.completed(2)) << r.failure(2);
-  EXPECT_EQ(first_appearances(r.stage_sequence), (std::vector<int>{0, 1, 2, 3, 4, 5}));
+TEST(SyncShift, CalibrationsWhoseConeHoldsAtItsCapacityComplete) {
+  // Two GA tuning evaluations that failed with "more than 200 mode changes in one advance": the
+  // synchronizer's cone at delta omega = 0 with the torque to hold at 0.999-1x its capacity, and
+  // after a 350 N slam at 1.0002x (plant/src/sleeve_stages.cpp kConeBreakawayFactor,
+  // kZeroSpeedOffset_rad_s). The same calibrations and trajectories now synchronize and engage.
+  // (Both files carry asmc.locking_min_current_A = 0, the TCU they failed with.)
+  struct Case {
+    const char* file;
+    double t1, t2, t3;
+  };
+  for (const Case& c : {Case{"tune_failure_cone_stick_slip.csv", 100, 80, 100},
+                        Case{"tune_failure_cone_reversal_200_100_80.csv", 200, 100, 80}}) {
+    const amtcal::calib::ActuatorCalibrationFile f =
+        amtcal::calib::read_actuator_calibration_csv(std::string(AMTCAL_TEST_DATA_DIR) + "/" + c.file);
+    SyncShiftRun run = run_with(c.t1, c.t2, c.t3);
+    run.calibration = f.calibration;
+    const SyncShiftResult r = default_bench().run(run);
+    EXPECT_FALSE(r.error) << c.file << ": " << r.failure(2);
+    EXPECT_TRUE(r.completed(2)) << c.file << ": " << r.failure(2);
+    EXPECT_EQ(first_appearances(r.stage_sequence), (std::vector<int>{0, 1, 2, 3, 4, 5})) << c.file;
+  }
 }
