@@ -54,7 +54,7 @@ struct CalibrationField {
   bool is_bool = false;
 };
 
-/// Every scalar field in file order: the 86 of tcu::kActuatorParamRanges, then the super-
+/// Every scalar field in file order: the 87 of tcu::kActuatorParamRanges, then the super-
 /// twisting form fields of the four SMCs and the flags.
 const std::vector<CalibrationField>& actuator_calibration_fields();
 
