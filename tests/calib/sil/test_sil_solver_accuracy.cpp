@@ -5,14 +5,15 @@
 // shift-quality criteria within what the calibration needs to tell the picks apart.
 //
 // Tolerances (why these): neighbouring picks differ by > 100 ms in tsyn, 40-70 % in D, a factor
-// 1.3-3 in jpos and 0.03-0.13 m/s^2 in apos:
+// 1.2-2 in jpos and 0.01-0.08 m/s^2 in apos (middle against comfort is the narrow pair; with the
+// shipped calibration production and reference agree there to 4 % and 0.002 m/s^2, and
+// SyncShift.ThesisPicksAreOrderedFromSportToComfort asserts the order):
 // * tsyn 3 ms (three TCU steps); D and Wear 3 % (integrals over the shift);
 // * jpos 20 %, apos 0.02 m/s^2 or 15 %: peak values of the seat acceleration (20 Hz low-pass,
 //   1 ms samples) and of its difference quotient.
-// Not asserted, because the reference itself does not resolve them: jneg (the steepest fall in
-// t3 follows the dog engagement to the microsecond) and the tracking e_NRMS after the shift (the
-// sliding mode chatters against the end position: rtol 1e-6 with BDF and with ESDIRK differ by
-// a factor 2 on the comfort pick). The closed loop is sensitive at the um level (docs/BUSES.md,
+// Not asserted: jneg (the steepest fall in t3 follows the dog engagement to the microsecond;
+// sport pick: production -7.2, reference -5.4 m/s^3) and the tracking e_NRMS after the shift.
+// The closed loop is sensitive at the um level (docs/BUSES.md,
 // "Lock-step comparison"): if this test trips after a change elsewhere, look at the criteria at
 // a tighter tolerance before widening a band.
 #include <gtest/gtest.h>

@@ -171,12 +171,11 @@ TEST(SyncShift, ThesisPicksAreOrderedFromSportToComfort) {
   // Thesis §5.3 / Table 6.3: sport (76, 84, 82), middle (92, 182, 84), comfort (216, 242, 227):
   // tsyn rises, D, apos and jpos fall. The magnitudes are the simulated seat's, not the bench's
   // (SPEC §6.3): apos stays near or below zero because the road load (about -0.13 m/s^2 here)
-  // outweighs the synchronizing torque's push. Asserted: tsyn and D over all three; jpos and
-  // apos of the sport pick above both others. NOT asserted, because the model does not resolve
-  // it: jpos and apos between middle and comfort. Their t2 differ by 182 against 242 ms, so the
-  // friction torque's push on the seat differs by about 0.01 m/s^2 and its rate by about 1
-  // m/s^3, less than what a tight-tolerance rerun or a sub-LSB sensor error moves them
-  // (SilSolverAccuracy: 0.03 m/s^2, 20 % of jpos).
+  // outweighs the synchronizing torque's push. All four are asserted over all three picks.
+  // Middle against comfort is the narrow one (seat jpos 4.7 against 3.8 m/s^3, apos -0.117
+  // against -0.129 m/s^2); the rtol 1e-6 reference orders them the same way (4.8 / 3.8,
+  // -0.116 / -0.128). Before the effort-tuned calibration (docs/TUNING.md) the ASMC's valve
+  // limit cycle left them within the solver's resolution and the wrong way round.
   std::vector<ShiftCriteria> c;
   for (const auto& t : std::vector<std::vector<double>>{{76, 84, 82}, {92, 182, 84}, {216, 242, 227}}) {
     const SyncShiftResult r = default_bench().run(run_with(t[0], t[1], t[2]));
@@ -189,28 +188,25 @@ TEST(SyncShift, ThesisPicksAreOrderedFromSportToComfort) {
   }
   EXPECT_LT(c[0].tsyn_ms, c[1].tsyn_ms);
   EXPECT_LT(c[1].tsyn_ms, c[2].tsyn_ms);
-  EXPECT_GT(c[0].D_m_s3, c[1].D_m_s3);
-  EXPECT_GT(c[1].D_m_s3, c[2].D_m_s3);
-  for (std::size_t k = 1; k < 3; ++k) {
-    EXPECT_GT(c[0].jpos_m_s3, c[k].jpos_m_s3) << "sport against pick " << k;
-    EXPECT_GT(c[0].apos_m_s2, c[k].apos_m_s2) << "sport against pick " << k;
+  for (std::size_t k = 0; k + 1 < c.size(); ++k) {
+    EXPECT_GT(c[k].D_m_s3, c[k + 1].D_m_s3) << k;
+    EXPECT_GT(c[k].jpos_m_s3, c[k + 1].jpos_m_s3) << k;
+    EXPECT_GT(c[k].apos_m_s2, c[k + 1].apos_m_s2) << k;
   }
 }
 
 TEST(SyncShift, ThesisPicksWithTheBenchOutputSpeedAccelerationOrderAposAndJposLikeTable63) {
   // Table 6.3 was measured on the bench with a derived from the output shaft speed (§6.2.2); the
   // same source here: a = r_v / i_0 * d(omega_out)/dt, 20 Hz low-passed. It sees the driveline's
-  // torsional swing that the body and the seat smooth away, so apos and jpos, which the seat
-  // leaves unordered between middle and comfort (ThesisPicksAreOrderedFromSportToComfort), fall
-  // strictly from sport over middle to comfort, as tsyn rises. Magnitudes are this plant's (the
-  // bench's output is a load motor, ours the vehicle), not Table 6.3's.
+  // torsional swing that the body and the seat smooth away; apos and jpos fall strictly from
+  // sport over middle to comfort, as tsyn rises, as with the seat source. Magnitudes are this
+  // plant's (the bench's output is a load motor, ours the vehicle), not Table 6.3's.
   // D: asserted only that sport is the highest. NOT asserted: middle above comfort, which this
-  // model reverses (5.2 against 9.4 m/s^3). The comfort pick's D is set at the engagement: the
-  // synchronizer is synchronized about 110 ms into its 242 ms t2, the held sleeve waits at the
-  // sync position while delta omega drifts back to +14 rad/s, and the dogs engaging with that
-  // swing the driveline (|a| up to 16 m/s^2, jneg -3200 against -1100 m/s^3 for the middle pick;
-  // the seat sees it too, jneg -9.9 against -3.1) — docs/SCENARIOS.md §6. Nothing is tuned to
-  // hide that.
+  // model reverses (7.4 against 10.0 m/s^3). The comfort pick's D is set at the engagement: the
+  // synchronizer is synchronized about 93 ms into its 242 ms t2, the held sleeve waits at the
+  // sync position while delta omega drifts back to +14.5 rad/s, and the dogs engaging with that
+  // swing the driveline (jneg -2900 against -1500 m/s^3 for the middle pick; the seat sees it
+  // too, jneg -10.5 against -5.1) — docs/KNOWN_GAPS.md. Nothing is tuned to hide that.
   const EvaluationSettings seat = default_bench().evaluation_settings();
   ASSERT_TRUE(seat.output_speed_to_road_m_rad.has_value());
   EXPECT_DOUBLE_EQ(*seat.output_speed_to_road_m_rad, 0.271 / (60.0 / 18.0));  // r_v / i_0 (SPEC §3.9, Table A.1)
