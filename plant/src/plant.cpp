@@ -51,8 +51,7 @@ std::string check_inputs(const PlantInputs& u, double dt_s, double max_dt_s) {
   return {};
 }
 
-// Stick: flywheel and disc take the common speed that conserves their momentum.
-// Flywheel and disc at their common speed, angular momentum kept.
+// Flywheel and disc take the common speed that conserves their momentum.
 void join_clutch_speeds(const DrivelineParams& p, Eigen::VectorXd& x) {
   const double jf = flywheel_inertia_kg_m2(p);
   const double jd = p.clutch_disc_inertia_kg_m2;

@@ -200,7 +200,6 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
     {
       SyncShiftBench bench(params, s.bench, problem.pre_shift());
       r.start_score = opt::score_tracking(bench, spec.base, spec);
-      r.start_e_nrms = r.start_score.objective;
     }
     const std::uint64_t offspring = static_cast<std::uint64_t>(std::llround(st.ga.offspring_fraction *
                                                                             static_cast<double>(st.ga.population_size)));
@@ -260,7 +259,7 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
                        "{:>6.1f}->{:<6.1f}\n",
                        r.name, r.chromosome_bits, s.stages[k].ga.population_size, s.stages[k].ga.max_generations,
                        r.evaluations, r.reused_evaluations, r.failed_evaluations, seconds_text(r.wall_s),
-                       r.wall_s > 0.0 ? static_cast<double>(r.evaluations) / r.wall_s : 0.0, 100.0 * r.start_e_nrms,
+                       r.wall_s > 0.0 ? static_cast<double>(r.evaluations) / r.wall_s : 0.0, 100.0 * r.start_score.objective,
                        100.0 * r.best_objective, 100.0 * r.start_score.e_nrms, 100.0 * r.best_score.e_nrms,
                        r.start_score.effort_A_s, r.best_score.effort_A_s);
     for (const std::string& f : r.failure_samples) sum += "    failure: " + f + "\n";

@@ -74,9 +74,9 @@ inline constexpr std::size_t kMaxSavedFailures = 20;
 struct TuneStageResult {
   std::string name;
   std::vector<opt::GenerationStats> history;
-  double start_e_nrms = 0.0;  ///< objective (fraction), the stage's cases with the stage's start calibration
   double best_objective = 0.0;
-  opt::TrackingScore start_score, best_score;  ///< e_NRMS and valve effort of both
+  /// Objective, e_NRMS and valve effort on the stage's cases: the stage's start calibration and its best.
+  opt::TrackingScore start_score, best_score;
   std::uint64_t evaluations = 0, reused_evaluations = 0;
   std::size_t failed_evaluations = 0;
   std::vector<std::string> failure_samples;  ///< first few failure causes
