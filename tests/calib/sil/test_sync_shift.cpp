@@ -68,7 +68,7 @@ TEST(SyncShift, TsynFollowsTheCommandedTrajectory) {
   // tsyn = trigger -> sleeve inside the TCU's engaged window (1.5 mm before the end position).
   // With a short post-synchronization (t3 <= 100 ms) the sleeve follows the reference into the
   // gear: tsyn within 10 % of t1 + t2 + t3 of the moment the REFERENCE enters that window (the
-  // GA-tuned default tracks to e_NRMS 0.5 %, so the sleeve arrives with the reference, which is
+  // GA-tuned default tracks to e_NRMS 0.6-0.8 %, so the sleeve arrives with the reference, which is
   // inside the window before the trajectory's end; the hand-tuned calibration's lag put tsyn
   // near t1 + t2 + t3 itself).
   for (const auto& t :
@@ -95,7 +95,7 @@ TEST(SyncShift, TsynFollowsTheCommandedTrajectory) {
   }
   // With a long t3 the released sleeve runs ahead of the reference into the gear (the ring lets
   // go with the cylinder pressurized): it arrives after t1 + t2 but before t1 + t2 + t3
-  // (measured: 605/685, 403/457, 529/620 ms).
+  // (measured, session 6: 606/685, 403/457, 530/620 ms).
   for (const auto& t : std::vector<std::vector<double>>{{216, 242, 227}, {200, 100, 157}, {260, 100, 260}}) {
     const SyncShiftResult r = default_bench().run(run_with(t[0], t[1], t[2]));
     ASSERT_TRUE(r.completed(2)) << t[0] << "/" << t[1] << "/" << t[2] << ": " << r.failure(2);
