@@ -93,8 +93,11 @@ int run_vehicle(const Options& o, const Scenario& s) {
     if (s.vehicle->runs.size() > 1) {
       out.replace_filename(out.stem().string() + "_" + shift + out.extension().string());
     }
+    // The header carries what the criteria were evaluated with, so `amtcal-calib evaluate` on the
+    // file gives the same criteria; a run without a trigger keeps the defaults and the factor.
     EvaluationSettings trace_settings;
     trace_settings.output_speed_to_road_m_rad = amtcal::plant::output_speed_to_road_m_rad(params);
+    if (r.evaluation_settings) trace_settings = *r.evaluation_settings;
     write_file_atomically(out, recorder.csv(trace_settings));
     if (o.json && r.criteria) {
       fmt::print("{}\n", criteria_to_json(*r.criteria));

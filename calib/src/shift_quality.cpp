@@ -150,6 +150,18 @@ std::optional<AccelerationSource> acceleration_source_from_name(std::string_view
 }
 
 ShiftCriteria evaluate_shift(const ShiftTrace& tr, const EvaluationSettings& s) {
+  if (s.evaluate_from_s) {
+    const std::vector<double>& t = tr.time_s;
+    const auto first = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), *s.evaluate_from_s) - t.begin());
+    if (first == t.size()) {
+      ShiftCriteria c;
+      c.acceleration_source = s.acceleration_source;
+      return failed(c, "no sample at or after evaluate_from_s");
+    }
+    EvaluationSettings from_there = s;
+    from_there.evaluate_from_s.reset();
+    return evaluate_shift(shift_trace_from(tr, first), from_there);
+  }
   validate(tr, s);
   const std::vector<double>& t = tr.time_s;
   std::vector<double> derived;

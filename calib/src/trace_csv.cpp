@@ -17,6 +17,7 @@ namespace {
 using Column = std::vector<double> ShiftTrace::*;
 
 constexpr const char* kFactorKey = "output_speed_to_road_m_rad";
+constexpr const char* kEvaluateFromKey = "evaluate_from_s";
 
 // Metadata lines "# key=value" set evaluation settings.
 using SettingField = double EvaluationSettings::*;
@@ -49,6 +50,10 @@ void read_metadata(const std::string& file, int line_no, std::string_view body, 
     settings.output_speed_to_road_m_rad = f;
     return;
   }
+  if (key == kEvaluateFromKey) {
+    settings.evaluate_from_s = number_or_throw(file, line_no, 0, key, value);
+    return;
+  }
   if (key == "k_sign") {
     const double k = number_or_throw(file, line_no, 0, key, value);
     if (k != 1.0 && k != -1.0) throw InputError(file, line_no, 0, key, "must be -1 (upshift) or +1 (downshift)");
@@ -58,7 +63,7 @@ void read_metadata(const std::string& file, int line_no, std::string_view body, 
   const auto& fields = metadata_fields();
   const auto it = fields.find(key);
   if (it == fields.end()) {
-    std::string known = std::string("k_sign, ") + kFactorKey;
+    std::string known = std::string("k_sign, ") + kFactorKey + ", " + kEvaluateFromKey;
     for (const auto& [name, member] : fields) known += ", " + name;
     throw InputError(file, line_no, 0, key, "unknown metadata key (known: " + known + ")");
   }
@@ -173,6 +178,9 @@ std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& 
   if (settings.k_sign) s += "# k_sign=" + std::to_string(*settings.k_sign) + "\n";
   if (settings.output_speed_to_road_m_rad) {
     s += std::string("# ") + kFactorKey + "=" + format_double_exact(*settings.output_speed_to_road_m_rad) + "\n";
+  }
+  if (settings.evaluate_from_s) {
+    s += std::string("# ") + kEvaluateFromKey + "=" + format_double_exact(*settings.evaluate_from_s) + "\n";
   }
   std::vector<const std::vector<double>*> cols;
   std::string header;

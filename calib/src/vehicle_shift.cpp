@@ -206,18 +206,12 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
   }
   if (recorder != nullptr && res.trigger_s) {
     // The trace from the trigger on holds exactly one synchronization request: the measured shift's.
-    const auto first = static_cast<std::size_t>(std::lround(*res.trigger_s / kStep_s));
-    const ShiftTrace& all = recorder->shift_trace();
-    ShiftTrace tail;
-    const auto crop = [first](const std::vector<double>& v) {
-      return first < v.size() ? std::vector<double>(v.begin() + static_cast<std::ptrdiff_t>(first), v.end())
-                              : std::vector<double>{};
-    };
-    for (const ShiftTraceColumn& c : kShiftTraceColumns) tail.*c.member = crop(all.*c.member);
     const int from = setup.launch_from_standstill ? 1 : setup.start_gear;
     EvaluationSettings settings = shift_evaluation_settings(params, from, setup.target_gear);
     settings.acceleration_source = setup.acceleration_source;
-    res.criteria = evaluate_shift(tail, settings);
+    settings.evaluate_from_s = *res.trigger_s;
+    res.evaluation_settings = settings;
+    res.criteria = evaluate_shift(recorder->shift_trace(), settings);
   }
   return res;
 }

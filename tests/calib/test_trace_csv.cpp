@@ -57,6 +57,44 @@ TEST(TraceCsv, RoundTripIsExact) {
   EXPECT_EQ(back.trace.sync_request, tr.sync_request);
   EXPECT_EQ(back.settings.sync_position_mm, 23.0);
   EXPECT_EQ(back.settings.k_sign, -1);
+  EXPECT_FALSE(back.settings.evaluate_from_s.has_value());
+}
+
+TEST(TraceCsv, EvaluateFromCutsOffWhatComesBeforeTheShift) {
+  // A trace that begins with 200 ms of something else (here: the same shift once more, as a
+  // vehicle run's launch): evaluate_from_s in the header makes the evaluator start after it, and
+  // gives exactly the criteria of the shift alone, moved in time.
+  amtcal::test::SyntheticShift s;
+  s.dt_s = 1e-3;
+  const ShiftTrace one = s.build();
+  const double shift_s = one.time_s.back() - one.time_s.front() + 0.2;
+  ShiftTrace two = one;
+  for (const ShiftTraceColumn& c : kShiftTraceColumns) {
+    const std::vector<double>& v = one.*c.member;
+    std::vector<double>& w = two.*c.member;
+    for (std::size_t i = 0; i < v.size(); ++i) w.push_back(c.member == &ShiftTrace::time_s ? v[i] + shift_s : v[i]);
+  }
+  EvaluationSettings st = amtcal::test::SyntheticShift::settings();
+  st.evaluate_from_s = one.time_s.front() + shift_s;
+  const TraceFile back = parse_trace_csv(format_trace_csv(two, st), "mem.csv");
+  ASSERT_TRUE(back.settings.evaluate_from_s.has_value());
+  EXPECT_EQ(*back.settings.evaluate_from_s, *st.evaluate_from_s);
+  const ShiftCriteria alone = evaluate_shift(one, amtcal::test::SyntheticShift::settings());
+  const ShiftCriteria second = evaluate_shift(back.trace, back.settings);
+  ASSERT_TRUE(alone.shift_ok && second.shift_ok) << alone.failure << second.failure;
+  EXPECT_NEAR(second.t_begin_s - alone.t_begin_s, shift_s, 1e-12);
+  EXPECT_NEAR(second.tsyn_ms, alone.tsyn_ms, 1e-9);
+  EXPECT_EQ(second.D_m_s3, alone.D_m_s3);
+  EXPECT_EQ(second.jpos_m_s3, alone.jpos_m_s3);
+  // Without it the evaluator takes the first shift of the trace.
+  EvaluationSettings all = back.settings;
+  all.evaluate_from_s.reset();
+  EXPECT_EQ(evaluate_shift(back.trace, all).t_begin_s, alone.t_begin_s);
+  // Past the last sample: a clear failure, not a crash.
+  all.evaluate_from_s = two.time_s.back() + 1.0;
+  const ShiftCriteria none = evaluate_shift(back.trace, all);
+  EXPECT_FALSE(none.shift_ok);
+  EXPECT_NE(none.failure.find("evaluate_from_s"), std::string::npos);
 }
 
 TEST(TraceCsv, BomCrlfExtraColumnsAndCommentsAreAccepted) {

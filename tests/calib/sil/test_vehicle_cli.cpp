@@ -42,6 +42,32 @@ TEST(VehicleCli, RunsAVehicleScenarioFileAndWritesItsTrace) {
   EXPECT_GT(std::count(trace.begin(), trace.end(), '\n'), 2000);  // 2000 ms of 1 ms rows
 }
 
+TEST(VehicleCli, EachShiftsTraceEvaluatesToTheSameCriteriaInAmtcalCalib) {
+  // A vehicle trace holds the launch or the earlier gears too; its header names the shift's
+  // phase positions, K and where it starts (evaluate_from_s), so the standalone evaluator finds
+  // the same shift as amtcal-sil did in memory.
+  const std::filesystem::path out = temp("up.csv"), log = temp("up.json");
+  const std::string file = std::string(AMTCAL_SCENARIO_DIR) + "/vehicle_upshifts_power_flat.toml";
+  ASSERT_EQ(exit_code_of("--scenario " + file + " --json --out " + out.string(), log), 0) << read_text(log);
+  std::istringstream sil(read_text(log));
+  std::string line;
+  int shifts = 0;
+  for (const char* shift : {"1-2", "2-3", "3-4", "4-5"}) {
+    ASSERT_TRUE(std::getline(sil, line)) << shift;
+    const std::filesystem::path trace = temp(std::string("up_") + shift + ".csv");
+    const std::filesystem::path evaluated = temp(std::string("up_") + shift + ".json");
+    const std::string cmd =
+        std::string(AMTCAL_CALIB_EXE) + " evaluate --json " + trace.string() + " > " + evaluated.string() + " 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << read_text(evaluated);
+    std::string again = read_text(evaluated);
+    while (!again.empty() && again.back() == '\n') again.pop_back();
+    EXPECT_EQ(again, line) << shift;
+    EXPECT_NE(line.find("\"shift_ok\":true"), std::string::npos) << shift;
+    ++shifts;
+  }
+  EXPECT_EQ(shifts, 4);
+}
+
 TEST(VehicleCli, ExitsOneWhenTheRunMissesItsExpectation) {
   // A blocked synchronizer cannot complete the shift the file claims.
   const std::filesystem::path toml = temp("bad.toml"), out = temp("trace.csv"), log = temp("log.txt");

@@ -47,6 +47,9 @@ struct EvaluationSettings {
   /// r_wheel / i_final: metres of road per radian of the output shaft (m/rad), > 0. Needed by the
   /// OutputSpeed source; SiL sets it from the plant parameters, a CSV trace from its metadata.
   std::optional<double> output_speed_to_road_m_rad;
+  /// The shift to evaluate starts at or after this time (s): earlier samples are cut off first,
+  /// as if the trace began there (a vehicle run's trace also holds the launch and earlier shifts).
+  std::optional<double> evaluate_from_s;
 };
 
 struct ShiftCriteria {

@@ -52,6 +52,16 @@ inline constexpr std::array<ShiftTraceColumn, 10> kShiftTraceColumns{{
     {"output_shaft_speed_rpm", &ShiftTrace::output_shaft_speed_rpm, false},
 }};
 
+/// The samples from `first` on, every column (an empty optional column stays empty).
+inline ShiftTrace shift_trace_from(const ShiftTrace& trace, std::size_t first) {
+  ShiftTrace tail;
+  for (const ShiftTraceColumn& c : kShiftTraceColumns) {
+    const std::vector<double>& v = trace.*c.member;
+    if (first < v.size()) tail.*c.member = std::vector<double>(v.begin() + static_cast<std::ptrdiff_t>(first), v.end());
+  }
+  return tail;
+}
+
 }  // namespace amtcal::calib
 
 #endif  // AMTCAL_CALIB_SHIFT_TRACE_HPP

@@ -93,6 +93,9 @@ struct VehicleShiftResult {
   /// Shift-quality criteria of the measured shift (chapter 4), evaluated on the recorder's trace
   /// from the trigger on; only when a recorder was given and the shift was triggered.
   std::optional<ShiftCriteria> criteria;
+  /// What `criteria` were evaluated with (the shift's phase positions and K, from the trigger on):
+  /// the trace file's header, so that `amtcal-calib evaluate` finds the same shift.
+  std::optional<EvaluationSettings> evaluation_settings;
   std::vector<std::uint8_t> dtc_events;       ///< DemEvent ids failed (testFailed) or confirmed at any step (each once)
 };
 
