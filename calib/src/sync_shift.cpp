@@ -262,7 +262,7 @@ SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& reco
   recorder.clear();
   recorder.reserve(static_cast<std::size_t>(steps) + 1U);
   double tcu_time_s = 0.0, plant_time_s = 0.0;
-  std::optional<tcu::ActuatorControlOutput> last_output;
+  float last_pcv1_target_A = 0.0F, last_pcv2_target_A = 0.0F;  // of the previous step (valve effort)
   for (int k = 0;; ++k) {
     const double t0 = measure_time ? thread_cpu_s() : 0.0;
     const plant::PlantOutputs truth = plant_->outputs();
@@ -271,12 +271,13 @@ SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& reco
     const tcu::ActuatorControlOutput a = tcu::actuator_control_step(act, cal, cmd, measurements(s, setup_.to_gear));
     const double t1 = measure_time ? thread_cpu_s() : 0.0;
     if (measure_time) tcu_time_s += t1 - t0;
-    if (last_output) {
+    if (k > 0) {
       result.current_target_variation_A +=
-          std::abs(static_cast<double>(a.pcv1_current_target_A) - static_cast<double>(last_output->pcv1_current_target_A)) +
-          std::abs(static_cast<double>(a.pcv2_current_target_A) - static_cast<double>(last_output->pcv2_current_target_A));
+          std::abs(static_cast<double>(a.pcv1_current_target_A) - static_cast<double>(last_pcv1_target_A)) +
+          std::abs(static_cast<double>(a.pcv2_current_target_A) - static_cast<double>(last_pcv2_target_A));
     }
-    last_output = a;
+    last_pcv1_target_A = a.pcv1_current_target_A;
+    last_pcv2_target_A = a.pcv2_current_target_A;
 
     const bool synchronizing = a.phase == tcu::TrajectoryPhase::PreSync || a.phase == tcu::TrajectoryPhase::Sync ||
                                a.phase == tcu::TrajectoryPhase::PostSync;
