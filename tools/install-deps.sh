@@ -12,7 +12,7 @@ packages=(
   linux-libc-dev can-utils iproute2
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib binutils-arm-none-eabi
   g++-arm-linux-gnueabihf qemu-user
-  clang clang-tidy clang-format cppcheck valgrind libclang-rt-14-dev
+  clang clang-tidy clang-format cppcheck valgrind libclang-rt-14-dev file
   openmpi-bin libopenmpi-dev
 )
 
