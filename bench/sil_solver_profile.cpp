@@ -35,12 +35,36 @@ namespace {
 
 using namespace amtcal;
 
-const char* kStateNames[] = {"supply_p",      "pcv1_i",       "pcv1_x",         "pcv1_v",       "pcv1_p",
-                             "pcv2_i",        "pcv2_x",       "pcv2_v",         "pcv2_p",       "sv1",
-                             "sv2",           "gate_x",       "sleeve_x",       "sleeve_v",     "clutch_valve_i",
-                             "clutch_piston_x", "clutch_piston_v", "clutch_p",    "engine_w",     "crank_twist",
-                             "flywheel_w",    "disc_w",       "damper_twist",   "input_w",      "main_twist",
-                             "output_w",      "secondary_twist", "wheel_w",     "tyre_twist",   "vehicle_v"};
+const char* kStateNames[] = {"supply_p",
+                             "pcv1_i",
+                             "pcv1_x",
+                             "pcv1_v",
+                             "pcv1_p",
+                             "pcv2_i",
+                             "pcv2_x",
+                             "pcv2_v",
+                             "pcv2_p",
+                             "sv1",
+                             "sv2",
+                             "gate_x",
+                             "sleeve_x",
+                             "sleeve_v",
+                             "clutch_valve_i",
+                             "clutch_piston_x",
+                             "clutch_piston_v",
+                             "clutch_p",
+                             "engine_w",
+                             "crank_twist",
+                             "flywheel_w",
+                             "disc_w",
+                             "damper_twist",
+                             "input_w",
+                             "main_twist",
+                             "output_w",
+                             "secondary_twist",
+                             "wheel_w",
+                             "tyre_twist",
+                             "vehicle_v"};
 
 struct MsRecord {
   long steps = 0, rhs = 0, jac = 0, setups = 0, etf = 0, ncf = 0, roots = 0;
@@ -120,22 +144,33 @@ int main(int argc, char** argv) {
   std::string calibration_path;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--rtol" && i + 1 < argc) rtol = std::atof(argv[++i]);
-    else if (a == "--atol-scale" && i + 1 < argc) atol_scale = std::atof(argv[++i]);
-    else if (a == "--replay" && i + 1 < argc) replays = std::atoi(argv[++i]);
-    else if (a == "--quiet") quiet = true;
-    else if (a == "--reinit") reinit = true;
-    else if (a == "--bdf") bdf = true;
-    else if (a == "--calibration" && i + 1 < argc) calibration_path = argv[++i];
+    if (a == "--rtol" && i + 1 < argc)
+      rtol = std::atof(argv[++i]);
+    else if (a == "--atol-scale" && i + 1 < argc)
+      atol_scale = std::atof(argv[++i]);
+    else if (a == "--replay" && i + 1 < argc)
+      replays = std::atoi(argv[++i]);
+    else if (a == "--quiet")
+      quiet = true;
+    else if (a == "--reinit")
+      reinit = true;
+    else if (a == "--bdf")
+      bdf = true;
+    else if (a == "--calibration" && i + 1 < argc)
+      calibration_path = argv[++i];
     else if (a == "--t" && i + 3 < argc) {
       t_ms[0] = std::atof(argv[++i]);
       t_ms[1] = std::atof(argv[++i]);
       t_ms[2] = std::atof(argv[++i]);
-    }
-    else if (a == "--dirk" && i + 1 < argc) dirk_table = std::atoi(argv[++i]);
-    else if (a == "--max-order" && i + 1 < argc) max_order = std::atoi(argv[++i]);
+    } else if (a == "--dirk" && i + 1 < argc)
+      dirk_table = std::atoi(argv[++i]);
+    else if (a == "--max-order" && i + 1 < argc)
+      max_order = std::atoi(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: %s [--rtol R] [--atol-scale S] [--replay N] [--quiet] [--reinit] [--max-order Q] [--dirk TABLE] [--bdf] [--t T1 T2 T3] [--calibration FILE]\n", argv[0]);
+      std::fprintf(stderr,
+                   "usage: %s [--rtol R] [--atol-scale S] [--replay N] [--quiet] [--reinit] [--max-order Q] [--dirk "
+                   "TABLE] [--bdf] [--t T1 T2 T3] [--calibration FILE]\n",
+                   argv[0]);
       return 1;
     }
   }

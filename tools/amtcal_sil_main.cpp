@@ -122,7 +122,9 @@ int run_shifts(const Options& o) {
   bool all_ok = true;
   const auto cal = file_calibration(o);
   for (SyncShiftRun run : s.runs()) {
-    if (cal) run.calibration = o.controller.empty() ? *cal : actuator_calibration_for(run.controller, *cal, run.t1_ms, run.t2_ms, run.t3_ms);
+    if (cal)
+      run.calibration =
+          o.controller.empty() ? *cal : actuator_calibration_for(run.controller, *cal, run.t1_ms, run.t2_ms, run.t3_ms);
     TraceRecorder recorder(s.signals);
     SyncShiftResult r = bench.run(run, recorder);
     if (!r.error && acceleration_source(o) != AccelerationSource::Seat) {

@@ -41,8 +41,8 @@ int run_campaign_job(const CampaignOptions& o, jobs::PointDistribution& distribu
   ConfigFile config = ConfigFile::parse(text, o.config_path);
   jobs::CampaignSettings settings = jobs::read_campaign_settings(config);
   settings.threads = threads;
-  jobs::CampaignRunOptions run{o.out_dir, {o.created.empty() ? utc_now_iso8601() : o.created, AMTCAL_VERSION}, text,
-                               stop};
+  jobs::CampaignRunOptions run{
+      o.out_dir, {o.created.empty() ? utc_now_iso8601() : o.created, AMTCAL_VERSION}, text, stop};
   if (distribution.is_writer()) {
     fmt::print("campaign '{}': {} maps, {} operating points, {} ({}), output {}\n", settings.name, settings.maps.size(),
                settings.points.size(), settings.optimizer.algorithm, distribution.describe(), o.out_dir);
@@ -53,8 +53,8 @@ int run_campaign_job(const CampaignOptions& o, jobs::PointDistribution& distribu
   });
   int code = 0;
   if (distribution.is_writer()) {
-    fmt::print("{}\ncampaign: wrote {}/maps/*.csv, maps.dcm, fronts/*.csv, summary.txt (state in {}/state)\n", r.summary,
-               o.out_dir, o.out_dir);
+    fmt::print("{}\ncampaign: wrote {}/maps/*.csv, maps.dcm, fronts/*.csv, summary.txt (state in {}/state)\n",
+               r.summary, o.out_dir, o.out_dir);
     code = r.complete() ? 0 : 1;
   }
   return distribution.agree(code);
@@ -106,8 +106,9 @@ Command add_campaign_command(CLI::App& parent) {
          "--threads", [o](unsigned n) { o->threads = n, o->threads_given = true; },
          "operating points run at once per process (0 = hardware threads); default [campaign] threads")
       ->check(CLI::Range(0U, 256U));
-  cmd->add_option("--created", o->created,
-                  "the maps' 'created' timestamp (ISO 8601); default: now (UTC). Fixed values give byte-identical maps");
+  cmd->add_option(
+      "--created", o->created,
+      "the maps' 'created' timestamp (ISO 8601); default: now (UTC). Fixed values give byte-identical maps");
   return {cmd, [o] { return run_campaign_command(*o); }};
 }
 

@@ -25,9 +25,11 @@ void print_progress(const jobs::TuneProgress& p) {
                            ? static_cast<double>(left * p.offspring_per_generation) / p.ga.evaluations_per_second
                            : 0.0;
   const double best_e = p.ga.best_fitness > 0.0 ? 1.0 / p.ga.best_fitness - 1.0 : 0.0;  // eq. 3.21 inverted
-  fmt::print("tune: stage {}/{} {:<14} gen {:>3}/{:<3} best F {:.5f} (objective {:.3f} %) mean F {:.5f}  {:6.1f} eval/s  ETA {:.0f} s\n",
-             p.stage, p.stage_count, p.stage_name, p.ga.generation, p.ga.max_generations, p.ga.best_fitness,
-             100.0 * best_e, p.ga.mean_fitness, p.ga.evaluations_per_second, eta_s);
+  fmt::print(
+      "tune: stage {}/{} {:<14} gen {:>3}/{:<3} best F {:.5f} (objective {:.3f} %) mean F {:.5f}  {:6.1f} eval/s  ETA "
+      "{:.0f} s\n",
+      p.stage, p.stage_count, p.stage_name, p.ga.generation, p.ga.max_generations, p.ga.best_fitness, 100.0 * best_e,
+      p.ga.mean_fitness, p.ga.evaluations_per_second, eta_s);
   std::fflush(stdout);
 }
 

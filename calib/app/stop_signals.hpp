@@ -24,7 +24,9 @@ class StopSignals {
   /// The signal received so far (SIGINT or SIGTERM), 0 if none.
   static int received();
   /// A poll for the jobs.
-  static jobs::StopPoll poll() { return [] { return received(); }; }
+  static jobs::StopPoll poll() {
+    return [] { return received(); };
+  }
 
  private:
   struct sigaction previous_int_ {};

@@ -156,7 +156,8 @@ ActuatorCalibrationFile parse_actuator_calibration_csv(const std::string& text, 
     const std::string_view s = trim_blanks(l.text);
     if (s.empty()) continue;
     if (!schema_seen) {
-      if (s != kSchema) r.fail(l.number, 1, "", "missing schema line '" + std::string(kSchema) + "' (first non-empty line)");
+      if (s != kSchema)
+        r.fail(l.number, 1, "", "missing schema line '" + std::string(kSchema) + "' (first non-empty line)");
       schema_seen = true;
       continue;
     }
@@ -164,7 +165,8 @@ ActuatorCalibrationFile parse_actuator_calibration_csv(const std::string& text, 
       const std::optional<MetadataComment> m = parse_metadata_comment(s);
       if (!m) continue;  // free comment
       const std::string& key = m->key;
-      if (index_of(kMeta, key) < 0) r.fail(l.number, 0, key, "unknown metadata key (known: name, source, created, tool_version)");
+      if (index_of(kMeta, key) < 0)
+        r.fail(l.number, 0, key, "unknown metadata key (known: name, source, created, tool_version)");
       if (meta.count(key) != 0) {
         r.fail(l.number, 0, key, "duplicate metadata key (first on line " + std::to_string(meta[key].second) + ")");
       }
@@ -180,7 +182,8 @@ ActuatorCalibrationFile parse_actuator_calibration_csv(const std::string& text, 
                  "header column " + std::to_string(i + 1) + " must be '" + kHeader[i] + "', found '" + got + "'");
         }
       }
-      if (f.size() != kHeader.size()) r.fail(l.number, f[kHeader.size()].column, "", "the header has exactly 3 columns");
+      if (f.size() != kHeader.size())
+        r.fail(l.number, f[kHeader.size()].column, "", "the header has exactly 3 columns");
       header_seen = true;
       continue;
     }
@@ -189,8 +192,9 @@ ActuatorCalibrationFile parse_actuator_calibration_csv(const std::string& text, 
     if (block >= 0) {
       // A 7x7 rule block: this line names the s_dot columns, the next 7 lines are the s rows.
       if (block_line[static_cast<std::size_t>(block)] != 0) {
-        r.fail(l.number, 1, key, "duplicate rule table (first on line " +
-                                     std::to_string(block_line[static_cast<std::size_t>(block)]) + ")");
+        r.fail(
+            l.number, 1, key,
+            "duplicate rule table (first on line " + std::to_string(block_line[static_cast<std::size_t>(block)]) + ")");
       }
       block_line[static_cast<std::size_t>(block)] = l.number;
       if (f.size() != kInputSets.size() + 1) {
@@ -199,24 +203,28 @@ ActuatorCalibrationFile parse_actuator_calibration_csv(const std::string& text, 
       for (std::size_t j = 0; j < kInputSets.size(); ++j) {
         if (f[j + 1].text != kInputSets[j]) {
           r.fail(l.number, f[j + 1].column, key,
-                 "column " + std::to_string(j + 2) + " must be '" + kInputSets[j] + "', found '" + std::string(f[j + 1].text) + "'");
+                 "column " + std::to_string(j + 2) + " must be '" + kInputSets[j] + "', found '" +
+                     std::string(f[j + 1].text) + "'");
         }
       }
       for (std::size_t i = 0; i < kInputSets.size(); ++i) {
         ++li;
         if (li >= lines.size() || trim_blanks(lines[li].text).empty() || trim_blanks(lines[li].text).front() == '#') {
           const int at = li < lines.size() ? lines[li].number : lines.back().number;
-          r.fail(at, 0, key, "rule table row " + std::string(kInputSets[i]) + " missing (7 rows s = " + joined(kInputSets) + ")");
+          r.fail(at, 0, key,
+                 "rule table row " + std::string(kInputSets[i]) + " missing (7 rows s = " + joined(kInputSets) + ")");
         }
         const CsvLine& rl = lines[li];
         const std::vector<CsvField> rf = split_csv_fields(rl.text);
         if (rf[0].text != kInputSets[i]) {
-          r.fail(rl.number, rf[0].column, key, "row " + std::to_string(i + 1) + " must start with '" + kInputSets[i] +
-                                                   "', found '" + std::string(rf[0].text) + "'");
+          r.fail(rl.number, rf[0].column, key,
+                 "row " + std::to_string(i + 1) + " must start with '" + kInputSets[i] + "', found '" +
+                     std::string(rf[0].text) + "'");
         }
         if (rf.size() != kInputSets.size() + 1) {
-          r.fail(rl.number, 0, key, "row " + std::string(kInputSets[i]) + " has " + std::to_string(rf.size()) +
-                                        " fields, needs 8 (s set, then 7 output sets)");
+          r.fail(rl.number, 0, key,
+                 "row " + std::string(kInputSets[i]) + " has " + std::to_string(rf.size()) +
+                     " fields, needs 8 (s set, then 7 output sets)");
         }
         for (std::size_t j = 0; j < kInputSets.size(); ++j) {
           const int code = index_of(kOutputSets, rf[j + 1].text);
@@ -224,7 +232,8 @@ ActuatorCalibrationFile parse_actuator_calibration_csv(const std::string& text, 
             r.fail(rl.number, rf[j + 1].column, key,
                    "'" + std::string(rf[j + 1].text) + "' is not an output set (" + joined(kOutputSets) + ")");
           }
-          auto& table = block == 0 ? out.calibration.asmc.fuzzy.rules.dw_code : out.calibration.asmc.fuzzy.rules.dlambda_code;
+          auto& table =
+              block == 0 ? out.calibration.asmc.fuzzy.rules.dw_code : out.calibration.asmc.fuzzy.rules.dlambda_code;
           table[i][j] = static_cast<std::uint8_t>(code);
         }
       }
@@ -257,7 +266,8 @@ ActuatorCalibrationFile parse_actuator_calibration_csv(const std::string& text, 
     const float x = static_cast<float>(std::get<double>(v));
     if (!(x >= fd.min && x <= fd.max)) {
       r.fail(l.number, f[1].column, key,
-             std::string(f[1].text) + " is out of range (allowed " + float_text(fd.min) + " .. " + float_text(fd.max) + ")");
+             std::string(f[1].text) + " is out of range (allowed " + float_text(fd.min) + " .. " + float_text(fd.max) +
+                 ")");
     }
     *sl.f = x;
   }
@@ -281,7 +291,8 @@ ActuatorCalibrationFile parse_actuator_calibration_csv(const std::string& text, 
     }
   }
   if (c.clutch.min_current_A > c.clutch.max_current_A) {
-    r.fail(seen_line[field_index["clutch.min_current_A"]], 0, "clutch.min_current_A", "must not exceed clutch.max_current_A");
+    r.fail(seen_line[field_index["clutch.min_current_A"]], 0, "clutch.min_current_A",
+           "must not exceed clutch.max_current_A");
   }
   for (const char* l : kLaws) {
     tcu::ActuatorCalibration copy = c;
@@ -290,8 +301,8 @@ ActuatorCalibrationFile parse_actuator_calibration_csv(const std::string& text, 
     const float hi = *slot(copy, field_index[std::string(l) + ".output_max"]).f;
     if (!(lo < hi)) r.fail(seen_line[field_index[key]], 0, key, "must be below " + std::string(l) + ".output_max");
   }
-  out.metadata = CalibrationMetadata{meta["name"].first, meta["source"].first, meta["created"].first,
-                                     meta["tool_version"].first};
+  out.metadata =
+      CalibrationMetadata{meta["name"].first, meta["source"].first, meta["created"].first, meta["tool_version"].first};
   return out;
 }
 

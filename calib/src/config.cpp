@@ -13,22 +13,28 @@
 namespace amtcal::calib {
 namespace {
 
-std::string describe(Range r) {
-  return "allowed " + format_double_exact(r.min) + " .. " + format_double_exact(r.max);
-}
+std::string describe(Range r) { return "allowed " + format_double_exact(r.min) + " .. " + format_double_exact(r.max); }
 
 const char* type_name(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a floating-point number";
-    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a floating-point number";
+    case toml::node_type::boolean:
+      return "a boolean";
     case toml::node_type::date:
     case toml::node_type::time:
-    case toml::node_type::date_time: return "a date/time";
-    case toml::node_type::none: break;
+    case toml::node_type::date_time:
+      return "a date/time";
+    case toml::node_type::none:
+      break;
   }
   return "nothing";
 }
@@ -69,7 +75,8 @@ const toml::node& ConfigTable::require(std::string_view key) const {
 double ConfigTable::to_number(const toml::node& n, std::string_view key, Range allowed) const {
   double v = 0.0;
   if (const auto* i = n.as_integer()) {
-    if (i->flags() != toml::value_flags::none) fail_at(n, key, "only decimal numbers are accepted (" + describe(allowed) + ")");
+    if (i->flags() != toml::value_flags::none)
+      fail_at(n, key, "only decimal numbers are accepted (" + describe(allowed) + ")");
     v = static_cast<double>(i->get());
   } else if (const auto* f = n.as_floating_point()) {
     v = f->get();
@@ -114,7 +121,8 @@ std::int64_t ConfigTable::integer_or(std::string_view key, std::int64_t fallback
   return has(key) ? integer(key, min, max) : fallback;
 }
 
-std::string ConfigTable::to_string(const toml::node& n, std::string_view key, const std::vector<std::string>& allowed) const {
+std::string ConfigTable::to_string(const toml::node& n, std::string_view key,
+                                   const std::vector<std::string>& allowed) const {
   const auto* s = n.as_string();
   if (s == nullptr) fail_at(n, key, std::string("expected a string, found ") + type_name(n));
   const std::string v = s->get();
@@ -131,7 +139,8 @@ std::string ConfigTable::string(std::string_view key, const std::vector<std::str
   return to_string(require(key), key, allowed);
 }
 
-std::string ConfigTable::string_or(std::string_view key, std::string fallback, const std::vector<std::string>& allowed) {
+std::string ConfigTable::string_or(std::string_view key, std::string fallback,
+                                   const std::vector<std::string>& allowed) {
   used_.emplace(key);
   return has(key) ? string(key, allowed) : std::move(fallback);
 }
@@ -154,8 +163,9 @@ const toml::node& ConfigTable::require_array(std::string_view key, std::size_t m
   const auto* a = n.as_array();
   if (a == nullptr) fail_at(n, key, std::string("expected an array, found ") + type_name(n));
   if (a->size() < min_count || a->size() > max_count) {
-    fail_at(n, key, "has " + std::to_string(a->size()) + " elements (allowed " + std::to_string(min_count) + " .. " +
-                        std::to_string(max_count) + ")");
+    fail_at(n, key,
+            "has " + std::to_string(a->size()) + " elements (allowed " + std::to_string(min_count) + " .. " +
+                std::to_string(max_count) + ")");
   }
   return n;
 }
@@ -227,7 +237,8 @@ void ConfigTable::finish() {
       std::string known;
       for (const std::string& u : used_) known += (known.empty() ? "" : ", ") + u;
       throw InputError(*file_, static_cast<int>(k.source().begin.line), static_cast<int>(k.source().begin.column),
-                       field(k.str()), "unknown key" + (known.empty() ? std::string() : " (known keys: " + known + ")"));
+                       field(k.str()),
+                       "unknown key" + (known.empty() ? std::string() : " (known keys: " + known + ")"));
     }
   }
 }

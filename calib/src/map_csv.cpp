@@ -50,7 +50,9 @@ constexpr std::array<KindName, 4> kKinds{{{"power_upshift", tcu::ShiftKind::Powe
 constexpr std::array<const char*, 9> kRequiredMeta{"name",          "gear_from", "gear_to", "shift_kind",  "x_axis",
                                                    "x_breakpoints", "source",    "created", "tool_version"};
 
-std::string range_text(Range r) { return "allowed " + format_double_exact(r.min) + " .. " + format_double_exact(r.max); }
+std::string range_text(Range r) {
+  return "allowed " + format_double_exact(r.min) + " .. " + format_double_exact(r.max);
+}
 
 class Reader {
  public:
@@ -64,7 +66,8 @@ class Reader {
     auto v = parse_finite_double(text);
     if (auto* why = std::get_if<std::string>(&v)) fail(line, column, field, *why);
     const double d = std::get<double>(v);
-    if (d < r.min || d > r.max) fail(line, column, field, std::string(text) + " is out of range (" + range_text(r) + ")");
+    if (d < r.min || d > r.max)
+      fail(line, column, field, std::string(text) + " is out of range (" + range_text(r) + ")");
     return d;
   }
 
@@ -77,8 +80,9 @@ class Reader {
     if (out.size() > kMaxBreakpoints) fail(line, 0, key, "at most " + std::to_string(kMaxBreakpoints) + " breakpoints");
     for (std::size_t i = 1; i < out.size(); ++i) {
       if (!(out[i] > out[i - 1])) {
-        fail(line, 0, key, "breakpoints must increase strictly (" + format_double_exact(out[i - 1]) + " then " +
-                               format_double_exact(out[i]) + ")");
+        fail(line, 0, key,
+             "breakpoints must increase strictly (" + format_double_exact(out[i - 1]) + " then " +
+                 format_double_exact(out[i]) + ")");
       }
     }
     return out;
@@ -109,7 +113,8 @@ TrajectoryMapFile parse_map_csv(const std::string& text, const std::string& name
     const std::string_view s = trim_blanks(l.text);
     if (s.empty()) continue;
     if (!schema_seen) {
-      if (s != kSchema) r.fail(l.number, 1, "", "missing schema line '" + std::string(kSchema) + "' (first non-empty line)");
+      if (s != kSchema)
+        r.fail(l.number, 1, "", "missing schema line '" + std::string(kSchema) + "' (first non-empty line)");
       schema_seen = true;
       continue;
     }
@@ -151,24 +156,34 @@ TrajectoryMapFile parse_map_csv(const std::string& text, const std::string& name
   m.created = meta["created"].first;
   m.tool_version = meta["tool_version"].first;
   m.gear_from = gear_of(meta["gear_from"].first);
-  if (m.gear_from == 0) r.fail(meta["gear_from"].second, 0, "gear_from", "'" + meta["gear_from"].first + "' is not one of: 1, 2, 3, 4, 5");
+  if (m.gear_from == 0)
+    r.fail(meta["gear_from"].second, 0, "gear_from", "'" + meta["gear_from"].first + "' is not one of: 1, 2, 3, 4, 5");
   m.gear_to = gear_of(meta["gear_to"].first);
-  if (m.gear_to == 0) r.fail(meta["gear_to"].second, 0, "gear_to", "'" + meta["gear_to"].first + "' is not one of: 1, 2, 3, 4, 5");
-  const auto kind = std::find_if(kKinds.begin(), kKinds.end(), [&](const KindName& k) { return meta["shift_kind"].first == k.name; });
+  if (m.gear_to == 0)
+    r.fail(meta["gear_to"].second, 0, "gear_to", "'" + meta["gear_to"].first + "' is not one of: 1, 2, 3, 4, 5");
+  const auto kind =
+      std::find_if(kKinds.begin(), kKinds.end(), [&](const KindName& k) { return meta["shift_kind"].first == k.name; });
   if (kind == kKinds.end()) {
     r.fail(meta["shift_kind"].second, 0, "shift_kind",
-           "'" + meta["shift_kind"].first + "' is not one of: power_upshift, overrun_upshift, power_downshift, overrun_downshift");
+           "'" + meta["shift_kind"].first +
+               "' is not one of: power_upshift, overrun_upshift, power_downshift, overrun_downshift");
   }
   if ((m.gear_to - m.gear_from) * kind->direction <= 0) {
     r.fail(meta["shift_kind"].second, 0, "shift_kind",
-           std::string(kind->name) + " does not fit gear_from " + std::to_string(m.gear_from) + " -> gear_to " + std::to_string(m.gear_to));
+           std::string(kind->name) + " does not fit gear_from " + std::to_string(m.gear_from) + " -> gear_to " +
+               std::to_string(m.gear_to));
   }
   m.kind = kind->kind;
-  if (meta["x_axis"].first != kX) r.fail(meta["x_axis"].second, 0, "x_axis", "'" + meta["x_axis"].first + "' is not one of: " + kX);
+  if (meta["x_axis"].first != kX)
+    r.fail(meta["x_axis"].second, 0, "x_axis", "'" + meta["x_axis"].first + "' is not one of: " + kX);
   const bool has_y = meta.count("y_axis") != 0;
-  if (has_y && meta["y_axis"].first != kY) r.fail(meta["y_axis"].second, 0, "y_axis", "'" + meta["y_axis"].first + "' is not one of: " + kY);
-  m.x_shift_speed_rpm = r.breakpoints("x_breakpoints", meta["x_breakpoints"].first, meta["x_breakpoints"].second, kXRange);
-  if (has_y) m.y_input_torque_Nm = r.breakpoints("y_breakpoints", meta["y_breakpoints"].first, meta["y_breakpoints"].second, kYRange);
+  if (has_y && meta["y_axis"].first != kY)
+    r.fail(meta["y_axis"].second, 0, "y_axis", "'" + meta["y_axis"].first + "' is not one of: " + kY);
+  m.x_shift_speed_rpm =
+      r.breakpoints("x_breakpoints", meta["x_breakpoints"].first, meta["x_breakpoints"].second, kXRange);
+  if (has_y)
+    m.y_input_torque_Nm =
+        r.breakpoints("y_breakpoints", meta["y_breakpoints"].first, meta["y_breakpoints"].second, kYRange);
 
   // Header: x [, y], mode, t1_ms, t2_ms, t3_ms, then criteria columns.
   const std::vector<CsvField> h = split_csv_fields(header->text);
@@ -184,7 +199,8 @@ TrajectoryMapFile parse_map_csv(const std::string& text, const std::string& name
   }
   std::vector<Range> criteria_ranges;
   for (std::size_t i = lead.size(); i < h.size(); ++i) {
-    const auto c = std::find_if(kCriteria.begin(), kCriteria.end(), [&](const NamedRange& n) { return h[i].text == n.name; });
+    const auto c =
+        std::find_if(kCriteria.begin(), kCriteria.end(), [&](const NamedRange& n) { return h[i].text == n.name; });
     if (c == kCriteria.end()) {
       r.fail(header->number, h[i].column, std::string(h[i].text),
              "unknown column (criteria columns: tsyn_ms, D_m_s3, jpos_m_s3, apos_m_s2, jneg_m_s3, wear_J)");
@@ -202,31 +218,36 @@ TrajectoryMapFile parse_map_csv(const std::string& text, const std::string& name
   for (const CsvLine& row : rows) {
     const std::vector<CsvField> f = split_csv_fields(row.text);
     if (f.size() != h.size()) {
-      r.fail(row.number, 0, "", "row has " + std::to_string(f.size()) + " fields, the header has " + std::to_string(h.size()));
+      r.fail(row.number, 0, "",
+             "row has " + std::to_string(f.size()) + " fields, the header has " + std::to_string(h.size()));
     }
     std::size_t k = 0;
     const double x = r.number(f[k].text, row.number, f[k].column, kX, kXRange);
     const auto ix_it = std::find(m.x_shift_speed_rpm.begin(), m.x_shift_speed_rpm.end(), x);
-    if (ix_it == m.x_shift_speed_rpm.end()) r.fail(row.number, f[k].column, kX, std::string(f[k].text) + " is not one of the x_breakpoints");
+    if (ix_it == m.x_shift_speed_rpm.end())
+      r.fail(row.number, f[k].column, kX, std::string(f[k].text) + " is not one of the x_breakpoints");
     ++k;
     std::size_t iy = 0;
     double y = 0.0;
     if (has_y) {
       y = r.number(f[k].text, row.number, f[k].column, kY, kYRange);
       const auto iy_it = std::find(m.y_input_torque_Nm.begin(), m.y_input_torque_Nm.end(), y);
-      if (iy_it == m.y_input_torque_Nm.end()) r.fail(row.number, f[k].column, kY, std::string(f[k].text) + " is not one of the y_breakpoints");
+      if (iy_it == m.y_input_torque_Nm.end())
+        r.fail(row.number, f[k].column, kY, std::string(f[k].text) + " is not one of the y_breakpoints");
       iy = static_cast<std::size_t>(iy_it - m.y_input_torque_Nm.begin());
       ++k;
     }
     const auto mode_it = std::find(kModes.begin(), kModes.end(), f[k].text);
-    if (mode_it == kModes.end()) r.fail(row.number, f[k].column, "mode", "'" + std::string(f[k].text) + "' is not one of: comfort, middle, sport");
+    if (mode_it == kModes.end())
+      r.fail(row.number, f[k].column, "mode", "'" + std::string(f[k].text) + "' is not one of: comfort, middle, sport");
     const std::size_t mode = static_cast<std::size_t>(mode_it - kModes.begin());
     ++k;
     const std::size_t index = (mode * ny + iy) * nx + static_cast<std::size_t>(ix_it - m.x_shift_speed_rpm.begin());
     if (filled[index]) {
-      r.fail(row.number, 1, "", "duplicate entry for " + std::string(kX) + " " + format_double_exact(x) +
-                                    (has_y ? ", " + std::string(kY) + " " + format_double_exact(y) : std::string()) +
-                                    ", mode " + kModes[mode]);
+      r.fail(row.number, 1, "",
+             "duplicate entry for " + std::string(kX) + " " + format_double_exact(x) +
+                 (has_y ? ", " + std::string(kY) + " " + format_double_exact(y) : std::string()) + ", mode " +
+                 kModes[mode]);
     }
     filled[index] = true;
     TrajectoryCell& cell = m.cells[index];
@@ -241,10 +262,11 @@ TrajectoryMapFile parse_map_csv(const std::string& text, const std::string& name
   if (count != filled.size()) {
     const std::size_t miss = static_cast<std::size_t>(std::find(filled.begin(), filled.end(), false) - filled.begin());
     const std::size_t mode = miss / (nx * ny), iy = (miss / nx) % ny, ix = miss % nx;
-    r.fail(0, 0, "", "table has " + std::to_string(count) + " entries, the axes need " + std::to_string(filled.size()) +
-                         " (first missing: " + kX + " " + format_double_exact(m.x_shift_speed_rpm[ix]) +
-                         (has_y ? ", " + std::string(kY) + " " + format_double_exact(m.y_input_torque_Nm[iy]) : std::string()) +
-                         ", mode " + kModes[mode] + ")");
+    r.fail(0, 0, "",
+           "table has " + std::to_string(count) + " entries, the axes need " + std::to_string(filled.size()) +
+               " (first missing: " + kX + " " + format_double_exact(m.x_shift_speed_rpm[ix]) +
+               (has_y ? ", " + std::string(kY) + " " + format_double_exact(m.y_input_torque_Nm[iy]) : std::string()) +
+               ", mode " + kModes[mode] + ")");
   }
   return m;
 }
@@ -273,9 +295,11 @@ std::string join_numbers(const std::vector<double>& v, const char* sep) {
 
 std::string format_map_csv(const TrajectoryMapFile& m) {
   std::string s = std::string(kSchema) + "\n";
-  s += "# name=" + m.name + "\n# gear_from=" + std::to_string(m.gear_from) + "\n# gear_to=" + std::to_string(m.gear_to) +
-       "\n# shift_kind=" + kind_name(m.kind) + "\n# x_axis=" + kX + "\n# x_breakpoints=" + join_numbers(m.x_shift_speed_rpm, " ") + "\n";
-  if (!m.y_input_torque_Nm.empty()) s += std::string("# y_axis=") + kY + "\n# y_breakpoints=" + join_numbers(m.y_input_torque_Nm, " ") + "\n";
+  s += "# name=" + m.name + "\n# gear_from=" + std::to_string(m.gear_from) +
+       "\n# gear_to=" + std::to_string(m.gear_to) + "\n# shift_kind=" + kind_name(m.kind) + "\n# x_axis=" + kX +
+       "\n# x_breakpoints=" + join_numbers(m.x_shift_speed_rpm, " ") + "\n";
+  if (!m.y_input_torque_Nm.empty())
+    s += std::string("# y_axis=") + kY + "\n# y_breakpoints=" + join_numbers(m.y_input_torque_Nm, " ") + "\n";
   s += "# source=" + m.source + "\n# created=" + m.created + "\n# tool_version=" + m.tool_version + "\n";
   s += kX;
   if (!m.y_input_torque_Nm.empty()) s += std::string(",") + kY;
@@ -311,21 +335,24 @@ std::string format_dcm(const std::vector<TrajectoryMapFile>& maps) {
           return t == 1 ? c.t1_ms : (t == 2 ? c.t2_ms : c.t3_ms);
         };
         const std::string langname = "LANGNAME \"t" + std::to_string(t) + " " + kModes[mode] + ", " +
-                                     std::to_string(m.gear_from) + "->" + std::to_string(m.gear_to) + " " + kind_name(m.kind) +
-                                     " (" + m.source + ")\"\n";
+                                     std::to_string(m.gear_from) + "->" + std::to_string(m.gear_to) + " " +
+                                     kind_name(m.kind) + " (" + m.source + ")\"\n";
         if (m.y_input_torque_Nm.empty()) {
           s += "KENNLINIE " + label + " " + std::to_string(m.x_count()) + "\n   " + langname +
-               "   EINHEIT_X \"1/min\"\n   EINHEIT_W \"ms\"\n   ST/X   " + join_numbers(m.x_shift_speed_rpm, "   ") + "\n   WERT   ";
+               "   EINHEIT_X \"1/min\"\n   EINHEIT_W \"ms\"\n   ST/X   " + join_numbers(m.x_shift_speed_rpm, "   ") +
+               "\n   WERT   ";
           std::vector<double> w;
           for (std::size_t ix = 0; ix < m.x_count(); ++ix) w.push_back(value(0, ix));
           s += join_numbers(w, "   ") + "\nEND\n\n";
         } else {
-          s += "KENNFELD " + label + " " + std::to_string(m.x_count()) + " " + std::to_string(m.y_count()) + "\n   " + langname +
-               "   EINHEIT_X \"1/min\"\n   EINHEIT_Y \"Nm\"\n   EINHEIT_W \"ms\"\n   ST/X   " + join_numbers(m.x_shift_speed_rpm, "   ") + "\n";
+          s += "KENNFELD " + label + " " + std::to_string(m.x_count()) + " " + std::to_string(m.y_count()) + "\n   " +
+               langname + "   EINHEIT_X \"1/min\"\n   EINHEIT_Y \"Nm\"\n   EINHEIT_W \"ms\"\n   ST/X   " +
+               join_numbers(m.x_shift_speed_rpm, "   ") + "\n";
           for (std::size_t iy = 0; iy < m.y_count(); ++iy) {
             std::vector<double> w;
             for (std::size_t ix = 0; ix < m.x_count(); ++ix) w.push_back(value(iy, ix));
-            s += "   ST/Y   " + format_double_exact(m.y_input_torque_Nm[iy]) + "\n   WERT   " + join_numbers(w, "   ") + "\n";
+            s += "   ST/Y   " + format_double_exact(m.y_input_torque_Nm[iy]) + "\n   WERT   " + join_numbers(w, "   ") +
+                 "\n";
           }
           s += "END\n\n";
         }

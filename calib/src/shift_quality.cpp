@@ -269,7 +269,8 @@ ShiftCriteria evaluate_shift(const ShiftTrace& tr, const EvaluationSettings& s) 
     }
   }
 
-  if (!tr.engine_speed_rpm.empty()) c.engine_speed_drop_rpm = speed_drop(t, tr.engine_speed_rpm, c.t_begin_s, c.t_end_s);
+  if (!tr.engine_speed_rpm.empty())
+    c.engine_speed_drop_rpm = speed_drop(t, tr.engine_speed_rpm, c.t_begin_s, c.t_end_s);
   if (!tr.input_shaft_speed_rpm.empty()) {
     c.input_speed_drop_rpm = speed_drop(t, tr.input_shaft_speed_rpm, c.t_begin_s, c.t_end_s);
   }

@@ -30,10 +30,10 @@ plant::PlantInputs to_plant_inputs(const tcu::TcuOutputs& out, double battery_vo
 
 tcu::SensorInputs to_tcu_sensors(const plant::SensorReadings& r) {
   const auto f = [](double v) { return static_cast<float>(v); };
-  return tcu::SensorInputs{f(r.gear_position_mm),       f(r.gate_position_mm),     f(r.clutch_position_mm),
-                           f(r.engine_speed_rpm),       f(r.input_shaft_speed_rpm), f(r.output_shaft_speed_rpm),
-                           f(r.accumulator_pressure_bar), f(r.pcv1_current_A),      f(r.pcv2_current_A),
-                           f(r.clutch_valve_current_A), f(r.battery_voltage_V),    f(r.longitudinal_accel_m_s2)};
+  return tcu::SensorInputs{f(r.gear_position_mm),         f(r.gate_position_mm),      f(r.clutch_position_mm),
+                           f(r.engine_speed_rpm),         f(r.input_shaft_speed_rpm), f(r.output_shaft_speed_rpm),
+                           f(r.accumulator_pressure_bar), f(r.pcv1_current_A),        f(r.pcv2_current_A),
+                           f(r.clutch_valve_current_A),   f(r.battery_voltage_V),     f(r.longitudinal_accel_m_s2)};
 }
 
 }  // namespace amtcal::calib

@@ -139,7 +139,8 @@ tcu::ActuatorCalibration actuator_calibration_for(SyncController c, const tcu::A
 
 std::string SilError::describe() const {
   std::string s = "plant failed at t = " + std::to_string(time_s) + " s in " + component;
-  if (solver_flag != 0) s += " (solver flag " + std::to_string(solver_flag) + ")";  // CVODE or ARKODE (SolverParams::method)
+  if (solver_flag != 0)
+    s += " (solver flag " + std::to_string(solver_flag) + ")";  // CVODE or ARKODE (SolverParams::method)
   return s + ": " + message;
 }
 
@@ -176,8 +177,7 @@ SyncShiftBench::SyncShiftBench(const plant::PlantParams& params, const SyncBench
     const plant::SensorReadings r = sensors.read(plant_->outputs(), setup_.battery_voltage_V, plant_->time_s());
     const tcu::SensorInputs s = tcu::input_conditioning_step(cond, to_tcu_sensors(r));
     const tcu::ActuatorControlOutput a = tcu::actuator_control_step(act, cal, hold, measurements(s, setup_.to_gear));
-    const plant::AdvanceResult res =
-        plant_->advance(bench_inputs(a, setup_), kStep_s);
+    const plant::AdvanceResult res = plant_->advance(bench_inputs(a, setup_), kStep_s);
     if (!res.ok()) throw std::runtime_error("settling before the shift: " + to_sil_error(res.error()).describe());
   }
   pre_ = PreShiftState{plant_->snapshot(), act, cond};
@@ -299,8 +299,7 @@ SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& reco
       if (stop_at_s && t_s >= *stop_at_s) break;
     }
 
-    const plant::AdvanceResult res =
-        plant_->advance(bench_inputs(a, setup_), kStep_s);
+    const plant::AdvanceResult res = plant_->advance(bench_inputs(a, setup_), kStep_s);
     if (measure_time) plant_time_s += thread_cpu_s() - t1;
     if (!res.ok()) {
       result.error = to_sil_error(res.error());

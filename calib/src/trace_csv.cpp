@@ -119,15 +119,17 @@ TraceFile parse_trace_csv(const std::string& text, const std::string& name) {
       continue;
     }
     if (fields.size() != column_of_field.size()) {
-      throw InputError(name, line_no, 0, "", "row has " + std::to_string(fields.size()) + " fields, the header has " +
-                                                 std::to_string(column_of_field.size()));
+      throw InputError(name, line_no, 0, "",
+                       "row has " + std::to_string(fields.size()) + " fields, the header has " +
+                           std::to_string(column_of_field.size()));
     }
     for (std::size_t k = 0; k < fields.size(); ++k) {
       if (column_of_field[k] == nullptr) continue;
       const double v = number_or_throw(name, line_no, fields[k].column, field_names[k], fields[k].text);
       std::vector<double>& col = out.trace.*(column_of_field[k]);
       if (column_of_field[k] == &ShiftTrace::time_s && !col.empty() && !(v > col.back())) {
-        throw InputError(name, line_no, fields[k].column, field_names[k], "time must increase strictly from row to row");
+        throw InputError(name, line_no, fields[k].column, field_names[k],
+                         "time must increase strictly from row to row");
       }
       col.push_back(v);
     }
@@ -174,7 +176,8 @@ std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& 
 std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& settings,
                              const std::vector<ExtraColumn>& extra) {
   std::string s = "# amtcal-trace 1 (docs/TRACE_FORMAT.md)\n";
-  for (const auto& [key, member] : metadata_fields()) s += "# " + key + "=" + format_double_exact(settings.*member) + "\n";
+  for (const auto& [key, member] : metadata_fields())
+    s += "# " + key + "=" + format_double_exact(settings.*member) + "\n";
   if (settings.k_sign) s += "# k_sign=" + std::to_string(*settings.k_sign) + "\n";
   if (settings.output_speed_to_road_m_rad) {
     s += std::string("# ") + kFactorKey + "=" + format_double_exact(*settings.output_speed_to_road_m_rad) + "\n";

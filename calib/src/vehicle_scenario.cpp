@@ -13,17 +13,17 @@ namespace {
 
 // In DemEvent order (tcu/include/amtcal/tcu/diagnostic_events.hpp).
 constexpr std::array<const char*, tcu::kDemEventCount> kDemEventNames{
-    "GearPositionRange", "GearPositionRate",  "GatePositionRange",      "GatePositionRate",
-    "ClutchPositionRange", "ClutchPositionRate", "SpeedPlausibility",  "AccumulatorPressureLow",
-    "Pcv1OpenCircuit",   "Pcv1ShortCircuit",  "Pcv2OpenCircuit",        "Pcv2ShortCircuit",
-    "ClutchValveOpenCircuit", "ClutchValveShortCircuit", "ShiftTimeout", "CanTimeoutEms",
-    "CanTimeoutEsc",     "CanTimeoutScu",     "CanE2eError",            "StepOverrun",
+    "GearPositionRange",      "GearPositionRate",        "GatePositionRange", "GatePositionRate",
+    "ClutchPositionRange",    "ClutchPositionRate",      "SpeedPlausibility", "AccumulatorPressureLow",
+    "Pcv1OpenCircuit",        "Pcv1ShortCircuit",        "Pcv2OpenCircuit",   "Pcv2ShortCircuit",
+    "ClutchValveOpenCircuit", "ClutchValveShortCircuit", "ShiftTimeout",      "CanTimeoutEms",
+    "CanTimeoutEsc",          "CanTimeoutScu",           "CanE2eError",       "StepOverrun",
     "SensorSignalInvalid"};
 
-const std::vector<std::string> kChannels{"gear_position", "gate_position", "clutch_position", "engine_speed",
-                                         "input_shaft_speed", "output_shaft_speed", "accumulator_pressure",
-                                         "pcv1_current", "pcv2_current", "clutch_valve_current",
-                                         "battery_voltage", "longitudinal_accel"};
+const std::vector<std::string> kChannels{"gear_position",        "gate_position",     "clutch_position",
+                                         "engine_speed",         "input_shaft_speed", "output_shaft_speed",
+                                         "accumulator_pressure", "pcv1_current",      "pcv2_current",
+                                         "clutch_valve_current", "battery_voltage",   "longitudinal_accel"};
 
 tcu::DrivingMode mode_from(const std::string& m) {
   if (m == "comfort") return tcu::DrivingMode::Comfort;
@@ -40,8 +40,10 @@ VehicleFault read_fault(ConfigTable& t) {
   if (kind.rfind("sensor-", 0) == 0) {
     f.kind = VehicleFault::Kind::Sensor;
     using K = plant::SensorFault::Kind;
-    f.sensor.kind = kind == "sensor-stuck" ? K::Stuck : kind == "sensor-offset" ? K::Offset
-                    : kind == "sensor-noise" ? K::Noise : K::Dropout;
+    f.sensor.kind = kind == "sensor-stuck"    ? K::Stuck
+                    : kind == "sensor-offset" ? K::Offset
+                    : kind == "sensor-noise"  ? K::Noise
+                                              : K::Dropout;
     const std::string ch = t.string("channel", kChannels);
     f.sensor.channel = static_cast<plant::SensorChannel>(
         std::distance(kChannels.begin(), std::find(kChannels.begin(), kChannels.end(), ch)));
@@ -102,8 +104,8 @@ VehicleScenario read_vehicle_scenario(ConfigTable& root) {
   base.battery_voltage_V = v.number_or("battery_voltage_V", 13.5, Range{6.0, 16.0});
   base.noise = v.boolean_or("noise", false);
   base.seed = static_cast<std::uint64_t>(v.integer_or("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
-  const std::vector<std::string> shifts = v.strings(
-      "shifts", {"1-2", "2-3", "3-4", "4-5", "5-4", "4-3", "3-2", "2-1"}, 1, 8);
+  const std::vector<std::string> shifts =
+      v.strings("shifts", {"1-2", "2-3", "3-4", "4-5", "5-4", "4-3", "3-2", "2-1"}, 1, 8);
   if (base.launch_from_standstill && (shifts.size() != 1 || shifts.front() != "1-2")) {
     v.fail("shifts", "a launch from standstill drives on to the 1-2 upshift: shifts = [\"1-2\"]");
   }
@@ -117,7 +119,8 @@ VehicleScenario read_vehicle_scenario(ConfigTable& root) {
       x.dtcs = e->strings("dtcs", names, 0, names.size());
     }
     x.no_other_dtcs = e->boolean_or("no_other_dtcs", x.no_other_dtcs);
-    if (e->has("fault_reaction_level")) x.fault_reaction_level = static_cast<int>(e->integer("fault_reaction_level", 0, 5));
+    if (e->has("fault_reaction_level"))
+      x.fault_reaction_level = static_cast<int>(e->integer("fault_reaction_level", 0, 5));
     if (e->has("warning_lamp")) x.warning_lamp = e->boolean("warning_lamp");
     if (e->has("final_gear")) x.final_gear = static_cast<int>(e->integer("final_gear", 0, 5));
     e->finish();
@@ -161,7 +164,8 @@ std::vector<std::string> check_vehicle_run(const VehicleExpectation& x, const Ve
   std::vector<std::string> why;
   char buf[160];
   if (r.error) why.push_back("plant failed: " + r.error->describe());
-  if (x.completes && !r.synchronized_s) why.push_back("the shift did not complete (target engaged, clutch closed, n_e = n1)");
+  if (x.completes && !r.synchronized_s)
+    why.push_back("the shift did not complete (target engaged, clutch closed, n_e = n1)");
   if (x.completes && x.dtcs.empty() && !r.can_always_valid) why.push_back("a CAN message was invalid");
   for (const std::string& name : x.dtcs) {
     const std::uint8_t id = *dem_event_from_name(name);

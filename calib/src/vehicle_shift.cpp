@@ -189,7 +189,8 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
     res.final_clutch_position_mm = truth.clutch_position_mm;
     res.final_slip_rpm = truth.engine_speed_rpm - truth.input_shaft_speed_rpm;
     if (end_ms && k >= *end_ms) break;
-    plant::PlantInputs u = to_plant_inputs(out, setup.battery_voltage_V, DriverAndRoad{driver_pedal.pedal_pct(), 0.0, setup.road_grade_rad});
+    plant::PlantInputs u = to_plant_inputs(out, setup.battery_voltage_V,
+                                           DriverAndRoad{driver_pedal.pedal_pct(), 0.0, setup.road_grade_rad});
     for (const VehicleFault& f : setup.faults) {
       if (!active(f, VehicleFault::Kind::ValveOpenCircuit, k)) continue;
       // Open circuit: the driver's voltage never reaches the coil.

@@ -366,7 +366,7 @@ std::optional<PlantError> Plant::handle_roots() {
             } else {
               m.driveline.clutch = ClutchMode::Slipping;
               m.driveline.slip_sign = std::abs(slip_rad_s) > kClutchSlipRootOffset_rad_s ? (slip_rad_s > 0.0 ? 1 : -1)
-                                                                               : (t_stick > 0.0 ? 1 : -1);
+                                                                                         : (t_stick > 0.0 ? 1 : -1);
             }
             break;
           }

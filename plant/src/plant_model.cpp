@@ -63,8 +63,8 @@ PlantEvaluation PlantModel::evaluate(const double* x, Need need) const {
   // Gate selection.
   e.gate = {x[kSv1], x[kSv2], x[kGatePosition]};
   if (full) {
-    e.d_gate = gate_selection_derivative(p.gate, e.gate, inputs.sv1_on, inputs.sv2_on,
-                                         modes.sleeve.stage == SyncStage::Free);
+    e.d_gate =
+        gate_selection_derivative(p.gate, e.gate, inputs.sv1_on, inputs.sv2_on, modes.sleeve.stage == SyncStage::Free);
   }
 
   // Driveline state (needed for the synchronizer's speed difference).

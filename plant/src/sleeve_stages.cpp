@@ -59,7 +59,7 @@ void sleeve_stage_roots(const SleeveTravelParams& p, const SleeveMode& mode, con
       g[0] = d - p.sync_point_m + kEps;  // sleeve leaves the ring (the contact force is clipped at 0 before)
       if (mode.cone_stuck) {
         g[1] = kConeBreakawayFactor * c.cone_capacity_Nm - std::abs(c.stick_torque_Nm);  // cone breaks loose again
-        g[2] = std::abs(c.stick_torque_Nm) - c.indexing_torque_Nm;  // ring no longer blocks
+        g[2] = std::abs(c.stick_torque_Nm) - c.indexing_torque_Nm;                       // ring no longer blocks
       } else {
         // delta omega reaches zero (offset: after the cone broke loose it starts at zero)
         g[1] = static_cast<double>(mode.lock_sign) * c.speed_difference_rad_s + kZeroSpeedOffset_rad_s;

@@ -19,8 +19,13 @@ SyncValveCurrents sync_position_loop(ActuatorControlState& state, const Actuator
     return sync_pi_step(state.sync_pi, cal.sync_pi, cal.asmc.valves, main, direction, meas.gear_position_mm,
                         ref.position_mm);
   }
-  const AsmcInputs in{meas.gear_position_mm, ref.position_mm, meas.speed_diff_rad_s, ref.speed_diff_rad_s,
-                      ref.phase == TrajectoryPhase::Sync, main, direction};
+  const AsmcInputs in{meas.gear_position_mm,
+                      ref.position_mm,
+                      meas.speed_diff_rad_s,
+                      ref.speed_diff_rad_s,
+                      ref.phase == TrajectoryPhase::Sync,
+                      main,
+                      direction};
   return asmc_step(state.asmc, cal.asmc, in).currents;
 }
 
@@ -44,7 +49,8 @@ SyncDemand sync_step(ActuatorControlState& state, const ActuatorCalibration& cal
     asmc_init(state.asmc);
     sync_pi_init(state.sync_pi);
   }
-  SyncDemand d{SyncValveCurrents{0.0F, 0.0F}, TrajectoryPoint{TrajectoryPhase::Idle, meas.gear_position_mm, 0.0F, 0.0F}};
+  SyncDemand d{SyncValveCurrents{0.0F, 0.0F},
+               TrajectoryPoint{TrajectoryPhase::Idle, meas.gear_position_mm, 0.0F, 0.0F}};
   if (cmd.sync_mode == SyncMode::Shift) {
     const ValveChannel main = main_valve_for_gear(cmd.target_gear);
     if (entering) {

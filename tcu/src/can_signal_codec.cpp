@@ -42,9 +42,7 @@ uint32_t lsb_index(const CanSignalDef& s) {
   return msb - (static_cast<uint32_t>(s.length_bits) - 1U);
 }
 
-uint32_t mask_of(uint32_t length_bits) {
-  return (length_bits >= 32U) ? 0xFFFFFFFFU : ((1U << length_bits) - 1U);
-}
+uint32_t mask_of(uint32_t length_bits) { return (length_bits >= 32U) ? 0xFFFFFFFFU : ((1U << length_bits) - 1U); }
 
 /// Signed raw value as a float (two's complement over length_bits).
 float raw_to_float(uint32_t raw, const CanSignalDef& s) {

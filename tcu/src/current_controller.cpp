@@ -23,7 +23,8 @@ float dither_sine(float phase) {
     // already in [-pi/2, pi/2]
   }
   const float x2 = x * x;
-  const float poly = x * (1.0F + (x2 * (-1.0F / 6.0F + (x2 * (1.0F / 120.0F + (x2 * (-1.0F / 5040.0F + (x2 / 362880.0F))))))));
+  const float poly =
+      x * (1.0F + (x2 * (-1.0F / 6.0F + (x2 * (1.0F / 120.0F + (x2 * (-1.0F / 5040.0F + (x2 / 362880.0F))))))));
   return -poly;
 }
 }  // namespace

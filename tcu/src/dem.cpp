@@ -8,9 +8,7 @@ constexpr uint8_t kCountMax = 0xFFU;
 
 uint8_t saturating_inc(uint8_t v) { return (v < kCountMax) ? static_cast<uint8_t>(v + 1U) : v; }
 
-int16_t bounded(int32_t v, int16_t lo, int16_t hi) {
-  return static_cast<int16_t>((v < lo) ? lo : ((v > hi) ? hi : v));
-}
+int16_t bounded(int32_t v, int16_t lo, int16_t hi) { return static_cast<int16_t>((v < lo) ? lo : ((v > hi) ? hi : v)); }
 
 void set_bits(uint8_t& status, uint8_t bits) { status = static_cast<uint8_t>(status | bits); }
 void clear_bits(uint8_t& status, uint8_t bits) { status = static_cast<uint8_t>(status & static_cast<uint8_t>(~bits)); }

@@ -13,13 +13,13 @@ DemReport qualified(bool fault) { return fault ? DemReport::Failed : DemReport::
 void set(DiagnosticMonitorOutput& out, DemEvent e, DemReport r) { out.report[dem_index(e)] = r; }
 
 constexpr DemEvent kRangeEvent[kPositionSensorCount] = {DemEvent::GearPositionRange, DemEvent::GatePositionRange,
-                                                         DemEvent::ClutchPositionRange};
+                                                        DemEvent::ClutchPositionRange};
 constexpr DemEvent kRateEvent[kPositionSensorCount] = {DemEvent::GearPositionRate, DemEvent::GatePositionRate,
-                                                        DemEvent::ClutchPositionRate};
+                                                       DemEvent::ClutchPositionRate};
 constexpr DemEvent kOpenEvent[kValveCount] = {DemEvent::Pcv1OpenCircuit, DemEvent::Pcv2OpenCircuit,
-                                               DemEvent::ClutchValveOpenCircuit};
+                                              DemEvent::ClutchValveOpenCircuit};
 constexpr DemEvent kShortEvent[kValveCount] = {DemEvent::Pcv1ShortCircuit, DemEvent::Pcv2ShortCircuit,
-                                                DemEvent::ClutchValveShortCircuit};
+                                               DemEvent::ClutchValveShortCircuit};
 
 void monitor_positions(DiagnosticMonitorState& state, const DiagnosticMonitorParams& p,
                        const DiagnosticMonitorInputs& in, DiagnosticMonitorOutput& out) {
@@ -37,8 +37,7 @@ void monitor_positions(DiagnosticMonitorState& state, const DiagnosticMonitorPar
   state.have_last_position = true;
 }
 
-void monitor_speeds(const DiagnosticMonitorParams& p, const DiagnosticMonitorInputs& in,
-                    DiagnosticMonitorOutput& out) {
+void monitor_speeds(const DiagnosticMonitorParams& p, const DiagnosticMonitorInputs& in, DiagnosticMonitorOutput& out) {
   const float ratio = gear_ratio(in.engaged_gear);
   const float n1_expected_rpm = abs_f(in.sensors.output_shaft_speed_rpm) * ratio;
   if ((ratio <= 0.0F) || in.shift_active || (n1_expected_rpm < p.speed_test_min_rpm)) {
@@ -63,8 +62,7 @@ void monitor_pressure(DiagnosticMonitorState& state, const DiagnosticMonitorPara
   out.pressure_permits_shift = !state.pressure_low;
 }
 
-void monitor_valves(const DiagnosticMonitorParams& p, const DiagnosticMonitorInputs& in,
-                    DiagnosticMonitorOutput& out) {
+void monitor_valves(const DiagnosticMonitorParams& p, const DiagnosticMonitorInputs& in, DiagnosticMonitorOutput& out) {
   const float measured[kValveCount] = {in.sensors.pcv1_current_A, in.sensors.pcv2_current_A,
                                        in.sensors.clutch_valve_current_A};
   for (uint32_t k = 0U; k < kValveCount; ++k) {

@@ -51,8 +51,8 @@ void e2e_p01_receiver_init(E2eP01ReceiverState& state) {
   state.status = E2eP01Status::NoNewData;
 }
 
-E2eP01Status e2e_p01_check(const E2eP01Config& config, E2eP01ReceiverState& state, bool new_data,
-                           const uint8_t* data, uint32_t length) {
+E2eP01Status e2e_p01_check(const E2eP01Config& config, E2eP01ReceiverState& state, bool new_data, const uint8_t* data,
+                           uint32_t length) {
   // Every cycle widens the accepted jump by one (frames may have been lost meanwhile).
   saturating_increment(state.max_delta_counter);
   if (!new_data) {
@@ -60,8 +60,7 @@ E2eP01Status e2e_p01_check(const E2eP01Config& config, E2eP01ReceiverState& stat
     state.status = E2eP01Status::NoNewData;
     return state.status;
   }
-  if ((data == nullptr) || (length != config.data_length_bytes) || (length < kMinLength) ||
-      (length > kMaxLength)) {
+  if ((data == nullptr) || (length != config.data_length_bytes) || (length < kMinLength) || (length > kMaxLength)) {
     state.status = E2eP01Status::WrongCrc;
     return state.status;
   }
@@ -78,9 +77,9 @@ E2eP01Status e2e_p01_check(const E2eP01Config& config, E2eP01ReceiverState& stat
     state.status = E2eP01Status::Initial;
     return state.status;
   }
-  const uint8_t delta = static_cast<uint8_t>(
-      (static_cast<uint32_t>(received_counter) + kE2eP01CounterModulo - state.last_valid_counter) %
-      kE2eP01CounterModulo);
+  const uint8_t delta =
+      static_cast<uint8_t>((static_cast<uint32_t>(received_counter) + kE2eP01CounterModulo - state.last_valid_counter) %
+                           kE2eP01CounterModulo);
   if (delta == 0U) {
     saturating_increment(state.no_new_or_repeated_data_counter);
     state.status = E2eP01Status::Repeated;

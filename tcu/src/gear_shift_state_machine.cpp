@@ -176,8 +176,8 @@ void gear_shift_init(GearShiftState& state, Gear engaged) {
   state.ms_in_state = 0U;
   state.ms_in_shift = 0U;
   state.retries = 0U;
-  state.command = ShiftActuatorCommand{500.0F, false, 0.0F, false, engaged, false, gate_valves(engaged).sv1_on,
-                                       gate_valves(engaged).sv2_on};
+  state.command = ShiftActuatorCommand{
+      500.0F, false, 0.0F, false, engaged, false, gate_valves(engaged).sv1_on, gate_valves(engaged).sv2_on};
 }
 
 GearShiftOutput gear_shift_step(GearShiftState& state, const GearShiftParams& params, const GearShiftInputs& inputs) {
@@ -216,8 +216,9 @@ GearShiftOutput gear_shift_step(GearShiftState& state, const GearShiftParams& pa
     state.command.engine_torque_request_Nm = lerp(params.intervention_torque_Nm, params.max_torque_Nm, fraction);
   }
   const bool active = (state.state != S::Idle) && (state.state != S::Failsafe);
-  return GearShiftOutput{state.command,      state.state,      state.engaged_gear,   state.shift_target_gear, active,
-                         state.ms_in_shift, action == A::FinishShift, timed_out, action};
+  return GearShiftOutput{state.command, state.state,       state.engaged_gear,       state.shift_target_gear,
+                         active,        state.ms_in_shift, action == A::FinishShift, timed_out,
+                         action};
 }
 
 }  // namespace tcu

@@ -9,12 +9,12 @@ namespace {
 // The channels as an array of member pointers, so one bounded loop handles all of them.
 using Channel = float SensorInputs::*;
 constexpr Channel kChannels[kSensorChannelCount] = {
-    &SensorInputs::gear_position_mm,        &SensorInputs::gate_position_mm,
-    &SensorInputs::clutch_position_mm,      &SensorInputs::engine_speed_rpm,
-    &SensorInputs::input_shaft_speed_rpm,   &SensorInputs::output_shaft_speed_rpm,
+    &SensorInputs::gear_position_mm,         &SensorInputs::gate_position_mm,
+    &SensorInputs::clutch_position_mm,       &SensorInputs::engine_speed_rpm,
+    &SensorInputs::input_shaft_speed_rpm,    &SensorInputs::output_shaft_speed_rpm,
     &SensorInputs::accumulator_pressure_bar, &SensorInputs::pcv1_current_A,
-    &SensorInputs::pcv2_current_A,          &SensorInputs::clutch_valve_current_A,
-    &SensorInputs::battery_voltage_V,       &SensorInputs::longitudinal_accel_m_s2,
+    &SensorInputs::pcv2_current_A,           &SensorInputs::clutch_valve_current_A,
+    &SensorInputs::battery_voltage_V,        &SensorInputs::longitudinal_accel_m_s2,
 };
 
 constexpr uint16_t kCounterMax = 0xFFFFU;

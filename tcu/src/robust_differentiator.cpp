@@ -24,10 +24,10 @@ float robust_differentiator_step(RobustDifferentiatorState& state, const RobustD
     state.started = true;
     return 0.0F;
   }
-  const float eps = state.e_tilde - e;                                         // eq. 3.12
+  const float eps = state.e_tilde - e;                                                  // eq. 3.12
   const float e_hat = state.nu - (params.theta * std::sqrt(abs_f(eps)) * sign_f(eps));  // eq. 3.13
-  state.nu -= params.psi * sign_f(eps) * kStepTime_s;                          // eq. 3.14
-  state.e_tilde += e_hat * kStepTime_s;                                        // eq. 3.11
+  state.nu -= params.psi * sign_f(eps) * kStepTime_s;                                   // eq. 3.14
+  state.e_tilde += e_hat * kStepTime_s;                                                 // eq. 3.11
   if (!is_finite(state.nu) || !is_finite(state.e_tilde)) {
     state.e_tilde = e;
     state.nu = 0.0F;

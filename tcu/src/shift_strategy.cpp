@@ -111,8 +111,9 @@ ShiftKind shift_kind_of(Gear current, Gear target, bool power) {
 }
 
 bool shift_strategy_is_power(const ShiftStrategyParams& params, const ShiftStrategyInputs& inputs) {
-  return inputs.engine_torque_valid ? (inputs.engine_torque_Nm > params.power_torque_threshold_Nm)
-                                    : (finite_or(inputs.accelerator_pedal_pct, 0.0F) > params.power_pedal_threshold_pct);
+  return inputs.engine_torque_valid
+             ? (inputs.engine_torque_Nm > params.power_torque_threshold_Nm)
+             : (finite_or(inputs.accelerator_pedal_pct, 0.0F) > params.power_pedal_threshold_pct);
 }
 
 void shift_strategy_init(ShiftStrategyState& state) {
@@ -158,14 +159,14 @@ ShiftStrategyOutput shift_strategy_step(ShiftStrategyState& state, const ShiftSt
     } else if (!drive) {
       out.target_gear = Gear::Neutral;
     } else if (!is_forward_gear(in.current_gear)) {
-      const uint32_t g = (in.vehicle_speed_kmh <= params.launch_max_speed_kmh)
-                             ? 1U
-                             : gear_for_speed(params, mode_index(in.mode), in.vehicle_speed_kmh,
-                                              in.accelerator_pedal_pct);
+      const uint32_t g =
+          (in.vehicle_speed_kmh <= params.launch_max_speed_kmh)
+              ? 1U
+              : gear_for_speed(params, mode_index(in.mode), in.vehicle_speed_kmh, in.accelerator_pedal_pct);
       out.target_gear = in.shift_permitted ? forward_gear(g) : in.current_gear;
     } else {
-      const Decision d = decide_forward(state, params, in, gear_number(in.current_gear), tip_up_edge, tip_down_edge,
-                                        kickdown_edge);
+      const Decision d =
+          decide_forward(state, params, in, gear_number(in.current_gear), tip_up_edge, tip_down_edge, kickdown_edge);
       out.target_gear = forward_gear(d.gear);
       out.overspeed_upshift = d.overspeed;
       out.manual_request_refused = d.refused;

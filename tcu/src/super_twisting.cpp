@@ -29,8 +29,8 @@ void super_twisting_init(SuperTwistingState& state) {
   state.u = 0.0F;
 }
 
-float super_twisting_step(SuperTwistingState& state, const SuperTwistingParams& params, float w_pm_s,
-                          float lambda_pm, float s) {
+float super_twisting_step(SuperTwistingState& state, const SuperTwistingParams& params, float w_pm_s, float lambda_pm,
+                          float s) {
   const float w = finite_or(w_pm_s, 0.0F) * kPerMille;
   const float lambda = finite_or(lambda_pm, 0.0F) * kPerMille;
   const float s_f = finite_or(s, 0.0F);

@@ -25,8 +25,8 @@ bool lookup_trajectory(const TrajectoryMapSet& set, Gear from, Gear to, ShiftKin
       continue;
     }
     const AxisPosition px = locate_in(map.x_shift_speed_rpm, map.x_count, shift_speed_rpm);
-    const AxisPosition py = (map.y_count >= 2U) ? locate_in(map.y_input_torque_Nm, map.y_count, input_torque_Nm)
-                                                : AxisPosition{0U, 0.0F};
+    const AxisPosition py =
+        (map.y_count >= 2U) ? locate_in(map.y_input_torque_Nm, map.y_count, input_torque_Nm) : AxisPosition{0U, 0.0F};
     const uint32_t y_next = (map.y_count >= 2U) ? (py.index + 1U) : py.index;
     // Flat index ((mode * y_count) + iy) * x_count + ix of the two rows' left cells.
     const uint32_t cell0 = (((m * map.y_count) + py.index) * map.x_count) + px.index;

@@ -9,7 +9,9 @@
 
 namespace amtcal::test {
 
-inline CliResult run_calib_cli(const std::string& args) { return run_command(std::string(AMTCAL_CALIB_EXE) + " " + args); }
+inline CliResult run_calib_cli(const std::string& args) {
+  return run_command(std::string(AMTCAL_CALIB_EXE) + " " + args);
+}
 
 }  // namespace amtcal::test
 

@@ -96,22 +96,27 @@ TEST(CampaignConfig, BadInputNamesFileLineAndField) {
   EXPECT_NE(error_of(head + "shifts = [\"1-2\", \"1-2\"]\nkinds = [\"power\"]\nshift_speed_rpm = [1500, 2500]\n")
                 .find("shift_1_2_power_upshift is listed twice"),
             std::string::npos);
-  EXPECT_NE(error_of(head + "shifts = [\"1-6\"]\nkinds = [\"power\"]\nshift_speed_rpm = [1500, 2500]\n")
-                .find("c.toml:4:"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(head + "shifts = [\"1-6\"]\nkinds = [\"power\"]\nshift_speed_rpm = [1500, 2500]\n").find("c.toml:4:"),
+      std::string::npos);
   EXPECT_NE(error_of(head + "shifts = [\"1-2\"]\nkinds = [\"power\"]\nshift_speed_rpm = [2500, 1500]\n")
                 .find("campaign.maps[0].shift_speed_rpm: breakpoints must increase strictly"),
             std::string::npos)
       << error_of(head + "shifts = [\"1-2\"]\nkinds = [\"power\"]\nshift_speed_rpm = [2500, 1500]\n");
   EXPECT_NE(error_of(head + "shifts = [\"1-2\"]\nkinds = [\"coast\"]\nshift_speed_rpm = [1500, 2500]\n").find("kinds"),
             std::string::npos);
-  EXPECT_NE(error_of(head + "shifts = [\"1-2\"]\nkinds = [\"power\"]\nshift_speed_rpm = [1500]\n").find("shift_speed_rpm"),
-            std::string::npos);
-  EXPECT_NE(error_of(head + "shifts = [\"1-2\"]\nkinds = [\"power\"]\nshift_speed_rpm = [1500, 2500]\n[optimizer]\npopulation = 4\n")
-                .find("optimizer.population"),
-            std::string::npos);
-  EXPECT_NE(error_of(head + "shifts = [\"1-2\"]\nkinds = [\"power\"]\nshift_speed_rpm = [1500, 2500]\n[optimizer]\npopulaton = 20\n")
-                .find("populaton"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(head + "shifts = [\"1-2\"]\nkinds = [\"power\"]\nshift_speed_rpm = [1500]\n").find("shift_speed_rpm"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(head +
+               "shifts = [\"1-2\"]\nkinds = [\"power\"]\nshift_speed_rpm = [1500, 2500]\n[optimizer]\npopulation = 4\n")
+          .find("optimizer.population"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(head +
+               "shifts = [\"1-2\"]\nkinds = [\"power\"]\nshift_speed_rpm = [1500, 2500]\n[optimizer]\npopulaton = 20\n")
+          .find("populaton"),
+      std::string::npos);
   EXPECT_NE(error_of("[campaign]\nname = \"x\"\n").find("maps"), std::string::npos);
 }

@@ -211,7 +211,8 @@ TEST(CampaignJob, AFailingPointIsRetriedReportedAndNotFatal) {
   const fs::path dir = fresh_dir("fail");
   LocalDistribution d(2);
   std::vector<std::string> lines;
-  const CampaignReport r = run_campaign(s, options(dir), d, [&](const std::string& l) { lines.push_back(l); }, runner);
+  const CampaignReport r = run_campaign(
+      s, options(dir), d, [&](const std::string& l) { lines.push_back(l); }, runner);
   EXPECT_FALSE(r.complete());
   EXPECT_EQ(r.failed, 1U);
   EXPECT_EQ(r.computed, 4U);
@@ -222,16 +223,18 @@ TEST(CampaignJob, AFailingPointIsRetriedReportedAndNotFatal) {
   EXPECT_TRUE(fs::exists(dir / "fronts/2-1_6000rpm.csv"));
   EXPECT_FALSE(fs::exists(dir / "state/2-1_7000rpm.json")) << "a failed point is not kept for resume";
   // Tried 1 + retries times, each attempt's cause in the summary.
-  EXPECT_NE(r.summary.find("2-1_7000rpm attempt 1: no evaluation completed the shift (6 of 6 failed)"), std::string::npos)
+  EXPECT_NE(r.summary.find("2-1_7000rpm attempt 1: no evaluation completed the shift (6 of 6 failed)"),
+            std::string::npos)
       << r.summary;
   EXPECT_NE(r.summary.find("2-1_7000rpm attempt 2: no evaluation completed the shift"), std::string::npos);
   EXPECT_NE(r.summary.find("maps NOT written (a point failed): shift_2_1_power_downshift"), std::string::npos);
   // Resume tries the failed point again (and only it).
   std::atomic<int> calls{0};
-  const CampaignReport again = run_campaign(s, options(dir), d, nullptr, [&](const CampaignSettings& a, const CampaignPoint& p) {
-    ++calls;
-    return run_campaign_point(a, p);
-  });
+  const CampaignReport again =
+      run_campaign(s, options(dir), d, nullptr, [&](const CampaignSettings& a, const CampaignPoint& p) {
+        ++calls;
+        return run_campaign_point(a, p);
+      });
   EXPECT_EQ(calls.load(), 1);
   EXPECT_TRUE(again.complete()) << again.summary;
   EXPECT_TRUE(fs::exists(dir / "maps/shift_2_1_power_downshift.csv"));

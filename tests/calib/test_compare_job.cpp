@@ -53,18 +53,23 @@ std::string without_wall_time(const std::string& csv) {
 
 TEST(CompareJob, ConfigErrorsNameTheField) {
   EXPECT_EQ(config_error(kSmall), "ok");
-  EXPECT_EQ(config_error(std::string(kSmall) + "populaton = 3\n"),
-            "cmp.toml:8:1: compare.populaton: unknown key (known keys: algorithms, equal_evaluations, equal_generations, "
-            "mutation, population, problems, seeds, threads)");
-  EXPECT_EQ(config_error("[compare]\nproblems = [\"zdt9\"]\nalgorithms = [\"nsga2\"]\nseeds = [1]\nequal_evaluations = 10\n"),
-            "cmp.toml:2:13: compare.problems[0]: 'zdt9' is not one of: zdt1, zdt2, zdt3, zdt4, zdt6, dtlz2, zdt1-3, sil-shift");
-  EXPECT_NE(config_error("[compare]\nproblems = [\"zdt1\"]\nalgorithms = [\"nsga3\"]\nseeds = [1]\nequal_evaluations = 10\n")
-                .find("cmp.toml:3:15: compare.algorithms[0]: 'nsga3' is not one of: nsga2, spea2, nnia"),
-            std::string::npos);
+  EXPECT_EQ(
+      config_error(std::string(kSmall) + "populaton = 3\n"),
+      "cmp.toml:8:1: compare.populaton: unknown key (known keys: algorithms, equal_evaluations, equal_generations, "
+      "mutation, population, problems, seeds, threads)");
+  EXPECT_EQ(
+      config_error("[compare]\nproblems = [\"zdt9\"]\nalgorithms = [\"nsga2\"]\nseeds = [1]\nequal_evaluations = 10\n"),
+      "cmp.toml:2:13: compare.problems[0]: 'zdt9' is not one of: zdt1, zdt2, zdt3, zdt4, zdt6, dtlz2, zdt1-3, "
+      "sil-shift");
+  EXPECT_NE(
+      config_error("[compare]\nproblems = [\"zdt1\"]\nalgorithms = [\"nsga3\"]\nseeds = [1]\nequal_evaluations = 10\n")
+          .find("cmp.toml:3:15: compare.algorithms[0]: 'nsga3' is not one of: nsga2, spea2, nnia"),
+      std::string::npos);
   EXPECT_EQ(config_error("[compare]\nproblems = [\"zdt1\"]\nalgorithms = [\"nsga2\"]\nseeds = [1]\n"),
             "cmp.toml:1: compare.equal_evaluations: set equal_evaluations and/or equal_generations (both 0 means no "
             "budget)");
-  EXPECT_EQ(config_error("[compare]\nproblems = [\"zdt1\"]\nalgorithms = [\"nsga2\"]\nseeds = [1.5]\nequal_evaluations = 10\n"),
+  EXPECT_EQ(config_error(
+                "[compare]\nproblems = [\"zdt1\"]\nalgorithms = [\"nsga2\"]\nseeds = [1.5]\nequal_evaluations = 10\n"),
             "cmp.toml:4:10: compare.seeds[0]: expected an integer, found a floating-point number (allowed 0 .. "
             "9223372036854775807)");
 }
@@ -86,8 +91,9 @@ TEST(CompareJob, OneRowPerRunBothBudgetsAndDeterministic) {
     EXPECT_GE(r.row.igd, 0.0);
   }
   const std::string csv = jobs::format_compare_csv(a.records);
-  EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "algorithm,problem,seed,evaluations,hypervolume,igd,convergence,coverage,wall_s,budget,generations,hv_fraction");
+  EXPECT_EQ(
+      csv.substr(0, csv.find('\n')),
+      "algorithm,problem,seed,evaluations,hypervolume,igd,convergence,coverage,wall_s,budget,generations,hv_fraction");
   const jobs::CompareOutcome b = jobs::run_compare(s, {});
   EXPECT_EQ(without_wall_time(jobs::format_compare_csv(b.records)), without_wall_time(csv));
   EXPECT_NE(a.summary.find("zdt1 at equal evaluations"), std::string::npos);

@@ -59,7 +59,8 @@ TEST(Config, EveryKindOfBadInputNamesFileLineColumnAndField) {
   EXPECT_NE(read_job("[ga]\npopulation = 60\npopulation = 61\n").find("job.toml:3:"), std::string::npos);
   EXPECT_EQ(read_job("[ga]\npopulation = \"sixty\"\n"),
             "job.toml:2:14: ga.population: expected an integer, found a string (allowed 2 .. 100000)");
-  EXPECT_EQ(read_job("[ga]\npopulation = 1\n"), "job.toml:2:14: ga.population: 1 is out of range (allowed 2 .. 100000)");
+  EXPECT_EQ(read_job("[ga]\npopulation = 1\n"),
+            "job.toml:2:14: ga.population: 1 is out of range (allowed 2 .. 100000)");
   EXPECT_EQ(read_job("[ga]\npopulation = 60\ncrossover_probability = nan\n"),
             "job.toml:3:25: ga.crossover_probability: must be a finite number, not nan or inf (allowed 0 .. 1)");
   EXPECT_EQ(read_job("[ga]\npopulation = 60\ncrossover_probability = inf\n"),

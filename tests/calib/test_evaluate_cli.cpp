@@ -55,12 +55,14 @@ TEST(EvaluateCli, FailedShiftExitsOneAndBadFileExitsTwo) {
   s.dt_s = 1e-3;
   amtcal::calib::ShiftTrace tr = s.build();
   for (double& x : tr.gear_position_mm) x = std::min(x, 22.0);
-  const auto blocked = temp_file("blocked.csv", amtcal::calib::format_trace_csv(tr, amtcal::test::SyntheticShift::settings()));
+  const auto blocked =
+      temp_file("blocked.csv", amtcal::calib::format_trace_csv(tr, amtcal::test::SyntheticShift::settings()));
   CliResult r = run_cli("evaluate " + blocked.string());
   EXPECT_EQ(r.exit_code, 1) << r.out;
   EXPECT_NE(r.out.find("shift failed"), std::string::npos) << r.out;
 
-  const auto bad = temp_file("bad.csv", "time_s,gear_position_mm,sync_speed_difference_rad_s,seat_accel_m_s2\n0,x,1,2\n");
+  const auto bad =
+      temp_file("bad.csv", "time_s,gear_position_mm,sync_speed_difference_rad_s,seat_accel_m_s2\n0,x,1,2\n");
   r = run_cli("evaluate " + bad.string());
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.out.find(bad.string() + ":2:3: gear_position_mm: 'x' is not a number"), std::string::npos) << r.out;

@@ -32,7 +32,7 @@ using amtcal::test::read_text;
 
 struct SignalledRun {
   bool saw_progress = false;
-  int status = -1;  ///< waitpid status, -1: still running at the deadline (then killed)
+  int status = -1;     ///< waitpid status, -1: still running at the deadline (then killed)
   std::string output;  ///< stdout and stderr
 };
 
@@ -114,8 +114,9 @@ TEST(JobInterrupt, OptimizeStopsAfterACheckpointOnSigintAndKeepsIt) {
   calib::write_file_atomically(scratch / "opt.toml",
                                "[optimize]\nalgorithm = \"mlia-gp-hm\"\nseed = 7\npopulation = 12\ngenerations = 200\n"
                                "threads = 1\n");
-  const SignalledRun r = run_and_signal({"optimize", "--config", (scratch / "opt.toml").string(), "--out", out.string()},
-                                        scratch / "log.txt", " generation ", SIGINT);
+  const SignalledRun r =
+      run_and_signal({"optimize", "--config", (scratch / "opt.toml").string(), "--out", out.string()},
+                     scratch / "log.txt", " generation ", SIGINT);
   expect_exit(r, 130);
   EXPECT_NE(r.output.find("amtcal-calib: interrupted by SIGINT: optimize stopped after generation "), std::string::npos)
       << r.output;
@@ -132,10 +133,9 @@ TEST(JobInterrupt, CampaignStartsNoFurtherPointOnSigtermAndKeepsTheFinishedOnes)
   const test::ScratchDir scratch("interrupt_campaign");
   const fs::path out = prepared_out(scratch);
   // One thread: the points run one after another; the signal comes after the first finished.
-  const SignalledRun r =
-      run_and_signal({"campaign", "--config", std::string(AMTCAL_CAMPAIGN_CONFIG), "--out", out.string(), "--threads",
-                      "1", "--created", "2026-01-01T00:00:00Z"},
-                     scratch / "log.txt", "(1/4): done", SIGTERM);
+  const SignalledRun r = run_and_signal({"campaign", "--config", std::string(AMTCAL_CAMPAIGN_CONFIG), "--out",
+                                         out.string(), "--threads", "1", "--created", "2026-01-01T00:00:00Z"},
+                                        scratch / "log.txt", "(1/4): done", SIGTERM);
   expect_exit(r, 143);
   EXPECT_NE(r.output.find("amtcal-calib: interrupted by SIGTERM: campaign stopped after "), std::string::npos)
       << r.output;

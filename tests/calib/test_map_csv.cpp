@@ -119,7 +119,8 @@ TEST(MapCsv, DcmExportParsesBackToTheSameValues) {
     for (std::size_t ix = 0; ix < 2; ++ix) EXPECT_EQ(e.w[iy * 2 + ix], m.at(tcu::DrivingMode::Middle, iy, ix).t1_ms);
   }
   // A curve (no torque axis) becomes a KENNLINIE.
-  const TrajectoryMapFile curve = calib::read_map_csv(std::filesystem::path(AMTCAL_SOURCE_DIR) / "tcu/maps/thesis_1_2_power_upshift.csv");
+  const TrajectoryMapFile curve =
+      calib::read_map_csv(std::filesystem::path(AMTCAL_SOURCE_DIR) / "tcu/maps/thesis_1_2_power_upshift.csv");
   const auto dcm2 = parse_dcm(calib::format_dcm({curve}));
   const DcmEntry& s = dcm2.at("shift_1_2_power_upshift_sport_t2_ms");
   EXPECT_EQ(s.kind, "KENNLINIE");
@@ -140,13 +141,14 @@ TEST(MapCsv, LoadedMapsInterpolateLikeTheFileSays) {
 }
 
 TEST(MapCsv, TheCompiledInMapsAreTheShippedCsv) {
-  const TrajectoryMapFile m = calib::read_map_csv(std::filesystem::path(AMTCAL_SOURCE_DIR) / "tcu/maps/thesis_1_2_power_upshift.csv");
+  const TrajectoryMapFile m =
+      calib::read_map_csv(std::filesystem::path(AMTCAL_SOURCE_DIR) / "tcu/maps/thesis_1_2_power_upshift.csv");
   const tcu::TrajectoryMapSet& compiled = tcu::compiled_trajectory_maps();
   for (tcu::DrivingMode mode : {tcu::DrivingMode::Comfort, tcu::DrivingMode::Middle, tcu::DrivingMode::Sport}) {
     for (std::size_t ix = 0; ix < m.x_count(); ++ix) {
       tcu::TrajectoryDurations d{};
-      ASSERT_TRUE(tcu::lookup_trajectory(compiled, tcu::Gear::First, tcu::Gear::Second, tcu::ShiftKind::PowerUpshift, mode,
-                                         static_cast<float>(m.x_shift_speed_rpm[ix]), 0.0F, d));
+      ASSERT_TRUE(tcu::lookup_trajectory(compiled, tcu::Gear::First, tcu::Gear::Second, tcu::ShiftKind::PowerUpshift,
+                                         mode, static_cast<float>(m.x_shift_speed_rpm[ix]), 0.0F, d));
       EXPECT_EQ(d.t1_ms, static_cast<float>(m.at(mode, 0, ix).t1_ms));
       EXPECT_EQ(d.t2_ms, static_cast<float>(m.at(mode, 0, ix).t2_ms));
       EXPECT_EQ(d.t3_ms, static_cast<float>(m.at(mode, 0, ix).t3_ms));

@@ -115,14 +115,18 @@ TEST(TraceCsv, ErrorsNameFileLineColumnAndField) {
             "t.csv:1: sync_speed_difference_rad_s: required column missing from the header");
   EXPECT_EQ(error_of(std::string(kHeader) + "0,20,-40,0\n0.001,20ms,-40,0\n"),
             "t.csv:3:7: gear_position_mm: trailing characters 'ms' after 20");
-  EXPECT_EQ(error_of(std::string(kHeader) + "0,20,-40,0\n0.001,20,-40\n"), "t.csv:3: row has 3 fields, the header has 4");
-  EXPECT_EQ(error_of(std::string(kHeader) + "0,20,-40,nan\n"), "t.csv:2:10: seat_accel_m_s2: 'nan' is not a finite number");
+  EXPECT_EQ(error_of(std::string(kHeader) + "0,20,-40,0\n0.001,20,-40\n"),
+            "t.csv:3: row has 3 fields, the header has 4");
+  EXPECT_EQ(error_of(std::string(kHeader) + "0,20,-40,nan\n"),
+            "t.csv:2:10: seat_accel_m_s2: 'nan' is not a finite number");
   EXPECT_EQ(error_of(std::string(kHeader) + "0,20,-40,0\n0,20,-40,0\n"),
             "t.csv:3:1: time_s: time must increase strictly from row to row");
-  EXPECT_EQ(error_of(std::string(kHeader) + "0,20,-40,\n"), "t.csv:2:10: seat_accel_m_s2: empty field, a number is required");
+  EXPECT_EQ(error_of(std::string(kHeader) + "0,20,-40,\n"),
+            "t.csv:2:10: seat_accel_m_s2: empty field, a number is required");
   EXPECT_EQ(error_of("time_s,time_s\n"), "t.csv:1:8: time_s: duplicate column");
-  EXPECT_NE(error_of("# sync_positon_mm=3\n" + std::string(kHeader)).find("t.csv:1: sync_positon_mm: unknown metadata key"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("# sync_positon_mm=3\n" + std::string(kHeader)).find("t.csv:1: sync_positon_mm: unknown metadata key"),
+      std::string::npos);
   EXPECT_EQ(error_of(std::string(kHeader) + "0,20,-40,0\n"), "t.csv: a trace needs at least 3 rows of samples");
 }
 
@@ -191,9 +195,7 @@ TEST(TraceCsv, AccelerationSourceNeedsItsColumnAndField) {
             "output-speed acceleration source)");
 }
 
-TEST(TraceCsv, MissingFileIsAnInputError) {
-  EXPECT_THROW(read_trace_csv("/nonexistent/dir/trace.csv"), InputError);
-}
+TEST(TraceCsv, MissingFileIsAnInputError) { EXPECT_THROW(read_trace_csv("/nonexistent/dir/trace.csv"), InputError); }
 
 TEST(AtomicFile, ReplacesWholeAndLeavesNoTemporaryBehind) {
   const amtcal::test::ScratchDir scratch("atomic_test");

@@ -12,9 +12,9 @@
 #include "amtcal/calib/actuator_calibration_csv.hpp"
 #include "amtcal/calib/input_error.hpp"
 #include "amtcal/tcu/actuator_calibration_ranges.hpp"
+#include "run_command.hpp"
 #include "scratch_dir.hpp"
 #include "test_tune_calibration_edits.hpp"
-#include "run_command.hpp"
 
 using namespace amtcal;
 using calib::ActuatorCalibrationFile;
@@ -66,7 +66,8 @@ TEST(CalibrationFile, RandomCalibrationsRoundTripExactly) {
     }
     // Keep the consistency rules: increasing centres, clutch min <= max.
     for (std::uint32_t k = 0; k < tcu::kFuzzyOutputSets; ++k) {
-      f.calibration.asmc.fuzzy.output_centre[k] = -3.0F + 0.8F * static_cast<float>(k) + 0.01F * static_cast<float>(trial % 7);
+      f.calibration.asmc.fuzzy.output_centre[k] =
+          -3.0F + 0.8F * static_cast<float>(k) + 0.01F * static_cast<float>(trial % 7);
     }
     f.calibration.clutch.min_current_A = 0.1F;
     f.calibration.asmc.smsc.law.bounded = trial % 2 == 0;
@@ -128,7 +129,8 @@ TEST(CalibrationFile, TheCompiledDefaultIsTheCalibrationFileOfTheBuild) {
 TEST(CalibrationFile, ShippedHandTunedFileIsTheHandTunedCalibration) {
   // tcu/calibration/actuator_hand_tuned.csv (the tune job's start, amtcal-sil --calibration) must
   // stay the constexpr hand_tuned_actuator_calibration().
-  const std::filesystem::path p = std::filesystem::path(AMTCAL_SOURCE_DIR) / "tcu" / "calibration" / "actuator_hand_tuned.csv";
+  const std::filesystem::path p =
+      std::filesystem::path(AMTCAL_SOURCE_DIR) / "tcu" / "calibration" / "actuator_hand_tuned.csv";
   EXPECT_TRUE(calib::same_calibration(calib::read_actuator_calibration_csv(p).calibration,
                                       tcu::hand_tuned_actuator_calibration()));
 }

@@ -17,9 +17,9 @@
 #include "amtcal/calib/jobs/tune_job.hpp"
 #include "amtcal/calib/sync_shift.hpp"
 #include "amtcal/plant/plant_params.hpp"
+#include "run_command.hpp"
 #include "scratch_dir.hpp"
 #include "text_file.hpp"
-#include "run_command.hpp"
 
 namespace fs = std::filesystem;
 using namespace amtcal;
@@ -98,7 +98,8 @@ TEST(TuneJob, ConfigErrorsNameFileLineFieldAndReason) {
        "tune.toml:18:25: tune.stage[0].ga.crossover_probability: must be a finite number"},
       {"inf", config("", "", "population = 4\ngenerations = 1\ncrossover_probability = inf\n"),
        "tune.toml:18:25: tune.stage[0].ga.crossover_probability: must be a finite number"},
-      {"decimal comma", config("", "", "population = 4\ngenerations = 1\ncrossover_probability = 0,95\n"), "tune.toml:18:26:"},
+      {"decimal comma", config("", "", "population = 4\ngenerations = 1\ncrossover_probability = 0,95\n"),
+       "tune.toml:18:26:"},
       {"hexadecimal", config("", "", "population = 0x10\ngenerations = 1\n"), "tune.stage[0].ga.population:"},
       {"unit glued to the number", config("tail_ms = 60ms\n"), "tune.toml:5:"},
       {"negative valve-effort weight", config("effort_weight_pct_per_A_s = -0.005\n"),
@@ -107,7 +108,8 @@ TEST(TuneJob, ConfigErrorsNameFileLineFieldAndReason) {
        "tune.stage[0].parameters"},
       {"inconsistent case lists", config().replace(config().find("t2_ms = [182]"), 13, "t2_ms = [182, 100]"),
        "tune.stage[0].t2_ms: has 2 values, t1_ms has 1 (one per case)"},
-      {"range lower bound above upper", config("", "[[tune.stage.range]]\nparameter = \"asmc.fsmpc.c1_per_s\"\nmin = 300\nmax = 100\n"),
+      {"range lower bound above upper",
+       config("", "[[tune.stage.range]]\nparameter = \"asmc.fsmpc.c1_per_s\"\nmin = 300\nmax = 100\n"),
        "tune.stage[0].range[0].min: 300 is not below max 100 (inconsistent range)"},
       {"duration out of range", config().replace(config().find("t1_ms = [92]"), 12, "t1_ms = [0]"),
        "tune.stage[0].t1_ms"},
@@ -118,7 +120,8 @@ TEST(TuneJob, ConfigErrorsNameFileLineFieldAndReason) {
     EXPECT_EQ(msg.rfind("tune.toml", 0), 0U) << c.label << ": " << msg;
   }
   // Duplicate key: a TOML error with its line.
-  EXPECT_NE(read_error(config("seed = 4\n")).find("tune.toml:5:"), std::string::npos) << read_error(config("seed = 4\n"));
+  EXPECT_NE(read_error(config("seed = 4\n")).find("tune.toml:5:"), std::string::npos)
+      << read_error(config("seed = 4\n"));
 }
 
 TEST(TuneJob, BadConfigsExitTwoAndLeaveTheOutputUntouched) {
@@ -136,7 +139,8 @@ TEST(TuneJob, BadConfigsExitTwoAndLeaveTheOutputUntouched) {
     EXPECT_NE(r.out.find(cfg.string() + ":"), std::string::npos) << r.out;
     expect_untouched(out);
   }
-  const CliResult missing = run_cli("tune --config " + (scratch() / "missing.toml").string() + " --out " + out.string());
+  const CliResult missing =
+      run_cli("tune --config " + (scratch() / "missing.toml").string() + " --out " + out.string());
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.out.find("missing.toml: cannot open for reading"), std::string::npos) << missing.out;
   expect_untouched(out);
@@ -238,7 +242,8 @@ TEST(TuneJob, FailedEvaluationsAreSavedAsCalibrationFilesThatReadBackExactly) {
   tcu::ActuatorCalibration failed = tcu::hand_tuned_actuator_calibration();
   failed.asmc.fsmpc.law.lambda_pm *= 3.0F;
   failed.asmc.smpc_enabled = false;  // as evaluated: the stage's switches
-  const std::string cause = "case 92/182/84 ms: plant failed at t = 0.229750 s in mode logic: more than 200 \"mode\" changes";
+  const std::string cause =
+      "case 92/182/84 ms: plant failed at t = 0.229750 s in mode logic: more than 200 \"mode\" changes";
   stage.failures.push_back(calib::jobs::TuneFailure{117, cause, failed});
   outcome.stages.push_back(stage);
   const fs::path out = scratch() / "with_failures";
@@ -247,7 +252,8 @@ TEST(TuneJob, FailedEvaluationsAreSavedAsCalibrationFilesThatReadBackExactly) {
             "stage,evaluation,calibration_file,cause\n"
             "smsc-fsmpc,117,failures/smsc-fsmpc_000117.csv,\"case 92/182/84 ms: plant failed at t = 0.229750 s in mode "
             "logic: more than 200 'mode' changes\"\n");
-  const calib::ActuatorCalibrationFile back = calib::read_actuator_calibration_csv(out / "failures/smsc-fsmpc_000117.csv");
+  const calib::ActuatorCalibrationFile back =
+      calib::read_actuator_calibration_csv(out / "failures/smsc-fsmpc_000117.csv");
   EXPECT_TRUE(calib::same_calibration(back.calibration, failed));
   EXPECT_FALSE(calib::same_calibration(back.calibration, outcome.tuned));
   EXPECT_EQ(back.metadata.name, "failed_smsc-fsmpc_000117");

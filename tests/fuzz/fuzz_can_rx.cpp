@@ -55,8 +55,15 @@ void fuzz_codec(const uint8_t* data, size_t size) {
   if (size < 4U + kCanMaxDlc) {
     return;
   }
-  const CanSignalDef s{"fuzz", data[0], data[1], (data[2] & 1U) ? CanByteOrder::Motorola : CanByteOrder::Intel,
-                       (data[2] & 2U) != 0U, 0.5F, -3.0F, -1.0e6F, 1.0e6F};
+  const CanSignalDef s{"fuzz",
+                       data[0],
+                       data[1],
+                       (data[2] & 1U) ? CanByteOrder::Motorola : CanByteOrder::Intel,
+                       (data[2] & 2U) != 0U,
+                       0.5F,
+                       -3.0F,
+                       -1.0e6F,
+                       1.0e6F};
   const uint32_t dlc = data[3] % 16U;
   uint8_t frame[kCanMaxDlc];
   std::memcpy(frame, data + 4, kCanMaxDlc);
@@ -84,7 +91,7 @@ void fuzz_state_machine(const uint8_t* data, size_t size) {
   gear_shift_init(sm, Gear::Second);
   for (size_t i = 0U; (i + 1U) < size && i < 4096U; i += 2U) {
     const uint8_t b = data[i];
-    const ShiftFeedback fb{(b & 1U) != 0U,  (b & 2U) != 0U,  (b & 4U) != 0U,  (b & 8U) != 0U,
+    const ShiftFeedback fb{(b & 1U) != 0U,  (b & 2U) != 0U,  (b & 4U) != 0U, (b & 8U) != 0U,
                            (b & 16U) != 0U, (b & 32U) != 0U, (b & 64U) != 0U};
     const Gear target = static_cast<Gear>(data[i + 1U] % 7U);
     // Repeat each input a few ms so timeouts and ramps are reached too.
@@ -177,7 +184,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     check(out.tx_frame_count <= kCanTxMessageCount);
     for (uint32_t t = 0U; t < out.tx_frame_count; ++t) {
       const CanFrame& f = out.tx_frames[t];
-      const CanMessageDef& def = (f.id == 0x200U) ? can_message(CanMessage::TcuStatus) : can_message(CanMessage::TcuDiag);
+      const CanMessageDef& def =
+          (f.id == 0x200U) ? can_message(CanMessage::TcuStatus) : can_message(CanMessage::TcuDiag);
       check(f.dlc == def.dlc);
       check(f.data[kE2eP01CrcByte] == e2e_p01_crc(def.e2e.data_id, f.data, f.dlc));
       check((f.data[kE2eP01CounterByte] & 0x0FU) < kE2eP01CounterModulo);

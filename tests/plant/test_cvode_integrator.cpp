@@ -74,7 +74,9 @@ void expect_root_at_ln2_and_continue(IntegrationMethod method) {
 }
 }  // namespace
 
-TEST(CvodeIntegrator, StopsAtARootAndReportsItsDirection) { expect_root_at_ln2_and_continue(IntegrationMethod::CvodeBdf); }
+TEST(CvodeIntegrator, StopsAtARootAndReportsItsDirection) {
+  expect_root_at_ln2_and_continue(IntegrationMethod::CvodeBdf);
+}
 
 namespace {
 // x0' = -x0 alone; (x1, x2) a stiff coupled pair: the Jacobian is block diagonal.

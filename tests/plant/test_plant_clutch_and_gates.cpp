@@ -76,14 +76,14 @@ TEST(PlantClutch, AnOpenClutchDecouplesEngineAndInputShaftWhateverTheirSpeeds) {
     ASSERT_TRUE(rb.ok()) << rb.error().message;
     ASSERT_EQ(a.modes().driveline.clutch, ClutchMode::Open) << k << " ms";
     ASSERT_EQ(b.modes().driveline.clutch, ClutchMode::Open) << k << " ms";
-    largest_difference_rpm = std::max(largest_difference_rpm, std::abs(ra.outputs().input_shaft_speed_rpm -
-                                                                       rb.outputs().input_shaft_speed_rpm));
+    largest_difference_rpm = std::max(
+        largest_difference_rpm, std::abs(ra.outputs().input_shaft_speed_rpm - rb.outputs().input_shaft_speed_rpm));
   }
   EXPECT_EQ(a.outputs().clutch_capacity_Nm, 0.0);
   // Only the integration error (rtol 1e-4 of ~1650 1/min) separates the two runs.
   EXPECT_LT(largest_difference_rpm, 0.2);
   EXPECT_LT(a.outputs().input_shaft_speed_rpm, equal.input_shaft_speed_rpm);  // drag runs it down
-  EXPECT_EQ(a.solver_stats().roots_found, roots_a);  // no mode change at all
+  EXPECT_EQ(a.solver_stats().roots_found, roots_a);                           // no mode change at all
 }
 
 TEST(PlantGates, SwitchValvesSelectTheGateOfTable2_1) {
@@ -126,7 +126,7 @@ TEST(PlantGates, EveryGateChangeInNeutralEndsInTheSelectedGateWhicheverWayTheCyl
     bool sv1, sv2;
     Gate gate;
   };
-  const Step steps[] = {{true, true, Gate::G34},   {false, true, Gate::G5},  {true, true, Gate::G34},
+  const Step steps[] = {{true, true, Gate::G34},   {false, true, Gate::G5}, {true, true, Gate::G34},
                         {false, false, Gate::G12}, {true, false, Gate::GR}, {false, false, Gate::G12}};
   Plant plant(p, bench_neutral_before_second(p));
   PlantInputs in;

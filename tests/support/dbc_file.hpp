@@ -45,8 +45,9 @@ inline Dbc parse_dbc(const std::string& path) {
   EXPECT_TRUE(in.good()) << "cannot open " << path;
   Dbc dbc;
   const std::regex bo(R"re(^BO_\s+(\d+)\s+(\w+)\s*:\s*(\d+)\s+(\w+))re");
-  const std::regex sg(
-      R"re(^\s+SG_\s+(\w+)\s*:\s*(\d+)\|(\d+)@([01])([+-])\s*\(([-0-9.eE+]+),([-0-9.eE+]+)\)\s*\[([-0-9.eE+]+)\|([-0-9.eE+]+)\])re");
+  const std::string num = "([-0-9.eE+]+)";
+  const std::regex sg(R"re(^\s+SG_\s+(\w+)\s*:\s*(\d+)\|(\d+)@([01])([+-])\s*)re" + ("\\(" + num + "," + num + "\\)") +
+                      ("\\s*\\[" + num + "\\|" + num + "\\]"));
   const std::regex ba_bo(R"re(^BA_\s+"(\w+)"\s+BO_\s+(\d+)\s+(-?\d+)\s*;)re");
   const std::regex ba_net(R"re(^BA_\s+"(\w+)"\s+([^ ;]+)\s*;)re");
   const std::regex val(R"re(^VAL_\s+\d+\s+(\w+)\s+(.*);)re");

@@ -12,7 +12,7 @@ namespace amtcal_test {
 
 /// L di/dt = u - R i, solved exactly over each sub-step (u constant).
 struct RlCoil {
-  double inductance_H = 0.01;  // Table A.2
+  double inductance_H = 0.01;   // Table A.2
   double resistance_ohm = 5.0;  // SPEC §3.9
   double current_A = 0.0;
 
@@ -25,14 +25,14 @@ struct RlCoil {
 /// Shift rod + sleeve: m x'' = F_valves - F_viscous - F_coulomb - F_detent, with stiction.
 /// Positions in the sensor frame (mm); PCV1 pushes towards larger x.
 struct SyncRodPlant {
-  double mass_kg = 0.9;               // SPEC §3.9
+  double mass_kg = 0.9;  // SPEC §3.9
   double coulomb_N = 15.0;
-  double viscous_N_s_m = 0.0;         // optional oil throttling; the plant of issue 4 has none
-  double force_gain_N_A = 600.0;      // c_m / A_slider * A_cylinder (Table A.2, SPEC §3.9)
-  double opening_current_A = 0.6;     // i0 of the PCV
-  double detent_peak_N = 0.0;         // optional detent around neutral (matched disturbance)
+  double viscous_N_s_m = 0.0;      // optional oil throttling; the plant of issue 4 has none
+  double force_gain_N_A = 600.0;   // c_m / A_slider * A_cylinder (Table A.2, SPEC §3.9)
+  double opening_current_A = 0.6;  // i0 of the PCV
+  double detent_peak_N = 0.0;      // optional detent around neutral (matched disturbance)
   double neutral_mm = 20.0;
-  double min_mm = 9.5;                // end stops
+  double min_mm = 9.5;  // end stops
   double max_mm = 30.5;
   double position_mm = 20.0;
   double velocity_m_s = 0.0;
@@ -46,8 +46,8 @@ struct SyncRodPlant {
   RlCoil pcv2;
 
   double valve_force_N() const {
-    return force_gain_N_A * (std::max(0.0, pcv1.current_A - opening_current_A) -
-                             std::max(0.0, pcv2.current_A - opening_current_A));
+    return force_gain_N_A *
+           (std::max(0.0, pcv1.current_A - opening_current_A) - std::max(0.0, pcv2.current_A - opening_current_A));
   }
 
   double detent_N() const {
@@ -71,8 +71,8 @@ struct SyncRodPlant {
       if (std::fabs(velocity_m_s) < 1e-6 && std::fabs(f_drive) <= coulomb_N) {
         velocity_m_s = 0.0;  // sticking
       } else {
-        const double dir = (std::fabs(velocity_m_s) >= 1e-6) ? (velocity_m_s > 0 ? 1.0 : -1.0)
-                                                              : (f_drive > 0 ? 1.0 : -1.0);
+        const double dir =
+            (std::fabs(velocity_m_s) >= 1e-6) ? (velocity_m_s > 0 ? 1.0 : -1.0) : (f_drive > 0 ? 1.0 : -1.0);
         accel = (f_drive - dir * coulomb_N) / mass_kg;
         const double v_new = velocity_m_s + accel * dt;
         // Friction cannot reverse the motion within a sub-step.
@@ -84,8 +84,8 @@ struct SyncRodPlant {
         velocity_m_s = std::min(0.0, velocity_m_s);
         const double contact_N = std::max(0.0, f_drive);
         const double dw = sync_gain_rad_s2_N * contact_N * dt;
-        speed_diff_rad_s = (std::fabs(speed_diff_rad_s) <= dw) ? 0.0
-                                                               : speed_diff_rad_s - (speed_diff_rad_s > 0 ? dw : -dw);
+        speed_diff_rad_s =
+            (std::fabs(speed_diff_rad_s) <= dw) ? 0.0 : speed_diff_rad_s - (speed_diff_rad_s > 0 ? dw : -dw);
       }
       if (position_mm < min_mm) {
         position_mm = min_mm;

@@ -38,8 +38,8 @@ struct SimulatedVehicle {
     in.rx_frame_count = bus.fill(
         ms, VehicleBus::Signals{n1, engine_torque_Nm, pedal_pct, wheel_rpm, false, SelectorLever::Drive, mode}, frames);
     in.rx_frames = frames;
-    in.sensors = SensorInputs{is_forward_gear(gear) ? 31.0F : 20.0F, 15.0F, 0.0F, n1, n1, n2, pressure_bar,
-                              0.0F, 0.0F, 0.0F, 13.5F, 0.3F};
+    in.sensors = SensorInputs{
+        is_forward_gear(gear) ? 31.0F : 20.0F, 15.0F, 0.0F, n1, n1, n2, pressure_bar, 0.0F, 0.0F, 0.0F, 13.5F, 0.3F};
     in.sensor_value_replaced = false;
     in.hardwired_driver = DriverInputs{SelectorLever::Drive, mode, false, false};
     in.engaged_gear = gear;
@@ -74,7 +74,7 @@ struct ActuatorDouble {
   int gate_ms = 0;
   int closed_ms = 0;
   bool unreachable[kGearCount] = {};  // fault injection: synchronizer of these gears never engages
-  bool jam_when_blocked = false;  // ... and the sleeve then sticks between neutral and the gear
+  bool jam_when_blocked = false;      // ... and the sleeve then sticks between neutral and the gear
   bool limbo = false;
   bool gate_sensor_broken = false;
 

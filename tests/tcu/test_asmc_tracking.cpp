@@ -27,10 +27,10 @@ ActuatorMeasurements measure(const amtcal_test::SyncRodPlant& plant) {
 }
 
 struct Result {
-  double nrms = 0.0;          // eq. 3.20, fraction
+  double nrms = 0.0;  // eq. 3.20, fraction
   double max_error_mm = 0.0;
   double final_error_mm = 0.0;
-  bool pcv2_drove = false;    // PCV2 carried more current than PCV1 on average
+  bool pcv2_drove = false;  // PCV2 carried more current than PCV1 on average
 };
 
 Result track(const ActuatorCalibration& cal, Gear gear, amtcal_test::SyncRodPlant plant, double noise_mm = 0.0) {
@@ -104,8 +104,11 @@ TEST(AsmcTracking, AdaptsToOtherDurations) {
   // §3.4.2: t3 from 80 to 233 ms (t1 200, t2 100) and t2 from 80 to 233 ms (t1 100, t3 100),
   // e_NRMS below 3 %; plus the bench durations 200/500/400 ms of Fig. 3.33.
   const amtcal_test::SyncRodPlant plant;
-  const float cases[][3] = {{200.0F, 100.0F, 80.0F}, {200.0F, 100.0F, 233.0F}, {100.0F, 80.0F, 100.0F},
-                            {100.0F, 233.0F, 100.0F}, {200.0F, 500.0F, 400.0F}};
+  const float cases[][3] = {{200.0F, 100.0F, 80.0F},
+                            {200.0F, 100.0F, 233.0F},
+                            {100.0F, 80.0F, 100.0F},
+                            {100.0F, 233.0F, 100.0F},
+                            {200.0F, 500.0F, 400.0F}};
   for (const auto& t : cases) {
     ActuatorCalibration c = with(false, true, true);
     c.trajectory.t1_ms = t[0];
@@ -131,8 +134,7 @@ TEST(AsmcTracking, SmpcCorrectsADetentThatPushesTheSleeveAhead) {
   plant.detent_peak_N = 66.0;
   const Result with_smpc = track(with(false, true, true), Gear::Second, plant);
   const Result without = track(with(false, true, false), Gear::Second, plant);
-  std::printf("detent plant e_NRMS [%%]: with SMPC %.3f, without %.3f\n", 100.0 * with_smpc.nrms,
-              100.0 * without.nrms);
+  std::printf("detent plant e_NRMS [%%]: with SMPC %.3f, without %.3f\n", 100.0 * with_smpc.nrms, 100.0 * without.nrms);
   EXPECT_LT(with_smpc.nrms, 0.5 * without.nrms);
   EXPECT_LT(with_smpc.nrms, 0.05);
 }
@@ -196,7 +198,7 @@ TEST(AsmcTracking, WhileLockingTheMainValvePressesWithAtLeastTheLockingMinimum) 
     return out.currents.pcv1_A;
   };
   EXPECT_FLOAT_EQ(main_valve_A(-5.0F, true), i0 + 0.2F);
-  EXPECT_FLOAT_EQ(main_valve_A(-5.0F, false), i0);  // not locking: no floor
+  EXPECT_FLOAT_EQ(main_valve_A(-5.0F, false), i0);                            // not locking: no floor
   EXPECT_FLOAT_EQ(main_valve_A(-0.5F * kSynchronizedSpeed_rad_s, true), i0);  // synchronized: the ring releases
   c.asmc.locking_min_current_A = 0.0F;
   EXPECT_FLOAT_EQ(main_valve_A(-5.0F, true), i0);
@@ -237,7 +239,7 @@ TEST(AsmcTracking, WhileLockingTheFsmpcIgnoresTheRingsDeflection) {
 namespace {
 
 struct SyncResult {
-  double speed_nrms = 0.0;     // eq. 3.20 with delta omega (Fig. 3.7 ramp) over t2
+  double speed_nrms = 0.0;  // eq. 3.20 with delta omega (Fig. 3.7 ramp) over t2
   double final_speed_diff = 0.0;
   double final_position_mm = 0.0;
 };
@@ -329,7 +331,8 @@ HoldRun run_command(const ActuatorCommand& cmd, double start_mm, int steps, floa
 
 TEST(AsmcTracking, HoldModeBringsTheSleeveBackToNeutral) {
   // Out of 2nd (30 mm) back to neutral: the valve pushing down (PCV2) is chosen on entry.
-  const HoldRun r = run_command({SyncMode::Hold, Gear::Neutral, 20.0F, ClutchMode::Off, 0.0F, 0.0F, kDefaultDurations}, 30.0, 600, 20.0F);
+  const HoldRun r = run_command({SyncMode::Hold, Gear::Neutral, 20.0F, ClutchMode::Off, 0.0F, 0.0F, kDefaultDurations},
+                                30.0, 600, 20.0F);
   EXPECT_EQ(r.hold_valve, ValveChannel::Pcv2);
   EXPECT_NEAR(r.final_mm, 20.0, 0.1);
   EXPECT_GT(r.min_mm, 17.0);  // no run through neutral into the other gate's sync position
@@ -347,7 +350,8 @@ TEST(AsmcTracking, SpeedDifferenceIsEquation34) {
 
 TEST(AsmcTracking, ShiftIntoNeutralHoldsNeutral) {
   // A Shift command with target Neutral must not run a trajectory towards 1st (PCV2's side).
-  const HoldRun r = run_command({SyncMode::Shift, Gear::Neutral, 0.0F, ClutchMode::Off, 0.0F, 0.0F, kDefaultDurations}, 21.0, 400, 20.0F);
+  const HoldRun r = run_command({SyncMode::Shift, Gear::Neutral, 0.0F, ClutchMode::Off, 0.0F, 0.0F, kDefaultDurations},
+                                21.0, 400, 20.0F);
   EXPECT_LT(r.max_target_deviation_mm, 1e-6);
   EXPECT_NEAR(r.final_mm, 20.0, 0.1);
 }

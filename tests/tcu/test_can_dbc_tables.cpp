@@ -20,10 +20,10 @@
 #include "dbc_file.hpp"
 
 using namespace amtcal::tcu;
+using amtcal::test::attribute;
 using amtcal::test::Dbc;
 using amtcal::test::DbcMessage;
 using amtcal::test::DbcSignal;
-using amtcal::test::attribute;
 using amtcal::test::parse_dbc;
 
 namespace {
@@ -116,7 +116,8 @@ TEST(CanDbcTables, PhysicalRangesAreRepresentable) {
   // [min, max] must be reachable by the raw value range, else encoding would wrap.
   for (const CanSignalDef& s : kCanSignals) {
     SCOPED_TRACE(s.name);
-    const double raw_max = s.is_signed ? (std::ldexp(1.0, s.length_bits - 1) - 1.0) : (std::ldexp(1.0, s.length_bits) - 1.0);
+    const double raw_max =
+        s.is_signed ? (std::ldexp(1.0, s.length_bits - 1) - 1.0) : (std::ldexp(1.0, s.length_bits) - 1.0);
     const double raw_min = s.is_signed ? -std::ldexp(1.0, s.length_bits - 1) : 0.0;
     EXPECT_GE(s.minimum, raw_min * s.factor + s.offset - 1e-6);
     EXPECT_LE(s.maximum, raw_max * s.factor + s.offset + 1e-6);

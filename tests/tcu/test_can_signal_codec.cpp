@@ -104,8 +104,8 @@ TEST(CanSignalCodec, SignalsOfAMessageDoNotOverlap) {
       can_set_raw(d, m.dlc, sa, 0xFFFFFFFFU);
       for (uint32_t b = 0; b < m.signal_count; ++b) {
         if (b != a) {
-          EXPECT_EQ(can_get_raw(d, m.dlc, kCanSignals[m.first_signal + b]), 0U) << sa.name << " overlaps "
-                                                                                 << kCanSignals[m.first_signal + b].name;
+          EXPECT_EQ(can_get_raw(d, m.dlc, kCanSignals[m.first_signal + b]), 0U)
+              << sa.name << " overlaps " << kCanSignals[m.first_signal + b].name;
         }
       }
     }
@@ -149,8 +149,15 @@ TEST(CanSignalCodec, FitsMatchesABitByBitWalkForEveryLayout) {
     for (uint32_t start = 0; start < 64U; ++start) {
       for (uint32_t length = 1; length <= 32U; ++length) {
         for (const bool motorola : {false, true}) {
-          const CanSignalDef s{"x", static_cast<uint8_t>(start), static_cast<uint8_t>(length),
-                               motorola ? CanByteOrder::Motorola : CanByteOrder::Intel, false, 1.0F, 0.0F, 0.0F, 1.0F};
+          const CanSignalDef s{"x",
+                               static_cast<uint8_t>(start),
+                               static_cast<uint8_t>(length),
+                               motorola ? CanByteOrder::Motorola : CanByteOrder::Intel,
+                               false,
+                               1.0F,
+                               0.0F,
+                               0.0F,
+                               1.0F};
           ASSERT_EQ(can_signal_fits(s, dlc), walk_fits(start, length, motorola, dlc))
               << "dlc " << dlc << " start " << start << " length " << length << " motorola " << motorola;
         }

@@ -15,8 +15,8 @@ using namespace amtcal::tcu;
 struct ClutchPlant {
   amtcal_test::RlCoil coil;
   double travel_mm = 0.0;
-  double hold_A = 1.0;          // flow-neutral current of the valve
-  double gain_mm_s_A = 200.0;   // travel rate per A away from it
+  double hold_A = 1.0;         // flow-neutral current of the valve
+  double gain_mm_s_A = 200.0;  // travel rate per A away from it
   void advance(double duty, double battery_V) {
     for (int j = 0; j < 20; ++j) {
       coil.advance(duty * battery_V, 5e-5);

@@ -109,7 +109,7 @@ TEST(E2eProfile1, ReceiverStatusSequence) {
   l.send();
   EXPECT_EQ(l.check(), E2eP01Status::Initial);  // counter 0
   l.send();
-  EXPECT_EQ(l.check(), E2eP01Status::Ok);  // 1
+  EXPECT_EQ(l.check(), E2eP01Status::Ok);        // 1
   EXPECT_EQ(l.check(), E2eP01Status::Repeated);  // 1 again
   l.send();
   l.send();

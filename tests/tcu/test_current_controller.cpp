@@ -14,7 +14,7 @@ namespace {
 using namespace amtcal::tcu;
 
 struct StepResponse {
-  std::vector<double> mean_A;       // per 1 ms step, the coil current averaged over the step
+  std::vector<double> mean_A;  // per 1 ms step, the coil current averaged over the step
   std::vector<double> duty;
 };
 
@@ -26,9 +26,8 @@ StepResponse step_response(const CurrentControllerParams& p, double target_A, do
   coil.resistance_ohm = coil_R;
   StepResponse r;
   for (int k = 0; k < steps; ++k) {
-    const CurrentControllerOutput out = current_controller_step(st, p, static_cast<float>(target_A),
-                                                                static_cast<float>(coil.current_A),
-                                                                static_cast<float>(battery_V));
+    const CurrentControllerOutput out = current_controller_step(
+        st, p, static_cast<float>(target_A), static_cast<float>(coil.current_A), static_cast<float>(battery_V));
     double sum = 0.0;
     for (int j = 0; j < 100; ++j) {
       coil.advance(out.duty * battery_V, 1e-5);

@@ -66,7 +66,7 @@ TEST(DiagnosticMonitors, PositionSensorRangeTriggersAfter10msAndHealsAfter50ms) 
     DiagnosticMonitorInputs in = healthy();
     float* pos[3] = {&in.sensors.gear_position_mm, &in.sensors.gate_position_mm, &in.sensors.clutch_position_mm};
     *pos[k] = 45.0F;
-    EXPECT_EQ(rig.steps_until(events[k], true, in), 10) << k;  // +10 per ms to 100
+    EXPECT_EQ(rig.steps_until(events[k], true, in), 10) << k;          // +10 per ms to 100
     EXPECT_EQ(rig.steps_until(events[k], false, healthy()), 50) << k;  // jump to 0, -2 per ms to -100
   }
 }

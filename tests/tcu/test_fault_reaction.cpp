@@ -46,9 +46,9 @@ TEST(FaultReaction, ShiftTimeoutEscalatesInTheDefinedOrder) {
   // Each failed shift (qualified failure) moves one step; a successful shift in between
   // clears testFailed but not the count. At 5 km/h the last step is reachable.
   Rig rig;
-  const FaultReaction order[] = {FaultReaction::RetryShift, FaultReaction::PreviousGear, FaultReaction::HoldGear,
-                                 FaultReaction::LimpHome, FaultReaction::ClutchOpenNeutral,
-                                 FaultReaction::ClutchOpenNeutral};
+  const FaultReaction order[] = {FaultReaction::RetryShift,        FaultReaction::PreviousGear,
+                                 FaultReaction::HoldGear,          FaultReaction::LimpHome,
+                                 FaultReaction::ClutchOpenNeutral, FaultReaction::ClutchOpenNeutral};
   for (const FaultReaction expected : order) {
     rig.report(DemEvent::ShiftTimeout, DemReport::Failed);
     const FaultReactionOutput out = rig.step(5.0F, Gear::Second);

@@ -72,8 +72,8 @@ TEST(FuzzyTuner, StepScalesInputsAndOutputs) {
   p.rules.dw_code[4][3] = kFuzzyNS;
   p.rules.dlambda_code[3][3] = kFuzzyPB;
   p.rules.dlambda_code[4][3] = kFuzzyNS;
-  p.k_s = 0.05F;        // s = 10 mm/s -> 0.5
-  p.k_s_dot = 0.001F;   // s' = 0 -> 0
+  p.k_s = 0.05F;       // s = 10 mm/s -> 0.5
+  p.k_s_dot = 0.001F;  // s' = 0 -> 0
   p.k_dw_pm_s = 200.0F;
   p.k_dlambda_pm = 3.0F;
   const FuzzyTunerOutput out = fuzzy_tuner_step(p, 10.0F, 0.0F);

@@ -121,13 +121,21 @@ TEST(GearShiftStateMachine, EveryTransitionFiresOnItsEventWithItsAction) {
     S next;
     A action;
   };
-  ShiftFeedback torque = none(); torque.torque_reduced = true;
-  ShiftFeedback open = none(); open.clutch_open = true;
-  ShiftFeedback neutral = none(); neutral.sleeve_in_neutral = true;
-  ShiftFeedback gate = none(); gate.gate_selected = true;
-  ShiftFeedback engaged = none(); engaged.sleeve_engaged = true;
-  ShiftFeedback closed = none(); closed.clutch_closed = true; closed.speeds_synchronized = true;
-  ShiftFeedback closed_slipping = none(); closed_slipping.clutch_closed = true;
+  ShiftFeedback torque = none();
+  torque.torque_reduced = true;
+  ShiftFeedback open = none();
+  open.clutch_open = true;
+  ShiftFeedback neutral = none();
+  neutral.sleeve_in_neutral = true;
+  ShiftFeedback gate = none();
+  gate.gate_selected = true;
+  ShiftFeedback engaged = none();
+  engaged.sleeve_engaged = true;
+  ShiftFeedback closed = none();
+  closed.clutch_closed = true;
+  closed.speeds_synchronized = true;
+  ShiftFeedback closed_slipping = none();
+  closed_slipping.clutch_closed = true;
   const Case cases[] = {
       {S::Idle, Gear::Second, Gear::Third, none(), S::TorqueDown, A::StartShift},
       {S::TorqueDown, Gear::Second, Gear::Third, torque, S::ClutchOpen, A::OpenClutch},
@@ -234,9 +242,9 @@ TEST(GearShiftStateMachine, EveryTimeoutFiresAfterItsTime) {
 TEST(GearShiftStateMachine, FullUpshiftsAndDownshiftsWithGateChanges) {
   Rig rig(Gear::Neutral);
   rig.act.sleeve = Gear::Neutral;
-  const std::vector<S> full = {S::TorqueDown, S::ClutchOpen, S::SleeveToNeutral, S::GateSelect,
-                               S::Synchronize, S::ClutchClose, S::TorqueUp, S::Idle};
-  const Gear sequence[] = {Gear::First,  Gear::Second, Gear::Third, Gear::Fourth, Gear::Fifth,
+  const std::vector<S> full = {S::TorqueDown,  S::ClutchOpen,  S::SleeveToNeutral, S::GateSelect,
+                               S::Synchronize, S::ClutchClose, S::TorqueUp,        S::Idle};
+  const Gear sequence[] = {Gear::First,  Gear::Second, Gear::Third,  Gear::Fourth, Gear::Fifth,
                            Gear::Fourth, Gear::Third,  Gear::Second, Gear::First};
   Gear from = Gear::Neutral;
   for (const Gear to : sequence) {
@@ -282,8 +290,8 @@ TEST(GearShiftStateMachine, FullUpshiftsAndDownshiftsWithGateChanges) {
 TEST(GearShiftStateMachine, ShiftToNeutralSkipsGateAndSynchronization) {
   Rig rig(Gear::Third);
   rig.shift_to(Gear::Neutral);
-  EXPECT_EQ(rig.visited, (std::vector<S>{S::TorqueDown, S::ClutchOpen, S::SleeveToNeutral, S::ClutchClose,
-                                         S::TorqueUp, S::Idle}));
+  EXPECT_EQ(rig.visited,
+            (std::vector<S>{S::TorqueDown, S::ClutchOpen, S::SleeveToNeutral, S::ClutchClose, S::TorqueUp, S::Idle}));
   EXPECT_EQ(rig.out.engaged_gear, Gear::Neutral);
 }
 

@@ -27,11 +27,11 @@ TEST(PositionTrajectory, PhasesPositionsAndTimesOfFig31) {
   const std::vector<TrajectoryPoint> r = run(p, 1.0F, 400, -30.0F);
   // r[k] is the reference at t = (k + 1) ms.
   EXPECT_EQ(r[0].phase, TrajectoryPhase::PreSync);
-  EXPECT_NEAR(r[99].position_mm, 23.0F, 1e-4F);    // t = t1: sync position
+  EXPECT_NEAR(r[99].position_mm, 23.0F, 1e-4F);  // t = t1: sync position
   EXPECT_EQ(r[100].phase, TrajectoryPhase::Sync);
   EXPECT_NEAR(r[150].position_mm, 23.0F, 1e-6F);
   EXPECT_EQ(r[220].phase, TrajectoryPhase::PostSync);
-  EXPECT_NEAR(r[299].position_mm, 30.0F, 1e-4F);   // t = t1 + t2 + t3: end position
+  EXPECT_NEAR(r[299].position_mm, 30.0F, 1e-4F);  // t = t1 + t2 + t3: end position
   EXPECT_EQ(r[300].phase, TrajectoryPhase::Done);
   EXPECT_NEAR(r[399].position_mm, 30.0F, 1e-6F);
   // Minimum-jerk midpoint and peak velocity 1.875 * span / T.

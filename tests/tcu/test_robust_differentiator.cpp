@@ -25,8 +25,7 @@ RobustDifferentiatorParams sine_params() {
 
 /// Max |e^ - e'| over [t_conv, t_end] for e(t) = f(t) + uniform noise of +-noise_mm.
 template <typename F, typename Fd>
-double max_error(const RobustDifferentiatorParams& p, F f, Fd f_dot, double noise_mm, double t_conv_s,
-                 double t_end_s) {
+double max_error(const RobustDifferentiatorParams& p, F f, Fd f_dot, double noise_mm, double t_conv_s, double t_end_s) {
   RobustDifferentiatorState st{};
   amtcal::tcu::robust_differentiator_init(st);
   std::mt19937 rng(7U);

@@ -62,7 +62,7 @@ TEST(ShiftManagement, LostEngineEcuEndsInLimpHomeReportedOnTheBus) {
   rig.run(500);
   ASSERT_EQ(rig.out.strategy.target_gear, Gear::Fifth);
   rig.car.bus.engine_ecu_alive = false;  // last frames were at ms 490; timeout 50 ms -> ms 540
-  rig.run(39);                       // ms 500..538
+  rig.run(39);                           // ms 500..538
   EXPECT_FALSE(dem_status_bit(rig.state.dem, DemEvent::CanTimeoutEms, kDtcTestFailed));
   rig.run(2);  // ms 539, 540
   EXPECT_TRUE(dem_status_bit(rig.state.dem, DemEvent::CanTimeoutEms, kDtcConfirmed));

@@ -52,12 +52,10 @@ struct Car {
   }
 };
 
-const double kUpRpm[3][6] = {{1600, 1700, 2000, 2500, 3200, 4000},
-                             {1800, 2000, 2400, 3000, 3800, 4800},
-                             {2200, 2500, 3000, 3800, 4800, 5800}};
-const double kDownRpm[3][6] = {{1200, 1300, 1500, 1900, 2500, 3200},
-                               {1400, 1500, 1800, 2300, 3000, 3800},
-                               {1700, 1900, 2300, 2900, 3700, 4600}};
+const double kUpRpm[3][6] = {
+    {1600, 1700, 2000, 2500, 3200, 4000}, {1800, 2000, 2400, 3000, 3800, 4800}, {2200, 2500, 3000, 3800, 4800, 5800}};
+const double kDownRpm[3][6] = {
+    {1200, 1300, 1500, 1900, 2500, 3200}, {1400, 1500, 1800, 2300, 3000, 3800}, {1700, 1900, 2300, 2900, 3700, 4600}};
 const float kPedals[6] = {0.0F, 20.0F, 40.0F, 60.0F, 80.0F, 100.0F};
 
 }  // namespace
@@ -289,8 +287,8 @@ TEST(ShiftStrategy, ShiftKinds) {
   shift_strategy_init(st);
   st.last_current_gear = Gear::First;
   st.ms_since_gear_change = 5000;
-  ShiftStrategyInputs in{20.0F, 10.0F, 60.0F, true, SelectorLever::Drive, DrivingMode::Comfort,
-                         false, false, Gear::First, false, true};
+  ShiftStrategyInputs in{20.0F, 10.0F,       60.0F, true, SelectorLever::Drive, DrivingMode::Comfort, false,
+                         false, Gear::First, false, true};
   EXPECT_EQ(shift_strategy_step(st, p, in).kind, ShiftKind::PowerUpshift);
   in.engine_torque_valid = false;
   in.accelerator_pedal_pct = 0.0F;

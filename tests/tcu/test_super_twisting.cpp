@@ -13,8 +13,8 @@ using amtcal::tcu::SuperTwistingState;
 
 struct Trace {
   double max_abs_u = 0.0;
-  double reach_time_s = -1.0;     // from here on |s| <= band until the end (finite-time reaching)
-  double max_abs_s_late = 0.0;    // max |s| over the last second
+  double reach_time_s = -1.0;   // from here on |s| <= band until the end (finite-time reaching)
+  double max_abs_s_late = 0.0;  // max |s| over the last second
 };
 
 // b = 2000 mm/s^2 per unit u; d = 300 sin(2 pi 2 t) mm/s^2 (|d| <= 0.15 b, |d'| <= 3770 mm/s^3).
@@ -50,15 +50,17 @@ Trace simulate(const SuperTwistingParams& p, double x0_mm, double v0_mm_s, doubl
       x += v * 1e-5;
     }
   }
-  std::printf("super-twisting: reached |s| <= %.1f at %.3f s, late max |s| %.3f, max |u| %.3f\n", band,
-              tr.reach_time_s, tr.max_abs_s_late, tr.max_abs_u);
+  std::printf("super-twisting: reached |s| <= %.1f at %.3f s, late max |s| %.3f, max |u| %.3f\n", band, tr.reach_time_s,
+              tr.max_abs_s_late, tr.max_abs_u);
   return tr;
 }
 
 // In s'' = b u' + d' the gains act as k2 = b W and k1 = b lambda. W = 5 /s (5000 permille/s)
 // gives k2 = 10,000 mm/s^3 > C = |d'|max = 3770; lambda = 0.08 (80 permille) per sqrt(mm/s)
 // gives k1 = 160 > 1.5 sqrt(C) = 92 (Levant's classic choice; eq. 3.8 in normalized form).
-SuperTwistingParams bounded_params() { return SuperTwistingParams{5000.0F, 80.0F, 0.5F, 400.0F, 1.0F, -1.0F, 1.0F, true}; }
+SuperTwistingParams bounded_params() {
+  return SuperTwistingParams{5000.0F, 80.0F, 0.5F, 400.0F, 1.0F, -1.0F, 1.0F, true};
+}
 
 }  // namespace
 

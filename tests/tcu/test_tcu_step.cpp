@@ -178,8 +178,7 @@ TEST(TcuStep, SleeveModesOfAShiftAreOffHoldShiftOffAndTheTrajectoryRestarts) {
   ASSERT_EQ(st.gear_shift.engaged_gear, Gear::First);
   // Until 1->2: the launch's slip phase takes ~5.6 s in the double with the clutch gains that
   // keep the real plant's closed-centre valve out of its limit cycle (actuator_calibration.hpp).
-  for (int k = 0; k < 10000 && st.actuator_command.sync_mode == SyncMode::Off; ++k)
-    (void)car.step(st, cal);
+  for (int k = 0; k < 10000 && st.actuator_command.sync_mode == SyncMode::Off; ++k) (void)car.step(st, cal);
   std::vector<SyncMode> modes{SyncMode::Off};
   std::vector<uint32_t> elapsed_at_shift_entry;
   for (int k = 0; k < 3000 && st.gear_shift.engaged_gear != Gear::Second; ++k) {

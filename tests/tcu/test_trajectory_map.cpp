@@ -17,8 +17,8 @@ constexpr float kX2[3] = {1000.0F, 2000.0F, 4000.0F};
 constexpr float kY2[2] = {0.0F, 100.0F};
 constexpr TrajectoryDurations v(float s, float q) { return {10.0F + 0.01F * s + q, 1.0F, 1.0F}; }
 constexpr TrajectoryDurations kMap[18] = {
-    v(1000, 0), v(2000, 0), v(4000, 0), v(1000, 100), v(2000, 100), v(4000, 100),  // comfort
-    v(1000, 0), v(2000, 0), v(4000, 0), v(1000, 100), v(2000, 100), v(4000, 100),  // middle
+    v(1000, 0), v(2000, 0), v(4000, 0), v(1000, 100), v(2000, 100), v(4000, 100),   // comfort
+    v(1000, 0), v(2000, 0), v(4000, 0), v(1000, 100), v(2000, 100), v(4000, 100),   // middle
     v(1000, 0), v(2000, 0), v(4000, 0), v(1000, 100), v(2000, 100), v(4000, 100)};  // sport
 constexpr TrajectoryMap kMaps[2] = {
     {Gear::First, Gear::Second, ShiftKind::PowerUpshift, 2U, &kX[0], 1U, &kY[0], &kCurve[0]},
@@ -45,18 +45,18 @@ TEST(TrajectoryMap, CurveAtBetweenAndBeyondBreakpoints) {
 
 TEST(TrajectoryMap, MapIsBilinearInSpeedAndTorque) {
   TrajectoryDurations d{};
-  ASSERT_TRUE(lookup_trajectory(kSet, Gear::Third, Gear::Second, ShiftKind::OverrunDownshift, DrivingMode::Middle, 3000.0F,
-                                25.0F, d));
+  ASSERT_TRUE(lookup_trajectory(kSet, Gear::Third, Gear::Second, ShiftKind::OverrunDownshift, DrivingMode::Middle,
+                                3000.0F, 25.0F, d));
   EXPECT_FLOAT_EQ(d.t1_ms, 10.0F + 30.0F + 25.0F);
-  ASSERT_TRUE(lookup_trajectory(kSet, Gear::Third, Gear::Second, ShiftKind::OverrunDownshift, DrivingMode::Sport, 5000.0F,
-                                -50.0F, d));
+  ASSERT_TRUE(lookup_trajectory(kSet, Gear::Third, Gear::Second, ShiftKind::OverrunDownshift, DrivingMode::Sport,
+                                5000.0F, -50.0F, d));
   EXPECT_FLOAT_EQ(d.t1_ms, 10.0F + 40.0F + 0.0F);  // both axes clamped
 }
 
 TEST(TrajectoryMap, MissingMapOrBadModeIsReported) {
   TrajectoryDurations d{1.0F, 2.0F, 3.0F};
-  EXPECT_FALSE(lookup_trajectory(kSet, Gear::First, Gear::Second, ShiftKind::OverrunUpshift, DrivingMode::Sport, 2000.0F,
-                                 0.0F, d));
+  EXPECT_FALSE(lookup_trajectory(kSet, Gear::First, Gear::Second, ShiftKind::OverrunUpshift, DrivingMode::Sport,
+                                 2000.0F, 0.0F, d));
   EXPECT_FALSE(lookup_trajectory(kSet, Gear::First, Gear::Second, ShiftKind::PowerUpshift, static_cast<DrivingMode>(7),
                                  2000.0F, 0.0F, d));
   EXPECT_FLOAT_EQ(d.t1_ms, 1.0F);  // untouched

@@ -98,10 +98,10 @@ TEST(CanWireFrame, DatagramsOfTheWrongSizeOrLengthAreBadFrames) {
   uint8_t bytes[CANFD_MTU] = {};
   CanWireFrame f;
   EXPECT_EQ(from_linux_datagram(bytes, 10, f).code, CanErrorCode::BadFrame);
-  struct can_frame c{};
+  struct can_frame c {};
   c.len = 9;  // a classic frame carries at most 8 bytes
   EXPECT_EQ(from_linux_datagram(reinterpret_cast<const uint8_t*>(&c), CAN_MTU, f).code, CanErrorCode::BadFrame);
-  struct canfd_frame d{};
+  struct canfd_frame d {};
   d.len = 13;  // not a CAN FD length (12 and 16 are)
   EXPECT_EQ(from_linux_datagram(reinterpret_cast<const uint8_t*>(&d), CANFD_MTU, f).code, CanErrorCode::BadFrame);
   d.len = 12;
@@ -222,7 +222,7 @@ TEST(SeqpacketCanChannel, AClosedPeerIsAnErrorValueNotASignal) {
 TEST(SeqpacketCanChannel, BusOffAndControllerErrorFramesAreReported) {
   auto p = SeqpacketCanChannel::make_pair(false);
   ASSERT_TRUE(p.status.ok());
-  struct can_frame err{};
+  struct can_frame err {};
   err.can_id = CAN_ERR_FLAG | CAN_ERR_BUSOFF;
   err.len = CAN_ERR_DLC;
   ASSERT_EQ(::send(p.b->native_handle(), &err, CAN_MTU, 0), static_cast<ssize_t>(CAN_MTU));
@@ -267,14 +267,15 @@ TEST(TcuFrameReceiver, BadFramesAreCountedAndIgnoredAndTheTcuKeepsGoodValues) {
   tcu::CanFrame bad_crc = good;
   bad_crc.data[0] = static_cast<uint8_t>(bad_crc.data[0] ^ 0x5AU);
   bad_crc.data[2] = 0x00U;  // and a different engine speed the TCU must not take
-  for (const tcu::CanFrame& f : {wrong_dlc, unknown, bad_crc}) ASSERT_TRUE(remote.write(from_tcu(f), milliseconds(10)).ok());
+  for (const tcu::CanFrame& f : {wrong_dlc, unknown, bad_crc})
+    ASSERT_TRUE(remote.write(from_tcu(f), milliseconds(10)).ok());
   const uint8_t junk[10] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
   ASSERT_EQ(::send(p.b->native_handle(), junk, sizeof junk, 0), static_cast<ssize_t>(sizeof junk));
   ASSERT_TRUE(remote.write(fd_frame(0x100U, 16), milliseconds(10)).ok());
   CanWireFrame ext = from_tcu(good);
   ext.can_id = 0x100U | CAN_EFF_FLAG;
   ASSERT_TRUE(remote.write(ext, milliseconds(10)).ok());
-  struct can_frame err{};
+  struct can_frame err {};
   err.can_id = CAN_ERR_FLAG | CAN_ERR_PROT;
   err.len = CAN_ERR_DLC;
   ASSERT_EQ(::send(p.b->native_handle(), &err, CAN_MTU, 0), static_cast<ssize_t>(CAN_MTU));

@@ -13,8 +13,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <string>
 #include <memory>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -42,7 +42,8 @@ int free_loopback_port() {
   a.sin_port = 0;
   socklen_t len = sizeof a;
   int port = -1;
-  if (::bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 && ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &len) == 0) {
+  if (::bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
+      ::getsockname(s, reinterpret_cast<sockaddr*>(&a), &len) == 0) {
     port = ntohs(a.sin_port);
   }
   ::close(s);
@@ -151,7 +152,6 @@ TEST(LcmTcpq, PlantStateCrossesProcessesThroughTheTcpHub) {
   EXPECT_EQ(got.engaged_gear, expected.engaged_gear);
   EXPECT_EQ(got.active_sync_stage, expected.active_sync_stage);
 }
-
 
 TEST(LcmTcpq, LcmLoggerRecordsAndLcmLogplayerReplaysThroughTheHub) {
   const std::string why = why_no_hub();

@@ -14,10 +14,10 @@
 #include "amtcal/bus/lcm_publisher.hpp"
 #include "amtcal/bus/telemetry_messages.hpp"
 #include "amtcal/calib/trace_csv.hpp"
-#include "lcm_test_messages.hpp"
-#include "shift_trace_builder.hpp"
 #include "criteria_equality.hpp"
+#include "lcm_test_messages.hpp"
 #include "scratch_dir.hpp"
+#include "shift_trace_builder.hpp"
 
 namespace amtcal {
 namespace {
@@ -177,7 +177,8 @@ TEST(LcmTelemetry, EveryTypeSurvivesEncodeLogDecodeUnchanged) {
   event.to_gear = 2;
   event.shift_kind = 1;
   event.shift_state = 9;
-  calib::ShiftCriteria criteria = calib::evaluate_shift(test::SyntheticShift{}.build(), test::SyntheticShift::settings());
+  calib::ShiftCriteria criteria =
+      calib::evaluate_shift(test::SyntheticShift{}.build(), test::SyntheticShift::settings());
   amtcal_lcm::shift_quality quality = bus::to_lcm(criteria);
   quality.utime = 1000004;
   {
@@ -280,7 +281,7 @@ TEST(LcmTelemetry, Lcm2CsvToolWritesATraceTheEvaluatorReads) {
   const calib::TraceFile csv = calib::read_trace_csv(dir / "shift.csv");
   EXPECT_EQ(csv.settings.sync_position_mm, 23.0);
   test::expect_identical_criteria(calib::evaluate_shift(csv.trace, csv.settings),
-                        calib::evaluate_shift(shape.build(), test::SyntheticShift::settings()));
+                                  calib::evaluate_shift(shape.build(), test::SyntheticShift::settings()));
 
   // A file that is not an LCM log: exit code 2, no output file.
   const std::string bad = std::string(AMTCAL_LCM2CSV_EXE) + " " + (dir / "shift.csv").string() + " --out " +

@@ -23,8 +23,8 @@ TEST(SampleStats, NearestRankPercentilesMaxAndMean) {
   EXPECT_EQ(s.count(), 1000U);
   EXPECT_EQ(s.max(), 1000.0);
   EXPECT_EQ(s.mean(), 500.5);
-  EXPECT_EQ(s.percentile(50.0), 500.0);   // ceil(0.5 * 1000) = 500th
-  EXPECT_EQ(s.percentile(99.9), 999.0);   // ceil(0.999 * 1000) = 999th
+  EXPECT_EQ(s.percentile(50.0), 500.0);    // ceil(0.5 * 1000) = 500th
+  EXPECT_EQ(s.percentile(99.9), 999.0);    // ceil(0.999 * 1000) = 999th
   EXPECT_EQ(s.percentile(99.95), 1000.0);  // ceil(999.5) = 1000th
   EXPECT_EQ(s.percentile(0.0), 1.0);
 }

@@ -41,8 +41,9 @@ tcu::ShiftKind kind_of(const std::string& kind, bool upshift) {
 std::vector<std::string> algorithm_keys() {
   using opt::MooAlgorithm;
   std::vector<std::string> keys;
-  for (MooAlgorithm a : {MooAlgorithm::mlia_gp_hm, MooAlgorithm::mlia_original, MooAlgorithm::mlia_nlopt_bobyqa,
-                         MooAlgorithm::mlia_nlopt_praxis, MooAlgorithm::nnia, MooAlgorithm::nsga2, MooAlgorithm::spea2}) {
+  for (MooAlgorithm a :
+       {MooAlgorithm::mlia_gp_hm, MooAlgorithm::mlia_original, MooAlgorithm::mlia_nlopt_bobyqa,
+        MooAlgorithm::mlia_nlopt_praxis, MooAlgorithm::nnia, MooAlgorithm::nsga2, MooAlgorithm::spea2}) {
     keys.push_back(opt::algorithm_key(a));
   }
   return keys;
@@ -88,8 +89,8 @@ std::string CampaignSettings::fingerprint(const CampaignPoint& p) const {
          ";coverage=" + std::to_string(o.coverage_successive) + "/" + format_double_exact(o.coverage_threshold) +
          ";decision_step_ms=" + format_double_exact(o.decision_step_ms) + ";mutation=" + o.mutation +
          ";accumulator_pressure_bar=" + format_double_exact(b.accumulator_pressure_bar) +
-         ";battery_voltage_V=" + format_double_exact(b.battery_voltage_V) + ";settle_ms=" + std::to_string(b.settle_ms) +
-         ";output_speed_held=" + (b.output_speed_held ? "1" : "0") +
+         ";battery_voltage_V=" + format_double_exact(b.battery_voltage_V) +
+         ";settle_ms=" + std::to_string(b.settle_ms) + ";output_speed_held=" + (b.output_speed_held ? "1" : "0") +
          ";road_grade_rad=" + format_double_exact(b.road_grade_rad) + ";controller=" + controller_name(run.controller) +
          ";tail_ms=" + std::to_string(run.tail_ms) + ";noise=" + (run.noise ? "1" : "0");
 }
@@ -122,7 +123,8 @@ CampaignSettings read_campaign_settings(ConfigFile& config) {
         for (const std::string& kind : kinds) {
           CampaignMap map{from, to, kind_of(kind, to > from), speeds};
           for (const CampaignMap& other : s.maps) {
-            if (other.name() == map.name()) m.fail("shifts", map.name() + " is listed twice (one map per gear pair and kind)");
+            if (other.name() == map.name())
+              m.fail("shifts", map.name() + " is listed twice (one map per gear pair and kind)");
           }
           s.maps.push_back(map);
           for (double n : speeds) {

@@ -33,7 +33,8 @@ void run_on_threads(const std::vector<std::size_t>& indices, unsigned threads, c
       }
     }
   };
-  const unsigned n = std::min<unsigned>(resolve_threads(threads), static_cast<unsigned>(std::max<std::size_t>(indices.size(), 1)));
+  const unsigned n =
+      std::min<unsigned>(resolve_threads(threads), static_cast<unsigned>(std::max<std::size_t>(indices.size(), 1)));
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < n; ++t) pool.emplace_back(worker);
   worker();

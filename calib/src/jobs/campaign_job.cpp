@@ -34,7 +34,8 @@ std::string pick_text(const CampaignPick& p) {
 std::string summary_text(const CampaignSettings& s, const PointDistribution& d, const CampaignReport& r,
                          const std::vector<std::optional<PointOutcome>>& outcomes) {
   std::string t = fmt::format(
-      "amtcal-calib campaign '{}': {} operating points ({} resumed, {} optimized now, {} failed), {} of {} maps written\n",
+      "amtcal-calib campaign '{}': {} operating points ({} resumed, {} optimized now, {} failed), {} of {} maps "
+      "written\n",
       s.name, r.points, r.resumed, r.computed, r.failed, r.maps_written.size(), s.maps.size());
   t += "distribution: " + d.describe() + "\n";
   t += fmt::format("optimizer: {}, population {}, max_generations {}, max_evaluations {}, seed {}, retries {}\n",
@@ -43,9 +44,10 @@ std::string summary_text(const CampaignSettings& s, const PointDistribution& d, 
   t += fmt::format("bench: synchronizer shift, clutch open, controller {}, road grade {:.4f} rad\n",
                    controller_name(s.run.controller), s.bench.road_grade_rad);
   t += std::string("picks: ") + opt::kFrontPickRule + "\n";
-  t += fmt::format("SiL evaluations in this run: {} (optimizer, local search included; plus 3 re-runs per point for the "
-                   "picks' criteria)\nwall time: {:.1f} s\n\n",
-                   r.evaluations, r.wall_s);
+  t += fmt::format(
+      "SiL evaluations in this run: {} (optimizer, local search included; plus 3 re-runs per point for the "
+      "picks' criteria)\nwall time: {:.1f} s\n\n",
+      r.evaluations, r.wall_s);
   t += fmt::format("{:<16} {:>6} {:>5} {:>6}  {:<34} {:<34} {:<34}\n", "point", "evals", "gens", "front", "comfort",
                    "middle", "sport");
   std::string failures;

@@ -9,7 +9,8 @@ namespace {
 const char* const kModeNames[3] = {"comfort", "middle", "sport"};
 
 std::string source_text(const CampaignSettings& s) {
-  return "campaign " + s.name + " (seed " + std::to_string(s.seed) + ", " + s.optimizer.algorithm + ", SiL synchronizer shift)";
+  return "campaign " + s.name + " (seed " + std::to_string(s.seed) + ", " + s.optimizer.algorithm +
+         ", SiL synchronizer shift)";
 }
 
 }  // namespace
@@ -33,8 +34,8 @@ std::optional<TrajectoryMapFile> campaign_map(const CampaignSettings& settings, 
     if (k >= outcomes.size() || !outcomes[k] || !outcomes[k]->ok) return std::nullopt;
     for (std::size_t m = 0; m < 3; ++m) {
       const CampaignPick& p = outcomes[k]->picks[m];
-      f.at(static_cast<tcu::DrivingMode>(m), 0, ix) =
-          TrajectoryCell{p.t1_ms, p.t2_ms, p.t3_ms, {p.tsyn_ms, p.D_m_s3, p.jpos_m_s3, p.apos_m_s2, p.jneg_m_s3, p.wear_J}};
+      f.at(static_cast<tcu::DrivingMode>(m), 0, ix) = TrajectoryCell{
+          p.t1_ms, p.t2_ms, p.t3_ms, {p.tsyn_ms, p.D_m_s3, p.jpos_m_s3, p.apos_m_s2, p.jneg_m_s3, p.wear_J}};
     }
   }
   return f;
@@ -43,8 +44,8 @@ std::optional<TrajectoryMapFile> campaign_map(const CampaignSettings& settings, 
 std::string format_front_csv(const CampaignSettings& settings, const CampaignPoint& point, const PointOutcome& o) {
   std::string s = "# amtcal-front 1\n# point=" + point.id() + "\n# from_gear=" + std::to_string(point.from_gear) +
                   "\n# to_gear=" + std::to_string(point.to_gear) +
-                  "\n# shift_speed_rpm=" + format_double_exact(point.shift_speed_rpm) + "\n# source=" +
-                  source_text(settings) + "\n# evaluations=" + std::to_string(o.evaluations) +
+                  "\n# shift_speed_rpm=" + format_double_exact(point.shift_speed_rpm) +
+                  "\n# source=" + source_text(settings) + "\n# evaluations=" + std::to_string(o.evaluations) +
                   "\n# pick_rule=" + opt::kFrontPickRule + "\nt1_ms,t2_ms,t3_ms,D_m_s3,tsyn_ms,pick\n";
   for (std::size_t i = 0; i < o.front.size(); ++i) {
     const opt::Individual& p = o.front[i];

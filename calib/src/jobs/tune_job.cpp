@@ -4,12 +4,12 @@
 #include <stdio.h>
 #include <unistd.h>
 
+#include <fcntl.h>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <ctime>
 #include <optional>
-#include <cstdint>
-#include <fcntl.h>
 #include <set>
 #include <system_error>
 
@@ -37,8 +37,8 @@ opt::GaSettings read_ga(ConfigTable& t, const opt::GaSettings& defaults) {
                                                             opt::kGaMinGenerations, opt::kGaMaxGenerations));
   g.crossover_probability = t.number_or("crossover_probability", g.crossover_probability, {0.0, 1.0});
   g.mutation_probability = t.number_or("mutation_probability", g.mutation_probability, {0.0, 1.0});
-  g.bits_per_mutation =
-      static_cast<std::size_t>(t.integer_or("bits_per_mutation", static_cast<std::int64_t>(g.bits_per_mutation), 1, 4096));
+  g.bits_per_mutation = static_cast<std::size_t>(
+      t.integer_or("bits_per_mutation", static_cast<std::int64_t>(g.bits_per_mutation), 1, 4096));
   g.offspring_fraction = t.number_or("offspring_fraction", g.offspring_fraction, {1e-9, 1.0});
   g.selective_pressure = t.number_or("selective_pressure", g.selective_pressure, {1.0, 2.0});
   g.distinct_survivors = t.boolean_or("distinct_survivors", g.distinct_survivors);
@@ -87,22 +87,23 @@ TuneStageSettings read_stage(ConfigTable& t, std::size_t index, std::uint64_t jo
   const std::vector<double> t1 = t.numbers("t1_ms", {1.0, 2000.0}, 1, 64);
   const std::vector<double> t2 = t.numbers("t2_ms", {1.0, 2000.0}, 1, 64);
   const std::vector<double> t3 = t.numbers("t3_ms", {1.0, 2000.0}, 1, 64);
-  if (t2.size() != t1.size()) t.fail("t2_ms", fmt::format("has {} values, t1_ms has {} (one per case)", t2.size(), t1.size()));
-  if (t3.size() != t1.size()) t.fail("t3_ms", fmt::format("has {} values, t1_ms has {} (one per case)", t3.size(), t1.size()));
+  if (t2.size() != t1.size())
+    t.fail("t2_ms", fmt::format("has {} values, t1_ms has {} (one per case)", t2.size(), t1.size()));
+  if (t3.size() != t1.size())
+    t.fail("t3_ms", fmt::format("has {} values, t1_ms has {} (one per case)", t3.size(), t1.size()));
   for (std::size_t i = 0; i < t1.size(); ++i) s.cases.push_back({t1[i], t2[i], t3[i]});
   opt::GaSettings defaults;  // Table 3.2
   defaults.seed = job_seed + index;
   if (s.fuzzy_rules) defaults.population_size = 200;  // Table 3.2, fuzzy column
   if (auto ga = t.optional_table("ga")) {
     s.ga = read_ga(*ga, defaults);
-    const std::size_t bits =
-        s.fuzzy_rules ? tcu::kFuzzyRuleBits
-                      : [&] {
-                          std::size_t b = 0;
-                          for (const opt::TunedParameter& p : s.parameters) b += opt::bits_for_range(p.min, p.max, p.precision);
-                          return b;
-                        }();
-    for (const opt::SettingError& e : opt::validate(s.ga, bits)) ga->fail(e.field == "population_size" ? "population" : e.field, e.reason);
+    const std::size_t bits = s.fuzzy_rules ? tcu::kFuzzyRuleBits : [&] {
+      std::size_t b = 0;
+      for (const opt::TunedParameter& p : s.parameters) b += opt::bits_for_range(p.min, p.max, p.precision);
+      return b;
+    }();
+    for (const opt::SettingError& e : opt::validate(s.ga, bits))
+      ga->fail(e.field == "population_size" ? "population" : e.field, e.reason);
     ga->finish();
   } else {
     s.ga = defaults;
@@ -155,8 +156,10 @@ TuneSettings read_tune_settings(ConfigFile& config) {
     s.bench.from_gear = static_cast<int>(b->integer_or("from_gear", s.bench.from_gear, 1, 5));
     s.bench.to_gear = static_cast<int>(b->integer_or("to_gear", s.bench.to_gear, 1, 5));
     if (s.bench.from_gear == s.bench.to_gear) b->fail("to_gear", "must differ from from_gear");
-    s.bench.input_shaft_speed_rpm = b->number_or("input_shaft_speed_rpm", s.bench.input_shaft_speed_rpm, {100.0, 7000.0});
-    s.bench.accumulator_pressure_bar = b->number_or("accumulator_pressure_bar", s.bench.accumulator_pressure_bar, {20.0, 60.0});
+    s.bench.input_shaft_speed_rpm =
+        b->number_or("input_shaft_speed_rpm", s.bench.input_shaft_speed_rpm, {100.0, 7000.0});
+    s.bench.accumulator_pressure_bar =
+        b->number_or("accumulator_pressure_bar", s.bench.accumulator_pressure_bar, {20.0, 60.0});
     b->finish();
   }
   std::vector<ConfigTable> stages = t.tables("stage");
@@ -164,7 +167,8 @@ TuneSettings read_tune_settings(ConfigFile& config) {
   std::set<std::string> names;
   for (std::size_t i = 0; i < stages.size(); ++i) {
     s.stages.push_back(read_stage(stages[i], i, s.seed));
-    if (!names.insert(s.stages.back().name).second) stages[i].fail("name", "'" + s.stages.back().name + "' is used twice");
+    if (!names.insert(s.stages.back().name).second)
+      stages[i].fail("name", "'" + s.stages.back().name + "' is used twice");
   }
   t.finish();
   root.finish();
@@ -201,17 +205,19 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
       SyncShiftBench bench(params, s.bench, problem.pre_shift());
       r.start_score = opt::score_tracking(bench, spec.base, spec);
     }
-    const std::uint64_t offspring = static_cast<std::uint64_t>(std::llround(st.ga.offspring_fraction *
-                                                                            static_cast<double>(st.ga.population_size)));
+    const std::uint64_t offspring =
+        static_cast<std::uint64_t>(std::llround(st.ga.offspring_fraction * static_cast<double>(st.ga.population_size)));
     const auto t0 = Clock::now();
     const opt::GaResult ga = opt::run_ga(
         evaluator, problem.layout(), st.ga,
         [&](const opt::GaProgress& p) {
-          if (progress) progress(TuneProgress{k + 1, s.stages.size(), st.name, p, std::max<std::uint64_t>(offspring, 1)});
+          if (progress)
+            progress(TuneProgress{k + 1, s.stages.size(), st.name, p, std::max<std::uint64_t>(offspring, 1)});
           // Safe point: between generations, nothing written yet.
           if (const int sig = stop_requested(stop)) {
-            throw Interrupted(sig, fmt::format("tune stopped after generation {}/{} of stage {}/{} ({}); nothing written",
-                                               p.generation, p.max_generations, k + 1, s.stages.size(), st.name));
+            throw Interrupted(sig,
+                              fmt::format("tune stopped after generation {}/{} of stage {}/{} ({}); nothing written",
+                                          p.generation, p.max_generations, k + 1, s.stages.size(), st.name));
           }
         },
         {start_x});
@@ -248,27 +254,29 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
                        s.effort_weight_pct_per_A_s);
   }
   sum += fmt::format("bench: {} -> {}, n1 {:g} 1/min, {}; start calibration: {}; seed {}\n\n", s.bench.from_gear,
-                     s.bench.to_gear, s.bench.input_shaft_speed_rpm, s.noise ? "sensor noise" : "no sensor noise", s.start,
-                     s.seed);
+                     s.bench.to_gear, s.bench.input_shaft_speed_rpm, s.noise ? "sensor noise" : "no sensor noise",
+                     s.start, s.seed);
   sum += fmt::format("{:<16} {:>5} {:>5} {:>4} {:>7} {:>7} {:>8} {:>10} {:>11} {:>13} {:>13} {:>13}\n", "stage", "bits",
                      "pop", "gen", "evals", "reused", "failed", "wall", "evals/s", "objective %", "e_NRMS %",
                      "effort A/s");
   for (std::size_t k = 0; k < out.stages.size(); ++k) {
     const TuneStageResult& r = out.stages[k];
-    sum += fmt::format("{:<16} {:>5} {:>5} {:>4} {:>7} {:>7} {:>8} {:>10} {:>11.1f} {:>6.2f}->{:<6.2f} {:>6.2f}->{:<6.2f} "
-                       "{:>6.1f}->{:<6.1f}\n",
-                       r.name, r.chromosome_bits, s.stages[k].ga.population_size, s.stages[k].ga.max_generations,
-                       r.evaluations, r.reused_evaluations, r.failed_evaluations, seconds_text(r.wall_s),
-                       r.wall_s > 0.0 ? static_cast<double>(r.evaluations) / r.wall_s : 0.0, 100.0 * r.start_score.objective,
-                       100.0 * r.best_objective, 100.0 * r.start_score.e_nrms, 100.0 * r.best_score.e_nrms,
-                       r.start_score.effort_A_s, r.best_score.effort_A_s);
+    sum += fmt::format(
+        "{:<16} {:>5} {:>5} {:>4} {:>7} {:>7} {:>8} {:>10} {:>11.1f} {:>6.2f}->{:<6.2f} {:>6.2f}->{:<6.2f} "
+        "{:>6.1f}->{:<6.1f}\n",
+        r.name, r.chromosome_bits, s.stages[k].ga.population_size, s.stages[k].ga.max_generations, r.evaluations,
+        r.reused_evaluations, r.failed_evaluations, seconds_text(r.wall_s),
+        r.wall_s > 0.0 ? static_cast<double>(r.evaluations) / r.wall_s : 0.0, 100.0 * r.start_score.objective,
+        100.0 * r.best_objective, 100.0 * r.start_score.e_nrms, 100.0 * r.best_score.e_nrms, r.start_score.effort_A_s,
+        r.best_score.effort_A_s);
     for (const std::string& f : r.failure_samples) sum += "    failure: " + f + "\n";
     if (!r.failures.empty()) {
       sum += fmt::format("    ({} failed calibration(s) saved: failures.csv, failures/)\n", r.failures.size());
     }
   }
-  sum += "(per stage: means over the stage's own cases, with the stage's controller parts; an incomplete shift\n"
-         " adds 100 % to the objective — see docs/TUNING.md)\n";
+  sum +=
+      "(per stage: means over the stage's own cases, with the stage's controller parts; an incomplete shift\n"
+      " adds 100 % to the objective — see docs/TUNING.md)\n";
 
   if (s.compare) {
     SyncShiftBench bench(params, s.bench);
@@ -304,8 +312,9 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
         out.comparison.push_back(row);
       }
     }
-    sum += "\nPosition tracking (eq. 3.20, fixed window), Table 3.7 (thesis: PI 2.2/0.7/1.7, hand-tuned 0.9/0.3/0.8,\n"
-           "GA 0.7/0.2/0.6 for e_max mm / e_RMS mm / e_NRMS %):\n";
+    sum +=
+        "\nPosition tracking (eq. 3.20, fixed window), Table 3.7 (thesis: PI 2.2/0.7/1.7, hand-tuned 0.9/0.3/0.8,\n"
+        "GA 0.7/0.2/0.6 for e_max mm / e_RMS mm / e_NRMS %):\n";
     sum += fmt::format("{:<16} {:<16} {:>12} {:>9} {:>9} {:>9} {:>10}  {}\n", "controller", "case", "t1/t2/t3 ms",
                        "e_max mm", "e_RMS mm", "e_NRMS %", "effort A/s", "shift");
     for (std::size_t kind = 0; kind < cals.size(); ++kind) {
@@ -316,8 +325,8 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
         if (label != comparison_label(kind)) continue;
         sum += fmt::format("{:<16} {:<16} {:>12} {:>9.3f} {:>9.3f} {:>9.2f} {:>10.1f}  {}\n", label,
                            r.case_name.substr(r.case_name.find('|') + 1),
-                           fmt::format("{:g}/{:g}/{:g}", r.t1_ms, r.t2_ms, r.t3_ms), r.e_max_mm, r.e_rms_mm, r.e_nrms_pct,
-                           r.effort_A_s, r.completed ? "completed" : r.failure);
+                           fmt::format("{:g}/{:g}/{:g}", r.t1_ms, r.t2_ms, r.t3_ms), r.e_max_mm, r.e_rms_mm,
+                           r.e_nrms_pct, r.effort_A_s, r.completed ? "completed" : r.failure);
         mean += r.e_nrms_pct;
         ++n;
         done += r.completed ? 1 : 0;

@@ -120,8 +120,8 @@ ControllerTuningProblem::ControllerTuningProblem(const plant::PlantParams& param
     if (!spec_.parameters.empty()) throw std::invalid_argument("a stage tunes either parameters or the rule base");
     for (const char* out : {"dW", "dlambda"}) {
       for (std::size_t k = 0; k < kRules; ++k) {
-        layout_.add(Gene::set_index(std::string(out) + "[" + kSets[k / 7] + "," + kSets[k % 7] + "]",
-                                    tcu::kFuzzyOutputSets));
+        layout_.add(
+            Gene::set_index(std::string(out) + "[" + kSets[k / 7] + "," + kSets[k % 7] + "]", tcu::kFuzzyOutputSets));
       }
     }
   } else {

@@ -69,7 +69,7 @@ GaIndividual individual(Chromosome c, Vector x, const Outcome& o) {
 /// decision vector evaluated before in this run (or twice in this batch) is not simulated
 /// again; `reused` counts those.
 std::vector<GaIndividual> evaluate(BatchEvaluator& evaluator, const GeneLayout& layout,
-                                 std::vector<Chromosome> chromosomes, Memo* memo, std::uint64_t& reused) {
+                                   std::vector<Chromosome> chromosomes, Memo* memo, std::uint64_t& reused) {
   constexpr std::size_t kFromMemo = static_cast<std::size_t>(-1);
   const std::size_t n = chromosomes.size();
   std::vector<Vector> xs(n);

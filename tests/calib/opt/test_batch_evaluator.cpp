@@ -98,9 +98,8 @@ TEST(BatchEvaluator, FailuresAreScoredWithTheWorstObjectivesAndLogged) {
 }
 
 TEST(BatchEvaluator, FunctionProblemEvaluatesItsFunction) {
-  const FunctionProblem sphere("sphere", {{-5, -5}, {5, 5}}, 1, [](const Vector& x) {
-    return Vector{x[0] * x[0] + x[1] * x[1]};
-  });
+  const FunctionProblem sphere("sphere", {{-5, -5}, {5, 5}}, 1,
+                               [](const Vector& x) { return Vector{x[0] * x[0] + x[1] * x[1]}; });
   BatchEvaluator be(sphere, 2);
   EXPECT_EQ(be.evaluate_one({3.0, 4.0}).objectives, (Vector{25.0}));
   EXPECT_EQ(sphere.dimension(), 2U);

@@ -56,7 +56,7 @@ TEST(ControllerTuning, DecisionVectorMapsOntoTheCalibrationAndBack) {
   Vector x(98);
   for (std::size_t k = 0; k < x.size(); ++k) x[k] = static_cast<double>((k * 5) % 8);
   const tcu::ActuatorCalibration cal = fuzzy.calibration_for(x);
-  EXPECT_EQ(cal.asmc.fuzzy.rules.dw_code[0][1], 5U);            // rule k = 1 of dW
+  EXPECT_EQ(cal.asmc.fuzzy.rules.dw_code[0][1], 5U);                    // rule k = 1 of dW
   EXPECT_EQ(cal.asmc.fuzzy.rules.dlambda_code[0][0], (49U * 5U) % 8U);  // rule k = 0 of dlambda is gene 49
   EXPECT_EQ(fuzzy.decision_of(cal), x);
 
@@ -65,7 +65,7 @@ TEST(ControllerTuning, DecisionVectorMapsOntoTheCalibrationAndBack) {
   EXPECT_EQ(c2.asmc.fsmpc.c1_per_s, 12.5F);
   EXPECT_EQ(c2.asmc.fsmpc.law.w_pm_s, 1000.0F);
   EXPECT_EQ(c2.asmc.smsc.c1_per_s, tcu::hand_tuned_actuator_calibration().asmc.smsc.c1_per_s);  // untouched
-  EXPECT_FALSE(c2.asmc.fuzzy_enabled);                                                           // the base's flags
+  EXPECT_FALSE(c2.asmc.fuzzy_enabled);                                                          // the base's flags
 }
 
 TEST(ControllerTuning, RejectsInconsistentSpecs) {
@@ -130,10 +130,10 @@ TEST(ControllerTuning, EffortWeightAddsPercentPerAmpPerSecondToTheObjective) {
   spec.effort_weight_pct_per_A_s = 0.02;
   const TrackingScore weighted = score_tracking(bench, spec.base, spec);
   ASSERT_TRUE(plain.all_completed && weighted.all_completed) << weighted.failure;
-  EXPECT_EQ(weighted.e_nrms, plain.e_nrms);          // the runs are the same
+  EXPECT_EQ(weighted.e_nrms, plain.e_nrms);  // the runs are the same
   EXPECT_EQ(weighted.effort_A_s, plain.effort_A_s);
   EXPECT_GT(plain.effort_A_s, 0.0);
-  EXPECT_EQ(plain.objective, plain.e_nrms);          // weight 0: eq. 3.20 alone, as the thesis
+  EXPECT_EQ(plain.objective, plain.e_nrms);  // weight 0: eq. 3.20 alone, as the thesis
   EXPECT_NEAR(weighted.objective, plain.e_nrms + 0.02 / 100.0 * plain.effort_A_s, 1e-15);
   spec.effort_weight_pct_per_A_s = -0.01;
   EXPECT_THROW(ControllerTuningProblem(params, SyncBenchSetup{}, spec), std::invalid_argument);

@@ -183,8 +183,8 @@ TEST(MapRoundTrip, TcuStepTakesTheShiftsDurationsFromTheRebuiltTables) {
     // t1 and t2 run in full; t3 ends early when the state machine sees the sleeve engaged
     // (Synchronize -> ClutchClose switches the sleeve off), so it can only be shorter.
     for (int k = 0; k < 2; ++k) {
-      EXPECT_NEAR(steps[k], expected[k], 2.0) << "t" << (k + 1) << " in mode " << static_cast<int>(mode) << " at n1 "
-                                              << r.n1_at_trigger_rpm << " 1/min";
+      EXPECT_NEAR(steps[k], expected[k], 2.0)
+          << "t" << (k + 1) << " in mode " << static_cast<int>(mode) << " at n1 " << r.n1_at_trigger_rpm << " 1/min";
     }
     EXPECT_GT(steps[2], 0.0);
     EXPECT_LE(steps[2], expected[2] + 2.0);

@@ -11,8 +11,8 @@
 #include <sstream>
 #include <string>
 
-#include "scratch_dir.hpp"
 #include "run_command.hpp"
+#include "scratch_dir.hpp"
 
 namespace {
 

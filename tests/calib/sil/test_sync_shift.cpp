@@ -82,8 +82,7 @@ TEST(SyncShift, TsynFollowsTheCommandedTrajectory) {
     std::size_t begin = 0, ref_in = 0;
     while (begin < tr.size() && tr.sync_request[begin] < 0.5) ++begin;
     ref_in = begin;
-    while (ref_in < tr.size() &&
-           std::abs(tr.gear_position_ref_mm[ref_in] - es.end_position_mm) > es.end_tolerance_mm) {
+    while (ref_in < tr.size() && std::abs(tr.gear_position_ref_mm[ref_in] - es.end_position_mm) > es.end_tolerance_mm) {
       ++ref_in;
     }
     ASSERT_LT(ref_in, tr.size());
@@ -181,7 +180,8 @@ TEST(SyncShift, ThesisPicksAreOrderedFromSportToComfort) {
     const SyncShiftResult r = default_bench().run(run_with(t[0], t[1], t[2]));
     ASSERT_TRUE(r.completed(2)) << t[0] << "/" << t[1] << "/" << t[2] << ": " << r.failure(2);
     // Each pick locks on the ring once (no lift-off and re-impact, docs/TCU_CONTROL.md).
-    EXPECT_EQ(amtcal::calib::testing::ring_locks_in_engagement(r.stage_sequence), 1) << t[0] << "/" << t[1] << "/" << t[2];
+    EXPECT_EQ(amtcal::calib::testing::ring_locks_in_engagement(r.stage_sequence), 1)
+        << t[0] << "/" << t[1] << "/" << t[2];
     c.push_back(r.criteria);
     std::printf("%g/%g/%g: tsyn %.1f ms D %.4f apos %.4f jpos %.3f jneg %.3f\n", t[0], t[1], t[2], r.criteria.tsyn_ms,
                 r.criteria.D_m_s3, r.criteria.apos_m_s2, r.criteria.jpos_m_s3, r.criteria.jneg_m_s3);

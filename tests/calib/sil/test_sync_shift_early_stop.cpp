@@ -82,7 +82,7 @@ TEST(SyncShiftEarlyStop, StoppingOnceEvaluatedGivesTheFullRunsCriteriaBitForBit)
     EvaluationSettings bench_source = bench.evaluation_settings();
     bench_source.acceleration_source = AccelerationSource::OutputSpeed;
     amtcal::test::expect_identical_criteria(evaluate_shift(full_trace.shift_trace(), bench_source),
-                         evaluate_shift(early_trace.shift_trace(), bench_source));
+                                            evaluate_shift(early_trace.shift_trace(), bench_source));
 
     // The early run is the full run's beginning and ends kEvaluatedMargin_ms (+ the sample
     // grid) after t_end; the full run covers the trajectory and the tail.

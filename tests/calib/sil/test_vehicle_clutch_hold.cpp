@@ -56,9 +56,9 @@ TEST(VehicleClutchValve, SteadyFlowAtAGivenCurrentIsTheOrificeEquation) {
 }
 
 struct HoldResult {
-  double max_error_mm = 0.0;          ///< |travel - target| after settling
-  double drawn_m3 = 0.0;              ///< oil taken from the accumulator after settling
-  double leakage_m3 = 0.0;            ///< the supply's own leakage over the same time
+  double max_error_mm = 0.0;             ///< |travel - target| after settling
+  double drawn_m3 = 0.0;                 ///< oil taken from the accumulator after settling
+  double leakage_m3 = 0.0;               ///< the supply's own leakage over the same time
   double max_current_excursion_A = 0.0;  ///< |i - i_null| after settling
 };
 
@@ -91,8 +91,8 @@ HoldResult hold_clutch(const tcu::ActuatorCalibration& cal, double target_mm) {
     if (k == kSettle_ms) p_settled_Pa = o.accumulator_pressure_bar * 1e5;
     if (k >= kSettle_ms) {
       r.max_error_mm = std::max(r.max_error_mm, std::abs(o.clutch_position_mm - target_mm));
-      r.max_current_excursion_A =
-          std::max(r.max_current_excursion_A, std::abs(o.clutch_valve_current_A - params.clutch_actuator.null_current_A));
+      r.max_current_excursion_A = std::max(r.max_current_excursion_A,
+                                           std::abs(o.clutch_valve_current_A - params.clutch_actuator.null_current_A));
       r.leakage_m3 += params.supply.leakage_m3_s_Pa * o.accumulator_pressure_bar * 1e5 * 1e-3;
     }
     plant::PlantInputs u;
@@ -107,8 +107,10 @@ HoldResult hold_clutch(const tcu::ActuatorCalibration& cal, double target_mm) {
   for (int j = 0; j < kN; ++j) {
     const double pa = p_end_Pa + (p_settled_Pa - p_end_Pa) * j / kN;
     const double pb = p_end_Pa + (p_settled_Pa - p_end_Pa) * (j + 1) / kN;
-    r.drawn_m3 += 0.5 * (plant::supply_capacitance_m3_Pa(params.supply, pa) +
-                         plant::supply_capacitance_m3_Pa(params.supply, pb)) * (pb - pa);
+    r.drawn_m3 +=
+        0.5 *
+        (plant::supply_capacitance_m3_Pa(params.supply, pa) + plant::supply_capacitance_m3_Pa(params.supply, pb)) *
+        (pb - pa);
   }
   return r;
 }
@@ -121,8 +123,8 @@ TEST(VehicleClutchHold, AHeldClutchTravelDrawsNoMoreThanTheSupplyLeakage) {
     EXPECT_LT(r.max_error_mm, 0.1) << target_mm;
     // Closed centre: a held travel needs no oil. Allowance: the leakage itself plus a
     // millilitre-fraction for the position corrections of the dither (0.05 cm^3).
-    EXPECT_LT(r.drawn_m3, r.leakage_m3 + 0.05e-6) << target_mm << " mm: drawn " << r.drawn_m3 * 1e6
-                                                  << " cm3, leakage " << r.leakage_m3 * 1e6 << " cm3";
+    EXPECT_LT(r.drawn_m3, r.leakage_m3 + 0.05e-6)
+        << target_mm << " mm: drawn " << r.drawn_m3 * 1e6 << " cm3, leakage " << r.leakage_m3 * 1e6 << " cm3";
     std::printf("hold %.1f mm: error %.3f mm, drawn %.4f cm3, leakage %.4f cm3, |i - i0| <= %.3f A\n", target_mm,
                 r.max_error_mm, r.drawn_m3 * 1e6, r.leakage_m3 * 1e6, r.max_current_excursion_A);
   }

@@ -18,7 +18,9 @@ using amtcal::calib::testing::ring_locks_in_engagement;
 
 namespace {
 
-std::filesystem::path scenario_path(const std::string& file) { return std::filesystem::path(AMTCAL_SCENARIO_DIR) / file; }
+std::filesystem::path scenario_path(const std::string& file) {
+  return std::filesystem::path(AMTCAL_SCENARIO_DIR) / file;
+}
 
 void run_file(const std::string& file) {
   const Scenario s = load_scenario(scenario_path(file));
@@ -44,8 +46,8 @@ void run_file(const std::string& file) {
       }
     }
     std::printf("%s %s: %s, gear %d, level %d, lamp %d, DTCs", file.c_str(), shift.c_str(),
-                r.synchronized_s ? "completes" : "does not complete", r.final_engaged_gear,
-                r.max_fault_reaction_level, r.warning_lamp ? 1 : 0);
+                r.synchronized_s ? "completes" : "does not complete", r.final_engaged_gear, r.max_fault_reaction_level,
+                r.warning_lamp ? 1 : 0);
     for (std::uint8_t e : r.dtc_events) std::printf(" %s", dem_event_name(e));
     std::printf("\n");
   }

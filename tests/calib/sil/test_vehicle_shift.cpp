@@ -83,10 +83,11 @@ TEST(VehicleShift, ThesisDefaultLaunchAndPowerUpshift1To2CompletesAsInFig2_33) {
   EXPECT_NEAR(r.criteria->tsyn_ms, r.criteria->t1_ms + r.criteria->t2_ms + r.criteria->t3_ms, 1.0);
   EXPECT_GT(r.criteria->t_begin_s, *r.trigger_s);
   EXPECT_LT(r.criteria->t_end_s, *r.engine_synchronized_s);
-  std::printf("trigger %.3f s at n1 %.0f 1/min, engine synchronized after %.3f s at n1 %.0f 1/min, "
-              "complete after %.3f s; min accumulator %.2f bar\n",
-              *r.trigger_s, r.n1_at_trigger_rpm, dt_s, r.n1_at_engine_sync_rpm, *r.synchronized_s - *r.trigger_s,
-              r.min_accumulator_pressure_bar);
+  std::printf(
+      "trigger %.3f s at n1 %.0f 1/min, engine synchronized after %.3f s at n1 %.0f 1/min, "
+      "complete after %.3f s; min accumulator %.2f bar\n",
+      *r.trigger_s, r.n1_at_trigger_rpm, dt_s, r.n1_at_engine_sync_rpm, *r.synchronized_s - *r.trigger_s,
+      r.min_accumulator_pressure_bar);
 }
 
 TEST(VehicleShift, SameSetupGivesTheSameRun) {

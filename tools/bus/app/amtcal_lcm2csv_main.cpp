@@ -2,8 +2,8 @@
 // file:// provider) as a CSV shift trace (docs/TRACE_FORMAT.md) that `amtcal-calib evaluate`
 // reads. Exit code 0 = written, 2 = bad input (unreadable log, undecodable event, too few
 // samples), with the reason on stderr.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include <exception>
 #include <optional>
@@ -35,9 +35,8 @@ int main(int argc, char** argv) {
     if (sync_mm) settings.sync_position_mm = *sync_mm;
     if (end_mm) settings.end_position_mm = *end_mm;
     amtcal::calib::write_file_atomically(out_path, amtcal::calib::format_trace_csv(log.trace, settings));
-    fmt::print("{}: {} samples from {} plant_state and {} tcu_state messages ({} dropped, {} other events)\n",
-               out_path, log.trace.size(), log.plant_messages, log.tcu_messages, log.dropped_samples,
-               log.other_events);
+    fmt::print("{}: {} samples from {} plant_state and {} tcu_state messages ({} dropped, {} other events)\n", out_path,
+               log.trace.size(), log.plant_messages, log.tcu_messages, log.dropped_samples, log.other_events);
     return 0;
   } catch (const std::exception& e) {
     fmt::print(stderr, "amtcal-lcm2csv: {}\n", e.what());

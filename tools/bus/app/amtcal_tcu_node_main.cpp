@@ -6,8 +6,8 @@
 //   --bench-io                              sensors and actuators over the bench-I/O frames, against
 //                                           amtcal-plant-node (lever hard-wired to Drive)
 // Exit code 0 = ran for --duration-s, 2 = the channel could not be opened (reason on stderr).
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include <atomic>
 #include <memory>
@@ -108,18 +108,21 @@ int run(const Options& o) {
              timer.latency_us().percentile(99.9), timer.latency_us().mean());
   fmt::print("step time (rx + tcu_step + tx) [us]: max {:.1f}, p99.9 {:.1f}, mean {:.2f}\n", step_time_us.max(),
              step_time_us.percentile(99.9), step_time_us.mean());
-  fmt::print("CAN: {} frames in, {} out, {} tx failures, {} bad datagrams, {} not for the TCU, {} error frames, "
-             "{} bus-off, {} overflow; can_rx: {} unknown ids, EMS_Engine {} CRC errors, {} timeouts\n",
-             c.rx.frames_in, c.tx.frames_out, c.tx.tx_failures, c.rx.bad_datagrams, c.rx.not_for_tcu, c.rx.error_frames,
-             c.rx.bus_off_events, c.rx.overflow_frames, node.can_rx().unknown_frames, ems.crc_errors, ems.timeouts);
+  fmt::print(
+      "CAN: {} frames in, {} out, {} tx failures, {} bad datagrams, {} not for the TCU, {} error frames, "
+      "{} bus-off, {} overflow; can_rx: {} unknown ids, EMS_Engine {} CRC errors, {} timeouts\n",
+      c.rx.frames_in, c.tx.frames_out, c.tx.tx_failures, c.rx.bad_datagrams, c.rx.not_for_tcu, c.rx.error_frames,
+      c.rx.bus_off_events, c.rx.overflow_frames, node.can_rx().unknown_frames, ems.crc_errors, ems.timeouts);
   if (o.bench_io) {
-    fmt::print("bench I/O: waited {} steps for the plant; sensor frames {} accepted, {} wrong DLC, {} CRC errors, "
-               "{} sequence errors, {} timeouts; TCU: gear {}, shift state {}\n",
-               c.waiting_steps, c.bench_rx.accepted, c.bench_rx.wrong_dlc, c.bench_rx.crc_errors,
-               c.bench_rx.sequence_errors, c.bench_rx.timeouts, static_cast<int>(node.outputs().current_gear),
-               static_cast<int>(node.outputs().shift_state));
+    fmt::print(
+        "bench I/O: waited {} steps for the plant; sensor frames {} accepted, {} wrong DLC, {} CRC errors, "
+        "{} sequence errors, {} timeouts; TCU: gear {}, shift state {}\n",
+        c.waiting_steps, c.bench_rx.accepted, c.bench_rx.wrong_dlc, c.bench_rx.crc_errors, c.bench_rx.sequence_errors,
+        c.bench_rx.timeouts, static_cast<int>(node.outputs().current_gear),
+        static_cast<int>(node.outputs().shift_state));
   }
-  if (telemetry) fmt::print("LCM {}: {} shift events published, {} failures\n", lcm->url(), telemetry->events(), lcm->failures());
+  if (telemetry)
+    fmt::print("LCM {}: {} shift events published, {} failures\n", lcm->url(), telemetry->events(), lcm->failures());
   if (bus.peer) {
     fmt::print("simulated ECUs: {} frames sent ({} failed), {} TCU_Status and {} TCU_Diag received\n",
                ecus.frames_sent(), ecus.send_failures(), ecus.tcu_status_frames(), ecus.tcu_diag_frames());
@@ -141,7 +144,8 @@ int main(int argc, char** argv) {
   app.add_option("--duration-s", o.duration_s, "run time")->check(CLI::Range(0.0, 86400.0));
   app.add_option("--rt-priority", o.rt_priority, "SCHED_FIFO priority (0: default scheduling)")
       ->check(CLI::Range(0, 99));
-  app.add_option("--lcm-url", o.lcm_url, "publish tcu_state and shift_event on this LCM URL (memq://, file://, tcpq://)");
+  app.add_option("--lcm-url", o.lcm_url,
+                 "publish tcu_state and shift_event on this LCM URL (memq://, file://, tcpq://)");
   app.add_option("--lcm-every-ms", o.lcm_every_ms, "tcu_state period")->check(CLI::Range(1, 1000));
   CLI11_PARSE(app, argc, argv);
   try {

@@ -7,18 +7,30 @@ namespace amtcal::bus {
 
 const char* to_string(CanErrorCode code) {
   switch (code) {
-    case CanErrorCode::None: return "ok";
-    case CanErrorCode::Timeout: return "timeout";
-    case CanErrorCode::NoCanSupport: return "no CAN support";
-    case CanErrorCode::NoSuchInterface: return "no such interface";
-    case CanErrorCode::InterfaceDown: return "interface down";
-    case CanErrorCode::BusOff: return "bus-off";
-    case CanErrorCode::ControllerError: return "controller error";
-    case CanErrorCode::TxBufferFull: return "transmit buffer full";
-    case CanErrorCode::FdNotSupported: return "CAN FD not supported";
-    case CanErrorCode::BadFrame: return "bad frame";
-    case CanErrorCode::Closed: return "closed";
-    case CanErrorCode::System: return "system error";
+    case CanErrorCode::None:
+      return "ok";
+    case CanErrorCode::Timeout:
+      return "timeout";
+    case CanErrorCode::NoCanSupport:
+      return "no CAN support";
+    case CanErrorCode::NoSuchInterface:
+      return "no such interface";
+    case CanErrorCode::InterfaceDown:
+      return "interface down";
+    case CanErrorCode::BusOff:
+      return "bus-off";
+    case CanErrorCode::ControllerError:
+      return "controller error";
+    case CanErrorCode::TxBufferFull:
+      return "transmit buffer full";
+    case CanErrorCode::FdNotSupported:
+      return "CAN FD not supported";
+    case CanErrorCode::BadFrame:
+      return "bad frame";
+    case CanErrorCode::Closed:
+      return "closed";
+    case CanErrorCode::System:
+      return "system error";
   }
   return "unknown";
 }

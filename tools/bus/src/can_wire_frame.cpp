@@ -9,8 +9,16 @@ namespace amtcal::bus {
 bool is_valid_fd_length(uint8_t len) {
   if (len <= CAN_MAX_DLEN) return true;
   switch (len) {
-    case 12: case 16: case 20: case 24: case 32: case 48: case 64: return true;
-    default: return false;
+    case 12:
+    case 16:
+    case 20:
+    case 24:
+    case 32:
+    case 48:
+    case 64:
+      return true;
+    default:
+      return false;
   }
 }
 

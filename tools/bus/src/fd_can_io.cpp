@@ -17,7 +17,9 @@ namespace {
 /// Waits for `events` on fd; Timeout when the time passes, the errno status on failure.
 /// EINTR restarts the wait with the full timeout (bounded by the caller's own loop).
 CanStatus wait_for(int fd, short events, const std::string& what, std::chrono::milliseconds timeout) {
-  struct pollfd p{fd, events, 0};
+  struct pollfd p {
+    fd, events, 0
+  };
   int n = 0;
   for (int attempt = 0; attempt < 100; ++attempt) {
     n = ::poll(&p, 1, static_cast<int>(timeout.count()));

@@ -6,9 +6,7 @@
 
 namespace amtcal::bus {
 
-double SampleStats::max() const {
-  return samples_.empty() ? 0.0 : *std::max_element(samples_.begin(), samples_.end());
-}
+double SampleStats::max() const { return samples_.empty() ? 0.0 : *std::max_element(samples_.begin(), samples_.end()); }
 
 double SampleStats::mean() const {
   return samples_.empty() ? 0.0 : std::accumulate(samples_.begin(), samples_.end(), 0.0) / double(samples_.size());

@@ -19,7 +19,9 @@ void RemoteEcuSimulator::send(CanChannel& channel, uint32_t index) {
       set(CanSignal::EngineSpeed, signals_.engine_speed_rpm);
       set(CanSignal::EngineTorque, signals_.engine_torque_Nm);
       break;
-    case tcu::CanMessage::EmsPedal: set(CanSignal::AcceleratorPedal, signals_.accelerator_pedal_pct); break;
+    case tcu::CanMessage::EmsPedal:
+      set(CanSignal::AcceleratorPedal, signals_.accelerator_pedal_pct);
+      break;
     case tcu::CanMessage::EscWheels:
       set(CanSignal::WheelSpeedFL, signals_.wheel_speed_rpm);
       set(CanSignal::WheelSpeedFR, signals_.wheel_speed_rpm);
@@ -31,7 +33,8 @@ void RemoteEcuSimulator::send(CanChannel& channel, uint32_t index) {
       set(CanSignal::DrivingMode, float(signals_.driving_mode));
       break;
     case tcu::CanMessage::TcuStatus:
-    case tcu::CanMessage::TcuDiag: return;  // sent by the TCU
+    case tcu::CanMessage::TcuDiag:
+      return;  // sent by the TCU
   }
   tcu::e2e_p01_protect(tcu::can_message(message).e2e, e2e_[index], f.data);
   if (channel.write(from_tcu(f), std::chrono::milliseconds(0)).ok()) {

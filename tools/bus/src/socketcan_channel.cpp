@@ -46,8 +46,8 @@ SocketCanChannel::OpenResult SocketCanChannel::open(const std::string& name, boo
       return r;
     }
     if (ifr.ifr_mtu != CANFD_MTU) {
-      r.status = {CanErrorCode::FdNotSupported, name + ": MTU " + std::to_string(ifr.ifr_mtu) +
-                                                    " is not CAN FD's (ip link set " + name + " mtu 72)"};
+      r.status = {CanErrorCode::FdNotSupported,
+                  name + ": MTU " + std::to_string(ifr.ifr_mtu) + " is not CAN FD's (ip link set " + name + " mtu 72)"};
       return r;
     }
     const int on = 1;

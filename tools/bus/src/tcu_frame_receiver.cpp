@@ -11,10 +11,18 @@ uint32_t receive_tcu_frames(CanChannel& channel, tcu::CanFrame* out, uint32_t ca
     if (s.code == CanErrorCode::Timeout) break;  // drained
     if (!s.ok()) {
       switch (s.code) {
-        case CanErrorCode::BadFrame: ++counters.bad_datagrams; break;
-        case CanErrorCode::BusOff: ++counters.bus_off_events; break;
-        case CanErrorCode::ControllerError: ++counters.error_frames; break;
-        default: ++counters.channel_errors; break;
+        case CanErrorCode::BadFrame:
+          ++counters.bad_datagrams;
+          break;
+        case CanErrorCode::BusOff:
+          ++counters.bus_off_events;
+          break;
+        case CanErrorCode::ControllerError:
+          ++counters.error_frames;
+          break;
+        default:
+          ++counters.channel_errors;
+          break;
       }
       counters.last_error = s;
       if (s.code == CanErrorCode::Closed || s.code == CanErrorCode::System) break;  // nothing more will come

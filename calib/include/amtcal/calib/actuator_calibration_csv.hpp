@@ -35,8 +35,8 @@ namespace amtcal::calib {
 /// Provenance lines of the file (all required when reading).
 struct CalibrationMetadata {
   std::string name = "actuator_calibration";
-  std::string source;        ///< the command / job that produced it
-  std::string created;       ///< ISO 8601
+  std::string source;   ///< the command / job that produced it
+  std::string created;  ///< ISO 8601
   std::string tool_version;
 };
 

@@ -15,9 +15,10 @@
 namespace amtcal::calib {
 
 struct VehicleExpectation {
-  bool completes = true;          ///< every run's shift ends synchronized (target engaged, clutch closed, n_e = n1)
-  std::vector<std::string> dtcs;  ///< DemEvent names that must be set (testFailed or confirmed) (docs/DIAGNOSTICS.md), e.g. "ShiftTimeout"
-  bool no_other_dtcs = true;      ///< and no other DTC
+  bool completes = true;  ///< every run's shift ends synchronized (target engaged, clutch closed, n_e = n1)
+  std::vector<std::string>
+      dtcs;  ///< DemEvent names that must be set (testFailed or confirmed) (docs/DIAGNOSTICS.md), e.g. "ShiftTimeout"
+  bool no_other_dtcs = true;                ///< and no other DTC
   std::optional<int> fault_reaction_level;  ///< the highest TcuOutputs::fault_reaction_level reached
   std::optional<bool> warning_lamp;
   std::optional<int> final_gear;  ///< plant's engaged gear and the TCU's gear at the end (0 neutral)

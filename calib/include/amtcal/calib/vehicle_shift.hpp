@@ -27,11 +27,11 @@ namespace amtcal::calib {
 struct VehicleFault {
   enum class Kind : std::uint8_t {
     None = 0,
-    Sensor,             ///< plant::SensorFault `sensor` (stuck, offset, noise, dropout)
-    ValveOpenCircuit,   ///< coil `valve` (0 PCV1, 1 PCV2, 2 clutch valve) disconnected: 0 V reaches it
-    PressureLoss,       ///< accumulator leak of `leak_m3_s_Pa` (a burst line), pump still running
+    Sensor,               ///< plant::SensorFault `sensor` (stuck, offset, noise, dropout)
+    ValveOpenCircuit,     ///< coil `valve` (0 PCV1, 1 PCV2, 2 clutch valve) disconnected: 0 V reaches it
+    PressureLoss,         ///< accumulator leak of `leak_m3_s_Pa` (a burst line), pump still running
     BlockedSynchronizer,  ///< the target gear's synchronizer ring cannot index (plant gearbox)
-    CanMessageLost,     ///< the ECU frame `can_message` (0 engine, 1 pedal, 2 brake/wheels) stops
+    CanMessageLost,       ///< the ECU frame `can_message` (0 engine, 1 pedal, 2 brake/wheels) stops
   };
   Kind kind = Kind::None;
   int start_ms = 0;  ///< active from this step on (sensor faults use the SensorFault window)
@@ -54,8 +54,8 @@ struct VehicleShiftSetup {
   tcu::SelectorLever lever = tcu::SelectorLever::Drive;
   int tip_at_ms = -1;  ///< lever M: tip (up if target_gear > start gear, else down) held 50 ms from here
   double battery_voltage_V = 13.5;
-  int max_ms = 8000;         ///< give up after this
-  int after_shift_ms = 300;  ///< simulated after the measured shift has synchronized
+  int max_ms = 8000;             ///< give up after this
+  int after_shift_ms = 300;      ///< simulated after the measured shift has synchronized
   bool stop_after_shift = true;  ///< false: always simulate max_ms (fault scenarios: the reaction takes time)
   bool noise = false;
   std::uint64_t seed = 1;
@@ -77,15 +77,15 @@ struct VehicleShiftResult {
   double n1_at_trigger_rpm = 0.0;
   double ne_at_trigger_rpm = 0.0;
   double engine_torque_at_trigger_Nm = 0.0;  ///< plant truth: > 0 power, < 0 overrun
-  int final_engaged_gear = 0;  ///< plant truth
-  int final_tcu_gear = 0;      ///< TcuOutputs::current_gear
+  int final_engaged_gear = 0;                ///< plant truth
+  int final_tcu_gear = 0;                    ///< TcuOutputs::current_gear
   double final_clutch_position_mm = 0.0;
-  double final_slip_rpm = 0.0;  ///< n_e - n1 at the end
+  double final_slip_rpm = 0.0;        ///< n_e - n1 at the end
   double min_engine_speed_rpm = 1e9;  ///< over the run, after the start
   int max_dtc_count = 0;
   int final_dtc_count = 0;
-  int max_fault_reaction_level = 0;  ///< TcuOutputs::fault_reaction_level
-  bool warning_lamp = false;         ///< requested at any step
+  int max_fault_reaction_level = 0;           ///< TcuOutputs::fault_reaction_level
+  bool warning_lamp = false;                  ///< requested at any step
   bool can_always_valid = true;               ///< every received CAN message passed E2E and timeout, every step
   double min_accumulator_pressure_bar = 1e9;  ///< plant truth over the run
   std::vector<int> shift_states;              ///< ShiftState ids in the order seen (repeats merged)
@@ -96,7 +96,7 @@ struct VehicleShiftResult {
   /// What `criteria` were evaluated with (the shift's phase positions and K, from the trigger on):
   /// the trace file's header, so that `amtcal-calib evaluate` finds the same shift.
   std::optional<EvaluationSettings> evaluation_settings;
-  std::vector<std::uint8_t> dtc_events;       ///< DemEvent ids failed (testFailed) or confirmed at any step (each once)
+  std::vector<std::uint8_t> dtc_events;  ///< DemEvent ids failed (testFailed) or confirmed at any step (each once)
 };
 
 /// Runs the scenario with the TCU's default calibration; `recorder` (optional) gets every step.

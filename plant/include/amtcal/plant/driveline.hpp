@@ -65,9 +65,9 @@ struct DrivelineParams {
   bool losses_enabled = true;
 };
 
-// Open: the plate is lifted off (release travel beyond the kiss point), the capacity (eq. 2.13) is nil and the clutch transmits nothing
-// whichever way the speeds differ, so no slip direction is tracked (engine and disc speeds may
-// cross or run side by side at rounding distance without a mode change).
+// Open: the plate is lifted off (release travel beyond the kiss point), the capacity (eq. 2.13) is nil and the clutch
+// transmits nothing whichever way the speeds differ, so no slip direction is tracked (engine and disc speeds may cross
+// or run side by side at rounding distance without a mode change).
 enum class ClutchMode : std::uint8_t { Slipping = 0, Stuck = 1, Open = 2 };
 
 struct DrivelineModes {

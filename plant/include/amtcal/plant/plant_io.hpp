@@ -13,11 +13,11 @@ namespace amtcal::plant {
 /// Inputs held constant (zero-order hold) over one advance() call.
 struct PlantInputs {
   // From the TCU's power stages.
-  double pcv1_voltage_V = 0.0;          ///< H-bridge output voltage on the PCV1 coil (duty x battery)
-  double pcv2_voltage_V = 0.0;          ///< H-bridge output voltage on the PCV2 coil
-  double clutch_valve_voltage_V = 0.0;  ///< H-bridge output voltage on the clutch proportional valve
-  bool sv1_on = false;                  ///< switch valve 1 energized
-  bool sv2_on = false;                  ///< switch valve 2 energized
+  double pcv1_voltage_V = 0.0;            ///< H-bridge output voltage on the PCV1 coil (duty x battery)
+  double pcv2_voltage_V = 0.0;            ///< H-bridge output voltage on the PCV2 coil
+  double clutch_valve_voltage_V = 0.0;    ///< H-bridge output voltage on the clutch proportional valve
+  bool sv1_on = false;                    ///< switch valve 1 energized
+  bool sv2_on = false;                    ///< switch valve 2 energized
   double engine_torque_request_Nm = 0.0;  ///< TCU torque limit, honoured when intervention is active
   bool torque_intervention_active = false;
   // From the driver and the road (scenario).
@@ -46,10 +46,10 @@ struct PlantOutputs {
   double pcv1_pressure_bar = 0.0, pcv2_pressure_bar = 0.0;  ///< PCV output (shift cylinder chamber) pressure
   double clutch_pressure_bar = 0.0;
   // Shift actuator and synchronizers.
-  double gear_position_mm = 0.0;  ///< shift rod position, sensor frame
-  double gate_position_mm = 0.0;  ///< gate-selection cylinder position, sensor frame
-  double shift_force_N = 0.0;     ///< F_S of eq. 2.6 on the sleeve
-  int engaged_gear = 0;           ///< 0 = neutral, 1..5, -1 = reverse
+  double gear_position_mm = 0.0;                  ///< shift rod position, sensor frame
+  double gate_position_mm = 0.0;                  ///< gate-selection cylinder position, sensor frame
+  double shift_force_N = 0.0;                     ///< F_S of eq. 2.6 on the sleeve
+  int engaged_gear = 0;                           ///< 0 = neutral, 1..5, -1 = reverse
   SyncStage active_sync_stage = SyncStage::Free;  ///< stage of the synchronizer the sleeve works on
   double sync_speed_difference_rad_s = 0.0;       ///< delta omega of eq. 3.4 for that synchronizer
   double sync_friction_torque_Nm = 0.0;           ///< T_R of eq. 2.8

@@ -24,7 +24,7 @@ struct DetentParams {
 
 struct ShiftActuatorParams {
   double piston_area_m2 = 3.1e-4;          ///< SPEC §3.9: 3.1 cm² (850 N at 27 bar)
-  double chamber_dead_volume_m3 = 8.0e-6;  ///< assumed: line/hose from the PCV plus the chamber's end clearance (8 cm³)
+  double chamber_dead_volume_m3 = 8.0e-6;  ///< assumed: PCV line/hose plus chamber end clearance (8 cm³)
   double half_stroke_m = 10.5e-3;          ///< each chamber's piston travel from neutral to its bottom (assumed)
   double moving_mass_kg = 0.9;             ///< SPEC §3.9: sleeve + fork + rod + piston
   double bearing_coulomb_N = 5.0;          ///< F_bf Coulomb part (assumed)

@@ -57,13 +57,16 @@ constexpr ActuatorCalibration hand_tuned_actuator_calibration() {
   // Trajectory (Fig. 3.1, SPEC §3.9: sync point 3 mm, end stop 10 mm from neutral).
   c.trajectory = TrajectoryParams{20.0F, 3.0F, 10.0F, 100.0F, 100.0F, 100.0F};
   // FSMPC: e in mm, s in mm/s.
-  c.asmc.fsmpc = SlidingModeParams{38.4F, 0.61F, SuperTwistingParams{1690.0F, 5.0F, 0.5F, 290.0F, 1.0F, 0.0F, 1.0F, true}, 1.0F};
-  c.asmc.smpc = SlidingModeParams{270.0F, 5.6F, SuperTwistingParams{2000.0F, 15.2F, 0.5F, 100.0F, 1.0F, -1.0F, 0.0F, true}, 1.0F};
+  c.asmc.fsmpc =
+      SlidingModeParams{38.4F, 0.61F, SuperTwistingParams{1690.0F, 5.0F, 0.5F, 290.0F, 1.0F, 0.0F, 1.0F, true}, 1.0F};
+  c.asmc.smpc =
+      SlidingModeParams{270.0F, 5.6F, SuperTwistingParams{2000.0F, 15.2F, 0.5F, 100.0F, 1.0F, -1.0F, 0.0F, true}, 1.0F};
   // SMSC: e in rad/s, s in rad/s^2. One-sided, output in [0, 1]: the synchronizer can only brake
   // delta omega, and the least friction torque is the FSMPC's held force that keeps the sleeve
   // at the ring; taking more off only lifts the sleeve off the ring (the detent pulls it back),
   // a dead zone that made the SMSC limit-cycle (ring lift-off and re-impact every 50-70 ms).
-  c.asmc.smsc = SlidingModeParams{65.0F, 0.002F, SuperTwistingParams{3.7F, 16.8F, 0.5F, 2440.0F, 1.0F, 0.0F, 1.0F, true}, 2.3F};
+  c.asmc.smsc =
+      SlidingModeParams{65.0F, 0.002F, SuperTwistingParams{3.7F, 16.8F, 0.5F, 2440.0F, 1.0F, 0.0F, 1.0F, true}, 2.3F};
   c.asmc.position_diff = RobustDifferentiatorParams{111.0F, 59.5F};
   c.asmc.surface_diff = RobustDifferentiatorParams{50000.0F, 300.0F};
   c.asmc.speed_diff = RobustDifferentiatorParams{1333.0F, 37.3F};
@@ -91,15 +94,16 @@ constexpr ActuatorCalibration hand_tuned_actuator_calibration() {
   // inside the overlap. With c1 40, lambda 100, W 200, s0 100 and a 0.05 A dither it limit-cycled
   // at ~140 Hz with +-0.55 A and drew ~1.9 l/min from a 0.8 l/min pump
   // (tests/calib/sil/test_vehicle_clutch_hold.cpp).
-  c.clutch = ClutchControllerParams{SlidingModeParams{150.0F, 0.0F, SuperTwistingParams{100.0F, 20.0F, 0.5F, 1000.0F, 1.0F, -1.0F, 1.0F, true}, 0.5F},
-                                    RobustDifferentiatorParams{2000.0F, 60.0F},
-                                    1.0F,
-                                    0.0F,
-                                    2.5F,
-                                    0.002F,
-                                    0.02F,
-                                    2.0F,
-                                    8.0F};
+  c.clutch = ClutchControllerParams{
+      SlidingModeParams{150.0F, 0.0F, SuperTwistingParams{100.0F, 20.0F, 0.5F, 1000.0F, 1.0F, -1.0F, 1.0F, true}, 0.5F},
+      RobustDifferentiatorParams{2000.0F, 60.0F},
+      1.0F,
+      0.0F,
+      2.5F,
+      0.002F,
+      0.02F,
+      2.0F,
+      8.0F};
   c.pcv_current = CurrentControllerParams{5.0F, 2500.0F, 5.0F, 0.01F, 0.05F, 120.0F, 2.5F, 6.0F};
   c.clutch_current = CurrentControllerParams{5.0F, 2500.0F, 5.0F, 0.01F, 0.02F, 120.0F, 2.5F, 6.0F};
   c.pcv1_increases_position = true;

@@ -106,11 +106,11 @@ enum class ActuatorParamId : uint8_t {
 constexpr uint32_t kActuatorParamCount = 87U;
 
 struct ActuatorParamRange {
-  const char* name;   ///< path in ActuatorCalibration
+  const char* name;  ///< path in ActuatorCalibration
   const char* unit;
   float min;
   float max;
-  float precision;    ///< GA / map resolution (eq. 3.18 epsilon)
+  float precision;  ///< GA / map resolution (eq. 3.18 epsilon)
   ActuatorParamId id;
 };
 

@@ -24,10 +24,10 @@ enum class SyncMode : uint8_t {
 
 struct ActuatorCommand {
   SyncMode sync_mode;
-  Gear target_gear;           ///< gear to engage in Shift mode (selects valve and direction)
-  float hold_position_mm;     ///< Hold mode target
+  Gear target_gear;        ///< gear to engage in Shift mode (selects valve and direction)
+  float hold_position_mm;  ///< Hold mode target
   ClutchMode clutch_mode;
-  float clutch_target_mm;     ///< Position: travel target; Slip: feedforward travel
+  float clutch_target_mm;  ///< Position: travel target; Slip: feedforward travel
   float clutch_slip_target_rpm;
   /// Shift mode: (t1, t2, t3) of this shift (from the calibration maps). A duration that is
   /// not finite or not positive falls back to the calibration's default (cal.trajectory).
@@ -40,8 +40,8 @@ constexpr TrajectoryDurations kDefaultDurations{0.0F, 0.0F, 0.0F};
 struct ActuatorMeasurements {
   float gear_position_mm;
   float clutch_position_mm;
-  float speed_diff_rad_s;     ///< synchronizer speed difference, eq. 3.4 (computed by the caller)
-  float clutch_slip_rpm;      ///< n_e - n1
+  float speed_diff_rad_s;  ///< synchronizer speed difference, eq. 3.4 (computed by the caller)
+  float clutch_slip_rpm;   ///< n_e - n1
   float pcv1_current_A;
   float pcv2_current_A;
   float clutch_valve_current_A;

@@ -30,16 +30,16 @@ namespace tcu {
 constexpr float kSynchronizedSpeed_rad_s = 1.0F;
 
 struct AsmcParams {
-  SlidingModeParams fsmpc;                      ///< position, e in mm, s in mm/s
-  SlidingModeParams smpc;                       ///< position correction, e in mm
-  SlidingModeParams smsc;                       ///< speed difference, e in rad/s, s in rad/s^2
-  RobustDifferentiatorParams position_diff;     ///< e_pos -> e_pos' (mm, mm/s)
-  RobustDifferentiatorParams surface_diff;      ///< s -> s' for the fuzzy tuner (mm/s, mm/s^2)
-  RobustDifferentiatorParams speed_diff;        ///< e_speed -> e_speed' (rad/s, rad/s^2)
+  SlidingModeParams fsmpc;                   ///< position, e in mm, s in mm/s
+  SlidingModeParams smpc;                    ///< position correction, e in mm
+  SlidingModeParams smsc;                    ///< speed difference, e in rad/s, s in rad/s^2
+  RobustDifferentiatorParams position_diff;  ///< e_pos -> e_pos' (mm, mm/s)
+  RobustDifferentiatorParams surface_diff;   ///< s -> s' for the fuzzy tuner (mm/s, mm/s^2)
+  RobustDifferentiatorParams speed_diff;     ///< e_speed -> e_speed' (rad/s, rad/s^2)
   FuzzyTunerParams fuzzy;
-  float w_max_pm_s;                            ///< W = clamp(W0 + dW, 0, w_max)
-  float lambda_max_pm;                         ///< lambda = clamp(lambda0 + dlambda, 0, lambda_max)
-  float smpc_trigger_mm;                        ///< s_trigger
+  float w_max_pm_s;       ///< W = clamp(W0 + dW, 0, w_max)
+  float lambda_max_pm;    ///< lambda = clamp(lambda0 + dlambda, 0, lambda_max)
+  float smpc_trigger_mm;  ///< s_trigger
   /// Least main-valve current above i0 while the ring is locked and not yet synchronized (A):
   /// keeps the sleeve pressed on the ring when the SMSC asks for less (docs/TCU_CONTROL.md).
   float locking_min_current_A;
@@ -69,9 +69,9 @@ struct AsmcState {
   bool smpc_active;
   bool locking_active;
   bool synchronized;  ///< |delta omega| fell below kSynchronizedSpeed_rad_s in this phase t2
-  float speed_sign;  ///< sigma
-  float w_pm_s;     ///< W used this step (telemetry)
-  float lambda_pm;  ///< lambda used this step
+  float speed_sign;   ///< sigma
+  float w_pm_s;       ///< W used this step (telemetry)
+  float lambda_pm;    ///< lambda used this step
 };
 
 struct AsmcOutput {

@@ -10,8 +10,8 @@ namespace amtcal {
 namespace tcu {
 
 struct CanFrame {
-  uint32_t id;   ///< 11-bit identifier
-  uint8_t dlc;   ///< 0..8
+  uint32_t id;  ///< 11-bit identifier
+  uint8_t dlc;  ///< 0..8
   uint8_t data[kCanMaxDlc];
 };
 

@@ -65,13 +65,13 @@ constexpr uint32_t kCanSignalCount = 32U;
 
 struct CanMessageDef {
   const char* name;
-  uint32_t can_id;           ///< 11-bit identifier
-  uint16_t cycle_time_ms;    ///< GenMsgCycleTime
-  uint16_t rx_timeout_ms;    ///< RxTimeoutMs (0 for messages the TCU sends)
-  E2eP01Config e2e;          ///< E2E_DataID, DLC, E2E_MaxDeltaCounterInit
-  uint8_t dlc;               ///< bytes
+  uint32_t can_id;         ///< 11-bit identifier
+  uint16_t cycle_time_ms;  ///< GenMsgCycleTime
+  uint16_t rx_timeout_ms;  ///< RxTimeoutMs (0 for messages the TCU sends)
+  E2eP01Config e2e;        ///< E2E_DataID, DLC, E2E_MaxDeltaCounterInit
+  uint8_t dlc;             ///< bytes
   bool sent_by_tcu;
-  uint8_t first_signal;      ///< index into kCanSignals
+  uint8_t first_signal;  ///< index into kCanSignals
   uint8_t signal_count;
 };
 

@@ -28,12 +28,12 @@ struct CanRxMessageStatus {
   bool timed_out;              ///< no accepted frame for rx_timeout_ms
   bool rejected_this_step;     ///< a frame failed E2E (CRC, sequence) or range this step
   bool accepted_this_step;
-  uint32_t crc_errors;         ///< WrongCrc (includes wrong DLC, counter 15)
-  uint32_t sequence_errors;    ///< WrongSequence
-  uint32_t repeated_frames;    ///< Repeated
-  uint32_t lost_frames;        ///< sum of frames reported lost by OkSomeLost
-  uint32_t range_errors;       ///< E2E good but a signal outside its DBC range
-  uint32_t timeouts;           ///< timeout onsets
+  uint32_t crc_errors;       ///< WrongCrc (includes wrong DLC, counter 15)
+  uint32_t sequence_errors;  ///< WrongSequence
+  uint32_t repeated_frames;  ///< Repeated
+  uint32_t lost_frames;      ///< sum of frames reported lost by OkSomeLost
+  uint32_t range_errors;     ///< E2E good but a signal outside its DBC range
+  uint32_t timeouts;         ///< timeout onsets
 };
 
 struct CanRxState {

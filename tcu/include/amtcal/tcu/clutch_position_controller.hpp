@@ -21,23 +21,23 @@ namespace tcu {
 enum class ClutchMode : uint8_t { Off = 0U, Position = 1U, Slip = 2U };
 
 struct ClutchControllerParams {
-  SlidingModeParams smc;                ///< e in mm, s in mm/s
-  RobustDifferentiatorParams diff;      ///< e -> e'
-  float hold_current_A;                 ///< flow-neutral valve current (travel held)
+  SlidingModeParams smc;            ///< e in mm, s in mm/s
+  RobustDifferentiatorParams diff;  ///< e -> e'
+  float hold_current_A;             ///< flow-neutral valve current (travel held)
   float min_current_A;
   float max_current_A;
-  float slip_kp_mm_rpm;                 ///< slip PI: travel correction per 1/min of slip error
+  float slip_kp_mm_rpm;  ///< slip PI: travel correction per 1/min of slip error
   float slip_ki_mm_rpm_s;
-  float slip_correction_limit_mm;       ///< |correction| bound (anti-windup range)
-  float max_travel_mm;                  ///< travel targets are clamped to [0, max]
+  float slip_correction_limit_mm;  ///< |correction| bound (anti-windup range)
+  float max_travel_mm;             ///< travel targets are clamped to [0, max]
 };
 
 struct ClutchInputs {
   ClutchMode mode;
-  float position_mm;         ///< measured release travel
-  float target_mm;           ///< Position: travel target; Slip: feedforward travel
-  float slip_rpm;            ///< measured slip n_e - n1 (Slip mode)
-  float slip_target_rpm;     ///< wanted slip (Slip mode)
+  float position_mm;      ///< measured release travel
+  float target_mm;        ///< Position: travel target; Slip: feedforward travel
+  float slip_rpm;         ///< measured slip n_e - n1 (Slip mode)
+  float slip_target_rpm;  ///< wanted slip (Slip mode)
 };
 
 struct ClutchControllerState {

@@ -22,8 +22,8 @@ constexpr uint8_t kDtcTestNotCompletedSinceLastClear = 0x10U;
 constexpr uint8_t kDtcTestFailedSinceLastClear = 0x20U;
 constexpr uint8_t kDtcTestNotCompletedThisOperationCycle = 0x40U;
 constexpr uint8_t kDtcWarningIndicatorRequested = 0x80U;
-constexpr uint8_t kDtcStatusAfterClear = static_cast<uint8_t>(kDtcTestNotCompletedSinceLastClear |
-                                                              kDtcTestNotCompletedThisOperationCycle);
+constexpr uint8_t kDtcStatusAfterClear =
+    static_cast<uint8_t>(kDtcTestNotCompletedSinceLastClear | kDtcTestNotCompletedThisOperationCycle);
 
 /// Counter-based debouncing (AUTOSAR DemDebounceCounterBased). Prefailed adds increment,
 /// prepassed subtracts decrement; failed_threshold qualifies the event failed,
@@ -41,7 +41,7 @@ struct DemDebounceParams {
 };
 
 struct DemEventParams {
-  uint32_t dtc;                    ///< 3-byte DTC (SAE J2012 / ISO 15031-6 encoding + failure type byte)
+  uint32_t dtc;  ///< 3-byte DTC (SAE J2012 / ISO 15031-6 encoding + failure type byte)
   DemDebounceParams debounce;
   uint8_t confirmation_threshold;  ///< operation cycles with a failure before confirmedDTC
   uint8_t aging_threshold;         ///< failure-free operation cycles before a confirmed DTC ages out
@@ -55,16 +55,16 @@ struct DemParams {
 namespace dem_defaults {
 // Debounce profiles (counter steps per 1 ms report; see docs/DIAGNOSTICS.md).
 //                                  inc dec  fail  pass  jump up  jump down
-constexpr DemDebounceParams kElectrical{10, 2, 100, -100, true, 0, true, 0};     // fail 10 ms, heal 50 ms
-constexpr DemDebounceParams kPlausibility{2, 1, 100, -100, true, 0, true, 0};    // fail 50 ms, heal 100 ms
-constexpr DemDebounceParams kPressure{1, 1, 200, -200, true, 0, true, 0};        // fail 200 ms, heal 200 ms
-constexpr DemDebounceParams kPerFrame{25, 5, 100, -100, false, 0, false, 0};     // 4 bad frames fail, 40 good heal
-constexpr DemDebounceParams kOverrun{50, 1, 100, -100, false, 0, false, 0};      // 2 overruns close together
-constexpr DemDebounceParams kDirect{1, 1, 1, -1, false, 0, false, 0};            // monitor reports Failed/Passed
+constexpr DemDebounceParams kElectrical{10, 2, 100, -100, true, 0, true, 0};   // fail 10 ms, heal 50 ms
+constexpr DemDebounceParams kPlausibility{2, 1, 100, -100, true, 0, true, 0};  // fail 50 ms, heal 100 ms
+constexpr DemDebounceParams kPressure{1, 1, 200, -200, true, 0, true, 0};      // fail 200 ms, heal 200 ms
+constexpr DemDebounceParams kPerFrame{25, 5, 100, -100, false, 0, false, 0};   // 4 bad frames fail, 40 good heal
+constexpr DemDebounceParams kOverrun{50, 1, 100, -100, false, 0, false, 0};    // 2 overruns close together
+constexpr DemDebounceParams kDirect{1, 1, 1, -1, false, 0, false, 0};          // monitor reports Failed/Passed
 
 constexpr uint8_t kAging = 40U;  // warm-up cycles, the usual OBD figure
 
-constexpr uint32_t dtc_p(uint32_t code_hex) { return code_hex << 8U; }          // P-code: bits 15..14 = 00
+constexpr uint32_t dtc_p(uint32_t code_hex) { return code_hex << 8U; }              // P-code: bits 15..14 = 00
 constexpr uint32_t dtc_u(uint32_t code_hex) { return (0xC000U | code_hex) << 8U; }  // U-code: bits 15..14 = 11
 }  // namespace dem_defaults
 
@@ -99,7 +99,7 @@ constexpr DemParams default_dem_params() {
 
 /// Environment data stored with a DTC (also what the caller supplies at each report).
 struct DemFreezeFrame {
-  uint32_t time_ms;                 ///< TCU time (steps since init)
+  uint32_t time_ms;  ///< TCU time (steps since init)
   float engine_speed_rpm;
   float input_shaft_speed_rpm;
   float output_shaft_speed_rpm;
@@ -108,15 +108,15 @@ struct DemFreezeFrame {
   float gear_position_mm;
   Gear current_gear;
   Gear target_gear;
-  bool valid;                       ///< false until captured
+  bool valid;  ///< false until captured
 };
 
 struct DemEventState {
-  int16_t counter;           ///< internal fault detection counter
-  uint8_t status;            ///< DTC status byte
-  uint8_t failed_cycles;     ///< operation cycles with a failure (towards confirmation)
-  uint8_t aging_cycles;      ///< failure-free cycles while confirmed (towards aging)
-  uint8_t occurrences;       ///< testFailed 0 -> 1 transitions since clear, saturating
+  int16_t counter;        ///< internal fault detection counter
+  uint8_t status;         ///< DTC status byte
+  uint8_t failed_cycles;  ///< operation cycles with a failure (towards confirmation)
+  uint8_t aging_cycles;   ///< failure-free cycles while confirmed (towards aging)
+  uint8_t occurrences;    ///< testFailed 0 -> 1 transitions since clear, saturating
   DemFreezeFrame freeze_frame;
 };
 

@@ -31,16 +31,16 @@ struct DiagnosticMonitorParams {
   float position_min_mm[kPositionSensorCount];         ///< below: sensor short to ground / broken
   float position_max_mm[kPositionSensorCount];         ///< above: short to supply
   float position_max_rate_mm_s[kPositionSensorCount];  ///< faster than the actuator can move
-  float speed_tolerance_rpm;           ///< |n1 - n2 i| allowed ...
-  float speed_tolerance_fraction;      ///< ... plus this fraction of n2 i
-  float speed_test_min_rpm;            ///< test runs only above this n2 i
-  float accumulator_min_bar;           ///< below: no shift, event prefailed
-  float accumulator_recover_bar;       ///< shifting permitted again above (hysteresis)
-  float valve_open_min_command_A;      ///< open-circuit test runs above this command
-  float valve_open_max_current_A;      ///< measured below this with the command: open circuit
-  float valve_short_current_A;         ///< measured above this: short circuit (driver limit 7 A)
-  float valve_short_excess_A;          ///< measured above command + this: short circuit
-  uint16_t shift_timeout_ms;           ///< a shift running longer has failed
+  float speed_tolerance_rpm;                           ///< |n1 - n2 i| allowed ...
+  float speed_tolerance_fraction;                      ///< ... plus this fraction of n2 i
+  float speed_test_min_rpm;                            ///< test runs only above this n2 i
+  float accumulator_min_bar;                           ///< below: no shift, event prefailed
+  float accumulator_recover_bar;                       ///< shifting permitted again above (hysteresis)
+  float valve_open_min_command_A;                      ///< open-circuit test runs above this command
+  float valve_open_max_current_A;                      ///< measured below this with the command: open circuit
+  float valve_short_current_A;                         ///< measured above this: short circuit (driver limit 7 A)
+  float valve_short_excess_A;                          ///< measured above command + this: short circuit
+  uint16_t shift_timeout_ms;                           ///< a shift running longer has failed
 };
 
 constexpr DiagnosticMonitorParams default_diagnostic_monitor_params() {
@@ -62,20 +62,20 @@ constexpr DiagnosticMonitorParams default_diagnostic_monitor_params() {
 }
 
 struct DiagnosticMonitorInputs {
-  SensorInputs sensors;             ///< after input conditioning
+  SensorInputs sensors;                ///< after input conditioning
   float valve_command_A[kValveCount];  ///< current set points of the previous step (PCV1, PCV2, clutch)
-  Gear engaged_gear;                ///< as the state machine knows it
-  bool shift_active;                ///< a shift is running
-  uint16_t shift_elapsed_ms;        ///< since the shift started
-  bool shift_finished;              ///< a shift ended this step (in its target gear)
-  bool shift_timed_out;             ///< a state timeout of the gear-shift state machine fired
-  bool ems_timeout;                 ///< EMS_Engine or EMS_Pedal timed out
+  Gear engaged_gear;                   ///< as the state machine knows it
+  bool shift_active;                   ///< a shift is running
+  uint16_t shift_elapsed_ms;           ///< since the shift started
+  bool shift_finished;                 ///< a shift ended this step (in its target gear)
+  bool shift_timed_out;                ///< a state timeout of the gear-shift state machine fired
+  bool ems_timeout;                    ///< EMS_Engine or EMS_Pedal timed out
   bool esc_timeout;
   bool scu_timeout;
-  bool can_frame_rejected;          ///< some frame failed E2E or range this step
-  bool can_frame_accepted;          ///< some frame passed this step
-  bool step_overrun;                ///< the previous step exceeded its 1 ms slot
-  bool sensor_value_replaced;       ///< input conditioning replaced a non-finite value this step
+  bool can_frame_rejected;     ///< some frame failed E2E or range this step
+  bool can_frame_accepted;     ///< some frame passed this step
+  bool step_overrun;           ///< the previous step exceeded its 1 ms slot
+  bool sensor_value_replaced;  ///< input conditioning replaced a non-finite value this step
 };
 
 /// Fills the CAN fields of inputs from the receiver state.

@@ -72,8 +72,8 @@ void e2e_p01_receiver_init(E2eP01ReceiverState& state);
 
 /// Judges one reception cycle. new_data: a frame with this message's ID arrived; length:
 /// its DLC. Returns (and stores) the status.
-E2eP01Status e2e_p01_check(const E2eP01Config& config, E2eP01ReceiverState& state, bool new_data,
-                           const uint8_t* data, uint32_t length);
+E2eP01Status e2e_p01_check(const E2eP01Config& config, E2eP01ReceiverState& state, bool new_data, const uint8_t* data,
+                           uint32_t length);
 
 }  // namespace tcu
 }  // namespace amtcal

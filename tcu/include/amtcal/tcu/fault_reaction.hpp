@@ -57,27 +57,27 @@ constexpr FaultReactionParams default_fault_reaction_params() {
   // first, last, blocks shifting, latched
   return FaultReactionParams{
       {
-          {kHold, kHold, true, true},    // GearPositionRange: sleeve position unknown
-          {kHold, kHold, true, true},    // GearPositionRate
-          {kHold, kHold, true, true},    // GatePositionRange
-          {kHold, kHold, true, true},    // GatePositionRate
-          {kOpen, kOpen, true, true},    // ClutchPositionRange: hold at speed, neutral when slow
-          {kOpen, kOpen, true, true},    // ClutchPositionRate
-          {kLimp, kLimp, false, true},   // SpeedPlausibility: the strategy's speeds are doubtful
-          {kHold, kHold, true, false},   // AccumulatorPressureLow: heals when the pump recovers
-          {kHold, kHold, true, true},    // Pcv1OpenCircuit
-          {kHold, kHold, true, true},    // Pcv1ShortCircuit
-          {kHold, kHold, true, true},    // Pcv2OpenCircuit
-          {kHold, kHold, true, true},    // Pcv2ShortCircuit
-          {kOpen, kOpen, true, true},    // ClutchValveOpenCircuit
-          {kOpen, kOpen, true, true},    // ClutchValveShortCircuit
+          {kHold, kHold, true, true},                        // GearPositionRange: sleeve position unknown
+          {kHold, kHold, true, true},                        // GearPositionRate
+          {kHold, kHold, true, true},                        // GatePositionRange
+          {kHold, kHold, true, true},                        // GatePositionRate
+          {kOpen, kOpen, true, true},                        // ClutchPositionRange: hold at speed, neutral when slow
+          {kOpen, kOpen, true, true},                        // ClutchPositionRate
+          {kLimp, kLimp, false, true},                       // SpeedPlausibility: the strategy's speeds are doubtful
+          {kHold, kHold, true, false},                       // AccumulatorPressureLow: heals when the pump recovers
+          {kHold, kHold, true, true},                        // Pcv1OpenCircuit
+          {kHold, kHold, true, true},                        // Pcv1ShortCircuit
+          {kHold, kHold, true, true},                        // Pcv2OpenCircuit
+          {kHold, kHold, true, true},                        // Pcv2ShortCircuit
+          {kOpen, kOpen, true, true},                        // ClutchValveOpenCircuit
+          {kOpen, kOpen, true, true},                        // ClutchValveShortCircuit
           {FaultReaction::RetryShift, kOpen, false, false},  // ShiftTimeout: the escalation ladder
-          {kLimp, kLimp, false, false},  // CanTimeoutEms: no torque intervention, no pedal
-          {kNone, kNone, false, false},  // CanTimeoutEsc: DTC only (vehicle speed comes from n2)
-          {kNone, kNone, false, false},  // CanTimeoutScu: DTC only (mode falls back, tips ignored)
-          {kNone, kNone, false, false},  // CanE2eError: frames are already discarded
-          {kHold, kHold, false, true},   // StepOverrun: control timing not guaranteed
-          {kHold, kHold, false, true},   // SensorSignalInvalid
+          {kLimp, kLimp, false, false},                      // CanTimeoutEms: no torque intervention, no pedal
+          {kNone, kNone, false, false},                      // CanTimeoutEsc: DTC only (vehicle speed comes from n2)
+          {kNone, kNone, false, false},                      // CanTimeoutScu: DTC only (mode falls back, tips ignored)
+          {kNone, kNone, false, false},                      // CanE2eError: frames are already discarded
+          {kHold, kHold, false, true},                       // StepOverrun: control timing not guaranteed
+          {kHold, kHold, false, true},                       // SensorSignalInvalid
       },
       Gear::Third,  // limp-home gear: ~100 km/h below 4000 1/min
       Gear::First,  // drive-off and creeping in limp home
@@ -92,16 +92,16 @@ struct FaultReactionState {
 };
 
 struct FaultReactionOutput {
-  FaultReaction requested;       ///< highest level of the active events
-  FaultReaction effective;       ///< what is applied after the context rules
-  bool shift_permitted;          ///< the strategy may change gear
-  bool retry_shift;              ///< the state machine may repeat the failed shift
+  FaultReaction requested;  ///< highest level of the active events
+  FaultReaction effective;  ///< what is applied after the context rules
+  bool shift_permitted;     ///< the strategy may change gear
+  bool retry_shift;         ///< the state machine may repeat the failed shift
   bool return_to_previous_gear;
-  bool force_gear;               ///< forced_gear overrides the strategy
+  bool force_gear;  ///< forced_gear overrides the strategy
   Gear forced_gear;
   bool open_clutch;
-  bool shift_actuator_usable;    ///< false: no shift may be executed at all, not even the
-                                 ///< strategy's over-speed upshift (then open_clutch protects)
+  bool shift_actuator_usable;  ///< false: no shift may be executed at all, not even the
+                               ///< strategy's over-speed upshift (then open_clutch protects)
   bool warning_lamp;
 };
 

@@ -20,17 +20,23 @@
 namespace amtcal {
 namespace tcu {
 
-constexpr uint32_t kFuzzyInputSets = 7U;    ///< NB NM NS ZO PS PM PB
-constexpr uint32_t kFuzzyOutputSets = 8U;   ///< NB NM NS NZ PZ PS PM PB = codes 0..7
+constexpr uint32_t kFuzzyInputSets = 7U;   ///< NB NM NS ZO PS PM PB
+constexpr uint32_t kFuzzyOutputSets = 8U;  ///< NB NM NS NZ PZ PS PM PB = codes 0..7
 constexpr uint32_t kFuzzyCodeBits = 3U;
-constexpr uint32_t kFuzzyRuleCount = kFuzzyInputSets * kFuzzyInputSets;              // 49
-constexpr uint32_t kFuzzyRuleBits = 2U * kFuzzyCodeBits * kFuzzyRuleCount;           // 294
-constexpr float kFuzzyInputLimit = 3.0F;  ///< scaled universe [-3, 3]
+constexpr uint32_t kFuzzyRuleCount = kFuzzyInputSets * kFuzzyInputSets;     // 49
+constexpr uint32_t kFuzzyRuleBits = 2U * kFuzzyCodeBits * kFuzzyRuleCount;  // 294
+constexpr float kFuzzyInputLimit = 3.0F;                                    ///< scaled universe [-3, 3]
 
 /// Output set codes (Table 3.4 notation; binary 000..111 as in §3.3.2).
 enum FuzzyOutputCode : uint8_t {
-  kFuzzyNB = 0U, kFuzzyNM = 1U, kFuzzyNS = 2U, kFuzzyNZ = 3U,
-  kFuzzyPZ = 4U, kFuzzyPS = 5U, kFuzzyPM = 6U, kFuzzyPB = 7U
+  kFuzzyNB = 0U,
+  kFuzzyNM = 1U,
+  kFuzzyNS = 2U,
+  kFuzzyNZ = 3U,
+  kFuzzyPZ = 4U,
+  kFuzzyPS = 5U,
+  kFuzzyPM = 6U,
+  kFuzzyPB = 7U
 };
 
 /// Rule consequents, indexed [set of s][set of s'] with sets 0 = NB .. 6 = PB.
@@ -40,12 +46,12 @@ struct FuzzyRuleTable {
 };
 
 struct FuzzyTunerParams {
-  float k_s;                                  ///< K_s, 1/[unit of s]: s -> [-3, 3]
-  float k_s_dot;                              ///< K_s', 1/[unit of s/s]
-  float k_dw_pm_s;                           ///< K_dW, permille/s per unit of defuzzified output
-  float k_dlambda_pm;                        ///< K_dlambda, permille per unit of defuzzified output
-  float output_centre[kFuzzyOutputSets];      ///< b_k of NB..PB on [-3, 3]
-  float output_half_width;                    ///< w of every output triangle (> 0)
+  float k_s;                              ///< K_s, 1/[unit of s]: s -> [-3, 3]
+  float k_s_dot;                          ///< K_s', 1/[unit of s/s]
+  float k_dw_pm_s;                        ///< K_dW, permille/s per unit of defuzzified output
+  float k_dlambda_pm;                     ///< K_dlambda, permille per unit of defuzzified output
+  float output_centre[kFuzzyOutputSets];  ///< b_k of NB..PB on [-3, 3]
+  float output_half_width;                ///< w of every output triangle (> 0)
   FuzzyRuleTable rules;
 };
 

@@ -14,7 +14,7 @@
 namespace amtcal {
 namespace tcu {
 
-constexpr uint32_t kGearCount = 7U;        ///< N, 1..5, R (the values of Gear)
+constexpr uint32_t kGearCount = 7U;  ///< N, 1..5, R (the values of Gear)
 constexpr uint8_t kHighestForwardGear = 5U;
 constexpr float kFinalDriveRatio = 3.33F;
 constexpr float kTyreRadius_m = 0.279F;

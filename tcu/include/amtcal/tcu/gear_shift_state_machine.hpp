@@ -32,11 +32,11 @@ enum class ShiftState : uint8_t {
 constexpr uint32_t kShiftStateCount = 9U;
 
 enum class ShiftEvent : uint8_t {
-  ShiftRequested,       ///< Idle/Failsafe: target differs from the engaged gear and shifting is permitted
-  TorqueReduced,        ///< engine follows the torque request
+  ShiftRequested,  ///< Idle/Failsafe: target differs from the engaged gear and shifting is permitted
+  TorqueReduced,   ///< engine follows the torque request
   ClutchOpened,
   SleeveInNeutral,
-  TargetIsNeutral,      ///< guard: nothing to engage
+  TargetIsNeutral,  ///< guard: nothing to engage
   GateSelected,
   SleeveEngaged,        ///< sleeve at the end position of the target gear
   ClutchClosedSynced,   ///< clutch closed and engine speed = input shaft speed
@@ -47,16 +47,16 @@ enum class ShiftEvent : uint8_t {
 
 enum class ShiftAction : uint8_t {
   None,
-  StartShift,           ///< store source/target, request torque down
+  StartShift,  ///< store source/target, request torque down
   OpenClutch,
   SleeveToNeutral,
   SelectGate,
-  StartSynchronization, ///< sleeve target = target gear, trajectory start
+  StartSynchronization,  ///< sleeve target = target gear, trajectory start
   CloseClutch,
   RampTorqueUp,
-  FinishShift,          ///< engaged gear = target; intervention off
-  HandleTimeout,        ///< bounded retry -> previous gear -> neutral (failsafe)
-  AbortKeepGear,        ///< give up before the sleeve left the gear: close the clutch again
+  FinishShift,    ///< engaged gear = target; intervention off
+  HandleTimeout,  ///< bounded retry -> previous gear -> neutral (failsafe)
+  AbortKeepGear,  ///< give up before the sleeve left the gear: close the clutch again
   EnterFailsafe,
 };
 
@@ -79,12 +79,12 @@ const ShiftTransitionTable& shift_transition_table();
 struct ShiftActuatorCommand {
   float engine_torque_request_Nm;  ///< torque limit sent to the engine ECU
   bool torque_intervention_active;
-  float clutch_target_mm;          ///< release travel: 0 closed, clutch_open_mm open
-  bool clutch_slip_control;        ///< re-engagement: the clutch controller follows its slip profile
-  Gear sleeve_target_gear;         ///< Neutral = neutral position
-  bool sleeve_trajectory_start;    ///< true in the one step the (t1, t2, t3) trajectory starts
-  bool sv1_on;                     ///< gate selection, Table 2.1: the target gear's gate from
-  bool sv2_on;                     ///< GateSelect on, the engaged gear's gate otherwise
+  float clutch_target_mm;        ///< release travel: 0 closed, clutch_open_mm open
+  bool clutch_slip_control;      ///< re-engagement: the clutch controller follows its slip profile
+  Gear sleeve_target_gear;       ///< Neutral = neutral position
+  bool sleeve_trajectory_start;  ///< true in the one step the (t1, t2, t3) trajectory starts
+  bool sv1_on;                   ///< gate selection, Table 2.1: the target gear's gate from
+  bool sv2_on;                   ///< GateSelect on, the engaged gear's gate otherwise
 };
 
 struct ShiftFeedback {
@@ -102,13 +102,13 @@ struct GearShiftParams {
   float max_torque_Nm;           ///< end of the hand-back ramp (no limit)
   float clutch_open_mm;
   uint16_t torque_ramp_ms;
-  uint8_t max_retries;           ///< repeats of a failed shift before going back
+  uint8_t max_retries;  ///< repeats of a failed shift before going back
 };
 
 constexpr GearShiftParams default_gear_shift_params() { return GearShiftParams{0.0F, 500.0F, 8.0F, 150U, 1U}; }
 
 struct GearShiftInputs {
-  Gear target_gear;        ///< from the strategy / fault reaction
+  Gear target_gear;  ///< from the strategy / fault reaction
   bool shift_permitted;
   ShiftFeedback feedback;
 };
@@ -120,7 +120,7 @@ struct GearShiftState {
   Gear shift_target_gear;  ///< gear the running shift goes to
   uint16_t ms_in_state;
   uint16_t ms_in_shift;
-  uint8_t retries;         ///< timeouts handled in the running shift
+  uint8_t retries;  ///< timeouts handled in the running shift
   ShiftActuatorCommand command;
 };
 

@@ -15,9 +15,9 @@ namespace tcu {
 constexpr uint32_t kSensorChannelCount = 12U;
 
 struct InputConditioningState {
-  SensorInputs last_good;                             ///< last finite value per channel
-  uint16_t invalid_steps[kSensorChannelCount];        ///< consecutive non-finite steps, saturating
-  uint32_t invalid_total;                             ///< all replacements since init, saturating
+  SensorInputs last_good;                       ///< last finite value per channel
+  uint16_t invalid_steps[kSensorChannelCount];  ///< consecutive non-finite steps, saturating
+  uint32_t invalid_total;                       ///< all replacements since init, saturating
 };
 
 /// Starts from a plausible standstill (engine off, pressure 0, battery 12 V).

@@ -35,17 +35,17 @@ constexpr float kTrajectoryMaxDuration_ms = 2000.0F;
 
 struct TrajectoryState {
   TrajectoryPhase phase;
-  uint32_t elapsed_ms;          ///< since start, saturating
-  float direction;              ///< +1 or -1: sign of (end - neutral)
-  float start_mm;               ///< where phase 1 begins
-  float speed_diff_start_rad_s; ///< delta omega latched when phase 2 began (Fig. 3.7)
+  uint32_t elapsed_ms;           ///< since start, saturating
+  float direction;               ///< +1 or -1: sign of (end - neutral)
+  float start_mm;                ///< where phase 1 begins
+  float speed_diff_start_rad_s;  ///< delta omega latched when phase 2 began (Fig. 3.7)
 };
 
 struct TrajectoryPoint {
   TrajectoryPhase phase;
-  float position_mm;           ///< s_syn,target
-  float velocity_mm_s;         ///< its time derivative
-  float speed_diff_rad_s;      ///< delta omega target (valid in phase Sync only, else 0)
+  float position_mm;       ///< s_syn,target
+  float velocity_mm_s;     ///< its time derivative
+  float speed_diff_rad_s;  ///< delta omega target (valid in phase Sync only, else 0)
 };
 
 void trajectory_init(TrajectoryState& state);

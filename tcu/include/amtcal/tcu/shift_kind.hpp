@@ -8,7 +8,13 @@
 namespace amtcal {
 namespace tcu {
 
-enum class ShiftKind : uint8_t { None = 0U, PowerUpshift = 1U, OverrunUpshift = 2U, PowerDownshift = 3U, OverrunDownshift = 4U };
+enum class ShiftKind : uint8_t {
+  None = 0U,
+  PowerUpshift = 1U,
+  OverrunUpshift = 2U,
+  PowerDownshift = 3U,
+  OverrunDownshift = 4U
+};
 
 }  // namespace tcu
 }  // namespace amtcal

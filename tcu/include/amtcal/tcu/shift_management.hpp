@@ -32,28 +32,28 @@ constexpr ShiftManagementParams default_shift_management_params() {
 }
 
 struct ShiftManagementInputs {
-  const CanFrame* rx_frames;          ///< frames received since the last step (may be null)
+  const CanFrame* rx_frames;  ///< frames received since the last step (may be null)
   uint32_t rx_frame_count;
-  SensorInputs sensors;               ///< after input conditioning
-  bool sensor_value_replaced;         ///< input conditioning replaced a value this step
-  DriverInputs hardwired_driver;      ///< used when SCU_Driver is not valid
-  Gear engaged_gear;                  ///< from the gear-shift state machine
+  SensorInputs sensors;           ///< after input conditioning
+  bool sensor_value_replaced;     ///< input conditioning replaced a value this step
+  DriverInputs hardwired_driver;  ///< used when SCU_Driver is not valid
+  Gear engaged_gear;              ///< from the gear-shift state machine
   bool shift_active;
   uint16_t shift_elapsed_ms;
   bool shift_finished;
-  bool shift_timed_out;               ///< GearShiftOutput::shift_timed_out
-  uint8_t shift_state;                ///< state id for TCU_Status
-  float valve_command_A[kValveCount]; ///< previous step's current set points
-  float engine_torque_request_Nm;     ///< for TCU_Status
+  bool shift_timed_out;                ///< GearShiftOutput::shift_timed_out
+  uint8_t shift_state;                 ///< state id for TCU_Status
+  float valve_command_A[kValveCount];  ///< previous step's current set points
+  float engine_torque_request_Nm;      ///< for TCU_Status
   bool torque_intervention_active;
-  bool step_overrun;                  ///< from the scheduler
+  bool step_overrun;  ///< from the scheduler
 };
 
 struct ShiftManagementOutputs {
-  ShiftStrategyOutput strategy;   ///< target gear after the fault reaction's override
+  ShiftStrategyOutput strategy;  ///< target gear after the fault reaction's override
   FaultReactionOutput reaction;
-  CanInputs can;                  ///< decoded bus signals with valid flags
-  DriverInputs driver;            ///< the driver inputs the strategy used
+  CanInputs can;        ///< decoded bus signals with valid flags
+  DriverInputs driver;  ///< the driver inputs the strategy used
   float vehicle_speed_kmh;
   bool pressure_permits_shift;
   uint32_t tx_frame_count;

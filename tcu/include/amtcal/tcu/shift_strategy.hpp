@@ -117,19 +117,19 @@ struct ShiftStrategyInputs {
   bool engine_torque_valid;
   SelectorLever lever;
   DrivingMode mode;
-  bool tip_up;                  ///< level; the edge is detected here
+  bool tip_up;  ///< level; the edge is detected here
   bool tip_down;
-  Gear current_gear;            ///< engaged gear (from the gear-shift state machine)
-  bool shift_in_progress;       ///< target is frozen while a shift runs
-  bool shift_permitted;         ///< false: hold the gear (fault reaction, pressure low)
+  Gear current_gear;       ///< engaged gear (from the gear-shift state machine)
+  bool shift_in_progress;  ///< target is frozen while a shift runs
+  bool shift_permitted;    ///< false: hold the gear (fault reaction, pressure low)
 };
 
 struct ShiftStrategyOutput {
   Gear target_gear;
-  ShiftKind kind;                ///< of current_gear -> target_gear
+  ShiftKind kind;  ///< of current_gear -> target_gear
   bool kickdown_active;
-  bool overspeed_upshift;        ///< target raised to protect the engine
-  bool manual_request_refused;   ///< a tip edge was refused by the speed guards
+  bool overspeed_upshift;       ///< target raised to protect the engine
+  bool manual_request_refused;  ///< a tip edge was refused by the speed guards
 };
 
 struct ShiftStrategyState {

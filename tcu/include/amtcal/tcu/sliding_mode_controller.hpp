@@ -12,10 +12,10 @@ namespace amtcal {
 namespace tcu {
 
 struct SlidingModeParams {
-  float c1_per_s;        ///< c1 of eq. 3.1, 1/s
-  float c2;              ///< c2 of eq. 3.1, 1/([unit of e]^2 s)
+  float c1_per_s;           ///< c1 of eq. 3.1, 1/s
+  float c2;                 ///< c2 of eq. 3.1, 1/([unit of e]^2 s)
   SuperTwistingParams law;  ///< W, lambda (base values), rho, s0, form
-  float current_span_A;  ///< current for |u| = 1
+  float current_span_A;     ///< current for |u| = 1
 };
 
 struct SlidingModeState {

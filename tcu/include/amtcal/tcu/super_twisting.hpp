@@ -20,12 +20,12 @@ namespace tcu {
 struct SuperTwistingParams {
   float w_pm_s;            ///< W, integral (twisting) gain, permille of full output per second
   float lambda_pm;         ///< lambda, proportional (root) gain, permille per (unit of s)^rho
-  float rho;                ///< exponent, 0 < rho <= 0.5 (eq. 3.8); the simplified form uses 0.5
-  float boundary_layer;     ///< s0, same unit as s (bounded form only)
-  float integrator_limit;   ///< |u1| bound of the simplified form (normalized output)
-  float output_min;         ///< bounded form: output range within [-1, 1]; -1 for a two-sided
-  float output_max;         ///< actuator, 0 / 1 where a one-sided valve stage follows (anti-windup)
-  bool bounded;             ///< true: eq. 3.5-3.7, false: eq. 3.9-3.10
+  float rho;               ///< exponent, 0 < rho <= 0.5 (eq. 3.8); the simplified form uses 0.5
+  float boundary_layer;    ///< s0, same unit as s (bounded form only)
+  float integrator_limit;  ///< |u1| bound of the simplified form (normalized output)
+  float output_min;        ///< bounded form: output range within [-1, 1]; -1 for a two-sided
+  float output_max;        ///< actuator, 0 / 1 where a one-sided valve stage follows (anti-windup)
+  bool bounded;            ///< true: eq. 3.5-3.7, false: eq. 3.9-3.10
 };
 
 struct SuperTwistingState {
@@ -37,8 +37,8 @@ void super_twisting_init(SuperTwistingState& state);
 
 /// One step with sliding variable s; W and lambda may differ from params (the fuzzy tuner
 /// adapts them), so they come in explicitly. Returns u (bounded form: |u| <= 1).
-float super_twisting_step(SuperTwistingState& state, const SuperTwistingParams& params, float w_pm_s,
-                          float lambda_pm, float s);
+float super_twisting_step(SuperTwistingState& state, const SuperTwistingParams& params, float w_pm_s, float lambda_pm,
+                          float s);
 
 /// Sliding variable of eq. 3.1: s = e' + c1 e + c2 e^3.
 constexpr float sliding_variable(float e, float e_dot, float c1, float c2) {

@@ -37,17 +37,17 @@ struct SensorInputs {
 /// out or failed its E2E check has its valid flag cleared; the values then hold the last
 /// good ones.
 struct CanInputs {
-  float engine_speed_rpm;         ///< engine ECU's own speed signal
-  float engine_torque_Nm;         ///< actual indicated engine torque
-  float accelerator_pedal_pct;    ///< 0 = released, 100 = full load
+  float engine_speed_rpm;       ///< engine ECU's own speed signal
+  float engine_torque_Nm;       ///< actual indicated engine torque
+  float accelerator_pedal_pct;  ///< 0 = released, 100 = full load
   float wheel_speed_front_left_rpm;
   float wheel_speed_front_right_rpm;
   float wheel_speed_rear_left_rpm;
   float wheel_speed_rear_right_rpm;
   bool brake_pressed;
-  bool engine_message_valid;      ///< engine speed/torque message OK (E2E and timeout)
-  bool pedal_message_valid;       ///< accelerator message OK
-  bool brake_message_valid;       ///< brake/wheel speed message OK
+  bool engine_message_valid;  ///< engine speed/torque message OK (E2E and timeout)
+  bool pedal_message_valid;   ///< accelerator message OK
+  bool brake_message_valid;   ///< brake/wheel speed message OK
 };
 
 /// Selector lever position (the driver's gear-range choice).
@@ -76,10 +76,10 @@ constexpr uint32_t kTcuMaxRxFramesPerStep = 8U;
 /// timed out or failed its E2E check (then the tips of `driver` are used as well).
 struct TcuInputs {
   SensorInputs sensors;
-  DriverInputs driver;                            ///< hard-wired fallback, see above
-  CanFrame rx_frames[kTcuMaxRxFramesPerStep];     ///< received since the last step, in arrival order
-  uint32_t rx_frame_count;                        ///< valid entries of rx_frames (clamped to the capacity)
-  bool step_overrun;                              ///< scheduler: the previous step missed its 1 ms deadline
+  DriverInputs driver;                         ///< hard-wired fallback, see above
+  CanFrame rx_frames[kTcuMaxRxFramesPerStep];  ///< received since the last step, in arrival order
+  uint32_t rx_frame_count;                     ///< valid entries of rx_frames (clamped to the capacity)
+  bool step_overrun;                           ///< scheduler: the previous step missed its 1 ms deadline
 };
 
 /// Gear identifiers as used by the state machine and the CAN status message.
@@ -93,23 +93,23 @@ constexpr uint32_t kTcuMaxTxFramesPerStep = 2U;
 /// coil quickly). The target currents are the outer controllers' commands, for telemetry
 /// and diagnostics (the plant only sees the duty).
 struct TcuOutputs {
-  float pcv1_duty;                   ///< [-1, 1] H-bridge duty, pressure control valve 1 (towards 2nd/4th)
-  float pcv2_duty;                   ///< [-1, 1] H-bridge duty, pressure control valve 2 (towards 1st/3rd/5th/R)
-  float clutch_valve_duty;           ///< [-1, 1] H-bridge duty, clutch proportional valve
-  float pcv1_current_target_A;       ///< current-loop set point, PCV1
-  float pcv2_current_target_A;       ///< current-loop set point, PCV2
+  float pcv1_duty;              ///< [-1, 1] H-bridge duty, pressure control valve 1 (towards 2nd/4th)
+  float pcv2_duty;              ///< [-1, 1] H-bridge duty, pressure control valve 2 (towards 1st/3rd/5th/R)
+  float clutch_valve_duty;      ///< [-1, 1] H-bridge duty, clutch proportional valve
+  float pcv1_current_target_A;  ///< current-loop set point, PCV1
+  float pcv2_current_target_A;  ///< current-loop set point, PCV2
   float clutch_valve_current_target_A;
-  bool sv1_on;                       ///< switch valve 1 energized (gate selection, Table 2.1)
-  bool sv2_on;                       ///< switch valve 2 energized
-  float engine_torque_request_Nm;    ///< torque limit requested from the engine ECU
-  bool torque_intervention_active;   ///< engine must follow engine_torque_request_Nm
-  float clutch_target_mm;            ///< clutch release travel commanded (0 closed; feedforward in slip control)
-  Gear current_gear;                 ///< engaged gear (state machine)
-  Gear target_gear;                  ///< strategy / fault-reaction target
-  uint8_t shift_state;               ///< ShiftState id (gear_shift_state_machine.hpp)
-  uint8_t active_dtc_count;          ///< diagnostic trouble codes currently confirmed
-  uint8_t fault_reaction_level;      ///< FaultReaction applied (fault_reaction.hpp): 0 none .. 5 clutch open/neutral
-  bool warning_lamp;                 ///< transmission warning lamp request
+  bool sv1_on;                      ///< switch valve 1 energized (gate selection, Table 2.1)
+  bool sv2_on;                      ///< switch valve 2 energized
+  float engine_torque_request_Nm;   ///< torque limit requested from the engine ECU
+  bool torque_intervention_active;  ///< engine must follow engine_torque_request_Nm
+  float clutch_target_mm;           ///< clutch release travel commanded (0 closed; feedforward in slip control)
+  Gear current_gear;                ///< engaged gear (state machine)
+  Gear target_gear;                 ///< strategy / fault-reaction target
+  uint8_t shift_state;              ///< ShiftState id (gear_shift_state_machine.hpp)
+  uint8_t active_dtc_count;         ///< diagnostic trouble codes currently confirmed
+  uint8_t fault_reaction_level;     ///< FaultReaction applied (fault_reaction.hpp): 0 none .. 5 clutch open/neutral
+  bool warning_lamp;                ///< transmission warning lamp request
   CanFrame tx_frames[kTcuMaxTxFramesPerStep];  ///< frames due this step (E2E protected), send in order
   uint32_t tx_frame_count;
 };

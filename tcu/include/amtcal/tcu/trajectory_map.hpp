@@ -15,7 +15,6 @@
 namespace amtcal {
 namespace tcu {
 
-
 struct TrajectoryDurations {
   float t1_ms;  ///< pre-synchronization: neutral -> synchronization position
   float t2_ms;  ///< synchronization: speed difference to zero

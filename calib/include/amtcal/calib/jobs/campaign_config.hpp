@@ -46,8 +46,8 @@ struct CampaignOptimizer {
   std::uint64_t max_evaluations = 0;     ///< 0 = no budget
   std::size_t coverage_successive = 0;   ///< coverage rule (thesis: 2 over 0.96); 0 = off
   double coverage_threshold = 0.96;
-  double decision_step_ms = 1.0;         ///< the thesis's whole milliseconds; 0 = continuous
-  std::string mutation = "table-5.1";    ///< NSGA-II/SPEA2 mutation rate preset
+  double decision_step_ms = 1.0;       ///< the thesis's whole milliseconds; 0 = continuous
+  std::string mutation = "table-5.1";  ///< NSGA-II/SPEA2 mutation rate preset
 };
 
 struct CampaignSettings {

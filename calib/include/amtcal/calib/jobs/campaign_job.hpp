@@ -36,9 +36,9 @@ using PointRunner = std::function<PointOutcome(const CampaignSettings&, const Ca
 
 struct CampaignReport {
   std::size_t points = 0;
-  std::size_t resumed = 0;   ///< taken from DIR/state
-  std::size_t computed = 0;  ///< optimized in this run
-  std::size_t failed = 0;    ///< no successful attempt
+  std::size_t resumed = 0;        ///< taken from DIR/state
+  std::size_t computed = 0;       ///< optimized in this run
+  std::size_t failed = 0;         ///< no successful attempt
   std::uint64_t evaluations = 0;  ///< SiL evaluations of the points computed in this run
   double wall_s = 0.0;
   std::vector<std::string> maps_written;  ///< map names

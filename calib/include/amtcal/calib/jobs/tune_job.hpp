@@ -46,8 +46,8 @@ struct TuneSettings {
   std::uint64_t noise_seed = 1;
   int tail_ms = 60;
   double effort_weight_pct_per_A_s = 0.0;  ///< valve-effort term of the objective (opt/controller_tuning.hpp)
-  unsigned threads = 0;  ///< 0 = all hardware threads
-  std::uint64_t seed = 1;  ///< stage k's GA seed is seed + k - 1 unless the stage sets its own
+  unsigned threads = 0;                    ///< 0 = all hardware threads
+  std::uint64_t seed = 1;                  ///< stage k's GA seed is seed + k - 1 unless the stage sets its own
   std::vector<TuneStageSettings> stages;
   bool compare = true;  ///< the Table 3.7 comparison on the default case + adaptability sweeps
 };

@@ -66,7 +66,7 @@ constexpr double kIncompleteShiftPenalty = 1.0;
 /// e_NRMS of every case with calibration `cal` on `bench`, as a fraction (mean), and whether all
 /// completed; shared by the evaluator and the job's before/after report.
 struct TrackingScore {
-  double e_nrms = 0.0;     ///< mean fixed-window e_NRMS over the cases, fraction
+  double e_nrms = 0.0;      ///< mean fixed-window e_NRMS over the cases, fraction
   double effort_A_s = 0.0;  ///< mean current-target variation over the cases, A/s
   /// e_nrms + effort_weight_pct_per_A_s / 100 x effort_A_s + kIncompleteShiftPenalty per
   /// incomplete case / cases

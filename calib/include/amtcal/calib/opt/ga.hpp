@@ -63,7 +63,7 @@ using GaProgressCallback = std::function<void(const GaProgress&)>;
 struct GaResult {
   GaIndividual best;
   std::vector<GenerationStats> history;  ///< max_generations + 1 entries
-  std::vector<GaIndividual> population;    ///< the final population, fittest first
+  std::vector<GaIndividual> population;  ///< the final population, fittest first
   /// Evaluations run; evaluations + reused_evaluations = n + max_generations x offspring_count.
   std::uint64_t evaluations = 0;
   std::uint64_t reused_evaluations = 0;  ///< individuals that took an earlier result (reuse_evaluations)

@@ -15,9 +15,9 @@
 namespace amtcal::bus {
 
 struct CanWireFrame {
-  canid_t can_id = 0;  ///< Linux layout: identifier | CAN_EFF_FLAG | CAN_RTR_FLAG | CAN_ERR_FLAG
-  uint8_t len = 0;     ///< payload bytes: 0..8 classic, one of 0..8,12,16,20,24,32,48,64 FD
-  bool fd = false;     ///< CAN FD frame (canfd_frame on the wire)
+  canid_t can_id = 0;    ///< Linux layout: identifier | CAN_EFF_FLAG | CAN_RTR_FLAG | CAN_ERR_FLAG
+  uint8_t len = 0;       ///< payload bytes: 0..8 classic, one of 0..8,12,16,20,24,32,48,64 FD
+  bool fd = false;       ///< CAN FD frame (canfd_frame on the wire)
   uint8_t fd_flags = 0;  ///< CANFD_BRS, CANFD_ESI
   std::array<uint8_t, CANFD_MAX_DLEN> data{};
 };

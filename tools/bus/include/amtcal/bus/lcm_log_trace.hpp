@@ -13,10 +13,10 @@ namespace amtcal::bus {
 
 struct LogTrace {
   calib::ShiftTrace trace;
-  std::size_t plant_messages = 0;    ///< plant_state events decoded
-  std::size_t tcu_messages = 0;      ///< tcu_state events decoded
-  std::size_t other_events = 0;      ///< events on other channels (ignored)
-  std::size_t dropped_samples = 0;   ///< plant samples before the first tcu_state, or not after the previous one in time
+  std::size_t plant_messages = 0;   ///< plant_state events decoded
+  std::size_t tcu_messages = 0;     ///< tcu_state events decoded
+  std::size_t other_events = 0;     ///< events on other channels (ignored)
+  std::size_t dropped_samples = 0;  ///< plant samples before the first tcu_state, or not after the previous one in time
 };
 
 /// Rules: plant samples must be in increasing time_s order (an out-of-order or repeated

@@ -13,14 +13,14 @@
 namespace amtcal::bus {
 
 struct CanReceiveCounters {
-  uint64_t frames_in = 0;         ///< handed to the TCU
-  uint64_t bad_datagrams = 0;     ///< BadFrame from the channel (wrong size, length)
-  uint64_t not_for_tcu = 0;       ///< FD, extended, remote or over-length frames
-  uint64_t error_frames = 0;      ///< controller error frames other than bus-off
+  uint64_t frames_in = 0;      ///< handed to the TCU
+  uint64_t bad_datagrams = 0;  ///< BadFrame from the channel (wrong size, length)
+  uint64_t not_for_tcu = 0;    ///< FD, extended, remote or over-length frames
+  uint64_t error_frames = 0;   ///< controller error frames other than bus-off
   uint64_t bus_off_events = 0;
-  uint64_t overflow_frames = 0;   ///< read beyond the buffer's capacity in one call (dropped)
-  uint64_t channel_errors = 0;    ///< other failures (closed, system)
-  CanStatus last_error;           ///< the most recent non-timeout failure
+  uint64_t overflow_frames = 0;  ///< read beyond the buffer's capacity in one call (dropped)
+  uint64_t channel_errors = 0;   ///< other failures (closed, system)
+  CanStatus last_error;          ///< the most recent non-timeout failure
 };
 
 /// Reads until the channel has nothing more (at most 4 x capacity reads, so a flooding

@@ -24,8 +24,8 @@ struct TcuShiftTelemetry {
 amtcal_lcm::plant_state to_lcm(const plant::PlantOutputs& plant);
 
 /// time_s: the step's time (simulation or node clock).
-amtcal_lcm::tcu_state to_lcm(const tcu::TcuOutputs& outputs, const tcu::TcuState& state,
-                             const TcuShiftTelemetry& shift, double time_s);
+amtcal_lcm::tcu_state to_lcm(const tcu::TcuOutputs& outputs, const tcu::TcuState& state, const TcuShiftTelemetry& shift,
+                             double time_s);
 
 amtcal_lcm::shift_quality to_lcm(const calib::ShiftCriteria& criteria);
 
