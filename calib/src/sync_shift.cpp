@@ -10,6 +10,7 @@
 #include "amtcal/plant/gearbox.hpp"
 #include "amtcal/plant/sensors.hpp"
 #include "amtcal/tcu/asmc.hpp"
+#include "amtcal/tcu/sync_speed_difference.hpp"
 #include "amtcal/tcu/gear_ratios.hpp"
 #include "amtcal/tcu/sync_valves.hpp"
 #include "amtcal/tcu/tcu.hpp"
@@ -57,9 +58,7 @@ plant::OperatingPoint operating_point(const plant::PlantParams& p, const SyncBen
 
 tcu::ActuatorMeasurements measurements(const tcu::SensorInputs& s, int to_gear) {
   const tcu::Gear g = tcu::forward_gear(static_cast<std::uint32_t>(to_gear));
-  // eq. 3.4 as the plant defines it: delta omega = omega2 * i_k - omega1 (at the input shaft).
-  const float dw =
-      tcu::speed_difference_rad_s(s.input_shaft_speed_rpm, s.output_shaft_speed_rpm, 1.0F, tcu::gear_ratio(g));
+  const float dw = tcu::sync_speed_difference_rad_s(g, s.input_shaft_speed_rpm, s.output_shaft_speed_rpm);
   return tcu::ActuatorMeasurements{s.gear_position_mm,
                                    s.clutch_position_mm,
                                    dw,

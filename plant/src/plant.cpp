@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "amtcal/plant/gearbox.hpp"
+#include "amtcal/plant/synchronizer.hpp"
 #include "plant_model.hpp"
 
 namespace amtcal::plant {
@@ -443,7 +445,11 @@ void Plant::update_outputs() {
   o.shift_force_N = e.shift_force_N;
   o.engaged_gear = e.driveline_modes.engaged_gear;
   o.active_sync_stage = model_->modes.sleeve.stage;
-  o.sync_speed_difference_rad_s = e.sleeve_context.gear != 0 ? e.sleeve_context.speed_difference_rad_s : 0.0;
+  const int side_gear = e.sleeve_context.gear;
+  o.sync_speed_difference_rad_s =
+      side_gear != 0 ? sync_speed_difference_rad_s(synchronizer_of_gear(p.gearbox, side_gear), e.side_gear_ratio,
+                                                   e.driveline.input_speed_rad_s, e.driveline.output_speed_rad_s)
+                     : 0.0;
   o.sync_friction_torque_Nm = e.sync_friction_torque_Nm;
   o.clutch_position_mm = 1e3 * e.release_travel_m;
   o.clutch_capacity_Nm = e.clutch_capacity_Nm;

@@ -62,7 +62,7 @@ void sleeve_stage_roots(const SleeveTravelParams& p, const SleeveMode& mode, con
         g[2] = std::abs(c.stick_torque_Nm) - c.indexing_torque_Nm;                       // ring no longer blocks
       } else {
         // delta omega reaches zero (offset: after the cone broke loose it starts at zero)
-        g[1] = static_cast<double>(mode.lock_sign) * c.speed_difference_rad_s + kZeroSpeedOffset_rad_s;
+        g[1] = static_cast<double>(mode.lock_sign) * c.slip_at_input_rad_s + kZeroSpeedOffset_rad_s;
       }
       break;
     case SyncStage::Unlocking:
@@ -110,9 +110,9 @@ SleeveTransition sleeve_stage_transition(const SleeveTravelParams& p, const Slee
           t.impact = true;  // nothing to shift into on this side: rigid mechanical block
           t.set_travel_m = side_d(p.sync_point_m);
           t.mode.held = pressing > 0.0;
-        } else if (std::abs(c.speed_difference_rad_s) > p.synchronous_tolerance_rad_s) {
+        } else if (std::abs(c.slip_at_input_rad_s) > p.synchronous_tolerance_rad_s) {
           t.mode.stage = SyncStage::Locking;  // the ring blocks (elastic contact): stage 2
-          t.mode.lock_sign = c.speed_difference_rad_s > 0.0 ? 1 : -1;
+          t.mode.lock_sign = c.slip_at_input_rad_s > 0.0 ? 1 : -1;
         } else {
           t.mode.stage = SyncStage::Unlocking;  // already synchronous: the ring does not block
         }

@@ -18,12 +18,18 @@ double sync_indexing_torque_Nm(const SynchronizerParams& p, double shift_force_N
          (std::sin(half) + mu * std::cos(half));  // eq. 2.9
 }
 
-double sync_speed_difference_rad_s(double gear_ratio, double input_speed_rad_s, double output_speed_rad_s) {
-  return output_speed_rad_s * gear_ratio - input_speed_rad_s;  // eq. 3.4, referred to the input shaft
+double sync_slip_at_input_rad_s(double gear_ratio, double input_speed_rad_s, double output_speed_rad_s) {
+  return output_speed_rad_s * gear_ratio - input_speed_rad_s;
 }
 
 double sync_torque_to_input_factor(const SynchronizerParams& p, double gear_ratio) {
   return p.hub_on_output_shaft ? 1.0 / gear_ratio : 1.0;
+}
+
+double sync_speed_difference_rad_s(const SynchronizerParams& p, double gear_ratio, double input_speed_rad_s,
+                                   double output_speed_rad_s) {
+  return sync_slip_at_input_rad_s(gear_ratio, input_speed_rad_s, output_speed_rad_s) *
+         sync_torque_to_input_factor(p, gear_ratio);  // eq. 3.4
 }
 
 }  // namespace amtcal::plant

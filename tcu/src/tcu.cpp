@@ -4,6 +4,7 @@
 #include "amtcal/tcu/gate_selection.hpp"
 #include "amtcal/tcu/gear_ratios.hpp"
 #include "amtcal/tcu/scalar.hpp"
+#include "amtcal/tcu/sync_speed_difference.hpp"
 
 namespace amtcal {
 namespace tcu {
@@ -78,20 +79,6 @@ constexpr bool is_launch_gear(Gear g) { return (g == Gear::First) || (g == Gear:
 bool launch_owns_clutch(ShiftState s, Gear engaged, Gear shift_target) {
   const bool gear = is_launch_gear(engaged) || ((s == ShiftState::ClutchClose) && is_launch_gear(shift_target));
   return gear && ((s == ShiftState::Idle) || (s == ShiftState::ClutchClose) || (s == ShiftState::TorqueUp));
-}
-
-/// Synchronizer speed difference of the gear being engaged, eq. 3.4: the 1/2, 5/R hubs run
-/// with n2, the idler with n1/i; the 3/4 hub sits on the input shaft (Fig. A.1), so the
-/// products swap.
-float sync_speed_difference_rad_s(Gear g, const SensorInputs& s) {
-  const float ratio = gear_ratio(g);
-  if (ratio <= 0.0F) {
-    return 0.0F;
-  }
-  if ((g == Gear::Third) || (g == Gear::Fourth)) {
-    return speed_difference_rad_s(s.output_shaft_speed_rpm, s.input_shaft_speed_rpm, ratio, 1.0F);
-  }
-  return speed_difference_rad_s(s.input_shaft_speed_rpm, s.output_shaft_speed_rpm, 1.0F / ratio, 1.0F);
 }
 
 /// Latches the operating point when a shift starts and looks up its (t1, t2, t3) when the
@@ -247,7 +234,7 @@ TcuOutputs tcu_step(TcuState& state, const TcuCalibration& cal, const TcuInputs&
   state.actuator_command = actuator_command(state, cal, gs, sm);
   const ActuatorMeasurements meas{s.gear_position_mm,
                                   s.clutch_position_mm,
-                                  sync_speed_difference_rad_s(gs.command.sleeve_target_gear, s),
+                                  sync_speed_difference_rad_s(gs.command.sleeve_target_gear, s.input_shaft_speed_rpm, s.output_shaft_speed_rpm),
                                   s.engine_speed_rpm - s.input_shaft_speed_rpm,
                                   s.pcv1_current_A,
                                   s.pcv2_current_A,

@@ -33,7 +33,7 @@ struct SyncRig final : OdeSystem {
     c.travel_m = x[0];
     c.applied_force_N =
         force_N - detent_locking_force_N(actuator.detent, x[0], x[1]) - bearing_friction_N(actuator, x[1]);
-    c.speed_difference_rad_s = sync_speed_difference_rad_s(ratio(), x[2], output_speed);
+    c.slip_at_input_rad_s = sync_slip_at_input_rad_s(ratio(), x[2], output_speed);
     c.gear = gear;
     if (mode.stage == SyncStage::Locking) {
       c.ring_contact_force_N = ring_contact_force_N(gb.travel, mode, x[0], x[1]);
@@ -63,7 +63,7 @@ struct SyncRig final : OdeSystem {
 struct StageRecord {
   SyncStage stage;
   double t_s;
-  double speed_difference_rad_s;
+  double slip_at_input_rad_s;
 };
 }  // namespace
 
@@ -81,8 +81,8 @@ TEST(Synchronizer, TorquesFollowEq2_8And2_9AndTheRingBlocks) {
     EXPECT_GT(sync_friction_torque_Nm(*s, f), sync_indexing_torque_Nm(*s, f));
   }
   EXPECT_EQ(sync_friction_torque_Nm(gb.sync12, -5.0), 0.0);
-  // eq. 3.4: the output speed seen through the gear minus the input speed.
-  EXPECT_DOUBLE_EQ(sync_speed_difference_rad_s(2.0, 100.0, 40.0), -20.0);
+  // The slip at the input: the output speed seen through the gear minus the input speed.
+  EXPECT_DOUBLE_EQ(sync_slip_at_input_rad_s(2.0, 100.0, 40.0), -20.0);
 }
 
 TEST(Synchronizer, FiveStagesInOrderUnderAConstantShiftForce) {
@@ -93,7 +93,7 @@ TEST(Synchronizer, FiveStagesInOrderUnderAConstantShiftForce) {
   o.absolute_tolerance = Eigen::Vector3d(1e-7, 1e-5, 1e-4);
   o.root_count = kSleeveRootCount;
   CvodeIntegrator integ(rig, x0, 0.0, o);
-  std::vector<StageRecord> stages{{SyncStage::Free, 0.0, rig.context(x0.data()).speed_difference_rad_s}};
+  std::vector<StageRecord> stages{{SyncStage::Free, 0.0, rig.context(x0.data()).slip_at_input_rad_s}};
   double t = 0.0;
   while (t < 0.4 && !(rig.mode.stage == SyncStage::Engaged && rig.mode.held)) {
     const IntegratorStep step = integ.advance_to(0.4);
@@ -112,7 +112,7 @@ TEST(Synchronizer, FiveStagesInOrderUnderAConstantShiftForce) {
       }
       if (tr.engaged_now) y[2] = rig.ratio() * rig.output_speed;  // dog teeth mesh: speeds equal
       if (tr.mode.stage != rig.mode.stage) {
-        stages.push_back({tr.mode.stage, t, before.speed_difference_rad_s});
+        stages.push_back({tr.mode.stage, t, before.slip_at_input_rad_s});
       }
       rig.mode = tr.mode;
     }
@@ -121,7 +121,7 @@ TEST(Synchronizer, FiveStagesInOrderUnderAConstantShiftForce) {
   // Stages 0 -> 1 -> 2 -> 3 -> 4 -> 5, each exactly once.
   ::testing::Message trace;
   for (const StageRecord& r : stages) {
-    trace << "stage " << static_cast<int>(r.stage) << " at " << r.t_s << " s, dw " << r.speed_difference_rad_s << "; ";
+    trace << "stage " << static_cast<int>(r.stage) << " at " << r.t_s << " s, dw " << r.slip_at_input_rad_s << "; ";
   }
   SCOPED_TRACE(trace);
   ASSERT_EQ(stages.size(), 6U);
@@ -130,8 +130,8 @@ TEST(Synchronizer, FiveStagesInOrderUnderAConstantShiftForce) {
   const StageRecord& unlocking = stages[3];
   const StageRecord& engaging = stages[5];
   // Locking brings delta omega to zero ...
-  EXPECT_LT(locking.speed_difference_rad_s, -70.0);
-  EXPECT_NEAR(unlocking.speed_difference_rad_s, 0.0, 0.05);
+  EXPECT_LT(locking.slip_at_input_rad_s, -70.0);
+  EXPECT_NEAR(unlocking.slip_at_input_rad_s, 0.0, 0.05);
   // ... in the time the cone torque needs (independent estimate: J |dw| / (T_R / i + drag)),
   // with the force on the ring = shift force − static detent force at the sync point (eq. 2.7:
   // F_spring tan(gamma) on the sine ramp of DetentParams, 3 mm of a 4 mm crest).
@@ -142,11 +142,11 @@ TEST(Synchronizer, FiveStagesInOrderUnderAConstantShiftForce) {
       rig.force_N - (dp.pin_preload_N + dp.pin_stiffness_N_m * lift) * dp.max_ramp_slope * std::sin(phase);
   const double t_r = 0.090 * ring_force * 0.10 / std::sin(6.5 * kPi / 180.0);
   const double expected_lock_s =
-      rig.input_inertia * std::abs(locking.speed_difference_rad_s) / (t_r / rig.ratio() + rig.drag_Nm);
+      rig.input_inertia * std::abs(locking.slip_at_input_rad_s) / (t_r / rig.ratio() + rig.drag_Nm);
   EXPECT_NEAR(unlocking.t_s - locking.t_s, expected_lock_s, 0.1 * expected_lock_s);
   // ... and without the synchronizing torque the drag makes it grow again before engagement
   // (Fig. 2.16 "speed difference increases"): by drag / J over stages 3 and 4.
   const double expected_rise = rig.drag_Nm / rig.input_inertia * (engaging.t_s - unlocking.t_s);
-  EXPECT_GT(engaging.speed_difference_rad_s, 0.1);
-  EXPECT_NEAR(engaging.speed_difference_rad_s, expected_rise, 0.05 * expected_rise + 0.01);
+  EXPECT_GT(engaging.slip_at_input_rad_s, 0.1);
+  EXPECT_NEAR(engaging.slip_at_input_rad_s, expected_rise, 0.05 * expected_rise + 0.01);
 }

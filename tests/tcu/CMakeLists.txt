@@ -8,7 +8,7 @@ target_include_directories(test_tcu PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 # current loop, ASMC, clutch controller, calibration table; test plants in actuator_test_plant.hpp.
 amtcal_add_gtest(test_tcu_actuator LABEL tcu
   SOURCES test_super_twisting.cpp test_robust_differentiator.cpp test_fuzzy_tuner.cpp test_pi_controller.cpp
-          test_current_controller.cpp test_position_trajectory.cpp test_asmc_tracking.cpp
+          test_current_controller.cpp test_position_trajectory.cpp test_asmc_tracking.cpp test_sync_speed_difference.cpp
           test_clutch_controller.cpp test_actuator_calibration.cpp
   LIBS amtcal::tcu)
 # Zero heap: tests/rules/test_no_heap_in_step.cpp drives the whole tcu_step (all units) through shifts.

@@ -338,16 +338,6 @@ TEST(AsmcTracking, HoldModeBringsTheSleeveBackToNeutral) {
   EXPECT_GT(r.min_mm, 17.0);  // no run through neutral into the other gate's sync position
 }
 
-TEST(AsmcTracking, SpeedDifferenceIsEquation34) {
-  // 1 -> 2 upshift at 1660 1/min (SPEC §4.3): output shaft n2 = 1660 / 3.455 = 480.5 1/min with
-  // the 1/2 hub on it (i2todriving = 1); the 2nd idler is driven by the input shaft
-  // (i1todriven = 1/1.955). Delta omega = pi/30 (480.5 - 1660/1.955) = -38.6 rad/s, the order
-  // of Fig. 3.23 b.
-  const float dw = speed_difference_rad_s(1660.0F, 480.46F, 1.0F / 1.955F, 1.0F);
-  EXPECT_NEAR(dw, 3.14159265 / 30.0 * (480.46 - 1660.0 / 1.955), 1e-3);
-  EXPECT_NEAR(dw, -38.6F, 0.1F);
-}
-
 TEST(AsmcTracking, ShiftIntoNeutralHoldsNeutral) {
   // A Shift command with target Neutral must not run a trajectory towards 1st (PCV2's side).
   const HoldRun r = run_command({SyncMode::Shift, Gear::Neutral, 0.0F, ClutchMode::Off, 0.0F, 0.0F, kDefaultDurations},

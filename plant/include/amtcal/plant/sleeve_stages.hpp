@@ -33,7 +33,7 @@ struct SleeveMode {
 struct SleeveContext {
   double travel_m = 0.0;                ///< x
   double applied_force_N = 0.0;         ///< F_cylinder − F_locking − F_bf (sleeve coordinates)
-  double speed_difference_rad_s = 0.0;  ///< eq. 3.4 of the synchronizer on the sleeve's side
+  double slip_at_input_rad_s = 0.0;  ///< sync_slip_at_input_rad_s of the synchronizer on the sleeve's side
   int gear = 0;                         ///< gear on the sleeve's side in the current gate (0: none)
   double cone_capacity_Nm = 0.0;        ///< T_R (eq. 2.8) at the pressing force, referred to the input shaft
   double indexing_torque_Nm = 0.0;      ///< T_Z (eq. 2.9) at the pressing force, referred to the input shaft

@@ -31,11 +31,17 @@ double sync_friction_torque_Nm(const SynchronizerParams& p, double shift_force_N
 /// eq. 2.9 (N·m), zero for a non-positive sleeve force.
 double sync_indexing_torque_Nm(const SynchronizerParams& p, double shift_force_N);
 
-/// Speed difference of the synchronizer of a gear with ratio i (eq. 3.4), referred to the input
-/// shaft: delta omega = omega_driving − omega_driven = omega_2 i − omega_1 (the output-shaft
-/// speed seen at the input through the gear to be engaged, minus the input-shaft speed).
-/// Negative for an upshift (the input shaft must slow down), positive for a downshift.
-double sync_speed_difference_rad_s(double gear_ratio, double input_speed_rad_s, double output_speed_rad_s);
+/// Slip of the synchronizer of a gear with ratio i referred to the input shaft, the quantity the
+/// plant's sleeve stages integrate and compare: omega_2 i − omega_1 (the output-shaft speed seen
+/// at the input through the gear to be engaged, minus the input-shaft speed). Negative for an
+/// upshift (the input shaft must slow down), positive for a downshift.
+double sync_slip_at_input_rad_s(double gear_ratio, double input_speed_rad_s, double output_speed_rad_s);
+
+/// Speed difference of eq. 3.4 (hub minus idler gear, the thesis's delta omega): the slip at the
+/// input shaft times sync_torque_to_input_factor, i.e. divided by i for an output-shaft hub.
+/// Equivalent to tcu::sync_speed_difference_rad_s (tested against it in tests/calib).
+double sync_speed_difference_rad_s(const SynchronizerParams& p, double gear_ratio, double input_speed_rad_s,
+                                   double output_speed_rad_s);
 
 /// Factor that turns the cone friction torque into the torque on the input shaft: the cone acts
 /// on the idler gear (output-shaft hub, seen at the input through 1/i) or directly on the input

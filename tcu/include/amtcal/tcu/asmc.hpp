@@ -81,13 +81,6 @@ struct AsmcOutput {
   float smsc_A;                ///< SMSC command
 };
 
-/// Synchronizer speed difference, eq. 3.4: delta omega = omega_driving - omega_driven with
-/// omega_driving = pi/30 n2 i2todriving, omega_driven = pi/30 n1 i1todriven (for 3rd/4th the
-/// caller swaps the two products, Fig. A.1).
-constexpr float speed_difference_rad_s(float n1_rpm, float n2_rpm, float i1_to_driven, float i2_to_driving) {
-  return (3.14159265F / 30.0F) * ((n2_rpm * i2_to_driving) - (n1_rpm * i1_to_driven));
-}
-
 void asmc_init(AsmcState& state);
 
 AsmcOutput asmc_step(AsmcState& state, const AsmcParams& params, const AsmcInputs& in);
