@@ -17,7 +17,8 @@ static void BM_ActuatorControlStep(benchmark::State& st) {
   slow.trajectory.t1_ms = 200.0F;
   slow.trajectory.t2_ms = 600.0F;
   slow.trajectory.t3_ms = 190.0F;
-  ActuatorCommand cmd{SyncMode::Shift, Gear::Second, 20.0F, ClutchMode::Slip, 4.0F, 300.0F, kDefaultDurations};
+  ActuatorCommand cmd{
+      SyncMode::Shift, Gear::Second, 20.0F, ClutchMode::Slip, 4.0F, 300.0F, durations_of(slow.trajectory)};
   ActuatorMeasurements m{};
   m.battery_voltage_V = 13.5F;
   m.pcv1_current_A = 0.7F;

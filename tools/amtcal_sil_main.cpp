@@ -21,6 +21,7 @@
 #include "amtcal/calib/input_error.hpp"
 #include "amtcal/calib/scenario.hpp"
 #include "amtcal/calib/tracking_comparison.hpp"
+#include "amtcal/calib/trajectory_duration_range.hpp"
 #include "amtcal/plant/plant_params.hpp"
 
 namespace {
@@ -122,9 +123,7 @@ int run_shifts(const Options& o) {
   bool all_ok = true;
   const auto cal = file_calibration(o);
   for (SyncShiftRun run : s.runs()) {
-    if (cal)
-      run.calibration =
-          o.controller.empty() ? *cal : actuator_calibration_for(run.controller, *cal, run.t1_ms, run.t2_ms, run.t3_ms);
+    if (cal) run.calibration = o.controller.empty() ? *cal : actuator_calibration_for(run.controller, *cal);
     TraceRecorder recorder(s.signals);
     SyncShiftResult r = bench.run(run, recorder);
     if (!r.error && acceleration_source(o) != AccelerationSource::Seat) {
@@ -165,9 +164,12 @@ int main(int argc, char** argv) {
   Options o;
   app.add_option("--scenario", o.scenario_path,
                  "scenario file (TOML, docs/SCENARIOS.md); default: thesis 1->2, (92, 182, 84) ms");
-  app.add_option("--t1", o.t1, "pre-synchronization duration t1, ms")->check(CLI::Range(1.0, 2000.0));
-  app.add_option("--t2", o.t2, "synchronization duration t2, ms")->check(CLI::Range(1.0, 2000.0));
-  app.add_option("--t3", o.t3, "post-synchronization duration t3, ms")->check(CLI::Range(1.0, 2000.0));
+  app.add_option("--t1", o.t1, "pre-synchronization duration t1, ms")
+      ->check(CLI::Range(kMinTrajectoryDuration_ms, kMaxTrajectoryDuration_ms));
+  app.add_option("--t2", o.t2, "synchronization duration t2, ms")
+      ->check(CLI::Range(kMinTrajectoryDuration_ms, kMaxTrajectoryDuration_ms));
+  app.add_option("--t3", o.t3, "post-synchronization duration t3, ms")
+      ->check(CLI::Range(kMinTrajectoryDuration_ms, kMaxTrajectoryDuration_ms));
   app.add_option("--controller", o.controller, "synchronizer position controller")
       ->check(CLI::IsMember({"asmc", "asmc-nofuzzy", "asmc-nosmpc", "pi"}));
   app.add_flag("--noise", o.noise, "sensor noise (Fig. 3.28 position noise and the other channels)");

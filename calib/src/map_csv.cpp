@@ -11,6 +11,7 @@
 #include "amtcal/calib/csv_text.hpp"
 #include "amtcal/calib/input_error.hpp"
 #include "amtcal/calib/parse_number.hpp"
+#include "amtcal/calib/trajectory_duration_range.hpp"
 
 namespace amtcal::calib {
 namespace {
@@ -25,7 +26,8 @@ constexpr std::string_view kSchema = "# amtcal-map 1";
 constexpr std::array<const char*, 3> kModes{"comfort", "middle", "sport"};
 constexpr const char* kX = "shift_speed_rpm";
 constexpr const char* kY = "input_torque_Nm";
-constexpr Range kXRange{0.0, 8000.0}, kYRange{-500.0, 500.0}, kDurationRange{1.0, 5000.0};
+constexpr Range kXRange{0.0, 8000.0}, kYRange{-500.0, 500.0},
+    kDurationRange{kMinTrajectoryDuration_ms, kMaxTrajectoryDuration_ms};
 constexpr std::size_t kMaxBreakpoints = 16;
 
 struct NamedRange {

@@ -4,11 +4,12 @@
 #include <stdexcept>
 
 #include "amtcal/calib/config.hpp"
+#include "amtcal/calib/trajectory_duration_range.hpp"
 
 namespace amtcal::calib {
 namespace {
 
-constexpr Range kDuration_ms{1.0, 2000.0};  // the TCU trajectory's accepted durations
+constexpr Range kDuration_ms{kMinTrajectoryDuration_ms, kMaxTrajectoryDuration_ms};
 
 Scenario read(ConfigFile& file) {
   ConfigTable& root = file.root();

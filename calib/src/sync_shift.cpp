@@ -7,11 +7,12 @@
 #include <stdexcept>
 
 #include "amtcal/calib/sil_coupling.hpp"
+#include "amtcal/calib/trajectory_duration_range.hpp"
 #include "amtcal/plant/gearbox.hpp"
 #include "amtcal/plant/sensors.hpp"
 #include "amtcal/tcu/asmc.hpp"
-#include "amtcal/tcu/sync_speed_difference.hpp"
 #include "amtcal/tcu/gear_ratios.hpp"
+#include "amtcal/tcu/sync_speed_difference.hpp"
 #include "amtcal/tcu/sync_valves.hpp"
 #include "amtcal/tcu/tcu.hpp"
 
@@ -120,20 +121,16 @@ const std::vector<SyncController>& all_controllers() {
   return v;
 }
 
-tcu::ActuatorCalibration actuator_calibration_for(SyncController c, double t1_ms, double t2_ms, double t3_ms) {
-  return actuator_calibration_for(c, tcu::default_actuator_calibration(), t1_ms, t2_ms, t3_ms);
-}
-
-tcu::ActuatorCalibration actuator_calibration_for(SyncController c, const tcu::ActuatorCalibration& base, double t1_ms,
-                                                  double t2_ms, double t3_ms) {
+tcu::ActuatorCalibration actuator_calibration_for(SyncController c, const tcu::ActuatorCalibration& base) {
   tcu::ActuatorCalibration cal = base;
-  cal.trajectory.t1_ms = static_cast<float>(t1_ms);
-  cal.trajectory.t2_ms = static_cast<float>(t2_ms);
-  cal.trajectory.t3_ms = static_cast<float>(t3_ms);
   cal.asmc.fuzzy_enabled = c != SyncController::AsmcNoFuzzy;
   cal.asmc.smpc_enabled = c != SyncController::AsmcNoSmpc;
   cal.use_pi_baseline = c == SyncController::Pi;
   return cal;
+}
+
+tcu::ActuatorCalibration run_calibration(const SyncShiftRun& run) {
+  return run.calibration ? *run.calibration : actuator_calibration_for(run.controller);
 }
 
 std::string SilError::describe() const {
@@ -169,8 +166,8 @@ SyncShiftBench::SyncShiftBench(const plant::PlantParams& params, const SyncBench
   tcu::input_conditioning_init(cond);
   const tcu::ActuatorCalibration cal = tcu::default_actuator_calibration();
   const tcu::ActuatorCommand hold{
-      tcu::SyncMode::Hold,   tcu::Gear::Neutral, cal.trajectory.neutral_mm, tcu::ClutchMode::Off, 0.0F, 0.0F,
-      tcu::kDefaultDurations};
+      tcu::SyncMode::Hold,       tcu::Gear::Neutral, cal.trajectory.neutral_mm, tcu::ClutchMode::Off, 0.0F, 0.0F,
+      tcu::TrajectoryDurations{}};
   plant::SensorModel sensors(0, plant::SensorNoiseParams::noiseless());
   for (int k = 0; k < setup_.settle_ms; ++k) {
     const plant::SensorReadings r = sensors.read(plant_->outputs(), setup_.battery_voltage_V, plant_->time_s());
@@ -218,39 +215,51 @@ EvaluationSettings SyncShiftBench::evaluation_settings() const {
   return shift_evaluation_settings(params_, setup_.from_gear, setup_.to_gear);
 }
 
+tcu::TrajectoryDurations SyncShiftBench::shift_durations(const SyncShiftRun& run,
+                                                         const tcu::ActuatorCalibration& cal) const {
+  if (run.from_maps) {
+    const TrajectoryFromMaps& m = *run.from_maps;
+    bool from_map = false;
+    return tcu::shift_trajectory_durations(
+        m.maps, cal.trajectory, tcu::forward_gear(static_cast<std::uint32_t>(setup_.from_gear)),
+        tcu::forward_gear(static_cast<std::uint32_t>(setup_.to_gear)), m.kind, m.mode,
+        pre_.conditioning.last_good.input_shaft_speed_rpm, m.input_torque_Nm, from_map);
+  }
+  const tcu::TrajectoryDurations d{static_cast<float>(run.t1_ms), static_cast<float>(run.t2_ms),
+                                   static_cast<float>(run.t3_ms)};
+  for (float t : {d.t1_ms, d.t2_ms, d.t3_ms}) {
+    if (!is_trajectory_duration(static_cast<double>(t))) {
+      throw std::invalid_argument(trajectory_duration_range_error());
+    }
+  }
+  return d;
+}
+
 SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, bool measure_time) {
   return this->run(run, own_recorder_, measure_time);
 }
 
 SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& recorder, bool measure_time) {
-  for (double t : {run.t1_ms, run.t2_ms, run.t3_ms}) {
-    if (!(t >= static_cast<double>(tcu::kTrajectoryMinDuration_ms) &&
-          t <= static_cast<double>(tcu::kTrajectoryMaxDuration_ms))) {
-      throw std::invalid_argument("trajectory durations must lie in [1, 2000] ms");
-    }
-  }
   if (run.tail_ms < 0) throw std::invalid_argument("tail_ms must not be negative");
+  const tcu::ActuatorCalibration cal = run_calibration(run);
+  const tcu::TrajectoryDurations durations = shift_durations(run, cal);
   plant_->restore(pre_.plant);
   tcu::ActuatorControlState act = pre_.actuator;
   tcu::InputConditioningState cond = pre_.conditioning;
   plant::SensorModel sensors(run.seed, run.noise ? plant::SensorNoiseParams{} : plant::SensorNoiseParams::noiseless());
-  tcu::ActuatorCalibration cal = actuator_calibration_for(run.controller, run.t1_ms, run.t2_ms, run.t3_ms);
-  if (run.calibration) {
-    cal = *run.calibration;
-    cal.trajectory.t1_ms = static_cast<float>(run.t1_ms);
-    cal.trajectory.t2_ms = static_cast<float>(run.t2_ms);
-    cal.trajectory.t3_ms = static_cast<float>(run.t3_ms);
-  }
-  // The durations come from the calibration (kDefaultDurations = use cal.trajectory).
+  // The durations reach the actuator control through the command, as in tcu_step.
   const tcu::ActuatorCommand cmd{tcu::SyncMode::Shift,
                                  tcu::forward_gear(static_cast<std::uint32_t>(setup_.to_gear)),
                                  cal.trajectory.neutral_mm,
                                  tcu::ClutchMode::Off,
                                  0.0F,
                                  0.0F,
-                                 tcu::kDefaultDurations};
+                                 durations};
   // The trajectory advances in whole 1 ms steps.
-  const int steps = static_cast<int>(std::ceil(run.t1_ms + run.t2_ms + run.t3_ms)) + run.tail_ms;
+  const int steps =
+      static_cast<int>(std::ceil(static_cast<double>(durations.t1_ms) + static_cast<double>(durations.t2_ms) +
+                                 static_cast<double>(durations.t3_ms))) +
+      run.tail_ms;
 
   const EvaluationSettings settings = evaluation_settings();
   const double end_progress_mm =

@@ -69,7 +69,7 @@ std::vector<TrackingRow> compare_controllers(SyncShiftBench& bench, const std::v
       SyncShiftRun run = tc.run;
       run.controller = c;
       run.stop_once_evaluated = false;  // the fixed window is the whole trajectory and tail
-      if (base != nullptr) run.calibration = actuator_calibration_for(c, *base, run.t1_ms, run.t2_ms, run.t3_ms);
+      if (base != nullptr) run.calibration = actuator_calibration_for(c, *base);
       const SyncShiftResult r = bench.run(run, recorder);
       TrackingRow row;
       row.controller = c;

@@ -29,13 +29,6 @@ SyncValveCurrents sync_position_loop(ActuatorControlState& state, const Actuator
   return asmc_step(state.asmc, cal.asmc, in).currents;
 }
 
-/// A commanded duration, or the calibration's default when it is not usable.
-float duration_or_default(float commanded_ms, float default_ms) {
-  return (is_finite(commanded_ms) && (commanded_ms > 0.0F))
-             ? clamp(commanded_ms, kTrajectoryMinDuration_ms, kTrajectoryMaxDuration_ms)
-             : default_ms;
-}
-
 SyncDemand sync_step(ActuatorControlState& state, const ActuatorCalibration& cal, const ActuatorCommand& command,
                      const ActuatorMeasurements& meas) {
   // "Shift into neutral" has no valve or direction (Table 2.1): it means holding neutral.
@@ -56,11 +49,12 @@ SyncDemand sync_step(ActuatorControlState& state, const ActuatorCalibration& cal
     if (entering) {
       trajectory_start(state.trajectory, valve_direction(main, cal.pcv1_increases_position), meas.gear_position_mm);
     }
-    // Positions from the calibration, durations of this shift (calibration maps).
+    // Positions from the calibration, durations of this shift from the command (the trajectory
+    // unit keeps them in [kTrajectoryMinDuration_ms, kTrajectoryMaxDuration_ms]).
     TrajectoryParams shift = cal.trajectory;
-    shift.t1_ms = duration_or_default(cmd.trajectory_ms.t1_ms, cal.trajectory.t1_ms);
-    shift.t2_ms = duration_or_default(cmd.trajectory_ms.t2_ms, cal.trajectory.t2_ms);
-    shift.t3_ms = duration_or_default(cmd.trajectory_ms.t3_ms, cal.trajectory.t3_ms);
+    shift.t1_ms = cmd.trajectory_ms.t1_ms;
+    shift.t2_ms = cmd.trajectory_ms.t2_ms;
+    shift.t3_ms = cmd.trajectory_ms.t3_ms;
     d.reference = trajectory_step(state.trajectory, shift, meas.speed_diff_rad_s);
     d.currents = sync_position_loop(state, cal, meas, d.reference, main);
   } else if (cmd.sync_mode == SyncMode::Hold) {

@@ -21,7 +21,7 @@ void tcu_init(TcuState& state) {
   launch_init(state.launch);
   actuator_control_init(state.actuator);
   state.shift_kind = ShiftKind::None;
-  state.trajectory_ms = kDefaultDurations;
+  state.trajectory_ms = TrajectoryDurations{0.0F, 0.0F, 0.0F};  // set when a sleeve trajectory starts
   state.trajectory_from_map = false;
 }
 
@@ -91,15 +91,9 @@ void shift_durations(TcuState& state, const TcuCalibration& cal, const GearShift
     state.shift_torque_Nm = sm.can.engine_message_valid ? sm.can.engine_torque_Nm : 0.0F;
   }
   if (gs.command.sleeve_trajectory_start) {
-    TrajectoryDurations d = kDefaultDurations;
-    state.trajectory_from_map =
-        (cal.trajectory_maps != nullptr) &&
-        lookup_trajectory(*cal.trajectory_maps, state.gear_shift.source_gear, gs.shift_target_gear, state.shift_kind,
-                          sm.driver.mode, state.shift_speed_rpm, state.shift_torque_Nm, d);
-    state.trajectory_ms = state.trajectory_from_map
-                              ? d
-                              : TrajectoryDurations{cal.actuator.trajectory.t1_ms, cal.actuator.trajectory.t2_ms,
-                                                    cal.actuator.trajectory.t3_ms};
+    state.trajectory_ms = shift_trajectory_durations(
+        cal.trajectory_maps, cal.actuator.trajectory, state.gear_shift.source_gear, gs.shift_target_gear,
+        state.shift_kind, sm.driver.mode, state.shift_speed_rpm, state.shift_torque_Nm, state.trajectory_from_map);
   }
 }
 
@@ -232,14 +226,15 @@ TcuOutputs tcu_step(TcuState& state, const TcuCalibration& cal, const TcuInputs&
   // 6. Actuator command with the shift's trajectory durations, then actuator control.
   shift_durations(state, cal, gs, sm);
   state.actuator_command = actuator_command(state, cal, gs, sm);
-  const ActuatorMeasurements meas{s.gear_position_mm,
-                                  s.clutch_position_mm,
-                                  sync_speed_difference_rad_s(gs.command.sleeve_target_gear, s.input_shaft_speed_rpm, s.output_shaft_speed_rpm),
-                                  s.engine_speed_rpm - s.input_shaft_speed_rpm,
-                                  s.pcv1_current_A,
-                                  s.pcv2_current_A,
-                                  s.clutch_valve_current_A,
-                                  s.battery_voltage_V};
+  const ActuatorMeasurements meas{
+      s.gear_position_mm,
+      s.clutch_position_mm,
+      sync_speed_difference_rad_s(gs.command.sleeve_target_gear, s.input_shaft_speed_rpm, s.output_shaft_speed_rpm),
+      s.engine_speed_rpm - s.input_shaft_speed_rpm,
+      s.pcv1_current_A,
+      s.pcv2_current_A,
+      s.clutch_valve_current_A,
+      s.battery_voltage_V};
   const ActuatorControlOutput act = actuator_control_step(state.actuator, cal.actuator, state.actuator_command, meas);
 
   // 7. Output checks: every value finite and in range; the status for the next step.

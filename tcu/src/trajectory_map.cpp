@@ -39,5 +39,16 @@ bool lookup_trajectory(const TrajectoryMapSet& set, Gear from, Gear to, ShiftKin
   return false;
 }
 
+TrajectoryDurations shift_trajectory_durations(const TrajectoryMapSet* set, const TrajectoryParams& defaults, Gear from,
+                                               Gear to, ShiftKind kind, DrivingMode mode, float shift_speed_rpm,
+                                               float input_torque_Nm, bool& from_map) {
+  TrajectoryDurations d = durations_of(defaults);
+  from_map = (set != nullptr) && lookup_trajectory(*set, from, to, kind, mode, shift_speed_rpm, input_torque_Nm, d);
+  if (!from_map) {
+    d = durations_of(defaults);
+  }
+  return d;
+}
+
 }  // namespace tcu
 }  // namespace amtcal

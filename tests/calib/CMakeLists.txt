@@ -53,8 +53,10 @@ amtcal_add_gtest(test_calib_moo LABEL calib
 amtcal_add_gtest(test_sil LABEL sil
   SOURCES sil/test_sync_shift.cpp sil/test_sync_shift_early_stop.cpp sil/test_scenario_files.cpp sil/test_shift_problem.cpp
   LIBS amtcal::calib)
+list(GET AMTCAL_TCU_MAPS 0 AMTCAL_FIRST_TCU_MAP)
 target_compile_definitions(test_sil PRIVATE AMTCAL_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
-                                           AMTCAL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+                                           AMTCAL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                           AMTCAL_FIRST_TCU_MAP="${AMTCAL_FIRST_TCU_MAP}")
 
 # The complete TCU (tcu_step) against the plant with engine, driveline and vehicle (issue 6).
 file(GLOB AMTCAL_VEHICLE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sil/test_vehicle_*.cpp)

@@ -354,9 +354,8 @@ TEST(OptimizeJob, CalibrationFileRelativeToTheConfigAndInTheFingerprint) {
   const jobs::OptimizeSettings pi = read("[controller]\ntype = \"asmc-nofuzzy\"\ncalibration = \"cal.csv\"\n");
   ASSERT_TRUE(pi.shift.run.calibration.has_value());
   EXPECT_FALSE(pi.shift.run.calibration->asmc.fuzzy_enabled);
-  EXPECT_TRUE(
-      same_calibration(*pi.shift.run.calibration,
-                       actuator_calibration_for(SyncController::AsmcNoFuzzy, file.calibration, 92.0, 182.0, 84.0)));
+  EXPECT_TRUE(same_calibration(*pi.shift.run.calibration,
+                               actuator_calibration_for(SyncController::AsmcNoFuzzy, file.calibration)));
   EXPECT_NE(pi.fingerprint(), with_file.fingerprint());
   // A missing file is an error at the key.
   try {

@@ -61,21 +61,23 @@ TEST(SilCoupling, SensorReadingsArriveInTheSameUnits) {
   EXPECT_FLOAT_EQ(s.longitudinal_accel_m_s2, -0.75F);
 }
 
-// The plant's eq. 3.4 (from its synchronizer arrangement and ratios) is the TCU's, gear by gear.
+// The plant's eq. 3.4 (from its synchronizer arrangement) is the TCU's, gear by gear; the TCU's
+// ratios are the printed three-decimal ones of the plant's tooth counts.
 TEST(SilCoupling, PlantAndTcuComputeTheSameSpeedDifference) {
   const amtcal::plant::PlantParams p = amtcal::plant::lupo_amt_parameters();
-  const std::pair<int, amtcal::tcu::Gear> gears[] = {
-      {1, amtcal::tcu::Gear::First},  {2, amtcal::tcu::Gear::Second}, {3, amtcal::tcu::Gear::Third},
-      {4, amtcal::tcu::Gear::Fourth}, {5, amtcal::tcu::Gear::Fifth},  {-1, amtcal::tcu::Gear::Reverse}};
+  const std::pair<int, amtcal::tcu::Gear> gears[] = {{1, amtcal::tcu::Gear::First}, {2, amtcal::tcu::Gear::Second},
+                                                     {3, amtcal::tcu::Gear::Third}, {4, amtcal::tcu::Gear::Fourth},
+                                                     {5, amtcal::tcu::Gear::Fifth}, {-1, amtcal::tcu::Gear::Reverse}};
   const double rad_per_rpm = 3.14159265358979323846 / 30.0;
   for (const auto& [plant_gear, tcu_gear] : gears) {
+    const double ratio = static_cast<double>(amtcal::tcu::gear_ratio(tcu_gear));
+    EXPECT_NEAR(amtcal::plant::gear_ratio(p.gearbox, plant_gear), ratio, 0.5e-3 + 1e-7) << "gear " << plant_gear;
     for (const auto& [n1, n2] : {std::pair{1660.0, 480.5}, std::pair{3000.0, 2900.0}, std::pair{900.0, 1400.0}}) {
       const double plant_dw = amtcal::plant::sync_speed_difference_rad_s(
-          amtcal::plant::synchronizer_of_gear(p.gearbox, plant_gear), amtcal::plant::gear_ratio(p.gearbox, plant_gear),
-          n1 * rad_per_rpm, n2 * rad_per_rpm);
-      const float tcu_dw = amtcal::tcu::sync_speed_difference_rad_s(tcu_gear, static_cast<float>(n1),
-                                                                    static_cast<float>(n2));
-      EXPECT_NEAR(plant_dw, tcu_dw, 1e-5 * std::abs(plant_dw) + 1e-3) << "gear " << plant_gear << " n1 " << n1;
+          amtcal::plant::synchronizer_of_gear(p.gearbox, plant_gear), ratio, n1 * rad_per_rpm, n2 * rad_per_rpm);
+      const float tcu_dw =
+          amtcal::tcu::sync_speed_difference_rad_s(tcu_gear, static_cast<float>(n1), static_cast<float>(n2));
+      EXPECT_NEAR(plant_dw, tcu_dw, 2e-6 * std::abs(plant_dw) + 1e-4) << "gear " << plant_gear << " n1 " << n1;
     }
   }
 }

@@ -38,7 +38,7 @@ Result track(const ActuatorCalibration& cal, Gear gear, amtcal_test::SyncRodPlan
   std::normal_distribution<double> noise(0.0, noise_mm > 0.0 ? noise_mm : 1.0);
   ActuatorControlState st{};
   actuator_control_init(st);
-  const ActuatorCommand cmd{SyncMode::Shift, gear, 20.0F, ClutchMode::Off, 0.0F, 0.0F, kDefaultDurations};
+  const ActuatorCommand cmd{SyncMode::Shift, gear, 20.0F, ClutchMode::Off, 0.0F, 0.0F, durations_of(cal.trajectory)};
   const int n = static_cast<int>(cal.trajectory.t1_ms + cal.trajectory.t2_ms + cal.trajectory.t3_ms) + 50;
   double sum_sq = 0.0;
   double tmin = 1e9;
@@ -257,7 +257,8 @@ SyncResult synchronize(bool smsc) {
   plant.speed_diff_rad_s = -30.0;
   ActuatorControlState st{};
   actuator_control_init(st);
-  const ActuatorCommand cmd{SyncMode::Shift, Gear::Second, 20.0F, ClutchMode::Off, 0.0F, 0.0F, kDefaultDurations};
+  const ActuatorCommand cmd{
+      SyncMode::Shift, Gear::Second, 20.0F, ClutchMode::Off, 0.0F, 0.0F, durations_of(cal.trajectory)};
   double sum_sq = 0.0;
   int n = 0;
   double w0 = 0.0;
@@ -331,8 +332,8 @@ HoldRun run_command(const ActuatorCommand& cmd, double start_mm, int steps, floa
 
 TEST(AsmcTracking, HoldModeBringsTheSleeveBackToNeutral) {
   // Out of 2nd (30 mm) back to neutral: the valve pushing down (PCV2) is chosen on entry.
-  const HoldRun r = run_command({SyncMode::Hold, Gear::Neutral, 20.0F, ClutchMode::Off, 0.0F, 0.0F, kDefaultDurations},
-                                30.0, 600, 20.0F);
+  const HoldRun r = run_command(
+      {SyncMode::Hold, Gear::Neutral, 20.0F, ClutchMode::Off, 0.0F, 0.0F, TrajectoryDurations{}}, 30.0, 600, 20.0F);
   EXPECT_EQ(r.hold_valve, ValveChannel::Pcv2);
   EXPECT_NEAR(r.final_mm, 20.0, 0.1);
   EXPECT_GT(r.min_mm, 17.0);  // no run through neutral into the other gate's sync position
@@ -340,8 +341,8 @@ TEST(AsmcTracking, HoldModeBringsTheSleeveBackToNeutral) {
 
 TEST(AsmcTracking, ShiftIntoNeutralHoldsNeutral) {
   // A Shift command with target Neutral must not run a trajectory towards 1st (PCV2's side).
-  const HoldRun r = run_command({SyncMode::Shift, Gear::Neutral, 0.0F, ClutchMode::Off, 0.0F, 0.0F, kDefaultDurations},
-                                21.0, 400, 20.0F);
+  const HoldRun r = run_command(
+      {SyncMode::Shift, Gear::Neutral, 0.0F, ClutchMode::Off, 0.0F, 0.0F, TrajectoryDurations{}}, 21.0, 400, 20.0F);
   EXPECT_LT(r.max_target_deviation_mm, 1e-6);
   EXPECT_NEAR(r.final_mm, 20.0, 0.1);
 }

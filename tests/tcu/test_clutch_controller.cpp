@@ -45,7 +45,7 @@ TEST(ClutchController, OpensAndClosesToTravelTargets) {
   ActuatorControlState st{};
   actuator_control_init(st);
   ClutchPlant plant;
-  ActuatorCommand cmd{SyncMode::Off, Gear::Neutral, 20.0F, ClutchMode::Position, 7.0F, 0.0F, kDefaultDurations};
+  ActuatorCommand cmd{SyncMode::Off, Gear::Neutral, 20.0F, ClutchMode::Position, 7.0F, 0.0F, TrajectoryDurations{}};
   for (int k = 0; k < 300; ++k) {
     const ActuatorControlOutput o = actuator_control_step(st, cal, cmd, measure(plant));
     plant.advance(o.clutch_valve_duty, 13.5);
@@ -66,7 +66,7 @@ TEST(ClutchController, LaunchSlipControlHoldsTheSlipTarget) {
   ClutchPlant plant;
   plant.travel_mm = 7.0;
   // Feedforward travel 4 mm (slip 400), wanted slip 600 1/min -> travel 4.5 mm.
-  const ActuatorCommand cmd{SyncMode::Off, Gear::Neutral, 20.0F, ClutchMode::Slip, 4.0F, 600.0F, kDefaultDurations};
+  const ActuatorCommand cmd{SyncMode::Off, Gear::Neutral, 20.0F, ClutchMode::Slip, 4.0F, 600.0F, TrajectoryDurations{}};
   for (int k = 0; k < 1500; ++k) {
     const ActuatorControlOutput o = actuator_control_step(st, cal, cmd, measure(plant));
     plant.advance(o.clutch_valve_duty, 13.5);

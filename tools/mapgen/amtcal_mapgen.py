@@ -29,7 +29,7 @@ GEARS = {"1": "First", "2": "Second", "3": "Third", "4": "Fourth", "5": "Fifth"}
 AXES = {"shift_speed_rpm": (0.0, 8000.0), "input_torque_Nm": (-500.0, 500.0)}
 X_AXIS = "shift_speed_rpm"
 Y_AXIS = "input_torque_Nm"
-DURATION_RANGE_MS = (1.0, 5000.0)
+DURATION_RANGE_MS = (1.0, 2000.0)  # tcu::kTrajectoryMinDuration_ms .. kTrajectoryMaxDuration_ms
 CRITERIA = {
     "tsyn_ms": (0.0, 15000.0),
     "D_m_s3": (0.0, 1e4),

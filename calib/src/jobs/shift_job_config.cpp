@@ -48,7 +48,7 @@ ShiftJobConfig read_shift_job_config(ConfigFile& config) {
       if (!std::filesystem::is_regular_file(p, ec)) t->fail("calibration", "cannot open '" + p.string() + "'");
       c.calibration_file = p.string();
       const tcu::ActuatorCalibration base = read_actuator_calibration_csv(p).calibration;
-      r.calibration = t->has("type") ? actuator_calibration_for(r.controller, base, r.t1_ms, r.t2_ms, r.t3_ms) : base;
+      r.calibration = t->has("type") ? actuator_calibration_for(r.controller, base) : base;
     }
     t->finish();
   }
@@ -59,8 +59,7 @@ std::string describe(const ShiftJobConfig& c) {
   const SyncBenchSetup& s = c.setup;
   const SyncShiftRun& r = c.run;
   // The calibration the shifts really use (a changed compiled-in default changes it too).
-  const tcu::ActuatorCalibration effective =
-      r.calibration ? *r.calibration : actuator_calibration_for(r.controller, r.t1_ms, r.t2_ms, r.t3_ms);
+  const tcu::ActuatorCalibration effective = run_calibration(r);
   return "from_gear=" + std::to_string(s.from_gear) + " to_gear=" + std::to_string(s.to_gear) +
          " input_shaft_speed_rpm=" + format_double_exact(s.input_shaft_speed_rpm) +
          " output_speed_held=" + (s.output_speed_held ? "true" : "false") +

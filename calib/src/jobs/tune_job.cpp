@@ -18,6 +18,7 @@
 #include "amtcal/calib/csv_text.hpp"
 #include "amtcal/calib/opt/batch_evaluator.hpp"
 #include "amtcal/calib/parse_number.hpp"
+#include "amtcal/calib/trajectory_duration_range.hpp"
 #include "amtcal/plant/plant_params.hpp"
 
 namespace amtcal::calib::jobs {
@@ -84,9 +85,10 @@ TuneStageSettings read_stage(ConfigTable& t, std::size_t index, std::uint64_t jo
       }
     }
   }
-  const std::vector<double> t1 = t.numbers("t1_ms", {1.0, 2000.0}, 1, 64);
-  const std::vector<double> t2 = t.numbers("t2_ms", {1.0, 2000.0}, 1, 64);
-  const std::vector<double> t3 = t.numbers("t3_ms", {1.0, 2000.0}, 1, 64);
+  const Range duration{kMinTrajectoryDuration_ms, kMaxTrajectoryDuration_ms};
+  const std::vector<double> t1 = t.numbers("t1_ms", duration, 1, 64);
+  const std::vector<double> t2 = t.numbers("t2_ms", duration, 1, 64);
+  const std::vector<double> t3 = t.numbers("t3_ms", duration, 1, 64);
   if (t2.size() != t1.size())
     t.fail("t2_ms", fmt::format("has {} values, t1_ms has {} (one per case)", t2.size(), t1.size()));
   if (t3.size() != t1.size())

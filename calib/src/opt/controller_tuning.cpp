@@ -1,4 +1,5 @@
 #include "amtcal/calib/opt/controller_tuning.hpp"
+#include "amtcal/calib/trajectory_duration_range.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -113,7 +114,7 @@ ControllerTuningProblem::ControllerTuningProblem(const plant::PlantParams& param
   }
   for (const TuningCase& c : spec_.cases) {
     for (double t : {c.t1_ms, c.t2_ms, c.t3_ms}) {
-      if (!(t >= 1.0 && t <= 2000.0)) throw std::invalid_argument("trajectory durations must lie in [1, 2000] ms");
+      if (!is_trajectory_duration(t)) throw std::invalid_argument(trajectory_duration_range_error());
     }
   }
   if (spec_.fuzzy_rules) {

@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "amtcal/calib/actuator_calibration_csv.hpp"
+#include "amtcal/calib/map_csv.hpp"
 #include "amtcal/calib/sync_shift.hpp"
 #include "amtcal/calib/trace_csv.hpp"
 #include "amtcal/calib/tracking_comparison.hpp"
@@ -336,4 +338,70 @@ TEST(SyncShift, CalibrationsWhoseConeHoldsAtItsCapacityComplete) {
     EXPECT_TRUE(r.completed(2)) << c.file << ": " << r.failure(2);
     EXPECT_EQ(first_appearances(r.stage_sequence), (std::vector<int>{0, 1, 2, 3, 4, 5})) << c.file;
   }
+}
+
+namespace {
+
+void expect_identical_criteria(const ShiftCriteria& a, const ShiftCriteria& b, const std::string& what) {
+  ASSERT_TRUE(a.shift_ok) << what << ": " << a.failure;
+  ASSERT_TRUE(b.shift_ok) << what << ": " << b.failure;
+  EXPECT_EQ(a.t1_ms, b.t1_ms) << what;
+  EXPECT_EQ(a.t2_ms, b.t2_ms) << what;
+  EXPECT_EQ(a.t3_ms, b.t3_ms) << what;
+  EXPECT_EQ(a.tsyn_ms, b.tsyn_ms) << what;
+  EXPECT_EQ(a.D_m_s3, b.D_m_s3) << what;
+  EXPECT_EQ(a.apos_m_s2, b.apos_m_s2) << what;
+  EXPECT_EQ(a.jpos_m_s3, b.jpos_m_s3) << what;
+  EXPECT_EQ(a.jneg_m_s3, b.jneg_m_s3) << what;
+  EXPECT_EQ(a.wear_J, b.wear_J) << what;
+  EXPECT_EQ(a.e_nrms_pct, b.e_nrms_pct) << what;
+}
+
+}  // namespace
+
+// What the optimizer evaluates is what a TCU with that map cell does: the bench can take its
+// (t1, t2, t3) through the TCU's own map lookup (shift_trajectory_durations, as tcu_step does), and
+// that gives the same shift, bit for bit, as the bench commanding the cell's durations read from
+// the map file compiled into this TCU.
+TEST(SyncShift, AMapCellCompiledIntoTheTcuAndTheSameDurationsOnTheBenchGiveIdenticalCriteria) {
+  const TrajectoryMapFile map = read_map_csv(AMTCAL_FIRST_TCU_MAP);
+  if (map.gear_from != 1 || map.gear_to != 2 || map.kind != amtcal::tcu::ShiftKind::PowerUpshift) {
+    GTEST_SKIP() << AMTCAL_FIRST_TCU_MAP << " is not a 1->2 power upshift map (AMTCAL_TCU_MAPS points elsewhere)";
+  }
+  // The bench's n1 at the trigger lies inside the first speed interval of the map; the thesis map
+  // holds each mode constant over speed, so the cell is what the TCU reads there.
+  const float n1 = default_bench().pre_shift().conditioning.last_good.input_shaft_speed_rpm;
+  ASSERT_GE(n1, map.x_shift_speed_rpm.front());
+  ASSERT_LE(n1, map.x_shift_speed_rpm[1]);
+  for (const auto mode :
+       {amtcal::tcu::DrivingMode::Comfort, amtcal::tcu::DrivingMode::Middle, amtcal::tcu::DrivingMode::Sport}) {
+    const TrajectoryCell& low = map.at(mode, 0, 0);
+    const TrajectoryCell& high = map.at(mode, 0, 1);
+    ASSERT_EQ(low.t1_ms, high.t1_ms);
+    ASSERT_EQ(low.t2_ms, high.t2_ms);
+    ASSERT_EQ(low.t3_ms, high.t3_ms);
+    SyncShiftRun through_map;
+    through_map.from_maps =
+        TrajectoryFromMaps{&amtcal::tcu::compiled_trajectory_maps(), amtcal::tcu::ShiftKind::PowerUpshift, mode, 0.0F};
+    SyncShiftRun commanded;
+    commanded.t1_ms = low.t1_ms;
+    commanded.t2_ms = low.t2_ms;
+    commanded.t3_ms = low.t3_ms;
+    const SyncShiftResult a = default_bench().run(through_map);
+    const SyncShiftResult b = default_bench().run(commanded);
+    EXPECT_EQ(a.steps, b.steps);
+    expect_identical_criteria(a.criteria, b.criteria, "mode " + std::to_string(static_cast<int>(mode)));
+  }
+  // No map for the shift (an overrun upshift): the calibration's default durations, as in tcu_step.
+  SyncShiftRun unmapped;
+  unmapped.from_maps =
+      TrajectoryFromMaps{&amtcal::tcu::compiled_trajectory_maps(), amtcal::tcu::ShiftKind::OverrunUpshift,
+                         amtcal::tcu::DrivingMode::Middle, 0.0F};
+  const amtcal::tcu::TrajectoryParams defaults = amtcal::tcu::default_actuator_calibration().trajectory;
+  SyncShiftRun fallback;
+  fallback.t1_ms = defaults.t1_ms;
+  fallback.t2_ms = defaults.t2_ms;
+  fallback.t3_ms = defaults.t3_ms;
+  expect_identical_criteria(default_bench().run(unmapped).criteria, default_bench().run(fallback).criteria,
+                            "no map for the shift");
 }

@@ -136,7 +136,7 @@ TEST(SyncShiftEarlyStop, FixedWindowTrackingStillCoversTheWholeTrajectoryAndTail
   EXPECT_EQ(rows[0].e_rms_mm, full.e_rms_mm);
 
   opt::ControllerTuningSpec spec;
-  spec.base = actuator_calibration_for(SyncController::Asmc, 92, 182, 84);
+  spec.base = actuator_calibration_for(SyncController::Asmc);
   const opt::TrackingScore score = opt::score_tracking(bench, spec.base, spec);
   EXPECT_EQ(score.e_nrms, full.e_nrms_pct / 100.0);
 }

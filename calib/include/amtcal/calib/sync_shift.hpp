@@ -26,6 +26,7 @@
 #include "amtcal/tcu/actuator_calibration.hpp"
 #include "amtcal/tcu/actuator_control.hpp"
 #include "amtcal/tcu/input_conditioning.hpp"
+#include "amtcal/tcu/trajectory_map.hpp"
 
 namespace amtcal::calib {
 
@@ -37,11 +38,11 @@ const char* controller_name(SyncController c);
 std::optional<SyncController> controller_from_name(std::string_view name);
 const std::vector<SyncController>& all_controllers();
 
-/// The TCU's default actuator calibration with this controller and trajectory.
-tcu::ActuatorCalibration actuator_calibration_for(SyncController c, double t1_ms, double t2_ms, double t3_ms);
-/// The same on another base calibration (e.g. one read from a calibration file).
-tcu::ActuatorCalibration actuator_calibration_for(SyncController c, const tcu::ActuatorCalibration& base, double t1_ms,
-                                                  double t2_ms, double t3_ms);
+/// A calibration (default: the TCU's compiled one; or e.g. one read from a calibration file) with
+/// the controller variant switched on: the ablations of Table 3.6 or the PI baseline. The
+/// trajectory durations are not part of it: they reach the TCU through the actuator command.
+tcu::ActuatorCalibration actuator_calibration_for(
+    SyncController c, const tcu::ActuatorCalibration& base = tcu::default_actuator_calibration());
 
 /// Where a synchronizer shift starts.
 struct SyncBenchSetup {
@@ -58,6 +59,14 @@ struct SyncBenchSetup {
   /// Road grade under the rolling vehicle (positive uphill): the body decelerates by about
   /// g sin(grade) during the torque-free shift, which the seat acceleration and so D see.
   double road_grade_rad = 0.0;
+};
+
+/// The map lookup of a vehicle TCU for a bench shift (SyncShiftRun::from_maps).
+struct TrajectoryFromMaps {
+  const tcu::TrajectoryMapSet* maps = &tcu::compiled_trajectory_maps();
+  tcu::ShiftKind kind = tcu::ShiftKind::PowerUpshift;
+  tcu::DrivingMode mode = tcu::DrivingMode::Middle;
+  float input_torque_Nm = 0.0F;
 };
 
 /// One shift from the pre-shift state.
@@ -77,10 +86,16 @@ struct SyncShiftRun {
   /// objective) cover the whole trajectory and tail only without it.
   bool stop_once_evaluated = false;
   /// A full actuator calibration (e.g. a tuned one, calib/actuator_calibration_csv): used as it
-  /// is, with only the trajectory durations replaced by t1..t3; `controller` is then ignored.
-  /// Empty: actuator_calibration_for(controller, t1, t2, t3).
+  /// is; `controller` is then ignored. Empty: actuator_calibration_for(controller).
   std::optional<tcu::ActuatorCalibration> calibration;
+  /// Take (t1, t2, t3) from these maps the way tcu_step does (shift_trajectory_durations: the
+  /// cell of this shift, or the calibration's default durations where no map covers it) instead
+  /// of t1_ms..t3_ms; the shift speed is n1 at the trigger.
+  std::optional<TrajectoryFromMaps> from_maps;
 };
+
+/// The actuator calibration a run uses (its own, or the compiled default with its controller).
+tcu::ActuatorCalibration run_calibration(const SyncShiftRun& run);
 
 /// Samples recorded after t_end when a run stops once evaluated: the evaluator reads the first
 /// sample at or after t_end (interpolated crossing) and the one after it (central-difference
@@ -150,6 +165,10 @@ class SyncShiftBench {
   SyncShiftResult run(const SyncShiftRun& run, bool measure_time = false);
 
  private:
+  /// The (t1, t2, t3) the run commands: from the maps or t1_ms..t3_ms (checked against the TCU's
+  /// duration range; std::invalid_argument outside it).
+  tcu::TrajectoryDurations shift_durations(const SyncShiftRun& run, const tcu::ActuatorCalibration& cal) const;
+
   plant::PlantParams params_;
   SyncBenchSetup setup_;
   std::unique_ptr<plant::Plant> plant_;

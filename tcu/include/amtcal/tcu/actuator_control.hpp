@@ -29,13 +29,10 @@ struct ActuatorCommand {
   ClutchMode clutch_mode;
   float clutch_target_mm;  ///< Position: travel target; Slip: feedforward travel
   float clutch_slip_target_rpm;
-  /// Shift mode: (t1, t2, t3) of this shift (from the calibration maps). A duration that is
-  /// not finite or not positive falls back to the calibration's default (cal.trajectory).
+  /// Shift mode: (t1, t2, t3) of this shift, resolved by shift_trajectory_durations (the map
+  /// cell, or the calibration's defaults when no map covers the shift); unused otherwise.
   TrajectoryDurations trajectory_ms;
 };
-
-/// "Use the calibration's default durations" (cal.trajectory.t1_ms .. t3_ms).
-constexpr TrajectoryDurations kDefaultDurations{0.0F, 0.0F, 0.0F};
 
 struct ActuatorMeasurements {
   float gear_position_mm;

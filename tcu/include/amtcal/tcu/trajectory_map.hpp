@@ -9,6 +9,7 @@
 
 #include <cstdint>
 
+#include "amtcal/tcu/position_trajectory.hpp"
 #include "amtcal/tcu/shift_kind.hpp"
 #include "amtcal/tcu/tcu_io.hpp"
 
@@ -20,6 +21,11 @@ struct TrajectoryDurations {
   float t2_ms;  ///< synchronization: speed difference to zero
   float t3_ms;  ///< post-synchronization: synchronization -> end position
 };
+
+/// The default durations a calibration's trajectory carries.
+constexpr TrajectoryDurations durations_of(const TrajectoryParams& p) {
+  return TrajectoryDurations{p.t1_ms, p.t2_ms, p.t3_ms};
+}
 
 /// A view of constant tables. values holds kDrivingModeCount * y_count * x_count entries,
 /// index ((mode * y_count) + iy) * x_count + ix. y_count == 1 makes it a curve over x only.
@@ -43,6 +49,13 @@ struct TrajectoryMapSet {
 /// uses its calibrated default trajectory).
 bool lookup_trajectory(const TrajectoryMapSet& set, Gear from, Gear to, ShiftKind kind, DrivingMode mode,
                        float shift_speed_rpm, float input_torque_Nm, TrajectoryDurations& out);
+
+/// The (t1, t2, t3) of one shift as every path through the TCU resolves them (tcu_step, the SiL
+/// bench): the map cell of the shift, or the calibration's default durations when the set (null:
+/// none) holds no map for it; from_map says which.
+TrajectoryDurations shift_trajectory_durations(const TrajectoryMapSet* set, const TrajectoryParams& defaults, Gear from,
+                                               Gear to, ShiftKind kind, DrivingMode mode, float shift_speed_rpm,
+                                               float input_torque_Nm, bool& from_map);
 
 /// The maps compiled into this TCU build (generated source; see cmake/AmtcalTcuTables.cmake).
 /// Constant data with external linkage, so its address is a constant expression (a
