@@ -1,7 +1,7 @@
 // Cost of the shift-management units in one 1 ms step (CAN rx with E2E for the frames due
 // that millisecond, 21 monitors, DEM, fault reaction, strategy, CAN tx) on a simulated bus.
 // Instruction counts: valgrind --tool=callgrind --toggle-collect='*shift_management_step*'
-// on this binary (see the report of issue 5); the driver's own work is outside the toggle.
+// on this binary; the driver's own work is outside the toggle.
 #include <benchmark/benchmark.h>
 
 #include "../tests/tcu/shift_management_driver.hpp"

@@ -4,7 +4,7 @@
 // 331 simulated ms for the middle pick; SyncShiftRun::stop_once_evaluated, what the optimizers
 // and campaigns run); "full" simulates the whole trajectory and the 60 ms tail (418 ms), as the
 // amtcal-sil CLI does for its trace and the GA tuning for its fixed-window objective. Counters: ms per evaluation (the
-// issue's figure, goal <= 10 ms; the benchmark's CPU time per iteration), and the split between TCU code (sensors,
+// headline figure, goal <= 10 ms; the benchmark's CPU time per iteration), and the split between TCU code (sensors,
 // conditioning, actuator control) and Plant::advance, measured inside the loop with the thread's
 // CPU clock.
 #include <benchmark/benchmark.h>

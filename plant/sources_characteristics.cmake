@@ -1,4 +1,4 @@
-# Sources of the static characteristics and the sensor model (issue 3, "plant-characteristics").
+# Sources of the static characteristics and the sensor model.
 # plant/CMakeLists.txt includes this file and adds the list to the amtcal_plant library.
 set(AMTCAL_PLANT_CHARACTERISTICS_SOURCES
     ${CMAKE_CURRENT_LIST_DIR}/src/clutch_characteristics.cpp

@@ -17,7 +17,7 @@ constexpr double kConeBreakawayFactor = 1.001;
 
 // Delta omega "reaches zero" this far past it: right after the cone broke loose delta omega is
 // still zero (no zero start), and it is the difference of two ~100-300 rad/s states whose
-// integration error is ~1e-2 rad/s (1e-6, as before, was within that noise). 1e-4 rad/s is
+// integration error is ~1e-2 rad/s (1e-6 would be within that noise). 1e-4 rad/s is
 // still nothing physically.
 constexpr double kZeroSpeedOffset_rad_s = 1e-4;
 

@@ -90,7 +90,7 @@ AsmcOutput asmc_step(AsmcState& state, const AsmcParams& params, const AsmcInput
   // locking_min_current_A above i0. A synchronization running ahead of its ramp makes the SMSC
   // (which can only add) and the held FSMPC ask for less force than the detent and the ring's
   // toothing spring-back leave; the sleeve then lifts off, the cone runs free and the sleeve hits
-  // the ring again (2-3 locks per shift on the vehicle's upshifts before this floor).
+  // the ring again (without this floor: 2-3 locks per shift on the vehicle's upshifts).
   float main_A = fsmpc_A + smsc_A;
   if (smsc_on && (main_A < params.locking_min_current_A)) {
     main_A = params.locking_min_current_A;

@@ -58,7 +58,7 @@ target_compile_definitions(test_sil PRIVATE AMTCAL_SCENARIO_DIR="${PROJECT_SOURC
                                            AMTCAL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                            AMTCAL_FIRST_TCU_MAP="${AMTCAL_FIRST_TCU_MAP}")
 
-# The complete TCU (tcu_step) against the plant with engine, driveline and vehicle (issue 6).
+# The complete TCU (tcu_step) against the plant with engine, driveline and vehicle.
 file(GLOB AMTCAL_VEHICLE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sil/test_vehicle_*.cpp)
 amtcal_add_gtest(test_sil_vehicle LABEL sil SOURCES ${AMTCAL_VEHICLE_TESTS} LIBS amtcal::calib)
 target_compile_definitions(test_sil_vehicle PRIVATE AMTCAL_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"

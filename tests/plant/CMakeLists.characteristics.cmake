@@ -1,4 +1,4 @@
-# Tests of the static characteristics and the sensor model (issue 3, "plant-characteristics").
+# Tests of the static characteristics and the sensor model.
 # Included from tests/plant/CMakeLists.txt.
 amtcal_add_gtest(test_plant_characteristics LABEL plant
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_clutch_characteristics.cpp

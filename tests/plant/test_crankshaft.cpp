@@ -1,4 +1,4 @@
-// Crankshaft compliance (issue 3: crankshaft as a spring-damper between split inertias): the
+// Crankshaft compliance (the crankshaft as a spring-damper between split inertias): the
 // driveline equations against the two-mass torque balances written out here, the mode
 // frequency against sqrt(k (1/J_c + 1/J_f)) and the documented 300-600 Hz band, and the rigid
 // engine when the compliance is switched off.

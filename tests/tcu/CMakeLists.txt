@@ -4,7 +4,7 @@ amtcal_add_gtest(test_tcu LABEL tcu
   LIBS amtcal::tcu)
 target_include_directories(test_tcu PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 
-# Actuator control (issue 4): trajectory, super-twisting, differentiator, fuzzy tuner, PI,
+# Actuator control: trajectory, super-twisting, differentiator, fuzzy tuner, PI,
 # current loop, ASMC, clutch controller, calibration table; test plants in actuator_test_plant.hpp.
 amtcal_add_gtest(test_tcu_actuator LABEL tcu
   SOURCES test_super_twisting.cpp test_robust_differentiator.cpp test_fuzzy_tuner.cpp test_pi_controller.cpp
@@ -12,7 +12,7 @@ amtcal_add_gtest(test_tcu_actuator LABEL tcu
           test_clutch_controller.cpp test_actuator_calibration.cpp
   LIBS amtcal::tcu)
 # Zero heap: tests/rules/test_no_heap_in_step.cpp drives the whole tcu_step (all units) through shifts.
-# Shift management (issue 5): CAN basic functions, shift strategy, diagnostics, gear-shift state machine.
+# Shift management: CAN basic functions, shift strategy, diagnostics, gear-shift state machine.
 amtcal_add_gtest(test_tcu_shift_management LABEL tcu
   SOURCES test_crc8_e2e.cpp test_can_signal_codec.cpp test_can_dbc_tables.cpp test_can_rx_tx.cpp
           test_shift_strategy.cpp test_dem.cpp test_diagnostic_monitors.cpp

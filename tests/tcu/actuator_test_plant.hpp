@@ -27,7 +27,7 @@ struct RlCoil {
 struct SyncRodPlant {
   double mass_kg = 0.9;  // SPEC §3.9
   double coulomb_N = 15.0;
-  double viscous_N_s_m = 0.0;      // optional oil throttling; the plant of issue 4 has none
+  double viscous_N_s_m = 0.0;      // optional oil throttling, none by default
   double force_gain_N_A = 600.0;   // c_m / A_slider * A_cylinder (Table A.2, SPEC §3.9)
   double opening_current_A = 0.6;  // i0 of the PCV
   double detent_peak_N = 0.0;      // optional detent around neutral (matched disturbance)

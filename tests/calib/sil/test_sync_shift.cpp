@@ -96,7 +96,7 @@ TEST(SyncShift, TsynFollowsTheCommandedTrajectory) {
   }
   // With a long t3 the released sleeve runs ahead of the reference into the gear (the ring lets
   // go with the cylinder pressurized): it arrives after t1 + t2 but before t1 + t2 + t3
-  // (measured, session 6: 606/685, 403/457, 530/620 ms).
+  // (measured: 606/685, 403/457, 530/620 ms).
   for (const auto& t : std::vector<std::vector<double>>{{216, 242, 227}, {200, 100, 157}, {260, 100, 260}}) {
     const SyncShiftResult r = default_bench().run(run_with(t[0], t[1], t[2]));
     ASSERT_TRUE(r.completed(2)) << t[0] << "/" << t[1] << "/" << t[2] << ": " << r.failure(2);

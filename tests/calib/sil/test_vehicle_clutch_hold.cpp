@@ -1,13 +1,13 @@
-// Root cause of the vehicle shift's empty accumulator (issue 6): the TCU's clutch position
+// Root cause of an empty accumulator in the vehicle shift: the TCU's clutch position
 // control on the plant's closed-centre proportional clutch valve (eq. 2.10-2.12).
 //
 // The valve is a flow valve: in its middle position (null current +- overlap) both ports are
 // shut, so a clutch held at a constant travel needs no oil at all; only the supply's own
-// leakage empties the accumulator. The previous clutch controller gains (c1 40 1/s, lambda 100
-// permille, W 200 permille/s, s0 100 mm/s on a 0.5 A span) made the sampled loop oscillate at ~140 Hz with +-0.55 A
-// through both metering edges: every half period filled the chamber from the supply and the
-// next dumped it to tank, ~1-2 l/min against the pump's 0.8 l/min, so the accumulator fell to
-// its precharge. These tests pin that physically.
+// leakage empties the accumulator. Clutch controller gains of c1 40 1/s, lambda 100 permille,
+// W 200 permille/s, s0 100 mm/s on a 0.5 A span (the former defaults) make the sampled loop
+// oscillate at ~140 Hz with +-0.55 A through both metering edges: every half period fills the
+// chamber from the supply and the next dumps it to tank, ~1-2 l/min against the pump's
+// 0.8 l/min, so the accumulator falls to its precharge. These tests pin that physically.
 #include <gtest/gtest.h>
 
 #include <algorithm>

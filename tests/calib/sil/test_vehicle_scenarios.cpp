@@ -36,7 +36,7 @@ void run_file(const std::string& file) {
     if (s.vehicle->expect.completes) {
       EXPECT_TRUE(engagement_stages_in_order(r.sync_stages)) << file << " " << shift;
       // The one-sided SMSC that stops at synchronization (docs/TCU_CONTROL.md) keeps the sleeve
-      // on the ring: one lock per shift, no lift-off and re-impact (all 32 shifts, session 5).
+      // on the ring: one lock per shift, no lift-off and re-impact (all 32 shifts).
       EXPECT_EQ(ring_locks_in_engagement(r.sync_stages), 1) << file << " " << shift;
       // Power or overrun as the file says: the engine torque's sign at the trigger.
       if (s.vehicle->runs[i].accelerator_pedal_pct > 10.0) {

@@ -24,7 +24,7 @@ struct DrivelineParams {
   TorsionDamperParams torsion_damper;         ///< SPEC §3.9 two-stage damper
   VehicleParams vehicle;                      ///< Table A.9, tyre radius SPEC §3.9
   double clutch_disc_inertia_kg_m2 = 0.0035;  ///< SPEC §3.9
-  /// Crankshaft compliance (issue 3: "crankshaft ... as spring-dampers with split inertias").
+  /// Crankshaft compliance: the crankshaft as a spring-damper between split inertias.
   /// false: engine and flywheel are one rigid inertia J_e (the twist state stays 0).
   bool crankshaft_compliance = true;
   /// Engine side of J_e = 0.11 kg·m² (SPEC §3.9, engine + flywheel): crank, rods, pistons and

@@ -1,7 +1,7 @@
 // The actuator functions of one TCU step (Fig. 1.5, Fig. 3.31): the synchronizer trajectory,
 // the synchronizer position controller (ASMC, or the PI baseline), the clutch position
 // controller and the three inner current loops with dither, ending in signed H-bridge
-// duties. The gear-shift state machine (issue 5) fills ActuatorCommand each step.
+// duties. The gear-shift state machine fills ActuatorCommand each step.
 #ifndef AMTCAL_TCU_ACTUATOR_CONTROL_HPP
 #define AMTCAL_TCU_ACTUATOR_CONTROL_HPP
 

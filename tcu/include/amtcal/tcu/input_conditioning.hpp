@@ -1,6 +1,6 @@
 // First basic function of every step: no NaN or inf measured value reaches a controller.
 // A non-finite sensor value is replaced by the last finite one and counted; the counter
-// is what diagnostics (issue 5) debounces into a DTC.
+// is what diagnostics debounces into a DTC.
 #ifndef AMTCAL_TCU_INPUT_CONDITIONING_HPP
 #define AMTCAL_TCU_INPUT_CONDITIONING_HPP
 

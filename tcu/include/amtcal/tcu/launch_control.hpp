@@ -1,4 +1,4 @@
-// Launch and creep (issue 5 item 3; thesis Fig. 1.5 "driving functions"): at standstill in
+// Launch and creep (thesis Fig. 1.5 "driving functions"): at standstill in
 // 1st or R the gear is engaged but the clutch is not simply closed. The unit owns the
 // clutch while the car is slower than launch_max_speed_kmh in a launch gear and the shift
 // state machine is not moving the sleeve:
