@@ -31,35 +31,55 @@ endfunction()
 
 # amtcal_tcu_calibration(<target> CALIBRATION <calibration.csv>)
 #
-# Compiles an actuator calibration file (docs/TUNING.md) into constant data of <target>:
-# tools/mapgen/amtcal_calgen.py (the maps generator's sibling, sharing its validation code)
-# validates it and generates <build>/generated/include/amtcal/tcu/compiled_actuator_calibration.hpp
-# with constexpr compiled_actuator_calibration(), which tcu::default_actuator_calibration()
-# returns. A bad file fails the build with file:line:column: field: reason.
+# The calibration schema and the actuator calibration file, compiled into constant data of
+# <target>:
+#  * tools/mapgen/amtcal_schemagen.py reads tcu/calibration/schema.toml (every calibration value,
+#    declared once) and generates <build>/generated/include/amtcal/tcu/schema/*.hpp: the
+#    member-wise defaults of every unit, the actuator id enum, range and accessor tables, and the
+#    host-test view of all values (docs/TUNING.md, "Calibration schema");
+#  * tools/mapgen/amtcal_calgen.py (the maps generator's sibling, sharing its validation code and
+#    taking its field list from the same schema) validates the CSV and generates
+#    <build>/generated/include/amtcal/tcu/compiled_actuator_calibration.hpp with constexpr
+#    compiled_actuator_calibration(), which tcu::default_actuator_calibration() returns.
+# A bad schema or file fails the build with its message (file:line:column: field: reason).
 function(amtcal_tcu_calibration target)
   cmake_parse_arguments(ARG "" "CALIBRATION" "" ${ARGN})
-  find_package(Python3 QUIET COMPONENTS Interpreter)
+  find_package(Python3 3.11 QUIET COMPONENTS Interpreter)
   if(NOT Python3_Interpreter_FOUND)
-    message(FATAL_ERROR "amtcal: python3 not found (needed to compile the actuator calibration). Install the Debian package 'python3'.")
+    message(FATAL_ERROR "amtcal: python3 >= 3.11 not found (needed to compile the calibration schema). Install the Debian package 'python3'.")
   endif()
   if(NOT EXISTS ${ARG_CALIBRATION})
     message(FATAL_ERROR "amtcal_tcu_calibration: calibration file ${ARG_CALIBRATION} does not exist")
   endif()
   # Relative to this file, so a project that adds tcu/ as a subdirectory finds them too.
   set(source_dir ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/..)
-  set(generator ${source_dir}/tools/mapgen/amtcal_calgen.py)
-  set(ranges ${source_dir}/tcu/include/amtcal/tcu/actuator_calibration_ranges.hpp)
+  set(mapgen ${source_dir}/tools/mapgen)
+  set(schema ${source_dir}/tcu/calibration/schema.toml)
   set(include_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/include)
+  set(schema_dir ${include_dir}/amtcal/tcu/schema)
+  set(schema_headers)
+  foreach(name actuator_calibration_table actuator_defaults gear_shift_defaults shift_timeouts_defaults
+               feedback_defaults launch_defaults tcu_defaults strategy_defaults monitors_defaults dem_defaults
+               reaction_defaults tcu_calibration_values)
+    list(APPEND schema_headers ${schema_dir}/${name}.hpp)
+  endforeach()
   set(out ${include_dir}/amtcal/tcu/compiled_actuator_calibration.hpp)
-  file(MAKE_DIRECTORY ${include_dir}/amtcal/tcu)
+  file(MAKE_DIRECTORY ${schema_dir})
+  add_custom_command(
+    OUTPUT ${schema_headers}
+    COMMAND Python3::Interpreter ${mapgen}/amtcal_schemagen.py --schema ${schema} --out-dir ${schema_dir}
+    DEPENDS ${mapgen}/amtcal_schemagen.py ${mapgen}/amtcal_schema.py ${schema}
+    COMMENT "Generating ${target} calibration tables from ${schema}"
+    VERBATIM)
   add_custom_command(
     OUTPUT ${out}
-    COMMAND Python3::Interpreter ${generator} --ranges ${ranges} --out ${out} ${ARG_CALIBRATION}
-    DEPENDS ${generator} ${source_dir}/tools/mapgen/amtcal_csv_file.py ${ranges} ${ARG_CALIBRATION}
+    COMMAND Python3::Interpreter ${mapgen}/amtcal_calgen.py --schema ${schema} --out ${out} ${ARG_CALIBRATION}
+    DEPENDS ${mapgen}/amtcal_calgen.py ${mapgen}/amtcal_csv_file.py ${mapgen}/amtcal_schema.py ${schema}
+            ${ARG_CALIBRATION}
     COMMENT "Compiling ${target} actuator calibration: ${ARG_CALIBRATION}"
     VERBATIM)
-  add_custom_target(${target}_calibration_header DEPENDS ${out})
+  add_custom_target(${target}_calibration_header DEPENDS ${out} ${schema_headers})
   add_dependencies(${target} ${target}_calibration_header)
-  target_sources(${target} PRIVATE ${out})
+  target_sources(${target} PRIVATE ${out} ${schema_headers})
   target_include_directories(${target} PUBLIC ${include_dir})
 endfunction()

@@ -45,6 +45,13 @@ amtcal_tcu_tables(amtcal_tcu MAPS ${AMTCAL_TCU_MAPS})
 set(AMTCAL_TCU_CALIBRATION ${CMAKE_CURRENT_SOURCE_DIR}/calibration/actuator_default.csv
     CACHE FILEPATH "Actuator calibration CSV compiled into the tcu library")
 amtcal_tcu_calibration(amtcal_tcu CALIBRATION ${AMTCAL_TCU_CALIBRATION})
+# docs/CALIBRATION_PARAMETERS.md from the schema (the ctest calibration_docs_current checks it).
+add_custom_target(amtcal_calibration_docs
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/../tools/mapgen/amtcal_schemagen.py
+          --schema ${CMAKE_CURRENT_SOURCE_DIR}/calibration/schema.toml
+          --docs ${CMAKE_CURRENT_SOURCE_DIR}/../docs/CALIBRATION_PARAMETERS.md
+  COMMENT "Regenerating docs/CALIBRATION_PARAMETERS.md from tcu/calibration/schema.toml"
+  VERBATIM)
 
 # Dependency rule: tcu must never include a plant or calib header (nor Eigen, SUNDIALS, ...).
 # Their include paths are not visible to this target, so such an include fails to compile;

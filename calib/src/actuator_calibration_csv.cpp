@@ -17,84 +17,32 @@ namespace amtcal::calib {
 namespace {
 
 // The format's rules, shared with tools/mapgen/amtcal_calgen.py (keep both in step; the ctest
-// calibration_format_agreement feeds both the same files and compares the messages).
+// CalibrationFile.GeneratorAgreesWithTheReaderOnEveryBadFile feeds both the same files and compares
+// the messages). The field list, ranges and cross-value rules are not written here: both take them
+// from tcu/calibration/schema.toml (tcu::kActuatorFields, tcu::kActuatorConstraints).
 constexpr std::string_view kSchema = "# amtcal-calibration 1";
 constexpr std::array<const char*, 4> kMeta{"name", "source", "created", "tool_version"};
 constexpr std::array<const char*, 3> kHeader{"parameter", "value", "unit"};
 constexpr std::array<const char*, tcu::kFuzzyInputSets> kInputSets{"NB", "NM", "NS", "ZO", "PS", "PM", "PB"};
 constexpr std::array<const char*, tcu::kFuzzyOutputSets> kOutputSets{"NB", "NM", "NS", "NZ", "PZ", "PS", "PM", "PB"};
 constexpr std::array<const char*, 2> kRuleBlocks{"asmc.fuzzy.rules.dw_code", "asmc.fuzzy.rules.dlambda_code"};
-/// The four super-twisting laws whose form fields are not in tcu::kActuatorParamRanges.
-constexpr std::array<const char*, 4> kLaws{"asmc.fsmpc.law", "asmc.smpc.law", "asmc.smsc.law", "clutch.smc.law"};
-constexpr std::array<const char*, 5> kFlags{"asmc.fuzzy_enabled", "asmc.smpc_enabled", "asmc.smsc_enabled",
-                                            "pcv1_increases_position", "use_pi_baseline"};
-
-tcu::SuperTwistingParams& law(tcu::ActuatorCalibration& c, std::size_t i) {
-  switch (i) {
-    case 0:
-      return c.asmc.fsmpc.law;
-    case 1:
-      return c.asmc.smpc.law;
-    case 2:
-      return c.asmc.smsc.law;
-    default:
-      return c.clutch.smc.law;
-  }
-}
-
-bool& flag(tcu::ActuatorCalibration& c, std::size_t i) {
-  switch (i) {
-    case 0:
-      return c.asmc.fuzzy_enabled;
-    case 1:
-      return c.asmc.smpc_enabled;
-    case 2:
-      return c.asmc.smsc_enabled;
-    case 3:
-      return c.pcv1_increases_position;
-    default:
-      return c.use_pi_baseline;
-  }
-}
-
-/// Where field i lives: a float or a bool.
+/// Where field i (tcu::kActuatorFields order) lives: a float or a bool.
 struct Slot {
   float* f = nullptr;
   bool* b = nullptr;
 };
 
-constexpr std::size_t kLawFields = 4;  // integrator_limit, output_min, output_max, bounded
-
 Slot slot(tcu::ActuatorCalibration& c, std::size_t i) {
-  if (i < tcu::kActuatorParamCount) return {tcu::actuator_param_slot(c, tcu::kActuatorParamRanges[i].id), nullptr};
-  i -= tcu::kActuatorParamCount;
-  if (i < kLaws.size() * kLawFields) {
-    tcu::SuperTwistingParams& l = law(c, i / kLawFields);
-    switch (i % kLawFields) {
-      case 0:
-        return {&l.integrator_limit, nullptr};
-      case 1:
-        return {&l.output_min, nullptr};
-      case 2:
-        return {&l.output_max, nullptr};
-      default:
-        return {nullptr, &l.bounded};
-    }
-  }
-  return {nullptr, &flag(c, i - kLaws.size() * kLawFields)};
+  const tcu::ActuatorField& fd = tcu::kActuatorFields[i];
+  if (fd.type == tcu::CalibrationValueType::Bool) return {nullptr, &fd.bool_access.get(c)};
+  return {&fd.float_access.get(c), nullptr};
 }
 
 std::vector<CalibrationField> make_fields() {
   std::vector<CalibrationField> v;
-  for (const tcu::ActuatorParamRange& r : tcu::kActuatorParamRanges) v.push_back({r.name, r.unit, r.min, r.max, false});
-  for (const char* l : kLaws) {
-    const std::string p(l);
-    v.push_back({p + ".integrator_limit", "-", 0.0F, 10.0F, false});
-    v.push_back({p + ".output_min", "-", -1.0F, 0.0F, false});
-    v.push_back({p + ".output_max", "-", 0.0F, 1.0F, false});
-    v.push_back({p + ".bounded", "bool", 0.0F, 1.0F, true});
+  for (const tcu::ActuatorField& f : tcu::kActuatorFields) {
+    v.push_back({f.name, f.unit, f.min, f.max, f.type == tcu::CalibrationValueType::Bool});
   }
-  for (const char* f : kFlags) v.push_back({f, "bool", 0.0F, 1.0F, true});
   return v;
 }
 
@@ -282,24 +230,11 @@ ActuatorCalibrationFile parse_actuator_calibration_csv(const std::string& text, 
   for (std::size_t b = 0; b < kRuleBlocks.size(); ++b) {
     if (block_line[b] == 0) r.fail(0, 0, kRuleBlocks[b], "rule table missing");
   }
-  // Consistency between values.
-  const tcu::ActuatorCalibration& c = out.calibration;
-  for (std::size_t k = 1; k < tcu::kFuzzyOutputSets; ++k) {
-    if (!(c.asmc.fuzzy.output_centre[k] > c.asmc.fuzzy.output_centre[k - 1])) {
-      const std::string key = "asmc.fuzzy.output_centre[" + std::to_string(k) + "]";
-      r.fail(seen_line[field_index[key]], 0, key, "output centres must increase strictly");
+  // Rules between values (the schema's constraints, the ones actuator_calibration_valid() checks).
+  for (const tcu::ActuatorConstraint& k : tcu::kActuatorConstraints) {
+    if (!tcu::actuator_constraint_holds(out.calibration, k)) {
+      r.fail(seen_line[k.field], 0, fields[k.field].name, k.message);
     }
-  }
-  if (c.clutch.min_current_A > c.clutch.max_current_A) {
-    r.fail(seen_line[field_index["clutch.min_current_A"]], 0, "clutch.min_current_A",
-           "must not exceed clutch.max_current_A");
-  }
-  for (const char* l : kLaws) {
-    tcu::ActuatorCalibration copy = c;
-    const std::string key = std::string(l) + ".output_min";
-    const float lo = *slot(copy, field_index[key]).f;
-    const float hi = *slot(copy, field_index[std::string(l) + ".output_max"]).f;
-    if (!(lo < hi)) r.fail(seen_line[field_index[key]], 0, key, "must be below " + std::string(l) + ".output_max");
   }
   out.metadata =
       CalibrationMetadata{meta["name"].first, meta["source"].first, meta["created"].first, meta["tool_version"].first};

@@ -3,6 +3,7 @@
 #include "amtcal/tcu/gate_selection.hpp"
 #include "amtcal/tcu/lookup_table.hpp"
 #include "amtcal/tcu/scalar.hpp"
+#include "amtcal/tcu/schema/shift_timeouts_defaults.hpp"
 
 namespace amtcal {
 namespace tcu {
@@ -12,27 +13,26 @@ using S = ShiftState;
 using E = ShiftEvent;
 using A = ShiftAction;
 
-// The whole gear-shift behaviour. Timeouts: torque intervention ~100 ms engine response;
-// clutch 8 mm travel; synchronization = t1 + t2 + t3 <= 750 ms (each phase <= 250 ms, SPEC
-// §4.1) plus margin; the thesis's complete 1->2 shift takes ~950 ms (Fig. 2.33).
+// The whole gear-shift behaviour. The state timeouts are declared in tcu/calibration/schema.toml
+// (block shift_timeouts, with the reasons for their values).
 // clang-format off
 constexpr ShiftTransition kShiftTransitions[kShiftTransitionCount] = {
     // state               event                   action                    next                timeout_ms
     {S::Idle,            E::ShiftRequested,     A::StartShift,           S::TorqueDown,        0U},
     {S::TorqueDown,      E::TorqueReduced,      A::OpenClutch,           S::ClutchOpen,        0U},
-    {S::TorqueDown,      E::Timeout,            A::AbortKeepGear,        S::ClutchClose,     150U},
+    {S::TorqueDown,      E::Timeout,            A::AbortKeepGear,        S::ClutchClose,     kTorqueDownTimeout_ms},
     {S::ClutchOpen,      E::ClutchOpened,       A::SleeveToNeutral,      S::SleeveToNeutral,   0U},
-    {S::ClutchOpen,      E::Timeout,            A::AbortKeepGear,        S::ClutchClose,     200U},
+    {S::ClutchOpen,      E::Timeout,            A::AbortKeepGear,        S::ClutchClose,     kClutchOpenTimeout_ms},
     {S::SleeveToNeutral, E::TargetIsNeutral,    A::CloseClutch,          S::ClutchClose,       0U},
     {S::SleeveToNeutral, E::SleeveInNeutral,    A::SelectGate,           S::GateSelect,        0U},
-    {S::SleeveToNeutral, E::TimeoutNoGearToKeep, A::EnterFailsafe,       S::Failsafe,        300U},
-    {S::SleeveToNeutral, E::Timeout,            A::AbortKeepGear,        S::ClutchClose,     300U},
+    {S::SleeveToNeutral, E::TimeoutNoGearToKeep, A::EnterFailsafe,      S::Failsafe,       kSleeveToNeutralTimeout_ms},
+    {S::SleeveToNeutral, E::Timeout,            A::AbortKeepGear,        S::ClutchClose,    kSleeveToNeutralTimeout_ms},
     {S::GateSelect,      E::GateSelected,       A::StartSynchronization, S::Synchronize,       0U},
-    {S::GateSelect,      E::Timeout,            A::HandleTimeout,        S::SleeveToNeutral, 200U},
+    {S::GateSelect,      E::Timeout,            A::HandleTimeout,        S::SleeveToNeutral, kGateSelectTimeout_ms},
     {S::Synchronize,     E::SleeveEngaged,      A::CloseClutch,          S::ClutchClose,       0U},
-    {S::Synchronize,     E::Timeout,            A::HandleTimeout,        S::SleeveToNeutral, 1000U},
+    {S::Synchronize,     E::Timeout,            A::HandleTimeout,        S::SleeveToNeutral, kSynchronizeTimeout_ms},
     {S::ClutchClose,     E::ClutchClosedSynced, A::RampTorqueUp,         S::TorqueUp,          0U},
-    {S::ClutchClose,     E::Timeout,            A::RampTorqueUp,         S::TorqueUp,        800U},
+    {S::ClutchClose,     E::Timeout,            A::RampTorqueUp,         S::TorqueUp,        kClutchCloseTimeout_ms},
     {S::TorqueUp,        E::TorqueRampDone,     A::FinishShift,          S::Idle,              0U},
     {S::Failsafe,        E::ShiftRequested,     A::StartShift,           S::TorqueDown,        0U},
 };

@@ -2,8 +2,11 @@
 // errors (file:line:column: field: reason), each a single edit of a good file.
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -26,6 +29,39 @@ ActuatorCalibrationFile hand_tuned_file() {
   f.metadata = {"hand_tuned", "tcu::hand_tuned_actuator_calibration()", "2026-12-12T12:00:00Z", "0.1.0"};
   f.calibration = tcu::hand_tuned_actuator_calibration();
   return f;
+}
+
+std::string shortest(float v) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), v);
+  return ec == std::errc() ? std::string(buf, end) : std::string("nan");
+}
+
+/// The good file with the value of `field` replaced by `value` (the row must exist).
+std::string with_value(const std::string& good, const std::string& field, const std::string& value) {
+  const std::size_t row = good.find("\n" + field + ",");
+  if (row == std::string::npos) return good;
+  const std::size_t from = row + field.size() + 2;
+  const std::size_t to = good.find(',', from);
+  std::string s = good;
+  return s.replace(from, to - from, value);
+}
+
+/// A bad value of every float row: just below min and just above max (the nearest floats).
+struct OutOfRange {
+  std::string field, value, expected;
+};
+std::vector<OutOfRange> out_of_range_values() {
+  std::vector<OutOfRange> v;
+  for (const tcu::ActuatorField& f : tcu::kActuatorFields) {
+    if (f.type != tcu::CalibrationValueType::Float32) continue;
+    const std::string allowed = " is out of range (allowed " + shortest(f.min) + " .. " + shortest(f.max) + ")";
+    const std::string where = test::at(f.name, static_cast<int>(std::string(f.name).size()) + 2) + f.name + ": ";
+    for (const float x : {std::nextafter(f.min, -HUGE_VALF), std::nextafter(f.max, HUGE_VALF)}) {
+      v.push_back({f.name, shortest(x), where + shortest(x) + allowed});
+    }
+  }
+  return v;
 }
 
 std::string error_of(const std::string& text) {
@@ -135,6 +171,53 @@ TEST(CalibrationFile, ShippedHandTunedFileIsTheHandTunedCalibration) {
                                       tcu::hand_tuned_actuator_calibration()));
 }
 
+TEST(CalibrationFile, EverySchemaFieldRoundTrips) {
+  // One field at a time moved to the neighbouring float inside its range (booleans flipped): the
+  // file carries it, the reader gives it back bit for bit and actuator_calibration_valid() agrees.
+  const ActuatorCalibrationFile base = hand_tuned_file();
+  ASSERT_EQ(calib::actuator_calibration_fields().size(), tcu::kActuatorFieldCount);
+  for (std::uint32_t i = 0; i < tcu::kActuatorFieldCount; ++i) {
+    const tcu::ActuatorField& fd = tcu::kActuatorFields[i];
+    ActuatorCalibrationFile f = base;
+    if (fd.type == tcu::CalibrationValueType::Bool) {
+      bool& b = fd.bool_access.get(f.calibration);
+      b = !b;
+    } else {
+      float& x = fd.float_access.get(f.calibration);
+      x = std::nextafter(x, x < fd.max ? fd.max : fd.min);
+    }
+    ASSERT_FALSE(calib::same_calibration(f.calibration, base.calibration)) << fd.name;
+    ASSERT_TRUE(tcu::actuator_calibration_valid(f.calibration)) << fd.name;
+    const std::string text = calib::format_actuator_calibration_csv(f);
+    const ActuatorCalibrationFile back = calib::parse_actuator_calibration_csv(text, "cal.csv");
+    EXPECT_TRUE(calib::same_calibration(back.calibration, f.calibration)) << fd.name;
+    if (fd.type == tcu::CalibrationValueType::Float32) {
+      EXPECT_EQ(std::memcmp(&fd.float_access.get_const(back.calibration), &fd.float_access.get_const(f.calibration),
+                            sizeof(float)),
+                0)
+          << fd.name;
+    }
+  }
+}
+
+TEST(CalibrationFile, ValuesJustOutsideTheSchemaRangeAreRejected) {
+  const std::string good = calib::format_actuator_calibration_csv(hand_tuned_file());
+  int n = 0;
+  for (const OutOfRange& e : out_of_range_values()) {
+    const std::string bad = with_value(good, e.field, e.value);
+    ASSERT_NE(bad, good) << e.field;
+    EXPECT_EQ(error_of(bad), e.expected) << e.field;
+    // The TCU's own check rejects the same value.
+    tcu::ActuatorCalibration c = hand_tuned_file().calibration;
+    for (const tcu::ActuatorField& f : tcu::kActuatorFields) {
+      if (e.field == f.name) f.float_access.get(c) = std::strtof(e.value.c_str(), nullptr);
+    }
+    EXPECT_FALSE(tcu::actuator_calibration_valid(c)) << e.field << " = " << e.value;
+    ++n;
+  }
+  EXPECT_EQ(n, 2 * (87 + 12));  // the GA floats and the 3 float form fields of the 4 laws
+}
+
 TEST(CalibrationFile, MissingFileIsAnInputError) {
   EXPECT_THROW(calib::read_actuator_calibration_csv("/nonexistent/cal.csv"), calib::InputError);
 }
@@ -164,5 +247,36 @@ TEST(CalibrationFile, GeneratorAgreesWithTheReaderOnEveryBadFile) {
     ++n;
   }
   EXPECT_GE(n, 15);
+}
+
+// Exit 2 and the same message for a value just outside the schema range (every 12th of the bad
+// values, law form fields among them: each run starts a python interpreter).
+TEST(CalibrationFile, GeneratorRejectsValuesJustOutsideTheRangeWithExit2) {
+  const std::string good = calib::format_actuator_calibration_csv(hand_tuned_file());
+  const test::ScratchDir scratch("calgen_range");
+  const std::filesystem::path p = scratch.path() / "cal.csv";
+  std::size_t k = 0;
+  for (const OutOfRange& e : out_of_range_values()) {
+    if ((k++ % 12) != 0) continue;
+    std::ofstream(p, std::ios::binary) << with_value(good, e.field, e.value);
+    const test::CliResult r = test::run_command("cd " + scratch.path().string() + " && " + AMTCAL_PYTHON + " " +
+                                                AMTCAL_CALGEN + " --check cal.csv");
+    std::string msg = r.out;
+    while (!msg.empty() && msg.back() == '\n') msg.pop_back();
+    EXPECT_EQ(r.exit_code, 2) << e.field;
+    EXPECT_EQ(msg, "amtcal_calgen: " + e.expected) << e.field;
+  }
+}
+
+// The generator's field list (from the schema through amtcal_schema.py) is the C++ table's.
+TEST(CalibrationFile, GeneratorListsTheFieldsOfTheCppTable) {
+  const test::CliResult r = test::run_command(std::string(AMTCAL_PYTHON) + " " + AMTCAL_CALGEN + " --list-fields");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::string expected;
+  for (const calib::CalibrationField& f : calib::actuator_calibration_fields()) {
+    expected += f.name + "," + f.unit + "," + shortest(f.min) + "," + shortest(f.max) + "," +
+                (f.is_bool ? "bool" : "float32") + "\n";
+  }
+  EXPECT_EQ(r.out, expected);
 }
 #endif

@@ -9,7 +9,7 @@ target_include_directories(test_tcu PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 amtcal_add_gtest(test_tcu_actuator LABEL tcu
   SOURCES test_super_twisting.cpp test_robust_differentiator.cpp test_fuzzy_tuner.cpp test_pi_controller.cpp
           test_current_controller.cpp test_position_trajectory.cpp test_asmc_tracking.cpp test_sync_speed_difference.cpp
-          test_clutch_controller.cpp test_actuator_calibration.cpp
+          test_clutch_controller.cpp test_actuator_calibration.cpp test_calibration_schema.cpp
   LIBS amtcal::tcu)
 # Zero heap: tests/rules/test_no_heap_in_step.cpp drives the whole tcu_step (all units) through shifts.
 # Shift management (issue 5): CAN basic functions, shift strategy, diagnostics, gear-shift state machine.
@@ -21,3 +21,13 @@ amtcal_add_gtest(test_tcu_shift_management LABEL tcu
   LIBS amtcal::tcu)
 target_include_directories(test_tcu_shift_management PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(test_tcu_shift_management PRIVATE AMTCAL_DBC_FILE="${PROJECT_SOURCE_DIR}/tcu/can/amtcal_tcu.dbc")
+
+# docs/CALIBRATION_PARAMETERS.md is generated from tcu/calibration/schema.toml and kept in git:
+# it must be the table of the schema as it is (regenerate: cmake --build build --target
+# amtcal_calibration_docs).
+find_package(Python3 3.11 QUIET COMPONENTS Interpreter)
+add_test(NAME calibration_docs_current
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/mapgen/amtcal_schemagen.py
+          --schema ${PROJECT_SOURCE_DIR}/tcu/calibration/schema.toml
+          --check-docs ${PROJECT_SOURCE_DIR}/docs/CALIBRATION_PARAMETERS.md)
+set_tests_properties(calibration_docs_current PROPERTIES LABELS tcu)

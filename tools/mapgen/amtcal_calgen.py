@@ -6,21 +6,23 @@ tcu::default_actuator_calibration() returns. Constant data only; the TCU does no
   amtcal_calgen.py --out compiled_actuator_calibration.hpp actuator_default.csv
   amtcal_calgen.py --check actuator_default.csv
 
+  amtcal_calgen.py --list-fields        (the field list, one "name,unit,min,max,kind" line each)
+
 Sibling of amtcal_mapgen.py; both use amtcal_csv_file.py (number parsing, error format, schema and
-metadata lines, atomic writes). The parameter names, units and ranges come from the one table the TCU has,
-tcu/include/amtcal/tcu/actuator_calibration_ranges.hpp; the super-twisting form fields and the
-flags are listed here and in calib/src/actuator_calibration_csv.cpp (the C++ reader; the ctest
-CalibrationFile.GeneratorAgreesWithTheReaderOnEveryBadFile feeds both the same bad files).
+metadata lines, atomic writes). The parameter names, units, ranges and cross-value rules come from
+the calibration schema (tcu/calibration/schema.toml, through amtcal_schema.py), the same schema the
+C++ reader's table (calib/src/actuator_calibration_csv.cpp, tcu::kActuatorFields) is generated
+from; the ctest CalibrationFile.GeneratorAgreesWithTheReaderOnEveryBadFile feeds both the same bad
+files, CalibrationFile.GeneratorListsTheFieldsOfTheCppTable compares the two lists.
 On any error the message reads  file:line:column: field: reason  and the exit code is 2.
 """
 import argparse
 import os
-import re
-import struct
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from amtcal_csv_file import BLANKS, FileError, Metadata, parse_number, read_lines, split_fields, write_atomically  # noqa: E402,E501
+from amtcal_schema import DEFAULT_SCHEMA, SchemaError, csv_constraints, csv_fields, f32, load  # noqa: E402
 
 SCHEMA = "# amtcal-calibration 1"
 META = ["name", "source", "created", "tool_version"]
@@ -28,23 +30,6 @@ HEADER = ["parameter", "value", "unit"]
 INPUT_SETS = ["NB", "NM", "NS", "ZO", "PS", "PM", "PB"]
 OUTPUT_SETS = ["NB", "NM", "NS", "NZ", "PZ", "PS", "PM", "PB"]
 RULE_BLOCKS = ["asmc.fuzzy.rules.dw_code", "asmc.fuzzy.rules.dlambda_code"]
-LAWS = ["asmc.fsmpc.law", "asmc.smpc.law", "asmc.smsc.law", "clutch.smc.law"]
-FLAGS = ["asmc.fuzzy_enabled", "asmc.smpc_enabled", "asmc.smsc_enabled", "pcv1_increases_position",
-         "use_pi_baseline"]
-DEFAULT_RANGES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tcu", "include", "amtcal",
-                              "tcu", "actuator_calibration_ranges.hpp")
-
-_ROW = re.compile(r'\{"([^"]+)",\s*"([^"]*)",\s*([-+0-9.eE]+)F,\s*([-+0-9.eE]+)F,\s*([-+0-9.eE]+)F,\s*ActuatorParamId::\w+\}')
-
-
-def f32(v):
-    """The float nearest to the double v (what static_cast<float> does; beyond the float range: inf)."""
-    try:
-        return struct.unpack("f", struct.pack("f", v))[0]
-    except OverflowError:
-        return float("inf") if v > 0 else float("-inf")
-
-
 def float_text(v):
     """std::to_chars(float) shortest form: fewest significant digits that read back to the same
     float, fixed or scientific notation, whichever is shorter (fixed on a tie)."""
@@ -71,24 +56,7 @@ def float_text(v):
     return ("-" if neg else "") + text
 
 
-def load_fields(ranges_header):
-    """(name, unit, min, max, is_bool) for every scalar row, in the C++ reader's order."""
-    with open(ranges_header, encoding="utf-8") as f:
-        text = f.read()
-    table = text[text.index("kActuatorParamRanges[kActuatorParamCount]"):]
-    table = table[:table.index("};")]
-    fields = [(n, u, f32(float(lo)), f32(float(hi)), False) for n, u, lo, hi, _ in _ROW.findall(table)]
-    count = int(re.search(r"kActuatorParamCount\s*=\s*(\d+)U", text).group(1))
-    if len(fields) != count:
-        raise SystemExit(f"amtcal_calgen: {ranges_header}: read {len(fields)} parameters, expected {count}")
-    for law in LAWS:
-        fields += [(law + ".integrator_limit", "-", 0.0, 10.0, False), (law + ".output_min", "-", -1.0, 0.0, False),
-                   (law + ".output_max", "-", 0.0, 1.0, False), (law + ".bounded", "bool", 0.0, 1.0, True)]
-    fields += [(flag, "bool", 0.0, 1.0, True) for flag in FLAGS]
-    return fields
-
-
-def read_calibration(path, fields):
+def read_calibration(path, fields, constraints):
     lines = read_lines(path)
     index = {f[0]: i for i, f in enumerate(fields)}
     values = [None] * len(fields)
@@ -180,18 +148,10 @@ def read_calibration(path, fields):
     for b in RULE_BLOCKS:
         if b not in rules:
             raise FileError(path, 0, 0, b, "rule table missing")
-    centre = [values[index[f"asmc.fuzzy.output_centre[{k}]"]] for k in range(8)]
-    for k in range(1, 8):
-        if not centre[k] > centre[k - 1]:
-            key = f"asmc.fuzzy.output_centre[{k}]"
-            raise FileError(path, seen[index[key]], 0, key, "output centres must increase strictly")
-    if values[index["clutch.min_current_A"]] > values[index["clutch.max_current_A"]]:
-        raise FileError(path, seen[index["clutch.min_current_A"]], 0, "clutch.min_current_A",
-                       "must not exceed clutch.max_current_A")
-    for law in LAWS:
-        key = law + ".output_min"
-        if not values[index[key]] < values[index[law + ".output_max"]]:
-            raise FileError(path, seen[index[key]], 0, key, f"must be below {law}.output_max")
+    relation = {"above": lambda v, w: v > w, "below": lambda v, w: v < w, "not_above": lambda v, w: v <= w}
+    for name, rel, other, message in constraints:
+        if not relation[rel](values[index[name]], values[index[other]]):
+            raise FileError(path, seen[index[name]], 0, name, message)
     return {"meta": metadata.values, "values": values, "rules": rules}
 
 
@@ -230,14 +190,26 @@ def main(argv):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", help="generated C++ header (omit with --check)")
     ap.add_argument("--check", action="store_true", help="only validate the file")
-    ap.add_argument("--ranges", default=DEFAULT_RANGES, help="actuator_calibration_ranges.hpp")
-    ap.add_argument("calibration", help="calibration CSV file")
+    ap.add_argument("--schema", default=DEFAULT_SCHEMA, help="calibration schema (tcu/calibration/schema.toml)")
+    ap.add_argument("--list-fields", action="store_true", help="print the field list and exit")
+    ap.add_argument("calibration", nargs="?", help="calibration CSV file")
     args = ap.parse_args(argv)
+    try:
+        schema = load(args.schema)
+    except (OSError, SchemaError) as e:
+        print(f"amtcal_calgen: {args.schema}: {e}", file=sys.stderr)
+        return 2
+    fields = csv_fields(schema)
+    if args.list_fields:
+        for name, unit, lo, hi, is_bool in fields:
+            print(f"{name},{unit},{float_text(lo)},{float_text(hi)},{'bool' if is_bool else 'float32'}")
+        return 0
+    if not args.calibration:
+        ap.error("a calibration file is required unless --list-fields is given")
     if not args.check and not args.out:
         ap.error("--out is required unless --check is given")
-    fields = load_fields(args.ranges)
     try:
-        cal = read_calibration(args.calibration, fields)
+        cal = read_calibration(args.calibration, fields, csv_constraints(schema))
     except FileError as e:
         print(f"amtcal_calgen: {e}", file=sys.stderr)
         return 2

@@ -3,7 +3,8 @@
 // (dW, dlambda) as readable 7x7 blocks. `amtcal-calib tune` writes it, `amtcal-sil
 // --calibration FILE` and the optimization jobs load it, and the TCU build compiles it in as
 // constant data (tools/mapgen/amtcal_calgen.py, the same format implemented twice; the ctest
-// calibration_format_agreement feeds both the same bad files).
+// CalibrationFile.GeneratorAgreesWithTheReaderOnEveryBadFile feeds both the same bad files). The
+// field list of both comes from the calibration schema, tcu/calibration/schema.toml.
 //
 //   # amtcal-calibration 1
 //   # name=actuator_default
@@ -18,8 +19,8 @@
 //   NB,PB,PB,PM,PM,PS,PZ,NZ                             (row: s set; cells: output sets)
 //   ... 7 rows, then the same block for asmc.fuzzy.rules.dlambda_code
 //
-// Values are checked against tcu::kActuatorParamRanges (and the extra fields listed by
-// actuator_calibration_fields()); the unit column must match. Floats are written in the
+// Values are checked against tcu::kActuatorFields (generated from the schema: every row with its
+// unit and range) and tcu::kActuatorConstraints; the unit column must match. Floats are written in the
 // shortest text that reads back to the same float, so format -> parse -> format is exact.
 #ifndef AMTCAL_CALIB_ACTUATOR_CALIBRATION_CSV_HPP
 #define AMTCAL_CALIB_ACTUATOR_CALIBRATION_CSV_HPP
@@ -54,8 +55,8 @@ struct CalibrationField {
   bool is_bool = false;
 };
 
-/// Every scalar field in file order: the 87 of tcu::kActuatorParamRanges, then the super-
-/// twisting form fields of the four SMCs and the flags.
+/// Every scalar field in file order (tcu::kActuatorFields): the 87 GA-tunable floats of
+/// tcu::kActuatorParamRanges, then the super-twisting form fields of the four SMCs and the flags.
 const std::vector<CalibrationField>& actuator_calibration_fields();
 
 /// Throws InputError (file:line:column: field: reason) for anything the format forbids:

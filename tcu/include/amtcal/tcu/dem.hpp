@@ -52,50 +52,15 @@ struct DemParams {
   DemEventParams event[kDemEventCount];
 };
 
-namespace dem_defaults {
-// Debounce profiles (counter steps per 1 ms report; see docs/DIAGNOSTICS.md).
-//                                  inc dec  fail  pass  jump up  jump down
-constexpr DemDebounceParams kElectrical{10, 2, 100, -100, true, 0, true, 0};   // fail 10 ms, heal 50 ms
-constexpr DemDebounceParams kPlausibility{2, 1, 100, -100, true, 0, true, 0};  // fail 50 ms, heal 100 ms
-constexpr DemDebounceParams kPressure{1, 1, 200, -200, true, 0, true, 0};      // fail 200 ms, heal 200 ms
-constexpr DemDebounceParams kPerFrame{25, 5, 100, -100, false, 0, false, 0};   // 4 bad frames fail, 40 good heal
-constexpr DemDebounceParams kOverrun{50, 1, 100, -100, false, 0, false, 0};    // 2 overruns close together
-constexpr DemDebounceParams kDirect{1, 1, 1, -1, false, 0, false, 0};          // monitor reports Failed/Passed
+}  // namespace tcu
+}  // namespace amtcal
 
-constexpr uint8_t kAging = 40U;  // warm-up cycles, the usual OBD figure
+// constexpr default_dem_params (the DTC table of docs/DIAGNOSTICS.md)(): generated member-wise from
+// tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/dem_defaults.hpp"
 
-constexpr uint32_t dtc_p(uint32_t code_hex) { return code_hex << 8U; }              // P-code: bits 15..14 = 00
-constexpr uint32_t dtc_u(uint32_t code_hex) { return (0xC000U | code_hex) << 8U; }  // U-code: bits 15..14 = 11
-}  // namespace dem_defaults
-
-/// The DTC table of docs/DIAGNOSTICS.md.
-constexpr DemParams default_dem_params() {
-  using namespace dem_defaults;
-  // dtc, debounce, confirmation cycles, aging cycles, warning lamp
-  return DemParams{{
-      {dtc_p(0x1710U), kElectrical, 1U, kAging, true},    // GearPositionRange
-      {dtc_p(0x1711U), kPlausibility, 1U, kAging, true},  // GearPositionRate
-      {dtc_p(0x1712U), kElectrical, 1U, kAging, true},    // GatePositionRange
-      {dtc_p(0x1713U), kPlausibility, 1U, kAging, true},  // GatePositionRate
-      {dtc_p(0x1714U), kElectrical, 1U, kAging, true},    // ClutchPositionRange
-      {dtc_p(0x1715U), kPlausibility, 1U, kAging, true},  // ClutchPositionRate
-      {dtc_p(0x1720U), kPlausibility, 2U, kAging, true},  // SpeedPlausibility
-      {dtc_p(0x1730U), kPressure, 1U, kAging, true},      // AccumulatorPressureLow
-      {dtc_p(0x1740U), kElectrical, 1U, kAging, true},    // Pcv1OpenCircuit
-      {dtc_p(0x1741U), kElectrical, 1U, kAging, true},    // Pcv1ShortCircuit
-      {dtc_p(0x1742U), kElectrical, 1U, kAging, true},    // Pcv2OpenCircuit
-      {dtc_p(0x1743U), kElectrical, 1U, kAging, true},    // Pcv2ShortCircuit
-      {dtc_p(0x1744U), kElectrical, 1U, kAging, true},    // ClutchValveOpenCircuit
-      {dtc_p(0x1745U), kElectrical, 1U, kAging, true},    // ClutchValveShortCircuit
-      {dtc_p(0x1750U), kDirect, 1U, kAging, true},        // ShiftTimeout
-      {dtc_u(0x0100U), kDirect, 1U, kAging, true},        // CanTimeoutEms
-      {dtc_u(0x0121U), kDirect, 1U, kAging, false},       // CanTimeoutEsc
-      {dtc_u(0x0103U), kDirect, 1U, kAging, false},       // CanTimeoutScu
-      {dtc_p(0x1760U), kPerFrame, 2U, kAging, false},     // CanE2eError
-      {dtc_p(0x0606U), kOverrun, 1U, kAging, true},       // StepOverrun
-      {dtc_p(0x1771U), kElectrical, 1U, kAging, true},    // SensorSignalInvalid
-  }};
-}
+namespace amtcal {
+namespace tcu {
 
 /// Environment data stored with a DTC (also what the caller supplies at each report).
 struct DemFreezeFrame {

@@ -43,23 +43,14 @@ struct DiagnosticMonitorParams {
   uint16_t shift_timeout_ms;                           ///< a shift running longer has failed
 };
 
-constexpr DiagnosticMonitorParams default_diagnostic_monitor_params() {
-  return DiagnosticMonitorParams{
-      {2.0F, 2.0F, -1.0F},         // position minimum: gear, gate, clutch [mm]
-      {38.0F, 38.0F, 12.0F},       // position maximum (shift trajectories run 10-30 mm; clutch 8 mm travel)
-      {1500.0F, 1500.0F, 800.0F},  // max rate [mm/s]: 10 mm in 75 ms is 133 mm/s
-      50.0F,
-      0.03F,
-      300.0F,
-      25.0F,  // below: no shift (the pump restarts at 28.8 bar in normal operation)
-      28.0F,
-      0.3F,
-      0.05F,
-      6.5F,  // the driver's chopper limits at 7 A
-      1.5F,
-      1500U,  // the thesis's whole 1->2 shift takes about 0.95 s (Fig. 2.33)
-  };
-}
+}  // namespace tcu
+}  // namespace amtcal
+
+// constexpr default_diagnostic_monitor_params(): generated member-wise from tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/monitors_defaults.hpp"
+
+namespace amtcal {
+namespace tcu {
 
 struct DiagnosticMonitorInputs {
   SensorInputs sensors;                ///< after input conditioning

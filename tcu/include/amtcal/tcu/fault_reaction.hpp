@@ -48,43 +48,15 @@ struct FaultReactionParams {
   float max_engine_speed_rpm;  ///< never exceeded by a gear the reaction selects
 };
 
-/// The reaction table of docs/DIAGNOSTICS.md.
-constexpr FaultReactionParams default_fault_reaction_params() {
-  constexpr FaultReaction kNone = FaultReaction::None;
-  constexpr FaultReaction kHold = FaultReaction::HoldGear;
-  constexpr FaultReaction kLimp = FaultReaction::LimpHome;
-  constexpr FaultReaction kOpen = FaultReaction::ClutchOpenNeutral;
-  // first, last, blocks shifting, latched
-  return FaultReactionParams{
-      {
-          {kHold, kHold, true, true},                        // GearPositionRange: sleeve position unknown
-          {kHold, kHold, true, true},                        // GearPositionRate
-          {kHold, kHold, true, true},                        // GatePositionRange
-          {kHold, kHold, true, true},                        // GatePositionRate
-          {kOpen, kOpen, true, true},                        // ClutchPositionRange: hold at speed, neutral when slow
-          {kOpen, kOpen, true, true},                        // ClutchPositionRate
-          {kLimp, kLimp, false, true},                       // SpeedPlausibility: the strategy's speeds are doubtful
-          {kHold, kHold, true, false},                       // AccumulatorPressureLow: heals when the pump recovers
-          {kHold, kHold, true, true},                        // Pcv1OpenCircuit
-          {kHold, kHold, true, true},                        // Pcv1ShortCircuit
-          {kHold, kHold, true, true},                        // Pcv2OpenCircuit
-          {kHold, kHold, true, true},                        // Pcv2ShortCircuit
-          {kOpen, kOpen, true, true},                        // ClutchValveOpenCircuit
-          {kOpen, kOpen, true, true},                        // ClutchValveShortCircuit
-          {FaultReaction::RetryShift, kOpen, false, false},  // ShiftTimeout: the escalation ladder
-          {kLimp, kLimp, false, false},                      // CanTimeoutEms: no torque intervention, no pedal
-          {kNone, kNone, false, false},                      // CanTimeoutEsc: DTC only (vehicle speed comes from n2)
-          {kNone, kNone, false, false},                      // CanTimeoutScu: DTC only (mode falls back, tips ignored)
-          {kNone, kNone, false, false},                      // CanE2eError: frames are already discarded
-          {kHold, kHold, false, true},                       // StepOverrun: control timing not guaranteed
-          {kHold, kHold, false, true},                       // SensorSignalInvalid
-      },
-      Gear::Third,  // limp-home gear: ~100 km/h below 4000 1/min
-      Gear::First,  // drive-off and creeping in limp home
-      10.0F,
-      6000.0F,
-  };
-}
+}  // namespace tcu
+}  // namespace amtcal
+
+// constexpr default_fault_reaction_params (the reaction table of docs/DIAGNOSTICS.md)(): generated member-wise from
+// tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/reaction_defaults.hpp"
+
+namespace amtcal {
+namespace tcu {
 
 struct FaultReactionState {
   uint8_t failures_this_cycle[kDemEventCount];  ///< qualified failures (testFailed 0 -> 1)

@@ -105,7 +105,14 @@ struct GearShiftParams {
   uint8_t max_retries;  ///< repeats of a failed shift before going back
 };
 
-constexpr GearShiftParams default_gear_shift_params() { return GearShiftParams{0.0F, 500.0F, 8.0F, 150U, 1U}; }
+}  // namespace tcu
+}  // namespace amtcal
+
+// constexpr default_gear_shift_params(): generated member-wise from tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/gear_shift_defaults.hpp"
+
+namespace amtcal {
+namespace tcu {
 
 struct GearShiftInputs {
   Gear target_gear;  ///< from the strategy / fault reaction

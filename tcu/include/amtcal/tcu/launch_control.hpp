@@ -42,14 +42,14 @@ struct LaunchParams {
   float min_engine_speed_rpm;                         ///< below (engine about to stall): clutch opens (Stop)
 };
 
-constexpr LaunchParams default_launch_params() {
-  // Launch engine speeds: 1200 1/min at a touch of pedal up to 2800 1/min at full load
-  // (a gasoline engine's torque plateau, SPEC §3.2); creep 450 1/min input speed is
-  // 4.1 km/h in 1st (109.38 1/min per km/h, gear_ratios.hpp).
-  return LaunchParams{
-      8.0F, 3.0F,  {3.0F, 30.0F, 60.0F, 100.0F}, {1200.0F, 1600.0F, 2200.0F, 2800.0F}, 450.0F, 5.0F, 8.0F, 60.0F,
-      100U, 600.0F};
-}
+}  // namespace tcu
+}  // namespace amtcal
+
+// constexpr default_launch_params(): generated member-wise from tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/launch_defaults.hpp"
+
+namespace amtcal {
+namespace tcu {
 
 struct LaunchInputs {
   bool enabled;  ///< engaged gear is 1st or R and the state machine lets the clutch go

@@ -52,63 +52,15 @@ struct ShiftStrategyParams {
   uint16_t min_dwell_ms;            ///< minimum time between automatic shifts
 };
 
-/// Default lines: engine-speed targets per mode and pedal, converted to vehicle speed with
-/// the ratios of gear_ratios.hpp (the targets are listed in the function body).
-constexpr ShiftStrategyParams default_shift_strategy_params() {
-  // Engine speed at the shift point [1/min] per pedal breakpoint 0/20/40/60/80/100 %:
-  //   upshift (in the old gear):    comfort 1600 1700 2000 2500 3200 4000
-  //                                 middle  1800 2000 2400 3000 3800 4800
-  //                                 sport   2200 2500 3000 3800 4800 5800
-  //   downshift (in the new gear):  comfort 1200 1300 1500 1900 2500 3200
-  //                                 middle  1400 1500 1800 2300 3000 3800
-  //                                 sport   1700 1900 2300 2900 3700 4600
-  // Vehicle speed = n / (rpm per km/h of the gear): 109.38, 61.90, 37.42, 25.74, 20.33
-  // for 1st..5th (gear_ratios.hpp). A downshift into gear k happens at a lower speed than
-  // the upshift out of k at every pedal value: that is the hysteresis. Comfort 1->2 at
-  // light load 1600 1/min is the thesis's 1650-1660 1/min point (§6.2, Fig. 2.33).
-  return ShiftStrategyParams{
-      {0.0F, 20.0F, 40.0F, 60.0F, 80.0F, 100.0F},
-      {
-          {{14.6F, 15.5F, 18.3F, 22.9F, 29.3F, 36.6F},
-           {25.9F, 27.5F, 32.3F, 40.4F, 51.7F, 64.6F},
-           {42.8F, 45.4F, 53.4F, 66.8F, 85.5F, 106.9F},
-           {62.2F, 66.0F, 77.7F, 97.1F, 124.3F, 155.4F}},
-          {{16.5F, 18.3F, 21.9F, 27.4F, 34.7F, 43.9F},
-           {29.1F, 32.3F, 38.8F, 48.5F, 61.4F, 77.6F},
-           {48.1F, 53.4F, 64.1F, 80.2F, 101.5F, 128.3F},
-           {69.9F, 77.7F, 93.2F, 116.6F, 147.6F, 186.5F}},
-          {{20.1F, 22.9F, 27.4F, 34.7F, 43.9F, 53.0F},
-           {35.5F, 40.4F, 48.5F, 61.4F, 77.6F, 93.7F},
-           {58.8F, 66.8F, 80.2F, 101.5F, 128.3F, 155.0F},
-           {85.5F, 97.1F, 116.6F, 147.6F, 186.5F, 225.3F}},
-      },
-      {
-          {{11.0F, 11.9F, 13.7F, 17.4F, 22.9F, 29.3F},
-           {19.4F, 21.0F, 24.2F, 30.7F, 40.4F, 51.7F},
-           {32.1F, 34.7F, 40.1F, 50.8F, 66.8F, 85.5F},
-           {46.6F, 50.5F, 58.3F, 73.8F, 97.1F, 124.3F}},
-          {{12.8F, 13.7F, 16.5F, 21.0F, 27.4F, 34.7F},
-           {22.6F, 24.2F, 29.1F, 37.2F, 48.5F, 61.4F},
-           {37.4F, 40.1F, 48.1F, 61.5F, 80.2F, 101.5F},
-           {54.4F, 58.3F, 69.9F, 89.4F, 116.6F, 147.6F}},
-          {{15.5F, 17.4F, 21.0F, 26.5F, 33.8F, 42.1F},
-           {27.5F, 30.7F, 37.2F, 46.9F, 59.8F, 74.3F},
-           {45.4F, 50.8F, 61.5F, 77.5F, 98.9F, 122.9F},
-           {66.0F, 73.8F, 89.4F, 112.7F, 143.7F, 178.7F}},
-      },
-      6000.0F,  // max engine speed: below the 1.4 FSI's cut-off
-      850.0F,   // min engine speed after an upshift (thesis: n1 ~920 1/min after 1->2)
-      95.0F,
-      85.0F,
-      5500.0F,
-      5800.0F,
-      5.0F,
-      5.0F,
-      3.0F,
-      5.0F,
-      1000U,
-  };
-}
+}  // namespace tcu
+}  // namespace amtcal
+
+// constexpr default_shift_strategy_params (the shift lines and the engine speeds they come from)(): generated
+// member-wise from tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/strategy_defaults.hpp"
+
+namespace amtcal {
+namespace tcu {
 
 struct ShiftStrategyInputs {
   float vehicle_speed_kmh;      ///< from the output shaft speed (gear_ratios.hpp)

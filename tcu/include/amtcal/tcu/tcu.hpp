@@ -40,13 +40,14 @@ struct ShiftFeedbackParams {
   float gate_position_mm[kGateCount];  ///< gate cylinder positions, sensor frame, GateId order
 };
 
-/// Plant: R 5 mm, 1/2 10 mm, 3/4 15 mm, 5 20 mm (plant/gate_selection.hpp, m -> mm in the
-/// sensor frame). Sleeve: neutral 20 mm, sync +-3 mm, end +-10 mm (TrajectoryParams); the
-/// neutral window (2 mm) lies inside the sync points, the engaged window (1.5 mm) inside
-/// the travel between sync and end.
-constexpr ShiftFeedbackParams default_shift_feedback_params() {
-  return ShiftFeedbackParams{5.0F, 60U, 0.5F, 0.3F, 50.0F, 2.0F, 1.5F, 1.0F, {10.0F, 15.0F, 20.0F, 5.0F}};
-}
+}  // namespace tcu
+}  // namespace amtcal
+
+// constexpr default_shift_feedback_params(): generated member-wise from tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/feedback_defaults.hpp"
+
+namespace amtcal {
+namespace tcu {
 
 /// Tunable data the TCU reads but never writes. Filled from generated constant tables on
 /// target and from calibration files in SiL.
@@ -60,6 +61,16 @@ struct TcuCalibration {
   const TrajectoryMapSet* trajectory_maps;  ///< (t1, t2, t3) maps; null = always the defaults of `actuator.trajectory`
 };
 
+}  // namespace tcu
+}  // namespace amtcal
+
+// constexpr set_default_tcu_scalars(TcuCalibration&): the scalars of TcuCalibration itself,
+// generated from tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/tcu_defaults.hpp"
+
+namespace amtcal {
+namespace tcu {
+
 /// The defaults of every unit and the maps compiled into this build
 /// (&kCompiledTrajectoryMaps == &compiled_trajectory_maps()). constexpr: a calibration built
 /// from it can live in flash.
@@ -70,7 +81,7 @@ constexpr TcuCalibration default_calibration() {
   c.gear_shift = default_gear_shift_params();
   c.feedback = default_shift_feedback_params();
   c.launch = default_launch_params();
-  c.reengage_slip_ramp_ms = 300U;
+  set_default_tcu_scalars(c);
   c.trajectory_maps = &kCompiledTrajectoryMaps;
   return c;
 }
