@@ -75,7 +75,8 @@ def element_paths(v):
 
 
 def ident(name):
-    return re.sub(r"[^A-Za-z0-9]", "_", name)
+    # No "__" and no trailing "_": those are reserved or confusing identifiers in C++.
+    return re.sub(r"_+", "_", re.sub(r"[^A-Za-z0-9]", "_", name)).strip("_")
 
 
 def guard(name):
@@ -116,6 +117,8 @@ def actuator_table_header(schema):
     values = block["value"]
     params = [v for v in values if "id" in v]
     index = {v["name"]: i for i, v in enumerate(values)}
+    if len({ident(v["name"]) for v in values}) != len(values):
+        raise SchemaError("two calibration-file rows map to the same accessor name")
     fname = "actuator_calibration_table.hpp"
     out = [GENERATED, "// Included by amtcal/tcu/actuator_calibration_ranges.hpp after the row types.",
            f"#ifndef {guard(fname)}", f"#define {guard(fname)}", "", "namespace amtcal {", "namespace tcu {", "",
