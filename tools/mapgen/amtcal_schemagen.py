@@ -210,7 +210,9 @@ def num(x):
     return str(x)
 
 
-def shown_default(v):
+def shown_default(block, v):
+    if "[]" in v["member"] and block.get("index_names"):
+        return f"per {block['index']}, below"
     if v.get("display") == "hex":
         return " ".join(f"0x{e:06X}" for e in v["elements"])
     if not v["shape"]:
@@ -260,7 +262,7 @@ def docs(schema):
                 text += f". Fallback: {v['fallback']}"
             res = "-" if v["type"] in ("bool", "enum") else num(v["resolution"])
             out.append("| " + " | ".join(cell(x) for x in (f"`{block['prefix'] + v['name']}`", f"`{member}`", t,
-                                                             v["unit"], shown_default(v), lo, hi, res, text)) + " |")
+                                                             v["unit"], shown_default(block, v), lo, hi, res, text)) + " |")
         out.append("")
         per_index = [v for v in block["value"] if "[]" in v["member"]]
         if per_index and block.get("index_names"):
