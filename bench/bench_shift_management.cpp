@@ -42,7 +42,7 @@ static void BM_GearShiftStep(benchmark::State& st) {
     if (out.state == ShiftState::Idle) {
       next = (next + 1U) % 8U;
     }
-    const GearShiftInputs in{cycle[next], true, actuators.feedback()};
+    const GearShiftInputs in{cycle[next], true, actuators.feedback(), 358.0F};  // middle pick t1 + t2 + t3
     benchmark::DoNotOptimize(in);
     out = gear_shift_step(machine, params, in);
     benchmark::DoNotOptimize(out);

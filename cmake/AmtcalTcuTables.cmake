@@ -23,7 +23,9 @@ function(amtcal_tcu_tables target)
   add_custom_command(
     OUTPUT ${out}
     COMMAND Python3::Interpreter ${generator} --out ${out} ${ARG_MAPS}
-    DEPENDS ${generator} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../tools/mapgen/amtcal_csv_file.py ${ARG_MAPS}
+    DEPENDS ${generator} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../tools/mapgen/amtcal_csv_file.py
+            ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../tools/mapgen/amtcal_schema.py
+            ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../tcu/calibration/schema.toml ${ARG_MAPS}
     COMMENT "Compiling ${target} trajectory maps: ${ARG_MAPS}"
     VERBATIM)
   target_sources(${target} PRIVATE ${out})
@@ -58,7 +60,8 @@ function(amtcal_tcu_calibration target)
   set(include_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/include)
   set(schema_dir ${include_dir}/amtcal/tcu/schema)
   set(schema_headers)
-  foreach(name actuator_calibration_table actuator_defaults gear_shift_defaults shift_timeouts_defaults
+  foreach(name trajectory_limits_defaults actuator_calibration_table actuator_defaults gear_shift_defaults
+               shift_timeouts_defaults
                feedback_defaults launch_defaults tcu_defaults strategy_defaults monitors_defaults dem_defaults
                reaction_defaults tcu_calibration_values)
     list(APPEND schema_headers ${schema_dir}/${name}.hpp)

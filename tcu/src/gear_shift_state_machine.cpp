@@ -2,6 +2,7 @@
 
 #include "amtcal/tcu/gate_selection.hpp"
 #include "amtcal/tcu/lookup_table.hpp"
+#include "amtcal/tcu/position_trajectory.hpp"
 #include "amtcal/tcu/scalar.hpp"
 #include "amtcal/tcu/schema/shift_timeouts_defaults.hpp"
 
@@ -30,7 +31,7 @@ constexpr ShiftTransition kShiftTransitions[kShiftTransitionCount] = {
     {S::GateSelect,      E::GateSelected,       A::StartSynchronization, S::Synchronize,       0U},
     {S::GateSelect,      E::Timeout,            A::HandleTimeout,        S::SleeveToNeutral, kGateSelectTimeout_ms},
     {S::Synchronize,     E::SleeveEngaged,      A::CloseClutch,          S::ClutchClose,       0U},
-    {S::Synchronize,     E::Timeout,            A::HandleTimeout,        S::SleeveToNeutral, kSynchronizeTimeout_ms},
+    {S::Synchronize,     E::Timeout,            A::HandleTimeout,        S::SleeveToNeutral, kTimeoutFollowsTrajectory},
     {S::ClutchClose,     E::ClutchClosedSynced, A::RampTorqueUp,         S::TorqueUp,          0U},
     {S::ClutchClose,     E::Timeout,            A::RampTorqueUp,         S::TorqueUp,        kClutchCloseTimeout_ms},
     {S::TorqueUp,        E::TorqueRampDone,     A::FinishShift,          S::Idle,              0U},
@@ -52,10 +53,24 @@ void tick(uint16_t& ms) {
   }
 }
 
+/// The time a row allows in its state (ms).
+uint32_t allowed_ms(const ShiftTransition& row, const GearShiftParams& p, const GearShiftInputs& in) {
+  if (row.timeout_ms != kTimeoutFollowsTrajectory) {
+    return static_cast<uint32_t>(row.timeout_ms);
+  }
+  constexpr float kLongestTrajectory_ms = 3.0F * kTrajectoryMaxDuration_ms;
+  const float total_ms = clamp(finite_or(in.trajectory_total_ms, kLongestTrajectory_ms), 0.0F, kLongestTrajectory_ms);
+  uint32_t whole_ms = static_cast<uint32_t>(total_ms);
+  if (static_cast<float>(whole_ms) < total_ms) {
+    ++whole_ms;  // the trajectory's last, partial millisecond
+  }
+  return whole_ms + static_cast<uint32_t>(p.synchronize_margin_ms);
+}
+
 bool event_holds(E event, const ShiftTransition& row, const GearShiftState& s, const GearShiftParams& p,
                  const GearShiftInputs& in) {
   const ShiftFeedback& f = in.feedback;
-  const bool timed_out = s.ms_in_state > row.timeout_ms;
+  const bool timed_out = static_cast<uint32_t>(s.ms_in_state) > allowed_ms(row, p, in);
   switch (event) {
     case E::ShiftRequested:
       return in.shift_permitted && ((in.target_gear != s.engaged_gear) || (s.state == S::Failsafe));

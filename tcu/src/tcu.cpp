@@ -197,6 +197,7 @@ TcuOutputs tcu_step(TcuState& state, const TcuCalibration& cal, const TcuInputs&
   gsi.target_gear = sm.strategy.target_gear;
   gsi.shift_permitted = sm.reaction.shift_actuator_usable && sm.pressure_permits_shift;
   gsi.feedback = shift_feedback(state, cal, s, sm.can);
+  gsi.trajectory_total_ms = state.trajectory_ms.t1_ms + state.trajectory_ms.t2_ms + state.trajectory_ms.t3_ms;
   // Launch gears at standstill: the launch unit takes the clutch over from the machine's
   // re-engagement, so "closed and synchronized" is its business (it may stay open on the brake).
   const bool clutch_with_launch =

@@ -96,7 +96,8 @@ void fuzz_state_machine(const uint8_t* data, size_t size) {
     const Gear target = static_cast<Gear>(data[i + 1U] % 7U);
     // Repeat each input a few ms so timeouts and ramps are reached too.
     for (uint32_t k = 0U; k < 1U + (data[i + 1U] >> 3U); ++k) {
-      const GearShiftOutput out = gear_shift_step(sm, params, GearShiftInputs{target, (b & 128U) != 0U, fb});
+      const GearShiftOutput out = gear_shift_step(
+          sm, params, GearShiftInputs{target, (b & 128U) != 0U, fb, static_cast<float>(b & 63U) * 100.0F});
       check(static_cast<uint32_t>(out.state) < kShiftStateCount);
       check(static_cast<uint8_t>(out.engaged_gear) <= static_cast<uint8_t>(Gear::Reverse));
       // The sleeve only starts into a gear with the clutch commanded open.

@@ -78,7 +78,8 @@ constexpr ActuatorCalibration legacy_hand_tuned() {
   return c;
 }
 
-constexpr GearShiftParams legacy_gear_shift() { return GearShiftParams{0.0F, 500.0F, 8.0F, 150U, 1U}; }
+// synchronize_margin_ms (300) came with the schema: it replaced the fixed 1000 ms Synchronize timeout.
+constexpr GearShiftParams legacy_gear_shift() { return GearShiftParams{0.0F, 500.0F, 8.0F, 150U, 300U, 1U}; }
 
 constexpr ShiftFeedbackParams legacy_feedback() {
   return ShiftFeedbackParams{5.0F, 60U, 0.5F, 0.3F, 50.0F, 2.0F, 1.5F, 1.0F, {10.0F, 15.0F, 20.0F, 5.0F}};
@@ -396,11 +397,11 @@ TEST(CalibrationSchema, RangeTableIsTheHandWrittenOne) {
 
 TEST(CalibrationSchema, StateTimeoutsComeFromTheSchema) {
   const ShiftTransitionTable& t = shift_transition_table();
-  const uint16_t before[kShiftTransitionCount] = {0U, 0U,   150U, 0U,    200U, 0U,   0U, 300U, 300U,
-                                                  0U, 200U, 0U,   1000U, 0U,   800U, 0U, 0U};
+  const uint16_t before[kShiftTransitionCount] = {
+      0U, 0U, 150U, 0U, 200U, 0U, 0U, 300U, 300U, 0U, 200U, 0U, kTimeoutFollowsTrajectory, 0U, 800U, 0U, 0U};
   for (uint32_t i = 0U; i < kShiftTransitionCount; ++i) EXPECT_EQ(t[i].timeout_ms, before[i]) << "row " << i;
   EXPECT_EQ(t[2].timeout_ms, kTorqueDownTimeout_ms);
-  EXPECT_EQ(t[12].timeout_ms, kSynchronizeTimeout_ms);
+  EXPECT_EQ(t[12].timeout_ms, kTimeoutFollowsTrajectory);
 }
 
 struct WithinLimits {

@@ -8,6 +8,7 @@
 
 #include "amtcal/tcu/gate_selection.hpp"
 #include "amtcal/tcu/gear_shift_state_machine.hpp"
+#include "amtcal/tcu/position_trajectory.hpp"
 #include "shift_management_driver.hpp"
 
 using namespace amtcal::tcu;
@@ -18,6 +19,8 @@ using A = ShiftAction;
 namespace {
 
 using amtcal::tcu::testing_support::ActuatorDouble;
+
+constexpr float kMiddlePickTrajectory_ms = 92.0F + 182.0F + 84.0F;  // t1 + t2 + t3 of the running shift
 
 struct Rig {
   GearShiftParams params = default_gear_shift_params();
@@ -31,7 +34,7 @@ struct Rig {
     act.sleeve_goal = start;
   }
   void step(Gear target, bool permitted = true) {
-    out = gear_shift_step(sm, params, GearShiftInputs{target, permitted, act.feedback()});
+    out = gear_shift_step(sm, params, GearShiftInputs{target, permitted, act.feedback(), kMiddlePickTrajectory_ms});
     act.update(out.command);
     if (visited.empty() || visited.back() != out.state) visited.push_back(out.state);
   }
@@ -150,7 +153,7 @@ TEST(GearShiftStateMachine, EveryTransitionFiresOnItsEventWithItsAction) {
   };
   for (const Case& c : cases) {
     GearShiftState s = in_state(c.from, c.engaged, c.target);
-    const GearShiftOutput out = gear_shift_step(s, p, GearShiftInputs{c.target, true, c.fb});
+    const GearShiftOutput out = gear_shift_step(s, p, GearShiftInputs{c.target, true, c.fb, kMiddlePickTrajectory_ms});
     EXPECT_EQ(out.state, c.next) << static_cast<int>(c.from);
     EXPECT_EQ(out.action, c.action) << static_cast<int>(c.from);
     switch (c.action) {
@@ -190,7 +193,7 @@ TEST(GearShiftStateMachine, EveryTransitionFiresOnItsEventWithItsAction) {
   GearShiftState s = in_state(S::TorqueUp, Gear::Third, Gear::Third);
   GearShiftOutput out{};
   for (uint16_t k = 1; k <= p.torque_ramp_ms; ++k) {
-    out = gear_shift_step(s, p, GearShiftInputs{Gear::Third, true, none()});
+    out = gear_shift_step(s, p, GearShiftInputs{Gear::Third, true, none(), kMiddlePickTrajectory_ms});
     if (k < p.torque_ramp_ms) {
       EXPECT_EQ(out.state, S::TorqueUp);
       EXPECT_NEAR(out.command.engine_torque_request_Nm,
@@ -202,37 +205,47 @@ TEST(GearShiftStateMachine, EveryTransitionFiresOnItsEventWithItsAction) {
   EXPECT_FALSE(out.command.torque_intervention_active);
   // No request without permission, none for the engaged gear.
   GearShiftState idle = in_state(S::Idle, Gear::Second, Gear::Second);
-  EXPECT_EQ(gear_shift_step(idle, p, GearShiftInputs{Gear::Third, false, none()}).state, S::Idle);
-  EXPECT_EQ(gear_shift_step(idle, p, GearShiftInputs{Gear::Second, true, none()}).state, S::Idle);
+  EXPECT_EQ(gear_shift_step(idle, p, GearShiftInputs{Gear::Third, false, none(), kMiddlePickTrajectory_ms}).state,
+            S::Idle);
+  EXPECT_EQ(gear_shift_step(idle, p, GearShiftInputs{Gear::Second, true, none(), kMiddlePickTrajectory_ms}).state,
+            S::Idle);
 }
 
 TEST(GearShiftStateMachine, EveryTimeoutFiresAfterItsTime) {
   const GearShiftParams p = default_gear_shift_params();
   struct Case {
     S state;
-    uint16_t timeout_ms;
+    uint32_t timeout_ms;
     Gear engaged;
     Gear target;
     S next;
     A action;
+    float trajectory_total_ms;  // t1 + t2 + t3 of the running shift
   };
+  // Synchronize follows the trajectory: t1 + t2 + t3 (the last partial ms counted whole) plus the
+  // calibrated margin, so even three phases of kTrajectoryMaxDuration_ms are not cut short.
+  const uint32_t margin = p.synchronize_margin_ms;
+  const float longest = 3.0F * kTrajectoryMaxDuration_ms;
   const Case cases[] = {
-      {S::TorqueDown, 150, Gear::Second, Gear::Third, S::ClutchClose, A::AbortKeepGear},
-      {S::ClutchOpen, 200, Gear::Second, Gear::Third, S::ClutchClose, A::AbortKeepGear},
-      {S::SleeveToNeutral, 300, Gear::Second, Gear::Third, S::ClutchClose, A::AbortKeepGear},
-      {S::SleeveToNeutral, 300, Gear::Neutral, Gear::Third, S::Failsafe, A::EnterFailsafe},
-      {S::GateSelect, 200, Gear::Neutral, Gear::Third, S::SleeveToNeutral, A::HandleTimeout},
-      {S::Synchronize, 1000, Gear::Neutral, Gear::Third, S::SleeveToNeutral, A::HandleTimeout},
-      {S::ClutchClose, 800, Gear::Third, Gear::Third, S::TorqueUp, A::RampTorqueUp},
+      {S::TorqueDown, 150, Gear::Second, Gear::Third, S::ClutchClose, A::AbortKeepGear, 0.0F},
+      {S::ClutchOpen, 200, Gear::Second, Gear::Third, S::ClutchClose, A::AbortKeepGear, 0.0F},
+      {S::SleeveToNeutral, 300, Gear::Second, Gear::Third, S::ClutchClose, A::AbortKeepGear, 0.0F},
+      {S::SleeveToNeutral, 300, Gear::Neutral, Gear::Third, S::Failsafe, A::EnterFailsafe, 0.0F},
+      {S::GateSelect, 200, Gear::Neutral, Gear::Third, S::SleeveToNeutral, A::HandleTimeout, 0.0F},
+      {S::Synchronize, 358 + margin, Gear::Neutral, Gear::Third, S::SleeveToNeutral, A::HandleTimeout, 358.0F},
+      {S::Synchronize, 686 + margin, Gear::Neutral, Gear::Third, S::SleeveToNeutral, A::HandleTimeout, 685.5F},
+      {S::Synchronize, 6000 + margin, Gear::Neutral, Gear::Third, S::SleeveToNeutral, A::HandleTimeout, longest},
+      {S::ClutchClose, 800, Gear::Third, Gear::Third, S::TorqueUp, A::RampTorqueUp, 0.0F},
   };
   for (const Case& c : cases) {
     GearShiftState s = in_state(c.state, c.engaged, c.target);
     GearShiftOutput out{};
+    const GearShiftInputs in{c.target, true, none(), c.trajectory_total_ms};
     for (uint32_t k = 0; k < c.timeout_ms; ++k) {
-      out = gear_shift_step(s, p, GearShiftInputs{c.target, true, none()});
+      out = gear_shift_step(s, p, in);
       ASSERT_EQ(out.state, c.state) << "left early, state " << static_cast<int>(c.state) << " at " << k;
     }
-    out = gear_shift_step(s, p, GearShiftInputs{c.target, true, none()});
+    out = gear_shift_step(s, p, in);
     EXPECT_EQ(out.state, c.next) << static_cast<int>(c.state);
     EXPECT_EQ(out.action, c.action) << static_cast<int>(c.state);
     EXPECT_TRUE(out.shift_timed_out);

@@ -15,6 +15,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import amtcal_schema  # noqa: E402
 from amtcal_csv_file import BLANKS, FileError, Metadata, parse_number, read_lines, split_fields, write_atomically  # noqa: E402,E501
 
 SCHEMA = "# amtcal-map 1"
@@ -29,7 +30,10 @@ GEARS = {"1": "First", "2": "Second", "3": "Third", "4": "Fourth", "5": "Fifth"}
 AXES = {"shift_speed_rpm": (0.0, 8000.0), "input_torque_Nm": (-500.0, 500.0)}
 X_AXIS = "shift_speed_rpm"
 Y_AXIS = "input_torque_Nm"
-DURATION_RANGE_MS = (1.0, 2000.0)  # tcu::kTrajectoryMinDuration_ms .. kTrajectoryMaxDuration_ms
+_SCHEMA = amtcal_schema.load()
+# The TCU's trajectory duration range (schema: trajectory.duration_min_ms / duration_max_ms).
+DURATION_RANGE_MS = (float(amtcal_schema.constant(_SCHEMA, "kTrajectoryMinDuration_ms")),
+                     float(amtcal_schema.constant(_SCHEMA, "kTrajectoryMaxDuration_ms")))
 CRITERIA = {
     "tsyn_ms": (0.0, 15000.0),
     "D_m_s3": (0.0, 1e4),

@@ -95,11 +95,33 @@ def _check_value(block, v):
     v.setdefault("member", v["name"])
 
 
+def _resolve_limits(schema):
+    """min_from / max_from: a limit that is another (flash constant) value's default, so a range shared
+    by several values is written once."""
+    by_name = {}
+    for block in schema["block"]:
+        for v in block.get("value", []):
+            by_name[block.get("prefix", "") + v["name"]] = v
+    for block in schema["block"]:
+        for v in block.get("value", []):
+            for key in ("min", "max"):
+                ref = v.get(key + "_from")
+                if ref is None:
+                    continue
+                if key in v:
+                    raise SchemaError(f"block {block['id']}: {v['name']}: both {key} and {key}_from")
+                other = by_name.get(ref)
+                if other is None or isinstance(other["default"], list):
+                    raise SchemaError(f"block {block['id']}: {v['name']}: {key}_from names no scalar value '{ref}'")
+                v[key] = other["default"]
+
+
 def load(path=DEFAULT_SCHEMA):
     with open(path, "rb") as f:
         schema = tomllib.load(f)
     if schema.get("format") != FORMAT:
         raise SchemaError(f"{path}: format must be '{FORMAT}'")
+    _resolve_limits(schema)
     names = set()
     for block in schema["block"]:
         if block.get("kind") not in KINDS:
@@ -123,6 +145,17 @@ def load(path=DEFAULT_SCHEMA):
     if len(ids) != len(set(ids)):
         raise SchemaError("duplicate ActuatorParamId")
     return schema
+
+
+def constant(schema, name):
+    """The default of a flash constant, by its C++ name (e.g. kTrajectoryMaxDuration_ms)."""
+    for block in schema["block"]:
+        if block["kind"] != "constants":
+            continue
+        for v in block["value"]:
+            if v.get("constant") == name:
+                return v["elements"][0]
+    raise SchemaError(f"no flash constant '{name}'")
 
 
 def csv_block(schema):

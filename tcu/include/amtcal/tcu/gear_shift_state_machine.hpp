@@ -61,7 +61,12 @@ enum class ShiftAction : uint8_t {
 };
 
 /// One row: in `state`, when `event` holds, do `action` and go to `next`. For Timeout rows
-/// timeout_ms is the time allowed in `state`. Rows of a state are tried in table order.
+/// timeout_ms is the time allowed in `state`, or kTimeoutFollowsTrajectory. Rows of a state are
+/// tried in table order.
+/// Timeout of a state that runs the sleeve trajectory: the running shift's t1 + t2 + t3 plus
+/// GearShiftParams::synchronize_margin_ms, so every allowed trajectory fits.
+constexpr uint16_t kTimeoutFollowsTrajectory = 0xFFFFU;
+
 struct ShiftTransition {
   ShiftState state;
   ShiftEvent event;
@@ -102,7 +107,8 @@ struct GearShiftParams {
   float max_torque_Nm;           ///< end of the hand-back ramp (no limit)
   float clutch_open_mm;
   uint16_t torque_ramp_ms;
-  uint8_t max_retries;  ///< repeats of a failed shift before going back
+  uint16_t synchronize_margin_ms;  ///< Synchronize may last t1 + t2 + t3 + this
+  uint8_t max_retries;             ///< repeats of a failed shift before going back
 };
 
 }  // namespace tcu
@@ -118,6 +124,7 @@ struct GearShiftInputs {
   Gear target_gear;  ///< from the strategy / fault reaction
   bool shift_permitted;
   ShiftFeedback feedback;
+  float trajectory_total_ms;  ///< t1 + t2 + t3 of the running shift's sleeve trajectory
 };
 
 struct GearShiftState {

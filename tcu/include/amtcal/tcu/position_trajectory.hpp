@@ -9,12 +9,15 @@
 // and acceleration at both ends, so the reference has no steps in p, v or a (trackable by a
 // mass driven by a force). Positions in the sensor frame (mm): sync = neutral + d * sync_offset,
 // end = neutral + d * end_offset, with d = +1/-1 the direction of the gear being engaged.
-// Durations are any value in [1, 2000] ms (the thesis optimizes 75..250 ms; the bench test of
+// Durations are any value in [kTrajectoryMinDuration_ms, kTrajectoryMaxDuration_ms] = [1, 2000] ms,
+// declared in tcu/calibration/schema.toml (the thesis optimizes 75..250 ms; the bench test of
 // Fig. 3.33 used 200/500/400 ms).
 #ifndef AMTCAL_TCU_POSITION_TRAJECTORY_HPP
 #define AMTCAL_TCU_POSITION_TRAJECTORY_HPP
 
 #include <cstdint>
+
+#include "amtcal/tcu/schema/trajectory_limits_defaults.hpp"  // kTrajectoryMin/MaxDuration_ms
 
 namespace amtcal {
 namespace tcu {
@@ -29,9 +32,6 @@ struct TrajectoryParams {
   float t2_ms;           ///< synchronization duration
   float t3_ms;           ///< post-synchronization duration
 };
-
-constexpr float kTrajectoryMinDuration_ms = 1.0F;
-constexpr float kTrajectoryMaxDuration_ms = 2000.0F;
 
 struct TrajectoryState {
   TrajectoryPhase phase;
