@@ -7,7 +7,10 @@
 #include <limits>
 #include <vector>
 
-#include "amtcal/plant/plant.hpp"
+#include "amtcal/plant/cvode_integrator.hpp"
+#include "amtcal/plant/plant_io.hpp"
+#include "amtcal/plant/plant_modes.hpp"
+#include "amtcal/plant/plant_params.hpp"
 
 namespace amtcal::plant {
 

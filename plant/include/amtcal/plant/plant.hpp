@@ -13,7 +13,9 @@
 #include "amtcal/plant/end_stop.hpp"
 #include "amtcal/plant/hydraulic_supply.hpp"
 #include "amtcal/plant/plant_io.hpp"
+#include "amtcal/plant/plant_modes.hpp"
 #include "amtcal/plant/plant_params.hpp"
+#include "amtcal/plant/plant_snapshot.hpp"
 #include "amtcal/plant/sleeve_stages.hpp"
 
 namespace amtcal::plant {
@@ -57,28 +59,6 @@ class AdvanceResult {
  private:
   PlantOutputs outputs_{};
   std::optional<PlantError> error_;
-};
-
-/// Every mode of the plant (the discrete part of its state).
-struct PlantModes {
-  PumpMode pump = PumpMode::Off;
-  StopMode pcv1_stop = StopMode::AtLower;
-  StopMode pcv2_stop = StopMode::AtLower;
-  SleeveMode sleeve;
-  Gate gate = Gate::G12;
-  StopMode clutch_piston_stop = StopMode::AtLower;
-  DrivelineModes driveline;
-};
-
-/// Complete state: continuous states, modes, held inputs and the discrete seat filter.
-struct PlantSnapshot {
-  double time_s = 0.0;
-  Eigen::VectorXd x;
-  PlantModes modes;
-  PlantInputs inputs;
-  SeatFilterState seat;
-  PlantOutputs outputs;
-  bool failed = false;
 };
 
 class PlantModel;  // the right-hand side and event functions (src/plant_model.hpp)
