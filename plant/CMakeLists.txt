@@ -3,8 +3,14 @@
 include(${CMAKE_CURRENT_SOURCE_DIR}/sources_characteristics.cmake)
 add_library(amtcal_plant STATIC
   ${AMTCAL_PLANT_CHARACTERISTICS_SOURCES}
+  src/arkode_dirk_backend.cpp
+  src/block_lu_linear_solver.cpp
   src/block_triangular_lu.cpp
-  src/cvode_integrator.cpp
+  src/coloured_jacobian.cpp
+  src/cvode_bdf_backend.cpp
+  src/eigen_kernels.cpp
+  src/sundials_callbacks.cpp
+  src/sundials_integrator.cpp
   src/end_stop.cpp
   src/hydraulic_supply.cpp
   src/pressure_control_valve.cpp

@@ -183,7 +183,7 @@ Plant::Plant(const PlantParams& params, const OperatingPoint& op) : model_(std::
   options.nonlinear_convergence_coefficient = p.solver.nonlinear_convergence_coefficient;
   options.method = p.solver.method;
   options.dirk_table = p.solver.dirk_table;
-  integrator_ = std::make_unique<CvodeIntegrator>(*model_, x, 0.0, options);
+  integrator_ = std::make_unique<SundialsIntegrator>(*model_, x, 0.0, options);
   needs_reinit_ = false;
   t_ = 0.0;
   const PlantEvaluation e = model_->evaluate(x.data());
@@ -241,7 +241,7 @@ AdvanceResult Plant::advance_unchecked(const PlantInputs& inputs, double dt_s) {
       // A non-finite right-hand side names its component; otherwise the largest local error does.
       const int index = model_->nonfinite_index >= 0 ? model_->nonfinite_index : integrator_->largest_error_index();
       failed_ = true;
-      last_error_ = PlantError{step.t_s, PlantModel::component_of_state(index), step.cvode_flag, step.message};
+      last_error_ = PlantError{step.t_s, PlantModel::component_of_state(index), step.solver_flag, step.message};
       return AdvanceResult(last_error_);
     }
     if (step.kind == IntegratorStep::Kind::ReachedStop) break;

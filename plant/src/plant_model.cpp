@@ -79,8 +79,7 @@ PlantEvaluation PlantModel::evaluate(const double* x, Need need) const {
                                                 e.sleeve_travel_m, e.sleeve_velocity_m_s);
   e.sleeve_context = {
       e.sleeve_travel_m, applied,
-      sync_slip_at_input_rad_s(e.side_gear_ratio, e.driveline.input_speed_rad_s, e.driveline.output_speed_rad_s),
-      gear};
+      sync_slip_at_input_rad_s(e.side_gear_ratio, e.driveline.input_speed_rad_s, e.driveline.output_speed_rad_s), gear};
   const bool locking = modes.sleeve.stage == SyncStage::Locking && gear != 0;
   double contact = 0.0;  // ring contact force on the sleeve while locking (pushes it back)
   if (locking) {

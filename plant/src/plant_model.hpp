@@ -7,10 +7,10 @@
 #include <limits>
 #include <vector>
 
-#include "amtcal/plant/cvode_integrator.hpp"
 #include "amtcal/plant/plant_io.hpp"
 #include "amtcal/plant/plant_modes.hpp"
 #include "amtcal/plant/plant_params.hpp"
+#include "amtcal/plant/sundials_integrator.hpp"
 
 namespace amtcal::plant {
 

@@ -3,7 +3,7 @@ amtcal_add_gtest(test_plant LABEL plant
           test_block_triangular_lu.cpp
           test_crankshaft.cpp
           test_plant_jacobian_structure.cpp
-          test_cvode_integrator.cpp
+          test_sundials_integrator.cpp
           test_hydraulic_supply.cpp
           test_pressure_control_valve.cpp
           test_synchronizer.cpp

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "amtcal/plant/cvode_integrator.hpp"
+#include "amtcal/plant/sundials_integrator.hpp"
 #include "amtcal/plant/hydraulic_supply.hpp"
 
 using namespace amtcal::plant;
@@ -30,7 +30,7 @@ TEST(HydraulicSupply, PumpCyclesBetweenTheBangBangThresholds) {
   IntegratorOptions o;
   o.absolute_tolerance = Eigen::VectorXd::Constant(1, 10.0);
   o.root_count = 1;
-  CvodeIntegrator integ(rig, x0, 0.0, o);
+  SundialsIntegrator integ(rig, x0, 0.0, o);
   std::vector<double> switch_pressures_bar;
   std::vector<double> switch_times_s;
   double t = 0.0;

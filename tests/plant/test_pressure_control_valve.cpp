@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "amtcal/plant/cvode_integrator.hpp"
+#include "amtcal/plant/sundials_integrator.hpp"
 #include "amtcal/plant/pressure_control_valve.hpp"
 
 using namespace amtcal::plant;
@@ -42,7 +42,7 @@ std::vector<double> step_response_bar(double current_A) {
   IntegratorOptions o;
   o.absolute_tolerance = Eigen::Vector4d(1e-4, 1e-7, 1e-4, 50.0);
   o.root_count = 2;
-  CvodeIntegrator integ(rig, x0, 0.0, o);
+  SundialsIntegrator integ(rig, x0, 0.0, o);
   std::vector<double> trace;
   for (int k = 0; k < 150; ++k) {
     if (k == 50) {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "amtcal/plant/cvode_integrator.hpp"
+#include "amtcal/plant/sundials_integrator.hpp"
 #include "amtcal/plant/shift_actuator.hpp"
 #include "amtcal/plant/sleeve_stages.hpp"
 
@@ -92,7 +92,7 @@ TEST(Synchronizer, FiveStagesInOrderUnderAConstantShiftForce) {
   IntegratorOptions o;
   o.absolute_tolerance = Eigen::Vector3d(1e-7, 1e-5, 1e-4);
   o.root_count = kSleeveRootCount;
-  CvodeIntegrator integ(rig, x0, 0.0, o);
+  SundialsIntegrator integ(rig, x0, 0.0, o);
   std::vector<StageRecord> stages{{SyncStage::Free, 0.0, rig.context(x0.data()).slip_at_input_rad_s}};
   double t = 0.0;
   while (t < 0.4 && !(rig.mode.stage == SyncStage::Engaged && rig.mode.held)) {

@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "amtcal/plant/cvode_integrator.hpp"
+#include "amtcal/plant/sundials_integrator.hpp"
 #include "amtcal/plant/end_stop.hpp"
 #include "amtcal/plant/hydraulic_supply.hpp"
 #include "amtcal/plant/plant_io.hpp"
@@ -88,7 +88,7 @@ class Plant {
 
  private:
   std::unique_ptr<PlantModel> model_;
-  std::unique_ptr<CvodeIntegrator> integrator_;
+  std::unique_ptr<SundialsIntegrator> integrator_;
   SeatFilterState seat_{};
   PlantOutputs outputs_{};
   bool needs_reinit_ = true;

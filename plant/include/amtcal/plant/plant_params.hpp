@@ -6,7 +6,7 @@
 
 #include "amtcal/plant/clutch_actuator.hpp"
 #include "amtcal/plant/clutch_characteristics.hpp"
-#include "amtcal/plant/cvode_integrator.hpp"
+#include "amtcal/plant/sundials_integrator.hpp"
 #include "amtcal/plant/driveline.hpp"
 #include "amtcal/plant/gate_selection.hpp"
 #include "amtcal/plant/gearbox.hpp"

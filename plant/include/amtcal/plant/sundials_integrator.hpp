@@ -1,35 +1,24 @@
-// A small RAII wrapper around SUNDIALS CVODE (BDF, Newton with a block-triangular direct linear
-// solver and difference-quotient Jacobians, coloured when the model declares its structure) for
-// piecewise-smooth models: the model supplies its right-hand side and root functions; the
-// wrapper integrates to a stop time, stops at every root so the model can switch its mode,
-// re-initializes after such a switch and accumulates solver statistics across re-initializations.
-// No CVODE error ever aborts: every failure comes back as a flag with the time and the state
-// component with the largest weighted local error.
-#ifndef AMTCAL_PLANT_CVODE_INTEGRATOR_HPP
-#define AMTCAL_PLANT_CVODE_INTEGRATOR_HPP
+// The plant's integrator: SUNDIALS CVODE (BDF) or ARKODE ARKStep (ESDIRK) behind one interface,
+// Newton with a block-triangular direct linear solver and difference-quotient Jacobians (coloured
+// when the model declares its structure), for piecewise-smooth models: the model supplies its
+// right-hand side and root functions; the integrator integrates to a stop time, stops at every
+// root so the model can switch its mode, re-initializes after such a switch and accumulates
+// solver statistics across re-initializations. No SUNDIALS error ever aborts: every failure
+// comes back as a flag with the time and the state component with the largest weighted local
+// error.
+#ifndef AMTCAL_PLANT_SUNDIALS_INTEGRATOR_HPP
+#define AMTCAL_PLANT_SUNDIALS_INTEGRATOR_HPP
 
 #include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "amtcal/plant/ode_system.hpp"
+
 namespace amtcal::plant {
 
-/// A piecewise-smooth ODE x' = f(t, x) with root (event) functions g(t, x).
-class OdeSystem {
- public:
-  virtual ~OdeSystem() = default;
-  /// Writes x'. Returns 0 on success, > 0 for a recoverable failure (CVODE retries with a
-  /// smaller step, e.g. on a non-finite value), < 0 for an unrecoverable one.
-  virtual int rhs(double t, const double* x, double* xdot) = 0;
-  /// Writes the event functions; a sign change of g[i] is an event.
-  virtual void roots(double t, const double* x, double* g) = 0;
-  /// Which derivatives may depend on which states, in any mode: column-major n×n, 1 = may be
-  /// nonzero. Empty (the default): unknown, every Jacobian is dense.
-  virtual std::vector<unsigned char> jacobian_structure() const { return {}; }
-};
-
-/// Counters accumulated over the integrator's whole life (CVODE resets its own at re-init).
+/// Counters accumulated over the integrator's whole life (CVODE and ARKODE reset theirs at re-init).
 struct SolverStats {
   long steps = 0;
   long rhs_evaluations = 0;  ///< including those for finite-difference Jacobians
@@ -51,7 +40,7 @@ struct SolverStats {
   double last_step_size_s = 0.0;  ///< size of the last step taken
 };
 
-/// The SUNDIALS integrator behind CvodeIntegrator.
+/// The SUNDIALS integrator behind SundialsIntegrator.
 /// CvodeBdf:   CVODE, variable-order BDF (1..max_order).
 /// ArkodeDirk: ARKODE ARKStep, a (E)SDIRK method (IntegratorOptions::dirk_table), fully implicit.
 ///             A one-step method: a step that starts at an input change uses no history from
@@ -100,18 +89,20 @@ struct IntegratorStep {
   enum class Kind { ReachedStop, Root, Failure };
   Kind kind = Kind::ReachedStop;
   double t_s = 0.0;     ///< time reached
-  int cvode_flag = 0;   ///< CVODE return flag (CV_SUCCESS, CV_ROOT_RETURN, CV_TSTOP_RETURN or negative)
-  std::string message;  ///< CVODE's own message for a failure
+  int solver_flag = 0;  ///< CVODE / ARKODE return flag (success, root return, stop-time return or negative)
+  std::string message;  ///< the solver's own message for a failure
 };
 
-class CvodeIntegrator {
+class IntegratorBackend;  // CVODE BDF or ARKODE ESDIRK (src/integrator_backend.hpp)
+
+class SundialsIntegrator {
  public:
   /// Throws std::runtime_error when SUNDIALS cannot allocate or set itself up (a programming
   /// or resource error, not a simulation failure).
-  CvodeIntegrator(OdeSystem& system, const Eigen::VectorXd& x0, double t0_s, const IntegratorOptions& options);
-  ~CvodeIntegrator();
-  CvodeIntegrator(const CvodeIntegrator&) = delete;
-  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
+  SundialsIntegrator(OdeSystem& system, const Eigen::VectorXd& x0, double t0_s, const IntegratorOptions& options);
+  ~SundialsIntegrator();
+  SundialsIntegrator(const SundialsIntegrator&) = delete;
+  SundialsIntegrator& operator=(const SundialsIntegrator&) = delete;
 
   /// Restart the integration from (t0, x0): after a mode switch, an input change or a restore.
   void reinit(double t0_s, const Eigen::VectorXd& x0);
@@ -123,7 +114,7 @@ class CvodeIntegrator {
   Eigen::Map<const Eigen::VectorXd> state() const;
   double time_s() const { return t_; }
   /// Index of the state with the largest weighted local error estimate of the last step
-  /// (after a failure: the component that made CVODE give up).
+  /// (after a failure: the component that made the solver give up).
   int largest_error_index() const;
   SolverStats stats() const;
   void note_root() { ++roots_; }
@@ -135,11 +126,9 @@ class CvodeIntegrator {
   double t_ = 0.0;
   long roots_ = 0;
   long reinits_ = 0;
-  SolverStats accumulated_{};  ///< counters of CVODE runs before the last re-init
-  void setup_cvode(const IntegratorOptions& options, double t0_s);
-  void setup_arkstep(const IntegratorOptions& options, double t0_s);
+  SolverStats accumulated_{};  ///< counters of solver runs before the last re-init
 };
 
 }  // namespace amtcal::plant
 
-#endif  // AMTCAL_PLANT_CVODE_INTEGRATOR_HPP
+#endif  // AMTCAL_PLANT_SUNDIALS_INTEGRATOR_HPP

@@ -5,7 +5,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 
-#include "amtcal/plant/cvode_integrator.hpp"
+#include "amtcal/plant/sundials_integrator.hpp"
 
 using namespace amtcal::plant;
 
@@ -27,7 +27,7 @@ Eigen::Matrix3d similarity() {
 }
 }  // namespace
 
-TEST(CvodeIntegrator, StiffLinearSystemMatchesTheMatrixExponentialWithBothLinearSolvers) {
+TEST(SundialsIntegrator, StiffLinearSystemMatchesTheMatrixExponentialWithBothLinearSolvers) {
   const Eigen::Matrix3d v = similarity();
   const Eigen::Vector3d lambda(-1.0, -30.0, -3000.0);  // stiffness ratio 3000
   LinearSystem sys;
@@ -39,7 +39,7 @@ TEST(CvodeIntegrator, StiffLinearSystemMatchesTheMatrixExponentialWithBothLinear
     o.absolute_tolerance = Eigen::Vector3d::Constant(1e-8);
     o.relative_tolerance = 1e-6;
     o.linear_solver = solver;
-    CvodeIntegrator integ(sys, x0, 0.0, o);
+    SundialsIntegrator integ(sys, x0, 0.0, o);
     for (double t : {0.01, 0.1, 0.5, 1.0}) {
       const IntegratorStep step = integ.advance_to(t);
       ASSERT_EQ(step.kind, IntegratorStep::Kind::ReachedStop) << step.message;
@@ -62,7 +62,7 @@ void expect_root_at_ln2_and_continue(IntegrationMethod method) {
   o.absolute_tolerance = Eigen::Vector3d::Constant(1e-10);
   o.relative_tolerance = 1e-8;
   o.root_count = 1;
-  CvodeIntegrator integ(sys, Eigen::Vector3d(1.0, 0.0, 0.0), 0.0, o);
+  SundialsIntegrator integ(sys, Eigen::Vector3d(1.0, 0.0, 0.0), 0.0, o);
   const IntegratorStep step = integ.advance_to(2.0);
   ASSERT_EQ(step.kind, IntegratorStep::Kind::Root);
   EXPECT_NEAR(step.t_s, std::log(2.0), 1e-6);
@@ -74,7 +74,7 @@ void expect_root_at_ln2_and_continue(IntegrationMethod method) {
 }
 }  // namespace
 
-TEST(CvodeIntegrator, StopsAtARootAndReportsItsDirection) {
+TEST(SundialsIntegrator, StopsAtARootAndReportsItsDirection) {
   expect_root_at_ln2_and_continue(IntegrationMethod::CvodeBdf);
 }
 
@@ -107,13 +107,13 @@ BlockRun run_block_system(bool coloured, bool true_structure) {
   o.absolute_tolerance = Eigen::Vector3d::Constant(1e-9);
   o.relative_tolerance = 1e-6;
   o.coloured_jacobian = coloured;
-  CvodeIntegrator integ(sys, Eigen::Vector3d(1.0, 1.0, -1.0), 0.0, o);
+  SundialsIntegrator integ(sys, Eigen::Vector3d(1.0, 1.0, -1.0), 0.0, o);
   EXPECT_EQ(integ.advance_to(1.0).kind, IntegratorStep::Kind::ReachedStop);
   return {integ.state(), integ.stats()};
 }
 }  // namespace
 
-TEST(CvodeIntegrator, ColouredJacobianOfADeclaredStructureEqualsTheDenseOneWithFewerEvaluations) {
+TEST(SundialsIntegrator, ColouredJacobianOfADeclaredStructureEqualsTheDenseOneWithFewerEvaluations) {
   const BlockRun dense = run_block_system(false, true);
   const BlockRun coloured = run_block_system(true, true);
   // Columns 0 and 1 share no row: two evaluations per Jacobian instead of three, and since no
@@ -126,7 +126,7 @@ TEST(CvodeIntegrator, ColouredJacobianOfADeclaredStructureEqualsTheDenseOneWithF
   EXPECT_LT(coloured.stats.rhs_evaluations, dense.stats.rhs_evaluations);
 }
 
-TEST(CvodeIntegrator, AWrongDeclaredStructureIsDetectedAndTheJacobiansStayDense) {
+TEST(SundialsIntegrator, AWrongDeclaredStructureIsDetectedAndTheJacobiansStayDense) {
   const BlockRun dense = run_block_system(false, true);
   const BlockRun wrong = run_block_system(true, false);
   // Every Jacobian is dense (and finds the violation again): the very same run as without colouring.
@@ -135,7 +135,7 @@ TEST(CvodeIntegrator, AWrongDeclaredStructureIsDetectedAndTheJacobiansStayDense)
   EXPECT_EQ(wrong.x, dense.x);
 }
 
-TEST(CvodeIntegrator, EsdirkMatchesTheMatrixExponentialAndFindsTheRoot) {
+TEST(SundialsIntegrator, EsdirkMatchesTheMatrixExponentialAndFindsTheRoot) {
   const Eigen::Matrix3d v = similarity();
   const Eigen::Vector3d lambda(-1.0, -30.0, -3000.0);
   LinearSystem sys;
@@ -145,7 +145,7 @@ TEST(CvodeIntegrator, EsdirkMatchesTheMatrixExponentialAndFindsTheRoot) {
   o.method = IntegrationMethod::ArkodeDirk;
   o.absolute_tolerance = Eigen::Vector3d::Constant(1e-8);
   o.relative_tolerance = 1e-6;
-  CvodeIntegrator integ(sys, x0, 0.0, o);
+  SundialsIntegrator integ(sys, x0, 0.0, o);
   for (double t : {0.01, 0.1, 0.5, 1.0}) {
     const IntegratorStep step = integ.advance_to(t);
     ASSERT_EQ(step.kind, IntegratorStep::Kind::ReachedStop) << step.message;
@@ -174,7 +174,7 @@ struct HeldInputLag final : OdeSystem {
 double held_input(int k) { return (k % 3 == 0 ? 10.0 : 0.0) + 0.5 * static_cast<double>(k % 7); }
 
 // Runs 40 ms from x = 0, re-initializing once at 20 ms; returns the state.
-Eigen::Vector2d run_held_input(CvodeIntegrator& integ, HeldInputLag& sys) {
+Eigen::Vector2d run_held_input(SundialsIntegrator& integ, HeldInputLag& sys) {
   integ.reinit(0.0, Eigen::Vector2d::Zero());
   for (int k = 0; k < 40; ++k) {
     sys.u = held_input(k);
@@ -185,13 +185,13 @@ Eigen::Vector2d run_held_input(CvodeIntegrator& integ, HeldInputLag& sys) {
 }
 }  // namespace
 
-TEST(CvodeIntegrator, EsdirkFollowsHeldInputsExactlyEnoughAndRepeatsBitForBitAfterReinit) {
+TEST(SundialsIntegrator, EsdirkFollowsHeldInputsExactlyEnoughAndRepeatsBitForBitAfterReinit) {
   HeldInputLag sys;
   IntegratorOptions o;
   o.method = IntegrationMethod::ArkodeDirk;
   o.absolute_tolerance = Eigen::Vector2d::Constant(1e-6);
   o.relative_tolerance = 1e-4;
-  CvodeIntegrator integ(sys, Eigen::Vector2d::Zero(), 0.0, o);
+  SundialsIntegrator integ(sys, Eigen::Vector2d::Zero(), 0.0, o);
   const Eigen::Vector2d first = run_held_input(integ, sys);
   // Exact solution: over each ms x relaxes towards u with e^(-dt/tau); its integral likewise.
   double x = 0.0, integral = 0.0;
