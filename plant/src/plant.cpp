@@ -76,6 +76,30 @@ void slip_clutch(DrivelineModes& m, double t_stick_Nm, double lift_off_m) {
 
 }  // namespace
 
+// The model bound to the modes and inputs its Plant holds, as the integrator's ODE. It keeps the
+// state whose value or derivative was non-finite in the last failed right-hand side (−1: none),
+// so that an error can name the component.
+class PlantOde final : public OdeSystem {
+ public:
+  PlantOde(const PlantModel& model, const PlantModes& modes, const PlantInputs& inputs)
+      : model_(model), modes_(modes), inputs_(inputs) {}
+  int rhs(double /*t*/, const double* x, double* xdot) override {
+    const int nonfinite = model_.rhs(modes_, inputs_, x, xdot);
+    if (nonfinite < 0) return 0;
+    nonfinite_index = nonfinite;
+    return 1;  // recoverable: the integrator retries with a smaller step
+  }
+  void roots(double /*t*/, const double* x, double* g) override { model_.roots(modes_, inputs_, x, g); }
+  std::vector<unsigned char> jacobian_structure() const override { return PlantModel::jacobian_structure(); }
+
+  int nonfinite_index = -1;
+
+ private:
+  const PlantModel& model_;
+  const PlantModes& modes_;
+  const PlantInputs& inputs_;
+};
+
 OperatingPoint OperatingPoint::first_gear_driving(double engine_speed_rpm) {
   OperatingPoint op;
   op.gear = 1;
@@ -93,7 +117,8 @@ OperatingPoint OperatingPoint::neutral_idle_standstill() {
   return op;
 }
 
-Plant::Plant(const PlantParams& params, const OperatingPoint& op) : model_(std::make_unique<PlantModel>(params)) {
+Plant::Plant(const PlantParams& params, const OperatingPoint& op)
+    : model_(std::make_unique<PlantModel>(params)), ode_(std::make_unique<PlantOde>(*model_, modes_, inputs_)) {
   if (op.gear < kReverseGear || op.gear > 5) throw std::invalid_argument("OperatingPoint.gear must be -1..5");
   if (!std::isfinite(op.engine_speed_rpm) || op.engine_speed_rpm < 0.0 || !std::isfinite(op.input_shaft_speed_rpm) ||
       !std::isfinite(op.vehicle_speed_m_s)) {
@@ -104,7 +129,7 @@ Plant::Plant(const PlantParams& params, const OperatingPoint& op) : model_(std::
     throw std::invalid_argument("OperatingPoint.accumulator_pressure_bar must be 0..100");
   }
   const PlantParams& p = model_->params;
-  PlantModes& m = model_->modes;
+  PlantModes& m = modes_;
   Eigen::VectorXd x = Eigen::VectorXd::Zero(kStateCount);
 
   x[kSupplyPressure] = op.accumulator_pressure_bar * 1e5;
@@ -122,8 +147,8 @@ Plant::Plant(const PlantParams& params, const OperatingPoint& op) : model_(std::
   x[kSv1] = sv1 ? 1.0 : 0.0;
   x[kSv2] = sv2 ? 1.0 : 0.0;
   x[kGatePosition] = p.gate.gate_position_m[static_cast<std::size_t>(m.gate)];
-  model_->inputs.sv1_on = sv1;
-  model_->inputs.sv2_on = sv2;
+  inputs_.sv1_on = sv1;
+  inputs_.sv2_on = sv2;
   if (op.gear != 0) {
     m.sleeve.side = side_of_gear(op.gear);
     m.sleeve.stage = SyncStage::Engaged;
@@ -168,7 +193,8 @@ Plant::Plant(const PlantParams& params, const OperatingPoint& op) : model_(std::
   m.driveline.engaged_gear = op.gear;
 
   // A clutch whose plate is lifted off starts Open: no slip direction to track.
-  if (m.driveline.clutch == ClutchMode::Slipping && model_->evaluate(x.data()).clutch_lift_off_m > 0.0) {
+  if (m.driveline.clutch == ClutchMode::Slipping &&
+      model_->evaluate(modes_, inputs_, x.data()).clutch_lift_off_m > 0.0) {
     m.driveline.clutch = ClutchMode::Open;
   }
 
@@ -183,10 +209,10 @@ Plant::Plant(const PlantParams& params, const OperatingPoint& op) : model_(std::
   options.nonlinear_convergence_coefficient = p.solver.nonlinear_convergence_coefficient;
   options.method = p.solver.method;
   options.dirk_table = p.solver.dirk_table;
-  integrator_ = std::make_unique<SundialsIntegrator>(*model_, x, 0.0, options);
+  integrator_ = std::make_unique<SundialsIntegrator>(*ode_, x, 0.0, options);
   needs_reinit_ = false;
   t_ = 0.0;
-  const PlantEvaluation e = model_->evaluate(x.data());
+  const PlantEvaluation e = model_->evaluate(modes_, inputs_, x.data());
   seat_ = seat_filter_steady_state(p.seat, e.d_driveline.vehicle_speed_m_s, 1e-3);
   update_outputs();
 }
@@ -196,11 +222,11 @@ Plant::~Plant() = default;
 double Plant::time_s() const { return t_; }
 SolverStats Plant::solver_stats() const { return integrator_->stats(); }
 const PlantParams& Plant::params() const { return model_->params; }
-const PlantModes& Plant::modes() const { return model_->modes; }
+const PlantModes& Plant::modes() const { return modes_; }
 
 double Plant::driveline_energy_J() const {
   const Eigen::VectorXd x = integrator_->state();
-  const PlantEvaluation e = model_->evaluate(x.data());
+  const PlantEvaluation e = model_->evaluate(modes_, inputs_, x.data());
   return plant::driveline_energy_J(model_->params.driveline, e.driveline_modes, e.driveline);
 }
 
@@ -225,8 +251,8 @@ AdvanceResult Plant::advance_unchecked(const PlantInputs& inputs, double dt_s) {
   const std::string problem = check_inputs(inputs, dt_s, model_->params.solver.max_advance_s);
   if (!problem.empty()) return AdvanceResult(PlantError{t_, "inputs", 0, problem});
 
-  if (needs_reinit_ || !same_inputs(inputs, model_->inputs)) {
-    model_->inputs = inputs;
+  if (needs_reinit_ || !same_inputs(inputs, inputs_)) {
+    inputs_ = inputs;
     if (needs_reinit_ || model_->params.solver.input_change == SolverParams::InputChange::Reinitialize) {
       integrator_->reinit(t_, Eigen::VectorXd(integrator_->state()));
     }
@@ -234,12 +260,12 @@ AdvanceResult Plant::advance_unchecked(const PlantInputs& inputs, double dt_s) {
   }
   const double t_end = t_ + dt_s;
   int events = 0;
-  model_->nonfinite_index = -1;
+  ode_->nonfinite_index = -1;
   for (;;) {
     const IntegratorStep step = integrator_->advance_to(t_end);
     if (step.kind == IntegratorStep::Kind::Failure) {
       // A non-finite right-hand side names its component; otherwise the largest local error does.
-      const int index = model_->nonfinite_index >= 0 ? model_->nonfinite_index : integrator_->largest_error_index();
+      const int index = ode_->nonfinite_index >= 0 ? ode_->nonfinite_index : integrator_->largest_error_index();
       failed_ = true;
       last_error_ = PlantError{step.t_s, PlantModel::component_of_state(index), step.solver_flag, step.message};
       return AdvanceResult(last_error_);
@@ -253,11 +279,7 @@ AdvanceResult Plant::advance_unchecked(const PlantInputs& inputs, double dt_s) {
                                    " mode changes in one advance (chattering)"};
       return AdvanceResult(last_error_);
     }
-    if (const auto err = handle_roots()) {
-      failed_ = true;
-      last_error_ = *err;
-      return AdvanceResult(last_error_);
-    }
+    handle_roots();
   }
   t_ = t_end;
   const Eigen::VectorXd x = integrator_->state();
@@ -268,18 +290,18 @@ AdvanceResult Plant::advance_unchecked(const PlantInputs& inputs, double dt_s) {
       return AdvanceResult(last_error_);
     }
   }
-  const PlantEvaluation e = model_->evaluate(x.data());
+  const PlantEvaluation e = model_->evaluate(modes_, inputs_, x.data());
   seat_filter_step(model_->params.seat, seat_, e.d_driveline.vehicle_speed_m_s, dt_s);
   update_outputs();
   return AdvanceResult(outputs_);
 }
 
-std::optional<PlantError> Plant::handle_roots() {
+void Plant::handle_roots() {
   const PlantParams& p = model_->params;
-  PlantModes& m = model_->modes;
+  PlantModes& m = modes_;
   Eigen::VectorXd x = integrator_->state();
   const double t = integrator_->time_s();
-  const PlantEvaluation e = model_->evaluate(x.data());
+  const PlantEvaluation e = model_->evaluate(modes_, inputs_, x.data());
   const std::vector<int>& fired = integrator_->roots_found();
   bool changed = false;
   const auto stop_event = [&](const EndStops& stops, StopMode& mode, int index, double force, int pos, int vel) {
@@ -399,15 +421,14 @@ std::optional<PlantError> Plant::handle_roots() {
     }
   }
   if (changed) integrator_->reinit(t, x);
-  return std::nullopt;
 }
 
 PlantSnapshot Plant::snapshot() const {
   PlantSnapshot s;
   s.time_s = t_;
   s.x = integrator_->state();
-  s.modes = model_->modes;
-  s.inputs = model_->inputs;
+  s.modes = modes_;
+  s.inputs = inputs_;
   s.seat = seat_;
   s.outputs = outputs_;
   s.failed = failed_;
@@ -417,8 +438,8 @@ PlantSnapshot Plant::snapshot() const {
 void Plant::restore(const PlantSnapshot& s) {
   if (s.x.size() != kStateCount) throw std::invalid_argument("PlantSnapshot does not belong to this plant");
   t_ = s.time_s;
-  model_->modes = s.modes;
-  model_->inputs = s.inputs;
+  modes_ = s.modes;
+  inputs_ = s.inputs;
   seat_ = s.seat;
   outputs_ = s.outputs;
   failed_ = s.failed;
@@ -429,11 +450,11 @@ void Plant::restore(const PlantSnapshot& s) {
 void Plant::update_outputs() {
   const PlantParams& p = model_->params;
   const Eigen::VectorXd x = integrator_->state();
-  const PlantEvaluation e = model_->evaluate(x.data());
+  const PlantEvaluation e = model_->evaluate(modes_, inputs_, x.data());
   PlantOutputs& o = outputs_;
   o.time_s = t_;
   o.accumulator_pressure_bar = e.supply_pressure_Pa * kBarPerPa;
-  o.pump_on = model_->modes.pump == PumpMode::On;
+  o.pump_on = modes_.pump == PumpMode::On;
   o.pcv1_current_A = e.pcv1.current_A;
   o.pcv2_current_A = e.pcv2.current_A;
   o.clutch_valve_current_A = e.clutch_actuator.current_A;
@@ -444,7 +465,7 @@ void Plant::update_outputs() {
   o.gate_position_mm = 1e3 * e.gate.position_m;
   o.shift_force_N = e.shift_force_N;
   o.engaged_gear = e.driveline_modes.engaged_gear;
-  o.active_sync_stage = model_->modes.sleeve.stage;
+  o.active_sync_stage = modes_.sleeve.stage;
   const int side_gear = e.sleeve_context.gear;
   o.sync_speed_difference_rad_s =
       side_gear != 0 ? sync_speed_difference_rad_s(synchronizer_of_gear(p.gearbox, side_gear), e.side_gear_ratio,
@@ -453,7 +474,7 @@ void Plant::update_outputs() {
   o.sync_friction_torque_Nm = e.sync_friction_torque_Nm;
   o.clutch_position_mm = 1e3 * e.release_travel_m;
   o.clutch_capacity_Nm = e.clutch_capacity_Nm;
-  o.clutch_slipping = model_->modes.driveline.clutch != ClutchMode::Stuck;
+  o.clutch_slipping = modes_.driveline.clutch != ClutchMode::Stuck;
   o.engine_speed_rpm = e.driveline.engine_speed_rad_s * kRpmPerRadS;
   o.engine_torque_Nm = e.engine_torque_Nm;
   o.input_shaft_speed_rpm = e.driveline.input_speed_rad_s * kRpmPerRadS;

@@ -28,9 +28,10 @@ const ClutchCharacteristic::Forces& PlantModel::clutch_forces_at(double contact_
   return clutch_cache_forces_;
 }
 
-int PlantModel::side_gear() const { return gear_in_gate(modes.gate, modes.sleeve.side); }
+int PlantModel::side_gear(const PlantModes& modes) { return gear_in_gate(modes.gate, modes.sleeve.side); }
 
-PlantEvaluation PlantModel::evaluate(const double* x, Need need) const {
+PlantEvaluation PlantModel::evaluate(const PlantModes& modes, const PlantInputs& inputs, const double* x,
+                                     Need need) const {
   const PlantParams& p = params;
   PlantEvaluation e;
   // The event functions need positions, speeds and the forces and torques that decide a mode
@@ -73,7 +74,7 @@ PlantEvaluation PlantModel::evaluate(const double* x, Need need) const {
                  x[kSecondaryTwist], x[kWheelSpeed], x[kTyreTwist],     x[kVehicleSpeed]};
 
   // Sleeve and synchronizer (eq. 2.6-2.9, 3.4).
-  const int gear = side_gear();
+  const int gear = side_gear(modes);
   e.side_gear_ratio = gear != 0 ? gear_ratio(p.gearbox, gear) : 1.0;
   const double applied = sleeve_applied_force_N(p.shift, e.pcv1.output_pressure_Pa, e.pcv2.output_pressure_Pa,
                                                 e.sleeve_travel_m, e.sleeve_velocity_m_s);
@@ -160,14 +161,11 @@ PlantEvaluation PlantModel::evaluate(const double* x, Need need) const {
   return e;
 }
 
-int PlantModel::rhs(double /*t*/, const double* x, double* xdot) {
+int PlantModel::rhs(const PlantModes& modes, const PlantInputs& inputs, const double* x, double* xdot) const {
   for (int i = 0; i < kStateCount; ++i) {
-    if (!std::isfinite(x[i])) {
-      nonfinite_index = i;
-      return 1;  // recoverable: CVODE retries with a smaller step
-    }
+    if (!std::isfinite(x[i])) return i;
   }
-  const PlantEvaluation e = evaluate(x);
+  const PlantEvaluation e = evaluate(modes, inputs, x);
   xdot[kSupplyPressure] = e.d_supply_pressure;
   xdot[kPcv1Current] = e.d_pcv1.current_A;
   xdot[kPcv1Position] = e.d_pcv1.position_m;
@@ -199,16 +197,13 @@ int PlantModel::rhs(double /*t*/, const double* x, double* xdot) {
   xdot[kTyreTwist] = e.d_driveline.tyre_twist_rad;
   xdot[kVehicleSpeed] = e.d_driveline.vehicle_speed_m_s;
   for (int i = 0; i < kStateCount; ++i) {
-    if (!std::isfinite(xdot[i])) {
-      nonfinite_index = i;
-      return 1;
-    }
+    if (!std::isfinite(xdot[i])) return i;
   }
-  return 0;
+  return -1;
 }
 
-void PlantModel::roots(double /*t*/, const double* x, double* g) {
-  const PlantEvaluation e = evaluate(x, Need::EventFunctions);
+void PlantModel::roots(const PlantModes& modes, const PlantInputs& inputs, const double* x, double* g) const {
+  const PlantEvaluation e = evaluate(modes, inputs, x, Need::EventFunctions);
   g[kRootPump] = pump_switch_root(params.supply, modes.pump, e.supply_pressure_Pa);
   end_stop_roots(params.pcv1.stops, modes.pcv1_stop, e.pcv1.position_m, e.pcv1_net_force_N, &g[kRootPcv1Lower]);
   end_stop_roots(params.pcv2.stops, modes.pcv2_stop, e.pcv2.position_m, e.pcv2_net_force_N, &g[kRootPcv2Lower]);
@@ -249,7 +244,7 @@ void PlantModel::roots(double /*t*/, const double* x, double* g) {
 //   difference enters only the event functions.
 // The integrator checks this against a dense Jacobian after every re-initialization and
 // computes dense Jacobians while it does not hold.
-std::vector<unsigned char> PlantModel::jacobian_structure() const {
+std::vector<unsigned char> PlantModel::jacobian_structure() {
   constexpr auto n = static_cast<std::size_t>(kStateCount);
   std::vector<unsigned char> s(n * n, 0);
   const auto depends = [&s](int row, std::initializer_list<int> cols) {

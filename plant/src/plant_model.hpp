@@ -1,5 +1,6 @@
 // Internal: the plant's state layout, the assembly of all component equations into one
-// right-hand side, and the event functions. Used by plant.cpp only.
+// right-hand side, and the event functions, evaluated in the modes and with the inputs they are
+// given. Used by plant.cpp (the driver, which owns modes and inputs) only.
 #ifndef AMTCAL_PLANT_SRC_PLANT_MODEL_HPP
 #define AMTCAL_PLANT_SRC_PLANT_MODEL_HPP
 
@@ -10,7 +11,6 @@
 #include "amtcal/plant/plant_io.hpp"
 #include "amtcal/plant/plant_modes.hpp"
 #include "amtcal/plant/plant_params.hpp"
-#include "amtcal/plant/sundials_integrator.hpp"
 
 namespace amtcal::plant {
 
@@ -108,32 +108,35 @@ struct PlantEvaluation {
   double d_supply_pressure = 0.0;
 };
 
-class PlantModel final : public OdeSystem {
+/// The plant's equations for fixed parameters: pure functions of (modes, inputs, x). The model
+/// holds no mode and no input; whoever drives it passes them in.
+class PlantModel {
  public:
   explicit PlantModel(const PlantParams& p) : params(p), clutch(p.clutch) {}
 
-  PlantParams params;
-  ClutchCharacteristic clutch;  ///< cached clutch characteristics (eq. 2.13-2.18) of params.clutch
-  PlantModes modes;
-  PlantInputs inputs;
-  /// Last state index whose value or derivative was non-finite in rhs() (−1: none), for errors.
-  int nonfinite_index = -1;
+  const PlantParams params;
+  const ClutchCharacteristic clutch;  ///< cached clutch characteristics (eq. 2.13-2.18) of params.clutch
 
   /// What evaluate() must compute: everything (right-hand side, outputs, event handling) or
   /// only what the event functions read (no derivatives, flows or supply draw; the clutch
   /// characteristic and engine map only where a mode needs them). Fields not computed stay 0.
   enum class Need { Everything, EventFunctions };
-  PlantEvaluation evaluate(const double* x, Need need = Need::Everything) const;
-  int rhs(double t, const double* x, double* xdot) override;
-  void roots(double t, const double* x, double* g) override;
-  std::vector<unsigned char> jacobian_structure() const override;
+  PlantEvaluation evaluate(const PlantModes& modes, const PlantInputs& inputs, const double* x,
+                           Need need = Need::Everything) const;
+  /// Writes x'. Returns −1 when every state and derivative is finite, else the index of the first
+  /// non-finite state (then x' is not written) or, if all states are finite, derivative.
+  int rhs(const PlantModes& modes, const PlantInputs& inputs, const double* x, double* xdot) const;
+  /// Writes the event functions (RootIndex).
+  void roots(const PlantModes& modes, const PlantInputs& inputs, const double* x, double* g) const;
+  /// Which derivatives may depend on which states, in any mode (column-major, OdeSystem's format).
+  static std::vector<unsigned char> jacobian_structure();
 
   /// Absolute tolerance of each state, in its unit.
   static Eigen::VectorXd absolute_tolerances();
   /// Name of the component a state belongs to (for error messages).
   static const char* component_of_state(int index);
   /// Gear on the sleeve's current side in the current gate.
-  int side_gear() const;
+  static int side_gear(const PlantModes& modes);
 
  private:
   /// clutch.forces(travel), recomputed only when the travel differs from the last call's (a pure

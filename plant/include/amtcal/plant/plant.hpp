@@ -9,7 +9,6 @@
 #include <optional>
 #include <string>
 
-#include "amtcal/plant/sundials_integrator.hpp"
 #include "amtcal/plant/end_stop.hpp"
 #include "amtcal/plant/hydraulic_supply.hpp"
 #include "amtcal/plant/plant_io.hpp"
@@ -17,6 +16,7 @@
 #include "amtcal/plant/plant_params.hpp"
 #include "amtcal/plant/plant_snapshot.hpp"
 #include "amtcal/plant/sleeve_stages.hpp"
+#include "amtcal/plant/sundials_integrator.hpp"
 
 namespace amtcal::plant {
 
@@ -62,6 +62,7 @@ class AdvanceResult {
 };
 
 class PlantModel;  // the right-hand side and event functions (src/plant_model.hpp)
+class PlantOde;    // the model in this plant's modes and inputs, for the integrator (src/plant.cpp)
 
 class Plant {
  public:
@@ -88,6 +89,9 @@ class Plant {
 
  private:
   std::unique_ptr<PlantModel> model_;
+  PlantModes modes_{};    ///< switched at events (handle_roots) and by restore()
+  PlantInputs inputs_{};  ///< held over each advance()
+  std::unique_ptr<PlantOde> ode_;
   std::unique_ptr<SundialsIntegrator> integrator_;
   SeatFilterState seat_{};
   PlantOutputs outputs_{};
@@ -97,7 +101,8 @@ class Plant {
   double t_ = 0.0;
 
   AdvanceResult advance_unchecked(const PlantInputs& inputs, double dt_s);
-  std::optional<PlantError> handle_roots();
+  /// Switches the modes of the roots just found and re-initializes the integrator if any changed.
+  void handle_roots();
   void update_outputs();
 };
 

@@ -6,7 +6,6 @@
 
 #include "amtcal/plant/clutch_actuator.hpp"
 #include "amtcal/plant/clutch_characteristics.hpp"
-#include "amtcal/plant/sundials_integrator.hpp"
 #include "amtcal/plant/driveline.hpp"
 #include "amtcal/plant/gate_selection.hpp"
 #include "amtcal/plant/gearbox.hpp"
@@ -14,6 +13,7 @@
 #include "amtcal/plant/pressure_control_valve.hpp"
 #include "amtcal/plant/seat_filter.hpp"
 #include "amtcal/plant/shift_actuator.hpp"
+#include "amtcal/plant/sundials_integrator.hpp"
 
 namespace amtcal::plant {
 
