@@ -1,6 +1,7 @@
 #include "amtcal/calib/can_bus_synthesizer.hpp"
 
 #include "amtcal/tcu/can_frame.hpp"
+#include "amtcal/tcu/can_messages.hpp"
 #include "amtcal/tcu/can_signal_codec.hpp"
 
 namespace amtcal::calib {

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "amtcal/tcu/can_frame.hpp"
+#include "amtcal/tcu/can_messages.hpp"
 #include "amtcal/tcu/can_signal_codec.hpp"
 #include "amtcal/tcu/tcu_io.hpp"
 

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 
+#include "amtcal/tcu/can_frame.hpp"
 #include "amtcal/tcu/can_signal_codec.hpp"
 #include "amtcal/tcu/e2e_profile1.hpp"
 
@@ -128,6 +129,11 @@ inline constexpr CanMessageDef kCanMessages[kCanMessageCount] = {
 
 constexpr const CanSignalDef& can_signal(CanSignal s) { return kCanSignals[static_cast<uint32_t>(s)]; }
 constexpr const CanMessageDef& can_message(CanMessage m) { return kCanMessages[static_cast<uint32_t>(m)]; }
+
+/// An all-zero frame with the message's identifier and DLC.
+constexpr CanFrame can_frame_for(CanMessage message) {
+  return CanFrame{can_message(message).can_id, can_message(message).dlc, {0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U}};
+}
 
 }  // namespace tcu
 }  // namespace amtcal

@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "amtcal/tcu/can_frame.hpp"
+#include "amtcal/tcu/can_messages.hpp"
 #include "amtcal/tcu/e2e_profile1.hpp"
 #include "amtcal/tcu/tcu_io.hpp"
 

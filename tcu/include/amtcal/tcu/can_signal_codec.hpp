@@ -8,10 +8,11 @@
 
 #include <cstdint>
 
+#include "amtcal/tcu/can_frame.hpp"  // kCanMaxDlc
+
 namespace amtcal {
 namespace tcu {
 
-constexpr uint32_t kCanMaxDlc = 8U;          ///< classic CAN
 constexpr uint32_t kCanMaxSignalBits = 32U;  ///< longest signal the codec packs
 
 enum class CanByteOrder : uint8_t { Intel = 0U, Motorola = 1U };
