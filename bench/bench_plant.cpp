@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "amtcal/plant/constants.hpp"
 #include "amtcal/plant/plant.hpp"
 
 namespace {
@@ -17,7 +18,7 @@ constexpr int kWindowSteps = 600;  // 600 ms: the thesis's shift (Fig. 2.33) wit
 constexpr double kBattery_V = 13.5;
 
 PlantInputs shift_window_inputs(const PlantParams& p, int k) {
-  const double t = k * 1e-3;
+  const double t = k * kStep_s;
   PlantInputs in;
   in.accelerator_pedal_pct = 40.0;
   // Torque intervention down over 50 ms, back up after the clutch closes.
@@ -27,7 +28,7 @@ PlantInputs shift_window_inputs(const PlantParams& p, int k) {
   in.clutch_valve_voltage_V =
       (t > 0.02 && t < 0.38) ? 10.0 : 4.3;  // then slightly below the null current: the clutch closes over ~0.1 s
   // PCV1 pushes the sleeve out of 1st, through neutral, into 2nd from 120 ms to 360 ms; 120 Hz dither.
-  const double dither_V = 0.05 * kBattery_V * std::sin(2.0 * 3.14159265358979323846 * 120.0 * t);
+  const double dither_V = 0.05 * kBattery_V * std::sin(2.0 * kPi * 120.0 * t);
   in.pcv1_voltage_V = (t > 0.12 && t < 0.36) ? 1.2 * p.pcv1.coil_resistance_Ohm + dither_V : 0.0;
   in.pcv2_voltage_V = 0.0;
   return in;
@@ -40,7 +41,7 @@ void BM_PlantShiftWindow(benchmark::State& state) {
   // Settle in 1st before the window and keep that state (what an optimizer would do).
   PlantInputs cruise;
   cruise.accelerator_pedal_pct = 40.0;
-  for (int k = 0; k < 50; ++k) plant.advance(cruise, 1e-3);
+  for (int k = 0; k < 50; ++k) plant.advance(cruise, kStep_s);
   const PlantSnapshot pre_shift = plant.snapshot();
   long steps = 0;
   long failures = 0;
@@ -48,7 +49,7 @@ void BM_PlantShiftWindow(benchmark::State& state) {
   for (auto _ : state) {
     plant.restore(pre_shift);
     for (int k = 0; k < kWindowSteps; ++k) {
-      const AdvanceResult r = plant.advance(shift_window_inputs(p, k), 1e-3);
+      const AdvanceResult r = plant.advance(shift_window_inputs(p, k), kStep_s);
       if (!r.ok()) {
         ++failures;
         break;
@@ -61,7 +62,7 @@ void BM_PlantShiftWindow(benchmark::State& state) {
   state.counters["us_per_sim_ms"] =
       benchmark::Counter(static_cast<double>(steps) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["realtime_factor"] =
-      benchmark::Counter(static_cast<double>(steps) * 1e-3, benchmark::Counter::kIsRate);
+      benchmark::Counter(static_cast<double>(steps) * kStep_s, benchmark::Counter::kIsRate);
   state.counters["final_gear"] = final_gear;
   state.counters["failures"] = static_cast<double>(failures);
   state.counters["cvode_steps_total"] = static_cast<double>(s.steps);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "amtcal/calib/constants.hpp"
 #include "amtcal/calib/opt/ga.hpp"
 #include "amtcal/calib/opt/single_objective_test_functions.hpp"
 
@@ -15,7 +16,6 @@ namespace {
 
 using namespace amtcal::calib::opt;
 
-constexpr double kPi = 3.14159265358979323846;
 // A 4-gene stand-in for the SMC stages: 3 x 12 + 13 = 49 bits (Table 3.2).
 constexpr double kSmcOptimum[4] = {123.4, 17.3, 301.2, 250.0};
 
@@ -31,7 +31,7 @@ Vector smc_rastrigin(const Vector& x) {
   double s = 0.0;
   for (std::size_t i = 0; i < x.size(); ++i) {
     const double z = (x[i] - kSmcOptimum[i]) / 40.95;
-    s += z * z - std::cos(2.0 * kPi * z) + 1.0;
+    s += z * z - std::cos(2.0 * amtcal::calib::kPi * z) + 1.0;
   }
   return {s};
 }

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "amtcal/calib/actuator_calibration_csv.hpp"
+#include "amtcal/calib/constants.hpp"
 #include "amtcal/calib/sil_coupling.hpp"
 #include "amtcal/calib/sync_shift.hpp"
 #include "amtcal/plant/plant.hpp"
@@ -104,7 +105,7 @@ __attribute__((noinline)) double replay_window(plant::Plant& plant, const plant:
   plant::SolverStats last = plant.solver_stats();
   double sum = 0.0;
   for (std::size_t k = 0; k < inputs.size(); ++k) {
-    const plant::AdvanceResult r = plant.advance(inputs[k], 1e-3);
+    const plant::AdvanceResult r = plant.advance(inputs[k], calib::kStep_s);
     if (!r.ok()) {
       std::fprintf(stderr, "replay failed at %zu ms: %s\n", k, r.error().message.c_str());
       std::exit(2);

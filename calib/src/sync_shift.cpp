@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "amtcal/calib/constants.hpp"
 #include "amtcal/calib/sil_coupling.hpp"
 #include "amtcal/plant/gearbox.hpp"
 #include "amtcal/plant/sensors.hpp"
@@ -18,8 +19,6 @@
 namespace amtcal::calib {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kStep_s = 1e-3;  // tcu::kStepTime_s as double
 /// The bench holds the clutch open with its valve towards supply (as the plant's own shift
 /// tests do): the piston sits on its stop, no flow, no torque. The TCU's clutch controller is
 /// not part of the synchronizer shift (its Position mode did not hold the clutch open on this

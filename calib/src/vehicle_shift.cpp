@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "amtcal/calib/can_bus_synthesizer.hpp"
+#include "amtcal/calib/constants.hpp"
 #include "amtcal/calib/driver_pedal.hpp"
 #include "amtcal/calib/sil_coupling.hpp"
 #include "amtcal/tcu/dem.hpp"
@@ -12,7 +13,6 @@
 namespace amtcal::calib {
 namespace {
 
-constexpr double kStep_s = 1e-3;
 constexpr double kSynchronizedSlip_rpm = 30.0;
 constexpr double kClutchClosed_mm = 0.3;
 constexpr int kTipHold_ms = 50;

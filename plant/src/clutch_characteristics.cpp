@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "amtcal/plant/constants.hpp"
+
 namespace amtcal::plant {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// Root of an increasing function f on [lo, hi] with f(lo) <= 0 <= f(hi), starting at `guess`:
 /// Newton steps, falling back to bisection whenever a step leaves the bracket. Bounded: 100

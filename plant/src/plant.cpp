@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "amtcal/plant/constants.hpp"
 #include "amtcal/plant/gearbox.hpp"
 #include "amtcal/plant/synchronizer.hpp"
 #include "plant_model.hpp"
@@ -12,7 +13,6 @@ namespace amtcal::plant {
 
 namespace {
 
-constexpr double kRpmPerRadS = 30.0 / 3.14159265358979323846;
 constexpr double kBarPerPa = 1e-5;
 
 bool same_inputs(const PlantInputs& a, const PlantInputs& b) {
@@ -213,7 +213,7 @@ Plant::Plant(const PlantParams& params, const OperatingPoint& op)
   needs_reinit_ = false;
   t_ = 0.0;
   const PlantEvaluation e = model_->evaluate(modes_, inputs_, x.data());
-  seat_ = seat_filter_steady_state(p.seat, e.d_driveline.vehicle_speed_m_s, 1e-3);
+  seat_ = seat_filter_steady_state(p.seat, e.d_driveline.vehicle_speed_m_s, kStep_s);
   update_outputs();
 }
 

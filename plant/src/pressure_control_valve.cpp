@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "amtcal/plant/constants.hpp"
+
 namespace amtcal::plant {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 // Notch first, then the full circumference.
 double metering_area_m2(const PcvParams& p, double opening_m) {

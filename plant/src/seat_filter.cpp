@@ -3,10 +3,12 @@
 
 #include <cmath>
 
+#include "amtcal/plant/constants.hpp"
+
 namespace amtcal::plant {
 namespace {
 
-constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+constexpr double kTwoPi = 2.0 * kPi;
 
 /// y[k] = n0 x + z1; z1 = n1 x − d1 y + z2; z2 = n2 x − d2 y (d0 normalized to 1).
 struct Biquad {

@@ -5,10 +5,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "amtcal/plant/constants.hpp"
+
 namespace amtcal::plant {
 namespace {
 
-constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+constexpr double kTwoPi = 2.0 * kPi;
 
 constexpr std::array<double SensorReadings::*, kSensorChannelCount> kReadingField = {
     &SensorReadings::gear_position_mm,         &SensorReadings::gate_position_mm,

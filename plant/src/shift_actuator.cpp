@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "amtcal/plant/constants.hpp"
+
 namespace amtcal::plant {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 // Slope of the falling flank into the gear notch, chosen so that the pin is back at its neutral
 // height at the notch bottom (the ramp integrates to zero).

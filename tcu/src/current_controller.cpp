@@ -1,14 +1,14 @@
 #include "amtcal/tcu/current_controller.hpp"
 
+#include "amtcal/tcu/gear_ratios.hpp"
 #include "amtcal/tcu/scalar.hpp"
 #include "amtcal/tcu/tcu_io.hpp"
 
 namespace amtcal {
 namespace tcu {
 namespace {
-constexpr float kPi = 3.14159265F;
-constexpr float kTwoPi = 6.28318531F;
-constexpr float kHalfPi = 1.57079633F;
+constexpr float kTwoPi = 2.0F * kPi;  // kPi: gear_ratios.hpp
+constexpr float kHalfPi = 0.5F * kPi;
 
 /// sin(phase) for phase in [0, 2 pi): folded to [-pi/2, pi/2] and a Taylor polynomial to
 /// x^9 (error < 4e-6). Plain float arithmetic, so host, SiL and target give the same dither

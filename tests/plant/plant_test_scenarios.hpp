@@ -2,11 +2,10 @@
 #ifndef AMTCAL_TESTS_PLANT_PLANT_TEST_SCENARIOS_HPP
 #define AMTCAL_TESTS_PLANT_PLANT_TEST_SCENARIOS_HPP
 
+#include "amtcal/plant/constants.hpp"
 #include "amtcal/plant/plant.hpp"
 
 namespace amtcal::plant::testing {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// Bench test of §6.2.1: neutral, clutch open, input shaft at the 1st-gear speed of 1660 1/min,
 /// load motor holding 1660/3.455/3.33 ≈ 144 1/min at the wheels.

@@ -6,12 +6,11 @@
 #include <cmath>
 
 #include "amtcal/plant/clutch_characteristics.hpp"
+#include "amtcal/plant/constants.hpp"
 
 using namespace amtcal::plant;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Table A.4 in mm and MPa (N/mm²), so the hand formulas below give N directly.
 constexpr double E_disk = 2.0e5, hc = 4.05, mu = 0.3, Ld = 82.5, ld = 68.075, Rd = 82.7, rd = 66.0, t_disk = 2.01,

@@ -6,12 +6,12 @@
 
 #include <cmath>
 
+#include "amtcal/plant/constants.hpp"
 #include "amtcal/plant/driveline.hpp"
 
 using namespace amtcal::plant;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 DrivelineState running_at(double speed_rad_s) {
   DrivelineState x;

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <vector>
 
-#include "amtcal/plant/sundials_integrator.hpp"
 #include "amtcal/plant/hydraulic_supply.hpp"
+#include "amtcal/plant/sundials_integrator.hpp"
 
 using namespace amtcal::plant;
 

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <vector>
 
-#include "amtcal/plant/sundials_integrator.hpp"
 #include "amtcal/plant/pressure_control_valve.hpp"
+#include "amtcal/plant/sundials_integrator.hpp"
 
 using namespace amtcal::plant;
 

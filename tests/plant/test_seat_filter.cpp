@@ -5,12 +5,12 @@
 #include <cmath>
 #include <complex>
 
+#include "amtcal/plant/constants.hpp"
 #include "amtcal/plant/seat_filter.hpp"
 
 using namespace amtcal::plant;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDt = 1e-3;
 
 // Analytic continuous-time magnitudes (written here from the transfer functions).

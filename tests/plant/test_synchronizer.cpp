@@ -6,14 +6,14 @@
 #include <cmath>
 #include <vector>
 
-#include "amtcal/plant/sundials_integrator.hpp"
+#include "amtcal/plant/constants.hpp"
 #include "amtcal/plant/shift_actuator.hpp"
 #include "amtcal/plant/sleeve_stages.hpp"
+#include "amtcal/plant/sundials_integrator.hpp"
 
 using namespace amtcal::plant;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 struct SyncRig final : OdeSystem {
   GearboxParams gb;

@@ -3,12 +3,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "amtcal/calib/constants.hpp"
 #include "amtcal/calib/opt/hypervolume.hpp"
 
 namespace amtcal::calib::opt {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 // g of ZDT1-3: 1 + 9 Σ_{i>=2} x_i / (n − 1).
 double zdt_g_linear(const Vector& x) {

@@ -22,12 +22,13 @@
 #include "amtcal/bus/remote_ecu_simulator.hpp"
 #include "amtcal/bus/tcu_node.hpp"
 #include "amtcal/bus/telemetry_messages.hpp"
+#include "amtcal/tcu/tcu_io.hpp"
 
 namespace {
 
 using namespace amtcal::bus;
 
-constexpr int64_t kStepNs = 1000000;  // tcu::kStepTime_us
+constexpr int64_t kStepNs = static_cast<int64_t>(amtcal::tcu::kStepTime_us) * 1000;
 
 struct Options {
   std::string channel = "socketpair";

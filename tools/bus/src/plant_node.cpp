@@ -1,13 +1,13 @@
 #include "amtcal/bus/plant_node.hpp"
 
 #include "amtcal/calib/sil_coupling.hpp"
+#include "amtcal/plant/constants.hpp"
 #include "amtcal/tcu/can_messages.hpp"
 #include "amtcal/tcu/can_signal_codec.hpp"
 
 namespace amtcal::bus {
 namespace {
 
-constexpr double kStep_s = 1e-3;
 /// Frames drained per cycle: two actuator frames and the TCU's status frames, with room for
 /// a backlog (the rest is counted as overflow by receive_tcu_frames).
 constexpr uint32_t kPlantRxCapacity = 32U;
@@ -106,7 +106,7 @@ bool PlantNode::receive_and_advance(CanChannel& channel) {
   driver_pedal_.step(plant_.outputs());  // sees the state the sensors of this cycle reported
   const calib::DriverAndRoad scene{driver_pedal_.pedal_pct(), 0.0, setup_.road_grade_rad};
   const plant::AdvanceResult step =
-      plant_.advance(calib::to_plant_inputs(command_, setup_.battery_voltage_V, scene), kStep_s);
+      plant_.advance(calib::to_plant_inputs(command_, setup_.battery_voltage_V, scene), plant::kStep_s);
   if (!step.ok()) {
     const plant::PlantError& e = step.error();
     error_ = calib::SilError{e.time_s, e.component, e.solver_flag, e.message};

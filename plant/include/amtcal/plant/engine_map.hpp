@@ -7,10 +7,9 @@
 
 #include <array>
 
-namespace amtcal::plant {
+#include "amtcal/plant/constants.hpp"
 
-/// 1/min -> rad/s and back (used for every speed given in 1/min).
-constexpr double kRadPerSecPerRpm = 3.14159265358979323846 / 30.0;
+namespace amtcal::plant {
 
 struct EngineParams {
   static constexpr int kFullLoadPoints = 7;

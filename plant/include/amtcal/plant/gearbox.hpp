@@ -38,10 +38,10 @@ struct GearboxParams {
   // Table 2.2 friction surfaces, SPEC §3.9 geometry. 1/2 triple cone on the output shaft;
   // 3/4 single cone on the input shaft (eq. 3.4 "swapped"); 5th single cone on the output
   // shaft; reverse assumed like 5th.
-  SynchronizerParams sync12{3, 0.060, 6.5 * kSyncRadPerDeg, 0.10, 110.0 * kSyncRadPerDeg, 0.08, 0.076, true};
-  SynchronizerParams sync34{1, 0.060, 6.5 * kSyncRadPerDeg, 0.10, 110.0 * kSyncRadPerDeg, 0.08, 0.066, false};
-  SynchronizerParams sync5{1, 0.060, 6.5 * kSyncRadPerDeg, 0.10, 110.0 * kSyncRadPerDeg, 0.08, 0.066, true};
-  SynchronizerParams sync_reverse{1, 0.060, 6.5 * kSyncRadPerDeg, 0.10, 110.0 * kSyncRadPerDeg, 0.08, 0.066, true};
+  SynchronizerParams sync12{3, 0.060, 6.5 * kRadPerDeg, 0.10, 110.0 * kRadPerDeg, 0.08, 0.076, true};
+  SynchronizerParams sync34{1, 0.060, 6.5 * kRadPerDeg, 0.10, 110.0 * kRadPerDeg, 0.08, 0.066, false};
+  SynchronizerParams sync5{1, 0.060, 6.5 * kRadPerDeg, 0.10, 110.0 * kRadPerDeg, 0.08, 0.066, true};
+  SynchronizerParams sync_reverse{1, 0.060, 6.5 * kRadPerDeg, 0.10, 110.0 * kRadPerDeg, 0.08, 0.066, true};
   SleeveTravelParams travel;
 };
 

@@ -31,13 +31,13 @@ struct SleeveMode {
 
 /// What the stage logic needs to know about the sleeve and its synchronizer.
 struct SleeveContext {
-  double travel_m = 0.0;                ///< x
-  double applied_force_N = 0.0;         ///< F_cylinder − F_locking − F_bf (sleeve coordinates)
+  double travel_m = 0.0;             ///< x
+  double applied_force_N = 0.0;      ///< F_cylinder − F_locking − F_bf (sleeve coordinates)
   double slip_at_input_rad_s = 0.0;  ///< sync_slip_at_input_rad_s of the synchronizer on the sleeve's side
-  int gear = 0;                         ///< gear on the sleeve's side in the current gate (0: none)
-  double cone_capacity_Nm = 0.0;        ///< T_R (eq. 2.8) at the pressing force, referred to the input shaft
-  double indexing_torque_Nm = 0.0;      ///< T_Z (eq. 2.9) at the pressing force, referred to the input shaft
-  double stick_torque_Nm = 0.0;         ///< cone torque that would keep delta omega constant (input shaft)
+  int gear = 0;                      ///< gear on the sleeve's side in the current gate (0: none)
+  double cone_capacity_Nm = 0.0;     ///< T_R (eq. 2.8) at the pressing force, referred to the input shaft
+  double indexing_torque_Nm = 0.0;   ///< T_Z (eq. 2.9) at the pressing force, referred to the input shaft
+  double stick_torque_Nm = 0.0;      ///< cone torque that would keep delta omega constant (input shaft)
   double ring_contact_force_N =
       0.0;  ///< k delta + c delta' of the ring contact (negative while rebounding; clipped at 0 where applied)
 };

@@ -6,19 +6,18 @@
 #ifndef AMTCAL_PLANT_SYNCHRONIZER_HPP
 #define AMTCAL_PLANT_SYNCHRONIZER_HPP
 
-namespace amtcal::plant {
+#include "amtcal/plant/constants.hpp"
 
-/// Degrees to radians for the synchronizer angles.
-constexpr double kSyncRadPerDeg = 3.14159265358979323846 / 180.0;
+namespace amtcal::plant {
 
 struct SynchronizerParams {
   int friction_surfaces = 3;  ///< z_s, Table 2.2 (3 for 1st/2nd, 1 for 3rd/4th and 5th)
   double effective_diameter_m =
       0.060;  ///< d_e: for the triple cone z_s d_e/2 = 0.090 m (SPEC §3.9 sum of mean cone radii)
-  double cone_half_angle_rad = 6.5 * kSyncRadPerDeg;  ///< alpha = 6.5 deg (SPEC §3.9)
-  double cone_friction = 0.10;                        ///< mu_R brass/Mo (SPEC §3.9)
+  double cone_half_angle_rad = 6.5 * kRadPerDeg;  ///< alpha = 6.5 deg (SPEC §3.9)
+  double cone_friction = 0.10;                    ///< mu_R brass/Mo (SPEC §3.9)
   double chamfer_angle_rad =
-      110.0 * kSyncRadPerDeg;         ///< beta = 110 deg opening angle, i.e. beta/2 = 55 deg half-angle (SPEC §3.9)
+      110.0 * kRadPerDeg;             ///< beta = 110 deg opening angle, i.e. beta/2 = 55 deg half-angle (SPEC §3.9)
   double chamfer_friction = 0.08;     ///< mu_Z (SPEC §3.9)
   double blocker_diameter_m = 0.076;  ///< d_cd: 76 mm for 1/2, 66 mm for 3-5 (SPEC §3.9)
   /// true: hub on the output shaft, idler gears driven by the input shaft (1/2, 5, R);

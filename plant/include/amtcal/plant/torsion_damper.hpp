@@ -5,10 +5,9 @@
 #ifndef AMTCAL_PLANT_TORSION_DAMPER_HPP
 #define AMTCAL_PLANT_TORSION_DAMPER_HPP
 
-namespace amtcal::plant {
+#include "amtcal/plant/constants.hpp"
 
-/// Degrees -> radians for the damper angles, which catalogues give in degrees.
-constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+namespace amtcal::plant {
 
 struct TorsionDamperParams {
   double stage1_stiffness_Nm_rad = 0.2 / kRadPerDeg;   ///< k1: 0.2 N·m/°, SPEC §3.9

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "amtcal/calib/constants.hpp"
 #include "amtcal/calib/opt/problem.hpp"
 
 namespace amtcal::calib::opt {
@@ -32,7 +33,7 @@ inline Vector shifted_sphere(const Vector& x) {
 /// integer offset from the optimum.
 inline Vector shifted_rastrigin(const Vector& x) {
   detail::check_test_dimension(x);
-  constexpr double kTwoPi = 6.283185307179586;
+  constexpr double kTwoPi = 2.0 * kPi;
   double f = 10.0 * static_cast<double>(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) {
     const double z = x[i] - kTestFunctionOptimum[i];
