@@ -11,8 +11,8 @@
 #include "amtcal/plant/gearbox.hpp"
 #include "amtcal/plant/sensors.hpp"
 #include "amtcal/tcu/asmc.hpp"
-#include "amtcal/tcu/sync_speed_difference.hpp"
 #include "amtcal/tcu/gear_ratios.hpp"
+#include "amtcal/tcu/sync_speed_difference.hpp"
 #include "amtcal/tcu/sync_valves.hpp"
 #include "amtcal/tcu/tcu.hpp"
 

@@ -232,14 +232,15 @@ TcuOutputs tcu_step(TcuState& state, const TcuCalibration& cal, const TcuInputs&
   // 6. Actuator command with the shift's trajectory durations, then actuator control.
   shift_durations(state, cal, gs, sm);
   state.actuator_command = actuator_command(state, cal, gs, sm);
-  const ActuatorMeasurements meas{s.gear_position_mm,
-                                  s.clutch_position_mm,
-                                  sync_speed_difference_rad_s(gs.command.sleeve_target_gear, s.input_shaft_speed_rpm, s.output_shaft_speed_rpm),
-                                  s.engine_speed_rpm - s.input_shaft_speed_rpm,
-                                  s.pcv1_current_A,
-                                  s.pcv2_current_A,
-                                  s.clutch_valve_current_A,
-                                  s.battery_voltage_V};
+  const ActuatorMeasurements meas{
+      s.gear_position_mm,
+      s.clutch_position_mm,
+      sync_speed_difference_rad_s(gs.command.sleeve_target_gear, s.input_shaft_speed_rpm, s.output_shaft_speed_rpm),
+      s.engine_speed_rpm - s.input_shaft_speed_rpm,
+      s.pcv1_current_A,
+      s.pcv2_current_A,
+      s.clutch_valve_current_A,
+      s.battery_voltage_V};
   const ActuatorControlOutput act = actuator_control_step(state.actuator, cal.actuator, state.actuator_command, meas);
 
   // 7. Output checks: every value finite and in range; the status for the next step.

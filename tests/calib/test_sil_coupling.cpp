@@ -64,17 +64,17 @@ TEST(SilCoupling, SensorReadingsArriveInTheSameUnits) {
 // The plant's eq. 3.4 (from its synchronizer arrangement and ratios) is the TCU's, gear by gear.
 TEST(SilCoupling, PlantAndTcuComputeTheSameSpeedDifference) {
   const amtcal::plant::PlantParams p = amtcal::plant::lupo_amt_parameters();
-  const std::pair<int, amtcal::tcu::Gear> gears[] = {
-      {1, amtcal::tcu::Gear::First},  {2, amtcal::tcu::Gear::Second}, {3, amtcal::tcu::Gear::Third},
-      {4, amtcal::tcu::Gear::Fourth}, {5, amtcal::tcu::Gear::Fifth},  {-1, amtcal::tcu::Gear::Reverse}};
+  const std::pair<int, amtcal::tcu::Gear> gears[] = {{1, amtcal::tcu::Gear::First}, {2, amtcal::tcu::Gear::Second},
+                                                     {3, amtcal::tcu::Gear::Third}, {4, amtcal::tcu::Gear::Fourth},
+                                                     {5, amtcal::tcu::Gear::Fifth}, {-1, amtcal::tcu::Gear::Reverse}};
   const double rad_per_rpm = 3.14159265358979323846 / 30.0;
   for (const auto& [plant_gear, tcu_gear] : gears) {
     for (const auto& [n1, n2] : {std::pair{1660.0, 480.5}, std::pair{3000.0, 2900.0}, std::pair{900.0, 1400.0}}) {
       const double plant_dw = amtcal::plant::sync_speed_difference_rad_s(
           amtcal::plant::synchronizer_of_gear(p.gearbox, plant_gear), amtcal::plant::gear_ratio(p.gearbox, plant_gear),
           n1 * rad_per_rpm, n2 * rad_per_rpm);
-      const float tcu_dw = amtcal::tcu::sync_speed_difference_rad_s(tcu_gear, static_cast<float>(n1),
-                                                                    static_cast<float>(n2));
+      const float tcu_dw =
+          amtcal::tcu::sync_speed_difference_rad_s(tcu_gear, static_cast<float>(n1), static_cast<float>(n2));
       EXPECT_NEAR(plant_dw, tcu_dw, 1e-5 * std::abs(plant_dw) + 1e-3) << "gear " << plant_gear << " n1 " << n1;
     }
   }
