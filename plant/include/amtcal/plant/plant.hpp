@@ -9,12 +9,14 @@
 #include <optional>
 #include <string>
 
-#include "amtcal/plant/cvode_integrator.hpp"
 #include "amtcal/plant/end_stop.hpp"
 #include "amtcal/plant/hydraulic_supply.hpp"
 #include "amtcal/plant/plant_io.hpp"
+#include "amtcal/plant/plant_modes.hpp"
 #include "amtcal/plant/plant_params.hpp"
+#include "amtcal/plant/plant_snapshot.hpp"
 #include "amtcal/plant/sleeve_stages.hpp"
+#include "amtcal/plant/sundials_integrator.hpp"
 
 namespace amtcal::plant {
 
@@ -59,29 +61,8 @@ class AdvanceResult {
   std::optional<PlantError> error_;
 };
 
-/// Every mode of the plant (the discrete part of its state).
-struct PlantModes {
-  PumpMode pump = PumpMode::Off;
-  StopMode pcv1_stop = StopMode::AtLower;
-  StopMode pcv2_stop = StopMode::AtLower;
-  SleeveMode sleeve;
-  Gate gate = Gate::G12;
-  StopMode clutch_piston_stop = StopMode::AtLower;
-  DrivelineModes driveline;
-};
-
-/// Complete state: continuous states, modes, held inputs and the discrete seat filter.
-struct PlantSnapshot {
-  double time_s = 0.0;
-  Eigen::VectorXd x;
-  PlantModes modes;
-  PlantInputs inputs;
-  SeatFilterState seat;
-  PlantOutputs outputs;
-  bool failed = false;
-};
-
 class PlantModel;  // the right-hand side and event functions (src/plant_model.hpp)
+class PlantOde;    // the model in this plant's modes and inputs, for the integrator (src/plant.cpp)
 
 class Plant {
  public:
@@ -108,7 +89,10 @@ class Plant {
 
  private:
   std::unique_ptr<PlantModel> model_;
-  std::unique_ptr<CvodeIntegrator> integrator_;
+  PlantModes modes_{};    ///< switched at events (handle_roots) and by restore()
+  PlantInputs inputs_{};  ///< held over each advance()
+  std::unique_ptr<PlantOde> ode_;
+  std::unique_ptr<SundialsIntegrator> integrator_;
   SeatFilterState seat_{};
   PlantOutputs outputs_{};
   bool needs_reinit_ = true;
@@ -117,7 +101,8 @@ class Plant {
   double t_ = 0.0;
 
   AdvanceResult advance_unchecked(const PlantInputs& inputs, double dt_s);
-  std::optional<PlantError> handle_roots();
+  /// Switches the modes of the roots just found and re-initializes the integrator if any changed.
+  void handle_roots();
   void update_outputs();
 };
 
