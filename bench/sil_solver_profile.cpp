@@ -84,19 +84,6 @@ struct MsRecord {
   }
 };
 
-// The plant inputs of one SiL step from the recorded duties (calib/src/sync_shift.cpp's
-// bench_inputs: gate 1/2 switch valves off, clutch held open at 10 V, 13.5 V battery).
-plant::PlantInputs inputs_from_duties(double pcv1_duty, double pcv2_duty) {
-  tcu::TcuOutputs out = tcu::safe_outputs();
-  out.pcv1_duty = static_cast<float>(pcv1_duty);
-  out.pcv2_duty = static_cast<float>(pcv2_duty);
-  out.sv1_on = false;
-  out.sv2_on = false;
-  plant::PlantInputs in = calib::to_plant_inputs(out, 13.5, calib::DriverAndRoad{});
-  in.clutch_valve_voltage_V = 10.0;
-  return in;
-}
-
 // Kept out of line so callgrind can collect exactly this.
 __attribute__((noinline)) double replay_window(plant::Plant& plant, const plant::PlantSnapshot& pre,
                                                const std::vector<plant::PlantInputs>& inputs,
@@ -187,7 +174,7 @@ int main(int argc, char** argv) {
   }
 
   calib::SyncShiftBench bench(params, calib::SyncBenchSetup{});
-  calib::TraceRecorder recorder({"pcv1_duty", "pcv2_duty", "trajectory_phase"});
+  calib::TraceRecorder recorder({"trajectory_phase"});
   calib::SyncShiftRun run;
   run.t1_ms = t_ms[0];
   run.t2_ms = t_ms[1];
@@ -196,6 +183,8 @@ int main(int argc, char** argv) {
   if (!calibration_path.empty()) {
     run.calibration = calib::read_actuator_calibration_csv(calibration_path).calibration;  // durations: run's
   }
+  std::vector<plant::PlantInputs> inputs;  // what the closed loop advanced the plant with, step by step
+  run.plant_input_observer = [&inputs](const plant::PlantInputs& u) { inputs.push_back(u); };
   const calib::SyncShiftResult res = bench.run(run, recorder);
   const calib::ShiftCriteria& c = res.criteria;
   std::printf("criteria: ok %d tsyn %.3f ms D %.5f jpos %.4f apos %.5f jneg %.4f wear %.6f J e_nrms %.4f %% gear %d\n",
@@ -218,11 +207,7 @@ int main(int argc, char** argv) {
     }
     std::fclose(f);
   }
-  const std::vector<double>& d1 = column("pcv1_duty");
-  const std::vector<double>& d2 = column("pcv2_duty");
   const std::vector<double>& phase = column("trajectory_phase");
-  std::vector<plant::PlantInputs> inputs;
-  for (std::size_t k = 0; k + 1 < d1.size(); ++k) inputs.push_back(inputs_from_duties(d1[k], d2[k]));
 
   plant::Plant plant(params, plant::OperatingPoint::neutral_idle_standstill());
   std::vector<MsRecord> rec;

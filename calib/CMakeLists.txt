@@ -54,6 +54,7 @@ add_library(amtcal_calib STATIC
   src/shift_quality.cpp
   src/sil_coupling.cpp
   src/sil_trace_recorder.cpp
+  src/co_simulation.cpp
   src/sync_shift.cpp
   src/scenario.cpp
   src/time_derivative.cpp

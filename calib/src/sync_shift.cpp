@@ -1,11 +1,10 @@
 #include "amtcal/calib/sync_shift.hpp"
 
-#include <time.h>
-
 #include <cmath>
 #include <optional>
 #include <stdexcept>
 
+#include "amtcal/calib/co_simulation.hpp"
 #include "amtcal/calib/constants.hpp"
 #include "amtcal/calib/sil_coupling.hpp"
 #include "amtcal/calib/trajectory_duration_range.hpp"
@@ -82,15 +81,6 @@ plant::PlantInputs bench_inputs(const tcu::ActuatorControlOutput& a, const SyncB
   return in;
 }
 
-SilError to_sil_error(const plant::PlantError& e) { return SilError{e.time_s, e.component, e.solver_flag, e.message}; }
-
-/// CPU time of the calling thread: the TCU/plant split stays meaningful on a loaded machine.
-double thread_cpu_s() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
 }  // namespace
 
 const char* controller_name(SyncController c) {
@@ -132,13 +122,6 @@ tcu::ActuatorCalibration run_calibration(const SyncShiftRun& run) {
   return run.calibration ? *run.calibration : actuator_calibration_for(run.controller);
 }
 
-std::string SilError::describe() const {
-  std::string s = "plant failed at t = " + std::to_string(time_s) + " s in " + component;
-  if (solver_flag != 0)
-    s += " (solver flag " + std::to_string(solver_flag) + ")";  // CVODE or ARKODE (SolverParams::method)
-  return s + ": " + message;
-}
-
 bool SyncShiftResult::completed(int to_gear) const { return failure(to_gear).empty(); }
 
 double SyncShiftResult::current_target_variation_A_s() const {
@@ -168,13 +151,13 @@ SyncShiftBench::SyncShiftBench(const plant::PlantParams& params, const SyncBench
       tcu::SyncMode::Hold,       tcu::Gear::Neutral, cal.trajectory.neutral_mm, tcu::ClutchMode::Off, 0.0F, 0.0F,
       tcu::TrajectoryDurations{}};
   plant::SensorModel sensors(0, plant::SensorNoiseParams::noiseless());
-  for (int k = 0; k < setup_.settle_ms; ++k) {
-    const plant::SensorReadings r = sensors.read(plant_->outputs(), setup_.battery_voltage_V, plant_->time_s());
-    const tcu::SensorInputs s = tcu::input_conditioning_step(cond, to_tcu_sensors(r));
-    const tcu::ActuatorControlOutput a = tcu::actuator_control_step(act, cal, hold, measurements(s, setup_.to_gear));
-    const plant::AdvanceResult res = plant_->advance(bench_inputs(a, setup_), kStep_s);
-    if (!res.ok()) throw std::runtime_error("settling before the shift: " + to_sil_error(res.error()).describe());
-  }
+  CoSimulation loop(*plant_, sensors, setup_.battery_voltage_V);
+  const std::optional<SilError> error =
+      loop.run(setup_.settle_ms - 1, [&](const CoSimStep& step) -> std::optional<plant::PlantInputs> {
+        const tcu::SensorInputs s = tcu::input_conditioning_step(cond, to_tcu_sensors(*step.readings));
+        return bench_inputs(tcu::actuator_control_step(act, cal, hold, measurements(s, setup_.to_gear)), setup_);
+      });
+  if (error) throw std::runtime_error("settling before the shift: " + error->describe());
   pre_ = PreShiftState{plant_->snapshot(), act, cond};
 }
 
@@ -268,16 +251,15 @@ SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& reco
   SyncShiftResult result;
   recorder.clear();
   recorder.reserve(static_cast<std::size_t>(steps) + 1U);
-  double tcu_time_s = 0.0, plant_time_s = 0.0;
   float last_pcv1_target_A = 0.0F, last_pcv2_target_A = 0.0F;  // of the previous step (valve effort)
-  for (int k = 0;; ++k) {
-    const double t0 = measure_time ? thread_cpu_s() : 0.0;
-    const plant::PlantOutputs truth = plant_->outputs();
-    const plant::SensorReadings r = sensors.read(truth, setup_.battery_voltage_V, truth.time_s);
-    const tcu::SensorInputs s = tcu::input_conditioning_step(cond, to_tcu_sensors(r));
+  CoSimulation loop(*plant_, sensors, setup_.battery_voltage_V);
+  loop.measure_time(measure_time);
+  if (run.plant_input_observer) loop.on_advance(run.plant_input_observer);
+  result.error = loop.run(steps, [&](const CoSimStep& step) -> std::optional<plant::PlantInputs> {
+    const int k = step.k;
+    const plant::PlantOutputs& truth = *step.truth;
+    const tcu::SensorInputs s = tcu::input_conditioning_step(cond, to_tcu_sensors(*step.readings));
     const tcu::ActuatorControlOutput a = tcu::actuator_control_step(act, cal, cmd, measurements(s, setup_.to_gear));
-    const double t1 = measure_time ? thread_cpu_s() : 0.0;
-    if (measure_time) tcu_time_s += t1 - t0;
     if (k > 0) {
       result.current_target_variation_A +=
           std::abs(static_cast<double>(a.pcv1_current_target_A) - static_cast<double>(last_pcv1_target_A)) +
@@ -288,12 +270,12 @@ SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& reco
 
     const bool synchronizing = a.phase == tcu::TrajectoryPhase::PreSync || a.phase == tcu::TrajectoryPhase::Sync ||
                                a.phase == tcu::TrajectoryPhase::PostSync;
-    recorder.record(SilSample{static_cast<double>(k) * kStep_s, &truth, &r, &a, synchronizing});
+    recorder.record(SilSample{static_cast<double>(k) * kStep_s, &truth, step.readings, &a, synchronizing});
     const int stage = static_cast<int>(truth.active_sync_stage);
     if (result.stage_sequence.empty() || result.stage_sequence.back() != stage) result.stage_sequence.push_back(stage);
     result.final_engaged_gear = truth.engaged_gear;
     result.steps = k;
-    if (k == steps) break;
+    if (k == steps) return std::nullopt;
     if (run.stop_once_evaluated) {
       // Cheap test first (sleeve in the end window, gear in); then the evaluator says whether and
       // where t_end is. It is called again only if the phases were not complete yet.
@@ -303,18 +285,12 @@ SyncShiftResult SyncShiftBench::run(const SyncShiftRun& run, TraceRecorder& reco
         const ShiftCriteria c = evaluate_shift(recorder.shift_trace(), settings);
         if (c.shift_ok) stop_at_s = c.t_end_s + 1e-3 * kEvaluatedMargin_ms;
       }
-      if (stop_at_s && t_s >= *stop_at_s) break;
+      if (stop_at_s && t_s >= *stop_at_s) return std::nullopt;
     }
-
-    const plant::AdvanceResult res = plant_->advance(bench_inputs(a, setup_), kStep_s);
-    if (measure_time) plant_time_s += thread_cpu_s() - t1;
-    if (!res.ok()) {
-      result.error = to_sil_error(res.error());
-      break;
-    }
-  }
-  result.tcu_cpu_s = tcu_time_s;
-  result.plant_cpu_s = plant_time_s;
+    return bench_inputs(a, setup_);
+  });
+  result.tcu_cpu_s = loop.tcu_cpu_s();
+  result.plant_cpu_s = loop.plant_cpu_s();
   if (!result.error) result.criteria = evaluate_shift(recorder.shift_trace(), settings);
   return result;
 }

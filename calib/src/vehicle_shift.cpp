@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "amtcal/calib/can_bus_synthesizer.hpp"
+#include "amtcal/calib/co_simulation.hpp"
 #include "amtcal/calib/constants.hpp"
 #include "amtcal/calib/driver_pedal.hpp"
 #include "amtcal/calib/sil_coupling.hpp"
@@ -114,11 +115,12 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
 
   VehicleShiftResult res;
   std::optional<int> end_ms;
-  for (int k = 0; k <= setup.max_ms; ++k) {
-    const plant::PlantOutputs truth = plant.outputs();
-    const plant::SensorReadings r = sensors.read(truth, setup.battery_voltage_V, truth.time_s);
+  CoSimulation loop(plant, sensors, setup.battery_voltage_V);
+  res.error = loop.run(setup.max_ms, [&](const CoSimStep& step) -> std::optional<plant::PlantInputs> {
+    const int k = step.k;
+    const plant::PlantOutputs& truth = *step.truth;
     tcu::TcuInputs in{};
-    in.sensors = to_tcu_sensors(r);
+    in.sensors = to_tcu_sensors(*step.readings);
     const bool tip = setup.tip_at_ms >= 0 && k >= setup.tip_at_ms && k < setup.tip_at_ms + kTipHold_ms;
     in.driver = tcu::DriverInputs{setup.lever, setup.mode, tip && setup.target_gear > from_gear,
                                   tip && setup.target_gear < from_gear};
@@ -180,7 +182,7 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
     }
     if (recorder != nullptr) {
       const tcu::ActuatorControlOutput a = recorded_actuator(out, *st);
-      recorder->record(SilSample{static_cast<double>(k) * kStep_s, &truth, &r, &a,
+      recorder->record(SilSample{static_cast<double>(k) * kStep_s, &truth, step.readings, &a,
                                  out.shift_state == static_cast<std::uint8_t>(tcu::ShiftState::Synchronize)});
     }
     res.steps = k;
@@ -188,7 +190,7 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
     res.final_tcu_gear = static_cast<int>(out.current_gear);
     res.final_clutch_position_mm = truth.clutch_position_mm;
     res.final_slip_rpm = truth.engine_speed_rpm - truth.input_shaft_speed_rpm;
-    if (end_ms && k >= *end_ms) break;
+    if (end_ms && k >= *end_ms) return std::nullopt;
     plant::PlantInputs u = to_plant_inputs(out, setup.battery_voltage_V,
                                            DriverAndRoad{driver_pedal.pedal_pct(), 0.0, setup.road_grade_rad});
     for (const VehicleFault& f : setup.faults) {
@@ -198,13 +200,8 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
       if (f.valve == 1) u.pcv2_voltage_V = 0.0;
       if (f.valve == 2) u.clutch_valve_voltage_V = 0.0;
     }
-    const plant::AdvanceResult step = plant.advance(u, kStep_s);
-    if (!step.ok()) {
-      const plant::PlantError& e = step.error();
-      res.error = SilError{e.time_s, e.component, e.solver_flag, e.message};
-      break;
-    }
-  }
+    return u;
+  });
   if (recorder != nullptr && res.trigger_s) {
     // The trace from the trigger on holds exactly one synchronization request: the measured shift's.
     const int from = setup.launch_from_standstill ? 1 : setup.start_gear;

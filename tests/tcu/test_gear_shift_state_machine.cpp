@@ -69,7 +69,7 @@ TEST(GearShiftStateMachine, TableMatchesTheSpecifiedSequence) {
       {S::GateSelect, E::GateSelected, A::StartSynchronization, S::Synchronize, 0},
       {S::GateSelect, E::Timeout, A::HandleTimeout, S::SleeveToNeutral, 200},
       {S::Synchronize, E::SleeveEngaged, A::CloseClutch, S::ClutchClose, 0},
-      {S::Synchronize, E::Timeout, A::HandleTimeout, S::SleeveToNeutral, 1000},
+      {S::Synchronize, E::Timeout, A::HandleTimeout, S::SleeveToNeutral, kTimeoutFollowsTrajectory},
       {S::ClutchClose, E::ClutchClosedSynced, A::RampTorqueUp, S::TorqueUp, 0},
       {S::ClutchClose, E::Timeout, A::RampTorqueUp, S::TorqueUp, 800},
       {S::TorqueUp, E::TorqueRampDone, A::FinishShift, S::Idle, 0},

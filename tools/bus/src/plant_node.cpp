@@ -1,7 +1,6 @@
 #include "amtcal/bus/plant_node.hpp"
 
 #include "amtcal/calib/sil_coupling.hpp"
-#include "amtcal/plant/constants.hpp"
 #include "amtcal/tcu/can_messages.hpp"
 #include "amtcal/tcu/can_signal_codec.hpp"
 
@@ -45,7 +44,7 @@ void PlantNode::take_tcu_status(const tcu::CanFrame& f) {
 
 void PlantNode::send_frames(CanChannel& channel) {
   const plant::PlantOutputs& truth = plant_.outputs();
-  readings_ = sensors_.read(truth, setup_.battery_voltage_V, truth.time_s);
+  readings_ = loop_.sense();
   for (const tcu::CanFrame& f : bench_tx_.sensor_frames(calib::to_tcu_sensors(readings_))) {
     send_counted(channel, f, counters_.tx);
   }
@@ -105,13 +104,8 @@ bool PlantNode::receive_and_advance(CanChannel& channel) {
   if (de_energized) ++counters_.safe_steps;
   driver_pedal_.step(plant_.outputs());  // sees the state the sensors of this cycle reported
   const calib::DriverAndRoad scene{driver_pedal_.pedal_pct(), 0.0, setup_.road_grade_rad};
-  const plant::AdvanceResult step =
-      plant_.advance(calib::to_plant_inputs(command_, setup_.battery_voltage_V, scene), plant::kStep_s);
-  if (!step.ok()) {
-    const plant::PlantError& e = step.error();
-    error_ = calib::SilError{e.time_s, e.component, e.solver_flag, e.message};
-    return false;
-  }
+  error_ = loop_.advance(calib::to_plant_inputs(command_, setup_.battery_voltage_V, scene));
+  if (error_) return false;
   ++advanced_ms_;
   return true;
 }

@@ -14,12 +14,14 @@
 #define AMTCAL_CALIB_SYNC_SHIFT_HPP
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "amtcal/calib/co_simulation.hpp"
 #include "amtcal/calib/shift_quality.hpp"
 #include "amtcal/calib/sil_trace_recorder.hpp"
 #include "amtcal/plant/plant.hpp"
@@ -92,6 +94,9 @@ struct SyncShiftRun {
   /// cell of this shift, or the calibration's default durations where no map covers it) instead
   /// of t1_ms..t3_ms; the shift speed is n1 at the trigger.
   std::optional<TrajectoryFromMaps> from_maps;
+  /// Sees every plant input of the run, as the plant is advanced with it (the solver profiler
+  /// replays them); empty: none.
+  std::function<void(const plant::PlantInputs&)> plant_input_observer;
 };
 
 /// The actuator calibration a run uses (its own, or the compiled default with its controller).
@@ -101,15 +106,6 @@ tcu::ActuatorCalibration run_calibration(const SyncShiftRun& run);
 /// sample at or after t_end (interpolated crossing) and the one after it (central-difference
 /// jerk); the output-speed acceleration source one more (the speed's central difference).
 inline constexpr int kEvaluatedMargin_ms = 2;
-
-/// A plant failure: where and why the run stopped.
-struct SilError {
-  double time_s = 0.0;  ///< plant time
-  std::string component;
-  int solver_flag = 0;
-  std::string message;
-  std::string describe() const;
-};
 
 struct SyncShiftResult {
   std::optional<SilError> error;

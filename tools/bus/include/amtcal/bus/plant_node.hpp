@@ -20,6 +20,7 @@
 #include "amtcal/bus/can_transmit.hpp"
 #include "amtcal/bus/tcu_frame_receiver.hpp"
 #include "amtcal/calib/can_bus_synthesizer.hpp"
+#include "amtcal/calib/co_simulation.hpp"
 #include "amtcal/calib/driver_pedal.hpp"
 #include "amtcal/calib/sync_shift.hpp"
 #include "amtcal/calib/vehicle_shift.hpp"
@@ -82,6 +83,9 @@ class PlantNode {
   calib::DriverPedal driver_pedal_;
   plant::Plant plant_;
   plant::SensorModel sensors_;
+  /// The SiL step split at the bus: sense() before the sensor frames go out, advance() once the
+  /// actuator frames are in.
+  calib::CoSimulation loop_{plant_, sensors_, setup_.battery_voltage_V};
   plant::SensorReadings readings_{};
   calib::CanBusSynthesizer vehicle_bus_;
   BenchIoSender bench_tx_;
