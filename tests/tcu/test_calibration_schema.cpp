@@ -78,8 +78,8 @@ constexpr ActuatorCalibration legacy_hand_tuned() {
   return c;
 }
 
-// synchronize_margin_ms (300) came with the schema: it replaced the fixed 1000 ms Synchronize timeout.
-constexpr GearShiftParams legacy_gear_shift() { return GearShiftParams{0.0F, 500.0F, 8.0F, 150U, 300U, 1U}; }
+// synchronize_margin_ms (500) came with the schema: it replaced the fixed 1000 ms Synchronize timeout.
+constexpr GearShiftParams legacy_gear_shift() { return GearShiftParams{0.0F, 500.0F, 8.0F, 150U, 500U, 1U}; }
 
 constexpr ShiftFeedbackParams legacy_feedback() {
   return ShiftFeedbackParams{5.0F, 60U, 0.5F, 0.3F, 50.0F, 2.0F, 1.5F, 1.0F, {10.0F, 15.0F, 20.0F, 5.0F}};
