@@ -9,7 +9,7 @@
 // CPU clock.
 #include <benchmark/benchmark.h>
 
-#include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/calib/sil/sync_shift.hpp"
 
 namespace {
 

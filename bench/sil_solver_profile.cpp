@@ -25,10 +25,10 @@
 #include <string>
 #include <vector>
 
-#include "amtcal/calib/actuator_calibration_csv.hpp"
 #include "amtcal/calib/constants.hpp"
-#include "amtcal/calib/sil_coupling.hpp"
-#include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/calib/formats/actuator_calibration_csv.hpp"
+#include "amtcal/calib/sil/sil_coupling.hpp"
+#include "amtcal/calib/sil/sync_shift.hpp"
 #include "amtcal/plant/plant.hpp"
 #include "amtcal/tcu/tcu.hpp"
 

@@ -1,8 +1,8 @@
 # Calibration: SiL coupling, shift-quality evaluation, optimizers, campaigns.
 # Depends on tcu + plant + NLopt; the executable adds the CLI/config/format libraries.
 add_library(amtcal_calib STATIC
-  src/actuator_calibration_csv.cpp
-  src/atomic_file.cpp
+  src/formats/actuator_calibration_csv.cpp
+  src/formats/atomic_file.cpp
   src/jobs/campaign_config.cpp
   src/jobs/campaign_distribution.cpp
   src/jobs/campaign_job.cpp
@@ -12,8 +12,8 @@ add_library(amtcal_calib STATIC
   src/jobs/optimize_job.cpp
   src/jobs/shift_job_config.cpp
   src/jobs/tune_job.cpp
-  src/map_csv.cpp
-  src/config.cpp
+  src/formats/map_csv.cpp
+  src/formats/config.cpp
   src/opt/batch_evaluator.cpp
   src/opt/binary_coding.cpp
   src/opt/ga.cpp
@@ -47,21 +47,21 @@ add_library(amtcal_calib STATIC
   src/opt/sbx_offspring.cpp
   src/opt/shift_problem.cpp
   src/opt/spea2.cpp
-  src/criteria_report.cpp
-  src/csv_text.cpp
-  src/output_speed_acceleration.cpp
-  src/parse_number.cpp
-  src/shift_quality.cpp
-  src/sil_coupling.cpp
-  src/sil_trace_recorder.cpp
-  src/sync_shift.cpp
-  src/scenario.cpp
-  src/time_derivative.cpp
-  src/tracking_comparison.cpp
-  src/can_bus_synthesizer.cpp
-  src/vehicle_shift.cpp
-  src/vehicle_scenario.cpp
-  src/trace_csv.cpp
+  src/quality/criteria_report.cpp
+  src/formats/csv_text.cpp
+  src/quality/output_speed_acceleration.cpp
+  src/formats/parse_number.cpp
+  src/quality/shift_quality.cpp
+  src/sil/sil_coupling.cpp
+  src/sil/sil_trace_recorder.cpp
+  src/sil/sync_shift.cpp
+  src/sil/scenario.cpp
+  src/quality/time_derivative.cpp
+  src/sil/tracking_comparison.cpp
+  src/sil/can_bus_synthesizer.cpp
+  src/sil/vehicle_shift.cpp
+  src/sil/vehicle_scenario.cpp
+  src/formats/trace_csv.cpp
 )
 add_library(amtcal::calib ALIAS amtcal_calib)
 target_include_directories(amtcal_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

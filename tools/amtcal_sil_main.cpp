@@ -15,13 +15,13 @@
 #include <optional>
 
 #include "amtcal/bus/node_telemetry.hpp"
-#include "amtcal/calib/actuator_calibration_csv.hpp"
-#include "amtcal/calib/atomic_file.hpp"
-#include "amtcal/calib/criteria_report.hpp"
-#include "amtcal/calib/input_error.hpp"
-#include "amtcal/calib/scenario.hpp"
-#include "amtcal/calib/tracking_comparison.hpp"
-#include "amtcal/calib/trajectory_duration_range.hpp"
+#include "amtcal/calib/formats/actuator_calibration_csv.hpp"
+#include "amtcal/calib/formats/atomic_file.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
+#include "amtcal/calib/quality/criteria_report.hpp"
+#include "amtcal/calib/sil/scenario.hpp"
+#include "amtcal/calib/sil/tracking_comparison.hpp"
+#include "amtcal/calib/sil/trajectory_duration_range.hpp"
 #include "amtcal/plant/plant_params.hpp"
 
 namespace {

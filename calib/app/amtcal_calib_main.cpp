@@ -9,7 +9,7 @@
 #include <sstream>
 #include <vector>
 
-#include "amtcal/calib/input_error.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
 #include "amtcal/calib/jobs/stop_request.hpp"
 #include "commands.hpp"
 #include "stop_signals.hpp"

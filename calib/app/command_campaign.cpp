@@ -7,8 +7,8 @@
 #include <memory>
 #include <optional>
 
-#include "amtcal/calib/config.hpp"
-#include "amtcal/calib/input_error.hpp"
+#include "amtcal/calib/formats/config.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
 #include "amtcal/calib/jobs/campaign_config.hpp"
 #include "amtcal/calib/jobs/campaign_job.hpp"
 #include "amtcal/calib/jobs/campaign_mpi.hpp"

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "amtcal/calib/config.hpp"
+#include "amtcal/calib/formats/config.hpp"
 #include "amtcal/calib/jobs/compare_job.hpp"
 #include "commands.hpp"
 

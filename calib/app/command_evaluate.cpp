@@ -4,8 +4,8 @@
 #include <memory>
 #include <optional>
 
-#include "amtcal/calib/criteria_report.hpp"
-#include "amtcal/calib/trace_csv.hpp"
+#include "amtcal/calib/formats/trace_csv.hpp"
+#include "amtcal/calib/quality/criteria_report.hpp"
 #include "commands.hpp"
 
 namespace amtcal::calib::app {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "amtcal/calib/config.hpp"
+#include "amtcal/calib/formats/config.hpp"
 #include "amtcal/calib/jobs/optimize_job.hpp"
 #include "commands.hpp"
 #include "stop_signals.hpp"

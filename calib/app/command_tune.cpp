@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "amtcal/calib/config.hpp"
+#include "amtcal/calib/formats/config.hpp"
 #include "amtcal/calib/jobs/tune_job.hpp"
 #include "commands.hpp"
 #include "stop_signals.hpp"

@@ -2,7 +2,7 @@
 // point only, fingerprints change with what a result depends on, bad input names its field.
 #include <gtest/gtest.h>
 
-#include "amtcal/calib/input_error.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
 #include "amtcal/calib/jobs/campaign_config.hpp"
 
 using namespace amtcal::calib;

@@ -10,9 +10,9 @@
 #include <map>
 #include <sstream>
 
+#include "amtcal/calib/formats/map_csv.hpp"
 #include "amtcal/calib/jobs/campaign_job.hpp"
-#include "amtcal/calib/map_csv.hpp"
-#include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/calib/sil/sync_shift.hpp"
 #include "scratch_dir.hpp"
 #include "text_file.hpp"
 

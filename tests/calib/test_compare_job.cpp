@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "amtcal/calib/input_error.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
 #include "amtcal/calib/jobs/compare_job.hpp"
 #include "scratch_dir.hpp"
 

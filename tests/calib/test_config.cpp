@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "amtcal/calib/config.hpp"
-#include "amtcal/calib/input_error.hpp"
+#include "amtcal/calib/formats/config.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
 
 using amtcal::calib::ConfigFile;
 using amtcal::calib::InputError;

@@ -8,8 +8,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "amtcal/calib/atomic_file.hpp"
-#include "amtcal/calib/trace_csv.hpp"
+#include "amtcal/calib/formats/atomic_file.hpp"
+#include "amtcal/calib/formats/trace_csv.hpp"
 #include "calib_cli_runner.hpp"
 #include "scratch_dir.hpp"
 #include "shift_trace_builder.hpp"

@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-#include "amtcal/calib/atomic_file.hpp"
+#include "amtcal/calib/formats/atomic_file.hpp"
 #include "amtcal/calib/jobs/tune_job.hpp"
 #include "amtcal/tcu/actuator_calibration.hpp"
 #include "child_process.hpp"

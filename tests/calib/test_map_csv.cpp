@@ -7,9 +7,9 @@
 #include <map>
 #include <sstream>
 
-#include "amtcal/calib/input_error.hpp"
-#include "amtcal/calib/map_csv.hpp"
-#include "amtcal/calib/parse_number.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
+#include "amtcal/calib/formats/map_csv.hpp"
+#include "amtcal/calib/formats/parse_number.hpp"
 #include "text_file.hpp"
 
 using namespace amtcal;

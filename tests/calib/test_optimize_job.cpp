@@ -10,9 +10,9 @@
 #include <memory>
 #include <sstream>
 
-#include "amtcal/calib/actuator_calibration_csv.hpp"
-#include "amtcal/calib/atomic_file.hpp"
-#include "amtcal/calib/input_error.hpp"
+#include "amtcal/calib/formats/actuator_calibration_csv.hpp"
+#include "amtcal/calib/formats/atomic_file.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
 #include "amtcal/calib/jobs/compare_job.hpp"
 #include "amtcal/calib/jobs/optimize_job.hpp"
 #include "amtcal/calib/opt/batch_evaluator.hpp"

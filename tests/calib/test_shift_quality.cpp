@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "amtcal/calib/shift_quality.hpp"
+#include "amtcal/calib/quality/shift_quality.hpp"
 #include "shift_trace_builder.hpp"
 
 using amtcal::calib::evaluate_shift;

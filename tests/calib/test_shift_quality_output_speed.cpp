@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "amtcal/calib/output_speed_acceleration.hpp"
-#include "amtcal/calib/shift_quality.hpp"
+#include "amtcal/calib/quality/output_speed_acceleration.hpp"
+#include "amtcal/calib/quality/shift_quality.hpp"
 #include "shift_trace_builder.hpp"
 
 using amtcal::calib::AccelerationSource;

@@ -4,7 +4,7 @@
 #include <limits>
 #include <utility>
 
-#include "amtcal/calib/sil_coupling.hpp"
+#include "amtcal/calib/sil/sil_coupling.hpp"
 #include "amtcal/plant/gearbox.hpp"
 #include "amtcal/plant/plant_params.hpp"
 #include "amtcal/plant/synchronizer.hpp"

@@ -4,10 +4,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "amtcal/calib/atomic_file.hpp"
-#include "amtcal/calib/input_error.hpp"
-#include "amtcal/calib/parse_number.hpp"
-#include "amtcal/calib/trace_csv.hpp"
+#include "amtcal/calib/formats/atomic_file.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
+#include "amtcal/calib/formats/parse_number.hpp"
+#include "amtcal/calib/formats/trace_csv.hpp"
 #include "scratch_dir.hpp"
 #include "shift_trace_builder.hpp"
 

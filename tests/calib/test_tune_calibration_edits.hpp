@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "amtcal/calib/actuator_calibration_csv.hpp"
+#include "amtcal/calib/formats/actuator_calibration_csv.hpp"
 
 namespace amtcal::test {
 

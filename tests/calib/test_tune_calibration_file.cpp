@@ -12,8 +12,8 @@
 #include <random>
 #include <sstream>
 
-#include "amtcal/calib/actuator_calibration_csv.hpp"
-#include "amtcal/calib/input_error.hpp"
+#include "amtcal/calib/formats/actuator_calibration_csv.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
 #include "amtcal/tcu/actuator_calibration_ranges.hpp"
 #include "run_command.hpp"
 #include "scratch_dir.hpp"

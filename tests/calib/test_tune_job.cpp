@@ -10,12 +10,12 @@
 #include <memory>
 #include <sstream>
 
-#include "amtcal/calib/actuator_calibration_csv.hpp"
-#include "amtcal/calib/atomic_file.hpp"
-#include "amtcal/calib/config.hpp"
-#include "amtcal/calib/input_error.hpp"
+#include "amtcal/calib/formats/actuator_calibration_csv.hpp"
+#include "amtcal/calib/formats/atomic_file.hpp"
+#include "amtcal/calib/formats/config.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
 #include "amtcal/calib/jobs/tune_job.hpp"
-#include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/calib/sil/sync_shift.hpp"
 #include "amtcal/plant/plant_params.hpp"
 #include "run_command.hpp"
 #include "scratch_dir.hpp"

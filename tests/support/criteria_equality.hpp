@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "amtcal/calib/shift_quality.hpp"
+#include "amtcal/calib/quality/shift_quality.hpp"
 
 namespace amtcal::test {
 

@@ -13,7 +13,7 @@
 #include "amtcal/bus/lcm_log_trace.hpp"
 #include "amtcal/bus/lcm_publisher.hpp"
 #include "amtcal/bus/telemetry_messages.hpp"
-#include "amtcal/calib/trace_csv.hpp"
+#include "amtcal/calib/formats/trace_csv.hpp"
 #include "criteria_equality.hpp"
 #include "lcm_test_messages.hpp"
 #include "scratch_dir.hpp"

@@ -19,7 +19,7 @@
 #include <string>
 
 #include "amtcal/bus/socketcan_channel.hpp"
-#include "amtcal/calib/vehicle_shift.hpp"
+#include "amtcal/calib/sil/vehicle_shift.hpp"
 #include "amtcal/plant/plant_params.hpp"
 #include "child_process.hpp"
 #include "scratch_dir.hpp"

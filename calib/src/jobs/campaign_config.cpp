@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "amtcal/calib/fnv1a.hpp"
-#include "amtcal/calib/map_csv.hpp"
+#include "amtcal/calib/formats/fnv1a.hpp"
+#include "amtcal/calib/formats/map_csv.hpp"
+#include "amtcal/calib/formats/parse_number.hpp"
 #include "amtcal/calib/opt/moo_algorithms.hpp"
-#include "amtcal/calib/parse_number.hpp"
 
 namespace amtcal::calib::jobs {
 namespace {

@@ -7,7 +7,7 @@
 #include <optional>
 #include <sstream>
 
-#include "amtcal/calib/atomic_file.hpp"
+#include "amtcal/calib/formats/atomic_file.hpp"
 #include "amtcal/calib/opt/front_picks.hpp"
 
 namespace amtcal::calib::jobs {

@@ -1,7 +1,7 @@
 #include "amtcal/calib/jobs/campaign_outputs.hpp"
 
+#include "amtcal/calib/formats/parse_number.hpp"
 #include "amtcal/calib/opt/front_picks.hpp"
-#include "amtcal/calib/parse_number.hpp"
 
 namespace amtcal::calib::jobs {
 namespace {

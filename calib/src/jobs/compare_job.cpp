@@ -6,14 +6,14 @@
 #include <chrono>
 #include <map>
 
-#include "amtcal/calib/atomic_file.hpp"
+#include "amtcal/calib/formats/atomic_file.hpp"
+#include "amtcal/calib/formats/parse_number.hpp"
 #include "amtcal/calib/opt/benchmark_problems.hpp"
 #include "amtcal/calib/opt/hypervolume.hpp"
 #include "amtcal/calib/opt/moo_algorithms.hpp"
 #include "amtcal/calib/opt/moo_evaluation_cache.hpp"
 #include "amtcal/calib/opt/pareto_archive.hpp"
 #include "amtcal/calib/opt/shift_problem.hpp"
-#include "amtcal/calib/parse_number.hpp"
 
 namespace amtcal::calib::jobs {
 namespace {

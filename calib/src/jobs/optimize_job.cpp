@@ -8,14 +8,14 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "amtcal/calib/atomic_file.hpp"
-#include "amtcal/calib/csv_text.hpp"
-#include "amtcal/calib/input_error.hpp"
+#include "amtcal/calib/formats/atomic_file.hpp"
+#include "amtcal/calib/formats/csv_text.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
+#include "amtcal/calib/formats/parse_number.hpp"
 #include "amtcal/calib/opt/batch_evaluator.hpp"
 #include "amtcal/calib/opt/moo_algorithms.hpp"
 #include "amtcal/calib/opt/moo_evaluation_cache.hpp"
 #include "amtcal/calib/opt/shift_problem.hpp"
-#include "amtcal/calib/parse_number.hpp"
 
 namespace amtcal::calib::jobs {
 namespace {

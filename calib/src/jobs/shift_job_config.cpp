@@ -4,9 +4,9 @@
 #include <optional>
 #include <vector>
 
-#include "amtcal/calib/actuator_calibration_csv.hpp"
-#include "amtcal/calib/fnv1a.hpp"
-#include "amtcal/calib/parse_number.hpp"
+#include "amtcal/calib/formats/actuator_calibration_csv.hpp"
+#include "amtcal/calib/formats/fnv1a.hpp"
+#include "amtcal/calib/formats/parse_number.hpp"
 
 namespace amtcal::calib::jobs {
 namespace {

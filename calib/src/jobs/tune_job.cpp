@@ -13,12 +13,12 @@
 #include <set>
 #include <system_error>
 
-#include "amtcal/calib/actuator_calibration_csv.hpp"
-#include "amtcal/calib/atomic_file.hpp"
-#include "amtcal/calib/csv_text.hpp"
+#include "amtcal/calib/formats/actuator_calibration_csv.hpp"
+#include "amtcal/calib/formats/atomic_file.hpp"
+#include "amtcal/calib/formats/csv_text.hpp"
+#include "amtcal/calib/formats/parse_number.hpp"
 #include "amtcal/calib/opt/batch_evaluator.hpp"
-#include "amtcal/calib/parse_number.hpp"
-#include "amtcal/calib/trajectory_duration_range.hpp"
+#include "amtcal/calib/sil/trajectory_duration_range.hpp"
 #include "amtcal/plant/plant_params.hpp"
 
 namespace amtcal::calib::jobs {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "amtcal/calib/parse_number.hpp"
+#include "amtcal/calib/formats/parse_number.hpp"
 
 namespace amtcal::calib::opt {
 

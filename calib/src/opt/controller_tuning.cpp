@@ -1,5 +1,5 @@
 #include "amtcal/calib/opt/controller_tuning.hpp"
-#include "amtcal/calib/trajectory_duration_range.hpp"
+#include "amtcal/calib/sil/trajectory_duration_range.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -8,8 +8,8 @@
 
 #include <fmt/format.h>
 
-#include "amtcal/calib/sil_trace_recorder.hpp"
-#include "amtcal/calib/tracking_comparison.hpp"
+#include "amtcal/calib/sil/sil_trace_recorder.hpp"
+#include "amtcal/calib/sil/tracking_comparison.hpp"
 
 namespace amtcal::calib::opt {
 namespace {

@@ -6,7 +6,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "amtcal/calib/parse_number.hpp"
+#include "amtcal/calib/formats/parse_number.hpp"
 
 namespace amtcal::calib::opt {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "amtcal/calib/parse_number.hpp"
+#include "amtcal/calib/formats/parse_number.hpp"
 
 namespace amtcal::calib::opt {
 

@@ -8,7 +8,7 @@
 #include "amtcal/calib/opt/batch_evaluator.hpp"
 #include "amtcal/calib/opt/controller_tuning.hpp"
 #include "amtcal/calib/opt/ga.hpp"
-#include "amtcal/calib/tracking_comparison.hpp"
+#include "amtcal/calib/sil/tracking_comparison.hpp"
 #include "amtcal/plant/plant_params.hpp"
 
 using namespace amtcal;

@@ -2,7 +2,7 @@
 #ifndef AMTCAL_TESTS_SYNC_RUN_HPP
 #define AMTCAL_TESTS_SYNC_RUN_HPP
 
-#include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/calib/sil/sync_shift.hpp"
 
 namespace amtcal::calib::testing {
 

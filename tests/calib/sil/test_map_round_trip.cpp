@@ -20,10 +20,10 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "amtcal/calib/map_csv.hpp"
-#include "amtcal/calib/sil_trace_recorder.hpp"
-#include "amtcal/calib/sync_shift.hpp"
-#include "amtcal/calib/vehicle_shift.hpp"
+#include "amtcal/calib/formats/map_csv.hpp"
+#include "amtcal/calib/sil/sil_trace_recorder.hpp"
+#include "amtcal/calib/sil/sync_shift.hpp"
+#include "amtcal/calib/sil/vehicle_shift.hpp"
 #include "amtcal/tcu/gear_ratios.hpp"
 #include "amtcal/tcu/trajectory_map.hpp"
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "amtcal/calib/input_error.hpp"
-#include "amtcal/calib/scenario.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
+#include "amtcal/calib/sil/scenario.hpp"
 #include "vehicle_test_support.hpp"
 
 using namespace amtcal::calib;

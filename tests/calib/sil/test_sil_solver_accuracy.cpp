@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/calib/sil/sync_shift.hpp"
 
 using namespace amtcal;
 using namespace amtcal::calib;

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "amtcal/calib/actuator_calibration_csv.hpp"
-#include "amtcal/calib/map_csv.hpp"
-#include "amtcal/calib/sync_shift.hpp"
-#include "amtcal/calib/trace_csv.hpp"
-#include "amtcal/calib/tracking_comparison.hpp"
+#include "amtcal/calib/formats/actuator_calibration_csv.hpp"
+#include "amtcal/calib/formats/map_csv.hpp"
+#include "amtcal/calib/formats/trace_csv.hpp"
+#include "amtcal/calib/sil/sync_shift.hpp"
+#include "amtcal/calib/sil/tracking_comparison.hpp"
 #include "sync_run.hpp"
 #include "vehicle_test_support.hpp"
 

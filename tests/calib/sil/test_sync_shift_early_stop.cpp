@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "amtcal/calib/opt/controller_tuning.hpp"
-#include "amtcal/calib/sync_shift.hpp"
-#include "amtcal/calib/tracking_comparison.hpp"
+#include "amtcal/calib/sil/sync_shift.hpp"
+#include "amtcal/calib/sil/tracking_comparison.hpp"
 #include "criteria_equality.hpp"
 #include "sync_run.hpp"
 

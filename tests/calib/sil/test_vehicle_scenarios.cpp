@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <string>
 
-#include "amtcal/calib/scenario.hpp"
+#include "amtcal/calib/sil/scenario.hpp"
 #include "vehicle_test_support.hpp"
 
 using namespace amtcal::calib;

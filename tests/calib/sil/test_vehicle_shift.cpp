@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "amtcal/calib/vehicle_shift.hpp"
+#include "amtcal/calib/sil/vehicle_shift.hpp"
 #include "amtcal/plant/driveline.hpp"
 #include "vehicle_test_support.hpp"
 

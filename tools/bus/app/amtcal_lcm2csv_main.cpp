@@ -10,8 +10,8 @@
 #include <string>
 
 #include "amtcal/bus/lcm_log_trace.hpp"
-#include "amtcal/calib/atomic_file.hpp"
-#include "amtcal/calib/trace_csv.hpp"
+#include "amtcal/calib/formats/atomic_file.hpp"
+#include "amtcal/calib/formats/trace_csv.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"amtcal-lcm2csv: an LCM log of amtcal telemetry as a CSV shift trace (docs/BUSES.md)"};

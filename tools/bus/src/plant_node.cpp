@@ -1,6 +1,6 @@
 #include "amtcal/bus/plant_node.hpp"
 
-#include "amtcal/calib/sil_coupling.hpp"
+#include "amtcal/calib/sil/sil_coupling.hpp"
 #include "amtcal/plant/constants.hpp"
 #include "amtcal/tcu/can_messages.hpp"
 #include "amtcal/tcu/can_signal_codec.hpp"

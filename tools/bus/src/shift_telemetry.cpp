@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/calib/sil/sync_shift.hpp"
 #include "amtcal/tcu/gear_shift_state_machine.hpp"
 
 namespace amtcal::bus {

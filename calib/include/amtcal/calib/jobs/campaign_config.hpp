@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "amtcal/calib/config.hpp"
-#include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/calib/formats/config.hpp"
+#include "amtcal/calib/sil/sync_shift.hpp"
 #include "amtcal/tcu/shift_kind.hpp"
 
 namespace amtcal::calib::jobs {

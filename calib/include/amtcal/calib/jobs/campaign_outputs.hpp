@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "amtcal/calib/formats/map_csv.hpp"
 #include "amtcal/calib/jobs/campaign_point.hpp"
-#include "amtcal/calib/map_csv.hpp"
 
 namespace amtcal::calib::jobs {
 

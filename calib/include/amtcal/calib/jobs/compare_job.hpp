@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "amtcal/calib/config.hpp"
+#include "amtcal/calib/formats/config.hpp"
 #include "amtcal/calib/jobs/shift_job_config.hpp"
 #include "amtcal/calib/opt/moo_comparison.hpp"
 

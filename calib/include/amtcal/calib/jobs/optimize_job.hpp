@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "amtcal/calib/config.hpp"
+#include "amtcal/calib/formats/config.hpp"
 #include "amtcal/calib/jobs/shift_job_config.hpp"
 #include "amtcal/calib/opt/front_picks.hpp"
 #include "amtcal/calib/opt/moo_run.hpp"

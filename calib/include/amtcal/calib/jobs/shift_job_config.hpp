@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "amtcal/calib/config.hpp"
-#include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/calib/formats/config.hpp"
+#include "amtcal/calib/sil/sync_shift.hpp"
 
 namespace amtcal::calib::jobs {
 

@@ -28,7 +28,7 @@
 
 #include "amtcal/calib/opt/binary_coding.hpp"
 #include "amtcal/calib/opt/problem.hpp"
-#include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/calib/sil/sync_shift.hpp"
 #include "amtcal/tcu/actuator_calibration_ranges.hpp"
 
 namespace amtcal::calib::opt {

@@ -7,7 +7,7 @@
 #define AMTCAL_CALIB_OPT_SHIFT_PROBLEM_HPP
 
 #include "amtcal/calib/opt/problem.hpp"
-#include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/calib/sil/sync_shift.hpp"
 
 namespace amtcal::calib::opt {
 

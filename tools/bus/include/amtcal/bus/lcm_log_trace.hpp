@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <filesystem>
 
-#include "amtcal/calib/shift_trace.hpp"
+#include "amtcal/calib/quality/shift_trace.hpp"
 
 namespace amtcal::bus {
 

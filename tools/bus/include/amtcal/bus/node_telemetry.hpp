@@ -12,7 +12,7 @@
 
 #include "amtcal/bus/lcm_publisher.hpp"
 #include "amtcal/bus/shift_telemetry.hpp"
-#include "amtcal/calib/sil_trace_recorder.hpp"
+#include "amtcal/calib/sil/sil_trace_recorder.hpp"
 #include "amtcal/tcu/tcu.hpp"
 
 namespace amtcal::bus {

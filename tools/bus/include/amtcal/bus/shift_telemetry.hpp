@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <optional>
 
-#include "amtcal/calib/shift_quality.hpp"
-#include "amtcal/calib/shift_trace.hpp"
+#include "amtcal/calib/quality/shift_quality.hpp"
+#include "amtcal/calib/quality/shift_trace.hpp"
 #include "amtcal/plant/plant_io.hpp"
 #include "amtcal_lcm/shift_event.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <optional>
 
-#include "amtcal/calib/shift_quality.hpp"
+#include "amtcal/calib/quality/shift_quality.hpp"
 #include "amtcal/plant/plant_io.hpp"
 #include "amtcal/tcu/tcu.hpp"
 #include "amtcal_lcm/plant_state.hpp"

@@ -1,4 +1,4 @@
-#include "amtcal/calib/sil_coupling.hpp"
+#include "amtcal/calib/sil/sil_coupling.hpp"
 
 #include <algorithm>
 #include <cmath>

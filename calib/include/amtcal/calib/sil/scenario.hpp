@@ -10,8 +10,8 @@
 #include <string_view>
 #include <vector>
 
-#include "amtcal/calib/sync_shift.hpp"
-#include "amtcal/calib/vehicle_scenario.hpp"
+#include "amtcal/calib/sil/sync_shift.hpp"
+#include "amtcal/calib/sil/vehicle_scenario.hpp"
 
 namespace amtcal::calib {
 

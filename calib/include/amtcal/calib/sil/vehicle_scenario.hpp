@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "amtcal/calib/config.hpp"
-#include "amtcal/calib/vehicle_shift.hpp"
+#include "amtcal/calib/formats/config.hpp"
+#include "amtcal/calib/sil/vehicle_shift.hpp"
 
 namespace amtcal::calib {
 

@@ -1,4 +1,4 @@
-#include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/calib/sil/sync_shift.hpp"
 
 #include <time.h>
 
@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "amtcal/calib/constants.hpp"
-#include "amtcal/calib/sil_coupling.hpp"
-#include "amtcal/calib/trajectory_duration_range.hpp"
+#include "amtcal/calib/sil/sil_coupling.hpp"
+#include "amtcal/calib/sil/trajectory_duration_range.hpp"
 #include "amtcal/plant/gearbox.hpp"
 #include "amtcal/plant/sensors.hpp"
 #include "amtcal/tcu/asmc.hpp"

@@ -1,4 +1,4 @@
-#include "amtcal/calib/time_derivative.hpp"
+#include "amtcal/calib/quality/time_derivative.hpp"
 
 namespace amtcal::calib {
 

@@ -1,12 +1,12 @@
-#include "amtcal/calib/shift_quality.hpp"
+#include "amtcal/calib/quality/shift_quality.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
 
-#include "amtcal/calib/output_speed_acceleration.hpp"
-#include "amtcal/calib/time_derivative.hpp"
+#include "amtcal/calib/quality/output_speed_acceleration.hpp"
+#include "amtcal/calib/quality/time_derivative.hpp"
 
 namespace amtcal::calib {
 namespace {

@@ -1,4 +1,4 @@
-#include "amtcal/calib/parse_number.hpp"
+#include "amtcal/calib/formats/parse_number.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/calib/sil/sync_shift.hpp"
 
 namespace amtcal::calib {
 

@@ -1,10 +1,10 @@
-#include "amtcal/calib/output_speed_acceleration.hpp"
+#include "amtcal/calib/quality/output_speed_acceleration.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "amtcal/calib/time_derivative.hpp"
+#include "amtcal/calib/quality/time_derivative.hpp"
 #include "amtcal/plant/engine_map.hpp"
 #include "amtcal/plant/seat_filter.hpp"
 

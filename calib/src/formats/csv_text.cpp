@@ -1,4 +1,4 @@
-#include "amtcal/calib/csv_text.hpp"
+#include "amtcal/calib/formats/csv_text.hpp"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "amtcal/calib/actuator_calibration_csv.hpp"
+#include "amtcal/calib/formats/actuator_calibration_csv.hpp"
 
 #include <array>
 #include <charconv>
@@ -8,9 +8,9 @@
 #include <sstream>
 #include <variant>
 
-#include "amtcal/calib/csv_text.hpp"
-#include "amtcal/calib/input_error.hpp"
-#include "amtcal/calib/parse_number.hpp"
+#include "amtcal/calib/formats/csv_text.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
+#include "amtcal/calib/formats/parse_number.hpp"
 #include "amtcal/tcu/actuator_calibration_ranges.hpp"
 
 namespace amtcal::calib {

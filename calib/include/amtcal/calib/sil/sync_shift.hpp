@@ -20,8 +20,8 @@
 #include <string_view>
 #include <vector>
 
-#include "amtcal/calib/shift_quality.hpp"
-#include "amtcal/calib/sil_trace_recorder.hpp"
+#include "amtcal/calib/quality/shift_quality.hpp"
+#include "amtcal/calib/sil/sil_trace_recorder.hpp"
 #include "amtcal/plant/plant.hpp"
 #include "amtcal/tcu/actuator_calibration.hpp"
 #include "amtcal/tcu/actuator_control.hpp"

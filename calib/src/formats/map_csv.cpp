@@ -1,4 +1,4 @@
-#include "amtcal/calib/map_csv.hpp"
+#include "amtcal/calib/formats/map_csv.hpp"
 
 #include <algorithm>
 #include <array>
@@ -8,10 +8,10 @@
 #include <sstream>
 #include <variant>
 
-#include "amtcal/calib/csv_text.hpp"
-#include "amtcal/calib/input_error.hpp"
-#include "amtcal/calib/parse_number.hpp"
-#include "amtcal/calib/trajectory_duration_range.hpp"
+#include "amtcal/calib/formats/csv_text.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
+#include "amtcal/calib/formats/parse_number.hpp"
+#include "amtcal/calib/sil/trajectory_duration_range.hpp"
 
 namespace amtcal::calib {
 namespace {

@@ -1,4 +1,4 @@
-#include "amtcal/calib/atomic_file.hpp"
+#include "amtcal/calib/formats/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>

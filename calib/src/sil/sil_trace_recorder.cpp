@@ -1,9 +1,9 @@
-#include "amtcal/calib/sil_trace_recorder.hpp"
+#include "amtcal/calib/sil/sil_trace_recorder.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "amtcal/calib/trace_csv.hpp"
+#include "amtcal/calib/formats/trace_csv.hpp"
 
 namespace amtcal::calib {
 namespace {

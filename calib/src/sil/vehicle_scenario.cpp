@@ -1,4 +1,4 @@
-#include "amtcal/calib/vehicle_scenario.hpp"
+#include "amtcal/calib/sil/vehicle_scenario.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "amtcal/calib/criteria_report.hpp"
+#include "amtcal/calib/quality/criteria_report.hpp"
 
 #include <fmt/core.h>
 

@@ -1,4 +1,4 @@
-#include "amtcal/calib/can_bus_synthesizer.hpp"
+#include "amtcal/calib/sil/can_bus_synthesizer.hpp"
 
 #include "amtcal/tcu/can_frame.hpp"
 #include "amtcal/tcu/can_messages.hpp"

@@ -1,4 +1,4 @@
-#include "amtcal/calib/tracking_comparison.hpp"
+#include "amtcal/calib/sil/tracking_comparison.hpp"
 
 #include <fmt/core.h>
 

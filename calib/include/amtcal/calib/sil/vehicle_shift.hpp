@@ -14,9 +14,9 @@
 #include <optional>
 #include <vector>
 
-#include "amtcal/calib/can_bus_synthesizer.hpp"
-#include "amtcal/calib/sil_trace_recorder.hpp"
-#include "amtcal/calib/sync_shift.hpp"
+#include "amtcal/calib/sil/can_bus_synthesizer.hpp"
+#include "amtcal/calib/sil/sil_trace_recorder.hpp"
+#include "amtcal/calib/sil/sync_shift.hpp"
 #include "amtcal/plant/plant.hpp"
 #include "amtcal/plant/sensors.hpp"
 #include "amtcal/tcu/tcu.hpp"

@@ -1,10 +1,10 @@
-#include "amtcal/calib/scenario.hpp"
+#include "amtcal/calib/sil/scenario.hpp"
 
 #include <limits>
 #include <stdexcept>
 
-#include "amtcal/calib/config.hpp"
-#include "amtcal/calib/trajectory_duration_range.hpp"
+#include "amtcal/calib/formats/config.hpp"
+#include "amtcal/calib/sil/trajectory_duration_range.hpp"
 
 namespace amtcal::calib {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "amtcal/calib/shift_quality.hpp"
+#include "amtcal/calib/quality/shift_quality.hpp"
 
 namespace amtcal::calib {
 

@@ -1,4 +1,4 @@
-#include "amtcal/calib/trace_csv.hpp"
+#include "amtcal/calib/formats/trace_csv.hpp"
 
 #include <array>
 #include <fstream>
@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <variant>
 
-#include "amtcal/calib/csv_text.hpp"
-#include "amtcal/calib/input_error.hpp"
-#include "amtcal/calib/parse_number.hpp"
+#include "amtcal/calib/formats/csv_text.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
+#include "amtcal/calib/formats/parse_number.hpp"
 
 namespace amtcal::calib {
 namespace {

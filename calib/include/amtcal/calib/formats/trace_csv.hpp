@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "amtcal/calib/shift_quality.hpp"
-#include "amtcal/calib/shift_trace.hpp"
+#include "amtcal/calib/quality/shift_quality.hpp"
+#include "amtcal/calib/quality/shift_trace.hpp"
 
 namespace amtcal::calib {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "amtcal/calib/shift_quality.hpp"
-#include "amtcal/calib/shift_trace.hpp"
+#include "amtcal/calib/quality/shift_quality.hpp"
+#include "amtcal/calib/quality/shift_trace.hpp"
 #include "amtcal/plant/plant_io.hpp"
 #include "amtcal/tcu/actuator_control.hpp"
 

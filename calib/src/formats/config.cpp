@@ -1,4 +1,4 @@
-#include "amtcal/calib/config.hpp"
+#include "amtcal/calib/formats/config.hpp"
 
 #include <toml++/toml.h>
 
@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "amtcal/calib/input_error.hpp"
-#include "amtcal/calib/parse_number.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
+#include "amtcal/calib/formats/parse_number.hpp"
 
 namespace amtcal::calib {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 #include <string_view>
 
-#include "amtcal/calib/shift_trace.hpp"
+#include "amtcal/calib/quality/shift_trace.hpp"
 
 namespace amtcal::calib {
 

@@ -1,13 +1,13 @@
-#include "amtcal/calib/vehicle_shift.hpp"
+#include "amtcal/calib/sil/vehicle_shift.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
 
-#include "amtcal/calib/can_bus_synthesizer.hpp"
 #include "amtcal/calib/constants.hpp"
-#include "amtcal/calib/driver_pedal.hpp"
-#include "amtcal/calib/sil_coupling.hpp"
+#include "amtcal/calib/sil/can_bus_synthesizer.hpp"
+#include "amtcal/calib/sil/driver_pedal.hpp"
+#include "amtcal/calib/sil/sil_coupling.hpp"
 #include "amtcal/tcu/dem.hpp"
 
 namespace amtcal::calib {
