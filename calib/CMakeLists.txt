@@ -21,7 +21,7 @@ add_library(amtcal_calib STATIC
   src/opt/ga_settings.cpp
   src/opt/benchmark_problems.cpp
   src/opt/chebyshev.cpp
-  src/opt/controller_tuning.cpp
+  src/problems/controller_tuning.cpp
   src/opt/coverage_metric.cpp
   src/opt/crowding_distance.cpp
   src/opt/front_distance_metrics.cpp
@@ -45,7 +45,7 @@ add_library(amtcal_calib STATIC
   src/opt/proportional_cloning.cpp
   src/opt/sbx_crossover.cpp
   src/opt/sbx_offspring.cpp
-  src/opt/shift_problem.cpp
+  src/problems/shift_problem.cpp
   src/opt/spea2.cpp
   src/quality/criteria_report.cpp
   src/formats/csv_text.cpp

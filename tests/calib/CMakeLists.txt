@@ -38,7 +38,7 @@ amtcal_add_gtest(test_calib_opt LABEL calib
   SOURCES opt/test_batch_evaluator.cpp
   LIBS amtcal::calib)
 
-amtcal_add_gtest(test_controller_tuning LABEL sil SOURCES opt/test_controller_tuning.cpp LIBS amtcal::calib)
+amtcal_add_gtest(test_controller_tuning LABEL sil SOURCES problems/test_controller_tuning.cpp LIBS amtcal::calib)
 
 amtcal_add_gtest(test_calib_ga LABEL calib
   SOURCES opt/test_binary_coding.cpp opt/test_ga_operators.cpp opt/test_ga_settings.cpp opt/test_ga.cpp

@@ -7,7 +7,7 @@
 
 #include "amtcal/calib/opt/front_picks.hpp"
 #include "amtcal/calib/opt/moo_algorithms.hpp"
-#include "amtcal/calib/opt/shift_problem.hpp"
+#include "amtcal/calib/problems/shift_problem.hpp"
 
 namespace amtcal::calib::jobs {
 namespace {

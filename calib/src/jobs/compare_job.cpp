@@ -13,7 +13,7 @@
 #include "amtcal/calib/opt/moo_algorithms.hpp"
 #include "amtcal/calib/opt/moo_evaluation_cache.hpp"
 #include "amtcal/calib/opt/pareto_archive.hpp"
-#include "amtcal/calib/opt/shift_problem.hpp"
+#include "amtcal/calib/problems/shift_problem.hpp"
 
 namespace amtcal::calib::jobs {
 namespace {

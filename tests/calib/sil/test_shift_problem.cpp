@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "amtcal/calib/opt/batch_evaluator.hpp"
-#include "amtcal/calib/opt/shift_problem.hpp"
+#include "amtcal/calib/problems/shift_problem.hpp"
 
 using namespace amtcal::calib;
 using namespace amtcal::calib::opt;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "amtcal/calib/opt/controller_tuning.hpp"
+#include "amtcal/calib/problems/controller_tuning.hpp"
 #include "amtcal/calib/sil/sync_shift.hpp"
 #include "amtcal/calib/sil/tracking_comparison.hpp"
 #include "criteria_equality.hpp"

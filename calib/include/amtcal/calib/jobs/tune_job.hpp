@@ -22,9 +22,9 @@
 
 #include "amtcal/calib/formats/config.hpp"
 #include "amtcal/calib/jobs/stop_request.hpp"
-#include "amtcal/calib/opt/controller_tuning.hpp"
 #include "amtcal/calib/opt/ga.hpp"
 #include "amtcal/calib/opt/ga_settings.hpp"
+#include "amtcal/calib/problems/controller_tuning.hpp"
 #include "amtcal/calib/sil/tracking_comparison.hpp"
 
 namespace amtcal::calib::jobs {

@@ -1,4 +1,4 @@
-#include "amtcal/calib/opt/controller_tuning.hpp"
+#include "amtcal/calib/problems/controller_tuning.hpp"
 #include "amtcal/calib/sil/trajectory_duration_range.hpp"
 
 #include <charconv>

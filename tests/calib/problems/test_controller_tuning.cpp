@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "amtcal/calib/opt/batch_evaluator.hpp"
-#include "amtcal/calib/opt/controller_tuning.hpp"
 #include "amtcal/calib/opt/ga.hpp"
+#include "amtcal/calib/problems/controller_tuning.hpp"
 #include "amtcal/calib/sil/tracking_comparison.hpp"
 #include "amtcal/plant/plant_params.hpp"
 

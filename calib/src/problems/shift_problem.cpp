@@ -1,4 +1,4 @@
-#include "amtcal/calib/opt/shift_problem.hpp"
+#include "amtcal/calib/problems/shift_problem.hpp"
 
 #include <stdexcept>
 
