@@ -1,31 +1,20 @@
 # Calibration: SiL coupling, shift-quality evaluation, optimizers, campaigns.
-# Depends on tcu + plant + NLopt; the executable adds the CLI/config/format libraries.
-add_library(amtcal_calib STATIC
-  src/formats/actuator_calibration_csv.cpp
-  src/formats/atomic_file.cpp
-  src/jobs/campaign_config.cpp
-  src/jobs/campaign_distribution.cpp
-  src/jobs/campaign_job.cpp
-  src/jobs/campaign_outputs.cpp
-  src/jobs/campaign_point.cpp
-  src/jobs/compare_job.cpp
-  src/jobs/optimize_job.cpp
-  src/jobs/shift_job_config.cpp
-  src/jobs/tune_job.cpp
-  src/formats/map_csv.cpp
-  src/formats/config.cpp
+# Depends on opt + tcu + plant + NLopt; the executable adds the CLI/config/format libraries.
+
+# The optimizers (GA, NSGA-II, SPEA2, NNIA, MLIA, metrics, test problems): generic, they know a
+# Problem and nothing of the SiL bench; calib's problems/ lift them onto it.
+add_library(amtcal_opt STATIC
   src/opt/batch_evaluator.cpp
-  src/opt/binary_coding.cpp
-  src/opt/ga.cpp
-  src/opt/ga_operators.cpp
-  src/opt/ga_settings.cpp
   src/opt/benchmark_problems.cpp
+  src/opt/binary_coding.cpp
   src/opt/chebyshev.cpp
-  src/problems/controller_tuning.cpp
   src/opt/coverage_metric.cpp
   src/opt/crowding_distance.cpp
   src/opt/front_distance_metrics.cpp
   src/opt/front_picks.cpp
+  src/opt/ga.cpp
+  src/opt/ga_operators.cpp
+  src/opt/ga_settings.cpp
   src/opt/gp_hm_mutation.cpp
   src/opt/hypervolume.cpp
   src/opt/immune_selection.cpp
@@ -45,8 +34,46 @@ add_library(amtcal_calib STATIC
   src/opt/proportional_cloning.cpp
   src/opt/sbx_crossover.cpp
   src/opt/sbx_offspring.cpp
-  src/problems/shift_problem.cpp
   src/opt/spea2.cpp
+)
+add_library(amtcal::opt ALIAS amtcal_opt)
+target_include_directories(amtcal_opt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+find_package(Threads REQUIRED)
+target_link_libraries(amtcal_opt PUBLIC NLopt::nlopt_cxx Threads::Threads)
+amtcal_host_flags(amtcal_opt)
+
+# Dependency rule: opt includes only the standard library, NLopt and its own headers
+# (amtcal/calib/opt/), never amtcal/tcu/, amtcal/plant/ or another calib header. It does not link
+# tcu or plant, so their headers do not compile; calib's own headers share the include directory,
+# so this configure-time scan is what keeps them out.
+file(GLOB_RECURSE _opt_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/opt/*
+     ${CMAKE_CURRENT_SOURCE_DIR}/include/amtcal/calib/opt/*)
+foreach(_f IN LISTS _opt_sources)
+  file(STRINGS ${_f} _amtcal_includes REGEX "#[ \t]*include[ \t]*[<\"]amtcal/")
+  foreach(_line IN LISTS _amtcal_includes)
+    if(NOT _line MATCHES "[<\"]amtcal/calib/opt/")
+      message(FATAL_ERROR "opt rule violated in ${_f}: ${_line} (the optimizers include only amtcal/calib/opt/ "
+                          "headers, see docs/ARCHITECTURE.md)")
+    endif()
+  endforeach()
+endforeach()
+
+add_library(amtcal_calib STATIC
+  src/formats/actuator_calibration_csv.cpp
+  src/formats/atomic_file.cpp
+  src/jobs/campaign_config.cpp
+  src/jobs/campaign_distribution.cpp
+  src/jobs/campaign_job.cpp
+  src/jobs/campaign_outputs.cpp
+  src/jobs/campaign_point.cpp
+  src/jobs/compare_job.cpp
+  src/jobs/optimize_job.cpp
+  src/jobs/shift_job_config.cpp
+  src/jobs/tune_job.cpp
+  src/formats/map_csv.cpp
+  src/formats/config.cpp
+  src/problems/controller_tuning.cpp
+  src/problems/shift_problem.cpp
   src/quality/criteria_report.cpp
   src/formats/csv_text.cpp
   src/quality/output_speed_acceleration.cpp
@@ -65,8 +92,7 @@ add_library(amtcal_calib STATIC
 )
 add_library(amtcal::calib ALIAS amtcal_calib)
 target_include_directories(amtcal_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-find_package(Threads REQUIRED)
-target_link_libraries(amtcal_calib PUBLIC amtcal::tcu amtcal::plant NLopt::nlopt_cxx Threads::Threads
+target_link_libraries(amtcal_calib PUBLIC amtcal::opt amtcal::tcu amtcal::plant NLopt::nlopt_cxx Threads::Threads
                       PRIVATE fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 amtcal_host_flags(amtcal_calib)
 target_compile_definitions(amtcal_calib PRIVATE AMTCAL_CALIB_VERSION="${PROJECT_VERSION}")

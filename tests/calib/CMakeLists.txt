@@ -34,20 +34,22 @@ set_tests_properties(amtcal_calib_version PROPERTIES LABELS calib PASS_REGULAR_E
 add_test(NAME amtcal_calib_rejects_unknown_subcommand COMMAND amtcal-calib no-such-command)
 set_tests_properties(amtcal_calib_rejects_unknown_subcommand PROPERTIES LABELS calib WILL_FAIL TRUE)
 
+# The optimizers alone: these three link amtcal::opt and GoogleTest, nothing of tcu/, plant/ or
+# the rest of calib/ (the adapters onto the SiL bench are tested in problems/ and sil/).
 amtcal_add_gtest(test_calib_opt LABEL calib
   SOURCES opt/test_batch_evaluator.cpp
-  LIBS amtcal::calib)
+  LIBS amtcal::opt)
 
 amtcal_add_gtest(test_controller_tuning LABEL sil SOURCES problems/test_controller_tuning.cpp LIBS amtcal::calib)
 
 amtcal_add_gtest(test_calib_ga LABEL calib
   SOURCES opt/test_binary_coding.cpp opt/test_ga_operators.cpp opt/test_ga_settings.cpp opt/test_ga.cpp
-  LIBS amtcal::calib)
+  LIBS amtcal::opt)
 
 amtcal_add_gtest(test_calib_moo LABEL calib
   SOURCES opt/test_pareto_tools.cpp opt/test_moo_metrics.cpp opt/test_variation_operators.cpp
           opt/test_moo_algorithms.cpp opt/test_front_picks.cpp
-  LIBS amtcal::calib)
+  LIBS amtcal::opt)
 
 # Closed-loop SiL tests (TCU against the plant), label sil.
 amtcal_add_gtest(test_sil LABEL sil

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "amtcal/calib/constants.hpp"
+#include "amtcal/calib/opt/constants.hpp"
 #include "amtcal/calib/opt/hypervolume.hpp"
 
 namespace amtcal::calib::opt {

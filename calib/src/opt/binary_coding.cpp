@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "amtcal/calib/formats/parse_number.hpp"
+#include "number_text.hpp"
 
 namespace amtcal::calib::opt {
 

@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "amtcal/calib/formats/parse_number.hpp"
 #include "amtcal/calib/opt/ga_operators.hpp"
 #include "amtcal/calib/opt/random.hpp"
+#include "number_text.hpp"
 
 namespace amtcal::calib::opt {
 

@@ -6,7 +6,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "amtcal/calib/formats/parse_number.hpp"
+#include "number_text.hpp"
 
 namespace amtcal::calib::opt {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "amtcal/calib/formats/parse_number.hpp"
+#include "number_text.hpp"
 
 namespace amtcal::calib::opt {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "amtcal/calib/constants.hpp"
+#include "amtcal/calib/opt/constants.hpp"
 #include "amtcal/calib/opt/problem.hpp"
 
 namespace amtcal::calib::opt {
