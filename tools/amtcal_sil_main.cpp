@@ -18,10 +18,10 @@
 #include "amtcal/calib/formats/actuator_calibration_csv.hpp"
 #include "amtcal/calib/formats/atomic_file.hpp"
 #include "amtcal/calib/formats/input_error.hpp"
+#include "amtcal/calib/formats/trajectory_duration_range.hpp"
 #include "amtcal/calib/quality/criteria_report.hpp"
 #include "amtcal/calib/sil/scenario.hpp"
 #include "amtcal/calib/sil/tracking_comparison.hpp"
-#include "amtcal/calib/sil/trajectory_duration_range.hpp"
 #include "amtcal/plant/plant_params.hpp"
 
 namespace {

@@ -11,7 +11,7 @@
 #include "amtcal/calib/formats/csv_text.hpp"
 #include "amtcal/calib/formats/input_error.hpp"
 #include "amtcal/calib/formats/parse_number.hpp"
-#include "amtcal/calib/sil/trajectory_duration_range.hpp"
+#include "amtcal/calib/formats/trajectory_duration_range.hpp"
 
 namespace amtcal::calib {
 namespace {

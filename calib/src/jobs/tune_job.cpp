@@ -17,8 +17,8 @@
 #include "amtcal/calib/formats/atomic_file.hpp"
 #include "amtcal/calib/formats/csv_text.hpp"
 #include "amtcal/calib/formats/parse_number.hpp"
+#include "amtcal/calib/formats/trajectory_duration_range.hpp"
 #include "amtcal/calib/opt/batch_evaluator.hpp"
-#include "amtcal/calib/sil/trajectory_duration_range.hpp"
 #include "amtcal/plant/plant_params.hpp"
 
 namespace amtcal::calib::jobs {

@@ -1,5 +1,5 @@
 #include "amtcal/calib/problems/controller_tuning.hpp"
-#include "amtcal/calib/sil/trajectory_duration_range.hpp"
+#include "amtcal/calib/formats/trajectory_duration_range.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "amtcal/calib/formats/config.hpp"
-#include "amtcal/calib/sil/trajectory_duration_range.hpp"
+#include "amtcal/calib/formats/trajectory_duration_range.hpp"
 
 namespace amtcal::calib {
 namespace {

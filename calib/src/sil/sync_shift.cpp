@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "amtcal/calib/constants.hpp"
+#include "amtcal/calib/formats/trajectory_duration_range.hpp"
 #include "amtcal/calib/sil/sil_coupling.hpp"
-#include "amtcal/calib/sil/trajectory_duration_range.hpp"
 #include "amtcal/plant/gearbox.hpp"
 #include "amtcal/plant/sensors.hpp"
 #include "amtcal/tcu/asmc.hpp"
