@@ -68,7 +68,7 @@ void note(PairRun& r, int k, const plant::PlantOutputs& truth, const plant::Sens
   }
 }
 
-/// The in-process vehicle shift's loop (calib/vehicle_shift.cpp: sensors of state k, the ECU
+/// The in-process vehicle shift's loop (calib/src/sil/vehicle_shift.cpp: sensors of state k, the ECU
 /// frames of ms k, tcu_step, advance with its outputs), written out here so the bench-I/O
 /// quantization can be switched in without a bus: sensors and actuator command go through
 /// the same encode -> decode as the frames. Unquantized it must be run_vehicle_shift itself.

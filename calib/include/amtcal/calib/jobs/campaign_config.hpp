@@ -2,7 +2,7 @@
 // trajectory maps to produce (gear pair x shift kind over shift-speed breakpoints), the
 // operating points that need an optimization, the optimizer, the SiL bench and the seeds.
 //
-// The synchronizer shift of the SiL bench (calib/sync_shift) runs with the clutch open, so the
+// The synchronizer shift of the SiL bench (calib/sil/sync_shift) runs with the clutch open, so the
 // shift kind (power / overrun) and the engine torque do not enter it: map cells that differ
 // only in kind share one operating point (one optimization), and the maps have no torque axis.
 // The road grade does enter it (the rolling body's deceleration) and is one value per campaign.

@@ -1,5 +1,5 @@
 // One operating point of a campaign: the configured optimizer (MLIA with GP-HM by default)
-// on the SiL shift problem (p = (t1, t2, t3) -> (D, tsyn), calib/opt/shift_problem) at that
+// on the SiL shift problem (p = (t1, t2, t3) -> (D, tsyn), calib/problems/shift_problem) at that
 // point, the comfort / middle / sport picks of its front (calib/opt/front_picks), and every
 // criterion of the picks from one more SiL run each. A failing attempt (the bench cannot
 // settle, no evaluation completes the shift) is retried with the next attempt's seed.

@@ -23,7 +23,7 @@ struct ShiftJobConfig {
 /// Reads the optional [operating_point] and [controller] tables of the config's root
 /// (defaults: the thesis's 1->2 shift at 1660 1/min with ASMC, SyncBenchSetup / SyncShiftRun
 /// defaults). [controller] calibration = "FILE" loads an actuator calibration file
-/// (calib/actuator_calibration_csv.hpp; a relative path is taken from the config file's
+/// (calib/formats/actuator_calibration_csv.hpp; a relative path is taken from the config file's
 /// directory): used as it is, or with `type`'s controller flags if `type` is given too.
 /// InputError (file:line:column: field: reason) on bad input, the calibration file's own
 /// errors naming that file.

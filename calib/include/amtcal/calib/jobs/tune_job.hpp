@@ -6,7 +6,7 @@
 // A stage's `smpc` / `fuzzy` switches hold only while it is scored; the carried calibration keeps
 // the start calibration's flags. Outputs (written into a temporary directory beside DIR, which
 // then replaces DIR in one rename; a failed or interrupted job leaves DIR as it was):
-//   calibration.csv  the tuned tcu::ActuatorCalibration (calib/actuator_calibration_csv)
+//   calibration.csv  the tuned tcu::ActuatorCalibration (calib/formats/actuator_calibration_csv)
 //   history.csv      per stage and generation: max and mean fitness (Fig. 3.22), best e_NRMS
 //   tracking.csv     PI / hand-tuned (start) ASMC / GA-tuned ASMC: e_max, e_RMS, e_NRMS (Table 3.7)
 //   summary.txt      stage wall times, evaluations, evaluations/s, the comparison table
@@ -45,7 +45,7 @@ struct TuneSettings {
   bool noise = false;
   std::uint64_t noise_seed = 1;
   int tail_ms = 60;
-  double effort_weight_pct_per_A_s = 0.0;  ///< valve-effort term of the objective (opt/controller_tuning.hpp)
+  double effort_weight_pct_per_A_s = 0.0;  ///< valve-effort term of the objective (problems/controller_tuning.hpp)
   unsigned threads = 0;                    ///< 0 = all hardware threads
   std::uint64_t seed = 1;                  ///< stage k's GA seed is seed + k - 1 unless the stage sets its own
   std::vector<TuneStageSettings> stages;
