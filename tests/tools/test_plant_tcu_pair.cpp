@@ -16,12 +16,12 @@
 #include "amtcal/bus/seqpacket_can_channel.hpp"
 #include "amtcal/bus/shift_telemetry.hpp"
 #include "amtcal/bus/tcu_node.hpp"
-#include "amtcal/calib/can_bus_synthesizer.hpp"
-#include "amtcal/calib/driver_pedal.hpp"
-#include "amtcal/calib/shift_quality.hpp"
-#include "amtcal/calib/sil_coupling.hpp"
-#include "amtcal/calib/sil_trace_recorder.hpp"
-#include "amtcal/calib/vehicle_shift.hpp"
+#include "amtcal/calib/quality/shift_quality.hpp"
+#include "amtcal/calib/sil/can_bus_synthesizer.hpp"
+#include "amtcal/calib/sil/driver_pedal.hpp"
+#include "amtcal/calib/sil/sil_coupling.hpp"
+#include "amtcal/calib/sil/sil_trace_recorder.hpp"
+#include "amtcal/calib/sil/vehicle_shift.hpp"
 #include "amtcal/plant/plant_params.hpp"
 #include "amtcal/plant/sensors.hpp"
 
@@ -68,7 +68,7 @@ void note(PairRun& r, int k, const plant::PlantOutputs& truth, const plant::Sens
   }
 }
 
-/// The in-process vehicle shift's loop (calib/vehicle_shift.cpp: sensors of state k, the ECU
+/// The in-process vehicle shift's loop (calib/src/sil/vehicle_shift.cpp: sensors of state k, the ECU
 /// frames of ms k, tcu_step, advance with its outputs), written out here so the bench-I/O
 /// quantization can be switched in without a bus: sensors and actuator command go through
 /// the same encode -> decode as the frames. Unquantized it must be run_vehicle_shift itself.

@@ -7,7 +7,7 @@
 
 #include "amtcal/calib/opt/ga_operators.hpp"
 #include "amtcal/calib/opt/random.hpp"
-#include "amtcal/calib/parse_number.hpp"
+#include "number_text.hpp"
 
 namespace amtcal::calib::opt {
 

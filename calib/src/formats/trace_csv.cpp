@@ -1,0 +1,217 @@
+#include "amtcal/calib/formats/trace_csv.hpp"
+
+#include <array>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <variant>
+
+#include "amtcal/calib/formats/csv_text.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
+#include "amtcal/calib/formats/parse_number.hpp"
+
+namespace amtcal::calib {
+namespace {
+
+using Column = std::vector<double> ShiftTrace::*;
+
+constexpr const char* kFactorKey = "output_speed_to_road_m_rad";
+constexpr const char* kEvaluateFromKey = "evaluate_from_s";
+
+// Metadata lines "# key=value" set evaluation settings.
+using SettingField = double EvaluationSettings::*;
+const std::map<std::string, SettingField, std::less<>>& metadata_fields() {
+  static const std::map<std::string, SettingField, std::less<>> fields{
+      {"neutral_position_mm", &EvaluationSettings::neutral_position_mm},
+      {"sync_position_mm", &EvaluationSettings::sync_position_mm},
+      {"end_position_mm", &EvaluationSettings::end_position_mm},
+      {"leave_neutral_tolerance_mm", &EvaluationSettings::leave_neutral_tolerance_mm},
+      {"end_tolerance_mm", &EvaluationSettings::end_tolerance_mm},
+      {"synchronized_speed_rad_s", &EvaluationSettings::synchronized_speed_rad_s},
+  };
+  return fields;
+}
+
+double number_or_throw(const std::string& file, int line, int column, const std::string& field, std::string_view text) {
+  auto parsed = parse_finite_double(text);
+  if (auto* why = std::get_if<std::string>(&parsed)) throw InputError(file, line, column, field, *why);
+  return std::get<double>(parsed);
+}
+
+void read_metadata(const std::string& file, int line_no, std::string_view body, EvaluationSettings& settings) {
+  const std::size_t eq = body.find('=');
+  if (eq == std::string_view::npos) return;  // a free comment
+  const std::string key(trim_blanks(body.substr(0, eq)));
+  const std::string_view value = trim_blanks(body.substr(eq + 1));
+  if (key == kFactorKey) {
+    const double f = number_or_throw(file, line_no, 0, key, value);
+    if (!(f > 0.0)) throw InputError(file, line_no, 0, key, "must be positive (r_wheel / i_final in m/rad)");
+    settings.output_speed_to_road_m_rad = f;
+    return;
+  }
+  if (key == kEvaluateFromKey) {
+    settings.evaluate_from_s = number_or_throw(file, line_no, 0, key, value);
+    return;
+  }
+  if (key == "k_sign") {
+    const double k = number_or_throw(file, line_no, 0, key, value);
+    if (k != 1.0 && k != -1.0) throw InputError(file, line_no, 0, key, "must be -1 (upshift) or +1 (downshift)");
+    settings.k_sign = static_cast<int>(k);
+    return;
+  }
+  const auto& fields = metadata_fields();
+  const auto it = fields.find(key);
+  if (it == fields.end()) {
+    std::string known = std::string("k_sign, ") + kFactorKey + ", " + kEvaluateFromKey;
+    for (const auto& [name, member] : fields) known += ", " + name;
+    throw InputError(file, line_no, 0, key, "unknown metadata key (known: " + known + ")");
+  }
+  settings.*(it->second) = number_or_throw(file, line_no, 0, key, value);
+}
+
+}  // namespace
+
+TraceFile parse_trace_csv(const std::string& text, const std::string& name) {
+  if (trim_blanks(text).find_first_not_of("\r\n") == std::string_view::npos) {
+    throw InputError(name, 0, 0, "", "empty file, expected a CSV trace with a header row");
+  }
+  TraceFile out;
+  out.name = name;
+  std::vector<Column> column_of_field;  // per CSV column: where it goes (nullptr: ignored column)
+  std::vector<std::string> field_names;
+  bool have_header = false;
+  for (const CsvLine& l : csv_lines(text)) {
+    const std::string_view line = l.text;
+    const int line_no = l.number;
+    if (trim_blanks(line).empty()) continue;
+    if (trim_blanks(line).front() == '#') {
+      read_metadata(name, line_no, trim_blanks(line).substr(1), out.settings);
+      continue;
+    }
+    const std::vector<CsvField> fields = split_csv_fields(line);
+    if (!have_header) {
+      std::map<std::string, int, std::less<>> seen;
+      for (const CsvField& f : fields) {
+        const std::string col(f.text);
+        if (col.empty()) throw InputError(name, line_no, f.column, "", "empty column name in the header");
+        if (seen.count(col) != 0) throw InputError(name, line_no, f.column, col, "duplicate column");
+        seen[col] = f.column;
+        Column member = nullptr;
+        for (const ShiftTraceColumn& spec : kShiftTraceColumns) {
+          if (col == spec.name) member = spec.member;
+        }
+        column_of_field.push_back(member);
+        field_names.push_back(col);
+      }
+      for (const ShiftTraceColumn& spec : kShiftTraceColumns) {
+        if (spec.required && seen.count(spec.name) == 0) {
+          throw InputError(name, line_no, 0, spec.name, "required column missing from the header");
+        }
+      }
+      if (seen.count("seat_accel_m_s2") == 0 && seen.count("output_shaft_speed_rpm") == 0) {
+        throw InputError(name, line_no, 0, "seat_accel_m_s2",
+                         "required column missing from the header (or output_shaft_speed_rpm for the output-speed "
+                         "acceleration source)");
+      }
+      out.header_line = line_no;
+      have_header = true;
+      continue;
+    }
+    if (fields.size() != column_of_field.size()) {
+      throw InputError(name, line_no, 0, "",
+                       "row has " + std::to_string(fields.size()) + " fields, the header has " +
+                           std::to_string(column_of_field.size()));
+    }
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+      if (column_of_field[k] == nullptr) continue;
+      const double v = number_or_throw(name, line_no, fields[k].column, field_names[k], fields[k].text);
+      std::vector<double>& col = out.trace.*(column_of_field[k]);
+      if (column_of_field[k] == &ShiftTrace::time_s && !col.empty() && !(v > col.back())) {
+        throw InputError(name, line_no, fields[k].column, field_names[k],
+                         "time must increase strictly from row to row");
+      }
+      col.push_back(v);
+    }
+  }
+  if (!have_header) throw InputError(name, 0, 0, "", "no header row");
+  if (out.trace.size() < 3) throw InputError(name, 0, 0, "", "a trace needs at least 3 rows of samples");
+  return out;
+}
+
+void check_acceleration_source(const TraceFile& file) {
+  const EvaluationSettings& s = file.settings;
+  if (s.acceleration_source == AccelerationSource::Seat) {
+    if (file.trace.seat_accel_m_s2.empty()) {
+      throw InputError(file.name, file.header_line, 0, "seat_accel_m_s2",
+                       "column missing from the header, needed by the seat acceleration source "
+                       "(--acceleration output-speed uses output_shaft_speed_rpm instead)");
+    }
+    return;
+  }
+  if (file.trace.output_shaft_speed_rpm.empty()) {
+    throw InputError(file.name, file.header_line, 0, "output_shaft_speed_rpm",
+                     "column missing from the header, needed by the output-speed acceleration source");
+  }
+  if (!s.output_speed_to_road_m_rad) {
+    throw InputError(file.name, 0, 0, kFactorKey,
+                     std::string("metadata line '# ") + kFactorKey +
+                         "=VALUE' (r_wheel / i_final, m/rad) missing, needed by the output-speed acceleration source");
+  }
+}
+
+TraceFile read_trace_csv(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), 0, 0, "", "cannot open for reading");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  if (in.bad()) throw InputError(path.string(), 0, 0, "", "read error");
+  return parse_trace_csv(buf.str(), path.string());
+}
+
+std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& settings) {
+  return format_trace_csv(trace, settings, {});
+}
+
+std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& settings,
+                             const std::vector<ExtraColumn>& extra) {
+  std::string s = "# amtcal-trace 1 (docs/TRACE_FORMAT.md)\n";
+  for (const auto& [key, member] : metadata_fields())
+    s += "# " + key + "=" + format_double_exact(settings.*member) + "\n";
+  if (settings.k_sign) s += "# k_sign=" + std::to_string(*settings.k_sign) + "\n";
+  if (settings.output_speed_to_road_m_rad) {
+    s += std::string("# ") + kFactorKey + "=" + format_double_exact(*settings.output_speed_to_road_m_rad) + "\n";
+  }
+  if (settings.evaluate_from_s) {
+    s += std::string("# ") + kEvaluateFromKey + "=" + format_double_exact(*settings.evaluate_from_s) + "\n";
+  }
+  std::vector<const std::vector<double>*> cols;
+  std::string header;
+  for (const ShiftTraceColumn& spec : kShiftTraceColumns) {
+    const std::vector<double>& c = trace.*(spec.member);
+    if (!spec.required && c.empty()) continue;
+    cols.push_back(&c);
+    header += (header.empty() ? "" : ",") + std::string(spec.name);
+  }
+  for (const ExtraColumn& e : extra) {
+    for (const ShiftTraceColumn& spec : kShiftTraceColumns) {
+      if (e.name == spec.name) throw std::invalid_argument("extra column " + e.name + " clashes with a trace column");
+    }
+    if (e.values == nullptr || e.values->size() != trace.size()) {
+      throw std::invalid_argument("extra column " + e.name + " does not have one value per sample");
+    }
+    cols.push_back(e.values);
+    header += "," + e.name;
+  }
+  s += header + "\n";
+  for (std::size_t i = 0; i < trace.size(); ++i) {
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+      if (k != 0) s += ',';
+      s += format_double_exact((*cols[k])[i]);
+    }
+    s += '\n';
+  }
+  return s;
+}
+
+}  // namespace amtcal::calib
