@@ -11,7 +11,7 @@ tcu::default_actuator_calibration() returns. Constant data only; the TCU does no
 Sibling of amtcal_mapgen.py; both use amtcal_csv_file.py (number parsing, error format, schema and
 metadata lines, atomic writes). The parameter names, units, ranges and cross-value rules come from
 the calibration schema (tcu/calibration/schema.toml, through amtcal_schema.py), the same schema the
-C++ reader's table (calib/src/actuator_calibration_csv.cpp, tcu::kActuatorFields) is generated
+C++ reader's table (calib/src/formats/actuator_calibration_csv.cpp, tcu::kActuatorFields) is generated
 from; the ctest CalibrationFile.GeneratorAgreesWithTheReaderOnEveryBadFile feeds both the same bad
 files, CalibrationFile.GeneratorListsTheFieldsOfTheCppTable compares the two lists.
 On any error the message reads  file:line:column: field: reason  and the exit code is 2.

@@ -23,7 +23,7 @@ class FileError(Exception):
         super().__init__(f"{where}: {field + ': ' if field else ''}{reason}")
 
 
-# The longest prefix std::from_chars (C++, calib/parse_number.cpp) accepts as a double.
+# The longest prefix std::from_chars (C++, calib/src/formats/parse_number.cpp) accepts as a double.
 _NUMBER_PREFIX = re.compile(r"-?(?:(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?|(?i:nan|inf(?:inity)?))")
 
 

@@ -7,7 +7,7 @@ tables for the tcu library (amtcal::tcu::compiled_trajectory_maps()).
 Every file is validated first; on any error the message reads
   file:line:column: field: reason
 the exit code is 2 and the output file is left untouched (written atomically otherwise).
-The run-time loader for SiL (calib/map_csv) implements the same format; a ctest checks both
+The run-time loader for SiL (calib/formats/map_csv) implements the same format; a ctest checks both
 accept and reject the same files.
 """
 import argparse
