@@ -104,7 +104,9 @@ add_test(NAME map_round_trip
           "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/sil/test_map_round_trip.cmake)
 math(EXPR round_trip_timeout_s "2 * ${AMTCAL_TEST_TIMEOUT_S}")  # it builds a TCU from source first
-set_tests_properties(map_round_trip PROPERTIES LABELS sil TIMEOUT ${round_trip_timeout_s})
+# Label builds-project: the debug (sanitizer) preset leaves it out -- under ASan it spends minutes
+# compiling the sub-project, and the map path it checks is the same code the default preset runs.
+set_tests_properties(map_round_trip PROPERTIES LABELS "sil;builds-project" TIMEOUT ${round_trip_timeout_s})
 
 # Plots (tools/plots, matplotlib Agg): a python3 that has matplotlib -- Debian's lives in
 # /usr/bin, which another python3 earlier on PATH (pyenv, venv) may hide.
