@@ -14,7 +14,7 @@ namespace {
 struct EvaluateOptions {
   std::string trace_path;
   bool json = false;
-  std::optional<double> neutral_mm, sync_mm, end_mm, synchronized_rad_s;
+  std::optional<double> neutral_mm, sync_mm, end_mm, synchronized_rad_s, dog_contact_mm, max_dw_at_engagement_rad_s;
   std::optional<int> k_sign;
   std::string acceleration = "seat";
 };
@@ -26,6 +26,8 @@ int run_evaluate(const EvaluateOptions& o) {
   if (o.sync_mm) s.sync_position_mm = *o.sync_mm;
   if (o.end_mm) s.end_position_mm = *o.end_mm;
   if (o.synchronized_rad_s) s.synchronized_speed_rad_s = *o.synchronized_rad_s;
+  if (o.dog_contact_mm) s.dog_contact_position_mm = *o.dog_contact_mm;
+  if (o.max_dw_at_engagement_rad_s) s.max_dw_at_engagement_rad_s = *o.max_dw_at_engagement_rad_s;
   if (o.k_sign) s.k_sign = *o.k_sign;
   s.acceleration_source = *acceleration_source_from_name(o.acceleration);
   check_acceleration_source(file);
@@ -50,6 +52,11 @@ Command add_evaluate_command(CLI::App& parent) {
   cmd->add_option("--sync-mm", o->sync_mm, "synchronization position, overrides the file's metadata");
   cmd->add_option("--end-mm", o->end_mm, "end (engaged) position, overrides the file's metadata");
   cmd->add_option("--synchronized-rad-s", o->synchronized_rad_s, "|delta omega| counted as synchronized");
+  cmd->add_option("--dog-contact-mm", o->dog_contact_mm,
+                  "where the sleeve meets the gear's dogs (sensor frame): evaluates dw_at_engagement_rad_s");
+  cmd->add_option("--max-dw-at-engagement-rad-s", o->max_dw_at_engagement_rad_s,
+                  "largest |delta omega| the dogs may meet with (default 8)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--k-sign", o->k_sign, "-1 upshift, +1 downshift (default: from the sign of delta omega)")
       ->check(CLI::IsMember({-1, 1}));
   cmd->add_option("--acceleration", o->acceleration,

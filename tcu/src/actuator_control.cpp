@@ -25,7 +25,8 @@ SyncValveCurrents sync_position_loop(ActuatorControlState& state, const Actuator
                       ref.speed_diff_rad_s,
                       ref.phase == TrajectoryPhase::Sync,
                       main,
-                      direction};
+                      direction,
+                      cal.trajectory.synchronized_speed_rad_s};
   return asmc_step(state.asmc, cal.asmc, in).currents;
 }
 

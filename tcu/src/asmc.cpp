@@ -28,7 +28,7 @@ AsmcOutput asmc_step(AsmcState& state, const AsmcParams& params, const AsmcInput
   const float speed_diff_rad_s = finite_or(in.speed_diff_rad_s, 0.0F);
   if (!locking) {
     state.synchronized = false;
-  } else if (abs_f(speed_diff_rad_s) < kSynchronizedSpeed_rad_s) {
+  } else if (abs_f(speed_diff_rad_s) < finite_or(in.synchronized_speed_rad_s, 0.0F)) {
     state.synchronized = true;
   }
   const bool smsc_on = locking && !state.synchronized;

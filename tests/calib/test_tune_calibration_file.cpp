@@ -108,6 +108,8 @@ TEST(CalibrationFile, RandomCalibrationsRoundTripExactly) {
     f.calibration.clutch.min_current_A = 0.1F;
     f.calibration.asmc.smsc.law.bounded = trial % 2 == 0;
     f.calibration.use_pi_baseline = trial % 3 == 0;
+    f.calibration.trajectory.synchronized_speed_rad_s = std::uniform_real_distribution<float>(0.1F, 10.0F)(rng);
+    f.calibration.trajectory.synchronized_hold_ms = std::uniform_real_distribution<float>(1.0F, 50.0F)(rng);
     std::uniform_int_distribution<int> code(0, 7);
     for (auto& row : f.calibration.asmc.fuzzy.rules.dw_code) {
       for (auto& c : row) c = static_cast<std::uint8_t>(code(rng));
@@ -120,7 +122,7 @@ TEST(CalibrationFile, RandomCalibrationsRoundTripExactly) {
     ASSERT_TRUE(calib::same_calibration(back.calibration, f.calibration)) << "trial " << trial;
     ASSERT_EQ(calib::format_actuator_calibration_csv(back), text);
   }
-  EXPECT_EQ(fields.size(), tcu::kActuatorParamCount + 16U + 5U);
+  EXPECT_EQ(fields.size(), tcu::kActuatorParamCount + 16U + 5U + 2U);  // + law forms, flags, synchronization
 }
 
 TEST(CalibrationFile, EveryFieldIsWrittenAndChangesTheResultWhenAltered) {
@@ -215,7 +217,7 @@ TEST(CalibrationFile, ValuesJustOutsideTheSchemaRangeAreRejected) {
     EXPECT_FALSE(tcu::actuator_calibration_valid(c)) << e.field << " = " << e.value;
     ++n;
   }
-  EXPECT_EQ(n, 2 * (87 + 12));  // the GA floats and the 3 float form fields of the 4 laws
+  EXPECT_EQ(n, 2 * (87 + 12 + 2));  // the GA floats, the 3 float form fields of the 4 laws, synchronized_*
 }
 
 TEST(CalibrationFile, MissingFileIsAnInputError) {

@@ -144,7 +144,7 @@ TEST(AsmcTracking, SwitchedOffPartsOutputNothing) {
   AsmcState st{};
   asmc_init(st);
   // Sleeve 2 mm ahead of the target, locking: SMPC and SMSC would act if enabled.
-  const AsmcInputs in{25.0F, 23.0F, -20.0F, -10.0F, true, ValveChannel::Pcv1, 1.0F};
+  const AsmcInputs in{25.0F, 23.0F, -20.0F, -10.0F, true, ValveChannel::Pcv1, 1.0F, 1.0F};
   const AsmcOutput off = asmc_step(st, c.asmc, in);
   EXPECT_EQ(off.smpc_A, 0.0F);
   EXPECT_EQ(off.smsc_A, 0.0F);
@@ -164,14 +164,14 @@ TEST(AsmcTracking, SmscActsOnlyUntilSynchronizedWithinOnePhase2) {
   AsmcState st{};
   asmc_init(st);
   // Locking, on the sync position, delta omega behind its ramp: the SMSC presses (one-sided).
-  const AsmcInputs behind{23.0F, 23.0F, -20.0F, -10.0F, true, ValveChannel::Pcv1, 1.0F};
+  const AsmcInputs behind{23.0F, 23.0F, -20.0F, -10.0F, true, ValveChannel::Pcv1, 1.0F, 1.0F};
   EXPECT_GT(asmc_step(st, c.asmc, behind).smsc_A, 0.0F);
-  // Synchronized (|delta omega| < kSynchronizedSpeed_rad_s): the SMSC lets go ...
-  const AsmcInputs synchronous{23.0F, 23.0F, -0.5F * kSynchronizedSpeed_rad_s, -1.0F, true, ValveChannel::Pcv1, 1.0F};
+  // Synchronized (|delta omega| below the inputs' 1 rad/s threshold): the SMSC lets go ...
+  const AsmcInputs synchronous{23.0F, 23.0F, -0.5F, -1.0F, true, ValveChannel::Pcv1, 1.0F, 1.0F};
   EXPECT_EQ(asmc_step(st, c.asmc, synchronous).smsc_A, 0.0F);
   EXPECT_TRUE(st.synchronized);
   // ... and stays off on the "second bump" of delta omega for the rest of this phase 2.
-  const AsmcInputs bump{23.0F, 23.0F, -3.0F, -0.5F, true, ValveChannel::Pcv1, 1.0F};
+  const AsmcInputs bump{23.0F, 23.0F, -3.0F, -0.5F, true, ValveChannel::Pcv1, 1.0F, 1.0F};
   for (int k = 0; k < 20; ++k) EXPECT_EQ(asmc_step(st, c.asmc, bump).smsc_A, 0.0F) << k;
   // A new phase 2 (after leaving it) starts the SMSC again.
   AsmcInputs other_phase = bump;
@@ -191,7 +191,7 @@ TEST(AsmcTracking, WhileLockingTheMainValvePressesWithAtLeastTheLockingMinimum) 
   const auto main_valve_A = [&c](float speed_diff_rad_s, bool locking) {
     AsmcState st{};
     asmc_init(st);
-    const AsmcInputs in{23.0F, 23.0F, speed_diff_rad_s, -10.0F, locking, ValveChannel::Pcv1, 1.0F};
+    const AsmcInputs in{23.0F, 23.0F, speed_diff_rad_s, -10.0F, locking, ValveChannel::Pcv1, 1.0F, 1.0F};
     AsmcOutput out{};
     for (int k = 0; k < 5; ++k) out = asmc_step(st, c.asmc, in);
     EXPECT_EQ(out.smsc_A, 0.0F);
@@ -199,14 +199,14 @@ TEST(AsmcTracking, WhileLockingTheMainValvePressesWithAtLeastTheLockingMinimum) 
   };
   EXPECT_FLOAT_EQ(main_valve_A(-5.0F, true), i0 + 0.2F);
   EXPECT_FLOAT_EQ(main_valve_A(-5.0F, false), i0);                            // not locking: no floor
-  EXPECT_FLOAT_EQ(main_valve_A(-0.5F * kSynchronizedSpeed_rad_s, true), i0);  // synchronized: the ring releases
+  EXPECT_FLOAT_EQ(main_valve_A(-0.5F, true), i0);  // synchronized: the ring releases
   c.asmc.locking_min_current_A = 0.0F;
   EXPECT_FLOAT_EQ(main_valve_A(-5.0F, true), i0);
   // Behind its ramp the SMSC presses harder than the floor, and the floor adds nothing to it.
   c.asmc.locking_min_current_A = 0.2F;
   AsmcState st{};
   asmc_init(st);
-  const AsmcInputs behind{23.0F, 23.0F, -40.0F, -10.0F, true, ValveChannel::Pcv1, 1.0F};
+  const AsmcInputs behind{23.0F, 23.0F, -40.0F, -10.0F, true, ValveChannel::Pcv1, 1.0F, 1.0F};
   AsmcOutput out{};
   for (int k = 0; k < 20; ++k) out = asmc_step(st, c.asmc, behind);
   ASSERT_GT(out.smsc_A + out.fsmpc_A, 0.2F);
@@ -226,7 +226,7 @@ TEST(AsmcTracking, WhileLockingTheFsmpcIgnoresTheRingsDeflection) {
   const auto fsmpc_after = [&c](float position_mm, bool locking) {
     AsmcState st{};
     asmc_init(st);
-    const AsmcInputs in{position_mm, 23.0F, -20.0F, -10.0F, locking, ValveChannel::Pcv1, 1.0F};
+    const AsmcInputs in{position_mm, 23.0F, -20.0F, -10.0F, locking, ValveChannel::Pcv1, 1.0F, 1.0F};
     AsmcOutput out{};
     for (int k = 0; k < 5; ++k) out = asmc_step(st, c.asmc, in);
     return Fsmpc{st.fsmpc.s, out.fsmpc_A};

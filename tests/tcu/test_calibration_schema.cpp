@@ -22,7 +22,7 @@ namespace {
 constexpr ActuatorCalibration legacy_hand_tuned() {
   ActuatorCalibration c{};
   // Trajectory (Fig. 3.1, SPEC §3.9: sync point 3 mm, end stop 10 mm from neutral).
-  c.trajectory = TrajectoryParams{20.0F, 3.0F, 10.0F, 100.0F, 100.0F, 100.0F};
+  c.trajectory = TrajectoryParams{20.0F, 3.0F, 10.0F, 100.0F, 100.0F, 100.0F, 1.0F, 3.0F};
   // FSMPC: e in mm, s in mm/s.
   c.asmc.fsmpc =
       SlidingModeParams{38.4F, 0.61F, SuperTwistingParams{1690.0F, 5.0F, 0.5F, 290.0F, 1.0F, 0.0F, 1.0F, true}, 1.0F};

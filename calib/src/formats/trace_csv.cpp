@@ -18,6 +18,7 @@ using Column = std::vector<double> ShiftTrace::*;
 
 constexpr const char* kFactorKey = "output_speed_to_road_m_rad";
 constexpr const char* kEvaluateFromKey = "evaluate_from_s";
+constexpr const char* kDogContactKey = "dog_contact_position_mm";
 
 // Metadata lines "# key=value" set evaluation settings.
 using SettingField = double EvaluationSettings::*;
@@ -29,6 +30,7 @@ const std::map<std::string, SettingField, std::less<>>& metadata_fields() {
       {"leave_neutral_tolerance_mm", &EvaluationSettings::leave_neutral_tolerance_mm},
       {"end_tolerance_mm", &EvaluationSettings::end_tolerance_mm},
       {"synchronized_speed_rad_s", &EvaluationSettings::synchronized_speed_rad_s},
+      {"max_dw_at_engagement_rad_s", &EvaluationSettings::max_dw_at_engagement_rad_s},
   };
   return fields;
 }
@@ -54,6 +56,10 @@ void read_metadata(const std::string& file, int line_no, std::string_view body, 
     settings.evaluate_from_s = number_or_throw(file, line_no, 0, key, value);
     return;
   }
+  if (key == kDogContactKey) {
+    settings.dog_contact_position_mm = number_or_throw(file, line_no, 0, key, value);
+    return;
+  }
   if (key == "k_sign") {
     const double k = number_or_throw(file, line_no, 0, key, value);
     if (k != 1.0 && k != -1.0) throw InputError(file, line_no, 0, key, "must be -1 (upshift) or +1 (downshift)");
@@ -63,7 +69,7 @@ void read_metadata(const std::string& file, int line_no, std::string_view body, 
   const auto& fields = metadata_fields();
   const auto it = fields.find(key);
   if (it == fields.end()) {
-    std::string known = std::string("k_sign, ") + kFactorKey + ", " + kEvaluateFromKey;
+    std::string known = std::string("k_sign, ") + kFactorKey + ", " + kEvaluateFromKey + ", " + kDogContactKey;
     for (const auto& [name, member] : fields) known += ", " + name;
     throw InputError(file, line_no, 0, key, "unknown metadata key (known: " + known + ")");
   }
@@ -184,6 +190,9 @@ std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& 
   }
   if (settings.evaluate_from_s) {
     s += std::string("# ") + kEvaluateFromKey + "=" + format_double_exact(*settings.evaluate_from_s) + "\n";
+  }
+  if (settings.dog_contact_position_mm) {
+    s += std::string("# ") + kDogContactKey + "=" + format_double_exact(*settings.dog_contact_position_mm) + "\n";
   }
   std::vector<const std::vector<double>*> cols;
   std::string header;

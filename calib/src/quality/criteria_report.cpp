@@ -32,6 +32,7 @@ std::string criteria_to_json(const ShiftCriteria& c) {
   j["apos_m_s2"] = c.apos_m_s2;
   j["jneg_m_s3"] = c.jneg_m_s3;
   j["wear_J"] = number_or_null(c.wear_J);
+  j["dw_at_engagement_rad_s"] = number_or_null(c.dw_at_engagement_rad_s);
   j["e_nrms_pct"] = number_or_null(c.e_nrms_pct);
   j["e_max_mm"] = number_or_null(c.e_max_mm);
   j["e_rms_mm"] = number_or_null(c.e_rms_mm);
@@ -53,7 +54,8 @@ std::string criteria_to_text(const ShiftCriteria& c) {
                    c.acceleration_source == AccelerationSource::OutputSpeed ? "the output shaft speed" : "the seat");
   s += fmt::format("  apos {:10.4f} m/s^2   jpos {:10.4f} m/s^3   jneg {:10.4f} m/s^3\n", c.apos_m_s2, c.jpos_m_s3,
                    c.jneg_m_s3);
-  s += "  wear " + text_or_dash(c.wear_J, "{:10.4f}") + " J   (eq. 4.12)\n";
+  s += "  wear " + text_or_dash(c.wear_J, "{:10.4f}") + " J   (eq. 4.12)   delta omega at dog contact " +
+       text_or_dash(c.dw_at_engagement_rad_s, "{:.3f}") + " rad/s\n";
   s += "  e_NRMS " + text_or_dash(c.e_nrms_pct, "{:.3f}") + " %   e_max " + text_or_dash(c.e_max_mm, "{:.3f}") +
        " mm   e_RMS " + text_or_dash(c.e_rms_mm, "{:.3f}") + " mm\n";
   s += "  engine speed drop " + text_or_dash(c.engine_speed_drop_rpm, "{:.1f}") + " 1/min   input speed drop " +

@@ -1,5 +1,7 @@
 #include "amtcal/calib/quality/shift_quality.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -273,6 +275,25 @@ ShiftCriteria evaluate_shift(const ShiftTrace& tr, const EvaluationSettings& s) 
     c.engine_speed_drop_rpm = speed_drop(t, tr.engine_speed_rpm, c.t_begin_s, c.t_end_s);
   if (!tr.input_shaft_speed_rpm.empty()) {
     c.input_speed_drop_rpm = speed_drop(t, tr.input_shaft_speed_rpm, c.t_begin_s, c.t_end_s);
+  }
+
+  // The dogs meet where the sleeve first reaches the dog contact after the ring; the speed
+  // difference they meet with is the last sample before (the engaged gear then forces it to zero).
+  if (s.dog_contact_position_mm) {
+    const double dog_progress = dir * (*s.dog_contact_position_mm - s.neutral_position_mm);
+    const Window w = samples_in(t, c.t2_begin_s, c.t_end_s);
+    for (std::size_t i = w.first; !w.empty() && i <= w.last; ++i) {
+      if (progress(i) >= dog_progress) {
+        c.dw_at_engagement_rad_s = tr.sync_speed_difference_rad_s[i > 0 ? i - 1 : 0];
+        break;
+      }
+    }
+    if (!c.dw_at_engagement_rad_s) return failed(c, "the sleeve never reaches the dog contact position before t_end");
+    if (std::abs(*c.dw_at_engagement_rad_s) > s.max_dw_at_engagement_rad_s) {
+      return failed(c, fmt::format("the dogs meet with a speed difference of {:.2f} rad/s, more than the {:g} rad/s "
+                                   "allowed (max_dw_at_engagement_rad_s)",
+                                   *c.dw_at_engagement_rad_s, s.max_dw_at_engagement_rad_s));
+    }
   }
 
   c.shift_ok = true;

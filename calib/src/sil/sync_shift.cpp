@@ -190,6 +190,9 @@ EvaluationSettings shift_evaluation_settings(int from_gear, int to_gear) {
 EvaluationSettings shift_evaluation_settings(const plant::PlantParams& params, int from_gear, int to_gear) {
   EvaluationSettings s = shift_evaluation_settings(from_gear, to_gear);
   s.output_speed_to_road_m_rad = plant::output_speed_to_road_m_rad(params);
+  // The plant's dog contact, on the side the sync and end positions lie (sensor frame, mm).
+  const double d = s.end_position_mm >= s.neutral_position_mm ? 1.0 : -1.0;
+  s.dog_contact_position_mm = s.neutral_position_mm + d * 1e3 * params.gearbox.travel.dog_contact_m;
   return s;
 }
 

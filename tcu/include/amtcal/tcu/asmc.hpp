@@ -7,7 +7,7 @@
 //    |e| > s_trigger; its command reaches the valve through the -1 gain of Fig. 3.6 (its
 //    super-twisting integrator restarts from 0 at each activation);
 //  * SMSC: sliding-mode speed-difference control while the synchronizer locks (phase t2, until
-//    |delta omega| first falls below kSynchronizedSpeed_rad_s),
+//    |delta omega| first falls below the trajectory's synchronized_speed_rad_s),
 //    e = -sigma (delta_omega_actual - delta_omega_target) (eq. 3.3, sigma = sign of delta
 //    omega when locking began, so e > 0 means "ahead of the ramp"), added to the main valve;
 //  * output stage: each valve command clipped to [0, inf), plus i0, limited (sync_valves).
@@ -22,12 +22,6 @@
 
 namespace amtcal {
 namespace tcu {
-
-/// |delta omega| below which the ASMC counts the synchronizer as synchronized in phase t2 (the
-/// evaluator's t2/t3 boundary, docs/SCENARIOS.md): the SMSC's force is then taken off. Kept on,
-/// the SMSC pushes the sleeve through the released ring to the gear's dogs on the "second bump"
-/// of delta omega (seen: 2.5 A, the sleeve 2 mm ahead of the held reference).
-constexpr float kSynchronizedSpeed_rad_s = 1.0F;
 
 struct AsmcParams {
   SlidingModeParams fsmpc;                   ///< position, e in mm, s in mm/s
@@ -57,6 +51,11 @@ struct AsmcInputs {
   bool locking;                   ///< synchronizer locking phase (t2): SMSC active
   ValveChannel main_valve;        ///< valve of the gear being engaged (Table 2.1)
   float main_direction;           ///< +1/-1: position change when the main valve pushes
+  /// |delta omega| below which the synchronizer counts as synchronized in phase t2 (the
+  /// trajectory's threshold, which also ends the phase): the SMSC's force is then taken off.
+  /// Kept on, the SMSC pushes the sleeve through the released ring to the gear's dogs on the
+  /// "second bump" of delta omega (seen: 2.5 A, the sleeve 2 mm ahead of the held reference).
+  float synchronized_speed_rad_s;
 };
 
 struct AsmcState {
@@ -68,7 +67,7 @@ struct AsmcState {
   SlidingModeState smsc;
   bool smpc_active;
   bool locking_active;
-  bool synchronized;  ///< |delta omega| fell below kSynchronizedSpeed_rad_s in this phase t2
+  bool synchronized;  ///< |delta omega| fell below synchronized_speed_rad_s in this phase t2
   float speed_sign;   ///< sigma
   float w_pm_s;       ///< W used this step (telemetry)
   float lambda_pm;    ///< lambda used this step

@@ -2,9 +2,15 @@
 // Fig. 3.7, sampled at the 1 ms step.
 //   phase 1, pre-synchronization (t1): start -> sync position, quintic (minimum-jerk) blend
 //   phase 2, synchronization (t2): hold at the sync position; the speed-difference reference
-//            falls linearly from the value measured when the phase began to 0 at the end of t2
-//   phase 3, post-synchronization (t3): sync -> end position, quintic blend
+//            falls linearly from the value measured when the phase began to 0 at the end of t2.
+//            The phase ends once |delta omega| has stayed below synchronized_speed_rad_s for
+//            synchronized_hold_ms (the synchronizer is synchronized: waiting longer only lets drag
+//            turn the speeds apart again before the dogs meet), at the latest after t2
+//   phase 3, post-synchronization (t3): sync -> end position, quintic blend from where phase 2 ended
 //   then hold at the end position (Done).
+// So t2 is the duration of the speed-difference ramp the SMSC follows (how hard the cone brakes)
+// and the longest synchronization the TCU waits for; a synchronizer that is synchronized earlier
+// moves on earlier (docs/TCU_CONTROL.md, "Synchronization-aware phase change").
 // Quintic blend p = p0 + (p1 - p0)(10 tau^3 - 15 tau^4 + 6 tau^5), tau = t / T: zero velocity
 // and acceleration at both ends, so the reference has no steps in p, v or a (trackable by a
 // mass driven by a force). Positions in the sensor frame (mm): sync = neutral + d * sync_offset,
@@ -31,6 +37,8 @@ struct TrajectoryParams {
   float t1_ms;           ///< pre-synchronization duration
   float t2_ms;           ///< synchronization duration
   float t3_ms;           ///< post-synchronization duration
+  float synchronized_speed_rad_s;  ///< |delta omega| below this counts as synchronized
+  float synchronized_hold_ms;      ///< synchronized this long ends phase 2 before t2 has passed
 };
 
 struct TrajectoryState {
@@ -39,6 +47,8 @@ struct TrajectoryState {
   float direction;               ///< +1 or -1: sign of (end - neutral)
   float start_mm;                ///< where phase 1 begins
   float speed_diff_start_rad_s;  ///< delta omega latched when phase 2 began (Fig. 3.7)
+  uint32_t synchronized_ms;      ///< consecutive phase-2 steps with |delta omega| below the threshold
+  float post_sync_start_ms;      ///< elapsed time at which phase 3 began (valid from phase PostSync on)
 };
 
 struct TrajectoryPoint {
@@ -54,7 +64,8 @@ void trajectory_init(TrajectoryState& state);
 void trajectory_start(TrajectoryState& state, float direction, float start_mm);
 
 /// Advances by one step (1 ms) and returns the reference for this step. speed_diff_rad_s is
-/// the measured delta omega (eq. 3.4); it is latched at the start of phase 2.
+/// the measured delta omega (eq. 3.4): latched at the start of phase 2, and watched during it
+/// for the synchronization that ends the phase.
 TrajectoryPoint trajectory_step(TrajectoryState& state, const TrajectoryParams& params, float speed_diff_rad_s);
 
 }  // namespace tcu

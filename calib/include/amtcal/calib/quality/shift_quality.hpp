@@ -27,6 +27,9 @@ const char* acceleration_source_name(AccelerationSource s);
 /// "seat", "output_speed" or "output-speed" (the command-line spelling); nullopt otherwise.
 std::optional<AccelerationSource> acceleration_source_from_name(std::string_view name);
 
+/// Default of EvaluationSettings::max_dw_at_engagement_rad_s (eq. 3.4 frame, docs/SCENARIOS.md).
+inline constexpr double kMaxDwAtEngagementDefault_rad_s = 8.0;
+
 /// Where the phases begin and end. Positions in the trace's sensor frame; the side of the
 /// shift follows from sign(end - neutral).
 struct EvaluationSettings {
@@ -39,6 +42,13 @@ struct EvaluationSettings {
   double end_tolerance_mm = 0.2;
   /// |delta omega| at or below this counts as synchronized (end of t2).
   double synchronized_speed_rad_s = 1.0;
+  /// Where the sleeve's teeth meet the gear's clutch toothing (the dogs), sensor frame. Set: the
+  /// residual speed difference at that instant is a criterion (dw_at_engagement_rad_s) with a
+  /// hard limit; unset (a trace without it): neither.
+  std::optional<double> dog_contact_position_mm;
+  /// |delta omega| allowed when the dogs meet; above it the shift is not ok (docs/SCENARIOS.md,
+  /// "Residual speed difference at dog contact").
+  double max_dw_at_engagement_rad_s = kMaxDwAtEngagementDefault_rad_s;
   /// K of eq. 4.1-4.4: sign(omega_driving - omega_driven), -1 for upshifts, +1 for downshifts.
   /// Unset: taken from the sign of delta omega when t2 begins.
   std::optional<int> k_sign;
@@ -65,6 +75,9 @@ struct ShiftCriteria {
   double jpos_m_s3 = 0.0;                       ///< steepest rise towards apos in t2 (signed like apos)
   double jneg_m_s3 = 0.0;                       ///< steepest fall in t3 (signed; negative for upshifts), eq. 4.10
   std::optional<double> wear_J;                 ///< eq. 4.12, needs sync_friction_torque_Nm
+  /// delta omega (eq. 3.4) in the last sample before the sleeve reaches the dogs in t3, needs
+  /// dog_contact_position_mm.
+  std::optional<double> dw_at_engagement_rad_s;
   std::optional<double> e_nrms_pct;             ///< eq. 3.20 over t_begin..t_end, needs gear_position_ref_mm
   std::optional<double> e_max_mm, e_rms_mm;     ///< position tracking error, same window
   std::optional<double> engine_speed_drop_rpm;  ///< n_e(t_begin) - min n_e over the shift

@@ -138,7 +138,8 @@ struct PreShiftState {
 /// leaves K to the evaluator (the sign of delta omega).
 EvaluationSettings shift_evaluation_settings(int from_gear, int to_gear);
 /// The same with the plant's output_speed_to_road_m_rad (r_wheel / i_final), so the output-speed
-/// acceleration source can evaluate the shift; the source itself stays the default (seat).
+/// acceleration source can evaluate the shift (the source itself stays the default, seat), and
+/// the plant's dog contact position, so the residual speed difference at dog contact is evaluated.
 EvaluationSettings shift_evaluation_settings(const plant::PlantParams& params, int from_gear, int to_gear);
 
 class SyncShiftBench {
