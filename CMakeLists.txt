@@ -27,7 +27,7 @@ if(NOT AMTCAL_TCU_ONLY)
   include(AmtcalDependencies)
   add_subdirectory(plant)
   add_subdirectory(calib)
-  add_subdirectory(tools)
+  add_subdirectory(bus)
 endif()
 
 if(AMTCAL_BUILD_TESTS)

@@ -1,5 +1,5 @@
 # Calibration: SiL coupling, shift-quality evaluation, optimizers, campaigns.
-# Depends on opt + tcu + plant + NLopt; the executable adds the CLI/config/format libraries.
+# Depends on opt + tcu + plant + NLopt; the executables add the CLI/config/format libraries.
 
 # The optimizers (GA, NSGA-II, SPEA2, NNIA, MLIA, metrics, test problems): generic, they know a
 # Problem and nothing of the SiL bench; calib's problems/ lift them onto it.
@@ -110,3 +110,9 @@ add_executable(amtcal-calib app/amtcal_calib_main.cpp app/command_evaluate.cpp a
 target_link_libraries(amtcal-calib PRIVATE amtcal::calib amtcal::calib_mpi CLI11::CLI11 fmt::fmt)
 target_compile_definitions(amtcal-calib PRIVATE AMTCAL_VERSION="${PROJECT_VERSION}")
 amtcal_host_flags(amtcal-calib)
+
+# amtcal-sil: one SiL shift, scenario files, controller comparison (docs/SCENARIOS.md). Its
+# --lcm-url publishes through amtcal::bus_lcm (bus/, added after calib; docs/BUSES.md).
+add_executable(amtcal-sil app/amtcal_sil_main.cpp)
+target_link_libraries(amtcal-sil PRIVATE amtcal::calib amtcal::bus_lcm CLI11::CLI11 fmt::fmt)
+amtcal_host_flags(amtcal-sil)

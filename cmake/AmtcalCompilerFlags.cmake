@@ -19,7 +19,7 @@ function(amtcal_tcu_flags target)
   endif()
 endfunction()
 
-# amtcal_host_flags(target): plant/, calib/, tools/ and tests. Modern C++, warnings as errors,
+# amtcal_host_flags(target): plant/, calib/, bus/ and tests. Modern C++, warnings as errors,
 # exceptions allowed (they are turned into error values at the library boundaries).
 function(amtcal_host_flags target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror -Wshadow -Wnon-virtual-dtor)

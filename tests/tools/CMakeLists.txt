@@ -51,7 +51,7 @@ amtcal_add_gtest(test_plant_tcu_pair LABEL tools
 amtcal_add_gtest(test_bench_io_dbc LABEL tools
   SOURCES test_bench_io_dbc.cpp
   LIBS amtcal::bus_can amtcal::plant)
-target_compile_definitions(test_bench_io_dbc PRIVATE AMTCAL_BENCH_IO_DBC_FILE="${PROJECT_SOURCE_DIR}/tools/bus/amtcal_bench_io.dbc")
+target_compile_definitions(test_bench_io_dbc PRIVATE AMTCAL_BENCH_IO_DBC_FILE="${PROJECT_SOURCE_DIR}/bus/amtcal_bench_io.dbc")
 
 amtcal_add_gtest(test_bench_io_nodes LABEL tools
   SOURCES test_bench_io_nodes.cpp

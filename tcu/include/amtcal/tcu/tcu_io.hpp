@@ -1,6 +1,6 @@
 // The TCU's side of the TCU/plant boundary: what the firmware reads every 1 ms step and
 // what it drives. Plain data, fixed-width types, units in every name. The TCU never sees a
-// plant type; the SiL coupling (calib/) and the CAN nodes (tools/) fill these structs.
+// plant type; the SiL coupling (calib/) and the CAN nodes (bus/) fill these structs.
 #ifndef AMTCAL_TCU_TCU_IO_HPP
 #define AMTCAL_TCU_TCU_IO_HPP
 

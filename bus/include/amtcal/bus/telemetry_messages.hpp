@@ -1,4 +1,4 @@
-// Converters from amtcal's in-memory types to the LCM telemetry messages (tools/lcm/*.lcm)
+// Converters from amtcal's in-memory types to the LCM telemetry messages (bus/lcm/*.lcm)
 // and back where a reader needs it. Pure functions; utime is left to the publisher.
 #ifndef AMTCAL_BUS_TELEMETRY_MESSAGES_HPP
 #define AMTCAL_BUS_TELEMETRY_MESSAGES_HPP

@@ -1,5 +1,5 @@
 // amtcal-plant-node: the vehicle-shift plant as a CAN node in real time (1 ms, CLOCK_MONOTONIC,
-// absolute deadlines). It sends the TCU's sensors as bench-I/O frames (tools/bus/amtcal_bench_io.dbc)
+// absolute deadlines). It sends the TCU's sensors as bench-I/O frames (bus/amtcal_bench_io.dbc)
 // and the engine/brake/selector ECUs' frames of the TCU's DBC, and applies the TCU's actuator
 // frames (docs/BUSES.md). Replaces the TCU node's simulated ECUs.
 //   --channel socketcan --interface vcan0   a raw CAN socket; run amtcal-tcu-node --bench-io beside it

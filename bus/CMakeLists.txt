@@ -1,13 +1,9 @@
-# Bridges and utilities (SocketCAN, LCM telemetry, plots, table generation) join here.
+# The bus library (docs/BUSES.md): CAN channels, the TCU and plant nodes, LCM telemetry; app/ holds
+# their executables. Host code for Linux, never part of the tcu firmware. bus depends on tcu, and its
+# plant node and telemetry on plant and calib; the library amtcal::calib never links bus (only
+# calib's executable amtcal-sil does, for --lcm-url).
 
-# amtcal-sil: one SiL shift, scenario files, controller comparison (docs/SCENARIOS.md).
-add_executable(amtcal-sil amtcal_sil_main.cpp)
-target_link_libraries(amtcal-sil PRIVATE amtcal::calib CLI11::CLI11 fmt::fmt)
-# --lcm-url (docs/BUSES.md); amtcal_bus_lcm is defined below.
-target_link_libraries(amtcal-sil PRIVATE amtcal_bus_lcm)
-amtcal_host_flags(amtcal-sil)
-
-# --- Buses (docs/BUSES.md): LCM telemetry types, generated at build time into the build tree.
+# LCM telemetry types (lcm/*.lcm), generated at build time into the build tree.
 set(AMTCAL_LCM_TYPES plant_state tcu_state shift_event shift_quality)
 set(AMTCAL_LCM_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/lcm_gen)
 set(AMTCAL_LCM_HEADERS "")
@@ -31,54 +27,54 @@ target_link_libraries(amtcal_lcm_types INTERFACE PkgConfig::LCM)
 # so that one check is off wherever the LCM headers are compiled.
 target_compile_options(amtcal_lcm_types INTERFACE -fno-sanitize=vptr)
 
-add_library(amtcal_bus_lcm STATIC bus/src/telemetry_messages.cpp bus/src/lcm_publisher.cpp bus/src/lcm_log_trace.cpp
-  bus/src/shift_telemetry.cpp bus/src/node_telemetry.cpp)
+add_library(amtcal_bus_lcm STATIC src/telemetry_messages.cpp src/lcm_publisher.cpp src/lcm_log_trace.cpp
+  src/shift_telemetry.cpp src/node_telemetry.cpp)
 add_library(amtcal::bus_lcm ALIAS amtcal_bus_lcm)
 add_dependencies(amtcal_bus_lcm amtcal_lcm_generate)
-target_include_directories(amtcal_bus_lcm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bus/include)
+target_include_directories(amtcal_bus_lcm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(amtcal_bus_lcm PUBLIC amtcal_lcm_types amtcal::calib amtcal::plant amtcal::tcu)
 amtcal_host_flags(amtcal_bus_lcm)
 
-add_executable(amtcal-lcm2csv bus/app/amtcal_lcm2csv_main.cpp)
+add_executable(amtcal-lcm2csv app/amtcal_lcm2csv_main.cpp)
 target_link_libraries(amtcal-lcm2csv PRIVATE amtcal::bus_lcm CLI11::CLI11 fmt::fmt)
 amtcal_host_flags(amtcal-lcm2csv)
 
 # CAN channels: a raw SocketCAN socket, a SOCK_SEQPACKET socketpair and an in-memory pair.
 add_library(amtcal_bus_can STATIC
-  bus/src/can_status.cpp
-  bus/src/can_wire_frame.cpp
-  bus/src/fd_can_io.cpp
-  bus/src/socketcan_channel.cpp
-  bus/src/seqpacket_can_channel.cpp
-  bus/src/memory_can_channel.cpp
-  bus/src/tcu_frame_receiver.cpp
-  bus/src/bench_io_codec.cpp)
+  src/can_status.cpp
+  src/can_wire_frame.cpp
+  src/fd_can_io.cpp
+  src/socketcan_channel.cpp
+  src/seqpacket_can_channel.cpp
+  src/memory_can_channel.cpp
+  src/tcu_frame_receiver.cpp
+  src/bench_io_codec.cpp)
 add_library(amtcal::bus_can ALIAS amtcal_bus_can)
-target_include_directories(amtcal_bus_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bus/include)
+target_include_directories(amtcal_bus_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(amtcal_bus_can PUBLIC amtcal::tcu)
 amtcal_host_flags(amtcal_bus_can)
 
 # The TCU as a CAN node at 1 ms (CLOCK_MONOTONIC, absolute deadlines).
 add_library(amtcal_bus_node STATIC
-  bus/src/period_stats.cpp
-  bus/src/periodic_timer.cpp
-  bus/src/tcu_node.cpp
-  bus/src/remote_ecu_simulator.cpp)
+  src/period_stats.cpp
+  src/periodic_timer.cpp
+  src/tcu_node.cpp
+  src/remote_ecu_simulator.cpp)
 add_library(amtcal::bus_node ALIAS amtcal_bus_node)
 target_link_libraries(amtcal_bus_node PUBLIC amtcal::bus_can)
 amtcal_host_flags(amtcal_bus_node)
 
-add_executable(amtcal-tcu-node bus/app/amtcal_tcu_node_main.cpp)
+add_executable(amtcal-tcu-node app/amtcal_tcu_node_main.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(amtcal-tcu-node PRIVATE amtcal::bus_node amtcal::bus_lcm CLI11::CLI11 fmt::fmt Threads::Threads)
 amtcal_host_flags(amtcal-tcu-node)
 
 # The plant as a CAN node: bench-I/O sensor frames out, actuator frames in (amtcal_bench_io.dbc).
-add_library(amtcal_bus_plant_node STATIC bus/src/plant_node.cpp)
+add_library(amtcal_bus_plant_node STATIC src/plant_node.cpp)
 add_library(amtcal::bus_plant_node ALIAS amtcal_bus_plant_node)
 target_link_libraries(amtcal_bus_plant_node PUBLIC amtcal::bus_can amtcal::calib amtcal::plant)
 amtcal_host_flags(amtcal_bus_plant_node)
 
-add_executable(amtcal-plant-node bus/app/amtcal_plant_node_main.cpp)
+add_executable(amtcal-plant-node app/amtcal_plant_node_main.cpp)
 target_link_libraries(amtcal-plant-node PRIVATE amtcal::bus_plant_node amtcal::bus_node amtcal::bus_lcm CLI11::CLI11 fmt::fmt Threads::Threads)
 amtcal_host_flags(amtcal-plant-node)

@@ -1,5 +1,5 @@
 // The bench-I/O bus between the plant node and the TCU node, transcribed from
-// tools/bus/amtcal_bench_io.dbc — the single source of truth (tests/tools/test_bench_io_dbc.cpp
+// bus/amtcal_bench_io.dbc — the single source of truth (tests/bus/test_bench_io_dbc.cpp
 // parses it and checks these tables both ways). On a car the TCU's sensors and power stages
 // are ECU-local analog and PWM pins; on a HiL rig a CAN I/O box delivers them, and that is what
 // these frames are: sensor frames plant -> TCU, actuator frames TCU -> plant, every 1 ms, E2E
