@@ -1,5 +1,5 @@
 # ctest suite. Labels: tcu (firmware unit tests, also run on armhf under qemu), rules
-# (docs/CODING_RULES.md checks), plant, calib, sil.
+# (docs/CODING_RULES.md checks), plant, calib, sil, bus.
 if(AMTCAL_GTEST_FROM_DEBIAN_SOURCE)
   # Cross builds: Debian's libgtest-dev ships the GoogleTest sources; build them with the
   # cross compiler (the packaged binaries are for the host architecture only).
@@ -50,5 +50,5 @@ endif()
 if(NOT AMTCAL_TCU_ONLY)
   add_subdirectory(plant)
   add_subdirectory(calib)
-  add_subdirectory(tools)
+  add_subdirectory(bus)
 endif()

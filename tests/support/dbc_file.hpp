@@ -1,5 +1,5 @@
 // A DBC reader for the tests that check C++ message tables against their DBC file
-// (tests/tcu/test_can_dbc_tables.cpp for the TCU bus, tests/tools/test_bench_io_dbc.cpp for the
+// (tests/tcu/test_can_dbc_tables.cpp for the TCU bus, tests/bus/test_bench_io_dbc.cpp for the
 // bench I/O): messages (BO_), signals (SG_), message and network attributes (BA_) and value
 // tables (VAL_). gtest assertions report what it cannot read.
 #ifndef AMTCAL_TEST_DBC_FILE_HPP

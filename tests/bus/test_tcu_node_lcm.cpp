@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(TcuNodeLcm, PublishesTcuStateEveryTenStepsToTheGivenUrl) {
-  const test::ScratchDir dir("test_tools_node_lcm");
+  const test::ScratchDir dir("test_bus_node_lcm");
   const fs::path log = dir / "node.lcmlog";
   const std::string cmd = std::string(AMTCAL_TCU_NODE_EXE) + " --channel memory --duration-s 0.1 --lcm-url 'file://" +
                           log.string() + "?mode=w' --lcm-every-ms 10 > " + (dir / "report.txt").string();

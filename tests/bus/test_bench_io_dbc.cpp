@@ -1,4 +1,4 @@
-// The bench-I/O DBC (tools/bus/amtcal_bench_io.dbc) is the source of truth: the C++ tables of
+// The bench-I/O DBC (bus/amtcal_bench_io.dbc) is the source of truth: the C++ tables of
 // bench_io_messages.hpp are checked against it both ways, like the TCU's DBC. Then the codec:
 // every signal survives encode -> decode within half a raw step, and the receiver counts and
 // ignores wrong DLCs, bad CRCs and counter jumps.

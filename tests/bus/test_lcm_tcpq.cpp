@@ -161,7 +161,7 @@ TEST(LcmTcpq, LcmLoggerRecordsAndLcmLogplayerReplaysThroughTheHub) {
   }
   const Hub hub = start_hub();
   ASSERT_GT(hub.port, 0) << "LCM TCP hub did not start";
-  const test::ScratchDir dir("test_tools_logger");
+  const test::ScratchDir dir("test_bus_logger");
   const std::filesystem::path log = dir / "rec.lcmlog";
 
   // Record: lcm-logger (1.3.1 needs --lcm-url=) while this process publishes.
