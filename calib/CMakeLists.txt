@@ -82,6 +82,7 @@ add_library(amtcal_calib STATIC
   src/sil/sil_coupling.cpp
   src/sil/sil_trace_recorder.cpp
   src/sil/co_simulation.cpp
+  src/sil/ring_locks.cpp
   src/sil/sync_shift.cpp
   src/sil/scenario.cpp
   src/quality/time_derivative.cpp

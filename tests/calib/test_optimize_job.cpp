@@ -151,9 +151,10 @@ TEST(OptimizeJob, SmallShiftRunGivesAFrontOnWhichDFallsAsTsynRises) {
   EXPECT_GT(p.back().tsyn_ms - p.front().tsyn_ms, 50.0);
   EXPECT_LT(p.back().D_m_s3, 0.8 * p.front().D_m_s3);
   for (const jobs::ShiftPoint& s : p) {
-    // Decision variables in the box on the whole-ms grid; the measured tsyn follows the
-    // commanded t1 + t2 + t3: at most 12 % longer (ShiftProblem's own test), and shorter only
-    // where the sleeve arrives before the trajectory ends; all criteria re-simulated.
+    // Decision variables in the box on the whole-ms grid; the measured tsyn is at most 12 % longer
+    // than the commanded t1 + t2 + t3 and at least t1 + t3 / 2 (t2 is the latest end of the
+    // synchronization, which ends earlier once the synchronizer is synchronized); all criteria
+    // re-simulated.
     for (double t : {s.t1_ms, s.t2_ms, s.t3_ms}) {
       EXPECT_GE(t, 75.0);
       EXPECT_LE(t, 250.0);
@@ -161,7 +162,7 @@ TEST(OptimizeJob, SmallShiftRunGivesAFrontOnWhichDFallsAsTsynRises) {
     }
     const double commanded_ms = s.t1_ms + s.t2_ms + s.t3_ms;
     EXPECT_LT(s.tsyn_ms, 1.12 * commanded_ms);
-    EXPECT_GT(s.tsyn_ms, 0.7 * commanded_ms);
+    EXPECT_GT(s.tsyn_ms, s.t1_ms + 0.5 * s.t3_ms);
     EXPECT_GT(s.D_m_s3, 0.0);
     EXPECT_GT(s.wear_J, 0.0);
     EXPECT_NE(s.jpos_m_s3, 0.0);

@@ -186,12 +186,17 @@ TEST(TuneJob, ShippedConfigsAreValid) {
   for (const char* name : {"tune_thesis.toml", "tune_small.toml"}) {
     calib::ConfigFile f = calib::ConfigFile::load(fs::path(AMTCAL_SOURCE_DIR) / "configs" / name);
     const calib::jobs::TuneSettings s = calib::jobs::read_tune_settings(f);
-    ASSERT_EQ(s.stages.size(), 3U) << name;
+    ASSERT_GE(s.stages.size(), 3U) << name;
     EXPECT_FALSE(s.stages[0].fuzzy_rules);
     EXPECT_TRUE(s.stages[2].fuzzy_rules);
   }
+  // The thesis config: the three ASMC stages, the PI baseline's stage and the engagement checks
+  // in the other seven neighbouring shifts.
   calib::ConfigFile f = calib::ConfigFile::load(fs::path(AMTCAL_SOURCE_DIR) / "configs" / "tune_thesis.toml");
   const calib::jobs::TuneSettings s = calib::jobs::read_tune_settings(f);
+  ASSERT_EQ(s.stages.size(), 4U);
+  EXPECT_TRUE(s.stages[3].pi);
+  EXPECT_EQ(s.engagement_checks.size(), 7U);
   // Table 3.2: populations 60 / 60 / 200, generations 30 / 22 / 30, p_c 0.95, p_m 0.5.
   EXPECT_EQ(s.stages[0].ga.population_size, 60U);
   EXPECT_EQ(s.stages[1].ga.max_generations, 22U);

@@ -53,8 +53,12 @@ TuneStageSettings read_stage(ConfigTable& t, std::size_t index, std::uint64_t jo
   s.name = t.string("name");
   const std::string kind = t.string("kind", {"parameters", "fuzzy-rules"});
   s.fuzzy_rules = kind == "fuzzy-rules";
-  s.smpc = t.boolean("smpc");
-  s.fuzzy = t.boolean("fuzzy");
+  // The PI baseline is tuned like the ASMC, on its own genes (the comparison's baseline is then
+  // as well tuned as the controller it is compared with); it has no SMPC or fuzzy tuner.
+  s.pi = t.string_or("controller", "asmc", {"asmc", "pi"}) == "pi";
+  s.smpc = s.pi ? false : t.boolean("smpc");
+  s.fuzzy = s.pi ? false : t.boolean("fuzzy");
+  if (s.pi && s.fuzzy_rules) t.fail("kind", "the PI baseline has no rule base (kind = \"parameters\")");
   if (s.fuzzy_rules) {
     if (t.has("parameters")) t.fail("parameters", "a fuzzy-rules stage tunes the rule base only (remove parameters)");
     if (!s.fuzzy) t.fail("fuzzy", "a fuzzy-rules stage needs the fuzzy tuner on (fuzzy = true)");
@@ -62,6 +66,10 @@ TuneStageSettings read_stage(ConfigTable& t, std::size_t index, std::uint64_t jo
     std::set<std::string> seen;
     for (const std::string& name : t.strings("parameters", table_parameter_names(), 1, 86)) {
       if (!seen.insert(name).second) t.fail("parameters", "'" + name + "' is listed twice");
+      if ((name.rfind("sync_pi.", 0) == 0) != s.pi) {
+        t.fail("parameters", "'" + name + "' is not a parameter of the " + (s.pi ? "PI baseline" : "ASMC") +
+                                 " this stage tunes (controller = \"" + (s.pi ? "pi" : "asmc") + "\")");
+      }
       s.parameters.push_back(opt::TunedParameter::from_table(name));
     }
     if (auto ranges = t.has("range") ? std::optional<std::vector<ConfigTable>>(t.tables("range")) : std::nullopt) {
@@ -164,6 +172,19 @@ TuneSettings read_tune_settings(ConfigFile& config) {
         b->number_or("accumulator_pressure_bar", s.bench.accumulator_pressure_bar, {20.0, 60.0});
     b->finish();
   }
+  if (t.has("check")) {
+    for (ConfigTable& c : t.tables("check")) {
+      SyncBenchSetup check = s.bench;
+      check.from_gear = static_cast<int>(c.integer("from_gear", 1, 5));
+      check.to_gear = static_cast<int>(c.integer("to_gear", 1, 5));
+      if (check.from_gear == check.to_gear) c.fail("to_gear", "must differ from from_gear");
+      check.input_shaft_speed_rpm =
+          c.number_or("input_shaft_speed_rpm", s.bench.input_shaft_speed_rpm, {100.0, 7000.0});
+      c.finish();
+      s.engagement_checks.push_back(check);
+    }
+    if (s.engagement_checks.size() > 16) t.fail("check", "at most 16 [[tune.check]] tables");
+  }
   std::vector<ConfigTable> stages = t.tables("stage");
   if (stages.empty() || stages.size() > 16) t.fail("stage", "needs 1 to 16 [[tune.stage]] tables");
   std::set<std::string> names;
@@ -191,12 +212,13 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
     spec.base = carried;
     spec.base.asmc.smpc_enabled = st.smpc;
     spec.base.asmc.fuzzy_enabled = st.fuzzy;
-    spec.base.use_pi_baseline = false;
+    spec.base.use_pi_baseline = st.pi;
     spec.cases = st.cases;
     spec.noise = s.noise;
     spec.noise_seed = s.noise_seed;
     spec.tail_ms = s.tail_ms;
     spec.effort_weight_pct_per_A_s = s.effort_weight_pct_per_A_s;
+    spec.engagement_checks = s.engagement_checks;
     const opt::ControllerTuningProblem problem(params, s.bench, spec);
     opt::BatchEvaluator evaluator(problem, s.threads);
     const opt::Vector start_x = problem.decision_of(spec.base);
@@ -204,8 +226,8 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
     r.name = st.name;
     r.chromosome_bits = problem.layout().chromosome_bits();
     {
-      SyncShiftBench bench(params, s.bench, problem.pre_shift());
-      r.start_score = opt::score_tracking(bench, spec.base, spec);
+      opt::TuningBenches benches = problem.make_benches();
+      r.start_score = opt::score_tracking(benches, spec.base, spec);
     }
     const std::uint64_t offspring =
         static_cast<std::uint64_t>(std::llround(st.ga.offspring_fraction * static_cast<double>(st.ga.population_size)));
@@ -238,8 +260,8 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
     // Carry the tuned values, keep the carried flags (the stage's switches were for scoring only).
     tcu::ActuatorCalibration next = problem.calibration_for(ga.best.x);
     {
-      SyncShiftBench bench(params, s.bench, problem.pre_shift());
-      r.best_score = opt::score_tracking(bench, next, spec);
+      opt::TuningBenches benches = problem.make_benches();
+      r.best_score = opt::score_tracking(benches, next, spec);
     }
     next.asmc.smpc_enabled = carried.asmc.smpc_enabled;
     next.asmc.fuzzy_enabled = carried.asmc.fuzzy_enabled;

@@ -34,11 +34,10 @@ const char* const kSets[tcu::kFuzzyInputSets] = {"NB", "NM", "NS", "ZO", "PS", "
 
 class TuningEvaluator : public Evaluator {
  public:
-  explicit TuningEvaluator(const ControllerTuningProblem& p)
-      : problem_(p), bench_(p.plant_params(), p.setup(), p.pre_shift()) {}
+  explicit TuningEvaluator(const ControllerTuningProblem& p) : problem_(p), benches_(p.make_benches()) {}
 
   Evaluation evaluate(const Vector& x) override {
-    const TrackingScore s = score_tracking(bench_, problem_.calibration_for(x), problem_.spec());
+    const TrackingScore s = score_tracking(benches_, problem_.calibration_for(x), problem_.spec());
     Evaluation e;
     if (s.plant_failed) {
       e.ok = false;
@@ -51,8 +50,12 @@ class TuningEvaluator : public Evaluator {
 
  private:
   const ControllerTuningProblem& problem_;
-  SyncShiftBench bench_;
+  TuningBenches benches_;
 };
+
+std::string shift_name(const SyncBenchSetup& b, const TuningCase& c) {
+  return fmt::format("{}->{} {:g}/{:g}/{:g} ms", b.from_gear, b.to_gear, c.t1_ms, c.t2_ms, c.t3_ms);
+}
 
 }  // namespace
 
@@ -65,12 +68,13 @@ TunedParameter TunedParameter::from_table(const std::string& name) {
 
 std::string TunedParameter::name() const { return range_of(id).name; }
 
-TrackingScore score_tracking(SyncShiftBench& bench, const tcu::ActuatorCalibration& cal,
+TrackingScore score_tracking(TuningBenches& benches, const tcu::ActuatorCalibration& cal,
                              const ControllerTuningSpec& spec) {
   TrackingScore score;
   TraceRecorder recorder;
   double sum = 0.0, penalty = 0.0, effort_sum = 0.0;
-  for (const TuningCase& c : spec.cases) {
+  // One shift: false after a plant failure (then the score is a failure and nothing else counts).
+  const auto judge = [&](SyncShiftBench& bench, const TuningCase& c, bool tracked) {
     SyncShiftRun run;
     run.t1_ms = c.t1_ms;
     run.t2_ms = c.t2_ms;
@@ -78,25 +82,42 @@ TrackingScore score_tracking(SyncShiftBench& bench, const tcu::ActuatorCalibrati
     run.noise = spec.noise;
     run.seed = spec.noise_seed;
     run.tail_ms = spec.tail_ms;
-    run.stop_once_evaluated = false;  // the objective's fixed window is the whole trajectory and tail
+    // The objective's fixed window is the whole trajectory and tail; a check needs the engagement.
+    run.stop_once_evaluated = !tracked;
     run.calibration = cal;
     const SyncShiftResult r = bench.run(run, recorder);
     if (r.error) {
       score.plant_failed = true;
       score.all_completed = false;
-      score.failure = fmt::format("case {:g}/{:g}/{:g} ms: {}", c.t1_ms, c.t2_ms, c.t3_ms, r.error->describe());
-      return score;
+      score.failure = fmt::format("{}: {}", shift_name(bench.setup(), c), r.error->describe());
+      return false;
     }
-    TrackingRow row;
-    fixed_window_tracking(recorder.shift_trace(), row);  // eq. 3.20
-    sum += row.e_nrms_pct / 100.0;
-    effort_sum += r.current_target_variation_A_s();
+    if (tracked) {
+      TrackingRow row;
+      fixed_window_tracking(recorder.shift_trace(), row);  // eq. 3.20
+      sum += row.e_nrms_pct / 100.0;
+      effort_sum += r.current_target_variation_A_s();
+    }
     const std::string why = r.failure(bench.setup().to_gear);
+    const int extra_locks = std::abs(r.ring_locks() - 1);
     if (!why.empty()) {
       penalty += kIncompleteShiftPenalty;
-      if (score.all_completed) score.failure = why;
+      if (score.failure.empty()) score.failure = shift_name(bench.setup(), c) + ": " + why;
       score.all_completed = false;
+    } else if (extra_locks > 0) {
+      penalty += kRelockPenalty * static_cast<double>(extra_locks);
+      score.extra_locks += extra_locks;
+      if (score.failure.empty()) {
+        score.failure = fmt::format("{}: {} locks on the ring", shift_name(bench.setup(), c), r.ring_locks());
+      }
     }
+    return true;
+  };
+  for (const TuningCase& c : spec.cases) {
+    if (!judge(benches.cases, c, true)) return score;
+  }
+  for (SyncShiftBench& check : benches.checks) {
+    if (!judge(check, spec.cases.front(), false)) return score;
   }
   const double n = static_cast<double>(spec.cases.size());
   score.e_nrms = sum / n;
@@ -138,6 +159,17 @@ ControllerTuningProblem::ControllerTuningProblem(const plant::PlantParams& param
     }
   }
   pre_shift_ = SyncShiftBench(params_, setup_).pre_shift();
+  for (const SyncBenchSetup& check : spec_.engagement_checks) {
+    check_pre_shifts_.push_back(SyncShiftBench(params_, check).pre_shift());
+  }
+}
+
+TuningBenches ControllerTuningProblem::make_benches() const {
+  TuningBenches b{SyncShiftBench(params_, setup_, pre_shift_), {}};
+  for (std::size_t i = 0; i < spec_.engagement_checks.size(); ++i) {
+    b.checks.emplace_back(params_, spec_.engagement_checks[i], check_pre_shifts_[i]);
+  }
+  return b;
 }
 
 tcu::ActuatorCalibration ControllerTuningProblem::calibration_for(const Vector& x) const {

@@ -7,6 +7,7 @@
 #include "amtcal/calib/constants.hpp"
 #include "amtcal/calib/formats/trajectory_duration_range.hpp"
 #include "amtcal/calib/sil/co_simulation.hpp"
+#include "amtcal/calib/sil/ring_locks.hpp"
 #include "amtcal/calib/sil/sil_coupling.hpp"
 #include "amtcal/plant/gearbox.hpp"
 #include "amtcal/plant/sensors.hpp"
@@ -123,6 +124,8 @@ tcu::ActuatorCalibration run_calibration(const SyncShiftRun& run) {
 }
 
 bool SyncShiftResult::completed(int to_gear) const { return failure(to_gear).empty(); }
+
+int SyncShiftResult::ring_locks() const { return ring_locks_in_engagement(stage_sequence); }
 
 double SyncShiftResult::current_target_variation_A_s() const {
   return steps > 0 ? current_target_variation_A / (static_cast<double>(steps) * kStep_s) : 0.0;

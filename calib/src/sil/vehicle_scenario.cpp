@@ -1,5 +1,7 @@
 #include "amtcal/calib/sil/vehicle_scenario.hpp"
 
+#include "amtcal/calib/sil/ring_locks.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -123,6 +125,7 @@ VehicleScenario read_vehicle_scenario(ConfigTable& root) {
       x.fault_reaction_level = static_cast<int>(e->integer("fault_reaction_level", 0, 5));
     if (e->has("warning_lamp")) x.warning_lamp = e->boolean("warning_lamp");
     if (e->has("final_gear")) x.final_gear = static_cast<int>(e->integer("final_gear", 0, 5));
+    x.ring_locks = static_cast<int>(e->integer_or("ring_locks", x.ring_locks, 1, 4));
     e->finish();
   }
   // A fault's reaction takes time: simulate the whole window.
@@ -167,6 +170,11 @@ std::vector<std::string> check_vehicle_run(const VehicleExpectation& x, const Ve
   if (x.completes && !r.synchronized_s)
     why.push_back("the shift did not complete (target engaged, clutch closed, n_e = n1)");
   if (x.completes && x.dtcs.empty() && !r.can_always_valid) why.push_back("a CAN message was invalid");
+  if (x.completes && r.synchronized_s && ring_locks_in_engagement(r.sync_stages) != x.ring_locks) {
+    std::snprintf(buf, sizeof buf, "the sleeve locked on the ring %d times, expected %d",
+                  ring_locks_in_engagement(r.sync_stages), x.ring_locks);
+    why.emplace_back(buf);
+  }
   for (const std::string& name : x.dtcs) {
     const std::uint8_t id = *dem_event_from_name(name);
     if (std::find(r.dtc_events.begin(), r.dtc_events.end(), id) == r.dtc_events.end()) {

@@ -125,10 +125,10 @@ TEST(ControllerTuning, ValveEffortIsTheTotalVariationOfBothCurrentTargetsPerSeco
 TEST(ControllerTuning, EffortWeightAddsPercentPerAmpPerSecondToTheObjective) {
   const plant::PlantParams params = plant::lupo_amt_parameters();
   ControllerTuningSpec spec = stage1_spec();
-  SyncShiftBench bench(params, SyncBenchSetup{});
-  const TrackingScore plain = score_tracking(bench, spec.base, spec);
+  TuningBenches benches{SyncShiftBench(params, SyncBenchSetup{}), {}};
+  const TrackingScore plain = score_tracking(benches, spec.base, spec);
   spec.effort_weight_pct_per_A_s = 0.02;
-  const TrackingScore weighted = score_tracking(bench, spec.base, spec);
+  const TrackingScore weighted = score_tracking(benches, spec.base, spec);
   ASSERT_TRUE(plain.all_completed && weighted.all_completed) << weighted.failure;
   EXPECT_EQ(weighted.e_nrms, plain.e_nrms);  // the runs are the same
   EXPECT_EQ(weighted.effort_A_s, plain.effort_A_s);
@@ -157,8 +157,8 @@ TEST(ControllerTuning, ShortGaRunLowersTheTrackingErrorOfTheHandTunedCalibration
   // a calibration with clearly less error.
   EXPECT_LT(r.best.objective, 0.5 * start_e) << "start " << start_e << " best " << r.best.objective;
   // The tuned calibration, run again on a fresh bench, completes the shift with that error.
-  SyncShiftBench bench(params, SyncBenchSetup{});
-  const TrackingScore s = score_tracking(bench, p.calibration_for(r.best.x), spec);
+  TuningBenches benches{SyncShiftBench(params, SyncBenchSetup{}), {}};
+  const TrackingScore s = score_tracking(benches, p.calibration_for(r.best.x), spec);
   EXPECT_TRUE(s.all_completed) << s.failure;
   EXPECT_DOUBLE_EQ(s.objective, r.best.objective);
 }
@@ -177,4 +177,36 @@ TEST(ControllerTuning, SameResultWithOneOrTwoThreads) {
   EXPECT_EQ(a.best.objective, b.best.objective);
   ASSERT_EQ(a.history.size(), b.history.size());
   for (std::size_t i = 0; i < a.history.size(); ++i) EXPECT_EQ(a.history[i].mean_fitness, b.history[i].mean_fitness);
+}
+
+TEST(ControllerTuning, EngagementChecksAddNoPenaltyForAShiftThatLocksOnceAndAPenaltyForOneThatFails) {
+  // The shipped calibration locks once in 2 -> 1: the check changes nothing but the run count.
+  const plant::PlantParams params = plant::lupo_amt_parameters();
+  ControllerTuningSpec spec = stage1_spec();
+  spec.base = tcu::default_actuator_calibration();
+  spec.cases = {TuningCase{}};
+  SyncBenchSetup down;
+  down.from_gear = 2;
+  down.to_gear = 1;
+  down.input_shaft_speed_rpm = 1600.0;
+  spec.engagement_checks = {down};
+  const ControllerTuningProblem p(params, SyncBenchSetup{}, spec);
+  TuningBenches benches = p.make_benches();
+  ASSERT_EQ(benches.checks.size(), 1U);
+  const TrackingScore checked = score_tracking(benches, spec.base, spec);
+  ASSERT_TRUE(checked.all_completed) << checked.failure;
+  EXPECT_EQ(checked.extra_locks, 0);
+  ControllerTuningSpec unchecked = spec;
+  unchecked.engagement_checks.clear();
+  TuningBenches alone{SyncShiftBench(params, SyncBenchSetup{}), {}};
+  EXPECT_EQ(checked.objective, score_tracking(alone, spec.base, unchecked).objective);
+
+  // Valves that never open leave the sleeve in neutral: the case and the check both fail, each
+  // adding kIncompleteShiftPenalty (one case).
+  tcu::ActuatorCalibration weak = spec.base;
+  weak.asmc.valves.max_current_A = weak.asmc.valves.opening_current_A;
+  const TrackingScore stuck = score_tracking(benches, weak, spec);
+  EXPECT_FALSE(stuck.all_completed);
+  EXPECT_NE(stuck.failure.find("1->2"), std::string::npos) << stuck.failure;
+  EXPECT_NEAR(stuck.objective, stuck.e_nrms + 2.0 * kIncompleteShiftPenalty, 1e-12);  // the case and the check
 }

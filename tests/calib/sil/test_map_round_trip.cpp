@@ -6,8 +6,10 @@
 //  2. SiL synchronizer shifts with the durations the rebuilt TCU looks up (tcu::lookup_trajectory
 //     on tcu::compiled_trajectory_maps(), as tcu_step does when a shift starts), at the grid
 //     points and half-way between them, in every mode:
-//       * the shift completes and tsyn lies within kTsynTolerance of t1 + t2 + t3 of the map
-//         (the sleeve reaches the end window before the reference ends, so tsyn <= the sum);
+//       * the shift completes and tsyn lies between t1 + t3 of the map less kTsynShortfall and
+//         t1 + t2 + t3 plus kTsynOverrun (t2 is the latest end of the synchronization, which ends
+//         once the synchronizer is synchronized; the sleeve reaches the end window before the
+//         reference ends);
 //       * at grid points tsyn and D are the map's predicted criteria (the same deterministic run);
 //       * the mode order of D is preserved: D(comfort) <= D(middle) <= D(sport).
 //  3. The complete TCU (tcu_step with its default calibration, which points at the compiled
@@ -33,8 +35,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// tsyn may fall short of t1 + t2 + t3 by this fraction (end window 1.5 mm before the end
-/// position, measured up to 13 % on comfort picks) and exceed it by at most 1 %.
+/// tsyn may fall short of t1 + t3 by this fraction (end window 1.5 mm before the end position,
+/// measured up to 13 % on comfort picks) and exceed t1 + t2 + t3 by at most 1 %.
 constexpr double kTsynShortfall = 0.20;
 constexpr double kTsynOverrun = 0.01;
 
@@ -121,7 +123,7 @@ TEST(MapRoundTrip, SilShiftsFollowTheMapAtAndBetweenBreakpoints) {
         ASSERT_TRUE(r.completed(m.gear_to)) << where << ": " << r.failure(m.gear_to);
         const double sum_ms = run.t1_ms + run.t2_ms + run.t3_ms;
         EXPECT_LE(r.criteria.tsyn_ms, (1.0 + kTsynOverrun) * sum_ms) << where;
-        EXPECT_GE(r.criteria.tsyn_ms, (1.0 - kTsynShortfall) * sum_ms) << where;
+        EXPECT_GE(r.criteria.tsyn_ms, (1.0 - kTsynShortfall) * (run.t1_ms + run.t3_ms)) << where;
         if (grid_point) {
           const TrajectoryCell& c = m.at(kModes[mode], 0, k / 2);
           EXPECT_EQ(r.criteria.tsyn_ms, c.criteria[0]) << where << ": map's predicted tsyn";
@@ -180,12 +182,14 @@ TEST(MapRoundTrip, TcuStepTakesTheShiftsDurationsFromTheRebuiltTables) {
     ASSERT_TRUE(started) << "no trajectory after the trigger at " << *r.trigger_s << " s; steps " << r.steps
                          << ", samples " << phases.size() << ", synchronized " << r.synchronized_s.value_or(-1.0)
                          << " s, final gear " << r.final_engaged_gear;
-    // t1 and t2 run in full; t3 ends early when the state machine sees the sleeve engaged
-    // (Synchronize -> ClutchClose switches the sleeve off), so it can only be shorter.
-    for (int k = 0; k < 2; ++k) {
-      EXPECT_NEAR(steps[k], expected[k], 2.0)
-          << "t" << (k + 1) << " in mode " << static_cast<int>(mode) << " at n1 " << r.n1_at_trigger_rpm << " 1/min";
-    }
+    // t1 runs in full; t2 ends once the synchronizer is synchronized, at the latest after the
+    // map's t2, and lasts at least the synchronized hold time; t3 ends early when the state
+    // machine sees the sleeve engaged (Synchronize -> ClutchClose switches the sleeve off), so it
+    // can only be shorter.
+    EXPECT_NEAR(steps[0], expected[0], 2.0)
+        << "t1 in mode " << static_cast<int>(mode) << " at n1 " << r.n1_at_trigger_rpm;
+    EXPECT_LE(steps[1], expected[1] + 2.0) << "t2 in mode " << static_cast<int>(mode);
+    EXPECT_GE(steps[1], static_cast<double>(tcu::default_actuator_calibration().trajectory.synchronized_hold_ms));
     EXPECT_GT(steps[2], 0.0);
     EXPECT_LE(steps[2], expected[2] + 2.0);
   }

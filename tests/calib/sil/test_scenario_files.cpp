@@ -92,7 +92,7 @@ TEST(ScenarioFiles, EveryNeighbouringSynchronizerUpAndDownshiftCompletes) {
     // One lock on the ring, no lift-off — except 2->3 (PCV2 side), where the FSMPC's held force
     // is less than the ring toothing's spring-back: the sleeve lifts off by 3-7 um every ~60 ms
     // and locks 4 times (docs/TCU_CONTROL.md; a gap, not the wanted behaviour).
-    const int locks = amtcal::calib::testing::ring_locks_in_engagement(r.stage_sequence);
+    const int locks = amtcal::calib::ring_locks_in_engagement(r.stage_sequence);
     if (name == "sync_upshift_2_3.toml") {
       EXPECT_GE(locks, 1) << name;
     } else {

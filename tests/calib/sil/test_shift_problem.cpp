@@ -26,9 +26,22 @@ TEST(ShiftProblem, BoundsObjectivesAndIdenticalResultsOnOneAndTwoThreads) {
   }
   ASSERT_TRUE(a[0].ok) << a[0].failure;
   ASSERT_TRUE(a[1].ok) << a[1].failure;
-  // tsyn objective is the evaluated tsyn in ms, close to the commanded sum.
-  EXPECT_NEAR(a[0].objectives[1], 242.0, 0.12 * 242.0);
-  EXPECT_NEAR(a[1].objectives[1], 358.0, 0.12 * 358.0);
+  // The objectives are the criteria of the same shift run on a bench directly: (D, tsyn in ms).
+  SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), SyncBenchSetup{});
+  for (std::size_t i = 0; i < 2; ++i) {
+    SyncShiftRun run;
+    run.t1_ms = xs[i][0];
+    run.t2_ms = xs[i][1];
+    run.t3_ms = xs[i][2];
+    const SyncShiftResult r = bench.run(run);
+    ASSERT_TRUE(r.completed(2)) << r.failure(2);
+    EXPECT_EQ(a[i].objectives[0], r.criteria.D_m_s3) << i;
+    EXPECT_EQ(a[i].objectives[1], r.criteria.tsyn_ms) << i;
+    // tsyn: no longer than the commanded trajectory, and at least its t1 (ring contact) plus the
+    // part of t3 the sleeve needs to reach the engaged window.
+    EXPECT_LE(a[i].objectives[1], xs[i][0] + xs[i][1] + xs[i][2]) << i;
+    EXPECT_GT(a[i].objectives[1], xs[i][0] + 0.5 * xs[i][2]) << i;
+  }
   EXPECT_GT(a[0].objectives[0], 0.0);
   // The failed shift is scored, with its cause kept.
   EXPECT_FALSE(a[2].ok);

@@ -81,12 +81,14 @@ TEST(SilCli, OutputSpeedAccelerationEvaluatesTheSameInAmtcalCalib) {
 
 TEST(SilCli, FailedShiftExitsOneBadScenarioExitsTwo) {
   const std::string trace = temp_path("fail.csv");
-  // A 1 ms post-synchronization with no tail: the run ends before the sleeve can be in gear.
+  // A 1 ms synchronization and post-synchronization with no tail: the run ends 94 ms after the
+  // trigger, long before the ring has synchronized and let the sleeve into the gear.
   const std::string scenario = temp_path("cut.toml");
   {
     std::FILE* f = std::fopen(scenario.c_str(), "w");
     ASSERT_NE(f, nullptr);
-    std::fputs("[scenario]\nname = \"cut\"\nkind = \"synchronizer-shift\"\n[shift]\nt3_ms = 1\ntail_ms = 0\n", f);
+    std::fputs(
+        "[scenario]\nname = \"cut\"\nkind = \"synchronizer-shift\"\n[shift]\nt2_ms = 1\nt3_ms = 1\ntail_ms = 0\n", f);
     std::fclose(f);
   }
   EXPECT_EQ(run(std::string(AMTCAL_SIL_EXE) + " --scenario " + scenario + " --out " + trace).exit_code, 1);

@@ -68,39 +68,50 @@ TEST(SyncShift, DefaultShiftEngagesSecondThroughTheFiveStagesInOrder) {
 
 TEST(SyncShift, TsynFollowsTheCommandedTrajectory) {
   // tsyn = trigger -> sleeve inside the TCU's engaged window (1.5 mm before the end position).
-  // With a short post-synchronization (t3 <= 100 ms) the sleeve follows the reference into the
-  // gear: tsyn within 10 % of t1 + t2 + t3 of the moment the REFERENCE enters that window (the
-  // GA-tuned default tracks to e_NRMS 0.6-0.8 %, so the sleeve arrives with the reference, which is
-  // inside the window before the trajectory's end; the hand-tuned calibration's lag put tsyn
-  // near t1 + t2 + t3 itself).
+  // The post-synchronization starts once the TCU has seen the synchronizer synchronized for
+  // synchronized_hold_ms, at the latest after t2: so phase 3 begins within a few ms of the
+  // evaluator's end of t2 (|delta omega| <= 1 rad/s in the plant) and never after t1 + t2. With a
+  // short post-synchronization (t3 <= 100 ms) the sleeve follows the reference into the gear: tsyn
+  // within 10 % of t1 + t2 + t3 of the moment the REFERENCE enters that window.
+  const float hold_ms = amtcal::tcu::default_actuator_calibration().trajectory.synchronized_hold_ms;
   for (const auto& t :
        std::vector<std::vector<double>>{{92, 182, 84}, {76, 84, 82}, {100, 195, 100}, {100, 300, 100}}) {
-    TraceRecorder rec;
+    TraceRecorder rec({"trajectory_phase"});
     const SyncShiftResult r = default_bench().run(run_with(t[0], t[1], t[2]), rec);
     ASSERT_TRUE(r.completed(2)) << t[0] << "/" << t[1] << "/" << t[2] << ": " << r.failure(2);
     const double sum = t[0] + t[1] + t[2];
     const ShiftTrace& tr = rec.shift_trace();
     const EvaluationSettings es = default_bench().evaluation_settings();
-    std::size_t begin = 0, ref_in = 0;
+    std::size_t begin = 0, ref_in = 0, post_sync = 0;
     while (begin < tr.size() && tr.sync_request[begin] < 0.5) ++begin;
     ref_in = begin;
     while (ref_in < tr.size() && std::abs(tr.gear_position_ref_mm[ref_in] - es.end_position_mm) > es.end_tolerance_mm) {
       ++ref_in;
     }
+    const std::vector<double>& phase = rec.extra_column(0);
+    while (post_sync < phase.size() &&
+           phase[post_sync] != static_cast<double>(amtcal::tcu::TrajectoryPhase::PostSync)) {
+      ++post_sync;
+    }
     ASSERT_LT(ref_in, tr.size());
+    ASSERT_LT(post_sync, tr.size());
     const double ref_ms = 1000.0 * (tr.time_s[ref_in] - tr.time_s[begin]);
+    const double post_sync_ms = 1000.0 * (tr.time_s[post_sync] - tr.time_s[begin]);
+    const double synchronized_ms = 1000.0 * (r.criteria.t3_begin_s - r.criteria.t_begin_s);
+    EXPECT_LE(post_sync_ms, t[0] + t[1] + 1.0) << t[0] << "/" << t[1] << "/" << t[2];
+    EXPECT_GE(post_sync_ms, synchronized_ms) << t[0] << "/" << t[1] << "/" << t[2];
+    EXPECT_LE(post_sync_ms, synchronized_ms + static_cast<double>(hold_ms) + 3.0) << t[0] << "/" << t[1] << "/" << t[2];
     EXPECT_LE(ref_ms, sum);
     EXPECT_NEAR(r.criteria.tsyn_ms, ref_ms, 0.10 * sum) << t[0] << "/" << t[1] << "/" << t[2];
-    EXPECT_GT(r.criteria.tsyn_ms, t[0] + t[1]) << "engaged before the synchronization phase ended";
     EXPECT_NEAR(r.criteria.t1_ms + r.criteria.t2_ms + r.criteria.t3_ms, r.criteria.tsyn_ms, 1e-9);
   }
   // With a long t3 the released sleeve runs ahead of the reference into the gear (the ring lets
-  // go with the cylinder pressurized): it arrives after t1 + t2 but before t1 + t2 + t3
-  // (measured: 606/685, 403/457, 530/620 ms).
+  // go with the cylinder pressurized): it arrives before t1 + t2 + t3 and after the synchronization
+  // plus half of t3.
   for (const auto& t : std::vector<std::vector<double>>{{216, 242, 227}, {200, 100, 157}, {260, 100, 260}}) {
     const SyncShiftResult r = default_bench().run(run_with(t[0], t[1], t[2]));
     ASSERT_TRUE(r.completed(2)) << t[0] << "/" << t[1] << "/" << t[2] << ": " << r.failure(2);
-    EXPECT_GT(r.criteria.tsyn_ms, t[0] + t[1]);
+    EXPECT_GT(r.criteria.tsyn_ms, r.criteria.t1_ms + r.criteria.t2_ms + 0.5 * t[2]);
     EXPECT_LT(r.criteria.tsyn_ms, t[0] + t[1] + t[2]);
   }
 }
@@ -168,54 +179,64 @@ TEST(SyncShift, AdaptabilitySweepsTrackWithinWhatTheControllerReaches) {
   EXPECT_GT(e3.front(), e3.back()) << "t3 80 ms against 233 ms";
 }
 
-TEST(SyncShift, ThesisPicksAreOrderedFromSportToComfort) {
-  // Thesis §5.3 / Table 6.3: sport (76, 84, 82), middle (92, 182, 84), comfort (216, 242, 227):
-  // tsyn rises, D, apos and jpos fall. The magnitudes are the simulated seat's, not the bench's
-  // (SPEC §6.3): apos stays near or below zero because the road load (about -0.13 m/s^2 here)
-  // outweighs the synchronizing torque's push. All four are asserted over all three picks.
-  // Middle against comfort is the narrow one (seat jpos 4.7 against 3.8 m/s^3, apos -0.117
-  // against -0.129 m/s^2); the rtol 1e-6 reference orders them the same way (4.8 / 3.8,
-  // -0.116 / -0.128). Before the effort-tuned calibration (docs/TUNING.md) the ASMC's valve
-  // limit cycle left them within the solver's resolution and the wrong way round.
-  std::vector<ShiftCriteria> c;
-  for (const auto& t : std::vector<std::vector<double>>{{76, 84, 82}, {92, 182, 84}, {216, 242, 227}}) {
-    const SyncShiftResult r = default_bench().run(run_with(t[0], t[1], t[2]));
-    ASSERT_TRUE(r.completed(2)) << t[0] << "/" << t[1] << "/" << t[2] << ": " << r.failure(2);
-    // Each pick locks on the ring once (no lift-off and re-impact, docs/TCU_CONTROL.md).
-    EXPECT_EQ(amtcal::calib::testing::ring_locks_in_engagement(r.stage_sequence), 1)
-        << t[0] << "/" << t[1] << "/" << t[2];
-    c.push_back(r.criteria);
-    std::printf("%g/%g/%g: tsyn %.1f ms D %.4f apos %.4f jpos %.3f jneg %.3f\n", t[0], t[1], t[2], r.criteria.tsyn_ms,
-                r.criteria.D_m_s3, r.criteria.apos_m_s2, r.criteria.jpos_m_s3, r.criteria.jneg_m_s3);
-  }
-  EXPECT_LT(c[0].tsyn_ms, c[1].tsyn_ms);
-  EXPECT_LT(c[1].tsyn_ms, c[2].tsyn_ms);
-  for (std::size_t k = 0; k + 1 < c.size(); ++k) {
-    EXPECT_GT(c[k].D_m_s3, c[k + 1].D_m_s3) << k;
-    EXPECT_GT(c[k].jpos_m_s3, c[k + 1].jpos_m_s3) << k;
-    EXPECT_GT(c[k].apos_m_s2, c[k + 1].apos_m_s2) << k;
-  }
+namespace {
+
+/// Thesis Table 6.3's five trajectories in order of rising tsyn: reference, sport, middle, random,
+/// comfort (t1, t2, t3 in ms).
+const std::vector<std::vector<double>>& table_6_3_trajectories() {
+  static const std::vector<std::vector<double>> t{
+      {40, 45, 48}, {76, 84, 82}, {92, 182, 84}, {226, 155, 209}, {216, 242, 227}};
+  return t;
 }
 
-TEST(SyncShift, ThesisPicksWithTheBenchOutputSpeedAccelerationOrderAposAndJposLikeTable63) {
+}  // namespace
+
+TEST(SyncShift, Table63TrajectoriesAreOrderedFromReferenceToComfortOnTheSeat) {
+  // Thesis §5.3 / Table 6.3: as tsyn rises from the reference over sport, middle and random to
+  // comfort, D and jpos fall. The magnitudes are the simulated seat's, not the bench's (SPEC
+  // §6.3). apos is asserted over the three picks (sport, middle, comfort): it stays near or below
+  // zero because the road load (about -0.13 m/s^2 here) outweighs the synchronizing torque's push,
+  // and random and comfort lie within 0.001 m/s^2 of each other. Every shift locks on the ring once
+  // and the dogs meet with less than the evaluator's limit.
+  std::vector<ShiftCriteria> c;
+  for (const auto& t : table_6_3_trajectories()) {
+    const SyncShiftResult r = default_bench().run(run_with(t[0], t[1], t[2]));
+    ASSERT_TRUE(r.completed(2)) << t[0] << "/" << t[1] << "/" << t[2] << ": " << r.failure(2);
+    EXPECT_EQ(r.ring_locks(), 1) << t[0] << "/" << t[1] << "/" << t[2];
+    ASSERT_TRUE(r.criteria.dw_at_engagement_rad_s.has_value());
+    EXPECT_LT(std::abs(*r.criteria.dw_at_engagement_rad_s), kMaxDwAtEngagementDefault_rad_s);
+    c.push_back(r.criteria);
+    std::printf("%g/%g/%g: tsyn %.1f ms D %.4f apos %.4f jpos %.3f jneg %.3f dw at dogs %.2f rad/s\n", t[0], t[1], t[2],
+                r.criteria.tsyn_ms, r.criteria.D_m_s3, r.criteria.apos_m_s2, r.criteria.jpos_m_s3, r.criteria.jneg_m_s3,
+                *r.criteria.dw_at_engagement_rad_s);
+  }
+  for (std::size_t k = 0; k + 1 < c.size(); ++k) {
+    EXPECT_LT(c[k].tsyn_ms, c[k + 1].tsyn_ms) << k;
+    EXPECT_GT(c[k].D_m_s3, c[k + 1].D_m_s3) << k;
+    EXPECT_GT(c[k].jpos_m_s3, c[k + 1].jpos_m_s3) << k;
+  }
+  EXPECT_GT(c[1].apos_m_s2, c[2].apos_m_s2);
+  EXPECT_GT(c[2].apos_m_s2, c[4].apos_m_s2);
+}
+
+TEST(SyncShift, Table63TrajectoriesWithTheBenchOutputSpeedAccelerationOrderLikeTable63) {
   // Table 6.3 was measured on the bench with a derived from the output shaft speed (§6.2.2); the
   // same source here: a = r_v / i_0 * d(omega_out)/dt, 20 Hz low-passed. It sees the driveline's
-  // torsional swing that the body and the seat smooth away; apos and jpos fall strictly from
-  // sport over middle to comfort, as tsyn rises, as with the seat source. Magnitudes are this
-  // plant's (the bench's output is a load motor, ours the vehicle), not Table 6.3's.
-  // D: asserted only that sport is the highest. NOT asserted: middle above comfort, which this
-  // model reverses (7.4 against 10.0 m/s^3). The comfort pick's D is set at the engagement: the
-  // synchronizer is synchronized about 93 ms into its 242 ms t2, the held sleeve waits at the
-  // sync position while delta omega drifts back to +14.5 rad/s, and the dogs engaging with that
-  // swing the driveline (jneg -2900 against -1500 m/s^3 for the middle pick; the seat sees it
-  // too, jneg -10.5 against -5.1) — docs/KNOWN_GAPS.md. Nothing is tuned to hide that.
+  // torsional swing that the body and the seat smooth away. Magnitudes are this plant's (the
+  // bench's output is a load motor, ours the vehicle), not Table 6.3's.
+  // Asserted as tsyn rises: D falls over all five; apos, jpos and |jneg| fall over all but the
+  // random trajectory. NOT asserted for random (docs/SCENARIOS.md, measured): its jpos (481 m/s^3)
+  // lies above the middle pick's (420) because jpos follows t2, the duration of the speed ramp
+  // the SMSC brakes along (t2 45, 84, 155, 182, 242 ms give jpos 1462, 829, 481, 420, 342), not
+  // tsyn; and its |jneg| (1549) above the middle's (1457) because its slow t3 (209 ms) lets drag
+  // turn the freed idler to 3.8 rad/s before the dogs meet (middle 2.2 rad/s).
   const EvaluationSettings seat = default_bench().evaluation_settings();
   ASSERT_TRUE(seat.output_speed_to_road_m_rad.has_value());
   EXPECT_DOUBLE_EQ(*seat.output_speed_to_road_m_rad, 0.271 / (60.0 / 18.0));  // r_v / i_0 (SPEC §3.9, Table A.1)
   EvaluationSettings bench = seat;
   bench.acceleration_source = AccelerationSource::OutputSpeed;
   std::vector<ShiftCriteria> c;
-  for (const auto& t : std::vector<std::vector<double>>{{76, 84, 82}, {92, 182, 84}, {216, 242, 227}}) {
+  for (const auto& t : table_6_3_trajectories()) {
     TraceRecorder rec;
     const SyncShiftResult r = default_bench().run(run_with(t[0], t[1], t[2]), rec);
     ASSERT_TRUE(r.completed(2)) << t[0] << "/" << t[1] << "/" << t[2] << ": " << r.failure(2);
@@ -229,13 +250,18 @@ TEST(SyncShift, ThesisPicksWithTheBenchOutputSpeedAccelerationOrderAposAndJposLi
   }
   for (std::size_t k = 0; k + 1 < c.size(); ++k) {
     EXPECT_LT(c[k].tsyn_ms, c[k + 1].tsyn_ms) << k;
-    EXPECT_GT(c[k].apos_m_s2, c[k + 1].apos_m_s2) << k;
-    EXPECT_GT(c[k].jpos_m_s3, c[k + 1].jpos_m_s3) << k;
+    EXPECT_GT(c[k].D_m_s3, c[k + 1].D_m_s3) << k;
   }
-  EXPECT_GT(c[0].D_m_s3, c[1].D_m_s3);
-  EXPECT_GT(c[0].D_m_s3, c[2].D_m_s3);
+  const std::vector<std::size_t> without_random{0, 1, 2, 4};
+  for (std::size_t i = 0; i + 1 < without_random.size(); ++i) {
+    const ShiftCriteria& a = c[without_random[i]];
+    const ShiftCriteria& b = c[without_random[i + 1]];
+    EXPECT_GT(a.apos_m_s2, b.apos_m_s2) << i;
+    EXPECT_GT(a.jpos_m_s3, b.jpos_m_s3) << i;
+    EXPECT_GT(std::abs(a.jneg_m_s3), std::abs(b.jneg_m_s3)) << i;
+  }
   // An upshift: the synchronizing torque pushes the output forward (eq. 4.4, K = -1).
-  EXPECT_GT(c[2].apos_m_s2, 0.0);
+  EXPECT_GT(c[4].apos_m_s2, 0.0);
 }
 
 TEST(SyncShift, SameRunAndSeedGiveABitIdenticalTrace) {

@@ -100,10 +100,11 @@ TEST(SyncShiftEarlyStop, StoppingOnceEvaluatedGivesTheFullRunsCriteriaBitForBit)
 }
 
 TEST(SyncShiftEarlyStop, AShiftThatNeverReachesTheEndPositionRunsToTheEndOfItsTail) {
-  // t3 = 1 ms and no tail: the run ends before the sleeve can be in gear, with or without the
-  // early stop, and both report the same failure.
+  // t2 = t3 = 1 ms and no tail: the run ends 94 ms after the trigger, before the ring has
+  // synchronized and let the sleeve into the gear, with or without the early stop, and both
+  // report the same failure.
   SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), SyncBenchSetup{});
-  SyncShiftRun cut = run_with(92, 182, 1);
+  SyncShiftRun cut = run_with(92, 1, 1);
   cut.tail_ms = 0;
   const SyncShiftResult early = bench.run(cut);
   cut.stop_once_evaluated = false;
@@ -111,7 +112,7 @@ TEST(SyncShiftEarlyStop, AShiftThatNeverReachesTheEndPositionRunsToTheEndOfItsTa
   EXPECT_FALSE(early.completed(2));
   EXPECT_EQ(early.failure(2), full.failure(2));
   EXPECT_EQ(early.steps, full.steps);
-  EXPECT_EQ(early.steps, 92 + 182 + 1);
+  EXPECT_EQ(early.steps, 92 + 1 + 1);
 }
 
 TEST(SyncShiftEarlyStop, FixedWindowTrackingStillCoversTheWholeTrajectoryAndTail) {
@@ -137,6 +138,8 @@ TEST(SyncShiftEarlyStop, FixedWindowTrackingStillCoversTheWholeTrajectoryAndTail
 
   opt::ControllerTuningSpec spec;
   spec.base = actuator_calibration_for(SyncController::Asmc);
-  const opt::TrackingScore score = opt::score_tracking(bench, spec.base, spec);
+  opt::TuningBenches benches{SyncShiftBench(amtcal::plant::lupo_amt_parameters(), bench.setup(), bench.pre_shift()),
+                             {}};
+  const opt::TrackingScore score = opt::score_tracking(benches, spec.base, spec);
   EXPECT_EQ(score.e_nrms, full.e_nrms_pct / 100.0);
 }

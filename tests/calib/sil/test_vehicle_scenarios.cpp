@@ -13,8 +13,8 @@
 #include "vehicle_test_support.hpp"
 
 using namespace amtcal::calib;
+using amtcal::calib::ring_locks_in_engagement;
 using amtcal::calib::testing::engagement_stages_in_order;
-using amtcal::calib::testing::ring_locks_in_engagement;
 
 namespace {
 
@@ -36,8 +36,9 @@ void run_file(const std::string& file) {
     if (s.vehicle->expect.completes) {
       EXPECT_TRUE(engagement_stages_in_order(r.sync_stages)) << file << " " << shift;
       // The one-sided SMSC that stops at synchronization (docs/TCU_CONTROL.md) keeps the sleeve
-      // on the ring: one lock per shift, no lift-off and re-impact (all 32 shifts).
-      EXPECT_EQ(ring_locks_in_engagement(r.sync_stages), 1) << file << " " << shift;
+      // on the ring: one lock per attempt, no lift-off and re-impact (all 32 shifts; the file's
+      // ring_locks, 1 unless a retry engages, is also checked by check_vehicle_run).
+      EXPECT_EQ(ring_locks_in_engagement(r.sync_stages), s.vehicle->expect.ring_locks) << file << " " << shift;
       // Power or overrun as the file says: the engine torque's sign at the trigger.
       if (s.vehicle->runs[i].accelerator_pedal_pct > 10.0) {
         EXPECT_GT(r.engine_torque_at_trigger_Nm, 0.0) << file << " " << shift;

@@ -33,13 +33,17 @@ struct TuneStageSettings {
   std::string name;
   bool fuzzy_rules = false;                     ///< kind = "fuzzy-rules"
   std::vector<opt::TunedParameter> parameters;  ///< kind = "parameters"
-  bool smpc = true, fuzzy = true;               ///< controller parts active while scoring
+  bool pi = false;                              ///< controller = "pi": tunes the PI baseline (sync_pi.*)
+  bool smpc = true, fuzzy = true;               ///< ASMC parts active while scoring
   std::vector<opt::TuningCase> cases;
   opt::GaSettings ga;
 };
 
 struct TuneSettings {
   SyncBenchSetup bench;
+  /// [[tune.check]]: further gear pairs every evaluation runs the stage's first case in, for the
+  /// lock-once and completion penalties (controller_tuning.hpp); the rest of the setup as bench.
+  std::vector<SyncBenchSetup> engagement_checks;
   std::string start = "hand-tuned";  ///< "hand-tuned", "default" (the compiled one) or a calibration file
   tcu::ActuatorCalibration start_calibration{};
   bool noise = false;

@@ -11,9 +11,16 @@
 //
 // Scoring (docs/TUNING.md): the e_NRMS of the true sleeve position against the TCU reference over
 // the fixed window of calib/tracking_comparison (trigger to end of trajectory + tail). A shift that
-// does not complete (sleeve blocked, target gear not engaged) keeps its e_NRMS plus a penalty of
-// 1 (100 %), so the GA still sees which of two bad calibrations is less bad but never prefers it to
-// a completed one; a plant failure is a scored failure (worst objective, cause logged).
+// does not complete (sleeve blocked, target gear not engaged, the dogs meeting a speed difference
+// above the evaluator's limit) keeps its e_NRMS plus a penalty of 1 (100 %), so the GA still sees
+// which of two bad calibrations is less bad but never prefers it to a completed one; a plant
+// failure is a scored failure (worst objective, cause logged).
+//
+// Engagement checks: the tracking cases are shifts of one gear pair, so they cannot see a
+// calibration that lifts the sleeve off the ring in another gear. Every shift of the cases and of
+// the engagement checks (the first case's trajectory in further gear pairs, scored on engagement
+// only) must lock on the ring once and complete: each further lock adds kRelockPenalty, each
+// incomplete check kIncompleteShiftPenalty, both divided by the number of cases.
 //
 // Optional valve-effort term (not in the thesis): effort_weight_pct_per_A_s x the mean total
 // variation of the PCV current targets per second (SyncShiftResult::current_target_variation_A_s)
@@ -58,10 +65,17 @@ struct ControllerTuningSpec {
   int tail_ms = 60;
   /// e_NRMS percent added per A/s of current-target variation (0: e_NRMS alone, as the thesis).
   double effort_weight_pct_per_A_s = 0.0;
+  /// Further gear pairs the first case's trajectory is run in, for the lock-once and completion
+  /// checks (their tracking is not scored).
+  std::vector<SyncBenchSetup> engagement_checks;
 };
 
 /// Penalty added to the e_NRMS fraction of a shift that did not complete.
 constexpr double kIncompleteShiftPenalty = 1.0;
+/// Penalty per lock on the ring beyond the first (a lift-off and re-impact), as an e_NRMS fraction:
+/// 10 %, more than the whole tracking error of any usable calibration (about 1 %), so a
+/// calibration that re-locks never wins against one that does not.
+constexpr double kRelockPenalty = 0.1;
 
 /// e_NRMS of every case with calibration `cal` on `bench`, as a fraction (mean), and whether all
 /// completed; shared by the evaluator and the job's before/after report.
@@ -71,11 +85,18 @@ struct TrackingScore {
   /// e_nrms + effort_weight_pct_per_A_s / 100 x effort_A_s + kIncompleteShiftPenalty per
   /// incomplete case / cases
   double objective = 0.0;
-  bool all_completed = true;
-  std::string failure;  ///< first plant failure (then no score) or first incomplete shift
+  bool all_completed = true;  ///< every case and every engagement check completed
+  int extra_locks = 0;        ///< locks on the ring beyond one per shift, over cases and checks
+  std::string failure;        ///< first plant failure (then no score), incomplete shift or re-lock
   bool plant_failed = false;
 };
-TrackingScore score_tracking(SyncShiftBench& bench, const tcu::ActuatorCalibration& cal,
+
+/// The benches a score needs: the tracking cases' and one per engagement check.
+struct TuningBenches {
+  SyncShiftBench cases;
+  std::vector<SyncShiftBench> checks;
+};
+TrackingScore score_tracking(TuningBenches& benches, const tcu::ActuatorCalibration& cal,
                              const ControllerTuningSpec& spec);
 
 class ControllerTuningProblem : public Problem {
@@ -97,6 +118,8 @@ class ControllerTuningProblem : public Problem {
   Vector decision_of(const tcu::ActuatorCalibration& cal) const;
   const ControllerTuningSpec& spec() const { return spec_; }
   const PreShiftState& pre_shift() const { return pre_shift_; }
+  /// Benches at the pre-shift states (computed once in the constructor), one set per evaluator.
+  TuningBenches make_benches() const;
   const plant::PlantParams& plant_params() const { return params_; }
   const SyncBenchSetup& setup() const { return setup_; }
 
@@ -106,6 +129,7 @@ class ControllerTuningProblem : public Problem {
   ControllerTuningSpec spec_;
   GeneLayout layout_;
   PreShiftState pre_shift_;
+  std::vector<PreShiftState> check_pre_shifts_;  ///< one per spec_.engagement_checks
 };
 
 }  // namespace amtcal::calib::opt

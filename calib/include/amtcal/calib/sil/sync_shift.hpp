@@ -118,6 +118,8 @@ struct SyncShiftResult {
   /// Valve effort: sum of |change of the current target| of PCV1 and PCV2 over every TCU step
   /// of the run, A. The sliding-mode limit cycle shows here (0.6 <-> 1.5 A every few ms).
   double current_target_variation_A = 0.0;
+  /// Locks of the sleeve on the ring in this shift (ring_locks.hpp): 1 for a clean shift.
+  int ring_locks() const;
   /// current_target_variation_A per second of the run (steps ms), A/s; 0 for an empty run.
   double current_target_variation_A_s() const;
   /// No plant failure, the evaluator found every phase and the target gear is engaged.

@@ -22,6 +22,9 @@ struct VehicleExpectation {
   std::optional<int> fault_reaction_level;  ///< the highest TcuOutputs::fault_reaction_level reached
   std::optional<bool> warning_lamp;
   std::optional<int> final_gear;  ///< plant's engaged gear and the TCU's gear at the end (0 neutral)
+  /// Locks of the sleeve on the ring in the engagement of a completed shift: one per attempt
+  /// (a retry that engages locks twice); more is a lift-off and re-impact.
+  int ring_locks = 1;
 };
 
 struct VehicleScenario {
