@@ -37,8 +37,9 @@ endfunction()
 # <target>:
 #  * tools/mapgen/amtcal_schemagen.py reads tcu/calibration/schema.toml (every calibration value,
 #    declared once) and generates <build>/generated/include/amtcal/tcu/schema/*.hpp: the
-#    member-wise defaults of every unit, the actuator id enum, range and accessor tables, and the
-#    host-test view of all values (docs/TUNING.md, "Calibration schema");
+#    declarations of the calibration structs, the member-wise defaults of every unit, the actuator
+#    id enum, range and accessor tables, and the host-test view of all values (docs/TUNING.md,
+#    "Calibration schema");
 #  * tools/mapgen/amtcal_calgen.py (the maps generator's sibling, sharing its validation code and
 #    taking its field list from the same schema) validates the CSV and generates
 #    <build>/generated/include/amtcal/tcu/compiled_actuator_calibration.hpp with constexpr
@@ -59,12 +60,21 @@ function(amtcal_tcu_calibration target)
   set(schema ${source_dir}/tcu/calibration/schema.toml)
   set(include_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/include)
   set(schema_dir ${include_dir}/amtcal/tcu/schema)
+  # The generator names its headers (one per struct and block of the schema); a schema edit
+  # re-runs this configure step, so a new struct or block needs no edit here.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${schema} ${mapgen}/amtcal_schemagen.py
+                                                                ${mapgen}/amtcal_schema.py)
+  execute_process(
+    COMMAND ${Python3_EXECUTABLE} ${mapgen}/amtcal_schemagen.py --schema ${schema} --list-outputs
+    OUTPUT_VARIABLE schema_names ERROR_VARIABLE schema_error RESULT_VARIABLE schema_result
+    OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT schema_result EQUAL 0)
+    message(FATAL_ERROR "amtcal_tcu_calibration: ${schema_error}")
+  endif()
+  string(REPLACE "\n" ";" schema_names "${schema_names}")
   set(schema_headers)
-  foreach(name trajectory_limits_defaults actuator_calibration_table actuator_defaults gear_shift_defaults
-               shift_timeouts_defaults
-               feedback_defaults launch_defaults tcu_defaults strategy_defaults monitors_defaults dem_defaults
-               reaction_defaults tcu_calibration_values)
-    list(APPEND schema_headers ${schema_dir}/${name}.hpp)
+  foreach(name IN LISTS schema_names)
+    list(APPEND schema_headers ${schema_dir}/${name})
   endforeach()
   set(out ${include_dir}/amtcal/tcu/compiled_actuator_calibration.hpp)
   file(MAKE_DIRECTORY ${schema_dir})

@@ -13,19 +13,12 @@
 #include "amtcal/tcu/position_trajectory.hpp"
 #include "amtcal/tcu/sync_pi_controller.hpp"
 
+// struct ActuatorCalibration (pcv_current: both PCV coils, clutch_current: the clutch valve coil),
+// generated from tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/actuator_calibration_struct.hpp"
+
 namespace amtcal {
 namespace tcu {
-
-struct ActuatorCalibration {
-  TrajectoryParams trajectory;
-  AsmcParams asmc;
-  SyncPiParams sync_pi;
-  ClutchControllerParams clutch;
-  CurrentControllerParams pcv_current;     ///< both PCV coils
-  CurrentControllerParams clutch_current;  ///< clutch valve coil
-  bool pcv1_increases_position;            ///< PCV1 pushing raises gear_position_mm
-  bool use_pi_baseline;                    ///< synchronizer: PI instead of ASMC (comparison)
-};
 
 /// The default fuzzy rule base (rows s = NB..PB, columns s' = NB..PB), the same for dW and
 /// dlambda: large |s| moving away from the surface raises W and lambda (fast reaching), small

@@ -29,25 +29,15 @@ namespace tcu {
 /// of delta omega (seen: 2.5 A, the sleeve 2 mm ahead of the held reference).
 constexpr float kSynchronizedSpeed_rad_s = 1.0F;
 
-struct AsmcParams {
-  SlidingModeParams fsmpc;                   ///< position, e in mm, s in mm/s
-  SlidingModeParams smpc;                    ///< position correction, e in mm
-  SlidingModeParams smsc;                    ///< speed difference, e in rad/s, s in rad/s^2
-  RobustDifferentiatorParams position_diff;  ///< e_pos -> e_pos' (mm, mm/s)
-  RobustDifferentiatorParams surface_diff;   ///< s -> s' for the fuzzy tuner (mm/s, mm/s^2)
-  RobustDifferentiatorParams speed_diff;     ///< e_speed -> e_speed' (rad/s, rad/s^2)
-  FuzzyTunerParams fuzzy;
-  float w_max_pm_s;       ///< W = clamp(W0 + dW, 0, w_max)
-  float lambda_max_pm;    ///< lambda = clamp(lambda0 + dlambda, 0, lambda_max)
-  float smpc_trigger_mm;  ///< s_trigger
-  /// Least main-valve current above i0 while the ring is locked and not yet synchronized (A):
-  /// keeps the sleeve pressed on the ring when the SMSC asks for less (docs/TCU_CONTROL.md).
-  float locking_min_current_A;
-  SyncValveParams valves;
-  bool fuzzy_enabled;
-  bool smpc_enabled;
-  bool smsc_enabled;
-};
+}  // namespace tcu
+}  // namespace amtcal
+
+// struct AsmcParams (FSMPC: e in mm, s in mm/s; SMPC: e in mm; SMSC: e in rad/s, s in rad/s^2),
+// generated from tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/asmc_params_struct.hpp"
+
+namespace amtcal {
+namespace tcu {
 
 struct AsmcInputs {
   float position_mm;              ///< s_syn,actual (sensor frame)

@@ -20,17 +20,14 @@ namespace tcu {
 
 enum class ClutchMode : uint8_t { Off = 0U, Position = 1U, Slip = 2U };
 
-struct ClutchControllerParams {
-  SlidingModeParams smc;            ///< e in mm, s in mm/s
-  RobustDifferentiatorParams diff;  ///< e -> e'
-  float hold_current_A;             ///< flow-neutral valve current (travel held)
-  float min_current_A;
-  float max_current_A;
-  float slip_kp_mm_rpm;  ///< slip PI: travel correction per 1/min of slip error
-  float slip_ki_mm_rpm_s;
-  float slip_correction_limit_mm;  ///< |correction| bound (anti-windup range)
-  float max_travel_mm;             ///< travel targets are clamped to [0, max]
-};
+}  // namespace tcu
+}  // namespace amtcal
+
+// struct ClutchControllerParams (SMC: e in mm, s in mm/s), generated from tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/clutch_controller_params_struct.hpp"
+
+namespace amtcal {
+namespace tcu {
 
 struct ClutchInputs {
   ClutchMode mode;

@@ -10,19 +10,11 @@
 
 #include "amtcal/tcu/pi_controller.hpp"
 
+// struct CurrentControllerParams, generated from tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/current_controller_params_struct.hpp"
+
 namespace amtcal {
 namespace tcu {
-
-struct CurrentControllerParams {
-  float kp_V_A;               ///< PI proportional gain, V/A
-  float ki_V_As;              ///< PI integral gain, V/(A s)
-  float resistance_ff_ohm;    ///< R of the feedforward (coil resistance, ~5 ohm)
-  float inductance_ff_H;      ///< L of the feedforward (0.01 H, Table A.2)
-  float dither_amplitude_A;   ///< A_d, peak
-  float dither_frequency_Hz;  ///< f_d, 120 Hz in the thesis
-  float current_limit_A;      ///< target saturation (chopper limit of the driver is 7 A)
-  float battery_min_V;        ///< below this the compensation uses this value (no blow-up)
-};
 
 struct CurrentControllerState {
   PiState pi;

@@ -25,39 +25,20 @@ constexpr uint8_t kDtcWarningIndicatorRequested = 0x80U;
 constexpr uint8_t kDtcStatusAfterClear =
     static_cast<uint8_t>(kDtcTestNotCompletedSinceLastClear | kDtcTestNotCompletedThisOperationCycle);
 
-/// Counter-based debouncing (AUTOSAR DemDebounceCounterBased). Prefailed adds increment,
-/// prepassed subtracts decrement; failed_threshold qualifies the event failed,
-/// passed_threshold passed. With jump_up a prefailed while the counter is below
-/// jump_up_value first sets it to jump_up_value (then steps); jump_down likewise.
-struct DemDebounceParams {
-  int16_t increment;
-  int16_t decrement;
-  int16_t failed_threshold;  ///< > 0
-  int16_t passed_threshold;  ///< < 0
-  bool jump_up;
-  int16_t jump_up_value;
-  bool jump_down;
-  int16_t jump_down_value;
-};
-
-struct DemEventParams {
-  uint32_t dtc;  ///< 3-byte DTC (SAE J2012 / ISO 15031-6 encoding + failure type byte)
-  DemDebounceParams debounce;
-  uint8_t confirmation_threshold;  ///< operation cycles with a failure before confirmedDTC
-  uint8_t aging_threshold;         ///< failure-free operation cycles before a confirmed DTC ages out
-  bool warning_indicator;          ///< confirmed -> warningIndicatorRequested (MIL / gearbox lamp)
-};
-
-struct DemParams {
-  DemEventParams event[kDemEventCount];
-};
-
 }  // namespace tcu
 }  // namespace amtcal
 
-// constexpr default_dem_params (the DTC table of docs/DIAGNOSTICS.md)(): generated member-wise from
-// tcu/calibration/schema.toml.
+// struct DemDebounceParams: counter-based debouncing (AUTOSAR DemDebounceCounterBased). Prefailed
+// adds increment, prepassed subtracts decrement; failed_threshold (> 0) qualifies the event failed,
+// passed_threshold (< 0) passed. With jump_up a prefailed while the counter is below jump_up_value
+// first sets it to jump_up_value (then steps); jump_down likewise.
+// struct DemEventParams (per event: DTC, debounce, confirmation, aging, lamp), struct DemParams (one
+// per DemEvent) and constexpr default_dem_params() (the DTC table of docs/DIAGNOSTICS.md), generated
+// from tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/dem_debounce_params_struct.hpp"
 #include "amtcal/tcu/schema/dem_defaults.hpp"
+#include "amtcal/tcu/schema/dem_event_params_struct.hpp"
+#include "amtcal/tcu/schema/dem_params_struct.hpp"
 
 namespace amtcal {
 namespace tcu {

@@ -27,26 +27,12 @@ namespace tcu {
 constexpr uint32_t kPositionSensorCount = 3U;  ///< gear, gate, clutch
 constexpr uint32_t kValveCount = 3U;           ///< PCV1, PCV2, clutch valve
 
-struct DiagnosticMonitorParams {
-  float position_min_mm[kPositionSensorCount];         ///< below: sensor short to ground / broken
-  float position_max_mm[kPositionSensorCount];         ///< above: short to supply
-  float position_max_rate_mm_s[kPositionSensorCount];  ///< faster than the actuator can move
-  float speed_tolerance_rpm;                           ///< |n1 - n2 i| allowed ...
-  float speed_tolerance_fraction;                      ///< ... plus this fraction of n2 i
-  float speed_test_min_rpm;                            ///< test runs only above this n2 i
-  float accumulator_min_bar;                           ///< below: no shift, event prefailed
-  float accumulator_recover_bar;                       ///< shifting permitted again above (hysteresis)
-  float valve_open_min_command_A;                      ///< open-circuit test runs above this command
-  float valve_open_max_current_A;                      ///< measured below this with the command: open circuit
-  float valve_short_current_A;                         ///< measured above this: short circuit (driver limit 7 A)
-  float valve_short_excess_A;                          ///< measured above command + this: short circuit
-  uint16_t shift_timeout_ms;                           ///< a shift running longer has failed
-};
-
 }  // namespace tcu
 }  // namespace amtcal
 
-// constexpr default_diagnostic_monitor_params(): generated member-wise from tcu/calibration/schema.toml.
+// struct DiagnosticMonitorParams and constexpr default_diagnostic_monitor_params(), generated from
+// tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/diagnostic_monitor_params_struct.hpp"
 #include "amtcal/tcu/schema/monitors_defaults.hpp"
 
 namespace amtcal {

@@ -33,26 +33,14 @@ enum class FaultReaction : uint8_t {
   ClutchOpenNeutral = 5U,  ///< open the clutch, select neutral (at low speed only)
 };
 
-struct FaultReactionEventParams {
-  FaultReaction first;   ///< reaction at the first qualified failure
-  FaultReaction last;    ///< escalation stops here
-  bool blocks_shifting;  ///< the fault leaves the shift actuator unusable
-  bool latched;          ///< reaction kept until the operation cycle ends, even if healed
-};
-
-struct FaultReactionParams {
-  FaultReactionEventParams event[kDemEventCount];
-  Gear limp_home_gear;
-  Gear limp_home_launch_gear;  ///< limp home at or below low_speed_kmh (drive-off, creeping)
-  float low_speed_kmh;         ///< ClutchOpenNeutral only at or below; launch gear below
-  float max_engine_speed_rpm;  ///< never exceeded by a gear the reaction selects
-};
-
 }  // namespace tcu
 }  // namespace amtcal
 
-// constexpr default_fault_reaction_params (the reaction table of docs/DIAGNOSTICS.md)(): generated member-wise from
+// struct FaultReactionEventParams (per event), struct FaultReactionParams and constexpr
+// default_fault_reaction_params() (the reaction table of docs/DIAGNOSTICS.md), generated from
 // tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/fault_reaction_event_params_struct.hpp"
+#include "amtcal/tcu/schema/fault_reaction_params_struct.hpp"
 #include "amtcal/tcu/schema/reaction_defaults.hpp"
 
 namespace amtcal {

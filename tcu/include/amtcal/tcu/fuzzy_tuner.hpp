@@ -45,15 +45,14 @@ struct FuzzyRuleTable {
   uint8_t dlambda_code[kFuzzyInputSets][kFuzzyInputSets];  ///< consequent for dlambda, 0..7
 };
 
-struct FuzzyTunerParams {
-  float k_s;                              ///< K_s, 1/[unit of s]: s -> [-3, 3]
-  float k_s_dot;                          ///< K_s', 1/[unit of s/s]
-  float k_dw_pm_s;                        ///< K_dW, permille/s per unit of defuzzified output
-  float k_dlambda_pm;                     ///< K_dlambda, permille per unit of defuzzified output
-  float output_centre[kFuzzyOutputSets];  ///< b_k of NB..PB on [-3, 3]
-  float output_half_width;                ///< w of every output triangle (> 0)
-  FuzzyRuleTable rules;
-};
+}  // namespace tcu
+}  // namespace amtcal
+
+// struct FuzzyTunerParams, generated from tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/fuzzy_tuner_params_struct.hpp"
+
+namespace amtcal {
+namespace tcu {
 
 struct FuzzyTunerOutput {
   float dw_pm_s;     ///< increment of W

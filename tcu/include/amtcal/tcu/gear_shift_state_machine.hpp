@@ -102,20 +102,13 @@ struct ShiftFeedback {
   bool sleeve_engaged;  ///< sleeve at the end position of sleeve_target_gear
 };
 
-struct GearShiftParams {
-  float intervention_torque_Nm;  ///< requested during the shift
-  float max_torque_Nm;           ///< end of the hand-back ramp (no limit)
-  float clutch_open_mm;
-  uint16_t torque_ramp_ms;
-  uint16_t synchronize_margin_ms;  ///< Synchronize may last t1 + t2 + t3 + this
-  uint8_t max_retries;             ///< repeats of a failed shift before going back
-};
-
 }  // namespace tcu
 }  // namespace amtcal
 
-// constexpr default_gear_shift_params(): generated member-wise from tcu/calibration/schema.toml.
+// struct GearShiftParams and constexpr default_gear_shift_params(), generated from
+// tcu/calibration/schema.toml.
 #include "amtcal/tcu/schema/gear_shift_defaults.hpp"
+#include "amtcal/tcu/schema/gear_shift_params_struct.hpp"
 
 namespace amtcal {
 namespace tcu {

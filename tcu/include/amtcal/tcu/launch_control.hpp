@@ -29,24 +29,12 @@ enum class LaunchPhase : uint8_t { Inactive = 0U, Stop = 1U, Creep = 2U, Launch 
 
 constexpr uint32_t kLaunchPedalPoints = 4U;
 
-struct LaunchParams {
-  float launch_max_speed_kmh;  ///< above: no launch control (clutch closed by the state machine)
-  float pedal_launch_pct;      ///< pedal at or above: Launch, below: Creep / Stop
-  float pedal_axis_pct[kLaunchPedalPoints];
-  float launch_engine_speed_rpm[kLaunchPedalPoints];  ///< n_e held while slipping, over pedal
-  float creep_input_speed_rpm;                        ///< n1 while creeping (about 4 km/h in 1st)
-  float kiss_point_mm;                                ///< slip-control feedforward travel (clutch starts to transmit)
-  float clutch_open_mm;                               ///< Stop: fully released
-  float lockup_slip_rpm;                              ///< |n_e - n1| below ...
-  uint16_t lockup_ms;                                 ///< ... for this long: Closed
-  float min_engine_speed_rpm;                         ///< below (engine about to stall): clutch opens (Stop)
-};
-
 }  // namespace tcu
 }  // namespace amtcal
 
-// constexpr default_launch_params(): generated member-wise from tcu/calibration/schema.toml.
+// struct LaunchParams and constexpr default_launch_params(), generated from tcu/calibration/schema.toml.
 #include "amtcal/tcu/schema/launch_defaults.hpp"
+#include "amtcal/tcu/schema/launch_params_struct.hpp"
 
 namespace amtcal {
 namespace tcu {

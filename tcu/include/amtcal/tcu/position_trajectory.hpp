@@ -24,14 +24,14 @@ namespace tcu {
 
 enum class TrajectoryPhase : uint8_t { Idle = 0U, PreSync = 1U, Sync = 2U, PostSync = 3U, Done = 4U };
 
-struct TrajectoryParams {
-  float neutral_mm;      ///< neutral position, sensor frame
-  float sync_offset_mm;  ///< |sync position - neutral| (blocking ring contact)
-  float end_offset_mm;   ///< |end position - neutral| (sleeve fully engaged)
-  float t1_ms;           ///< pre-synchronization duration
-  float t2_ms;           ///< synchronization duration
-  float t3_ms;           ///< post-synchronization duration
-};
+}  // namespace tcu
+}  // namespace amtcal
+
+// struct TrajectoryParams (positions and default durations), generated from tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/trajectory_params_struct.hpp"
+
+namespace amtcal {
+namespace tcu {
 
 struct TrajectoryState {
   TrajectoryPhase phase;

@@ -8,13 +8,12 @@
 #ifndef AMTCAL_TCU_ROBUST_DIFFERENTIATOR_HPP
 #define AMTCAL_TCU_ROBUST_DIFFERENTIATOR_HPP
 
+// struct RobustDifferentiatorParams (psi in [unit of e]/s^2, theta in [unit of e]^(1/2)/s), generated
+// from tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/robust_differentiator_params_struct.hpp"
+
 namespace amtcal {
 namespace tcu {
-
-struct RobustDifferentiatorParams {
-  float psi;    ///< psi, [unit of e]/s^2, must exceed the bound L of |e''|
-  float theta;  ///< theta, [unit of e]^(1/2)/s
-};
 
 struct RobustDifferentiatorState {
   float e_tilde;  ///< e~, the observer's copy of e

@@ -9,7 +9,7 @@ namespace amtcal {
 namespace tcu {
 
 enum class ShiftKind : uint8_t {
-  None = 0U,
+  None = 0U,  ///< no change, or a change that involves neutral or reverse (engage / disengage)
   PowerUpshift = 1U,
   OverrunUpshift = 2U,
   PowerDownshift = 3U,

@@ -16,19 +16,20 @@
 #include "amtcal/tcu/shift_strategy.hpp"
 #include "amtcal/tcu/tcu_io.hpp"
 
+// struct ShiftManagementParams (strategy, monitors, DEM, fault reaction), generated from
+// tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/shift_management_params_struct.hpp"
+
 namespace amtcal {
 namespace tcu {
 
-struct ShiftManagementParams {
-  ShiftStrategyParams strategy;
-  DiagnosticMonitorParams monitors;
-  DemParams dem;
-  FaultReactionParams reaction;
-};
-
 constexpr ShiftManagementParams default_shift_management_params() {
-  return ShiftManagementParams{default_shift_strategy_params(), default_diagnostic_monitor_params(),
-                               default_dem_params(), default_fault_reaction_params()};
+  ShiftManagementParams p{};
+  p.strategy = default_shift_strategy_params();
+  p.monitors = default_diagnostic_monitor_params();
+  p.dem = default_dem_params();
+  p.reaction = default_fault_reaction_params();
+  return p;
 }
 
 struct ShiftManagementInputs {

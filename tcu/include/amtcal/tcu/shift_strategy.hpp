@@ -30,33 +30,12 @@ namespace tcu {
 constexpr uint32_t kShiftLinePairs = 4U;   ///< 1-2, 2-3, 3-4, 4-5
 constexpr uint32_t kShiftLinePoints = 6U;  ///< pedal breakpoints
 
-/// The four shift kinds of the thesis (§4.3 of SPEC): power/overrun x up/down. None for
-/// no change and for changes that involve neutral or reverse (engage / disengage).
-
-struct ShiftStrategyParams {
-  float pedal_axis_pct[kShiftLinePoints];
-  /// [mode][pair][pedal]: upshift from gear pair+1 to pair+2 at or above this speed.
-  float upshift_kmh[kDrivingModeCount][kShiftLinePairs][kShiftLinePoints];
-  /// [mode][pair][pedal]: downshift from gear pair+2 to pair+1 at or below this speed.
-  float downshift_kmh[kDrivingModeCount][kShiftLinePairs][kShiftLinePoints];
-  float max_engine_speed_rpm;       ///< over-speed limit of any target gear
-  float min_engine_speed_rpm;       ///< under-speed limit of an upshift target
-  float kickdown_on_pct;            ///< pedal that activates kick-down
-  float kickdown_off_pct;           ///< pedal below which kick-down ends (hysteresis)
-  float kickdown_target_rpm;        ///< kick-down picks the lowest gear at or below this
-  float kickdown_upshift_rpm;       ///< upshift speed while kick-down is held
-  float power_torque_threshold_Nm;  ///< engine torque above: power shift, else overrun
-  float power_pedal_threshold_pct;  ///< used instead of torque when the torque is invalid
-  float reverse_max_speed_kmh;      ///< reverse is engaged only below this speed
-  float launch_max_speed_kmh;       ///< from neutral, 1st is chosen below this speed
-  uint16_t min_dwell_ms;            ///< minimum time between automatic shifts
-};
-
 }  // namespace tcu
 }  // namespace amtcal
 
-// constexpr default_shift_strategy_params (the shift lines and the engine speeds they come from)(): generated
-// member-wise from tcu/calibration/schema.toml.
+// struct ShiftStrategyParams and constexpr default_shift_strategy_params() (the shift lines and the
+// engine speeds they come from), generated from tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/shift_strategy_params_struct.hpp"
 #include "amtcal/tcu/schema/strategy_defaults.hpp"
 
 namespace amtcal {

@@ -8,15 +8,11 @@
 
 #include "amtcal/tcu/super_twisting.hpp"
 
+// struct SlidingModeParams (c2 in 1/([unit of e]^2 s)), generated from tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/sliding_mode_params_struct.hpp"
+
 namespace amtcal {
 namespace tcu {
-
-struct SlidingModeParams {
-  float c1_per_s;           ///< c1 of eq. 3.1, 1/s
-  float c2;                 ///< c2 of eq. 3.1, 1/([unit of e]^2 s)
-  SuperTwistingParams law;  ///< W, lambda (base values), rho, s0, form
-  float current_span_A;     ///< current for |u| = 1
-};
 
 struct SlidingModeState {
   SuperTwistingState law;

@@ -14,19 +14,12 @@
 #ifndef AMTCAL_TCU_SUPER_TWISTING_HPP
 #define AMTCAL_TCU_SUPER_TWISTING_HPP
 
+// struct SuperTwistingParams (W, lambda, rho, s0 in the unit of s, form), generated from
+// tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/super_twisting_params_struct.hpp"
+
 namespace amtcal {
 namespace tcu {
-
-struct SuperTwistingParams {
-  float w_pm_s;            ///< W, integral (twisting) gain, permille of full output per second
-  float lambda_pm;         ///< lambda, proportional (root) gain, permille per (unit of s)^rho
-  float rho;               ///< exponent, 0 < rho <= 0.5 (eq. 3.8); the simplified form uses 0.5
-  float boundary_layer;    ///< s0, same unit as s (bounded form only)
-  float integrator_limit;  ///< |u1| bound of the simplified form (normalized output)
-  float output_min;        ///< bounded form: output range within [-1, 1]; -1 for a two-sided
-  float output_max;        ///< actuator, 0 / 1 where a one-sided valve stage follows (anti-windup)
-  bool bounded;            ///< true: eq. 3.5-3.7, false: eq. 3.9-3.10
-};
 
 struct SuperTwistingState {
   float u1;  ///< integral part

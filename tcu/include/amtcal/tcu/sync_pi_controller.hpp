@@ -7,14 +7,11 @@
 #include "amtcal/tcu/pi_controller.hpp"
 #include "amtcal/tcu/sync_valves.hpp"
 
+// struct SyncPiParams, generated from tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/sync_pi_params_struct.hpp"
+
 namespace amtcal {
 namespace tcu {
-
-struct SyncPiParams {
-  float kp_per_mm;       ///< u per mm of error
-  float ki_per_mm_s;     ///< u per (mm s)
-  float current_span_A;  ///< current for |u| = 1
-};
 
 struct SyncPiState {
   PiState pi;

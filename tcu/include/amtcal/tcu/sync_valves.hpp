@@ -31,10 +31,14 @@ constexpr float valve_direction(ValveChannel v, bool pcv1_increases_position) {
   return (v == ValveChannel::Pcv1) ? pcv1 : -pcv1;
 }
 
-struct SyncValveParams {
-  float opening_current_A;  ///< i0: the valve's output pressure is zero below it
-  float max_current_A;      ///< upper limit of a valve current target
-};
+}  // namespace tcu
+}  // namespace amtcal
+
+// struct SyncValveParams, generated from tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/sync_valve_params_struct.hpp"
+
+namespace amtcal {
+namespace tcu {
 
 struct SyncValveCurrents {
   float pcv1_A;

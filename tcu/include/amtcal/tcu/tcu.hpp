@@ -27,45 +27,20 @@ namespace tcu {
 enum class GateId : uint8_t { G12 = 0U, G34 = 1U, G5 = 2U, GR = 3U };
 constexpr uint32_t kGateCount = 4U;
 
-/// How the state machine's feedback (ShiftFeedback) is derived from the conditioned sensors.
-struct ShiftFeedbackParams {
-  float torque_reduced_tolerance_Nm;   ///< engine torque (CAN) within this of the request: reduced
-  uint16_t torque_reduction_delay_ms;  ///< engine message invalid: assumed reduced this long after the request
-  float clutch_open_tolerance_mm;      ///< open: travel >= clutch_open_mm - tolerance
-  float clutch_closed_tolerance_mm;    ///< closed: travel <= tolerance
-  float sync_speed_threshold_rpm;      ///< synchronized: |n_e - n1| below
-  float sleeve_neutral_tolerance_mm;   ///< neutral: |x - neutral| <= tolerance (inside the sync points)
-  float sleeve_engaged_tolerance_mm;   ///< engaged: |x - end position of the gear| <= tolerance
-  float gate_tolerance_mm;             ///< gate selected: |gate - position of the commanded gate| <= tolerance
-  float gate_position_mm[kGateCount];  ///< gate cylinder positions, sensor frame, GateId order
-};
-
 }  // namespace tcu
 }  // namespace amtcal
 
-// constexpr default_shift_feedback_params(): generated member-wise from tcu/calibration/schema.toml.
+// struct ShiftFeedbackParams (how the state machine's feedback, ShiftFeedback, is derived from the
+// conditioned sensors) and constexpr default_shift_feedback_params(), generated from
+// tcu/calibration/schema.toml.
 #include "amtcal/tcu/schema/feedback_defaults.hpp"
+#include "amtcal/tcu/schema/shift_feedback_params_struct.hpp"
 
-namespace amtcal {
-namespace tcu {
-
-/// Tunable data the TCU reads but never writes. Filled from generated constant tables on
-/// target and from calibration files in SiL.
-struct TcuCalibration {
-  ActuatorCalibration actuator;            ///< trajectory positions / default durations, controllers
-  ShiftManagementParams shift_management;  ///< strategy, monitors, DEM, fault reaction
-  GearShiftParams gear_shift;              ///< state machine (intervention torque, clutch open travel, ramp)
-  ShiftFeedbackParams feedback;
-  LaunchParams launch;
-  uint16_t reengage_slip_ramp_ms;           ///< ClutchClose: slip target and feedforward ramp to zero in this time
-  const TrajectoryMapSet* trajectory_maps;  ///< (t1, t2, t3) maps; null = always the defaults of `actuator.trajectory`
-};
-
-}  // namespace tcu
-}  // namespace amtcal
-
-// constexpr set_default_tcu_scalars(TcuCalibration&): the scalars of TcuCalibration itself,
-// generated from tcu/calibration/schema.toml.
+// struct TcuCalibration: the tunable data the TCU reads but never writes, filled from generated
+// constant tables on target and from calibration files in SiL; and constexpr
+// set_default_tcu_scalars(TcuCalibration&), its own scalars and the compiled-in maps. Generated from
+// tcu/calibration/schema.toml.
+#include "amtcal/tcu/schema/tcu_calibration_struct.hpp"
 #include "amtcal/tcu/schema/tcu_defaults.hpp"
 
 namespace amtcal {
@@ -82,7 +57,6 @@ constexpr TcuCalibration default_calibration() {
   c.feedback = default_shift_feedback_params();
   c.launch = default_launch_params();
   set_default_tcu_scalars(c);
-  c.trajectory_maps = &kCompiledTrajectoryMaps;
   return c;
 }
 
