@@ -31,3 +31,10 @@ add_test(NAME calibration_docs_current
           --schema ${PROJECT_SOURCE_DIR}/tcu/calibration/schema.toml
           --check-docs ${PROJECT_SOURCE_DIR}/docs/CALIBRATION_PARAMETERS.md)
 set_tests_properties(calibration_docs_current PROPERTIES LABELS tcu)
+
+# Adding a calibration value is one edit to the schema: the generator run on a copy of the schema with
+# a new value puts it into its struct, default, host-test view, docs row and calibration-file rows.
+add_test(NAME calibration_schema_one_edit
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_schemagen_one_edit.py
+          ${PROJECT_SOURCE_DIR}/tools/mapgen/amtcal_schemagen.py ${PROJECT_SOURCE_DIR}/tcu/calibration/schema.toml)
+set_tests_properties(calibration_schema_one_edit PROPERTIES LABELS tcu)

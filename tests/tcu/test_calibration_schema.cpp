@@ -2,11 +2,19 @@
 // by hand before the calibration schema (tcu/calibration/schema.toml) existed, positional
 // initialisers and all, frozen here; every element of the generated defaults must equal them bit for
 // bit (so the SiL results stay identical), and every default must lie within its schema limits.
+// Proof that the structs are the schema: every struct generated from it has exactly the members the
+// schema gives it, and every schema value is a member of its own.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <cstring>
+#include <iterator>
+#include <set>
 #include <string>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "amtcal/tcu/actuator_calibration_ranges.hpp"
 #include "amtcal/tcu/gear_shift_state_machine.hpp"
@@ -18,6 +26,10 @@ namespace amtcal {
 namespace tcu {
 namespace {
 
+// The frozen functions initialise the members there were before the schema; a member added to a
+// struct since (at its end) is value-initialised here and not compared (kValuesBeforeTheSchema).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 // clang-format off
 constexpr ActuatorCalibration legacy_hand_tuned() {
   ActuatorCalibration c{};
@@ -351,6 +363,201 @@ TcuCalibration legacy_calibration(const ActuatorCalibration& actuator) {
   c.trajectory_maps = &kCompiledTrajectoryMaps;
   return c;
 }
+#pragma GCC diagnostic pop
+
+// The values the functions above hold, by schema name without element indices, and their element
+// count. A value added to the schema since has no frozen default to compare with: the limit and
+// struct checks below cover it.
+constexpr const char* kValuesBeforeTheSchema[] = {"trajectory.neutral_mm",
+                                                  "trajectory.sync_offset_mm",
+                                                  "trajectory.end_offset_mm",
+                                                  "trajectory.t1_ms",
+                                                  "trajectory.t2_ms",
+                                                  "trajectory.t3_ms",
+                                                  "asmc.fsmpc.c1_per_s",
+                                                  "asmc.fsmpc.c2",
+                                                  "asmc.fsmpc.law.lambda_pm",
+                                                  "asmc.fsmpc.law.w_pm_s",
+                                                  "asmc.fsmpc.law.rho",
+                                                  "asmc.fsmpc.law.boundary_layer",
+                                                  "asmc.fsmpc.current_span_A",
+                                                  "asmc.smpc.c1_per_s",
+                                                  "asmc.smpc.c2",
+                                                  "asmc.smpc.law.lambda_pm",
+                                                  "asmc.smpc.law.w_pm_s",
+                                                  "asmc.smpc.law.rho",
+                                                  "asmc.smpc.law.boundary_layer",
+                                                  "asmc.smpc.current_span_A",
+                                                  "asmc.smpc_trigger_mm",
+                                                  "asmc.locking_min_current_A",
+                                                  "asmc.smsc.c1_per_s",
+                                                  "asmc.smsc.c2",
+                                                  "asmc.smsc.law.lambda_pm",
+                                                  "asmc.smsc.law.w_pm_s",
+                                                  "asmc.smsc.law.rho",
+                                                  "asmc.smsc.law.boundary_layer",
+                                                  "asmc.smsc.current_span_A",
+                                                  "asmc.position_diff.psi",
+                                                  "asmc.position_diff.theta",
+                                                  "asmc.surface_diff.psi",
+                                                  "asmc.surface_diff.theta",
+                                                  "asmc.speed_diff.psi",
+                                                  "asmc.speed_diff.theta",
+                                                  "asmc.fuzzy.k_s",
+                                                  "asmc.fuzzy.k_s_dot",
+                                                  "asmc.fuzzy.k_dw_pm_s",
+                                                  "asmc.fuzzy.k_dlambda_pm",
+                                                  "asmc.fuzzy.output_half_width",
+                                                  "asmc.fuzzy.output_centre",
+                                                  "asmc.w_max_pm_s",
+                                                  "asmc.lambda_max_pm",
+                                                  "asmc.valves.opening_current_A",
+                                                  "asmc.valves.max_current_A",
+                                                  "sync_pi.kp_per_mm",
+                                                  "sync_pi.ki_per_mm_s",
+                                                  "sync_pi.current_span_A",
+                                                  "clutch.smc.c1_per_s",
+                                                  "clutch.smc.c2",
+                                                  "clutch.smc.law.lambda_pm",
+                                                  "clutch.smc.law.w_pm_s",
+                                                  "clutch.smc.law.rho",
+                                                  "clutch.smc.law.boundary_layer",
+                                                  "clutch.smc.current_span_A",
+                                                  "clutch.diff.psi",
+                                                  "clutch.diff.theta",
+                                                  "clutch.hold_current_A",
+                                                  "clutch.min_current_A",
+                                                  "clutch.max_current_A",
+                                                  "clutch.slip_kp_mm_rpm",
+                                                  "clutch.slip_ki_mm_rpm_s",
+                                                  "clutch.slip_correction_limit_mm",
+                                                  "clutch.max_travel_mm",
+                                                  "pcv_current.kp_V_A",
+                                                  "pcv_current.ki_V_As",
+                                                  "pcv_current.resistance_ff_ohm",
+                                                  "pcv_current.inductance_ff_H",
+                                                  "pcv_current.dither_amplitude_A",
+                                                  "pcv_current.dither_frequency_Hz",
+                                                  "pcv_current.current_limit_A",
+                                                  "pcv_current.battery_min_V",
+                                                  "clutch_current.kp_V_A",
+                                                  "clutch_current.ki_V_As",
+                                                  "clutch_current.resistance_ff_ohm",
+                                                  "clutch_current.inductance_ff_H",
+                                                  "clutch_current.dither_amplitude_A",
+                                                  "clutch_current.dither_frequency_Hz",
+                                                  "clutch_current.current_limit_A",
+                                                  "clutch_current.battery_min_V",
+                                                  "asmc.fsmpc.law.integrator_limit",
+                                                  "asmc.fsmpc.law.output_min",
+                                                  "asmc.fsmpc.law.output_max",
+                                                  "asmc.fsmpc.law.bounded",
+                                                  "asmc.smpc.law.integrator_limit",
+                                                  "asmc.smpc.law.output_min",
+                                                  "asmc.smpc.law.output_max",
+                                                  "asmc.smpc.law.bounded",
+                                                  "asmc.smsc.law.integrator_limit",
+                                                  "asmc.smsc.law.output_min",
+                                                  "asmc.smsc.law.output_max",
+                                                  "asmc.smsc.law.bounded",
+                                                  "clutch.smc.law.integrator_limit",
+                                                  "clutch.smc.law.output_min",
+                                                  "clutch.smc.law.output_max",
+                                                  "clutch.smc.law.bounded",
+                                                  "asmc.fuzzy_enabled",
+                                                  "asmc.smpc_enabled",
+                                                  "asmc.smsc_enabled",
+                                                  "pcv1_increases_position",
+                                                  "use_pi_baseline",
+                                                  "gear_shift.intervention_torque_Nm",
+                                                  "gear_shift.max_torque_Nm",
+                                                  "gear_shift.clutch_open_mm",
+                                                  "gear_shift.torque_ramp_ms",
+                                                  "gear_shift.synchronize_margin_ms",
+                                                  "gear_shift.max_retries",
+                                                  "feedback.torque_reduced_tolerance_Nm",
+                                                  "feedback.torque_reduction_delay_ms",
+                                                  "feedback.clutch_open_tolerance_mm",
+                                                  "feedback.clutch_closed_tolerance_mm",
+                                                  "feedback.sync_speed_threshold_rpm",
+                                                  "feedback.sleeve_neutral_tolerance_mm",
+                                                  "feedback.sleeve_engaged_tolerance_mm",
+                                                  "feedback.gate_tolerance_mm",
+                                                  "feedback.gate_position_mm",
+                                                  "launch.launch_max_speed_kmh",
+                                                  "launch.pedal_launch_pct",
+                                                  "launch.pedal_axis_pct",
+                                                  "launch.launch_engine_speed_rpm",
+                                                  "launch.creep_input_speed_rpm",
+                                                  "launch.kiss_point_mm",
+                                                  "launch.clutch_open_mm",
+                                                  "launch.lockup_slip_rpm",
+                                                  "launch.lockup_ms",
+                                                  "launch.min_engine_speed_rpm",
+                                                  "reengage_slip_ramp_ms",
+                                                  "strategy.pedal_axis_pct",
+                                                  "strategy.upshift_kmh",
+                                                  "strategy.downshift_kmh",
+                                                  "strategy.max_engine_speed_rpm",
+                                                  "strategy.min_engine_speed_rpm",
+                                                  "strategy.kickdown_on_pct",
+                                                  "strategy.kickdown_off_pct",
+                                                  "strategy.kickdown_target_rpm",
+                                                  "strategy.kickdown_upshift_rpm",
+                                                  "strategy.power_torque_threshold_Nm",
+                                                  "strategy.power_pedal_threshold_pct",
+                                                  "strategy.reverse_max_speed_kmh",
+                                                  "strategy.launch_max_speed_kmh",
+                                                  "strategy.min_dwell_ms",
+                                                  "monitors.position_min_mm",
+                                                  "monitors.position_max_mm",
+                                                  "monitors.position_max_rate_mm_s",
+                                                  "monitors.speed_tolerance_rpm",
+                                                  "monitors.speed_tolerance_fraction",
+                                                  "monitors.speed_test_min_rpm",
+                                                  "monitors.accumulator_min_bar",
+                                                  "monitors.accumulator_recover_bar",
+                                                  "monitors.valve_open_min_command_A",
+                                                  "monitors.valve_open_max_current_A",
+                                                  "monitors.valve_short_current_A",
+                                                  "monitors.valve_short_excess_A",
+                                                  "monitors.shift_timeout_ms",
+                                                  "dem.event.dtc",
+                                                  "dem.event.debounce.increment",
+                                                  "dem.event.debounce.decrement",
+                                                  "dem.event.debounce.failed_threshold",
+                                                  "dem.event.debounce.passed_threshold",
+                                                  "dem.event.debounce.jump_up",
+                                                  "dem.event.debounce.jump_up_value",
+                                                  "dem.event.debounce.jump_down",
+                                                  "dem.event.debounce.jump_down_value",
+                                                  "dem.event.confirmation_threshold",
+                                                  "dem.event.aging_threshold",
+                                                  "dem.event.warning_indicator",
+                                                  "reaction.event.first",
+                                                  "reaction.event.last",
+                                                  "reaction.event.blocks_shifting",
+                                                  "reaction.event.latched",
+                                                  "reaction.limp_home_gear",
+                                                  "reaction.limp_home_launch_gear",
+                                                  "reaction.low_speed_kmh",
+                                                  "reaction.max_engine_speed_rpm"};
+constexpr int kElementsBeforeTheSchema = 663;
+
+std::string without_indices(const char* name) {
+  std::string out;
+  bool in_index = false;
+  for (const char* c = name; *c != '\0'; ++c) {
+    in_index = (*c == '[') || (in_index && *c != ']');
+    if (!in_index && *c != ']') out += *c;
+  }
+  return out;
+}
+
+bool before_the_schema(const std::string& value) {
+  return std::find(std::begin(kValuesBeforeTheSchema), std::end(kValuesBeforeTheSchema), value) !=
+         std::end(kValuesBeforeTheSchema);
+}
 
 template <typename T>
 bool same_bits(const T& a, const T& b) {
@@ -359,10 +566,16 @@ bool same_bits(const T& a, const T& b) {
 
 struct Comparison {
   int elements = 0;
+  int compared = 0;
   int different = 0;
+  std::set<std::string> values;
   template <typename T>
   void operator()(const schema::ValueLimits& l, const T& a, const T& b) {
     ++elements;
+    const std::string value = without_indices(l.name);
+    if (!before_the_schema(value)) return;
+    ++compared;
+    values.insert(value);
     if (!same_bits(a, b)) {
       ++different;
       ADD_FAILURE() << l.name << " (" << l.member << ") differs from the value before the schema";
@@ -376,22 +589,31 @@ TEST(CalibrationSchema, DefaultsAreBitIdenticalToTheHandWrittenOnes) {
   Comparison cmp;
   schema::visit_values(now, legacy_calibration(legacy_hand_tuned()), cmp);
   EXPECT_EQ(cmp.elements, static_cast<int>(schema::kValueElementCount));
+  // Every value and element of before is still there and compared.
+  EXPECT_EQ(cmp.values.size(), std::size(kValuesBeforeTheSchema));
+  EXPECT_EQ(cmp.compared, kElementsBeforeTheSchema);
   EXPECT_EQ(cmp.different, 0);
   // The parts the schema does not list element by element: the coded rule base and the maps.
   EXPECT_TRUE(same_bits(now.actuator.asmc.fuzzy.rules, legacy_hand_tuned().asmc.fuzzy.rules));
   EXPECT_EQ(default_calibration().trajectory_maps, &kCompiledTrajectoryMaps);
 }
 
+// Every range written by hand is in the table, unchanged and in the same order (the GA's gene
+// order); a GA-tunable float added to the schema since may stand between them.
 TEST(CalibrationSchema, RangeTableIsTheHandWrittenOne) {
-  ASSERT_EQ(kActuatorParamCount, 87U);
-  for (uint32_t i = 0U; i < kActuatorParamCount; ++i) {
+  uint32_t i = 0U;
+  for (const ActuatorParamRange& b : kLegacyRanges) {
+    while (i < kActuatorParamCount && std::string(kActuatorParamRanges[i].name) != b.name) ++i;
+    ASSERT_LT(i, kActuatorParamCount) << b.name << " is missing from the table or out of order";
     const ActuatorParamRange& a = kActuatorParamRanges[i];
-    const ActuatorParamRange& b = kLegacyRanges[i];
-    EXPECT_EQ(std::string(a.name), b.name);
     EXPECT_EQ(std::string(a.unit), b.unit) << a.name;
     EXPECT_TRUE(same_bits(a.min, b.min) && same_bits(a.max, b.max) && same_bits(a.precision, b.precision)) << a.name;
     EXPECT_EQ(a.id, b.id) << a.name;
-    EXPECT_EQ(std::string(kActuatorFields[i].name), a.name);
+    ++i;
+  }
+  // The GA-tunable floats are the first rows of the calibration file, in id order.
+  for (uint32_t k = 0U; k < kActuatorParamCount; ++k) {
+    EXPECT_EQ(std::string(kActuatorFields[k].name), kActuatorParamRanges[k].name);
   }
 }
 
@@ -425,6 +647,83 @@ TEST(CalibrationSchema, EveryDefaultIsWithinItsLimits) {
   schema::visit_values(default_calibration(), default_calibration(), check);
   schema::visit_values(hand, hand, check);
   EXPECT_TRUE(actuator_calibration_valid(hand_tuned_actuator_calibration()));
+}
+
+// Stands in for any member in an aggregate initializer (unevaluated only): it converts to the
+// member's type, and an array member takes one per element (brace elision).
+struct AnyMember {
+  template <typename U>
+  operator U() const;  // NOLINT(google-explicit-constructor)
+};
+
+template <typename T, typename Indices, typename = void>
+struct TakesInitializers : std::false_type {};
+template <typename T, std::size_t... I>
+struct TakesInitializers<T, std::index_sequence<I...>, std::void_t<decltype(T{(static_cast<void>(I), AnyMember{})...})>>
+    : std::true_type {};
+
+/// T{x1, ..., xn} compiles: T has at least n initializer slots (members, elements of array members).
+template <typename T, std::size_t N>
+constexpr bool kTakes = TakesInitializers<T, std::make_index_sequence<N>>::value;
+
+struct SlotCheck {
+  uint32_t structs = 0U;
+  bool tcu_calibration = false;
+  template <typename T, uint32_t Slots>
+  void operator()(schema::StructSlots<T, Slots>, const char* name) {
+    ++structs;
+    tcu_calibration = tcu_calibration || std::is_same_v<T, TcuCalibration>;
+    EXPECT_TRUE((kTakes<T, Slots>)) << name << " has fewer members than schema.toml gives it (" << Slots << " slots)";
+    EXPECT_FALSE((kTakes<T, Slots + 1U>)) << name << " has a member schema.toml does not give it";
+  }
+};
+
+TEST(CalibrationSchema, EveryStructHasTheMembersOfTheSchema) {
+  SlotCheck check;
+  schema::visit_structs(check);
+  EXPECT_EQ(check.structs, schema::kStructCount);
+  EXPECT_TRUE(check.tcu_calibration);  // and every struct it holds, before it
+}
+
+// What the slot check sees: SuperTwistingParams with one member more, and with an array of two.
+struct SuperTwistingParamsPlusOne {
+  SuperTwistingParams law;
+  float extra_gain;
+};
+struct TwoLaws {
+  float w_pm_s[2];
+};
+
+TEST(CalibrationSchema, SlotCountSeesAMemberTheSchemaLacks) {
+  EXPECT_TRUE((kTakes<SuperTwistingParams, 8U>));
+  EXPECT_FALSE((kTakes<SuperTwistingParams, 9U>));
+  EXPECT_TRUE((kTakes<SuperTwistingParamsPlusOne, 2U>));
+  EXPECT_FALSE((kTakes<SuperTwistingParamsPlusOne, 3U>));
+  EXPECT_TRUE((kTakes<TwoLaws, 2U>));
+  EXPECT_FALSE((kTakes<TwoLaws, 3U>));
+}
+
+struct Extents {
+  const unsigned char* base = nullptr;
+  std::vector<std::pair<std::size_t, std::size_t>> at;  // offset in TcuCalibration, size
+  template <typename T>
+  void operator()(const schema::ValueLimits&, const T& a, const T&) {
+    at.emplace_back(static_cast<std::size_t>(reinterpret_cast<const unsigned char*>(&a) - base), sizeof(T));
+  }
+};
+
+TEST(CalibrationSchema, EveryValueIsAMemberOfItsOwn) {
+  const TcuCalibration c{};
+  Extents e;
+  e.base = reinterpret_cast<const unsigned char*>(&c);
+  schema::visit_values(c, c, e);
+  ASSERT_EQ(e.at.size(), static_cast<std::size_t>(schema::kValueElementCount));
+  std::sort(e.at.begin(), e.at.end());
+  for (std::size_t i = 1U; i < e.at.size(); ++i) {
+    EXPECT_LE(e.at[i - 1U].first + e.at[i - 1U].second, e.at[i].first)
+        << "two values share the byte at " << e.at[i].first;
+  }
+  EXPECT_LE(e.at.back().first + e.at.back().second, sizeof(TcuCalibration));
 }
 
 }  // namespace
