@@ -1,7 +1,7 @@
 # amtcal_tcu_tables(<target> MAPS <map.csv>...)
 #
 # Compiles trajectory map CSV files (docs/MAP_FORMAT.md) into constant tables of <target>
-# (the tcu library): tools/mapgen/amtcal_mapgen.py validates every file and generates
+# (the tcu library): cmake/generators/amtcal_mapgen.py validates every file and generates
 # <build>/generated/<target>_trajectory_tables.cpp, which defines
 # amtcal::tcu::compiled_trajectory_maps(). A bad map fails the build with
 # file:line:column: field: reason. Works in every preset (the generator runs on the build host).
@@ -12,7 +12,7 @@ function(amtcal_tcu_tables target)
     message(FATAL_ERROR "amtcal: python3 not found (needed to compile calibration maps). Install the Debian package 'python3'.")
   endif()
   # Relative to this file, so a sub-project that adds tcu/ (the map round-trip test) finds it too.
-  set(generator ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../tools/mapgen/amtcal_mapgen.py)
+  set(generator ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/generators/amtcal_mapgen.py)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/${target}_trajectory_tables.cpp)
   foreach(map IN LISTS ARG_MAPS)
     if(NOT EXISTS ${map})
@@ -23,8 +23,8 @@ function(amtcal_tcu_tables target)
   add_custom_command(
     OUTPUT ${out}
     COMMAND Python3::Interpreter ${generator} --out ${out} ${ARG_MAPS}
-    DEPENDS ${generator} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../tools/mapgen/amtcal_csv_file.py
-            ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../tools/mapgen/amtcal_schema.py
+    DEPENDS ${generator} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/generators/amtcal_csv_file.py
+            ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/generators/amtcal_schema.py
             ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../tcu/calibration/schema.toml ${ARG_MAPS}
     COMMENT "Compiling ${target} trajectory maps: ${ARG_MAPS}"
     VERBATIM)
@@ -35,13 +35,13 @@ endfunction()
 #
 # The calibration schema and the actuator calibration file, compiled into constant data of
 # <target>:
-#  * tools/mapgen/amtcal_schemagen.py reads tcu/calibration/schema.toml (every calibration value,
-#    declared once) and generates <build>/generated/include/amtcal/tcu/schema/*.hpp: the
+#  * cmake/generators/amtcal_schemagen.py reads tcu/calibration/schema.toml (every calibration
+#    value, declared once) and generates <build>/generated/include/amtcal/tcu/schema/*.hpp: the
 #    declarations of the calibration structs, the member-wise defaults of every unit, the actuator
 #    id enum, range and accessor tables, and the host-test view of all values (docs/TUNING.md,
 #    "Calibration schema");
-#  * tools/mapgen/amtcal_calgen.py (the maps generator's sibling, sharing its validation code and
-#    taking its field list from the same schema) validates the CSV and generates
+#  * cmake/generators/amtcal_calgen.py (the maps generator's sibling, sharing its validation code
+#    and taking its field list from the same schema) validates the CSV and generates
 #    <build>/generated/include/amtcal/tcu/compiled_actuator_calibration.hpp with constexpr
 #    compiled_actuator_calibration(), which tcu::default_actuator_calibration() returns.
 # A bad schema or file fails the build with its message (file:line:column: field: reason).
@@ -56,16 +56,16 @@ function(amtcal_tcu_calibration target)
   endif()
   # Relative to this file, so a project that adds tcu/ as a subdirectory finds them too.
   set(source_dir ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/..)
-  set(mapgen ${source_dir}/tools/mapgen)
+  set(generators ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/generators)
   set(schema ${source_dir}/tcu/calibration/schema.toml)
   set(include_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/include)
   set(schema_dir ${include_dir}/amtcal/tcu/schema)
   # The generator names its headers (one per struct and block of the schema); a schema edit
   # re-runs this configure step, so a new struct or block needs no edit here.
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${schema} ${mapgen}/amtcal_schemagen.py
-                                                                ${mapgen}/amtcal_schema.py)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+               ${schema} ${generators}/amtcal_schemagen.py ${generators}/amtcal_schema.py)
   execute_process(
-    COMMAND ${Python3_EXECUTABLE} ${mapgen}/amtcal_schemagen.py --schema ${schema} --list-outputs
+    COMMAND ${Python3_EXECUTABLE} ${generators}/amtcal_schemagen.py --schema ${schema} --list-outputs
     OUTPUT_VARIABLE schema_names ERROR_VARIABLE schema_error RESULT_VARIABLE schema_result
     OUTPUT_STRIP_TRAILING_WHITESPACE)
   if(NOT schema_result EQUAL 0)
@@ -80,14 +80,14 @@ function(amtcal_tcu_calibration target)
   file(MAKE_DIRECTORY ${schema_dir})
   add_custom_command(
     OUTPUT ${schema_headers}
-    COMMAND Python3::Interpreter ${mapgen}/amtcal_schemagen.py --schema ${schema} --out-dir ${schema_dir}
-    DEPENDS ${mapgen}/amtcal_schemagen.py ${mapgen}/amtcal_schema.py ${schema}
+    COMMAND Python3::Interpreter ${generators}/amtcal_schemagen.py --schema ${schema} --out-dir ${schema_dir}
+    DEPENDS ${generators}/amtcal_schemagen.py ${generators}/amtcal_schema.py ${schema}
     COMMENT "Generating ${target} calibration tables from ${schema}"
     VERBATIM)
   add_custom_command(
     OUTPUT ${out}
-    COMMAND Python3::Interpreter ${mapgen}/amtcal_calgen.py --schema ${schema} --out ${out} ${ARG_CALIBRATION}
-    DEPENDS ${mapgen}/amtcal_calgen.py ${mapgen}/amtcal_csv_file.py ${mapgen}/amtcal_schema.py ${schema}
+    COMMAND Python3::Interpreter ${generators}/amtcal_calgen.py --schema ${schema} --out ${out} ${ARG_CALIBRATION}
+    DEPENDS ${generators}/amtcal_calgen.py ${generators}/amtcal_csv_file.py ${generators}/amtcal_schema.py ${schema}
             ${ARG_CALIBRATION}
     COMMENT "Compiling ${target} actuator calibration: ${ARG_CALIBRATION}"
     VERBATIM)

@@ -47,7 +47,7 @@ set(AMTCAL_TCU_CALIBRATION ${CMAKE_CURRENT_SOURCE_DIR}/calibration/actuator_defa
 amtcal_tcu_calibration(amtcal_tcu CALIBRATION ${AMTCAL_TCU_CALIBRATION})
 # docs/CALIBRATION_PARAMETERS.md from the schema (the ctest calibration_docs_current checks it).
 add_custom_target(amtcal_calibration_docs
-  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/../tools/mapgen/amtcal_schemagen.py
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/../cmake/generators/amtcal_schemagen.py
           --schema ${CMAKE_CURRENT_SOURCE_DIR}/calibration/schema.toml
           --docs ${CMAKE_CURRENT_SOURCE_DIR}/../docs/CALIBRATION_PARAMETERS.md
   COMMENT "Regenerating docs/CALIBRATION_PARAMETERS.md from tcu/calibration/schema.toml"

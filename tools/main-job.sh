@@ -45,7 +45,7 @@ else
 fi
 echo "== 4. maps checked by the TCU table generator =="
 maps=$(ls "$camp"/maps/*.csv | tr '\n' ';')
-python3 tools/mapgen/amtcal_mapgen.py --check "$camp"/maps/*.csv && echo "mapgen: maps valid"
+python3 cmake/generators/amtcal_mapgen.py --check "$camp"/maps/*.csv && echo "mapgen: maps valid"
 cat <<MSG
 
 main-job: results in $out/

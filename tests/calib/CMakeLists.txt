@@ -6,7 +6,7 @@ amtcal_add_gtest(test_map_csv LABEL calib SOURCES test_map_csv.cpp LIBS amtcal::
 find_package(Python3 QUIET COMPONENTS Interpreter)
 amtcal_add_gtest(test_tune_calibration_file LABEL calib SOURCES test_tune_calibration_file.cpp LIBS amtcal::calib)
 target_compile_definitions(test_tune_calibration_file PRIVATE AMTCAL_PYTHON="${Python3_EXECUTABLE}"
-                           AMTCAL_CALGEN="${PROJECT_SOURCE_DIR}/tools/mapgen/amtcal_calgen.py"
+                           AMTCAL_CALGEN="${PROJECT_SOURCE_DIR}/cmake/generators/amtcal_calgen.py"
                            AMTCAL_TCU_CALIBRATION_FILE="${AMTCAL_TCU_CALIBRATION}" AMTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 amtcal_add_gtest(test_tune_job LABEL calib SOURCES test_tune_job.cpp LIBS amtcal::calib)
 target_compile_definitions(test_tune_job PRIVATE AMTCAL_CALIB_EXE="$<TARGET_FILE:amtcal-calib>"
@@ -18,7 +18,7 @@ target_compile_definitions(test_map_csv PRIVATE AMTCAL_MAP_FIXTURES="${CMAKE_CUR
 
 # The build-time generator gives the same verdict, message for message, on every fixture.
 add_test(NAME map_format_agreement
-  COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DGENERATOR=${PROJECT_SOURCE_DIR}/tools/mapgen/amtcal_mapgen.py
+  COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE} -DGENERATOR=${PROJECT_SOURCE_DIR}/cmake/generators/amtcal_mapgen.py
           -DFIXTURES=${CMAKE_CURRENT_SOURCE_DIR}/data/maps -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckMapgenFixtures.cmake)
 set_tests_properties(map_format_agreement PROPERTIES LABELS calib)
 

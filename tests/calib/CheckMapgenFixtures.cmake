@@ -1,4 +1,4 @@
-# Runs tools/mapgen/amtcal_mapgen.py --check on every map fixture: good_*.csv must pass,
+# Runs cmake/generators/amtcal_mapgen.py --check on every map fixture: good_*.csv must pass,
 # bad_*.csv must fail with exit code 2 and exactly the message in bad_*.expected (which the
 # C++ loader's test, test_map_csv, compares against too).
 file(GLOB _files ${FIXTURES}/*.csv)

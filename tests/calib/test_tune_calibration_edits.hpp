@@ -1,5 +1,5 @@
 // Single edits of a good calibration file and the error each must give (the C++ reader and the
-// build-time generator tools/mapgen/amtcal_calgen.py both). Line numbers follow the layout
+// build-time generator cmake/generators/amtcal_calgen.py both). Line numbers follow the layout
 // format_actuator_calibration_csv writes: 5 metadata lines and a comment, the header on line 7,
 // then one row per field in actuator_calibration_fields() order (line 8 + index), then the two
 // rule tables (a comment, the header, 7 rows each).

@@ -27,7 +27,7 @@ target_compile_definitions(test_tcu_shift_management PRIVATE AMTCAL_DBC_FILE="${
 # amtcal_calibration_docs).
 find_package(Python3 3.11 QUIET COMPONENTS Interpreter)
 add_test(NAME calibration_docs_current
-  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/mapgen/amtcal_schemagen.py
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cmake/generators/amtcal_schemagen.py
           --schema ${PROJECT_SOURCE_DIR}/tcu/calibration/schema.toml
           --check-docs ${PROJECT_SOURCE_DIR}/docs/CALIBRATION_PARAMETERS.md)
 set_tests_properties(calibration_docs_current PROPERTIES LABELS tcu)
@@ -36,5 +36,5 @@ set_tests_properties(calibration_docs_current PROPERTIES LABELS tcu)
 # a new value puts it into its struct, default, host-test view, docs row and calibration-file rows.
 add_test(NAME calibration_schema_one_edit
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_schemagen_one_edit.py
-          ${PROJECT_SOURCE_DIR}/tools/mapgen/amtcal_schemagen.py ${PROJECT_SOURCE_DIR}/tcu/calibration/schema.toml)
+          ${PROJECT_SOURCE_DIR}/cmake/generators/amtcal_schemagen.py ${PROJECT_SOURCE_DIR}/tcu/calibration/schema.toml)
 set_tests_properties(calibration_schema_one_edit PROPERTIES LABELS tcu)

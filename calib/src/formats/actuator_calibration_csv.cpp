@@ -16,7 +16,7 @@
 namespace amtcal::calib {
 namespace {
 
-// The format's rules, shared with tools/mapgen/amtcal_calgen.py (keep both in step; the ctest
+// The format's rules, shared with cmake/generators/amtcal_calgen.py (keep both in step; the ctest
 // CalibrationFile.GeneratorAgreesWithTheReaderOnEveryBadFile feeds both the same files and compares
 // the messages). The field list, ranges and cross-value rules are not written here: both take them
 // from tcu/calibration/schema.toml (tcu::kActuatorFields, tcu::kActuatorConstraints).

@@ -16,7 +16,7 @@
 namespace amtcal::calib {
 namespace {
 
-// The format's rules, shared with tools/mapgen/amtcal_mapgen.py (keep both in step; the
+// The format's rules, shared with cmake/generators/amtcal_mapgen.py (keep both in step; the
 // ctest map_format_agreement feeds both the same files).
 struct Range {
   double min, max;

@@ -1,5 +1,5 @@
 // Map round trip (built by tests/calib/sil/map_round_trip/ against a TCU whose tables were
-// generated from a campaign's maps): campaign -> map CSV -> tools/mapgen -> rebuilt tcu ->
+// generated from a campaign's maps): campaign -> map CSV -> cmake/generators -> rebuilt tcu ->
 // SiL shifts that follow the map.
 //  1. The rebuilt TCU's compiled tables are the campaign's maps: at every breakpoint the
 //     float of the CSV value, between breakpoints the linear interpolation, beyond them clamped.

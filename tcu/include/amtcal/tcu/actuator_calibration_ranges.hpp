@@ -1,6 +1,6 @@
 // Allowed range, unit and resolution of every field of ActuatorCalibration, as constexpr tables
 // the GA, the map generator, the calibration-file reader and actuator_calibration_valid() use.
-// The tables are generated from tcu/calibration/schema.toml (tools/mapgen/amtcal_schemagen.py,
+// The tables are generated from tcu/calibration/schema.toml (cmake/generators/amtcal_schemagen.py,
 // docs/CALIBRATION_PARAMETERS.md): kActuatorParamRanges holds the GA-tunable floats
 // (ActuatorParamId), kActuatorFields every row of the calibration file (those floats, the
 // super-twisting form fields and the flags), kActuatorConstraints the rules between two rows. The

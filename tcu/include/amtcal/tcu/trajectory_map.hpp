@@ -3,7 +3,7 @@
 // torque), interpolated linearly between breakpoints and clamped beyond them.
 //
 // The tables are constant data: generated from map CSV files at build time
-// (cmake/AmtcalTcuTables.cmake, tools/mapgen) or, in SiL on the host, loaded at run time.
+// (cmake/AmtcalTcuTables.cmake, cmake/generators) or, in SiL on the host, loaded at run time.
 #ifndef AMTCAL_TCU_TRAJECTORY_MAP_HPP
 #define AMTCAL_TCU_TRAJECTORY_MAP_HPP
 

@@ -1,7 +1,8 @@
 # The map round trip's "rebuilt TCU" (tests/calib/sil/test_map_round_trip.cmake): a separate
 # CMake project that builds the tcu library from its sources with AMTCAL_TCU_MAPS pointing at a
-# campaign's maps (tools/mapgen generates the tables, exactly as in a firmware build), and links
-# it with the main build's unchanged calib and plant libraries into the round-trip test.
+# campaign's maps (cmake/generators/amtcal_mapgen.py generates the tables, exactly as in a firmware
+# build), and links it with the main build's unchanged calib and plant libraries into the round-trip
+# test.
 # Inputs: AMTCAL_SOURCE_DIR, AMTCAL_TCU_MAPS, CALIB_LIB, PLANT_LIB, MAP_DIR.
 cmake_minimum_required(VERSION 3.25)
 project(amtcal_map_round_trip LANGUAGES C CXX)

@@ -2,7 +2,7 @@
 // tcu::ActuatorCalibration in one CSV, parameters with their units, the two fuzzy rule tables
 // (dW, dlambda) as readable 7x7 blocks. `amtcal-calib tune` writes it, `amtcal-sil
 // --calibration FILE` and the optimization jobs load it, and the TCU build compiles it in as
-// constant data (tools/mapgen/amtcal_calgen.py, the same format implemented twice; the ctest
+// constant data (cmake/generators/amtcal_calgen.py, the same format implemented twice; the ctest
 // CalibrationFile.GeneratorAgreesWithTheReaderOnEveryBadFile feeds both the same bad files). The
 // field list of both comes from the calibration schema, tcu/calibration/schema.toml.
 //

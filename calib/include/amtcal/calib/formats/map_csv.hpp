@@ -1,5 +1,5 @@
 // Trajectory map files (docs/MAP_FORMAT.md): what calibration campaigns write, what the TCU
-// build compiles in (tools/mapgen) and what SiL loads at run time (host side only).
+// build compiles in (cmake/generators) and what SiL loads at run time (host side only).
 #ifndef AMTCAL_CALIB_MAP_CSV_HPP
 #define AMTCAL_CALIB_MAP_CSV_HPP
 
