@@ -310,8 +310,9 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
     base.tail_ms = s.tail_ms;
     std::vector<TrackingCase> cases{{"default", base}};
     for (const TrackingCase& c : adaptability_sweeps(base)) cases.push_back(c);
+    // The PI baseline of the tuned file: GA-tuned when the config has a PI stage, else the start's.
     const tcu::ActuatorCalibration pi = [&] {
-      tcu::ActuatorCalibration c = s.start_calibration;
+      tcu::ActuatorCalibration c = out.tuned;
       c.use_pi_baseline = true;
       return c;
     }();
