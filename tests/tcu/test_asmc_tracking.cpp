@@ -198,8 +198,8 @@ TEST(AsmcTracking, WhileLockingTheMainValvePressesWithAtLeastTheLockingMinimum) 
     return out.currents.pcv1_A;
   };
   EXPECT_FLOAT_EQ(main_valve_A(-5.0F, true), i0 + 0.2F);
-  EXPECT_FLOAT_EQ(main_valve_A(-5.0F, false), i0);                            // not locking: no floor
-  EXPECT_FLOAT_EQ(main_valve_A(-0.5F, true), i0);  // synchronized: the ring releases
+  EXPECT_FLOAT_EQ(main_valve_A(-5.0F, false), i0);  // not locking: no floor
+  EXPECT_FLOAT_EQ(main_valve_A(-0.5F, true), i0);   // synchronized: the ring releases
   c.asmc.locking_min_current_A = 0.0F;
   EXPECT_FLOAT_EQ(main_valve_A(-5.0F, true), i0);
   // Behind its ramp the SMSC presses harder than the floor, and the floor adds nothing to it.

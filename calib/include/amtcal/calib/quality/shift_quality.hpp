@@ -69,12 +69,12 @@ struct ShiftCriteria {
   AccelerationSource acceleration_source = AccelerationSource::Seat;  ///< what a(t) was
   double t_begin_s = 0.0, t2_begin_s = 0.0, t3_begin_s = 0.0, t_end_s = 0.0;
   double t1_ms = 0.0, t2_ms = 0.0, t3_ms = 0.0;
-  double tsyn_ms = 0.0;                         ///< eq. 4.11
-  double D_m_s3 = 0.0;                          ///< discomfort, eq. 4.5
-  double apos_m_s2 = 0.0;                       ///< acceleration peak in t2 (signed; negative for downshifts)
-  double jpos_m_s3 = 0.0;                       ///< steepest rise towards apos in t2 (signed like apos)
-  double jneg_m_s3 = 0.0;                       ///< steepest fall in t3 (signed; negative for upshifts), eq. 4.10
-  std::optional<double> wear_J;                 ///< eq. 4.12, needs sync_friction_torque_Nm
+  double tsyn_ms = 0.0;          ///< eq. 4.11
+  double D_m_s3 = 0.0;           ///< discomfort, eq. 4.5
+  double apos_m_s2 = 0.0;        ///< acceleration peak in t2 (signed; negative for downshifts)
+  double jpos_m_s3 = 0.0;        ///< steepest rise towards apos in t2 (signed like apos)
+  double jneg_m_s3 = 0.0;        ///< steepest fall in t3 (signed; negative for upshifts), eq. 4.10
+  std::optional<double> wear_J;  ///< eq. 4.12, needs sync_friction_torque_Nm
   /// delta omega (eq. 3.4) in the last sample before the sleeve reaches the dogs in t3, needs
   /// dog_contact_position_mm.
   std::optional<double> dw_at_engagement_rad_s;
