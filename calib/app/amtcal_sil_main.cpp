@@ -80,6 +80,12 @@ int run_compare(const Options& o) {
 /// kind = "vehicle-shift": the complete TCU against the vehicle, one trace per listed shift
 /// (OUT_<from>-<to>.csv when there are several); exit 1 when a run misses its [expect].
 int run_vehicle(const Options& o, const Scenario& s) {
+  // The complete TCU's calibration with --calibration's actuator part (and --controller's variant).
+  amtcal::tcu::TcuCalibration tcu_calibration = amtcal::tcu::default_calibration();
+  if (const auto cal = file_calibration(o)) tcu_calibration.actuator = *cal;
+  if (!o.controller.empty()) {
+    tcu_calibration.actuator = actuator_calibration_for(*controller_from_name(o.controller), tcu_calibration.actuator);
+  }
   bool all_ok = true;
   for (std::size_t i = 0; i < s.vehicle->runs.size(); ++i) {
     VehicleShiftSetup setup = s.vehicle->runs[i];
@@ -88,7 +94,7 @@ int run_vehicle(const Options& o, const Scenario& s) {
     setup.acceleration_source = acceleration_source(o);
     const amtcal::plant::PlantParams params = amtcal::plant::lupo_amt_parameters();
     TraceRecorder recorder(s.signals);
-    const VehicleShiftResult r = run_vehicle_shift(params, setup, &recorder);
+    const VehicleShiftResult r = run_vehicle_shift(params, setup, tcu_calibration, &recorder);
     std::filesystem::path out = o.out_path;
     const std::string& shift = s.vehicle->shift_names[i];
     if (s.vehicle->runs.size() > 1) {

@@ -64,6 +64,7 @@ target_compile_definitions(test_sil PRIVATE AMTCAL_SCENARIO_DIR="${PROJECT_SOURC
 file(GLOB AMTCAL_VEHICLE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sil/test_vehicle_*.cpp)
 amtcal_add_gtest(test_sil_vehicle LABEL sil SOURCES ${AMTCAL_VEHICLE_TESTS} LIBS amtcal::calib)
 target_compile_definitions(test_sil_vehicle PRIVATE AMTCAL_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+                                                    AMTCAL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                     AMTCAL_SIL_EXE="$<TARGET_FILE:amtcal-sil>"
                                                     AMTCAL_CALIB_EXE="$<TARGET_FILE:amtcal-calib>")
 add_dependencies(test_sil_vehicle amtcal-sil amtcal-calib)
