@@ -7,7 +7,7 @@
 // Tolerances (why these): neighbouring picks differ by > 100 ms in tsyn, 40-70 % in D, a factor
 // 1.2-2 in jpos and 0.01-0.08 m/s^2 in apos (middle against comfort is the narrow pair; with the
 // shipped calibration production and reference agree there to 4 % and 0.002 m/s^2, and
-// SyncShift.ThesisPicksAreOrderedFromSportToComfort asserts the order):
+// SyncShift.Table63TrajectoriesAreOrderedFromReferenceToComfortOnTheSeat asserts the order):
 // * tsyn 5 ms (five TCU steps): the post-synchronization starts at the detected synchronization,
 //   and the released sleeve's run into the gear during a long t3 (comfort pick, t3 227 ms) differs
 //   by 3.4 ms between the two tolerances while t1 and t2 agree within 0.4 ms; D and Wear 3 %
