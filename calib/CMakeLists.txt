@@ -79,6 +79,7 @@ add_library(amtcal_calib STATIC
   src/quality/output_speed_acceleration.cpp
   src/formats/parse_number.cpp
   src/quality/shift_quality.cpp
+  src/quality/shuffle.cpp
   src/sil/sil_coupling.cpp
   src/sil/sil_trace_recorder.cpp
   src/sil/co_simulation.cpp

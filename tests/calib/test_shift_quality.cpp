@@ -152,3 +152,37 @@ TEST(ShiftQuality, MalformedTracesAreRejected) {
   tr.time_s[10] = tr.time_s[9];
   EXPECT_THROW(evaluate_shift(tr, SyntheticShift::settings()), std::invalid_argument);
 }
+
+TEST(ShiftQuality, ResidualSpeedDifferenceWhereTheSleeveMeetsTheDogs) {
+  // After the synchronization (delta omega 0 at dw_start + sync_s = 295 ms) drag turns it away at
+  // 100 rad/s^2 until the sleeve reaches the dogs at 25.2 mm (half of the 23.2 -> 27.2 mm ramp, at
+  // hold_end + ramp3 / 2 = 345 ms), where the engaged gear forces it to zero: the dogs meet
+  // 100 * 0.05 = 5 rad/s, read from the last sample before the contact (0.1 ms grid).
+  const SyntheticShift s;
+  amtcal::calib::ShiftTrace tr = s.build();
+  const double released_s = s.dw_start() + s.sync_s;
+  const double contact_s = s.hold_end() + 0.5 * s.ramp3_s;
+  for (std::size_t i = 0; i < tr.size(); ++i) {
+    const double t = tr.time_s[i];
+    if (t > released_s && tr.gear_position_mm[i] < 25.2) tr.sync_speed_difference_rad_s[i] = 100.0 * (t - released_s);
+  }
+  amtcal::calib::EvaluationSettings settings = SyntheticShift::settings();
+  const ShiftCriteria without = evaluate_shift(tr, settings);
+  ASSERT_TRUE(without.shift_ok) << without.failure;
+  EXPECT_FALSE(without.dw_at_engagement_rad_s.has_value());  // no dog contact position: not evaluated
+  settings.dog_contact_position_mm = 25.2;
+  const ShiftCriteria c = evaluate_shift(tr, settings);
+  ASSERT_TRUE(c.shift_ok) << c.failure;
+  ASSERT_TRUE(c.dw_at_engagement_rad_s.has_value());
+  EXPECT_NEAR(*c.dw_at_engagement_rad_s, 100.0 * (contact_s - released_s), 100.0 * 2.0 * s.dt_s);
+  // Above the limit the shift is not ok, and the failure names the value and the setting.
+  settings.max_dw_at_engagement_rad_s = 4.0;
+  const ShiftCriteria over = evaluate_shift(tr, settings);
+  EXPECT_FALSE(over.shift_ok);
+  EXPECT_NE(over.failure.find("max_dw_at_engagement_rad_s"), std::string::npos) << over.failure;
+  EXPECT_NE(over.failure.find("4.99 rad/s"), std::string::npos) << over.failure;
+  // A dog contact beyond the end window is never reached before t_end: reported, not guessed.
+  settings.max_dw_at_engagement_rad_s = 8.0;
+  settings.dog_contact_position_mm = 27.1;
+  EXPECT_FALSE(evaluate_shift(tr, settings).shift_ok);
+}

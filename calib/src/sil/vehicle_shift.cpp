@@ -210,6 +210,11 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
     settings.evaluate_from_s = *res.trigger_s;
     res.evaluation_settings = settings;
     res.criteria = evaluate_shift(recorder->shift_trace(), settings);
+    if (res.synchronized_s) {
+      const ShiftTrace& tr = recorder->shift_trace();
+      res.shuffle = evaluate_shuffle(tr.time_s, tr.seat_accel_m_s2, *res.synchronized_s,
+                                     1e-3 * static_cast<double>(setup.after_shift_ms));
+    }
   }
   return res;
 }

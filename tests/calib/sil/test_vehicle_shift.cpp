@@ -114,3 +114,33 @@ TEST(VehicleShift, SameSetupGivesTheSameRun) {
   run_vehicle_shift(amtcal::plant::lupo_amt_parameters(), s, &e);
   EXPECT_NE(c.csv(EvaluationSettings{}), e.csv(EvaluationSettings{}));
 }
+
+TEST(VehicleShift, ShuffleAfterTheDefaultUpshiftIsMeasuredOnTheSeatAcceleration) {
+  // The default 1->2 shift, 1.5 s simulated after the clutch has locked up: the first driveline
+  // mode rings there (docs/SCENARIOS.md). Peak to peak is max - min of the recorded seat
+  // acceleration over that window, counted here independently; the mode lies in the few-Hz band
+  // of a passenger car's driveline shuffle and decays.
+  VehicleShiftSetup setup = default_vehicle_shift_setup();
+  setup.after_shift_ms = 1500;
+  TraceRecorder recorder;
+  const VehicleShiftResult r = run_vehicle_shift(amtcal::plant::lupo_amt_parameters(), setup, &recorder);
+  ASSERT_FALSE(r.error) << r.error->describe();
+  ASSERT_TRUE(r.synchronized_s.has_value());
+  ASSERT_TRUE(r.shuffle.has_value());
+  const ShiftTrace& tr = recorder.shift_trace();
+  double lo = 1e9, hi = -1e9;
+  for (std::size_t i = 0; i < tr.size(); ++i) {
+    if (tr.time_s[i] < *r.synchronized_s - 1e-12 || tr.time_s[i] > *r.synchronized_s + 1.5 + 1e-12) continue;
+    lo = std::min(lo, tr.seat_accel_m_s2[i]);
+    hi = std::max(hi, tr.seat_accel_m_s2[i]);
+  }
+  EXPECT_DOUBLE_EQ(r.shuffle->peak_to_peak_m_s2, hi - lo);
+  EXPECT_GT(r.shuffle->window_ms, 1490.0);
+  ASSERT_TRUE(r.shuffle->mode_hz.has_value());
+  EXPECT_GT(*r.shuffle->mode_hz, 2.0);
+  EXPECT_LT(*r.shuffle->mode_hz, 10.0);
+  ASSERT_TRUE(r.shuffle->decay_ms.has_value());
+  EXPECT_GT(*r.shuffle->decay_ms, 0.0);
+  std::printf("shuffle: %.2f m/s^2 peak to peak, %.2f Hz, decay %.0f ms\n", r.shuffle->peak_to_peak_m_s2,
+              *r.shuffle->mode_hz, *r.shuffle->decay_ms);
+}

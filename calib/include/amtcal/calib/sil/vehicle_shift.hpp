@@ -14,6 +14,7 @@
 #include <optional>
 #include <vector>
 
+#include "amtcal/calib/quality/shuffle.hpp"
 #include "amtcal/calib/sil/can_bus_synthesizer.hpp"
 #include "amtcal/calib/sil/sil_trace_recorder.hpp"
 #include "amtcal/calib/sil/sync_shift.hpp"
@@ -93,6 +94,9 @@ struct VehicleShiftResult {
   /// Shift-quality criteria of the measured shift (chapter 4), evaluated on the recorder's trace
   /// from the trigger on; only when a recorder was given and the shift was triggered.
   std::optional<ShiftCriteria> criteria;
+  /// Driveline shuffle on the seat acceleration from the synchronization (clutch locked up) over
+  /// the after_shift_ms simulated after it (quality/shuffle.hpp); only with a recorder.
+  std::optional<ShuffleCriteria> shuffle;
   /// What `criteria` were evaluated with (the shift's phase positions and K, from the trigger on):
   /// the trace file's header, so that `amtcal-calib evaluate` finds the same shift.
   std::optional<EvaluationSettings> evaluation_settings;
