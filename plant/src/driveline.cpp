@@ -21,19 +21,22 @@ double vehicle_equivalent_mass_kg(const DrivelineParams& p) {
 
 double delivered_engine_torque_Nm(const DrivelineParams& p, double accelerator_pct, bool intervention_active,
                                   double request_Nm, double engine_speed_rad_s) {
+  // The TCU's request is a torque limit (the CAN torque intervention): the ECU delivers the
+  // driver's torque, or the limit where that is lower.
   if (!p.losses_enabled) {
-    // Loss-free checks: no drag, the request (or the pedal share of full load) as it is.
-    if (intervention_active) return request_Nm;
-    return accelerator_pct / 100.0 * engine_full_load_torque_Nm(p.engine, engine_speed_rad_s);
+    // Loss-free checks: no drag, the pedal share of full load, limited by the request.
+    const double driver_Nm = accelerator_pct / 100.0 * engine_full_load_torque_Nm(p.engine, engine_speed_rad_s);
+    return intervention_active ? std::min(request_Nm, driver_Nm) : driver_Nm;
   }
-  if (!intervention_active) return engine_torque_Nm(p.engine, accelerator_pct, engine_speed_rad_s);
-  // The ECU honours the request between drag and full load, and never below the idle
-  // governor's minimum when the engine is about to stall (assumed ECU behaviour).
+  const double driver_Nm = engine_torque_Nm(p.engine, accelerator_pct, engine_speed_rad_s);
+  if (!intervention_active) return driver_Nm;
+  // Between drag and full load, and never below the idle governor's minimum when the engine is
+  // about to stall (assumed ECU behaviour).
   const double lower =
       engine_drag_torque_Nm(p.engine, engine_speed_rad_s) + idle_governor_torque_Nm(p.engine, engine_speed_rad_s);
   const double upper = engine_full_load_torque_Nm(p.engine, engine_speed_rad_s) *
                        engine_speed_cutoff_factor(p.engine, engine_speed_rad_s);
-  return std::clamp(request_Nm, lower, std::max(lower, upper));
+  return std::clamp(std::min(request_Nm, driver_Nm), lower, std::max(lower, upper));
 }
 
 double damper_torque_Nm(const DrivelineParams& p, const DrivelineState& x) {

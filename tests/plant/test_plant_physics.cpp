@@ -17,8 +17,10 @@ PlantParams loss_free() {
   return p;
 }
 
+/// The engine delivering torque_Nm: full pedal, limited to it by the TCU's torque request (a limit).
 PlantInputs engine_torque(double torque_Nm) {
   PlantInputs in;
+  in.accelerator_pedal_pct = 100.0;
   in.torque_intervention_active = true;
   in.engine_torque_request_Nm = torque_Nm;
   return in;

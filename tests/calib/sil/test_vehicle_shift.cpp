@@ -122,6 +122,7 @@ TEST(VehicleShift, ShuffleAfterTheDefaultUpshiftIsMeasuredOnTheSeatAcceleration)
   // of a passenger car's driveline shuffle and decays.
   VehicleShiftSetup setup = default_vehicle_shift_setup();
   setup.after_shift_ms = 1500;
+  setup.max_ms = 14000;
   TraceRecorder recorder;
   const VehicleShiftResult r = run_vehicle_shift(amtcal::plant::lupo_amt_parameters(), setup, &recorder);
   ASSERT_FALSE(r.error) << r.error->describe();

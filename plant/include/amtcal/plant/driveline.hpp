@@ -107,8 +107,8 @@ struct DrivelineInputs {
   double road_grade_rad = 0.0;
 };
 
-/// Engine torque actually delivered: the accelerator map (with idle governor), or the TCU's
-/// torque request when intervention is active (limited to drag .. full load).
+/// Engine torque actually delivered: the accelerator map (with idle governor), limited by the
+/// TCU's torque request when intervention is active (and kept within drag .. full load).
 double delivered_engine_torque_Nm(const DrivelineParams& p, double accelerator_pct, bool intervention_active,
                                   double request_Nm, double engine_speed_rad_s);
 /// Torque through the torsion damper (N·m, from disc to input shaft).
