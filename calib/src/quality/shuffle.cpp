@@ -15,8 +15,8 @@ ShuffleCriteria evaluate_shuffle(const std::vector<double>& t, const std::vector
   const auto end = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), from_s + window_s) - t.begin());
   if (end < first + 3) return c;
   c.window_ms = 1e3 * (t[end - 1] - t[first]);
-  const auto [lo, hi] = std::minmax_element(a.begin() + static_cast<std::ptrdiff_t>(first),
-                                            a.begin() + static_cast<std::ptrdiff_t>(end));
+  const auto [lo, hi] =
+      std::minmax_element(a.begin() + static_cast<std::ptrdiff_t>(first), a.begin() + static_cast<std::ptrdiff_t>(end));
   c.peak_to_peak_m_s2 = *hi - *lo;
 
   // Settled level: the mean of the last third.

@@ -161,8 +161,8 @@ std::string vehicle_run_summary(const VehicleShiftResult& r) {
   if (r.dtc_events.empty()) out += " none";
   for (std::uint8_t e : r.dtc_events) out += std::string(" ") + dem_event_name(e);
   if (r.shuffle && r.shuffle->window_ms > 0.0) {
-    std::snprintf(buf, sizeof buf, "\n  shuffle over %.0f ms after lock-up: seat %.2f m/s^2 peak to peak", r.shuffle->window_ms,
-                  r.shuffle->peak_to_peak_m_s2);
+    std::snprintf(buf, sizeof buf, "\n  shuffle over %.0f ms after lock-up: seat %.2f m/s^2 peak to peak",
+                  r.shuffle->window_ms, r.shuffle->peak_to_peak_m_s2);
     out += buf;
     if (r.shuffle->mode_hz) {
       std::snprintf(buf, sizeof buf, ", %.2f Hz", *r.shuffle->mode_hz);
