@@ -63,6 +63,13 @@ std::optional<amtcal::tcu::ActuatorCalibration> file_calibration(const Options& 
   return read_actuator_calibration_csv(o.calibration_path).calibration;
 }
 
+/// The run with --calibration's file (if given) as its calibration, --controller's variant of it.
+SyncShiftRun with_file_calibration(const Options& o, const std::optional<amtcal::tcu::ActuatorCalibration>& cal,
+                                   SyncShiftRun run) {
+  if (cal) run.calibration = o.controller.empty() ? *cal : actuator_calibration_for(run.controller, *cal);
+  return run;
+}
+
 int run_compare(const Options& o) {
   const Scenario s = scenario_with_overrides(o);
   SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), s.bench);
@@ -80,12 +87,9 @@ int run_compare(const Options& o) {
 /// kind = "vehicle-shift": the complete TCU against the vehicle, one trace per listed shift
 /// (OUT_<from>-<to>.csv when there are several); exit 1 when a run misses its [expect].
 int run_vehicle(const Options& o, const Scenario& s) {
-  // The complete TCU's calibration with --calibration's actuator part (and --controller's variant).
+  // The complete TCU's calibration with the actuator part a bench run of these options would use.
   amtcal::tcu::TcuCalibration tcu_calibration = amtcal::tcu::default_calibration();
-  if (const auto cal = file_calibration(o)) tcu_calibration.actuator = *cal;
-  if (!o.controller.empty()) {
-    tcu_calibration.actuator = actuator_calibration_for(*controller_from_name(o.controller), tcu_calibration.actuator);
-  }
+  tcu_calibration.actuator = run_calibration(with_file_calibration(o, file_calibration(o), s.run));
   bool all_ok = true;
   for (std::size_t i = 0; i < s.vehicle->runs.size(); ++i) {
     VehicleShiftSetup setup = s.vehicle->runs[i];
@@ -128,8 +132,8 @@ int run_shifts(const Options& o) {
   if (!o.lcm_url.empty()) lcm = std::make_unique<amtcal::bus::LcmPublisher>(o.lcm_url);
   bool all_ok = true;
   const auto cal = file_calibration(o);
-  for (SyncShiftRun run : s.runs()) {
-    if (cal) run.calibration = o.controller.empty() ? *cal : actuator_calibration_for(run.controller, *cal);
+  for (const SyncShiftRun& scenario_run : s.runs()) {
+    const SyncShiftRun run = with_file_calibration(o, cal, scenario_run);
     TraceRecorder recorder(s.signals);
     SyncShiftResult r = bench.run(run, recorder);
     if (!r.error && acceleration_source(o) != AccelerationSource::Seat) {

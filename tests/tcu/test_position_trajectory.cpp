@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "amtcal/tcu/position_trajectory.hpp"
@@ -9,15 +10,22 @@
 namespace {
 using namespace amtcal::tcu;
 
-std::vector<TrajectoryPoint> run(const TrajectoryParams& p, float direction, int steps, float speed_diff) {
+/// The references of `steps` steps from neutral; speed_diff(k) is the delta omega measured in step
+/// k (whose reference is r[k], at t = k + 1 ms).
+std::vector<TrajectoryPoint> run(const TrajectoryParams& p, float direction, int steps,
+                                 const std::function<float(int)>& speed_diff) {
   TrajectoryState st{};
   trajectory_init(st);
   trajectory_start(st, direction, p.neutral_mm);
   std::vector<TrajectoryPoint> out;
   for (int k = 0; k < steps; ++k) {
-    out.push_back(trajectory_step(st, p, speed_diff));
+    out.push_back(trajectory_step(st, p, speed_diff(k)));
   }
   return out;
+}
+
+std::vector<TrajectoryPoint> run(const TrajectoryParams& p, float direction, int steps, float speed_diff) {
+  return run(p, direction, steps, [speed_diff](int) { return speed_diff; });
 }
 
 }  // namespace
@@ -56,14 +64,9 @@ TEST(PositionTrajectory, SmoothMonotonicAndVelocityConsistent) {
 
 TEST(PositionTrajectory, SpeedDifferenceRampOfFig37) {
   const TrajectoryParams p{20.0F, 3.0F, 10.0F, 100.0F, 100.0F, 100.0F, 1.0F, 3.0F};
-  TrajectoryState st{};
-  trajectory_init(st);
-  trajectory_start(st, 1.0F, 20.0F);
-  std::vector<TrajectoryPoint> r;
-  for (int k = 0; k < 300; ++k) {
-    // Measured delta omega changes in phase 1; the ramp must start from the value at t1.
-    r.push_back(trajectory_step(st, p, -30.0F + 0.01F * static_cast<float>(k)));
-  }
+  // Measured delta omega changes in phase 1; the ramp must start from the value at t1.
+  const std::vector<TrajectoryPoint> r =
+      run(p, 1.0F, 300, [](int k) { return -30.0F + 0.01F * static_cast<float>(k); });
   const float start = -30.0F + 0.01F * 100.0F;  // measured when phase 2 began (k = 100)
   EXPECT_NEAR(r[100].speed_diff_rad_s, start * (1.0F - 1.0F / 100.0F), 1e-4F);
   EXPECT_NEAR(r[149].speed_diff_rad_s, start * 0.5F, 1e-4F);
@@ -95,15 +98,10 @@ TEST(PositionTrajectory, IdleUntilStartedAndDurationsClamped) {
 TEST(PositionTrajectory, Phase2EndsOnceSynchronizedForTheHoldTime) {
   // t1 100, t2 120, t3 80 ms; delta omega falls from -30 rad/s to 0 at t = 150 ms and stays there.
   const TrajectoryParams p{20.0F, 3.0F, 10.0F, 100.0F, 120.0F, 80.0F, 1.0F, 3.0F};
-  TrajectoryState st{};
-  trajectory_init(st);
-  trajectory_start(st, 1.0F, 20.0F);
-  std::vector<TrajectoryPoint> r;
-  for (int k = 0; k < 400; ++k) {
+  const std::vector<TrajectoryPoint> r = run(p, 1.0F, 400, [](int k) {
     const float t_ms = static_cast<float>(k + 1);  // the measurement of the step at t
-    const float dw = (t_ms < 150.0F) ? -30.0F * (150.0F - t_ms) / 50.0F : 0.0F;
-    r.push_back(trajectory_step(st, p, dw));
-  }
+    return (t_ms < 150.0F) ? -30.0F * (150.0F - t_ms) / 50.0F : 0.0F;
+  });
   // |delta omega| < 1 rad/s from t = 149 ms (-0.6 rad/s) on: steps 149, 150, 151 are the three
   // synchronized steps of phase 2, so phase 3 begins at t = 152 ms (r[151]), not at t1 + t2 = 220.
   EXPECT_EQ(r[150].phase, TrajectoryPhase::Sync);
@@ -118,11 +116,7 @@ TEST(PositionTrajectory, ASpeedDifferenceThatLeavesTheBandRestartsTheHold) {
   // Below the threshold for two steps at a time, then above it: never synchronized long enough,
   // so phase 2 lasts its whole t2.
   const TrajectoryParams p{20.0F, 3.0F, 10.0F, 100.0F, 120.0F, 80.0F, 1.0F, 3.0F};
-  TrajectoryState st{};
-  trajectory_init(st);
-  trajectory_start(st, 1.0F, 20.0F);
-  std::vector<TrajectoryPoint> r;
-  for (int k = 0; k < 400; ++k) r.push_back(trajectory_step(st, p, (k % 3 == 2) ? 2.0F : 0.5F));
+  const std::vector<TrajectoryPoint> r = run(p, 1.0F, 400, [](int k) { return (k % 3 == 2) ? 2.0F : 0.5F; });
   EXPECT_EQ(r[219].phase, TrajectoryPhase::Sync);  // t = 220 = t1 + t2
   EXPECT_EQ(r[220].phase, TrajectoryPhase::PostSync);
   EXPECT_NEAR(r[299].position_mm, 30.0F, 1e-4F);

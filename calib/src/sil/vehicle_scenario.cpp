@@ -183,9 +183,9 @@ std::vector<std::string> check_vehicle_run(const VehicleExpectation& x, const Ve
   if (x.completes && !r.synchronized_s)
     why.push_back("the shift did not complete (target engaged, clutch closed, n_e = n1)");
   if (x.completes && x.dtcs.empty() && !r.can_always_valid) why.push_back("a CAN message was invalid");
-  if (x.completes && r.synchronized_s && ring_locks_in_engagement(r.sync_stages) != x.ring_locks) {
-    std::snprintf(buf, sizeof buf, "the sleeve locked on the ring %d times, expected %d",
-                  ring_locks_in_engagement(r.sync_stages), x.ring_locks);
+  const int locks = ring_locks_in_engagement(r.sync_stages);
+  if (x.completes && r.synchronized_s && locks != x.ring_locks) {
+    std::snprintf(buf, sizeof buf, "the sleeve locked on the ring %d times, expected %d", locks, x.ring_locks);
     why.emplace_back(buf);
   }
   for (const std::string& name : x.dtcs) {

@@ -2,6 +2,8 @@
 #ifndef AMTCAL_TESTS_SYNC_RUN_HPP
 #define AMTCAL_TESTS_SYNC_RUN_HPP
 
+#include <vector>
+
 #include "amtcal/calib/sil/sync_shift.hpp"
 
 namespace amtcal::calib::testing {
@@ -13,6 +15,14 @@ inline SyncShiftRun run_with(double t1_ms, double t2_ms, double t3_ms, SyncContr
   r.t3_ms = t3_ms;
   r.controller = c;
   return r;
+}
+
+/// Thesis Table 6.3's five trajectories in order of rising tsyn: reference, sport, middle, random,
+/// comfort (t1, t2, t3 in ms).
+inline const std::vector<std::vector<double>>& table_6_3_trajectories() {
+  static const std::vector<std::vector<double>> t{
+      {40, 45, 48}, {76, 84, 82}, {92, 182, 84}, {226, 155, 209}, {216, 242, 227}};
+  return t;
 }
 
 }  // namespace amtcal::calib::testing

@@ -29,6 +29,7 @@ SyncShiftBench& default_bench() {
 }
 
 using amtcal::calib::testing::run_with;
+using amtcal::calib::testing::table_6_3_trajectories;
 
 // Stages in the order of their first appearance.
 std::vector<int> first_appearances(const std::vector<int>& seq) {
@@ -193,18 +194,6 @@ TEST(SyncShift, AdaptabilitySweepsTrackWithinWhatTheControllerReaches) {
   ASSERT_EQ(e3.size(), 5U);
   EXPECT_GT(e3.front(), e3.back()) << "t3 80 ms against 233 ms";
 }
-
-namespace {
-
-/// Thesis Table 6.3's five trajectories in order of rising tsyn: reference, sport, middle, random,
-/// comfort (t1, t2, t3 in ms).
-const std::vector<std::vector<double>>& table_6_3_trajectories() {
-  static const std::vector<std::vector<double>> t{
-      {40, 45, 48}, {76, 84, 82}, {92, 182, 84}, {226, 155, 209}, {216, 242, 227}};
-  return t;
-}
-
-}  // namespace
 
 TEST(SyncShift, Table63TrajectoriesAreOrderedFromReferenceToComfortOnTheSeat) {
   // Thesis §5.3 / Table 6.3: as tsyn rises from the reference over sport, middle and random to

@@ -16,6 +16,7 @@
 #include "amtcal/calib/sil/vehicle_shift.hpp"
 #include "amtcal/tcu/actuator_calibration_ranges.hpp"
 #include "amtcal/tcu/tcu.hpp"
+#include "sync_run.hpp"
 #include "vehicle_test_support.hpp"
 
 using namespace amtcal::calib;
@@ -52,12 +53,8 @@ TEST(SecondCalibration, EveryNeighbouringBenchShiftAndTable63TrajectoryLocksOnce
   }
   EXPECT_EQ(shifts, 8);
   SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), SyncBenchSetup{});
-  for (const auto& t :
-       std::vector<std::vector<double>>{{40, 45, 48}, {76, 84, 82}, {92, 182, 84}, {226, 155, 209}, {216, 242, 227}}) {
-    SyncShiftRun run;
-    run.t1_ms = t[0];
-    run.t2_ms = t[1];
-    run.t3_ms = t[2];
+  for (const auto& t : amtcal::calib::testing::table_6_3_trajectories()) {
+    SyncShiftRun run = amtcal::calib::testing::run_with(t[0], t[1], t[2]);
     run.calibration = cal;
     expect_clean_engagement(bench.run(run), 2, std::to_string(t[0]) + "/" + std::to_string(t[1]));
   }
