@@ -16,6 +16,7 @@ else()
   endif()
 endif()
 include(GoogleTest)
+include(AmtcalPythonTools)
 
 # Per-test timeout: a hung test fails after 5 minutes instead of holding CI for ctest's default
 # 25; under AddressSanitizer (debug preset) the SiL jobs run ~10x slower, so 15 minutes there.
