@@ -182,6 +182,8 @@ std::vector<std::string> check_vehicle_run(const VehicleExpectation& x, const Ve
   if (r.error) why.push_back("plant failed: " + r.error->describe());
   if (x.completes && !r.synchronized_s)
     why.push_back("the shift did not complete (target engaged, clutch closed, n_e = n1)");
+  if (!x.completes && r.synchronized_s)
+    why.push_back("the shift completed (target engaged, clutch closed, n_e = n1), expected it not to");
   if (x.completes && x.dtcs.empty() && !r.can_always_valid) why.push_back("a CAN message was invalid");
   const int locks = ring_locks_in_engagement(r.sync_stages);
   if (x.completes && r.synchronized_s && locks != x.ring_locks) {

@@ -122,3 +122,27 @@ TEST(VehicleScenarioFiles, BadVehicleFieldsNameFileLineAndField) {
             std::string::npos);
   EXPECT_NE(error_of(head + "[vehicle]\nshifts = [\"1-2\"]\nbogus = 1\n").find("bogus"), std::string::npos);
 }
+
+// [expect] completes is checked both ways: a run that completes where the file expects it not to
+// is as much a deviation as one that does not complete where it should.
+TEST(VehicleExpectationCheck, CompletionIsCheckedInBothDirections) {
+  VehicleShiftResult completed;
+  completed.trigger_s = 0.1;
+  completed.synchronized_s = 0.5;
+  completed.sync_stages = {0, 1, 2, 3, 4, 5};
+  VehicleShiftResult not_completed;
+  not_completed.trigger_s = 0.1;
+  VehicleExpectation expect_completion;
+  expect_completion.ring_locks = ring_locks_in_engagement(completed.sync_stages);
+  VehicleExpectation expect_no_completion = expect_completion;
+  expect_no_completion.completes = false;
+
+  EXPECT_TRUE(check_vehicle_run(expect_completion, completed).empty());
+  EXPECT_TRUE(check_vehicle_run(expect_no_completion, not_completed).empty());
+  const std::vector<std::string> unexpected_completion = check_vehicle_run(expect_no_completion, completed);
+  ASSERT_EQ(unexpected_completion.size(), 1U);
+  EXPECT_NE(unexpected_completion.front().find("expected it not to"), std::string::npos);
+  const std::vector<std::string> missing_completion = check_vehicle_run(expect_completion, not_completed);
+  ASSERT_EQ(missing_completion.size(), 1U);
+  EXPECT_NE(missing_completion.front().find("did not complete"), std::string::npos);
+}
