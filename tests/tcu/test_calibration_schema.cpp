@@ -187,7 +187,7 @@ constexpr DemDebounceParams kElectrical{10, 2, 100, -100, true, 0, true, 0};   /
 constexpr DemDebounceParams kPlausibility{2, 1, 100, -100, true, 0, true, 0};  // fail 50 ms, heal 100 ms
 constexpr DemDebounceParams kPressure{1, 1, 200, -200, true, 0, true, 0};      // fail 200 ms, heal 200 ms
 constexpr DemDebounceParams kPerFrame{25, 5, 100, -100, false, 0, false, 0};   // 4 bad frames fail, 40 good heal
-constexpr DemDebounceParams kOverrun{50, 1, 100, -100, false, 0, false, 0};    // 2 overruns close together
+constexpr DemDebounceParams kOverrun{20, 1, 100, -100, false, 0, false, 0};    // sustained overruns only
 constexpr DemDebounceParams kDirect{1, 1, 1, -1, false, 0, false, 0};          // monitor reports Failed/Passed
 
 constexpr uint8_t kAging = 40U;  // warm-up cycles, the usual OBD figure

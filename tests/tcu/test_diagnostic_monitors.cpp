@@ -232,18 +232,37 @@ TEST(DiagnosticMonitors, CanTimeoutsAndE2eErrorsFromTheReceiver) {
 }
 
 TEST(DiagnosticMonitors, StepOverrunDebounce) {
+  // Counter arithmetic of the overrun profile (+20 per overrun, -1 per good step, fail at 100,
+  // heal at -100): scheduling jitter heals, sustained overload fails.
   Rig rig;
   DiagnosticMonitorInputs in = healthy();
-  // A single overrun every 100 steps never qualifies (+50, then -1 per good step).
-  for (int k = 1; k <= 1000; ++k) {
-    in.step_overrun = (k % 100 == 0);
+  // An isolated overrun every 25 steps never qualifies (net -4 per period).
+  for (int k = 1; k <= 2000; ++k) {
+    in.step_overrun = (k % 25 == 0);
     rig.step(in);
     EXPECT_FALSE(rig.failed(DemEvent::StepOverrun)) << k;
   }
-  // Two overruns in a row qualify from a settled counter; healing takes 200 good steps.
+  // Nor does a burst of 4 back to back, once every 100 steps (+80, then -96).
+  Rig bursts;
+  for (int k = 1; k <= 2000; ++k) {
+    in.step_overrun = (k % 100) < 4;
+    bursts.step(in);
+    EXPECT_FALSE(bursts.failed(DemEvent::StepOverrun)) << k;
+  }
+  // A sustained rate above 1 in 20 steps qualifies: one overrun every 10 steps gains +11 per
+  // period, from a fresh counter at 0.
+  Rig sustained;
+  int failed_at = -1;
+  for (int k = 1; k <= 200 && failed_at < 0; ++k) {
+    in.step_overrun = (k % 10 == 0);
+    sustained.step(in);
+    if (sustained.failed(DemEvent::StepOverrun)) failed_at = k;
+  }
+  EXPECT_EQ(failed_at, 100);  // counter after overrun n (at step 10n): 20n - 9n = 11n >= 100 at n = 10
+  // Overruns in a row qualify after 5 from a fresh counter; healing takes 200 good steps.
   Rig fresh;
   in.step_overrun = true;
-  EXPECT_EQ(fresh.steps_until(DemEvent::StepOverrun, true, in), 2);
+  EXPECT_EQ(fresh.steps_until(DemEvent::StepOverrun, true, in), 5);
   in.step_overrun = false;
   EXPECT_EQ(fresh.steps_until(DemEvent::StepOverrun, false, in), 200);
 }
