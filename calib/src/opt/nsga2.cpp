@@ -81,7 +81,7 @@ MooResult nsga2(BatchEvaluator& evaluator, const Nsga2Settings& settings, const 
     const Ranked r = rank_population(pop);
     const std::vector<Vector> children = sbx_offspring(
         pop, settings.population, [&] { return tournament(r, ctx.rng()); }, settings.crossover, settings.mutation,
-        ctx.bounds(), ctx.rng());
+        ctx.bounds(), [&](Vector x) { return ctx.prepare(std::move(x)); }, ctx.rng());
     std::vector<Individual> all = pop;
     const std::vector<Individual> evaluated = ctx.evaluate(children);
     all.insert(all.end(), evaluated.begin(), evaluated.end());

@@ -175,7 +175,7 @@ MooResult spea2(BatchEvaluator& evaluator, const Spea2Settings& settings, const 
   while (!ctx.end_generation(pareto_filter(archive))) {
     population = ctx.evaluate(sbx_offspring(
         archive, settings.population, [&] { return tournament(fitness, ctx.rng()); }, settings.crossover,
-        settings.mutation, ctx.bounds(), ctx.rng()));
+        settings.mutation, ctx.bounds(), [&](Vector x) { return ctx.prepare(std::move(x)); }, ctx.rng()));
     std::vector<Individual> all = archive;
     all.insert(all.end(), population.begin(), population.end());
     archive = environmental_selection(all, settings.archive, fitness);

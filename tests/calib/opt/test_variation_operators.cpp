@@ -2,11 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "amtcal/calib/opt/gp_hm_mutation.hpp"
 #include "amtcal/calib/opt/one_point_crossover.hpp"
 #include "amtcal/calib/opt/polynomial_mutation.hpp"
 #include "amtcal/calib/opt/sbx_crossover.hpp"
+#include "amtcal/calib/opt/sbx_offspring.hpp"
 
 using namespace amtcal::calib::opt;
 
@@ -172,4 +174,31 @@ TEST(GpHm, SettingsValidationNamesTheSetting) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("ym"), std::string::npos);
   }
+}
+
+// The offspring step never returns a point already in the pool or twice, as the decision grid
+// maps it; with crossover and mutation off every draw copies a parent, so nothing is new.
+TEST(SbxOffspring, ChildrenAreNewPointsOnTheGridOrThereAreFewer) {
+  Random rng(3);
+  const auto whole_ms = [](Vector x) {
+    for (double& v : x) v = std::round(v);
+    return x;
+  };
+  std::vector<Individual> pool;
+  for (int i = 0; i < 20; ++i) pool.push_back({whole_ms({rng.uniform(75, 250), rng.uniform(75, 250), 120.0}), {}});
+  std::size_t parent = 0;
+  const auto next_parent = [&] { return parent++ % pool.size(); };
+  const std::vector<Vector> children =
+      sbx_offspring(pool, 40, next_parent, {0.9, 20.0}, {0.0, 20.0}, kShiftBox, whole_ms, rng);
+  EXPECT_EQ(children.size(), 40U);
+  std::set<Vector> seen;
+  for (const Individual& p : pool) seen.insert(p.x);
+  for (const Vector& c : children) {
+    EXPECT_TRUE(inside(c, kShiftBox));
+    EXPECT_EQ(c, whole_ms(c));
+    EXPECT_TRUE(seen.insert(c).second) << "a child repeats a parent or an earlier child";
+  }
+  const std::vector<Vector> copies =
+      sbx_offspring(pool, 40, next_parent, {0.0, 20.0}, {1e-9, 20.0}, kShiftBox, whole_ms, rng);
+  EXPECT_TRUE(copies.empty());
 }

@@ -1,5 +1,5 @@
 // The offspring step NSGA-II and SPEA2 share: pairs of mating-selected parents, SBX, then
-// polynomial mutation of both children.
+// polynomial mutation of both children; only children that are new.
 #ifndef AMTCAL_CALIB_OPT_SBX_OFFSPRING_HPP
 #define AMTCAL_CALIB_OPT_SBX_OFFSPRING_HPP
 
@@ -13,10 +13,20 @@
 
 namespace amtcal::calib::opt {
 
-/// n (even) children; `select` returns the index in pool of the next parent.
+/// Draws per child before the offspring step gives up filling the batch.
+inline constexpr std::size_t kOffspringDrawsPerChild = 100;
+
+/// Up to n children, each as `prepare` maps it onto the decision space (bounds and grid) and
+/// different from every member of `pool` and every earlier child. A pair without crossover
+/// and mutation copies its parents, and on a grid neighbouring children round to one point:
+/// such a copy costs an evaluation, adds nothing, and crowds the population (on ZDT2 copies
+/// of the front's end fill it until the front collapses there). Fewer than n children only
+/// when kOffspringDrawsPerChild * n draws find no more new points (a converged pool on a
+/// coarse grid). `select` returns the index in pool of the next parent.
 std::vector<Vector> sbx_offspring(const std::vector<Individual>& pool, std::size_t n,
                                   const std::function<std::size_t()>& select, const SbxSettings& crossover,
-                                  const PolynomialMutationSettings& mutation, const Bounds& bounds, Random& rng);
+                                  const PolynomialMutationSettings& mutation, const Bounds& bounds,
+                                  const std::function<Vector(Vector)>& prepare, Random& rng);
 
 }  // namespace amtcal::calib::opt
 
