@@ -83,6 +83,12 @@ target_compile_definitions(test_optimize_job PRIVATE AMTCAL_CALIB_EXE="$<TARGET_
                                                      AMTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_optimize_job amtcal-calib)
 
+# NSGA-II against an independent implementation (pymoo, project virtual environment) on ZDT2,
+# where copies of the front's end once collapsed the front: median hypervolume of seeds 1-5 at
+# 10,000 evaluations at least 0.97 of pymoo's.
+amtcal_add_python_test(moo_nsga2_matches_pymoo_on_zdt2 LABEL calib SCRIPT ${PROJECT_SOURCE_DIR}/bench/compare_with_pymoo.py
+  ARGS --amtcal-calib $<TARGET_FILE:amtcal-calib> --problems zdt2 --algorithms nsga2 --seeds 5 --min-ratio 0.97)
+
 # Campaigns (docs/CALIBRATION.md): config and grid; the job on a tiny grid in SiL.
 amtcal_add_gtest(test_campaign_config LABEL calib SOURCES test_campaign_config.cpp LIBS amtcal::calib)
 amtcal_add_gtest(test_campaign_job LABEL sil SOURCES test_campaign_job.cpp LIBS amtcal::calib)

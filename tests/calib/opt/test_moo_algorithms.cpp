@@ -69,26 +69,9 @@ std::vector<Vector> two_spheres_front(std::size_t n) {
 
 }  // namespace
 
-// Measured with seed 1 (docs/MOO.md has seeds 1-3): at 10,000 evaluations NSGA-II 0.964,
-// SPEA2 0.960, NNIA 0.972 of HV* on ZDT1; MLIA needs more evaluations (its local search
+// Measured with seed 1 (docs/MOO.md has seeds 1-3): at 10,000 evaluations NSGA-II 0.957,
+// SPEA2 0.961, NNIA 0.972 of HV* on ZDT1; MLIA needs more evaluations (its local search
 // spends about half of them): at 20,000 MLIA (original) 0.926, MLIA (GP-HM) 0.973.
-// ZDT2's concave front collapses onto its f1 = 0 end when copies of that end fill the
-// population (one in 28 children copies its parent at crossover 0.9 and mutation 1/n). Without
-// copies NSGA-II and SPEA2 keep the front's spread: 11 seeds at 10,000 evaluations give medians
-// of 0.910 and 0.894 of HV* (pymoo 0.6.2's NSGA-II 0.911, docs/MOO.md); with the copies NSGA-II
-// reached 0.55. Seeds 1-3 here: median above 0.85 (with the copies 0.55).
-TEST(MooOnZdt2, NsgaIIAndSpea2KeepTheConcaveFrontsSpreadIn10000Evaluations) {
-  const BenchmarkProblem bp = make_benchmark("zdt2");
-  EXPECT_NEAR(bp.optimal_hypervolume, 1.21 - 2.0 / 3.0, 1e-12);  // 1.1^2 - ∫0..1 (1 - f1²) df1
-  BatchEvaluator ev(*bp.problem, 1);
-  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2}) {
-    std::vector<double> hv;
-    for (std::uint64_t seed : {1, 2, 3}) hv.push_back(hv_fraction(run(a, ev, budget(10000, seed)), bp));
-    std::sort(hv.begin(), hv.end());
-    EXPECT_GT(hv[1], 0.85) << algorithm_key(a);
-  }
-}
-
 TEST(MooOnZdt1, PeersReachNinetyFivePercentOfOptimalHypervolumeIn10000Evaluations) {
   const BenchmarkProblem bp = make_benchmark("zdt1");
   EXPECT_NEAR(bp.optimal_hypervolume, 1.21 - 1.0 / 3.0, 1e-12);  // 1.1^2 - ∫0..1 (1 - √f1) df1
@@ -113,7 +96,24 @@ TEST(MooOnZdt1, MliaVariantsReachNinetyPercentOfOptimalHypervolumeIn20000Evaluat
   }
 }
 
-// Measured with seed 1 at 10,000 evaluations: NSGA-II 0.864, SPEA2 0.903, NNIA 0.880,
+// On ZDT2's concave front copies of parents (one child in 28 at crossover 0.9 and mutation 1/n)
+// left some seeds with a few points near the f1 = 0 end. Without
+// copies NSGA-II and SPEA2 keep the front's spread: 11 seeds at 10,000 evaluations give medians
+// of 0.910 and 0.894 of HV* (pymoo 0.6.2's NSGA-II 0.911, docs/MOO.md); with the copies NSGA-II
+// reached 0.55. Seeds 1-3 here: median above 0.85 (with the copies 0.55).
+TEST(MooOnZdt2, NsgaIIAndSpea2KeepTheConcaveFrontsSpreadIn10000Evaluations) {
+  const BenchmarkProblem bp = make_benchmark("zdt2");
+  EXPECT_NEAR(bp.optimal_hypervolume, 1.21 - 2.0 / 3.0, 1e-12);  // 1.1^2 - ∫0..1 (1 - f1²) df1
+  BatchEvaluator ev(*bp.problem, 1);
+  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2}) {
+    std::vector<double> hv;
+    for (std::uint64_t seed : {1, 2, 3}) hv.push_back(hv_fraction(run(a, ev, budget(10000, seed)), bp));
+    std::sort(hv.begin(), hv.end());
+    EXPECT_GT(hv[1], 0.85) << algorithm_key(a);
+  }
+}
+
+// Measured with seed 1 at 10,000 evaluations: NSGA-II 0.860, SPEA2 0.904, NNIA 0.880,
 // MLIA (original) 0.884, MLIA (GP-HM) 0.870 of HV* = 1.331 - π/6.
 TEST(MooOnDtlz2, AllReachEightyThreePercentOfOptimalHypervolumeIn10000Evaluations) {
   const BenchmarkProblem bp = make_benchmark("dtlz2");
