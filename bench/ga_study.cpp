@@ -2,12 +2,14 @@
 // speed, that is amtcal-bench): how often it reaches a known optimum to the precision, how the
 // settings the thesis leaves open (bits per mutation, selective pressure) do at Table 3.2's
 // budget, and how many evaluations reuse_evaluations saves. Deterministic; about a minute.
+// Takes no arguments but --help (any other is a usage error, exit code 2).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "amtcal/calib/cli/command_line.hpp"
 #include "amtcal/calib/constants.hpp"
 #include "amtcal/calib/opt/ga.hpp"
 #include "amtcal/calib/opt/single_objective_test_functions.hpp"
@@ -110,9 +112,7 @@ Vector sum_of_indices(const Vector& x) {
   return {s};
 }
 
-}  // namespace
-
-int main() {
+int run_study() {
   std::printf("# Reaching a known optimum (ranges [-5, 5] and [-5.12, 5.12], eps 0.01)\n");
   success_rate("sphere3", shifted_sphere, 3, 200, 5.0, 100, false);
   success_rate("sphere3", shifted_sphere, 3, 200, 5.0, 100, true);
@@ -137,4 +137,13 @@ int main() {
   for (int k = 0; k < 2 * 49; ++k) rules.add(Gene::set_index("rule", 8));
   reuse("rule-table", rules, sum_of_indices, 200, 30);
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "amtcal-ga-study: the GA behaviour figures of docs/GA.md (success rates, open settings, reused evaluations); "
+      "deterministic, about a minute, no options"};
+  return amtcal::calib::cli::run_main(app, argc, argv, run_study);
 }

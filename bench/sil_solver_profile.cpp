@@ -17,6 +17,8 @@
 // --replay N: replay the recorded window N more times (for callgrind: the plant alone on the
 // SiL inputs, `--toggle-collect='*replay_window*'`); SIL_PROFILE_TRACE=file writes time, sleeve
 // position, seat acceleration and delta omega per ms.
+#include <fmt/core.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -25,8 +27,11 @@
 #include <string>
 #include <vector>
 
+#include "amtcal/calib/cli/command_line.hpp"
 #include "amtcal/calib/constants.hpp"
 #include "amtcal/calib/formats/actuator_calibration_csv.hpp"
+#include "amtcal/calib/formats/atomic_file.hpp"
+#include "amtcal/calib/formats/trajectory_duration_range.hpp"
 #include "amtcal/calib/sil/sil_coupling.hpp"
 #include "amtcal/calib/sil/sync_shift.hpp"
 #include "amtcal/plant/plant.hpp"
@@ -94,8 +99,8 @@ __attribute__((noinline)) double replay_window(plant::Plant& plant, const plant:
   for (std::size_t k = 0; k < inputs.size(); ++k) {
     const plant::AdvanceResult r = plant.advance(inputs[k], calib::kStep_s);
     if (!r.ok()) {
-      std::fprintf(stderr, "replay failed at %zu ms: %s\n", k, r.error().message.c_str());
-      std::exit(2);
+      std::fprintf(stderr, "amtcal-sil-solver-profile: replay failed at %zu ms: %s\n", k, r.error().message.c_str());
+      std::exit(amtcal::calib::cli::kExitRunFailed);
     }
     sum += r.outputs().gear_position_mm;
     if (gear_mm != nullptr) gear_mm->push_back(r.outputs().gear_position_mm);
@@ -121,47 +126,53 @@ __attribute__((noinline)) double replay_window(plant::Plant& plant, const plant:
   return sum;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+struct ProfileOptions {
   double rtol = -1.0, atol_scale = -1.0;
   int replays = 0;
   bool quiet = false, reinit = false, bdf = false;
-  double t_ms[3] = {92.0, 182.0, 84.0};  // thesis middle pick
+  std::vector<double> t_ms{92.0, 182.0, 84.0};  // thesis middle pick
   int max_order = 0, dirk_table = 0;
   std::string calibration_path;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--rtol" && i + 1 < argc)
-      rtol = std::atof(argv[++i]);
-    else if (a == "--atol-scale" && i + 1 < argc)
-      atol_scale = std::atof(argv[++i]);
-    else if (a == "--replay" && i + 1 < argc)
-      replays = std::atoi(argv[++i]);
-    else if (a == "--quiet")
-      quiet = true;
-    else if (a == "--reinit")
-      reinit = true;
-    else if (a == "--bdf")
-      bdf = true;
-    else if (a == "--calibration" && i + 1 < argc)
-      calibration_path = argv[++i];
-    else if (a == "--t" && i + 3 < argc) {
-      t_ms[0] = std::atof(argv[++i]);
-      t_ms[1] = std::atof(argv[++i]);
-      t_ms[2] = std::atof(argv[++i]);
-    } else if (a == "--dirk" && i + 1 < argc)
-      dirk_table = std::atoi(argv[++i]);
-    else if (a == "--max-order" && i + 1 < argc)
-      max_order = std::atoi(argv[++i]);
-    else {
-      std::fprintf(stderr,
-                   "usage: %s [--rtol R] [--atol-scale S] [--replay N] [--quiet] [--reinit] [--max-order Q] [--dirk "
-                   "TABLE] [--bdf] [--t T1 T2 T3] [--calibration FILE]\n",
-                   argv[0]);
-      return 1;
-    }
-  }
+};
+
+int profile(const ProfileOptions& o);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  namespace cli = amtcal::calib::cli;
+  CLI::App app{
+      "amtcal-sil-solver-profile: where the SiL shift's plant time goes, per trajectory phase "
+      "(docs/MODEL.md §7)"};
+  ProfileOptions o;
+  app.add_option("--rtol", o.rtol, "SolverParams::relative_tolerance (default: the plant's)")->check(cli::positive());
+  app.add_option("--atol-scale", o.atol_scale, "SolverParams::absolute_tolerance_scale (default: the plant's)")
+      ->check(cli::positive());
+  app.add_option("--replay", o.replays, "replay the recorded window N more times (for callgrind)")
+      ->check(CLI::Range(0, 100000));
+  app.add_flag("--quiet", o.quiet, "no per-ms table");
+  app.add_flag("--reinit", o.reinit, "InputChange::Reinitialize");
+  app.add_flag("--bdf", o.bdf, "CVODE BDF instead of the default ARKODE ESDIRK");
+  app.add_option("--max-order", o.max_order, "BDF order limit (0: the solver's)")->check(CLI::Range(0, 5));
+  app.add_option("--dirk", o.dirk_table, "ESDIRK with this ARKODE DIRK table id (0: the default)")
+      ->check(CLI::Range(0, 1000));
+  app.add_option("--t", o.t_ms, "trajectory durations t1 t2 t3, ms (default 92 182 84)")
+      ->expected(3)
+      ->check(cli::finite_range(amtcal::calib::kMinTrajectoryDuration_ms, amtcal::calib::kMaxTrajectoryDuration_ms));
+  app.add_option("--calibration", o.calibration_path,
+                 "actuator calibration file (docs/TUNING.md) instead of the compiled-in default")
+      ->check(cli::input_file());
+  return cli::run_main(app, argc, argv, [&o] { return profile(o); });
+}
+
+namespace {
+
+int profile(const ProfileOptions& o) {
+  const double rtol = o.rtol, atol_scale = o.atol_scale;
+  const int replays = o.replays, max_order = o.max_order, dirk_table = o.dirk_table;
+  const bool quiet = o.quiet, reinit = o.reinit, bdf = o.bdf;
+  const std::vector<double>& t_ms = o.t_ms;
+  const std::string& calibration_path = o.calibration_path;
   plant::PlantParams params = plant::lupo_amt_parameters();
   if (rtol > 0.0) params.solver.relative_tolerance = rtol;
   if (atol_scale > 0.0) params.solver.absolute_tolerance_scale = atol_scale;
@@ -173,8 +184,6 @@ int main(int argc, char** argv) {
     params.solver.dirk_table = dirk_table;
   }
 
-  calib::SyncShiftBench bench(params, calib::SyncBenchSetup{});
-  calib::TraceRecorder recorder({"trajectory_phase"});
   calib::SyncShiftRun run;
   run.t1_ms = t_ms[0];
   run.t2_ms = t_ms[1];
@@ -183,6 +192,8 @@ int main(int argc, char** argv) {
   if (!calibration_path.empty()) {
     run.calibration = calib::read_actuator_calibration_csv(calibration_path).calibration;  // durations: run's
   }
+  calib::SyncShiftBench bench(params, calib::SyncBenchSetup{});  // settles the plant: after the input checks
+  calib::TraceRecorder recorder({"trajectory_phase"});
   std::vector<plant::PlantInputs> inputs;  // what the closed loop advanced the plant with, step by step
   run.plant_input_observer = [&inputs](const plant::PlantInputs& u) { inputs.push_back(u); };
   const calib::SyncShiftResult res = bench.run(run, recorder);
@@ -195,17 +206,17 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < recorder.extra_names().size(); ++i) {
       if (recorder.extra_names()[i] == name) return recorder.extra_column(i);
     }
-    std::fprintf(stderr, "no column %s\n", name);
-    std::exit(2);
+    std::fprintf(stderr, "amtcal-sil-solver-profile: no column %s in the trace\n", name);
+    std::exit(amtcal::calib::cli::kExitRunFailed);
   };
   if (const char* dump = std::getenv("SIL_PROFILE_TRACE")) {
-    FILE* f = std::fopen(dump, "w");
     const calib::ShiftTrace& tr = recorder.shift_trace();
+    std::string text;
     for (std::size_t k = 0; k < tr.size(); ++k) {
-      std::fprintf(f, "%.3f %.6f %.6f %.6f\n", tr.time_s[k], tr.gear_position_mm[k], tr.seat_accel_m_s2[k],
-                   tr.sync_speed_difference_rad_s[k]);
+      text += fmt::format("{:.3f} {:.6f} {:.6f} {:.6f}\n", tr.time_s[k], tr.gear_position_mm[k], tr.seat_accel_m_s2[k],
+                          tr.sync_speed_difference_rad_s[k]);
     }
-    std::fclose(f);
+    calib::write_file_atomically(dump, text);
   }
   const std::vector<double>& phase = column("trajectory_phase");
 
@@ -260,3 +271,5 @@ int main(int argc, char** argv) {
               st.convergence_failures);
   return 0;
 }
+
+}  // namespace

@@ -36,7 +36,7 @@ target_link_libraries(amtcal_bus_lcm PUBLIC amtcal_lcm_types amtcal::calib amtca
 amtcal_host_flags(amtcal_bus_lcm)
 
 add_executable(amtcal-lcm2csv app/amtcal_lcm2csv_main.cpp)
-target_link_libraries(amtcal-lcm2csv PRIVATE amtcal::bus_lcm CLI11::CLI11 fmt::fmt)
+target_link_libraries(amtcal-lcm2csv PRIVATE amtcal::bus_lcm amtcal::cli fmt::fmt)
 amtcal_host_flags(amtcal-lcm2csv)
 
 # CAN channels: a raw SocketCAN socket, a SOCK_SEQPACKET socketpair and an in-memory pair.
@@ -66,7 +66,7 @@ amtcal_host_flags(amtcal_bus_node)
 
 add_executable(amtcal-tcu-node app/amtcal_tcu_node_main.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(amtcal-tcu-node PRIVATE amtcal::bus_node amtcal::bus_lcm CLI11::CLI11 fmt::fmt Threads::Threads)
+target_link_libraries(amtcal-tcu-node PRIVATE amtcal::bus_node amtcal::bus_lcm amtcal::cli fmt::fmt Threads::Threads)
 amtcal_host_flags(amtcal-tcu-node)
 
 # The plant as a CAN node: bench-I/O sensor frames out, actuator frames in (amtcal_bench_io.dbc).
@@ -76,5 +76,5 @@ target_link_libraries(amtcal_bus_plant_node PUBLIC amtcal::bus_can amtcal::calib
 amtcal_host_flags(amtcal_bus_plant_node)
 
 add_executable(amtcal-plant-node app/amtcal_plant_node_main.cpp)
-target_link_libraries(amtcal-plant-node PRIVATE amtcal::bus_plant_node amtcal::bus_node amtcal::bus_lcm CLI11::CLI11 fmt::fmt Threads::Threads)
+target_link_libraries(amtcal-plant-node PRIVATE amtcal::bus_plant_node amtcal::bus_node amtcal::bus_lcm amtcal::cli fmt::fmt Threads::Threads)
 amtcal_host_flags(amtcal-plant-node)

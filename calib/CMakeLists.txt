@@ -61,6 +61,7 @@ endforeach()
 add_library(amtcal_calib STATIC
   src/formats/actuator_calibration_csv.cpp
   src/formats/atomic_file.cpp
+  src/formats/input_file.cpp
   src/jobs/campaign_config.cpp
   src/jobs/campaign_distribution.cpp
   src/jobs/campaign_job.cpp
@@ -107,14 +108,21 @@ add_library(amtcal::calib_mpi ALIAS amtcal_calib_mpi)
 target_link_libraries(amtcal_calib_mpi PUBLIC amtcal::calib MPI::MPI_CXX)
 amtcal_host_flags(amtcal_calib_mpi)
 
+# The command line every executable shares (exit codes, option validators; README "Exit codes"):
+# calib's, bus's and bench's executables link it, no library does.
+add_library(amtcal_cli STATIC src/cli/command_line.cpp)
+add_library(amtcal::cli ALIAS amtcal_cli)
+target_link_libraries(amtcal_cli PUBLIC amtcal::calib CLI11::CLI11 PRIVATE fmt::fmt)
+amtcal_host_flags(amtcal_cli)
+
 add_executable(amtcal-calib app/amtcal_calib_main.cpp app/command_evaluate.cpp app/command_compare.cpp
                app/command_optimize.cpp app/command_campaign.cpp app/command_tune.cpp app/stop_signals.cpp)
-target_link_libraries(amtcal-calib PRIVATE amtcal::calib amtcal::calib_mpi CLI11::CLI11 fmt::fmt)
+target_link_libraries(amtcal-calib PRIVATE amtcal::cli amtcal::calib_mpi fmt::fmt)
 target_compile_definitions(amtcal-calib PRIVATE AMTCAL_VERSION="${PROJECT_VERSION}")
 amtcal_host_flags(amtcal-calib)
 
 # amtcal-sil: one SiL shift, scenario files, controller comparison (docs/SCENARIOS.md). Its
 # --lcm-url publishes through amtcal::bus_lcm (bus/, added after calib; docs/BUSES.md).
 add_executable(amtcal-sil app/amtcal_sil_main.cpp)
-target_link_libraries(amtcal-sil PRIVATE amtcal::calib amtcal::bus_lcm CLI11::CLI11 fmt::fmt)
+target_link_libraries(amtcal-sil PRIVATE amtcal::cli amtcal::bus_lcm fmt::fmt)
 amtcal_host_flags(amtcal-sil)

@@ -5,28 +5,46 @@
 # <build>/generated/<target>_trajectory_tables.cpp, which defines
 # amtcal::tcu::compiled_trajectory_maps(). A bad map fails the build with
 # file:line:column: field: reason. Works in every preset (the generator runs on the build host).
+# A relative map path is taken relative to the project source root (where the presets are run
+# from, `cmake --preset ...`), not to tcu/ or the build directory; each map that does not exist,
+# or is a directory, is named in a configure error.
 function(amtcal_tcu_tables target)
   cmake_parse_arguments(ARG "" "" "MAPS" ${ARGN})
-  find_package(Python3 QUIET COMPONENTS Interpreter)
-  if(NOT Python3_Interpreter_FOUND)
-    message(FATAL_ERROR "amtcal: python3 not found (needed to compile calibration maps). Install the Debian package 'python3'.")
+  if(NOT TARGET Python3::Interpreter)
+    find_package(Python3 QUIET COMPONENTS Interpreter)
+    if(NOT Python3_Interpreter_FOUND)
+      message(FATAL_ERROR "amtcal: python3 not found (needed to compile calibration maps). Install the Debian package 'python3'.")
+    endif()
   endif()
   # Relative to this file, so a sub-project that adds tcu/ (the map round-trip test) finds it too.
   set(generator ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/generators/amtcal_mapgen.py)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/${target}_trajectory_tables.cpp)
+  get_filename_component(source_root ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/.. ABSOLUTE)
+  set(maps)
   foreach(map IN LISTS ARG_MAPS)
-    if(NOT EXISTS ${map})
-      message(FATAL_ERROR "amtcal_tcu_tables: map file ${map} does not exist")
+    cmake_path(ABSOLUTE_PATH map BASE_DIRECTORY ${source_root} NORMALIZE OUTPUT_VARIABLE resolved)
+    if(NOT map STREQUAL resolved)
+      set(where "${map} (relative to the project source root: ${resolved})")
+    else()
+      set(where "${map}")
     endif()
+    # SEND_ERROR: every bad map is named in one configure run, and nothing is generated.
+    if(NOT EXISTS ${resolved})
+      message(SEND_ERROR "AMTCAL_TCU_MAPS: map file ${where} does not exist")
+    elseif(IS_DIRECTORY ${resolved})
+      message(SEND_ERROR "AMTCAL_TCU_MAPS: map file ${where} is a directory")
+    endif()
+    list(APPEND maps ${resolved})
   endforeach()
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/generated)
   add_custom_command(
     OUTPUT ${out}
-    COMMAND Python3::Interpreter ${generator} --out ${out} ${ARG_MAPS}
+    COMMAND Python3::Interpreter ${generator} --out ${out} ${maps}
     DEPENDS ${generator} ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/generators/amtcal_csv_file.py
+            ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/generators/amtcal_cli.py
             ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/generators/amtcal_schema.py
-            ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../tcu/calibration/schema.toml ${ARG_MAPS}
-    COMMENT "Compiling ${target} trajectory maps: ${ARG_MAPS}"
+            ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../tcu/calibration/schema.toml ${maps}
+    COMMENT "Compiling ${target} trajectory maps: ${maps}"
     VERBATIM)
   target_sources(${target} PRIVATE ${out})
 endfunction()
@@ -63,7 +81,7 @@ function(amtcal_tcu_calibration target)
   # The generator names its headers (one per struct and block of the schema); a schema edit
   # re-runs this configure step, so a new struct or block needs no edit here.
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-               ${schema} ${generators}/amtcal_schemagen.py ${generators}/amtcal_schema.py)
+               ${schema} ${generators}/amtcal_schemagen.py ${generators}/amtcal_schema.py ${generators}/amtcal_cli.py)
   execute_process(
     COMMAND ${Python3_EXECUTABLE} ${generators}/amtcal_schemagen.py --schema ${schema} --list-outputs
     OUTPUT_VARIABLE schema_names ERROR_VARIABLE schema_error RESULT_VARIABLE schema_result
@@ -81,13 +99,14 @@ function(amtcal_tcu_calibration target)
   add_custom_command(
     OUTPUT ${schema_headers}
     COMMAND Python3::Interpreter ${generators}/amtcal_schemagen.py --schema ${schema} --out-dir ${schema_dir}
-    DEPENDS ${generators}/amtcal_schemagen.py ${generators}/amtcal_schema.py ${schema}
+    DEPENDS ${generators}/amtcal_schemagen.py ${generators}/amtcal_schema.py ${generators}/amtcal_cli.py ${schema}
     COMMENT "Generating ${target} calibration tables from ${schema}"
     VERBATIM)
   add_custom_command(
     OUTPUT ${out}
     COMMAND Python3::Interpreter ${generators}/amtcal_calgen.py --schema ${schema} --out ${out} ${ARG_CALIBRATION}
-    DEPENDS ${generators}/amtcal_calgen.py ${generators}/amtcal_csv_file.py ${generators}/amtcal_schema.py ${schema}
+    DEPENDS ${generators}/amtcal_calgen.py ${generators}/amtcal_csv_file.py ${generators}/amtcal_cli.py
+            ${generators}/amtcal_schema.py ${schema}
             ${ARG_CALIBRATION}
     COMMENT "Compiling ${target} actuator calibration: ${ARG_CALIBRATION}"
     VERBATIM)

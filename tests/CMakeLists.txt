@@ -1,5 +1,5 @@
 # ctest suite. Labels: tcu (firmware unit tests, also run on armhf under qemu), rules
-# (docs/CODING_RULES.md checks), plant, calib, sil, bus.
+# (docs/CODING_RULES.md checks), plant, calib, sil, bus, cli (command lines and exit codes).
 if(AMTCAL_GTEST_FROM_DEBIAN_SOURCE)
   # Cross builds: Debian's libgtest-dev ships the GoogleTest sources; build them with the
   # cross compiler (the packaged binaries are for the host architecture only).
@@ -52,4 +52,5 @@ if(NOT AMTCAL_TCU_ONLY)
   add_subdirectory(plant)
   add_subdirectory(calib)
   add_subdirectory(bus)
+  add_subdirectory(cli)
 endif()

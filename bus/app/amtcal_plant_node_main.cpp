@@ -4,11 +4,11 @@
 // frames (docs/BUSES.md). Replaces the TCU node's simulated ECUs.
 //   --channel socketcan --interface vcan0   a raw CAN socket; run amtcal-tcu-node --bench-io beside it
 //   --channel socketpair | memory           in-process bus; a TCU node thread is the peer
-// Exit code 0 = ran (and, with --until-shift, the 1->2 shift completed), 1 = --until-shift
-// and no 1->2 shift completed, 2 = channel could not be opened, 3 = no TCU answered within
-// --wait-s, 4 = the plant failed.
+// Exit codes as every amtcal executable (calib/cli/command_line.hpp): 0 = ran (and, with
+// --until-shift, the 1->2 shift completed), 1 = the run failed (--until-shift and no 1->2 shift
+// completed, no TCU answered within --wait-s, or the plant failed; the reason on stderr),
+// 2 = bad input (a bad option, or the channel could not be opened).
 #include <fmt/core.h>
-#include <CLI/CLI.hpp>
 
 #include <atomic>
 #include <memory>
@@ -21,6 +21,7 @@
 #include "amtcal/bus/periodic_timer.hpp"
 #include "amtcal/bus/plant_node.hpp"
 #include "amtcal/bus/tcu_node.hpp"
+#include "amtcal/calib/cli/command_line.hpp"
 #include "amtcal/plant/plant_params.hpp"
 
 namespace {
@@ -46,7 +47,7 @@ int run(const Options& o) {
   NodeBus bus = open_node_bus(o.channel, o.interface_name, false, false);
   if (!bus.status.ok()) {
     fmt::print(stderr, "amtcal-plant-node: {} ({})\n", bus.status.message, to_string(bus.status.code));
-    return 2;
+    return calib::cli::kExitBadInput;
   }
   std::unique_ptr<LcmPublisher> lcm;
   std::unique_ptr<PlantNodeTelemetry> telemetry;
@@ -96,14 +97,14 @@ int run(const Options& o) {
     const int64_t t0 = monotonic_now_ns();
     if (!node.receive_and_advance(*bus.node)) {
       fmt::print(stderr, "amtcal-plant-node: plant failed: {}\n", node.error()->describe());
-      exit_code = 4;
+      exit_code = calib::cli::kExitRunFailed;
       break;
     }
     if (node.running()) advance_us.add(double(monotonic_now_ns() - t0) / 1000.0);
     node.send_frames(*bus.node);
     if (!node.running() && k >= static_cast<uint64_t>(o.wait_s * 1000.0)) {
       fmt::print(stderr, "amtcal-plant-node: no actuator frames from a TCU within {:g} s\n", o.wait_s);
-      exit_code = 3;
+      exit_code = calib::cli::kExitRunFailed;
       break;
     }
     const TcuStatusSignals& ts = node.tcu_status();
@@ -151,7 +152,10 @@ int run(const Options& o) {
       p.vehicle_speed_m_s, upshift_done ? "completed" : "not completed");
   if (lcm)
     fmt::print("LCM {}: {} shift_quality published, {} failures\n", lcm->url(), shifts_evaluated, lcm->failures());
-  if (exit_code == 0 && o.until_shift && !upshift_done) exit_code = 1;
+  if (exit_code == 0 && o.until_shift && !upshift_done) {
+    fmt::print(stderr, "amtcal-plant-node: --until-shift: the 1->2 upshift did not complete\n");
+    exit_code = calib::cli::kExitRunFailed;
+  }
   return exit_code;
 }
 
@@ -164,21 +168,16 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"socketcan", "socketpair", "memory"}));
   app.add_option("--interface", o.interface_name, "SocketCAN interface (with --channel socketcan)");
   app.add_option("--duration-s", o.duration_s, "plant time to run once the TCU answers")
-      ->check(CLI::Range(0.0, 86400.0));
-  app.add_option("--wait-s", o.wait_s, "give up when no TCU answers within this")->check(CLI::Range(0.0, 3600.0));
+      ->check(calib::cli::finite_range(0.0, kMaxNodeRunTime_s));
+  app.add_option("--wait-s", o.wait_s, "give up when no TCU answers within this")
+      ->check(calib::cli::finite_range(0.0, 3600.0));
   app.add_flag("--until-shift", o.until_shift,
                "stop 300 ms after the 1->2 upshift has completed (exit 1 if it does not)");
-  app.add_option("--pedal-pct", o.pedal_pct, "accelerator pedal")->check(CLI::Range(0.0, 100.0));
+  app.add_option("--pedal-pct", o.pedal_pct, "accelerator pedal")->check(calib::cli::finite_range(0.0, 100.0));
   app.add_option("--rt-priority", o.rt_priority, "SCHED_FIFO priority (0: default scheduling)")
       ->check(CLI::Range(0, 99));
   app.add_option("--lcm-url", o.lcm_url,
                  "publish plant_state and shift_quality on this LCM URL (memq://, file://, tcpq://)");
   app.add_option("--lcm-every-ms", o.lcm_every_ms, "plant_state period")->check(CLI::Range(1, 1000));
-  CLI11_PARSE(app, argc, argv);
-  try {
-    return run(o);
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "amtcal-plant-node: {}\n", e.what());
-    return 2;
-  }
+  return calib::cli::run_main(app, argc, argv, [&o] { return run(o); });
 }

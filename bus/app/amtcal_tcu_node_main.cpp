@@ -5,9 +5,9 @@
 //                                           ECU thread is the peer
 //   --bench-io                              sensors and actuators over the bench-I/O frames, against
 //                                           amtcal-plant-node (lever hard-wired to Drive)
-// Exit code 0 = ran for --duration-s, 2 = the channel could not be opened (reason on stderr).
+// Exit code 0 = ran for --duration-s, 2 = bad input: a bad option, or the channel could not be
+// opened (reason on stderr); calib/cli/command_line.hpp.
 #include <fmt/core.h>
-#include <CLI/CLI.hpp>
 
 #include <atomic>
 #include <memory>
@@ -22,6 +22,7 @@
 #include "amtcal/bus/remote_ecu_simulator.hpp"
 #include "amtcal/bus/tcu_node.hpp"
 #include "amtcal/bus/telemetry_messages.hpp"
+#include "amtcal/calib/cli/command_line.hpp"
 #include "amtcal/tcu/tcu_io.hpp"
 
 namespace {
@@ -46,7 +47,7 @@ int run(const Options& o) {
   NodeBus bus = open_node_bus(o.channel, o.interface_name, o.fd, o.simulate_ecus);
   if (!bus.status.ok()) {
     fmt::print(stderr, "amtcal-tcu-node: {} ({})\n", bus.status.message, to_string(bus.status.code));
-    return 2;
+    return amtcal::calib::cli::kExitBadInput;
   }
   std::unique_ptr<LcmPublisher> lcm;
   std::unique_ptr<TcuNodeTelemetry> telemetry;
@@ -142,17 +143,12 @@ int main(int argc, char** argv) {
   app.add_flag("--fd", o.fd, "enable CAN FD frames");
   app.add_flag("--simulate-ecus", o.simulate_ecus, "with socketcan: also run the simulated ECUs on the interface");
   app.add_flag("--bench-io", o.bench_io, "sensors/actuators over the bench-I/O frames (against amtcal-plant-node)");
-  app.add_option("--duration-s", o.duration_s, "run time")->check(CLI::Range(0.0, 86400.0));
+  app.add_option("--duration-s", o.duration_s, "run time")
+      ->check(amtcal::calib::cli::finite_range(0.0, kMaxNodeRunTime_s));
   app.add_option("--rt-priority", o.rt_priority, "SCHED_FIFO priority (0: default scheduling)")
       ->check(CLI::Range(0, 99));
   app.add_option("--lcm-url", o.lcm_url,
                  "publish tcu_state and shift_event on this LCM URL (memq://, file://, tcpq://)");
   app.add_option("--lcm-every-ms", o.lcm_every_ms, "tcu_state period")->check(CLI::Range(1, 1000));
-  CLI11_PARSE(app, argc, argv);
-  try {
-    return run(o);
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "amtcal-tcu-node: {}\n", e.what());
-    return 2;
-  }
+  return amtcal::calib::cli::run_main(app, argc, argv, [&o] { return run(o); });
 }

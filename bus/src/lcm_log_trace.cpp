@@ -1,26 +1,97 @@
 #include "amtcal/bus/lcm_log_trace.hpp"
 
+#include <lcm/lcm.h>
+
+#include <cstdint>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <lcm/lcm-cpp.hpp>
-
 #include "amtcal/bus/lcm_channels.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
+#include "amtcal/calib/formats/input_file.hpp"
 #include "amtcal_lcm/plant_state.hpp"
 #include "amtcal_lcm/tcu_state.hpp"
 
 namespace amtcal::bus {
 namespace {
 
+// lcm-logger's event format (LCM's eventlog.c), every integer big-endian:
+//   uint32 sync 0xEDA1DA01, int64 event number, int64 timestamp (us), int32 channel length,
+//   int32 data length, then the channel name and the data.
+// The log is read here, not through liblcm's reader, so every header is checked against the
+// bytes the file really holds before anything is decoded: a damaged or hostile header (a
+// length of 2 GiB, a negative one) is an input error naming the event and its byte offset.
+constexpr std::uint32_t kLogSync = 0xEDA1DA01U;
+constexpr std::size_t kEventHeaderBytes = 28;
+
+struct LogEvent {
+  std::int64_t eventnum = 0;
+  std::string channel;
+  const std::uint8_t* data = nullptr;
+  std::int32_t datalen = 0;
+};
+
+std::uint64_t big_endian(const std::uint8_t* p, int bytes) {
+  std::uint64_t v = 0;
+  for (int i = 0; i < bytes; ++i) v = (v << 8U) | p[i];
+  return v;
+}
+
+class LogReader {
+ public:
+  explicit LogReader(const std::filesystem::path& path) : name_(path.string()), bytes_(calib::read_input_file(path)) {}
+
+  /// The next event, nullopt at the end of the file; InputError for a malformed one.
+  std::optional<LogEvent> next() {
+    if (offset_ == bytes_.size()) return std::nullopt;
+    const std::size_t left = bytes_.size() - offset_;
+    const auto* p = reinterpret_cast<const std::uint8_t*>(bytes_.data()) + offset_;
+    if (left < kEventHeaderBytes) {
+      fail(std::to_string(left) + " bytes left, less than an event header (" + std::to_string(kEventHeaderBytes) + ")");
+    }
+    if (big_endian(p, 4) != kLogSync) fail("no LCM log sync word 0xEDA1DA01 (not an LCM log, or damaged)");
+    LogEvent e;
+    e.eventnum = static_cast<std::int64_t>(big_endian(p + 4, 8));
+    const auto channel_len = static_cast<std::int32_t>(big_endian(p + 20, 4));
+    e.datalen = static_cast<std::int32_t>(big_endian(p + 24, 4));
+    if (channel_len <= 0 || channel_len > LCM_MAX_CHANNEL_NAME_LENGTH) {
+      fail("channel length " + std::to_string(channel_len) + " outside 1 .. " +
+           std::to_string(LCM_MAX_CHANNEL_NAME_LENGTH));
+    }
+    const std::size_t body_left = left - kEventHeaderBytes;
+    if (e.datalen < 0 || static_cast<std::size_t>(channel_len) + static_cast<std::size_t>(e.datalen) > body_left) {
+      fail("header claims " + std::to_string(channel_len) + " bytes of channel and " + std::to_string(e.datalen) +
+           " bytes of data, the file holds " + std::to_string(body_left) + " more (truncated or damaged)");
+    }
+    e.channel.assign(bytes_, offset_ + kEventHeaderBytes, static_cast<std::size_t>(channel_len));
+    e.data = p + kEventHeaderBytes + channel_len;
+    offset_ += kEventHeaderBytes + static_cast<std::size_t>(channel_len) + static_cast<std::size_t>(e.datalen);
+    ++index_;
+    return e;
+  }
+
+  const std::string& name() const { return name_; }
+
+ private:
+  [[noreturn]] void fail(const std::string& why) const {
+    throw calib::InputError(name_, 0, 0, "",
+                            "event " + std::to_string(index_ + 1) + " at byte " + std::to_string(offset_) + ": " + why);
+  }
+
+  std::string name_;
+  std::string bytes_;
+  std::size_t offset_ = 0;
+  std::size_t index_ = 0;
+};
+
 template <typename Message>
-Message decode_event(const lcm::LogEvent& event, const std::filesystem::path& path) {
+Message decode_event(const LogEvent& event, const std::string& file) {
   Message m;
   if (m.decode(event.data, 0, event.datalen) < 0) {
-    throw std::runtime_error(path.string() + ": event " + std::to_string(event.eventnum) + " on channel " +
-                             event.channel + " does not decode as " + Message::getTypeName() +
-                             " (other type or fingerprint)");
+    throw calib::InputError(file, 0, 0, "",
+                            "event " + std::to_string(event.eventnum) + " on channel " + event.channel +
+                                " does not decode as " + Message::getTypeName() + " (other type or fingerprint)");
   }
   return m;
 }
@@ -33,9 +104,7 @@ struct PlantSample {
 }  // namespace
 
 LogTrace read_lcm_log_trace(const std::filesystem::path& path) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error(path.string() + ": no such file");
-  lcm::LogFile log(path.string(), "r");
-  if (!log.good()) throw std::runtime_error(path.string() + ": cannot open as an LCM log");
+  LogReader log(path);
 
   LogTrace out;
   std::vector<PlantSample> samples;
@@ -43,12 +112,12 @@ LogTrace read_lcm_log_trace(const std::filesystem::path& path) {
   // Events are in log order; a tcu_state logged after a plant_state of the same time still
   // belongs to it, so the join compares times, not only the order.
   std::vector<amtcal_lcm::tcu_state> tcu_messages;
-  for (const lcm::LogEvent* e = log.readNextEvent(); e != nullptr; e = log.readNextEvent()) {
+  for (std::optional<LogEvent> e = log.next(); e; e = log.next()) {
     if (e->channel == kPlantStateChannel) {
-      samples.push_back(PlantSample{decode_event<amtcal_lcm::plant_state>(*e, path), std::nullopt});
+      samples.push_back(PlantSample{decode_event<amtcal_lcm::plant_state>(*e, log.name()), std::nullopt});
       ++out.plant_messages;
     } else if (e->channel == kTcuStateChannel) {
-      tcu_messages.push_back(decode_event<amtcal_lcm::tcu_state>(*e, path));
+      tcu_messages.push_back(decode_event<amtcal_lcm::tcu_state>(*e, log.name()));
       ++out.tcu_messages;
     } else {
       ++out.other_events;

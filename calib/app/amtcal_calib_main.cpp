@@ -1,27 +1,21 @@
 // amtcal-calib: the one calibration executable. Subcommands (one file each, commands.hpp):
-// evaluate, compare, tune, optimize, campaign. Exit code 0 = success, 1 = the job
-// ran but its result is a failure, 2 = bad input (file, line, field in the message), 128 + n =
-// a long job stopped by signal n at a safe point (130 SIGINT, 143 SIGTERM; stop_signals.hpp).
+// evaluate, compare, tune, optimize, campaign. Exit codes as every amtcal executable
+// (calib/cli/command_line.hpp, README "Exit codes"); long jobs stopped by SIGINT/SIGTERM at a
+// safe point exit 128 + n (stop_signals.hpp).
 #include <fmt/core.h>
 
-#include <csignal>
-#include <fstream>
-#include <sstream>
+#include <string>
 #include <vector>
 
-#include "amtcal/calib/formats/input_error.hpp"
-#include "amtcal/calib/jobs/stop_request.hpp"
+#include "amtcal/calib/cli/command_line.hpp"
 #include "commands.hpp"
-#include "stop_signals.hpp"
 
 namespace amtcal::calib::app {
 
-std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, 0, "", "cannot open for reading");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
+void add_job_options(CLI::App& cmd, std::string& config_path, const std::string& config_help, std::string& out_dir,
+                     const std::string& out_help) {
+  cmd.add_option("--config", config_path, config_help)->required()->check(cli::input_file());
+  cmd.add_option("--out", out_dir, out_help)->required()->check(cli::output_directory());
 }
 
 }  // namespace amtcal::calib::app
@@ -33,23 +27,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   const std::vector<Command> commands{add_evaluate_command(app), add_compare_command(app), add_tune_command(app),
                                       add_optimize_command(app), add_campaign_command(app)};
-  CLI11_PARSE(app, argc, argv);
-  try {
+  return amtcal::calib::cli::run_main(app, argc, argv, [&] {
     for (const Command& c : commands) {
       if (c.app->parsed()) return c.run();
     }
-  } catch (const amtcal::calib::jobs::Interrupted& e) {
-    const int sig = e.signal_number();
-    const std::string name = sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "signal " + std::to_string(sig);
-    fmt::print(stderr, "amtcal-calib: interrupted by {}: {}\n", name, e.what());
-    return interrupted_exit_code(sig);
-  } catch (const amtcal::calib::InputError& e) {
-    fmt::print(stderr, "amtcal-calib: {}\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "amtcal-calib: error: {}\n", e.what());
-    return 2;
-  }
-  fmt::print("{}", app.help());
-  return 0;
+    fmt::print("{}", app.help());
+    return 0;
+  });
 }

@@ -6,15 +6,15 @@
 //   --calibration FILE: the actuator calibration file (docs/TUNING.md) instead of the compiled-in
 //   default; --controller / --compare then switch only its controller flags.
 // Exit code 0 = every shift completed, 1 = a shift failed (the reason is printed),
-// 2 = bad input (file:line:column: field: reason).
+// 2 = bad input (file:line:column: field: reason, or the option); calib/cli/command_line.hpp.
 #include <fmt/core.h>
-#include <CLI/CLI.hpp>
 
 #include <filesystem>
 #include <memory>
 #include <optional>
 
 #include "amtcal/bus/node_telemetry.hpp"
+#include "amtcal/calib/cli/command_line.hpp"
 #include "amtcal/calib/formats/actuator_calibration_csv.hpp"
 #include "amtcal/calib/formats/atomic_file.hpp"
 #include "amtcal/calib/formats/input_error.hpp"
@@ -173,41 +173,32 @@ int main(int argc, char** argv) {
   CLI::App app{"amtcal-sil: the TCU actuator control against the plant, one synchronizer shift (docs/SCENARIOS.md)"};
   Options o;
   app.add_option("--scenario", o.scenario_path,
-                 "scenario file (TOML, docs/SCENARIOS.md); default: thesis 1->2, (92, 182, 84) ms");
+                 "scenario file (TOML, docs/SCENARIOS.md); default: thesis 1->2, (92, 182, 84) ms")
+      ->check(cli::input_file());
   app.add_option("--t1", o.t1, "pre-synchronization duration t1, ms")
-      ->check(CLI::Range(kMinTrajectoryDuration_ms, kMaxTrajectoryDuration_ms));
+      ->check(cli::finite_range(kMinTrajectoryDuration_ms, kMaxTrajectoryDuration_ms));
   app.add_option("--t2", o.t2, "synchronization duration t2, ms")
-      ->check(CLI::Range(kMinTrajectoryDuration_ms, kMaxTrajectoryDuration_ms));
+      ->check(cli::finite_range(kMinTrajectoryDuration_ms, kMaxTrajectoryDuration_ms));
   app.add_option("--t3", o.t3, "post-synchronization duration t3, ms")
-      ->check(CLI::Range(kMinTrajectoryDuration_ms, kMaxTrajectoryDuration_ms));
+      ->check(cli::finite_range(kMinTrajectoryDuration_ms, kMaxTrajectoryDuration_ms));
   app.add_option("--controller", o.controller, "synchronizer position controller")
       ->check(CLI::IsMember({"asmc", "asmc-nofuzzy", "asmc-nosmpc", "pi"}));
   app.add_flag("--noise", o.noise, "sensor noise (Fig. 3.28 position noise and the other channels)");
-  app.add_option("--seed", o.seed, "sensor-noise seed");
+  app.add_option("--seed", o.seed, "sensor-noise seed")->check(cli::non_negative_integer(kMaxNoiseSeed));
   app.add_option("--signals", o.signals, "extra trace signals, comma separated, or 'all'");
   app.add_flag("--json", o.json, "print the criteria as one JSON object per shift (units in the keys)");
-  app.add_option("--out", o.out_path, "CSV trace to write (docs/TRACE_FORMAT.md)");
+  app.add_option("--out", o.out_path, "CSV trace to write (docs/TRACE_FORMAT.md)")->check(cli::output_file());
   app.add_option("--lcm-url", o.lcm_url, "also publish each shift on this LCM URL (memq://, file://; docs/BUSES.md)");
   app.add_option("--calibration", o.calibration_path,
-                 "actuator calibration file (CSV, docs/TUNING.md); default: the one compiled into the TCU");
+                 "actuator calibration file (CSV, docs/TUNING.md); default: the one compiled into the TCU")
+      ->check(cli::input_file());
   app.add_option("--acceleration", o.acceleration,
                  "a(t) of D, apos, jpos, jneg: seat (default) or output-speed (derived from the output shaft speed "
                  "as on the thesis's bench, Table 6.3)")
       ->check(CLI::IsMember({"seat", "output-speed"}));
   app.add_flag("--compare", o.compare, "controller comparison (Tables 3.6/3.7, Fig. 3.26/3.27) instead of one shift");
-  CLI11_PARSE(app, argc, argv);
-  try {
-    if (o.compare) return run_compare(o);
-    if (o.out_path.empty()) {
-      fmt::print(stderr, "amtcal-sil: --out TRACE.csv is required\n");
-      return 2;
-    }
-    return run_shifts(o);
-  } catch (const InputError& e) {
-    fmt::print(stderr, "amtcal-sil: {}\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "amtcal-sil: error: {}\n", e.what());
-    return 2;
-  }
+  app.callback([&o] {
+    if (!o.compare && o.out_path.empty()) throw CLI::RequiredError("--out TRACE.csv (unless --compare)");
+  });
+  return cli::run_main(app, argc, argv, [&] { return o.compare ? run_compare(o) : run_shifts(o); });
 }

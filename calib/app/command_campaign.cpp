@@ -7,8 +7,10 @@
 #include <memory>
 #include <optional>
 
+#include "amtcal/calib/cli/command_line.hpp"
 #include "amtcal/calib/formats/config.hpp"
 #include "amtcal/calib/formats/input_error.hpp"
+#include "amtcal/calib/formats/input_file.hpp"
 #include "amtcal/calib/jobs/campaign_config.hpp"
 #include "amtcal/calib/jobs/campaign_job.hpp"
 #include "amtcal/calib/jobs/campaign_mpi.hpp"
@@ -37,7 +39,7 @@ std::string utc_now_iso8601() {
 
 int run_campaign_job(const CampaignOptions& o, jobs::PointDistribution& distribution, unsigned threads,
                      const jobs::StopPoll& stop) {
-  const std::string text = read_text_file(o.config_path);
+  const std::string text = read_input_file(o.config_path);
   ConfigFile config = ConfigFile::parse(text, o.config_path);
   jobs::CampaignSettings settings = jobs::read_campaign_settings(config);
   settings.threads = threads;
@@ -66,7 +68,7 @@ int run_campaign_command(const CampaignOptions& o) {
     std::optional<unsigned> threads;
     if (o.threads_given) threads = o.threads;
     if (!threads) {
-      ConfigFile config = ConfigFile::parse(read_text_file(o.config_path), o.config_path);
+      ConfigFile config = ConfigFile::parse(read_input_file(o.config_path), o.config_path);
       threads = jobs::read_campaign_settings(config).threads;
     }
     jobs::LocalDistribution local(*threads);
@@ -77,7 +79,7 @@ int run_campaign_command(const CampaignOptions& o) {
   try {
     unsigned threads = o.threads;
     if (!o.threads_given) {
-      ConfigFile config = ConfigFile::parse(read_text_file(o.config_path), o.config_path);
+      ConfigFile config = ConfigFile::parse(read_input_file(o.config_path), o.config_path);
       threads = jobs::read_campaign_settings(config).threads;
     }
     jobs::MpiDistribution mpi(session, threads);
@@ -99,16 +101,16 @@ Command add_campaign_command(CLI::App& parent) {
   auto o = std::make_shared<CampaignOptions>();
   CLI::App* cmd = parent.add_subcommand(
       "campaign", "Optimize a grid of operating points; write trajectory maps (CSV, DCM), fronts and a summary");
-  cmd->add_option("--config", o->config_path, "TOML campaign file (docs/CALIBRATION.md)")->required();
-  cmd->add_option("--out", o->out_dir, "output directory (created; finished points in DIR/state are reused)")
-      ->required();
+  add_job_options(*cmd, o->config_path, "TOML campaign file (docs/CALIBRATION.md)", o->out_dir,
+                  "output directory (created; finished points in DIR/state are reused)");
   cmd->add_option_function<unsigned>(
          "--threads", [o](unsigned n) { o->threads = n, o->threads_given = true; },
          "operating points run at once per process (0 = hardware threads); default [campaign] threads")
       ->check(CLI::Range(0U, 256U));
-  cmd->add_option(
-      "--created", o->created,
-      "the maps' 'created' timestamp (ISO 8601); default: now (UTC). Fixed values give byte-identical maps");
+  cmd->add_option("--created", o->created,
+                  "the maps' 'created' timestamp (ISO 8601 date or date-time); default: now (UTC). Fixed values give "
+                  "byte-identical maps")
+      ->check(cli::iso8601());
   return {cmd, [o] { return run_campaign_command(*o); }};
 }
 

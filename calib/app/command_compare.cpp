@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "amtcal/calib/formats/config.hpp"
+#include "amtcal/calib/formats/input_file.hpp"
 #include "amtcal/calib/jobs/compare_job.hpp"
 #include "commands.hpp"
 
@@ -17,7 +18,7 @@ struct CompareOptions {
 };
 
 int run_compare_command(const CompareOptions& o) {
-  const std::string text = read_text_file(o.config_path);
+  const std::string text = read_input_file(o.config_path);
   ConfigFile config = ConfigFile::parse(text, o.config_path);
   const jobs::CompareSettings settings = jobs::read_compare_settings(config);
   const jobs::CompareOutcome outcome = jobs::run_compare(settings, [](const std::string& line) {
@@ -35,8 +36,8 @@ Command add_compare_command(CLI::App& parent) {
   auto o = std::make_shared<CompareOptions>();
   CLI::App* cmd = parent.add_subcommand(
       "compare", "Run NSGA-II, SPEA2, NNIA, MLIA, MLIA (GP-HM) with equal settings and seeds; write compare.csv");
-  cmd->add_option("--config", o->config_path, "TOML job file ([compare] table, docs/MOO.md)")->required();
-  cmd->add_option("--out", o->out_dir, "output directory (created; files replaced atomically)")->required();
+  add_job_options(*cmd, o->config_path, "TOML job file ([compare] table, docs/MOO.md)", o->out_dir,
+                  "output directory (created; files replaced atomically)");
   return {cmd, [o] { return run_compare_command(*o); }};
 }
 

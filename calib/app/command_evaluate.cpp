@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 
+#include "amtcal/calib/cli/command_line.hpp"
 #include "amtcal/calib/formats/trace_csv.hpp"
 #include "amtcal/calib/quality/criteria_report.hpp"
 #include "commands.hpp"
@@ -46,17 +47,21 @@ Command add_evaluate_command(CLI::App& parent) {
   auto o = std::make_shared<EvaluateOptions>();
   CLI::App* cmd =
       parent.add_subcommand("evaluate", "Shift-quality criteria (thesis ch. 4) of a CSV trace (docs/TRACE_FORMAT.md)");
-  cmd->add_option("trace", o->trace_path, "CSV trace file")->required();
+  cmd->add_option("trace", o->trace_path, "CSV trace file")->required()->check(cli::input_file());
   cmd->add_flag("--json", o->json, "print the criteria as one JSON object (units in the keys)");
-  cmd->add_option("--neutral-mm", o->neutral_mm, "neutral position, overrides the file's metadata");
-  cmd->add_option("--sync-mm", o->sync_mm, "synchronization position, overrides the file's metadata");
-  cmd->add_option("--end-mm", o->end_mm, "end (engaged) position, overrides the file's metadata");
-  cmd->add_option("--synchronized-rad-s", o->synchronized_rad_s, "|delta omega| counted as synchronized");
+  cmd->add_option("--neutral-mm", o->neutral_mm, "neutral position, overrides the file's metadata")
+      ->check(cli::finite());
+  cmd->add_option("--sync-mm", o->sync_mm, "synchronization position, overrides the file's metadata")
+      ->check(cli::finite());
+  cmd->add_option("--end-mm", o->end_mm, "end (engaged) position, overrides the file's metadata")->check(cli::finite());
+  cmd->add_option("--synchronized-rad-s", o->synchronized_rad_s, "|delta omega| counted as synchronized")
+      ->check(cli::positive());
   cmd->add_option("--dog-contact-mm", o->dog_contact_mm,
-                  "where the sleeve meets the gear's dogs (sensor frame): evaluates dw_at_engagement_rad_s");
+                  "where the sleeve meets the gear's dogs (sensor frame): evaluates dw_at_engagement_rad_s")
+      ->check(cli::finite());
   cmd->add_option("--max-dw-at-engagement-rad-s", o->max_dw_at_engagement_rad_s,
                   "largest |delta omega| the dogs may meet with (default 8)")
-      ->check(CLI::PositiveNumber);
+      ->check(cli::positive());
   cmd->add_option("--k-sign", o->k_sign, "-1 upshift, +1 downshift (default: from the sign of delta omega)")
       ->check(CLI::IsMember({-1, 1}));
   cmd->add_option("--acceleration", o->acceleration,

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "amtcal/calib/formats/config.hpp"
+#include "amtcal/calib/formats/input_file.hpp"
 #include "amtcal/calib/jobs/optimize_job.hpp"
 #include "commands.hpp"
 #include "stop_signals.hpp"
@@ -20,7 +21,7 @@ struct OptimizeOptions {
 };
 
 int run_optimize_command(const OptimizeOptions& o) {
-  const std::string text = read_text_file(o.config_path);
+  const std::string text = read_input_file(o.config_path);
   ConfigFile config = ConfigFile::parse(text, o.config_path);
   const jobs::OptimizeSettings settings = jobs::read_optimize_settings(config);
   const StopSignals signals;  // SIGINT/SIGTERM: stop after the next checkpoint, outputs as they were
@@ -55,8 +56,8 @@ Command add_optimize_command(CLI::App& parent) {
   auto o = std::make_shared<OptimizeOptions>();
   CLI::App* cmd = parent.add_subcommand(
       "optimize", "MLIA (GP-HM) on the SiL shift: the (D, tsyn) Pareto front of (t1, t2, t3) and the mode picks");
-  cmd->add_option("--config", o->config_path, "TOML job file ([optimize] table, docs/MOO.md)")->required();
-  cmd->add_option("--out", o->out_dir, "output directory (created; files replaced atomically)")->required();
+  add_job_options(*cmd, o->config_path, "TOML job file ([optimize] table, docs/MOO.md)", o->out_dir,
+                  "output directory (created; files replaced atomically)");
   cmd->add_flag("--resume", o->resume, "continue from DIR/checkpoint.json (same config; threads may differ)");
   return {cmd, [o] { return run_optimize_command(*o); }};
 }

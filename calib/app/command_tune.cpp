@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "amtcal/calib/formats/config.hpp"
+#include "amtcal/calib/formats/input_file.hpp"
 #include "amtcal/calib/jobs/tune_job.hpp"
 #include "commands.hpp"
 #include "stop_signals.hpp"
@@ -34,7 +35,7 @@ void print_progress(const jobs::TuneProgress& p) {
 }
 
 int run_tune_command(const TuneOptions& o) {
-  const std::string text = read_text_file(o.config_path);
+  const std::string text = read_input_file(o.config_path);
   ConfigFile config = ConfigFile::parse(text, o.config_path);
   const jobs::TuneSettings settings = jobs::read_tune_settings(config);
   const StopSignals signals;  // SIGINT/SIGTERM: stop at a safe point, DIR as it was
@@ -57,8 +58,8 @@ Command add_tune_command(CLI::App& parent) {
   auto o = std::make_shared<TuneOptions>();
   CLI::App* cmd = parent.add_subcommand(
       "tune", "GA controller tuning (thesis §3.3.2: SMSC+FSMPC, SMPC, fuzzy rules); writes calibration.csv");
-  cmd->add_option("--config", o->config_path, "TOML job file ([tune] table, docs/TUNING.md)")->required();
-  cmd->add_option("--out", o->out_dir, "output directory (replaced as a whole when the job succeeds)")->required();
+  add_job_options(*cmd, o->config_path, "TOML job file ([tune] table, docs/TUNING.md)", o->out_dir,
+                  "output directory (replaced as a whole when the job succeeds)");
   cmd->add_flag("--quiet", o->quiet, "no per-generation progress");
   return {cmd, [o] { return run_tune_command(*o); }};
 }

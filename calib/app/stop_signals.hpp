@@ -1,7 +1,8 @@
 // SIGINT/SIGTERM for amtcal-calib's long jobs (tune, optimize, campaign): the first signal only
 // sets a flag (the handler does nothing else, so it is async-signal-safe) and the job stops at
 // its next safe point (jobs/stop_request.hpp), removes its temporary directory and leaves the
-// output directory as it was; amtcal-calib then exits 128 + signal (130 SIGINT, 143 SIGTERM).
+// output directory as it was; amtcal-calib then exits 128 + signal (130 SIGINT, 143 SIGTERM;
+// calib/cli/command_line.hpp).
 // The handler is installed with SA_RESETHAND: a second identical signal, while the job still
 // runs to its safe point, gets the default action and ends the process at once.
 #ifndef AMTCAL_CALIB_APP_STOP_SIGNALS_HPP
@@ -32,9 +33,6 @@ class StopSignals {
   struct sigaction previous_int_ {};
   struct sigaction previous_term_ {};
 };
-
-/// The exit status of a job stopped by signal_number (the shell's 128 + n convention).
-constexpr int interrupted_exit_code(int signal_number) { return 128 + signal_number; }
 
 }  // namespace amtcal::calib::app
 

@@ -16,11 +16,11 @@ from; the ctest CalibrationFile.GeneratorAgreesWithTheReaderOnEveryBadFile feeds
 files, CalibrationFile.GeneratorListsTheFieldsOfTheCppTable compares the two lists.
 On any error the message reads  file:line:column: field: reason  and the exit code is 2.
 """
-import argparse
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import amtcal_cli  # noqa: E402
 from amtcal_csv_file import BLANKS, FileError, Metadata, parse_number, read_lines, split_fields, write_atomically  # noqa: E402,E501
 from amtcal_schema import DEFAULT_SCHEMA, SchemaError, csv_constraints, csv_fields, f32, load  # noqa: E402
 
@@ -187,8 +187,8 @@ def generate(cal, fields, source):
 
 
 def main(argv):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--out", help="generated C++ header (omit with --check)")
+    ap = amtcal_cli.ArgumentParser(prog="amtcal_calgen", description=__doc__)
+    ap.add_argument("--out", type=amtcal_cli.output_file, help="generated C++ header (omit with --check)")
     ap.add_argument("--check", action="store_true", help="only validate the file")
     ap.add_argument("--schema", default=DEFAULT_SCHEMA, help="calibration schema (tcu/calibration/schema.toml)")
     ap.add_argument("--list-fields", action="store_true", help="print the field list and exit")
@@ -219,4 +219,4 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    amtcal_cli.run(main, "amtcal_calgen")

@@ -10,10 +10,12 @@ import os
 import re
 import tempfile
 
+from amtcal_cli import BadInput
+
 BLANKS = " \t"
 
 
-class FileError(Exception):
+class FileError(BadInput):
     def __init__(self, path, line, column, field, reason):
         where = path
         if line:
@@ -49,13 +51,16 @@ def parse_number(text, path, line, column, field, lo, hi):
 
 
 def read_lines(path):
-    """The lines of a UTF-8 text file; FileError if unreadable.
-    Policy: a UTF-8 byte-order mark is skipped; LF and CRLF line ends are both accepted."""
+    """The lines of a UTF-8 text file; FileError if unreadable ("is a directory", "cannot read:
+    reason", as calib/formats/input_file.hpp). Policy: a UTF-8 byte-order mark is skipped; LF and
+    CRLF line ends are both accepted."""
     try:
         with open(path, "rb") as f:
             raw = f.read()
+    except IsADirectoryError:
+        raise FileError(path, 0, 0, "", "is a directory")
     except OSError as e:
-        raise FileError(path, 0, 0, "", f"cannot open for reading: {e.strerror}")
+        raise FileError(path, 0, 0, "", f"cannot read: {e.strerror}")
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as e:

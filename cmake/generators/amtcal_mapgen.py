@@ -10,11 +10,11 @@ the exit code is 2 and the output file is left untouched (written atomically oth
 The run-time loader for SiL (calib/formats/map_csv) implements the same format; a ctest checks both
 accept and reject the same files.
 """
-import argparse
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import amtcal_cli  # noqa: E402
 import amtcal_schema  # noqa: E402
 from amtcal_csv_file import BLANKS, FileError, Metadata, parse_number, read_lines, split_fields, write_atomically  # noqa: E402,E501
 
@@ -204,8 +204,8 @@ def generate(maps, sources):
 
 
 def main(argv):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--out", help="generated C++ source (omit with --check)")
+    ap = amtcal_cli.ArgumentParser(prog="amtcal_mapgen", description=__doc__)
+    ap.add_argument("--out", type=amtcal_cli.output_file, help="generated C++ source (omit with --check)")
     ap.add_argument("--check", action="store_true", help="only validate the maps")
     ap.add_argument("maps", nargs="*", help="trajectory map CSV files")
     args = ap.parse_args(argv)
@@ -229,4 +229,4 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    amtcal_cli.run(main, "amtcal_mapgen")

@@ -82,7 +82,7 @@ TEST(Config, MissingFileIsAnInputError) {
     (void)ConfigFile::load("/nonexistent/job.toml");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/job.toml: cannot open for reading");
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/job.toml: cannot read: No such file or directory");
   }
 }
 

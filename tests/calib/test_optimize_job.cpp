@@ -133,7 +133,7 @@ TEST(OptimizeJob, BadConfigOnTheCommandLineExitsTwoAndLeavesOutputUntouched) {
   write_file_atomically(dir / "ok.toml", kSmall);
   const CliResult q = run_cli("optimize --resume --config " + (dir / "ok.toml").string() + " --out " + dir.string());
   EXPECT_EQ(q.exit_code, 2) << q.out;
-  EXPECT_NE(q.out.find("checkpoint.json: cannot open for reading"), std::string::npos) << q.out;
+  EXPECT_NE(q.out.find("checkpoint.json: cannot read: No such file or directory"), std::string::npos) << q.out;
   EXPECT_EQ(read_text(dir / "pareto.csv"), "earlier result\n");
 }
 

@@ -142,7 +142,7 @@ TEST(TuneJob, BadConfigsExitTwoAndLeaveTheOutputUntouched) {
   const CliResult missing =
       run_cli("tune --config " + (scratch() / "missing.toml").string() + " --out " + out.string());
   EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_NE(missing.out.find("missing.toml: cannot open for reading"), std::string::npos) << missing.out;
+  EXPECT_NE(missing.out.find("missing.toml: cannot read: No such file or directory"), std::string::npos) << missing.out;
   expect_untouched(out);
 }
 

@@ -1,6 +1,14 @@
 """Readers shared by the plot scripts: amtcal's CSV files (traces, fronts, maps) carry
-'# key=value' metadata comments, a header row and numeric or text columns."""
+'# key=value' metadata comments, a header row and numeric or text columns. A file they cannot
+use raises amtcal_cli.BadInput (exit code 2 through amtcal_cli.run)."""
 import csv
+import os
+import sys
+
+# The command-line conventions every amtcal script shares live with the generators.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cmake", "generators"))
+import amtcal_cli  # noqa: E402
+from amtcal_cli import BadInput  # noqa: E402
 
 
 def read_commented_csv(path):
@@ -25,7 +33,7 @@ def read_commented_csv(path):
             else:
                 rows.append(dict(zip(header, (x.strip() for x in fields))))
     if header is None:
-        raise SystemExit(f"{path}: no header row")
+        raise BadInput(f"{path}: no header row")
     return meta, header, rows
 
 
@@ -33,7 +41,16 @@ def column(rows, name, path):
     try:
         return [float(r[name]) for r in rows]
     except KeyError:
-        raise SystemExit(f"{path}: column '{name}' missing")
+        raise BadInput(f"{path}: column '{name}' missing")
+    except ValueError as e:
+        raise BadInput(f"{path}: column '{name}': {e}")
+
+
+def metadata(meta, key, path):
+    """The value of metadata line '# key=value', or BadInput naming the file and key."""
+    if key not in meta:
+        raise BadInput(f"{path}: {key}: metadata line missing")
+    return meta[key]
 
 
 def agg_matplotlib():

@@ -6,18 +6,16 @@
 FRONT.csv is a campaign's fronts/<point>.csv (docs/CALIBRATION.md): columns t1_ms, t2_ms,
 t3_ms, D_m_s3, tsyn_ms, pick. Several files are drawn in one axes (one colour each).
 """
-import argparse
-import sys
 
-from amtcal_csv import agg_matplotlib, column, read_commented_csv
+from amtcal_csv import amtcal_cli, agg_matplotlib, column, read_commented_csv
 
 PICK_STYLE = {"comfort": ("o", "tab:green"), "middle": ("s", "tab:orange"), "sport": ("^", "tab:red")}
 
 
 def main(argv):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("fronts", nargs="+")
-    ap.add_argument("--out", required=True)
+    ap = amtcal_cli.ArgumentParser(prog="plot_front.py", description=__doc__)
+    ap.add_argument("fronts", nargs="+", type=amtcal_cli.input_file)
+    ap.add_argument("--out", required=True, type=amtcal_cli.output_file)
     a = ap.parse_args(argv)
     plt = agg_matplotlib()
     fig, ax = plt.subplots(figsize=(7, 5))
@@ -49,4 +47,4 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    amtcal_cli.run(main, "plot_front.py")

@@ -5,19 +5,19 @@ panels per mode with torque against shift speed), every cell annotated with its 
 
   plot_map.py MAP.csv --out map.png
 """
-import argparse
-import sys
 
-from amtcal_csv import agg_matplotlib, read_commented_csv
+from amtcal_csv import amtcal_cli, agg_matplotlib, read_commented_csv
+import amtcal_mapgen  # noqa: E402  (cmake/generators, on the path through amtcal_csv)
 
 MODES = ["comfort", "middle", "sport"]
 
 
 def main(argv):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("map")
-    ap.add_argument("--out", required=True)
+    ap = amtcal_cli.ArgumentParser(prog="plot_map.py", description=__doc__)
+    ap.add_argument("map", type=amtcal_cli.input_file)
+    ap.add_argument("--out", required=True, type=amtcal_cli.output_file)
     a = ap.parse_args(argv)
+    amtcal_mapgen.read_map(a.map)  # the TCU build's validation: what follows reads a valid map
     plt = agg_matplotlib()
     meta, header, rows = read_commented_csv(a.map)
     xs = [float(v) for v in meta["x_breakpoints"].split()]
@@ -60,4 +60,4 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    amtcal_cli.run(main, "plot_map.py")

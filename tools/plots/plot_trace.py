@@ -9,16 +9,14 @@ Required: time_s, gear_position_mm, sync_speed_difference_rad_s, seat_accel_m_s2
 present: gear_position_ref_mm, engine_speed_rpm, input_shaft_speed_rpm, output_shaft_speed_rpm,
 sync_stage, trajectory_phase, sync_request.
 """
-import argparse
-import sys
 
-from amtcal_csv import agg_matplotlib, column, read_commented_csv
+from amtcal_csv import amtcal_cli, agg_matplotlib, column, read_commented_csv
 
 
 def main(argv):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("trace")
-    ap.add_argument("--out", required=True)
+    ap = amtcal_cli.ArgumentParser(prog="plot_trace.py", description=__doc__)
+    ap.add_argument("trace", type=amtcal_cli.input_file)
+    ap.add_argument("--out", required=True, type=amtcal_cli.output_file)
     ap.add_argument("--title", default=None)
     a = ap.parse_args(argv)
     plt = agg_matplotlib()
@@ -68,4 +66,4 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    amtcal_cli.run(main, "plot_trace.py")

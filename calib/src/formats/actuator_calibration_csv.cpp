@@ -2,14 +2,13 @@
 
 #include <array>
 #include <charconv>
-#include <fstream>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <variant>
 
 #include "amtcal/calib/formats/csv_text.hpp"
 #include "amtcal/calib/formats/input_error.hpp"
+#include "amtcal/calib/formats/input_file.hpp"
 #include "amtcal/calib/formats/parse_number.hpp"
 #include "amtcal/tcu/actuator_calibration_ranges.hpp"
 
@@ -242,11 +241,7 @@ ActuatorCalibrationFile parse_actuator_calibration_csv(const std::string& text, 
 }
 
 ActuatorCalibrationFile read_actuator_calibration_csv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, 0, "", "cannot open for reading");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  return parse_actuator_calibration_csv(buf.str(), path.string());
+  return parse_actuator_calibration_csv(read_input_file(path), path.string());
 }
 
 std::string format_actuator_calibration_csv(const ActuatorCalibrationFile& file) {

@@ -4,10 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "amtcal/calib/formats/input_error.hpp"
+#include "amtcal/calib/formats/input_file.hpp"
 #include "amtcal/calib/formats/parse_number.hpp"
 
 namespace amtcal::calib {
@@ -262,12 +261,6 @@ ConfigFile ConfigFile::parse(std::string_view text, const std::string& name) {
   }
 }
 
-ConfigFile ConfigFile::load(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, 0, "", "cannot open for reading");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  return parse(buf.str(), path.string());
-}
+ConfigFile ConfigFile::load(const std::filesystem::path& path) { return parse(read_input_file(path), path.string()); }
 
 }  // namespace amtcal::calib

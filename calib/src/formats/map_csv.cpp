@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -10,6 +9,7 @@
 
 #include "amtcal/calib/formats/csv_text.hpp"
 #include "amtcal/calib/formats/input_error.hpp"
+#include "amtcal/calib/formats/input_file.hpp"
 #include "amtcal/calib/formats/parse_number.hpp"
 #include "amtcal/calib/formats/trajectory_duration_range.hpp"
 
@@ -274,11 +274,7 @@ TrajectoryMapFile parse_map_csv(const std::string& text, const std::string& name
 }
 
 TrajectoryMapFile read_map_csv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, 0, "", "cannot open for reading");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  return parse_map_csv(buf.str(), path.string());
+  return parse_map_csv(read_input_file(path), path.string());
 }
 
 namespace {

@@ -1,14 +1,13 @@
 #include "amtcal/calib/formats/trace_csv.hpp"
 
 #include <array>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 #include <variant>
 
 #include "amtcal/calib/formats/csv_text.hpp"
 #include "amtcal/calib/formats/input_error.hpp"
+#include "amtcal/calib/formats/input_file.hpp"
 #include "amtcal/calib/formats/parse_number.hpp"
 
 namespace amtcal::calib {
@@ -20,17 +19,22 @@ constexpr const char* kFactorKey = "output_speed_to_road_m_rad";
 constexpr const char* kEvaluateFromKey = "evaluate_from_s";
 constexpr const char* kDogContactKey = "dog_contact_position_mm";
 
-// Metadata lines "# key=value" set evaluation settings.
+// Metadata lines "# key=value" set evaluation settings. Positions may be any number; the
+// tolerances and speed thresholds are magnitudes, so they must be positive.
 using SettingField = double EvaluationSettings::*;
-const std::map<std::string, SettingField, std::less<>>& metadata_fields() {
-  static const std::map<std::string, SettingField, std::less<>> fields{
-      {"neutral_position_mm", &EvaluationSettings::neutral_position_mm},
-      {"sync_position_mm", &EvaluationSettings::sync_position_mm},
-      {"end_position_mm", &EvaluationSettings::end_position_mm},
-      {"leave_neutral_tolerance_mm", &EvaluationSettings::leave_neutral_tolerance_mm},
-      {"end_tolerance_mm", &EvaluationSettings::end_tolerance_mm},
-      {"synchronized_speed_rad_s", &EvaluationSettings::synchronized_speed_rad_s},
-      {"max_dw_at_engagement_rad_s", &EvaluationSettings::max_dw_at_engagement_rad_s},
+struct MetadataField {
+  SettingField member;
+  bool positive;
+};
+const std::map<std::string, MetadataField, std::less<>>& metadata_fields() {
+  static const std::map<std::string, MetadataField, std::less<>> fields{
+      {"neutral_position_mm", {&EvaluationSettings::neutral_position_mm, false}},
+      {"sync_position_mm", {&EvaluationSettings::sync_position_mm, false}},
+      {"end_position_mm", {&EvaluationSettings::end_position_mm, false}},
+      {"leave_neutral_tolerance_mm", {&EvaluationSettings::leave_neutral_tolerance_mm, true}},
+      {"end_tolerance_mm", {&EvaluationSettings::end_tolerance_mm, true}},
+      {"synchronized_speed_rad_s", {&EvaluationSettings::synchronized_speed_rad_s, true}},
+      {"max_dw_at_engagement_rad_s", {&EvaluationSettings::max_dw_at_engagement_rad_s, true}},
   };
   return fields;
 }
@@ -41,11 +45,20 @@ double number_or_throw(const std::string& file, int line, int column, const std:
   return std::get<double>(parsed);
 }
 
-void read_metadata(const std::string& file, int line_no, std::string_view body, EvaluationSettings& settings) {
+/// Line of each metadata key read so far: a key given twice is an error, not an override.
+using SeenKeys = std::map<std::string, int, std::less<>>;
+
+void read_metadata(const std::string& file, int line_no, std::string_view body, EvaluationSettings& settings,
+                   SeenKeys& seen) {
   const std::size_t eq = body.find('=');
   if (eq == std::string_view::npos) return;  // a free comment
   const std::string key(trim_blanks(body.substr(0, eq)));
   const std::string_view value = trim_blanks(body.substr(eq + 1));
+  if (const auto first = seen.find(key); first != seen.end()) {
+    throw InputError(file, line_no, 0, key,
+                     "duplicate metadata key (first on line " + std::to_string(first->second) + ")");
+  }
+  seen.emplace(key, line_no);
   if (key == kFactorKey) {
     const double f = number_or_throw(file, line_no, 0, key, value);
     if (!(f > 0.0)) throw InputError(file, line_no, 0, key, "must be positive (r_wheel / i_final in m/rad)");
@@ -70,10 +83,12 @@ void read_metadata(const std::string& file, int line_no, std::string_view body, 
   const auto it = fields.find(key);
   if (it == fields.end()) {
     std::string known = std::string("k_sign, ") + kFactorKey + ", " + kEvaluateFromKey + ", " + kDogContactKey;
-    for (const auto& [name, member] : fields) known += ", " + name;
+    for (const auto& [name, field] : fields) known += ", " + name;
     throw InputError(file, line_no, 0, key, "unknown metadata key (known: " + known + ")");
   }
-  settings.*(it->second) = number_or_throw(file, line_no, 0, key, value);
+  const double v = number_or_throw(file, line_no, 0, key, value);
+  if (it->second.positive && !(v > 0.0)) throw InputError(file, line_no, 0, key, "must be positive");
+  settings.*(it->second.member) = v;
 }
 
 }  // namespace
@@ -87,12 +102,13 @@ TraceFile parse_trace_csv(const std::string& text, const std::string& name) {
   std::vector<Column> column_of_field;  // per CSV column: where it goes (nullptr: ignored column)
   std::vector<std::string> field_names;
   bool have_header = false;
+  SeenKeys metadata_lines;
   for (const CsvLine& l : csv_lines(text)) {
     const std::string_view line = l.text;
     const int line_no = l.number;
     if (trim_blanks(line).empty()) continue;
     if (trim_blanks(line).front() == '#') {
-      read_metadata(name, line_no, trim_blanks(line).substr(1), out.settings);
+      read_metadata(name, line_no, trim_blanks(line).substr(1), out.settings, metadata_lines);
       continue;
     }
     const std::vector<CsvField> fields = split_csv_fields(line);
@@ -167,12 +183,7 @@ void check_acceleration_source(const TraceFile& file) {
 }
 
 TraceFile read_trace_csv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, 0, "", "cannot open for reading");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) throw InputError(path.string(), 0, 0, "", "read error");
-  return parse_trace_csv(buf.str(), path.string());
+  return parse_trace_csv(read_input_file(path), path.string());
 }
 
 std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& settings) {
@@ -182,8 +193,8 @@ std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& 
 std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& settings,
                              const std::vector<ExtraColumn>& extra) {
   std::string s = "# amtcal-trace 1 (docs/TRACE_FORMAT.md)\n";
-  for (const auto& [key, member] : metadata_fields())
-    s += "# " + key + "=" + format_double_exact(settings.*member) + "\n";
+  for (const auto& [key, field] : metadata_fields())
+    s += "# " + key + "=" + format_double_exact(settings.*(field.member)) + "\n";
   if (settings.k_sign) s += "# k_sign=" + std::to_string(*settings.k_sign) + "\n";
   if (settings.output_speed_to_road_m_rad) {
     s += std::string("# ") + kFactorKey + "=" + format_double_exact(*settings.output_speed_to_road_m_rad) + "\n";

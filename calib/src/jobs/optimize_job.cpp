@@ -4,13 +4,12 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "amtcal/calib/formats/atomic_file.hpp"
 #include "amtcal/calib/formats/csv_text.hpp"
 #include "amtcal/calib/formats/input_error.hpp"
+#include "amtcal/calib/formats/input_file.hpp"
 #include "amtcal/calib/formats/parse_number.hpp"
 #include "amtcal/calib/opt/batch_evaluator.hpp"
 #include "amtcal/calib/opt/moo_algorithms.hpp"
@@ -112,11 +111,10 @@ struct Checkpoint {
 
 Checkpoint read_checkpoint(const std::filesystem::path& path, const OptimizeSettings& s) {
   const std::string file = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(file, 0, 0, "", "cannot open for reading (nothing to resume)");
+  const std::string text = read_input_file(path);
   nlohmann::json j;
   try {
-    in >> j;
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file, 0, 0, "", std::string("not a checkpoint: ") + e.what());
   }

@@ -1,6 +1,5 @@
 #include "amtcal/calib/sil/scenario.hpp"
 
-#include <limits>
 #include <stdexcept>
 
 #include "amtcal/calib/formats/config.hpp"
@@ -52,7 +51,7 @@ Scenario read(ConfigFile& file) {
   } else if (auto sensors = root.optional_table("sensors")) {
     s.run.noise = sensors->boolean_or("noise", s.run.noise);
     s.run.seed =
-        static_cast<std::uint64_t>(sensors->integer_or("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+        static_cast<std::uint64_t>(sensors->integer_or("seed", 1, 0, static_cast<std::int64_t>(kMaxNoiseSeed)));
     sensors->finish();
   }
   if (auto trace = root.optional_table("trace")) {

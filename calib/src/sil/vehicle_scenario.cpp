@@ -6,7 +6,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 
 #include "amtcal/tcu/diagnostic_events.hpp"
 
@@ -105,7 +104,7 @@ VehicleScenario read_vehicle_scenario(ConfigTable& root) {
   base.after_shift_ms = static_cast<int>(v.integer_or("after_shift_ms", 100, 0, 10000));
   base.battery_voltage_V = v.number_or("battery_voltage_V", 13.5, Range{6.0, 16.0});
   base.noise = v.boolean_or("noise", false);
-  base.seed = static_cast<std::uint64_t>(v.integer_or("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+  base.seed = static_cast<std::uint64_t>(v.integer_or("seed", 1, 0, static_cast<std::int64_t>(kMaxNoiseSeed)));
   const std::vector<std::string> shifts =
       v.strings("shifts", {"1-2", "2-3", "3-4", "4-5", "5-4", "4-3", "3-2", "2-1"}, 1, 8);
   if (base.launch_from_standstill && (shifts.size() != 1 || shifts.front() != "1-2")) {

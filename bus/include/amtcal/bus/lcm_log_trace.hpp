@@ -23,8 +23,11 @@ struct LogTrace {
 /// sample is dropped and counted); when the log holds any tcu_state, plant samples before
 /// the first one are dropped (their TCU columns are unknown) and sync_request is written;
 /// gear_position_ref_mm is written only when every joined tcu_state carries a valid one.
-/// Throws std::runtime_error naming the file and event number for an unreadable log or a
-/// message that does not decode (wrong type or fingerprint on a known channel).
+/// The log is read whole and every event header is checked against the bytes that follow (a
+/// length beyond the end of the file, a bad sync word or channel length is an error, not a
+/// crash). Throws calib::InputError naming the file, the event and its byte offset for an
+/// unreadable or malformed log, or a message that does not decode (wrong type or fingerprint on
+/// a known channel).
 LogTrace read_lcm_log_trace(const std::filesystem::path& log_path);
 
 }  // namespace amtcal::bus

@@ -18,6 +18,9 @@
 
 namespace amtcal::bus {
 
+/// The longest --duration-s a node executable accepts (one day).
+inline constexpr double kMaxNodeRunTime_s = 86400.0;
+
 struct NodeBus {
   std::unique_ptr<CanChannel> node, peer;
   CanStatus status;

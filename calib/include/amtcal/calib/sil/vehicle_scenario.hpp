@@ -5,6 +5,8 @@
 #ifndef AMTCAL_CALIB_VEHICLE_SCENARIO_HPP
 #define AMTCAL_CALIB_VEHICLE_SCENARIO_HPP
 
+#include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +15,9 @@
 #include "amtcal/calib/sil/vehicle_shift.hpp"
 
 namespace amtcal::calib {
+
+/// The largest sensor-noise seed a scenario file or --seed accepts: TOML integers are int64.
+inline constexpr std::uint64_t kMaxNoiseSeed = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
 
 struct VehicleExpectation {
   bool completes = true;  ///< every run's shift ends synchronized (target engaged, clutch closed, n_e = n1)
