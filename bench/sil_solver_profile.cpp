@@ -168,29 +168,24 @@ int main(int argc, char** argv) {
 namespace {
 
 int profile(const ProfileOptions& o) {
-  const double rtol = o.rtol, atol_scale = o.atol_scale;
-  const int replays = o.replays, max_order = o.max_order, dirk_table = o.dirk_table;
-  const bool quiet = o.quiet, reinit = o.reinit, bdf = o.bdf;
-  const std::vector<double>& t_ms = o.t_ms;
-  const std::string& calibration_path = o.calibration_path;
   plant::PlantParams params = plant::lupo_amt_parameters();
-  if (rtol > 0.0) params.solver.relative_tolerance = rtol;
-  if (atol_scale > 0.0) params.solver.absolute_tolerance_scale = atol_scale;
-  if (reinit) params.solver.input_change = plant::SolverParams::InputChange::Reinitialize;
-  if (max_order > 0) params.solver.max_order = max_order;
-  if (bdf) params.solver.method = plant::IntegrationMethod::CvodeBdf;
-  if (dirk_table > 0) {
+  if (o.rtol > 0.0) params.solver.relative_tolerance = o.rtol;
+  if (o.atol_scale > 0.0) params.solver.absolute_tolerance_scale = o.atol_scale;
+  if (o.reinit) params.solver.input_change = plant::SolverParams::InputChange::Reinitialize;
+  if (o.max_order > 0) params.solver.max_order = o.max_order;
+  if (o.bdf) params.solver.method = plant::IntegrationMethod::CvodeBdf;
+  if (o.dirk_table > 0) {
     params.solver.method = plant::IntegrationMethod::ArkodeDirk;
-    params.solver.dirk_table = dirk_table;
+    params.solver.dirk_table = o.dirk_table;
   }
 
   calib::SyncShiftRun run;
-  run.t1_ms = t_ms[0];
-  run.t2_ms = t_ms[1];
-  run.t3_ms = t_ms[2];
+  run.t1_ms = o.t_ms[0];
+  run.t2_ms = o.t_ms[1];
+  run.t3_ms = o.t_ms[2];
   run.stop_once_evaluated = true;  // what the optimizers simulate
-  if (!calibration_path.empty()) {
-    run.calibration = calib::read_actuator_calibration_csv(calibration_path).calibration;  // durations: run's
+  if (!o.calibration_path.empty()) {
+    run.calibration = calib::read_actuator_calibration_csv(o.calibration_path).calibration;  // durations: run's
   }
   calib::SyncShiftBench bench(params, calib::SyncBenchSetup{});  // settles the plant: after the input checks
   calib::TraceRecorder recorder({"trajectory_phase"});
@@ -254,7 +249,7 @@ int profile(const ProfileOptions& o) {
   std::printf("total  %5zu %6ld %6.2f %5ld %6ld %4ld %4ld %5ld %7ld\n", rec.size(), total.steps,
               static_cast<double>(total.steps) / static_cast<double>(rec.size()), total.rhs, total.setups, total.jac,
               total.etf, total.ncf, total.roots);
-  if (!quiet) {
+  if (!o.quiet) {
     std::printf("per ms: k phase steps etf ncf roots limiting dV1 dV2\n");
     for (std::size_t k = 0; k < rec.size(); ++k) {
       const MsRecord& m = rec[k];
@@ -263,8 +258,8 @@ int profile(const ProfileOptions& o) {
     }
   }
   double sink = 0.0;
-  for (int i = 0; i < replays; ++i) sink += replay_window(plant, bench.pre_shift().plant, inputs, nullptr, nullptr);
-  if (replays > 0) std::printf("replayed %d times (%g)\n", replays, sink);
+  for (int i = 0; i < o.replays; ++i) sink += replay_window(plant, bench.pre_shift().plant, inputs, nullptr, nullptr);
+  if (o.replays > 0) std::printf("replayed %d times (%g)\n", o.replays, sink);
   const plant::SolverStats st = plant.solver_stats();
   std::printf("lifetime: steps %ld rhs %ld nli %ld jac %ld setups %ld etf %ld ncf %ld\n", st.steps, st.rhs_evaluations,
               st.nonlinear_iterations, st.jacobian_evaluations, st.linear_solver_setups, st.error_test_failures,

@@ -54,7 +54,7 @@ main-job: results in $out/
   $camp/summary.txt       picks, evaluations, wall time
   $out/plots/*.png        fronts (Fig. 5.16), maps (heat maps), SiL trace (Fig. 5.17)
   $out/sil_1_2_middle.csv SiL trace of the thesis shift
-Build a TCU with these maps (docs/CALIBRATION.md):
+Build a TCU with these maps, from the project root (docs/CALIBRATION.md):
   cmake --preset cortex-m7 -DAMTCAL_TCU_MAPS="${maps%;}" && cmake --build --preset cortex-m7
 MSG
 exit $status
