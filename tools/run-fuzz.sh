@@ -6,6 +6,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-30}"
+if ! [[ "$seconds" =~ ^[1-9][0-9]*$ ]] || [ $# -gt 1 ]; then
+  echo "run-fuzz: usage: tools/run-fuzz.sh [seconds] (a positive whole number, default 30); got '$*'" >&2
+  exit 2
+fi
 if ! command -v clang++ >/dev/null; then
   echo "run-fuzz: clang++ not found (Debian: clang)" >&2
   exit 2
