@@ -63,6 +63,7 @@ Command add_evaluate_command(CLI::App& parent) {
                   "largest |delta omega| the dogs may meet with (default 8)")
       ->check(cli::positive());
   cmd->add_option("--k-sign", o->k_sign, "-1 upshift, +1 downshift (default: from the sign of delta omega)")
+      ->check(cli::finite())
       ->check(CLI::IsMember({-1, 1}));
   cmd->add_option("--acceleration", o->acceleration,
                   "a(t) of D, apos, jpos, jneg: seat (seat_accel_m_s2, default) or output-speed (the thesis bench: "
