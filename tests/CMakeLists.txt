@@ -19,7 +19,8 @@ include(GoogleTest)
 include(AmtcalPythonTools)
 
 # Per-test timeout: a hung test fails after 5 minutes instead of holding CI for ctest's default
-# 25; under AddressSanitizer (debug preset) the SiL jobs run ~10x slower, so 15 minutes there.
+# 25; under AddressSanitizer (debug preset, -O1) the SiL jobs run several times slower, so 15
+# minutes there.
 set(AMTCAL_TEST_TIMEOUT_S 300)
 if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
   set(AMTCAL_TEST_TIMEOUT_S 900)
