@@ -48,10 +48,11 @@ add_library(amtcal_bus_can STATIC
   src/seqpacket_can_channel.cpp
   src/memory_can_channel.cpp
   src/tcu_frame_receiver.cpp
-  src/bench_io_codec.cpp)
+  src/bench_io_codec.cpp
+  src/can_log.cpp)
 add_library(amtcal::bus_can ALIAS amtcal_bus_can)
 target_include_directories(amtcal_bus_can PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(amtcal_bus_can PUBLIC amtcal::tcu)
+target_link_libraries(amtcal_bus_can PUBLIC amtcal::tcu fmt::fmt)
 amtcal_host_flags(amtcal_bus_can)
 
 # The TCU as a CAN node at 1 ms (CLOCK_MONOTONIC, absolute deadlines).

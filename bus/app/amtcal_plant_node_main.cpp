@@ -40,6 +40,7 @@ struct Options {
   int rt_priority = 0;
   std::string lcm_url;
   int lcm_every_ms = 10;
+  std::string can_log;
 };
 
 int run(const Options& o) {
@@ -48,6 +49,12 @@ int run(const Options& o) {
     fmt::print(stderr, "amtcal-plant-node: {} ({})\n", bus.status.message, to_string(bus.status.code));
     return 2;
   }
+  if (std::string error;
+      !log_node_bus(bus, o.can_log, o.channel == "socketcan" ? o.interface_name : o.channel, error)) {
+    fmt::print(stderr, "amtcal-plant-node: --can-log {}\n", error);
+    return 2;
+  }
+  CanChannel& channel = bus.node_channel();
   std::unique_ptr<LcmPublisher> lcm;
   std::unique_ptr<PlantNodeTelemetry> telemetry;
   if (!o.lcm_url.empty()) {
@@ -90,21 +97,26 @@ int run(const Options& o) {
   int exit_code = 0;
   uint64_t shifts_evaluated = 0;
   std::optional<uint32_t> stop_at_ms;
+  TcuDiagSignals diag_reported;
   timer.start();
   for (uint64_t k = 0; k < max_cycles; ++k) {
     timer.wait_next();
     const int64_t t0 = monotonic_now_ns();
-    if (!node.receive_and_advance(*bus.node)) {
+    if (!node.receive_and_advance(channel)) {
       fmt::print(stderr, "amtcal-plant-node: plant failed: {}\n", node.error()->describe());
       exit_code = 4;
       break;
     }
     if (node.running()) advance_us.add(double(monotonic_now_ns() - t0) / 1000.0);
-    node.send_frames(*bus.node);
+    node.send_frames(channel);
     if (!node.running() && k >= static_cast<uint64_t>(o.wait_s * 1000.0)) {
       fmt::print(stderr, "amtcal-plant-node: no actuator frames from a TCU within {:g} s\n", o.wait_s);
       exit_code = 3;
       break;
+    }
+    if (const TcuDiagSignals* diag = node.tcu_diag(); diag && *diag != diag_reported) {
+      fmt::print("TCU_Diag at plant {} ms: {}\n", node.advanced_ms(), describe(*diag));
+      diag_reported = *diag;
     }
     const TcuStatusSignals& ts = node.tcu_status();
     if (ts.seen && (states_seen.empty() || states_seen.back() != ts.shift_state)) states_seen.push_back(ts.shift_state);
@@ -136,11 +148,11 @@ int run(const Options& o) {
              advance_us.percentile(99.9), advance_us.mean());
   fmt::print(
       "CAN: {} frames out ({} failed); in: {} actuator frames accepted, {} wrong DLC, {} CRC errors, "
-      "{} sequence errors, {} timeouts, {} unknown ids, {} TCU_Status ({} rejected), {} TCU_Diag, "
+      "{} sequence errors, {} timeouts, {} unknown ids, {} TCU_Status ({} rejected), {} TCU_Diag ({} rejected), "
       "{} bad datagrams, {} not classic; {} cycles de-energized\n",
       c.tx.frames_out, c.tx.tx_failures, c.bench_rx.accepted, c.bench_rx.wrong_dlc, c.bench_rx.crc_errors,
       c.bench_rx.sequence_errors, c.bench_rx.timeouts, c.unknown_frames, c.tcu_status_frames, c.tcu_status_rejected,
-      c.tcu_diag_frames, c.rx.bad_datagrams, c.rx.not_for_tcu, c.safe_steps);
+      c.tcu_diag_frames, c.tcu_diag_rejected, c.rx.bad_datagrams, c.rx.not_for_tcu, c.safe_steps);
   std::string states;
   for (int s : states_seen) states += " " + std::to_string(s);
   fmt::print("TCU_Status shift states:{}\n", states.empty() ? " none" : states);
@@ -149,6 +161,9 @@ int run(const Options& o) {
       "v {:.2f} m/s; 1->2 upshift {}\n",
       p.engaged_gear, p.clutch_position_mm, p.engine_speed_rpm, p.input_shaft_speed_rpm, p.accumulator_pressure_bar,
       p.vehicle_speed_m_s, upshift_done ? "completed" : "not completed");
+  if (bus.log)
+    fmt::print("CAN log {}: {} frames ({} write failures)\n", bus.log->path(), bus.log->frames(),
+               bus.log->write_failures());
   if (lcm)
     fmt::print("LCM {}: {} shift_quality published, {} failures\n", lcm->url(), shifts_evaluated, lcm->failures());
   if (exit_code == 0 && o.until_shift && !upshift_done) exit_code = 1;
@@ -173,6 +188,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 99));
   app.add_option("--lcm-url", o.lcm_url,
                  "publish plant_state and shift_quality on this LCM URL (memq://, file://, tcpq://)");
+  app.add_option("--can-log", o.can_log, "write every frame sent and received to this file (candump log format)");
   app.add_option("--lcm-every-ms", o.lcm_every_ms, "plant_state period")->check(CLI::Range(1, 1000));
   CLI11_PARSE(app, argc, argv);
   try {

@@ -20,6 +20,7 @@
 #include "amtcal/bus/node_telemetry.hpp"
 #include "amtcal/bus/periodic_timer.hpp"
 #include "amtcal/bus/remote_ecu_simulator.hpp"
+#include "amtcal/bus/tcu_diag_text.hpp"
 #include "amtcal/bus/tcu_node.hpp"
 #include "amtcal/bus/telemetry_messages.hpp"
 #include "amtcal/tcu/tcu_io.hpp"
@@ -40,6 +41,7 @@ struct Options {
   int rt_priority = 0;
   std::string lcm_url;
   int lcm_every_ms = 10;
+  std::string can_log;
 };
 
 int run(const Options& o) {
@@ -48,6 +50,12 @@ int run(const Options& o) {
     fmt::print(stderr, "amtcal-tcu-node: {} ({})\n", bus.status.message, to_string(bus.status.code));
     return 2;
   }
+  if (std::string error;
+      !log_node_bus(bus, o.can_log, o.channel == "socketcan" ? o.interface_name : o.channel, error)) {
+    fmt::print(stderr, "amtcal-tcu-node: --can-log {}\n", error);
+    return 2;
+  }
+  CanChannel& channel = bus.node_channel();
   std::unique_ptr<LcmPublisher> lcm;
   std::unique_ptr<TcuNodeTelemetry> telemetry;
   if (!o.lcm_url.empty()) {
@@ -82,12 +90,21 @@ int run(const Options& o) {
   timer.reserve(static_cast<std::size_t>(steps));
   SampleStats step_time_us;
   step_time_us.reserve(static_cast<std::size_t>(steps));
+  TcuDiagSignals diag_reported;
   timer.start();
   for (uint64_t k = 0; k < steps; ++k) {
     const bool on_time = timer.wait_next();
     const int64_t t0 = monotonic_now_ns();
-    node.step(*bus.node, !on_time);
+    node.step(channel, !on_time);
     step_time_us.add(double(monotonic_now_ns() - t0) / 1000.0);
+    // What TCU_Diag carries, printed when it changes (after the step, outside the timed part).
+    const amtcal::tcu::TcuOutputs& out = node.outputs();
+    const TcuDiagSignals diag{out.active_dtc_count, out.fault_reaction_level, out.warning_lamp,
+                              out.latest_confirmed_dtc, out.latest_confirmed_dtc_status};
+    if (node.running() && diag != diag_reported) {
+      fmt::print("TCU_Diag at {} ms: {}\n", node.state().step_count, describe(diag));
+      diag_reported = diag;
+    }
     // After TCU step n (step_count n): tcu_state after steps 1, 1 + N, ..; time = n ms.
     if (telemetry && node.running()) {
       const uint64_t n = node.state().step_count;
@@ -122,6 +139,9 @@ int run(const Options& o) {
         c.bench_rx.timeouts, static_cast<int>(node.outputs().current_gear),
         static_cast<int>(node.outputs().shift_state));
   }
+  if (bus.log)
+    fmt::print("CAN log {}: {} frames ({} write failures)\n", bus.log->path(), bus.log->frames(),
+               bus.log->write_failures());
   if (telemetry)
     fmt::print("LCM {}: {} shift events published, {} failures\n", lcm->url(), telemetry->events(), lcm->failures());
   if (bus.peer) {
@@ -147,6 +167,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 99));
   app.add_option("--lcm-url", o.lcm_url,
                  "publish tcu_state and shift_event on this LCM URL (memq://, file://, tcpq://)");
+  app.add_option("--can-log", o.can_log, "write every frame sent and received to this file (candump log format)");
   app.add_option("--lcm-every-ms", o.lcm_every_ms, "tcu_state period")->check(CLI::Range(1, 1000));
   CLI11_PARSE(app, argc, argv);
   try {

@@ -16,6 +16,16 @@ plant::OperatingPoint start_point(const calib::VehicleShiftSetup& s) {
                                   : plant::OperatingPoint::first_gear_driving(s.start_engine_speed_rpm);
 }
 
+/// Counts the frame and checks its E2E protection; false (and counted as rejected) when its
+/// data may not be used.
+bool accept_tcu_frame(tcu::CanMessage m, const tcu::CanFrame& f, tcu::E2eP01ReceiverState& e2e, uint64_t& frames,
+                      uint64_t& rejected) {
+  ++frames;
+  if (tcu::e2e_p01_data_usable(tcu::e2e_p01_check(tcu::can_message(m).e2e, e2e, true, f.data, f.dlc))) return true;
+  ++rejected;
+  return false;
+}
+
 }  // namespace
 
 PlantNode::PlantNode(const plant::PlantParams& params, const calib::VehicleShiftSetup& setup)
@@ -24,13 +34,26 @@ PlantNode::PlantNode(const plant::PlantParams& params, const calib::VehicleShift
       plant_(params, start_point(setup)),
       sensors_(setup.seed, setup.noise ? plant::SensorNoiseParams{} : plant::SensorNoiseParams::noiseless()) {
   tcu::e2e_p01_receiver_init(tcu_status_e2e_);
+  tcu::e2e_p01_receiver_init(tcu_diag_e2e_);
+}
+
+void PlantNode::take_tcu_diag(const tcu::CanFrame& f) {
+  if (!accept_tcu_frame(tcu::CanMessage::TcuDiag, f, tcu_diag_e2e_, counters_.tcu_diag_frames,
+                        counters_.tcu_diag_rejected)) {
+    return;
+  }
+  const auto raw = [&f](tcu::CanSignal s) { return tcu::can_get_raw(f.data, f.dlc, tcu::can_signal(s)); };
+  tcu_diag_seen_ = true;
+  tcu_diag_.active_dtc_count = static_cast<uint8_t>(raw(tcu::CanSignal::ActiveDtcCount));
+  tcu_diag_.fault_reaction = static_cast<uint8_t>(raw(tcu::CanSignal::FaultReaction));
+  tcu_diag_.warning_lamp = raw(tcu::CanSignal::WarningLamp) != 0U;
+  tcu_diag_.latest_confirmed_dtc = raw(tcu::CanSignal::LatestConfirmedDtc);
+  tcu_diag_.latest_confirmed_dtc_status = static_cast<uint8_t>(raw(tcu::CanSignal::LatestConfirmedDtcStatus));
 }
 
 void PlantNode::take_tcu_status(const tcu::CanFrame& f) {
-  ++counters_.tcu_status_frames;
-  const tcu::CanMessageDef& def = tcu::can_message(tcu::CanMessage::TcuStatus);
-  if (!tcu::e2e_p01_data_usable(tcu::e2e_p01_check(def.e2e, tcu_status_e2e_, true, f.data, f.dlc))) {
-    ++counters_.tcu_status_rejected;
+  if (!accept_tcu_frame(tcu::CanMessage::TcuStatus, f, tcu_status_e2e_, counters_.tcu_status_frames,
+                        counters_.tcu_status_rejected)) {
     return;
   }
   const auto get = [&f](tcu::CanSignal s) { return tcu::can_decode_signal(f.data, f.dlc, tcu::can_signal(s)).value; };
@@ -69,7 +92,7 @@ bool PlantNode::receive_and_advance(CanChannel& channel) {
     } else if (id == tcu::can_message(tcu::CanMessage::TcuStatus).can_id) {
       take_tcu_status(received[i]);
     } else if (id == tcu::can_message(tcu::CanMessage::TcuDiag).can_id) {
-      ++counters_.tcu_diag_frames;
+      take_tcu_diag(received[i]);
     } else {
       ++counters_.unknown_frames;
     }

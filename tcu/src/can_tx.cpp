@@ -13,6 +13,8 @@ void put(CanFrame& frame, CanSignal signal, float value) {
 float gear_value(Gear g) { return static_cast<float>(static_cast<uint8_t>(g)); }
 float flag(bool b) { return b ? 1.0F : 0.0F; }
 
+constexpr uint32_t kDtcNumberMask = 0xFFFFFFU;  ///< a DTC is 3 bytes (ISO 14229-1)
+
 }  // namespace
 
 void can_tx_init(CanTxState& state) {
@@ -37,6 +39,11 @@ void can_pack_tcu_diag(const CanTxSignals& signals, E2eP01SenderState& e2e, CanF
   put(frame, CanSignal::ActiveDtcCount, static_cast<float>(signals.active_dtc_count));
   put(frame, CanSignal::FaultReaction, static_cast<float>(signals.fault_reaction));
   put(frame, CanSignal::WarningLamp, flag(signals.warning_lamp));
+  // Integers wider than a float's 24-bit mantissa could not pass the physical path exactly.
+  can_set_raw(frame.data, frame.dlc, can_signal(CanSignal::LatestConfirmedDtc),
+              signals.latest_confirmed_dtc & kDtcNumberMask);
+  can_set_raw(frame.data, frame.dlc, can_signal(CanSignal::LatestConfirmedDtcStatus),
+              signals.latest_confirmed_dtc_status);
   e2e_p01_protect(can_message(CanMessage::TcuDiag).e2e, e2e, frame.data);
 }
 

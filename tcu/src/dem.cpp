@@ -57,6 +57,7 @@ void dem_clear(DemState& state) {
   for (uint32_t i = 0U; i < kDemEventCount; ++i) {
     clear_event(state.event[i]);
   }
+  state.latest_confirmed = 0U;
 }
 
 void dem_report(DemState& state, const DemParams& params, DemEvent event, DemReport report,
@@ -96,7 +97,11 @@ void dem_report(DemState& state, const DemParams& params, DemEvent event, DemRep
       return;
   }
   if (ev.counter >= d.failed_threshold) {
+    const bool was_confirmed = (ev.status & kDtcConfirmed) != 0U;
     qualify_failed(ev, p, environment);
+    if (!was_confirmed && ((ev.status & kDtcConfirmed) != 0U)) {
+      state.latest_confirmed = static_cast<uint8_t>(i + 1U);
+    }
   } else if (ev.counter <= d.passed_threshold) {
     qualify_passed(ev);
   } else {
@@ -154,6 +159,14 @@ uint8_t dem_confirmed_dtc_count(const DemState& state) {
     }
   }
   return n;
+}
+
+DemDtcRecord dem_latest_confirmed_dtc(const DemState& state, const DemParams& params) {
+  const uint32_t n = state.latest_confirmed;
+  if ((n == 0U) || (n > kDemEventCount)) {
+    return DemDtcRecord{0U, 0U};
+  }
+  return DemDtcRecord{params.event[n - 1U].dtc, state.event[n - 1U].status};
 }
 
 bool dem_warning_indicator(const DemState& state) {

@@ -88,6 +88,7 @@ void shift_management_step(ShiftManagementState& state, const ShiftManagementPar
                                         shift_strategy_is_power(params.strategy, strategy_in));
 
   // 4. CAN transmission.
+  const DemDtcRecord latest = dem_latest_confirmed_dtc(state.dem, params.dem);
   const CanTxSignals tx{inputs.engaged_gear,
                         outputs.strategy.target_gear,
                         inputs.shift_state,
@@ -95,7 +96,9 @@ void shift_management_step(ShiftManagementState& state, const ShiftManagementPar
                         inputs.torque_intervention_active,
                         dem_confirmed_dtc_count(state.dem),
                         static_cast<uint8_t>(outputs.reaction.effective),
-                        outputs.reaction.warning_lamp};
+                        outputs.reaction.warning_lamp,
+                        latest.dtc,
+                        latest.status};
   outputs.tx_frame_count = can_tx_step(state.tx, tx, outputs.tx_frames);
 }
 

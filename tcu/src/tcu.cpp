@@ -261,6 +261,9 @@ TcuOutputs tcu_step(TcuState& state, const TcuCalibration& cal, const TcuInputs&
   out.active_dtc_count = dem_confirmed_dtc_count(state.shift_management.dem);
   out.fault_reaction_level = static_cast<uint8_t>(sm.reaction.effective);
   out.warning_lamp = sm.reaction.warning_lamp;
+  const DemDtcRecord latest = dem_latest_confirmed_dtc(state.shift_management.dem, cal.shift_management.dem);
+  out.latest_confirmed_dtc = latest.dtc;
+  out.latest_confirmed_dtc_status = latest.status;
   out.tx_frame_count = (sm.tx_frame_count < kTcuMaxTxFramesPerStep) ? sm.tx_frame_count : kTcuMaxTxFramesPerStep;
   for (uint32_t i = 0U; i < kTcuMaxTxFramesPerStep; ++i) {
     out.tx_frames[i] = sm.tx_frames[i];

@@ -73,3 +73,26 @@ amtcal_add_gtest(test_pair_lcm LABEL bus
   LIBS amtcal::bus_plant_node amtcal::bus_node amtcal::bus_lcm)
 target_compile_definitions(test_pair_lcm PRIVATE AMTCAL_SIL_EXE="$<TARGET_FILE:amtcal-sil>")
 add_dependencies(test_pair_lcm amtcal-sil)
+
+# Both DBCs in cantools (strict) and canmatrix, and the C++ codec's frames decoded by cantools
+# (every signal within one LSB), their E2E CRCs by autosar-e2e and their alive counters.
+add_executable(amtcal_codec_frames codec_frames_main.cpp)
+target_link_libraries(amtcal_codec_frames PRIVATE amtcal::bus_can fmt::fmt)
+amtcal_host_flags(amtcal_codec_frames)
+set_target_properties(amtcal_codec_frames PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+amtcal_add_python_test(dbc_codec_cantools LABEL bus SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/test_dbc_codec_cantools.py
+  ARGS $<TARGET_FILE:amtcal_codec_frames> ${PROJECT_SOURCE_DIR}/tcu/can/amtcal_tcu.dbc
+       ${PROJECT_SOURCE_DIR}/bus/amtcal_bench_io.dbc)
+
+# TCU_Diag: the DTC value table against the DTC texts, the latest confirmed DTC from the TCU
+# node to the plant node.
+amtcal_add_gtest(test_tcu_diag LABEL bus
+  SOURCES test_tcu_diag.cpp
+  LIBS amtcal::bus_plant_node amtcal::bus_node)
+target_compile_definitions(test_tcu_diag PRIVATE AMTCAL_DBC_FILE="${PROJECT_SOURCE_DIR}/tcu/can/amtcal_tcu.dbc")
+
+# --can-log of both nodes: the logs of a short two-node run read by python-can and cantools,
+# every frame decoded against the DBCs and E2E-checked by autosar-e2e.
+amtcal_add_python_test(can_log_two_node_run LABEL bus SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/test_can_log.py
+  ARGS $<TARGET_FILE:amtcal-plant-node> $<TARGET_FILE:amtcal-tcu-node> ${PROJECT_SOURCE_DIR}/tcu/can/amtcal_tcu.dbc
+       ${PROJECT_SOURCE_DIR}/bus/amtcal_bench_io.dbc)

@@ -59,7 +59,7 @@ void expect_same_frame(const CanWireFrame& a, const CanWireFrame& b) {
 // ---- conversions ----
 
 TEST(CanWireFrame, TcuFrameSurvivesLinuxCanFrameAndDatagram) {
-  tcu::CanTxSignals signals{tcu::Gear::First, tcu::Gear::Second, 7U, -12.5F, true, 2U, 1U, true};
+  tcu::CanTxSignals signals{tcu::Gear::First, tcu::Gear::Second, 7U, -12.5F, true, 2U, 1U, true, 0U, 0U};
   tcu::E2eP01SenderState e2e{};
   tcu::e2e_p01_sender_init(e2e);
   tcu::CanFrame status{};

@@ -1,7 +1,7 @@
 // A DBC reader for the tests that check C++ message tables against their DBC file
 // (tests/tcu/test_can_dbc_tables.cpp for the TCU bus, tests/bus/test_bench_io_dbc.cpp for the
-// bench I/O): messages (BO_), signals (SG_), message and network attributes (BA_) and value
-// tables (VAL_). gtest assertions report what it cannot read.
+// bench I/O): messages (BO_), signals (SG_), message, signal and network attributes (BA_) and
+// value tables (VAL_). gtest assertions report what it cannot read.
 #ifndef AMTCAL_TEST_DBC_FILE_HPP
 #define AMTCAL_TEST_DBC_FILE_HPP
 
@@ -23,6 +23,7 @@ struct DbcSignal {
   bool motorola = false;
   bool is_signed = false;
   double factor = 0, offset = 0, minimum = 0, maximum = 0;
+  std::map<std::string, long> attributes;  ///< BA_ ... SG_ (e.g. GenSigStartValue)
 };
 
 struct DbcMessage {
@@ -49,6 +50,7 @@ inline Dbc parse_dbc(const std::string& path) {
   const std::regex sg(R"re(^\s+SG_\s+(\w+)\s*:\s*(\d+)\|(\d+)@([01])([+-])\s*)re" + ("\\(" + num + "," + num + "\\)") +
                       ("\\s*\\[" + num + "\\|" + num + "\\]"));
   const std::regex ba_bo(R"re(^BA_\s+"(\w+)"\s+BO_\s+(\d+)\s+(-?\d+)\s*;)re");
+  const std::regex ba_sg(R"re(^BA_\s+"(\w+)"\s+SG_\s+(\d+)\s+(\w+)\s+(-?\d+)\s*;)re");
   const std::regex ba_net(R"re(^BA_\s+"(\w+)"\s+([^ ;]+)\s*;)re");
   const std::regex val(R"re(^VAL_\s+\d+\s+(\w+)\s+(.*);)re");
   const std::regex val_entry(R"re((-?\d+)\s+"([^"]*)")re");
@@ -85,6 +87,18 @@ inline Dbc parse_dbc(const std::string& path) {
         }
       }
       EXPECT_TRUE(found) << "attribute for unknown message: " << line;
+    } else if (std::regex_search(line, m, ba_sg)) {
+      const uint32_t id = static_cast<uint32_t>(std::stoul(m[2]));
+      bool found = false;
+      for (DbcMessage& msg : dbc.messages) {
+        for (DbcSignal& s : msg.signals) {
+          if (msg.id == id && s.name == m[3].str()) {
+            s.attributes[m[1]] = std::stol(m[4]);
+            found = true;
+          }
+        }
+      }
+      EXPECT_TRUE(found) << "attribute for unknown signal: " << line;
     } else if (std::regex_search(line, m, ba_net)) {
       dbc.network_attributes[m[1]] = m[2];
     } else if (std::regex_search(line, m, val)) {
@@ -98,6 +112,11 @@ inline Dbc parse_dbc(const std::string& path) {
     }
   }
   return dbc;
+}
+
+inline long attribute(const DbcSignal& s, const std::string& name, long default_value) {
+  const auto it = s.attributes.find(name);
+  return (it == s.attributes.end()) ? default_value : it->second;
 }
 
 inline long attribute(const DbcMessage& m, const std::string& name, long default_value) {

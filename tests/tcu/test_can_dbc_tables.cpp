@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "amtcal/tcu/can_messages.hpp"
+#include "amtcal/tcu/can_rx.hpp"
+#include "amtcal/tcu/dem.hpp"
 #include "amtcal/tcu/e2e_profile1.hpp"
 #include "amtcal/tcu/fault_reaction.hpp"
 #include "amtcal/tcu/gear_shift_state_machine.hpp"
@@ -158,4 +160,43 @@ TEST(CanDbcTables, ValueTablesMatchTheEnumerations) {
   EXPECT_EQ(r.at(static_cast<long>(FaultReaction::HoldGear)), "HoldGear");
   EXPECT_EQ(r.at(static_cast<long>(FaultReaction::LimpHome)), "LimpHome");
   EXPECT_EQ(r.at(static_cast<long>(FaultReaction::ClutchOpenNeutral)), "ClutchOpenNeutral");
+  // The DTC table: "no DTC" and exactly the default DTCs (names: tests/bus/test_tcu_diag.cpp).
+  ASSERT_EQ(v.count("LatestConfirmedDtc"), 1U);
+  const auto& dtcs = v.at("LatestConfirmedDtc");
+  EXPECT_EQ(dtcs.size(), kDemEventCount + 1U);
+  EXPECT_EQ(dtcs.at(0), "NoDtc");
+  const DemParams dem = default_dem_params();
+  for (uint32_t i = 0; i < kDemEventCount; ++i) EXPECT_EQ(dtcs.count(static_cast<long>(dem.event[i].dtc)), 1U) << i;
+  // Ranges are those of the enumerations: exactly the last value of each table.
+  for (const auto& [signal, table] : v) {
+    if (signal == "LatestConfirmedDtc") continue;  // calibratable DTCs: the full 3 bytes
+    for (const CanSignalDef& s : kCanSignals) {
+      if (std::string(s.name) == signal) {
+        EXPECT_FLOAT_EQ(s.maximum, static_cast<float>(table.rbegin()->first)) << signal;
+      }
+    }
+  }
+  EXPECT_EQ(kDemEventCount, static_cast<uint32_t>(can_signal(CanSignal::ActiveDtcCount).maximum));
+}
+
+TEST(CanDbcTables, StartValuesAreWhatTheTcuAssumesBeforeTheFirstFrame) {
+  CanRxState rx{};
+  can_rx_init(rx);
+  TcuOutputs out = safe_outputs();
+  for (const DbcMessage& m : dbc().messages) {
+    for (const DbcSignal& s : m.signals) {
+      SCOPED_TRACE(s.name);
+      const long start = attribute(s, "GenSigStartValue", 0);
+      if (s.name == "SelectorLever") {
+        EXPECT_EQ(start, static_cast<long>(rx.driver.lever));
+      } else if (s.name == "DrivingMode") {
+        EXPECT_EQ(start, static_cast<long>(rx.driver.mode));
+      } else {
+        // Everything else starts at raw 0: zeroed inputs, and the TCU's safe outputs.
+        EXPECT_EQ(start, 0);
+      }
+    }
+  }
+  EXPECT_EQ(out.shift_state, 0U);
+  EXPECT_EQ(out.engine_torque_request_Nm, 0.0F);
 }

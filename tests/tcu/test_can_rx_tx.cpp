@@ -196,7 +196,7 @@ TEST(CanRx, UnknownAndExcessFramesAreCounted) {
 TEST(CanTx, PeriodsCountersCrcAndSignals) {
   CanTxState tx{};
   can_tx_init(tx);
-  CanTxSignals sig{Gear::Second, Gear::Third, 7U, 900.0F, true, 3U, 4U, true};
+  CanTxSignals sig{Gear::Second, Gear::Third, 7U, 900.0F, true, 3U, 4U, true, 0x171000U, 0x2FU};
   E2eP01ReceiverState status_rx{};
   E2eP01ReceiverState diag_rx{};
   e2e_p01_receiver_init(status_rx);
@@ -228,6 +228,11 @@ TEST(CanTx, PeriodsCountersCrcAndSignals) {
         EXPECT_FLOAT_EQ(can_decode_signal(f.data, f.dlc, can_signal(CanSignal::ActiveDtcCount)).value, 3.0F);
         EXPECT_FLOAT_EQ(can_decode_signal(f.data, f.dlc, can_signal(CanSignal::FaultReaction)).value, 4.0F);
         EXPECT_FLOAT_EQ(can_decode_signal(f.data, f.dlc, can_signal(CanSignal::WarningLamp)).value, 1.0F);
+        // P1710 in bytes 4..6 (Intel: 00 10 17), its status byte in byte 7.
+        EXPECT_EQ(f.data[4], 0x00U);
+        EXPECT_EQ(f.data[5], 0x10U);
+        EXPECT_EQ(f.data[6], 0x17U);
+        EXPECT_EQ(f.data[7], 0x2FU);
         ++n_diag;
       }
     }

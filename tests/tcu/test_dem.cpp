@@ -162,3 +162,37 @@ TEST(Dem, RestartResetsTheDebounceCounter) {
   d.cycle();
   EXPECT_EQ(d.counter(), 0);
 }
+
+TEST(Dem, LatestConfirmedDtcIsTheOneConfirmedLastAndStaysAfterAging) {
+  DemParams p = default_dem_params();
+  DemState s{};
+  dem_init(s);
+  EXPECT_EQ(dem_latest_confirmed_dtc(s, p).dtc, 0U);
+  EXPECT_EQ(dem_latest_confirmed_dtc(s, p).status, 0U);
+  // Direct-debounced events (Failed qualifies at once, confirmation after one cycle).
+  dem_report(s, p, DemEvent::CanTimeoutEms, DemReport::Failed, env(10, 800.0F));
+  EXPECT_EQ(dem_latest_confirmed_dtc(s, p).dtc, 0xC10000U);  // U0100
+  // testFailed, testFailedThisOperationCycle, pending, confirmed, testFailedSinceLastClear,
+  // warningIndicatorRequested (the EMS timeout lights the lamp).
+  EXPECT_EQ(dem_latest_confirmed_dtc(s, p).status, 0xAFU);
+  dem_report(s, p, DemEvent::ShiftTimeout, DemReport::Failed, env(20, 800.0F));
+  EXPECT_EQ(dem_latest_confirmed_dtc(s, p).dtc, 0x175000U);  // P1750
+  // Failing again while confirmed does not make U0100 the latest confirmation.
+  dem_report(s, p, DemEvent::CanTimeoutEms, DemReport::Passed, env(30, 800.0F));
+  dem_report(s, p, DemEvent::CanTimeoutEms, DemReport::Failed, env(40, 800.0F));
+  EXPECT_EQ(dem_latest_confirmed_dtc(s, p).dtc, 0x175000U);
+  // P1750 heals and ages out over failure-free cycles: it stays the latest, its status without
+  // the confirmed bit (testNotCompletedThisOperationCycle after each restart).
+  dem_report(s, p, DemEvent::ShiftTimeout, DemReport::Passed, env(50, 800.0F));
+  p.event[dem_index(DemEvent::ShiftTimeout)].aging_threshold = 1U;
+  dem_restart_operation_cycle(s, p);  // clears testFailedThisOperationCycle, still pending
+  dem_report(s, p, DemEvent::ShiftTimeout, DemReport::Passed, env(60, 800.0F));
+  dem_restart_operation_cycle(s, p);  // a tested failure-free cycle: pending goes, ages out
+  const DemDtcRecord aged = dem_latest_confirmed_dtc(s, p);
+  EXPECT_EQ(aged.dtc, 0x175000U);
+  EXPECT_EQ(aged.status & kDtcConfirmed, 0U);
+  EXPECT_EQ(aged.status, kDtcTestFailedSinceLastClear | kDtcTestNotCompletedThisOperationCycle);
+  dem_clear(s);
+  EXPECT_EQ(dem_latest_confirmed_dtc(s, p).dtc, 0U);
+  EXPECT_EQ(dem_latest_confirmed_dtc(s, p).status, 0U);
+}

@@ -80,6 +80,12 @@ TEST(ShiftManagement, LostEngineEcuEndsInLimpHomeReportedOnTheBus) {
                   4.0F);
   EXPECT_FLOAT_EQ(can_decode_signal(rig.last_diag.data, rig.last_diag.dlc, can_signal(CanSignal::WarningLamp)).value,
                   1.0F);
+  // The raised DTC itself: U0100 (SAE J2012 0xC100, failure type 00) and its ISO 14229-1 status:
+  // testFailed, testFailedThisOperationCycle, pending, confirmed, testFailedSinceLastClear,
+  // warningIndicatorRequested = 0xAF.
+  EXPECT_EQ(can_get_raw(rig.last_diag.data, rig.last_diag.dlc, can_signal(CanSignal::LatestConfirmedDtc)), 0xC10000U);
+  EXPECT_EQ(can_get_raw(rig.last_diag.data, rig.last_diag.dlc, can_signal(CanSignal::LatestConfirmedDtcStatus)), 0xAFU);
+  EXPECT_EQ(rig.last_diag.dlc, 8U);
 }
 
 TEST(ShiftManagement, PressureLossHoldsTheGear) {

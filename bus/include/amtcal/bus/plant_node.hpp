@@ -18,6 +18,7 @@
 #include "amtcal/bus/bench_io_codec.hpp"
 #include "amtcal/bus/can_channel.hpp"
 #include "amtcal/bus/can_transmit.hpp"
+#include "amtcal/bus/tcu_diag_text.hpp"
 #include "amtcal/bus/tcu_frame_receiver.hpp"
 #include "amtcal/calib/sil/can_bus_synthesizer.hpp"
 #include "amtcal/calib/sil/co_simulation.hpp"
@@ -43,6 +44,7 @@ struct PlantNodeCounters {
   uint64_t unknown_frames = 0;     ///< identifiers the plant node does not receive
   uint64_t tcu_status_frames = 0;  ///< TCU_Status seen (the engine ECU's view; not used by the plant)
   uint64_t tcu_diag_frames = 0;
+  uint64_t tcu_diag_rejected = 0;    ///< failed E2E
   uint64_t tcu_status_rejected = 0;  ///< TCU_Status that failed E2E (DLC, CRC, sequence)
   CanTransmitCounters tx;
   uint64_t safe_steps = 0;     ///< steps advanced with a de-energized message (its frames timed out)
@@ -68,6 +70,8 @@ class PlantNode {
   const tcu::TcuOutputs& command() const { return command_; }
   /// The last accepted TCU_Status (shift state and gears for telemetry on the plant side).
   const TcuStatusSignals& tcu_status() const { return tcu_status_; }
+  /// The last TCU_Diag that passed E2E (nullptr before the first).
+  const TcuDiagSignals* tcu_diag() const { return tcu_diag_seen_ ? &tcu_diag_ : nullptr; }
   /// Milliseconds the plant has advanced.
   uint32_t advanced_ms() const { return advanced_ms_; }
   bool running() const { return running_; }
@@ -76,6 +80,7 @@ class PlantNode {
 
  private:
   void take_tcu_status(const tcu::CanFrame& f);
+  void take_tcu_diag(const tcu::CanFrame& f);
 
   calib::VehicleShiftSetup setup_;
   /// The driver: launch pedal, then setup.pedal_after_launch_pct once the clutch has locked up
@@ -93,7 +98,10 @@ class PlantNode {
   tcu::TcuOutputs received_ = tcu::safe_outputs();  ///< the last accepted actuator signals
   tcu::TcuOutputs command_ = tcu::safe_outputs();   ///< what the power stage applied
   tcu::E2eP01ReceiverState tcu_status_e2e_{};
+  tcu::E2eP01ReceiverState tcu_diag_e2e_{};
   TcuStatusSignals tcu_status_;
+  TcuDiagSignals tcu_diag_;
+  bool tcu_diag_seen_ = false;
   uint32_t tx_cycles_ = 0;
   uint32_t advanced_ms_ = 0;
   bool running_ = false;

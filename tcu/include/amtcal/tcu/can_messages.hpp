@@ -61,8 +61,10 @@ enum class CanSignal : uint8_t {
   ActiveDtcCount,
   FaultReaction,
   WarningLamp,
+  LatestConfirmedDtc,
+  LatestConfirmedDtcStatus,
 };
-constexpr uint32_t kCanSignalCount = 32U;
+constexpr uint32_t kCanSignalCount = 34U;
 
 struct CanMessageDef {
   const char* name;
@@ -106,14 +108,16 @@ inline constexpr CanSignalDef kCanSignals[kCanSignalCount] = {
     {"TCU_Status_AliveCounter",     8U,  4U, kIntel,    false, 1.0F,  0.0F,    0.0F,   14.0F},
     {"CurrentGear",                12U,  4U, kIntel,    false, 1.0F,  0.0F,    0.0F,    6.0F},
     {"TargetGear",                 16U,  4U, kIntel,    false, 1.0F,  0.0F,    0.0F,    6.0F},
-    {"ShiftState",                 24U,  8U, kIntel,    false, 1.0F,  0.0F,    0.0F,  255.0F},
+    {"ShiftState",                 24U,  8U, kIntel,    false, 1.0F,  0.0F,    0.0F,    8.0F},
     {"TorqueRequest",              32U, 16U, kIntel,    true,  0.1F,  0.0F, -500.0F,  500.0F},
     {"TorqueInterventionActive",   48U,  1U, kIntel,    false, 1.0F,  0.0F,    0.0F,    1.0F},
     {"TCU_Diag_CRC",                0U,  8U, kIntel,    false, 1.0F,  0.0F,    0.0F,  255.0F},
     {"TCU_Diag_AliveCounter",       8U,  4U, kIntel,    false, 1.0F,  0.0F,    0.0F,   14.0F},
-    {"ActiveDtcCount",             16U,  8U, kIntel,    false, 1.0F,  0.0F,    0.0F,  255.0F},
+    {"ActiveDtcCount",             16U,  8U, kIntel,    false, 1.0F,  0.0F,    0.0F,   21.0F},
     {"FaultReaction",              24U,  3U, kIntel,    false, 1.0F,  0.0F,    0.0F,    5.0F},
     {"WarningLamp",                27U,  1U, kIntel,    false, 1.0F,  0.0F,    0.0F,    1.0F},
+    {"LatestConfirmedDtc",         32U, 24U, kIntel,    false, 1.0F,  0.0F,    0.0F, 16777215.0F},
+    {"LatestConfirmedDtcStatus",   56U,  8U, kIntel,    false, 1.0F,  0.0F,    0.0F,  255.0F},
 };
 
 inline constexpr CanMessageDef kCanMessages[kCanMessageCount] = {
@@ -123,7 +127,7 @@ inline constexpr CanMessageDef kCanMessages[kCanMessageCount] = {
     {"ESC_Wheels", 0x120U, 20U, 100U, {0x1120U, 8U, 2U}, 8U, false, 7U, 7U},
     {"SCU_Driver", 0x130U, 20U, 100U, {0x1130U, 4U, 2U}, 4U, false, 14U, 6U},
     {"TCU_Status", 0x200U, 10U, 0U, {0x2200U, 8U, 2U}, 8U, true, 20U, 7U},
-    {"TCU_Diag",   0x210U, 100U, 0U, {0x2210U, 4U, 2U}, 4U, true, 27U, 5U},
+    {"TCU_Diag",   0x210U, 100U, 0U, {0x2210U, 8U, 2U}, 8U, true, 27U, 7U},
 };
 // clang-format on
 

@@ -25,6 +25,8 @@ struct CanTxSignals {
   uint8_t active_dtc_count;
   uint8_t fault_reaction;  ///< FaultReaction level, 0..5
   bool warning_lamp;
+  uint32_t latest_confirmed_dtc;        ///< 3-byte DTC, 0 = none since the last clear
+  uint8_t latest_confirmed_dtc_status;  ///< its ISO 14229-1 status byte
 };
 
 struct CanTxState {

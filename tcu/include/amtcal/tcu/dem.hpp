@@ -68,6 +68,15 @@ struct DemEventState {
 
 struct DemState {
   DemEventState event[kDemEventCount];
+  /// 1 + index of the event whose DTC became confirmed last since the last clear (ISO 14229-1
+  /// reportMostRecentConfirmedDTC); 0 when none has, so a zeroed state means none.
+  uint8_t latest_confirmed;
+};
+
+/// A DTC and its status byte as the TCU reports them.
+struct DemDtcRecord {
+  uint32_t dtc;    ///< 3-byte DTC; 0 = none
+  uint8_t status;  ///< ISO 14229-1 status byte now; 0 with dtc 0
 };
 
 /// As after a clear: every status 0x50, counters 0, no freeze frames.
@@ -92,6 +101,9 @@ constexpr bool dem_status_bit(const DemState& state, DemEvent event, uint8_t bit
 }
 
 uint8_t dem_confirmed_dtc_count(const DemState& state);
+/// The most recently confirmed DTC since the last clear with its current status (kept after
+/// it ages out, as ISO 14229-1 keeps it); {0, 0} when none has been confirmed.
+DemDtcRecord dem_latest_confirmed_dtc(const DemState& state, const DemParams& params);
 bool dem_warning_indicator(const DemState& state);
 
 }  // namespace tcu

@@ -99,17 +99,19 @@ struct TcuOutputs {
   float pcv1_current_target_A;  ///< current-loop set point, PCV1
   float pcv2_current_target_A;  ///< current-loop set point, PCV2
   float clutch_valve_current_target_A;
-  bool sv1_on;                      ///< switch valve 1 energized (gate selection, Table 2.1)
-  bool sv2_on;                      ///< switch valve 2 energized
-  float engine_torque_request_Nm;   ///< torque limit requested from the engine ECU
-  bool torque_intervention_active;  ///< engine must follow engine_torque_request_Nm
-  float clutch_target_mm;           ///< clutch release travel commanded (0 closed; feedforward in slip control)
-  Gear current_gear;                ///< engaged gear (state machine)
-  Gear target_gear;                 ///< strategy / fault-reaction target
-  uint8_t shift_state;              ///< ShiftState id (gear_shift_state_machine.hpp)
-  uint8_t active_dtc_count;         ///< diagnostic trouble codes currently confirmed
-  uint8_t fault_reaction_level;     ///< FaultReaction applied (fault_reaction.hpp): 0 none .. 5 clutch open/neutral
-  bool warning_lamp;                ///< transmission warning lamp request
+  bool sv1_on;                          ///< switch valve 1 energized (gate selection, Table 2.1)
+  bool sv2_on;                          ///< switch valve 2 energized
+  float engine_torque_request_Nm;       ///< torque limit requested from the engine ECU
+  bool torque_intervention_active;      ///< engine must follow engine_torque_request_Nm
+  float clutch_target_mm;               ///< clutch release travel commanded (0 closed; feedforward in slip control)
+  Gear current_gear;                    ///< engaged gear (state machine)
+  Gear target_gear;                     ///< strategy / fault-reaction target
+  uint8_t shift_state;                  ///< ShiftState id (gear_shift_state_machine.hpp)
+  uint8_t active_dtc_count;             ///< diagnostic trouble codes currently confirmed
+  uint8_t fault_reaction_level;         ///< FaultReaction applied (fault_reaction.hpp): 0 none .. 5 clutch open/neutral
+  bool warning_lamp;                    ///< transmission warning lamp request
+  uint32_t latest_confirmed_dtc;        ///< most recently confirmed DTC since the last clear, 0 = none (TCU_Diag)
+  uint8_t latest_confirmed_dtc_status;  ///< its ISO 14229-1 status byte
   CanFrame tx_frames[kTcuMaxTxFramesPerStep];  ///< frames due this step (E2E protected), send in order
   uint32_t tx_frame_count;
 };
@@ -136,6 +138,8 @@ constexpr TcuOutputs safe_outputs() {
   o.active_dtc_count = 0U;
   o.fault_reaction_level = 0U;
   o.warning_lamp = false;
+  o.latest_confirmed_dtc = 0U;
+  o.latest_confirmed_dtc_status = 0U;
   o.tx_frame_count = 0U;
   return o;
 }
