@@ -24,7 +24,10 @@ std::string candump_log_line(const CanWireFrame& frame, int64_t stamp_us, const 
     line += fmt::format("##{:X}", frame.fd_flags & 0xFU);
   } else {
     line += '#';
-    if ((frame.can_id & CAN_RTR_FLAG) != 0U) line += 'R';
+    if ((frame.can_id & CAN_RTR_FLAG) != 0U) {
+      line += 'R';
+      if (frame.len > 0U && frame.len <= CAN_MAX_DLEN) line += fmt::format("{:X}", frame.len);  // requested DLC
+    }
   }
   if ((frame.can_id & CAN_RTR_FLAG) == 0U || frame.fd) {
     for (uint8_t i = 0; i < frame.len && i < frame.data.size(); ++i) line += fmt::format("{:02X}", frame.data[i]);

@@ -93,6 +93,10 @@ target_compile_definitions(test_tcu_diag PRIVATE AMTCAL_DBC_FILE="${PROJECT_SOUR
 
 # --can-log of both nodes: the logs of a short two-node run read by python-can and cantools,
 # every frame decoded against the DBCs and E2E-checked by autosar-e2e.
-amtcal_add_python_test(can_log_two_node_run LABEL bus SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/test_can_log.py
+amtcal_add_python_test(can_log_two_node_run LABEL bus SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/test_node_can_logs.py
   ARGS $<TARGET_FILE:amtcal-plant-node> $<TARGET_FILE:amtcal-tcu-node> ${PROJECT_SOURCE_DIR}/tcu/can/amtcal_tcu.dbc
        ${PROJECT_SOURCE_DIR}/bus/amtcal_bench_io.dbc)
+
+amtcal_add_gtest(test_can_log LABEL bus
+  SOURCES test_can_log.cpp
+  LIBS amtcal::bus_can)

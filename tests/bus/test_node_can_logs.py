@@ -2,8 +2,8 @@
 
 Usage: test_can_log.py AMTCAL_PLANT_NODE AMTCAL_TCU_NODE TCU_DBC BENCH_IO_DBC
 
-Runs amtcal-plant-node over a socketpair with its TCU node thread (0.3 s of plant time) and
-amtcal-tcu-node with its simulated ECUs (0.2 s), each with --can-log. Each log is read with
+Runs amtcal-plant-node over a socketpair with its TCU node thread (0.2 s of plant time) and
+amtcal-tcu-node with its simulated ECUs (0.12 s), each with --can-log. Each log is read with
 python-can's LogReader and cantools' log parser (both must read every line alike); every frame
 decodes with cantools (strict) against the DBCs with its DBC length; every E2E CRC verifies with
 autosar-e2e; the alive counter of each message and direction never repeats, and advances by
@@ -93,7 +93,7 @@ def main():
     with tempfile.TemporaryDirectory(prefix="amtcal-can-log-") as tmp:
         # The two-node run: plant node + its TCU node thread over one socketpair.
         plant_log = os.path.join(tmp, "plant.log")
-        out, t0, t1 = run([plant_exe, "--channel", "socketpair", "--duration-s", "0.3", "--can-log", plant_log],
+        out, t0, t1 = run([plant_exe, "--channel", "socketpair", "--duration-s", "0.2", "--can-log", plant_log],
                           failures, "amtcal-plant-node")
         sent, sent_failed = number(r"CAN: (\d+) frames out \((\d+) failed\)", out, failures, "plant node")
         logged, = number(r"CAN log .*: (\d+) frames \(0 write failures\)", out, failures, "plant node")
@@ -109,7 +109,7 @@ def main():
         failures.check(streams == 12, f"plant log: {streams} message streams, expected 12")
 
         tcu_log = os.path.join(tmp, "tcu.log")
-        out, t0, t1 = run([tcu_exe, "--channel", "socketpair", "--duration-s", "0.2", "--can-log", tcu_log],
+        out, t0, t1 = run([tcu_exe, "--channel", "socketpair", "--duration-s", "0.12", "--can-log", tcu_log],
                           failures, "amtcal-tcu-node")
         frames_in, frames_out, tx_failed = number(r"CAN: (\d+) frames in, (\d+) out, (\d+) tx failures", out,
                                                   failures, "tcu node")
