@@ -116,5 +116,5 @@ amtcal_host_flags(amtcal-calib)
 # amtcal-sil: one SiL shift, scenario files, controller comparison (docs/SCENARIOS.md). Its
 # --lcm-url publishes through amtcal::bus_lcm (bus/, added after calib; docs/BUSES.md).
 add_executable(amtcal-sil app/amtcal_sil_main.cpp)
-target_link_libraries(amtcal-sil PRIVATE amtcal::calib amtcal::bus_lcm CLI11::CLI11 fmt::fmt)
+target_link_libraries(amtcal-sil PRIVATE amtcal::calib amtcal::bus_lcm amtcal::bus_can CLI11::CLI11 fmt::fmt)
 amtcal_host_flags(amtcal-sil)

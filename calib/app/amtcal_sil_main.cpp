@@ -10,10 +10,12 @@
 #include <fmt/core.h>
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <optional>
 
+#include "amtcal/bus/can_log.hpp"
 #include "amtcal/bus/node_telemetry.hpp"
 #include "amtcal/calib/formats/actuator_calibration_csv.hpp"
 #include "amtcal/calib/formats/atomic_file.hpp"
@@ -29,7 +31,7 @@ namespace {
 using namespace amtcal::calib;
 
 struct Options {
-  std::string scenario_path, out_path, controller, signals, lcm_url, calibration_path;
+  std::string scenario_path, out_path, controller, signals, lcm_url, calibration_path, can_log_path;
   std::string acceleration = "seat";  ///< a(t) of the criteria: seat or output-speed
   std::optional<double> t1, t2, t3;
   std::optional<std::uint64_t> seed;
@@ -98,11 +100,28 @@ int run_vehicle(const Options& o, const Scenario& s) {
     setup.acceleration_source = acceleration_source(o);
     const amtcal::plant::PlantParams params = amtcal::plant::lupo_amt_parameters();
     TraceRecorder recorder(s.signals);
-    const VehicleShiftResult r = run_vehicle_shift(params, setup, tcu_calibration, &recorder);
+    // The run's bus in candump's log format, stamped with the simulated time, from the TCU's side.
+    std::string can_log;
+    const CanFrameObserver log_frame = [&can_log](double t_s, const amtcal::tcu::CanFrame& f, bool sent) {
+      can_log += amtcal::bus::candump_log_line(
+          amtcal::bus::from_tcu(f), std::llround(t_s * 1e6), "sil",
+          sent ? amtcal::bus::CanLogDirection::Sent : amtcal::bus::CanLogDirection::Received);
+    };
+    const VehicleShiftResult r = run_vehicle_shift(params, setup, tcu_calibration, &recorder,
+                                                   o.can_log_path.empty() ? CanFrameObserver{} : log_frame);
     std::filesystem::path out = o.out_path;
+    std::filesystem::path log_out = o.can_log_path;
     const std::string& shift = s.vehicle->shift_names[i];
     if (s.vehicle->runs.size() > 1) {
       out.replace_filename(out.stem().string() + "_" + shift + out.extension().string());
+      log_out.replace_filename(log_out.stem().string() + "_" + shift + log_out.extension().string());
+    }
+    if (!o.can_log_path.empty()) {
+      try {
+        write_file_atomically(log_out, can_log);
+      } catch (const std::exception& e) {
+        throw std::runtime_error(std::string("--can-log ") + e.what());
+      }
     }
     // The header carries what the criteria were evaluated with, so `amtcal-calib evaluate` on the
     // file gives the same criteria; a run without a trigger keeps the defaults and the factor.
@@ -127,6 +146,12 @@ int run_vehicle(const Options& o, const Scenario& s) {
 int run_shifts(const Options& o) {
   const Scenario s = scenario_with_overrides(o);
   if (s.vehicle) return run_vehicle(o, s);
+  if (!o.can_log_path.empty()) {
+    // The synchronizer bench drives the actuator control alone: no CAN frames exist.
+    fmt::print(stderr, "amtcal-sil: --can-log: {} is not a vehicle-shift scenario, which has no CAN bus\n",
+               o.scenario_path.empty() ? "the default scenario" : o.scenario_path);
+    return 2;
+  }
   SyncShiftBench bench(amtcal::plant::lupo_amt_parameters(), s.bench);
   std::unique_ptr<amtcal::bus::LcmPublisher> lcm;  // docs/BUSES.md: plant_state, tcu_state, shift_event, shift_quality
   if (!o.lcm_url.empty()) lcm = std::make_unique<amtcal::bus::LcmPublisher>(o.lcm_url);
@@ -187,6 +212,8 @@ int main(int argc, char** argv) {
   app.add_option("--signals", o.signals, "extra trace signals, comma separated, or 'all'");
   app.add_flag("--json", o.json, "print the criteria as one JSON object per shift (units in the keys)");
   app.add_option("--out", o.out_path, "CSV trace to write (docs/TRACE_FORMAT.md)");
+  app.add_option("--can-log", o.can_log_path,
+                 "vehicle-shift scenarios: the TCU's CAN frames, candump log format, simulated time (docs/BUSES.md)");
   app.add_option("--lcm-url", o.lcm_url, "also publish each shift on this LCM URL (memq://, file://; docs/BUSES.md)");
   app.add_option("--calibration", o.calibration_path,
                  "actuator calibration file (CSV, docs/TUNING.md); default: the one compiled into the TCU");

@@ -100,3 +100,6 @@ amtcal_add_python_test(can_log_two_node_run LABEL bus SCRIPT ${CMAKE_CURRENT_SOU
 amtcal_add_gtest(test_can_log LABEL bus
   SOURCES test_can_log.cpp
   LIBS amtcal::bus_can)
+amtcal_add_python_test(sil_can_log LABEL bus SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/test_sil_can_log.py
+  ARGS $<TARGET_FILE:amtcal-sil> ${PROJECT_SOURCE_DIR}/tcu/can/amtcal_tcu.dbc
+       ${PROJECT_SOURCE_DIR}/bus/amtcal_bench_io.dbc ${PROJECT_SOURCE_DIR}/scenarios/sync_upshift_1_2.toml)

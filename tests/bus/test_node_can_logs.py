@@ -1,6 +1,6 @@
 """CAN logs of a short two-node run, read back by independent tools.
 
-Usage: test_can_log.py AMTCAL_PLANT_NODE AMTCAL_TCU_NODE TCU_DBC BENCH_IO_DBC
+Usage: test_node_can_logs.py AMTCAL_PLANT_NODE AMTCAL_TCU_NODE TCU_DBC BENCH_IO_DBC
 
 Runs amtcal-plant-node over a socketpair with its TCU node thread (0.2 s of plant time) and
 amtcal-tcu-node with its simulated ECUs (0.12 s), each with --can-log. Each log is read with
@@ -12,7 +12,6 @@ many frames are logged as the node reports sent (and, for the TCU node, received
 file that cannot be created is one line on stderr naming it, exit 2.
 """
 
-import io
 import os
 import re
 import subprocess
@@ -20,57 +19,7 @@ import sys
 import tempfile
 import time
 
-import can
-import cantools
-
-from can_check import COUNTER_MODULO, Failures, counter_of, crc_ok, load_strict, message_by_id
-
-
-def read_log(path, failures):
-    """python-can and cantools, frame for frame: (timestamp, channel, id, data, is_rx) tuples."""
-    with open(path, encoding="ascii") as f:
-        lines = f.read().splitlines()
-    frames = [(m.timestamp, m.channel, m.arbitration_id, bytes(m.data), m.is_rx) for m in can.LogReader(path)]
-    failures.check(len(frames) == len(lines), f"{path}: python-can read {len(frames)} of {len(lines)} lines")
-    entries = list(cantools.logreader.Parser(io.StringIO("\n".join(lines) + "\n")).iterlines(keep_unknowns=True))
-    unparsed = [line for line, entry in entries if entry is None]
-    failures.check(not unparsed, f"{path}: cantools' log parser cannot read {unparsed[:3]}")
-    parsed = [(entry.frame_id, bytes(entry.data)) for _, entry in entries if entry]
-    failures.check(parsed == [(f[2], f[3]) for f in frames], f"{path}: cantools' log parser reads other frames")
-    return frames
-
-
-def check_frames(path, frames, dbs, start_s, end_s, sent_failures, failures):
-    last_counter = {}
-    gaps_sent = 0
-    previous_ts = 0.0
-    for ts, channel, can_id, data, is_rx in frames:
-        where = f"{path}: ({ts:.6f}) {can_id:03X}#{data.hex().upper()}"
-        failures.check(channel == "socketpair", f"{where}: interface {channel}")
-        failures.check(start_s - 1.0 <= ts <= end_s + 1.0 and ts >= previous_ts, f"{where}: timestamp")
-        previous_ts = ts
-        m = message_by_id(dbs, can_id)
-        if not failures.check(m is not None, f"{where}: identifier in neither DBC"):
-            continue
-        if not failures.check(len(data) == m.length, f"{where}: {len(data)} bytes, {m.name} has {m.length}"):
-            continue
-        try:
-            m.decode(data)
-        except Exception as e:  # noqa: BLE001 - any decode failure is the finding
-            failures.check(False, f"{where}: cantools cannot decode {m.name}: {e}")
-        failures.check(crc_ok(m, data), f"{where}: E2E CRC of {m.name} does not verify with autosar-e2e")
-        counter = counter_of(data)
-        failures.check(counter < COUNTER_MODULO, f"{where}: alive counter 15")
-        key = (is_rx, can_id)
-        if key in last_counter:
-            delta = (counter - last_counter[key]) % COUNTER_MODULO
-            failures.check(delta != 0, f"{where}: {m.name} alive counter repeated")
-            if not is_rx and delta != 1:
-                gaps_sent += 1
-        last_counter[key] = counter
-    failures.check(gaps_sent <= sent_failures,
-                   f"{path}: {gaps_sent} alive-counter gaps in the sent frames, {sent_failures} send failures")
-    return len(last_counter)
+from can_check import Failures, check_log_frames, load_strict, message_by_id, read_log
 
 
 def run(cmd, failures, what):
@@ -104,7 +53,8 @@ def main():
         received = [f for f in frames if f[4]]
         failures.check(any(message_by_id(dbs, f[2]).name == "BIO_Valves" for f in received if message_by_id(dbs, f[2])),
                        "plant log: no actuator frame received from the TCU")
-        streams = check_frames(plant_log, frames, dbs, t0, t1, sent_failed, failures)
+        streams, gaps_sent, _ = check_log_frames(plant_log, frames, dbs, "socketpair", (t0 - 1.0, t1 + 1.0), failures)
+        failures.check(gaps_sent <= sent_failed, f"plant log: {gaps_sent} counter gaps, {sent_failed} send failures")
         # Both buses' messages, both directions: 4 sensor + 4 ECU frames sent, 2 actuator + 2 TCU received.
         failures.check(streams == 12, f"plant log: {streams} message streams, expected 12")
 
@@ -116,7 +66,8 @@ def main():
         frames = read_log(tcu_log, failures)
         failures.check(sum(1 for f in frames if not f[4]) == frames_out, "tcu log: sent frames != the node's count")
         failures.check(sum(1 for f in frames if f[4]) == frames_in, "tcu log: received frames != the node's count")
-        streams = check_frames(tcu_log, frames, dbs, t0, t1, tx_failed, failures)
+        streams, gaps_sent, _ = check_log_frames(tcu_log, frames, dbs, "socketpair", (t0 - 1.0, t1 + 1.0), failures)
+        failures.check(gaps_sent <= tx_failed, f"tcu log: {gaps_sent} counter gaps, {tx_failed} send failures")
         failures.check(streams == 6, f"tcu log: {streams} message streams, expected 6")
 
         # A log that cannot be created: one line naming option and file, exit 2.

@@ -91,7 +91,8 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
 }
 
 VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const VehicleShiftSetup& setup,
-                                     const tcu::TcuCalibration& cal, TraceRecorder* recorder) {
+                                     const tcu::TcuCalibration& cal, TraceRecorder* recorder,
+                                     const CanFrameObserver& frames) {
   plant::OperatingPoint op = plant::OperatingPoint::neutral_idle_standstill();
   if (!setup.launch_from_standstill) {
     op = plant::OperatingPoint::first_gear_driving(setup.start_engine_speed_rpm);
@@ -135,6 +136,11 @@ VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const Veh
     sig.tip_down = in.driver.tip_down;
     bus.fill(static_cast<std::uint32_t>(k), sig, in);
     const tcu::TcuOutputs out = tcu::tcu_step(*st, cal, in);
+    if (frames) {
+      const double t_s = static_cast<double>(k) * kStep_s;
+      for (std::uint32_t i = 0; i < in.rx_frame_count; ++i) frames(t_s, in.rx_frames[i], false);
+      for (std::uint32_t i = 0; i < out.tx_frame_count; ++i) frames(t_s, out.tx_frames[i], true);
+    }
 
     const int state = static_cast<int>(out.shift_state);
     if (res.shift_states.empty() || res.shift_states.back() != state) res.shift_states.push_back(state);

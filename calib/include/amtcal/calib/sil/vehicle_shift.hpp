@@ -11,6 +11,7 @@
 #define AMTCAL_CALIB_VEHICLE_SHIFT_HPP
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -106,9 +107,14 @@ struct VehicleShiftResult {
 /// Runs the scenario with the TCU's default calibration; `recorder` (optional) gets every step.
 VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const VehicleShiftSetup& setup,
                                      TraceRecorder* recorder = nullptr);
-/// The same with a given TCU calibration.
+/// Sees every frame of the run's in-process TCU bus: the step's time since the start [s], the frame,
+/// and whether the TCU sent it (else the TCU received it in that step).
+using CanFrameObserver = std::function<void(double time_s, const tcu::CanFrame& frame, bool sent_by_tcu)>;
+
+/// The same with a given TCU calibration; `frames` (optional) sees the bus.
 VehicleShiftResult run_vehicle_shift(const plant::PlantParams& params, const VehicleShiftSetup& setup,
-                                     const tcu::TcuCalibration& calibration, TraceRecorder* recorder);
+                                     const tcu::TcuCalibration& calibration, TraceRecorder* recorder,
+                                     const CanFrameObserver& frames = {});
 
 /// The thesis's default vehicle shift (Fig. 2.33): launch from standstill with 30 % pedal,
 /// comfort mode, drive in 1st at 20 % pedal, the strategy's power upshift 1->2 on a flat road.
