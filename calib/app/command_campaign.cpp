@@ -53,8 +53,16 @@ int run_campaign_job(const CampaignOptions& o, jobs::PointDistribution& distribu
   });
   int code = 0;
   if (distribution.is_writer()) {
-    fmt::print("{}\ncampaign: wrote {}/maps/*.csv, maps.dcm, fronts/*.csv, summary.txt (state in {}/state)\n",
-               r.summary, o.out_dir, o.out_dir);
+    if (r.outputs_replaced) {
+      fmt::print("{}\ncampaign: wrote {}/maps/*.csv, maps.dcm, fronts/*.csv, summary.txt (state in {}/state)\n",
+                 r.summary, o.out_dir, o.out_dir);
+    } else {
+      fmt::print("{}\n", r.summary);
+      fmt::print(stderr,
+                 "amtcal-calib: campaign: {} of {} operating points failed; the outputs in {} are as they were "
+                 "(finished points kept in {}/state, a new run computes only the rest)\n",
+                 r.failed, r.points, o.out_dir, o.out_dir);
+    }
     code = r.complete() ? 0 : 1;
   }
   return distribution.agree(code);

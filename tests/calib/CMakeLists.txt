@@ -86,6 +86,8 @@ add_dependencies(test_optimize_job amtcal-calib)
 # Campaigns (docs/CALIBRATION.md): config and grid; the job on a tiny grid in SiL.
 amtcal_add_gtest(test_campaign_config LABEL calib SOURCES test_campaign_config.cpp LIBS amtcal::calib)
 amtcal_add_gtest(test_campaign_job LABEL sil SOURCES test_campaign_job.cpp LIBS amtcal::calib)
+target_compile_definitions(test_campaign_job PRIVATE AMTCAL_CALIB_EXE="$<TARGET_FILE:amtcal-calib>")
+add_dependencies(test_campaign_job amtcal-calib)
 
 # The same campaign on 2 MPI ranks (loopback only) and in one process: identical maps, fronts
 # and DCM, byte for byte (the maps' created stamp is fixed with --created).

@@ -1,7 +1,9 @@
 // The campaign job on a tiny grid in SiL: maps that parse back and agree with the fronts and
 // a fresh SiL run, the picks' order (comfort smoothest, sport quickest), the DCM export read back
 // by a parser written here, identical files for 1 and 2 threads, resume without recomputing, and
-// a really failing point (no accumulator pressure) retried, reported and not fatal to the rest.
+// a really failing point (no accumulator pressure) retried, reported and not fatal to the rest;
+// damaged resume state named by file and key and computed again; a campaign whose points all
+// fail leaving the previous outputs byte-identical; the output set replaced as a whole.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -10,9 +12,14 @@
 #include <map>
 #include <sstream>
 
+#include "amtcal/calib/formats/atomic_file.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
 #include "amtcal/calib/formats/map_csv.hpp"
 #include "amtcal/calib/jobs/campaign_job.hpp"
+#include "amtcal/calib/opt/front_picks.hpp"
 #include "amtcal/calib/sil/sync_shift.hpp"
+#include "calib_cli_runner.hpp"
+#include "output_dir_checks.hpp"
 #include "scratch_dir.hpp"
 #include "text_file.hpp"
 
@@ -76,6 +83,41 @@ std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> parse
     }
   }
   return out;
+}
+
+/// A finished point's state written by hand: a three-point front with D falling as tsyn rises,
+/// its picks by the pick rule, everything else consistent with the settings.
+PointOutcome hand_state(const CampaignSettings& s, const CampaignPoint& p) {
+  PointOutcome o;
+  o.point_id = p.id();
+  o.fingerprint = s.fingerprint(p);
+  o.ok = true;
+  o.attempts = 1;
+  o.front = {{{100.0, 150.0, 100.0}, {3.0, 300.0}},
+             {{120.0, 180.0, 90.0}, {2.0, 350.0}},
+             {{150.0, 200.0, 120.0}, {1.0, 400.0}}};
+  const opt::FrontPicks picks = opt::pick_front(opt::objectives_of(o.front));
+  o.pick_index = {picks.comfort, picks.middle, picks.sport};
+  for (std::size_t m = 0; m < 3; ++m) {
+    const opt::Individual& i = o.front[o.pick_index[m]];
+    o.picks[m] = CampaignPick{i.x[0], i.x[1], i.x[2], i.f[1], i.f[0], 10.0, 2.0, 8.0, 0.5};
+  }
+  o.evaluations = 6;
+  o.generations = 1;
+  o.stop_reason = "evaluation budget";
+  return o;
+}
+
+/// The key an InputError of validate_point_state names for o (and that it names the file).
+std::string rejected_key(const PointOutcome& o, const CampaignSettings& s, const CampaignPoint& p) {
+  try {
+    validate_point_state(o, s, p, "state/x.json");
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "state/x.json");
+    EXPECT_EQ(std::string(e.what()).rfind("state/x.json: " + e.field() + ": ", 0), 0U) << e.what();
+    return e.field();
+  }
+  return "(accepted)";
 }
 
 class CountingRunner {
@@ -238,4 +280,176 @@ TEST(CampaignJob, AFailingPointIsRetriedReportedAndNotFatal) {
   EXPECT_EQ(calls.load(), 1);
   EXPECT_TRUE(again.complete()) << again.summary;
   EXPECT_TRUE(fs::exists(dir / "maps/shift_2_1_power_downshift.csv"));
+}
+
+TEST(CampaignJob, StateValidationNamesTheKeyOfEachDamage) {
+  const CampaignSettings s = tiny();
+  const CampaignPoint& p = s.points[0];
+  const PointOutcome good = hand_state(s, p);
+  EXPECT_EQ(rejected_key(good, s, p), "(accepted)");
+  // Each damage is named by its key; none of them may reach the maps or fronts.
+  const auto damaged = [&](const std::function<void(PointOutcome&)>& edit) {
+    PointOutcome o = good;
+    edit(o);
+    return rejected_key(o, s, p);
+  };
+  EXPECT_EQ(damaged([](PointOutcome& o) { o.front[1].x.clear(); }), "front[1].x");
+  EXPECT_EQ(damaged([](PointOutcome& o) { o.front[0].f.clear(); }), "front[0].f");
+  EXPECT_EQ(damaged([](PointOutcome& o) { o.front[2].f = {1.0}; }), "front[2].f");
+  EXPECT_EQ(damaged([](PointOutcome& o) { o.front[0].x[0] = -5.0; }), "front[0].x");
+  EXPECT_EQ(damaged([](PointOutcome& o) { o.front[0].x[1] = 1e308; }), "front[0].x");
+  EXPECT_EQ(damaged([](PointOutcome& o) { o.front[0].x[2] = 100.5; }), "front[0].x") << "off the 1 ms grid";
+  EXPECT_EQ(damaged([](PointOutcome& o) { o.front.clear(); }), "front");
+  EXPECT_EQ(damaged([](PointOutcome& o) { o.picks[0].t1_ms = -5.0; }), "picks[0]");
+  EXPECT_EQ(damaged([](PointOutcome& o) { o.picks[2].t3_ms = 1e308; }), "picks[2]");
+  EXPECT_EQ(damaged([](PointOutcome& o) { o.pick_index[1] = 3; }), "pick_index[1]");
+  EXPECT_EQ(damaged([](PointOutcome& o) { std::swap(o.pick_index[0], o.pick_index[2]); }), "pick_index[0]");
+  EXPECT_EQ(damaged([](PointOutcome& o) { o.generations = 2; }), "generations") << "max_generations is 1";
+  EXPECT_EQ(damaged([](PointOutcome& o) { o.attempts = 3; }), "attempts") << "retries is 1";
+  EXPECT_EQ(damaged([](PointOutcome& o) { o.ok = false; }), "ok");
+  EXPECT_EQ(damaged([](PointOutcome& o) { o.point_id = "1-2_2500rpm"; }), "point");
+  // A negative count is no count (it would read back as 2^64 - 1).
+  std::string text = point_outcome_to_json(good);
+  const std::size_t at = text.find("\"generations\": 1");
+  ASSERT_NE(at, std::string::npos) << text;
+  text.replace(at, 16, "\"generations\": -1");
+  try {
+    (void)point_outcome_from_json(text);
+    ADD_FAILURE() << "negative generations read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("generations: ", 0), 0U) << e.what();
+  }
+}
+
+TEST(CampaignJob, DamagedStateIsReportedByFileAndKeyAndItsPointComputedAgain) {
+  CampaignSettings s = tiny();
+  s.optimizer.max_evaluations = s.optimizer.population;  // the smallest budget: one population
+  const fs::path dir = fresh_dir("damaged");
+  fs::create_directories(dir / "state");
+  write_file_atomically(dir / "state/1-2_1500rpm.json", point_outcome_to_json(hand_state(s, s.points[0])));
+  PointOutcome no_x = hand_state(s, s.points[1]);
+  no_x.front[0].x.clear();  // well-formed JSON, no decision vector (the writer used to crash on it)
+  const fs::path damaged = dir / "state/1-2_2500rpm.json";
+  write_file_atomically(damaged, point_outcome_to_json(no_x));
+  CountingRunner counter;
+  std::vector<std::string> lines;
+  LocalDistribution d(1);
+  const CampaignReport r = run_campaign(
+      s, options(dir), d, [&](const std::string& l) { lines.push_back(l); },
+      [&](const CampaignSettings& a, const CampaignPoint& b) { return counter(a, b); });
+  EXPECT_EQ(r.resumed, 1U);
+  EXPECT_EQ(counter.calls.load(), 1) << "only the damaged point is computed again";
+  ASSERT_TRUE(r.complete()) << r.summary;
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines[0], damaged.string() +
+                          ": front[0].x: has 0 values, (t1, t2, t3) expected (damaged state: the point is computed "
+                          "again)");
+  // Replaced by the new result, which validates.
+  EXPECT_NO_THROW(validate_point_state(point_outcome_from_json(read_text(damaged)), s, s.points[1], "x"));
+  EXPECT_TRUE(fs::exists(dir / "maps/shift_1_2_power_upshift.csv"));
+  EXPECT_TRUE(amtcal::test::leftovers(dir).empty());
+}
+
+TEST(CampaignJob, AllPointsFailingLeavesThePreviousOutputsByteIdenticalAndExitsOne) {
+  // A previous good output set (and resume state) in DIR.
+  const fs::path dir = fresh_dir("all_fail");
+  fs::create_directories(dir / "state");
+  fs::create_directories(dir / "maps");
+  fs::create_directories(dir / "fronts");
+  write_file_atomically(dir / "maps/shift_2_1_power_downshift.csv", "previous map\n");
+  write_file_atomically(dir / "maps.dcm", "previous dcm\n");
+  write_file_atomically(dir / "fronts/2-1_6500rpm.csv", "previous front\n");
+  write_file_atomically(dir / "summary.txt", "previous summary\n");
+  write_file_atomically(dir / "config.toml", "# previous config\n");
+  const auto before = amtcal::test::files_under(dir);
+  // 2->1 from 6500 and 7000 1/min with 5 bar in the accumulator: no shift completes.
+  const fs::path config = fresh_dir("all_fail.toml");
+  write_file_atomically(config, R"([campaign]
+name = "starved"
+retries = 0
+[[campaign.maps]]
+shifts = ["2-1"]
+kinds = ["power"]
+shift_speed_rpm = [6500, 7000]
+[optimizer]
+population = 5
+max_generations = 1
+max_evaluations = 5
+[bench]
+accumulator_pressure_bar = 5
+)");
+  const amtcal::test::CliResult r =
+      amtcal::test::run_calib_cli("campaign --threads 2 --config " + config.string() + " --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find("amtcal-calib: campaign: 2 of 2 operating points failed; the outputs in " + dir.string() +
+                       " are as they were"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(amtcal::test::files_under(dir), before);
+  EXPECT_TRUE(amtcal::test::leftovers(dir).empty());
+}
+
+TEST(CampaignJob, BadSettingOnTheCommandLineExitsTwoNamingFileLineAndKey) {
+  const fs::path dir = fresh_dir("bad_setting");
+  fs::create_directories(dir);
+  write_file_atomically(dir / "summary.txt", "previous summary\n");
+  const fs::path config = fresh_dir("bad_setting.toml");
+  write_file_atomically(config, R"([campaign]
+name = "odd"
+[[campaign.maps]]
+shifts = ["1-2"]
+kinds = ["power"]
+shift_speed_rpm = [1500, 2500]
+[optimizer]
+algorithm = "nsga2"
+population = 7
+)");
+  const amtcal::test::CliResult r =
+      amtcal::test::run_calib_cli("campaign --config " + config.string() + " --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find(config.string() +
+                       ":9:14: optimizer.population: nsga2 cannot run with population 7 (nD = nC = population, nA = "
+                       "population / 5): NSGA-II setting population must be even and >= 4"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(amtcal::test::files_under(dir),
+            (std::map<std::string, std::string>{{"summary.txt", "previous summary\n"}}));
+  EXPECT_TRUE(amtcal::test::leftovers(dir).empty());
+}
+
+TEST(OutputSet, ReplacesTheOwnedEntriesTogetherAndCarriesTheRest) {
+  const fs::path dir = fresh_dir("output_set");
+  fs::create_directories(dir / "maps");
+  fs::create_directories(dir / "state");
+  write_file_atomically(dir / "maps/old.csv", "old map\n");
+  write_file_atomically(dir / "summary.txt", "old summary\n");
+  write_file_atomically(dir / "state/a.json", "state\n");
+  write_file_atomically(dir / "notes.txt", "the user's\n");
+  const auto before = amtcal::test::files_under(dir);
+  {
+    // Not committed (a job that failed after writing part of its outputs): nothing changes.
+    OutputSet set(dir, {"maps", "summary.txt", "maps.dcm"});
+    EXPECT_TRUE(set.has_previous());
+    set.write("maps/new.csv", "new map\n");
+    EXPECT_THROW(set.write("state/b.json", "x"), std::logic_error) << "not an output of the job";
+  }
+  EXPECT_EQ(amtcal::test::files_under(dir), before);
+  EXPECT_TRUE(amtcal::test::leftovers(dir).empty());
+  OutputSet set(dir, {"maps", "summary.txt", "maps.dcm"});
+  set.write("maps/new.csv", "new map\n");
+  set.write("maps.dcm", "new dcm\n");
+  set.commit();
+  EXPECT_EQ(amtcal::test::files_under(dir), (std::map<std::string, std::string>{{"maps/new.csv", "new map\n"},
+                                                                                {"maps.dcm", "new dcm\n"},
+                                                                                {"notes.txt", "the user's\n"},
+                                                                                {"state/a.json", "state\n"}}))
+      << "owned entries absent from the new set (old.csv, summary.txt) are gone, the others carried over";
+  EXPECT_TRUE(amtcal::test::leftovers(dir).empty());
+  // Into a directory that does not exist yet.
+  OutputSet fresh(dir / "sub" / "new", {"a.txt"});
+  EXPECT_FALSE(fresh.has_previous());
+  fresh.write("a.txt", "a\n");
+  fresh.commit();
+  EXPECT_EQ(read_text(dir / "sub/new/a.txt"), "a\n");
+  EXPECT_TRUE(amtcal::test::leftovers(dir / "sub" / "new").empty());
 }

@@ -75,7 +75,7 @@ void expect_previous_contents(const fs::path& out, const std::vector<std::string
   }
   for (const auto& e : fs::recursive_directory_iterator(out.parent_path())) {
     const std::string name = e.path().filename().string();
-    EXPECT_EQ(name.find("-tmp-"), std::string::npos) << "temp dir left: " << e.path();
+    EXPECT_EQ(name.find(".tmp-"), std::string::npos) << "temp dir left: " << e.path();
     EXPECT_EQ(name.find(".tmp."), std::string::npos) << "temp file left: " << e.path();
   }
 }
@@ -140,11 +140,9 @@ TEST(JobInterrupt, CampaignStartsNoFurtherPointOnSigtermAndKeepsTheFinishedOnes)
   EXPECT_NE(r.output.find("amtcal-calib: interrupted by SIGTERM: campaign stopped after "), std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find(" of 4 pending points"), std::string::npos) << r.output;
-  expect_previous_contents(out, {"state", "maps", "fronts"});
-  EXPECT_FALSE(fs::is_empty(out / "state"));  // the finished point(s), kept for the resume
-  EXPECT_TRUE(fs::is_empty(out / "maps"));
-  EXPECT_TRUE(fs::is_empty(out / "fronts"));
-  EXPECT_FALSE(fs::exists(out / "summary.txt"));
+  // Only the state of the finished point(s), kept for the resume: no maps, fronts or summary.
+  expect_previous_contents(out, {"state"});
+  EXPECT_FALSE(fs::is_empty(out / "state"));
 }
 
 TEST(JobInterrupt, TuneWritePhaseRemovesItsTemporaryDirectoryOnAStopRequest) {
@@ -162,8 +160,9 @@ TEST(JobInterrupt, TuneWritePhaseRemovesItsTemporaryDirectoryOnAStopRequest) {
     EXPECT_EQ(std::string(e.what()), "tune stopped before replacing " + out.string() + "; it is as it was");
   }
   expect_previous_contents(out);
-  // Without a request the same call replaces the directory (the poll is the only difference).
+  // Without a request the same call swaps the outputs in (the poll is the only difference); the
+  // marker is no tune output and is carried over.
   calib::jobs::write_tune_outputs(out, outcome, "# config\n", "tune.toml", [] { return 0; });
-  EXPECT_FALSE(fs::exists(out / "marker.txt"));
   EXPECT_EQ(read_text(out / "summary.txt"), "summary\n");
+  expect_previous_contents(out, {"calibration.csv", "history.csv", "tracking.csv", "summary.txt", "config.toml"});
 }

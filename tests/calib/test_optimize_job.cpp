@@ -20,6 +20,7 @@
 #include "amtcal/calib/opt/hypervolume.hpp"
 #include "amtcal/calib/opt/moo_evaluation_cache.hpp"
 #include "calib_cli_runner.hpp"
+#include "output_dir_checks.hpp"
 #include "scratch_dir.hpp"
 #include "text_file.hpp"
 
@@ -65,7 +66,7 @@ CliResult run_cli(const std::string& args) { return amtcal::test::run_calib_cli(
 
 // For the tests whose assertion is an identity between two runs (resume, thread count): it
 // holds at any size, so they use the smallest runs that exercise it; kSmall's front is for
-// the physics. Population 10 is the minimum; the resume needs a second generation to resume
+// the physics. Population 10 is small; the resume needs a second generation to resume
 // into (about 75 SiL shifts), the thread count test only batches on 2 threads (about 45).
 const std::string kTiny = mlia_config(10, 2);
 const std::string kOneGeneration = mlia_config(10, 1);
@@ -126,7 +127,11 @@ TEST(OptimizeJob, BadConfigOnTheCommandLineExitsTwoAndLeavesOutputUntouched) {
   write_file_atomically(dir / "bad.toml", "[optimize]\nseed = 1\npopulation = 3\n");
   const CliResult r = run_cli("optimize --config " + (dir / "bad.toml").string() + " --out " + dir.string());
   EXPECT_EQ(r.exit_code, 2) << r.out;
-  EXPECT_NE(r.out.find("bad.toml:3:14: optimize.population: 3 is out of range"), std::string::npos) << r.out;
+  // MLIA's nA = population / 5 must be at least 1: the algorithm's own check, at the key.
+  EXPECT_NE(r.out.find("bad.toml:3:14: optimize.population: mlia-gp-hm cannot run with population 3 (nD = nC = "
+                       "population, nA = population / 5): MLIA setting n_active must be in [1, n_dominant]"),
+            std::string::npos)
+      << r.out;
   EXPECT_EQ(read_text(dir / "pareto.csv"), "earlier result\n");
   EXPECT_FALSE(std::filesystem::exists(dir / "checkpoint.json"));
   // --resume without a checkpoint is bad input too.
@@ -366,4 +371,55 @@ TEST(OptimizeJob, CalibrationFileRelativeToTheConfigAndInTheFingerprint) {
     EXPECT_NE(std::string(e.what()).find("opt.toml:7:15: controller.calibration: cannot open"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(OptimizeJob, DamagedCheckpointIsBadInputNamingFileAndKey) {
+  const auto dir = fresh_dir("damaged_checkpoint");
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir / "pareto.csv", "earlier result\n");
+  const jobs::OptimizeSettings s = settings_of(kTiny, 1);         // 2 generations, 1 ms grid
+  const std::string fingerprint = "\"" + s.fingerprint() + "\"";  // no character in it needs escaping
+  const auto checkpoint = [&](const std::string& generation, const std::string& evaluations, const std::string& cache) {
+    return "{\"format\": \"amtcal-optimize-checkpoint 1\", \"fingerprint\": " + fingerprint +
+           ", \"generation\": " + generation + ", \"evaluations\": " + evaluations + ", \"wall_s\": 1.5, \"cache\": [" +
+           cache + "]}";
+  };
+  const std::string ok = "[[100, 150, 100], true, [2.5, 330], \"\"]";
+  const std::string failed = "[[75, 75, 75], false, [], \"not engaged\"]";
+  const auto rejected_key = [&](const std::string& text) {
+    write_file_atomically(dir / "checkpoint.json", text);
+    try {
+      // The checkpoint is read before anything is simulated.
+      (void)jobs::run_optimize(s, dir, true, {});
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), (dir / "checkpoint.json").string());
+      return e.field();
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(rejected_key(checkpoint("-1", "2", ok + ", " + failed)), "generation") << "would read as 2^64 - 1";
+  EXPECT_EQ(rejected_key(checkpoint("3", "2", ok)), "generation") << "beyond the configured 2 generations";
+  EXPECT_EQ(rejected_key(checkpoint("1", "-2", ok)), "evaluations");
+  EXPECT_EQ(rejected_key(checkpoint("1", "0", ok)), "cache") << "more distinct evaluations than evaluations";
+  EXPECT_EQ(rejected_key(checkpoint("1", "2", "[[-5, 150, 100], true, [2.5, 330], \"\"]")), "cache[0][0]");
+  EXPECT_EQ(rejected_key(checkpoint("1", "2", "[[1e308, 150, 100], true, [2.5, 330], \"\"]")), "cache[0][0]");
+  EXPECT_EQ(rejected_key(checkpoint("1", "2", "[[100.5, 150, 100], true, [2.5, 330], \"\"]")), "cache[0][0]");
+  EXPECT_EQ(rejected_key(checkpoint("1", "2", "[[100, 150], true, [2.5, 330], \"\"]")), "cache[0][0]");
+  EXPECT_EQ(rejected_key(checkpoint("1", "2", "[[100, 150, 100], true, [2.5], \"\"]")), "cache[0][2]");
+  EXPECT_EQ(rejected_key(checkpoint("1", "2", "[[100, 150, 100], true, [], \"\"]")), "cache[0][2]");
+  EXPECT_EQ(rejected_key(checkpoint("1", "2", "[[100, 150, 100], false, [], \"\"]")), "cache[0][3]");
+  EXPECT_EQ(rejected_key(checkpoint("1", "2", ok + ", " + ok)), "cache[1][0]") << "the same x twice";
+  EXPECT_EQ(rejected_key(checkpoint("\"1\"", "2", ok)), "generation");
+
+  // On the command line: exit 2, one line naming file and key, the directory byte-identical.
+  write_file_atomically(dir / "checkpoint.json", checkpoint("-1", "2", ok));
+  write_file_atomically(dir / "config.toml", kTiny);
+  const auto before = amtcal::test::files_under(dir);
+  const CliResult r =
+      run_cli("optimize --resume --config " + (dir / "config.toml").string() + " --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find((dir / "checkpoint.json").string() + ": generation: must be an integer >= 0"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(amtcal::test::files_under(dir), before);
+  EXPECT_TRUE(amtcal::test::leftovers(dir).empty());
 }

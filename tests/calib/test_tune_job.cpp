@@ -74,7 +74,7 @@ void expect_untouched(const fs::path& out) {
   for (const auto& e : fs::directory_iterator(out)) entries += e.path().filename() == "marker.txt" ? 1U : 100U;
   EXPECT_EQ(entries, 1U) << "files appeared in " << out;
   for (const auto& e : fs::directory_iterator(out.parent_path())) {
-    EXPECT_EQ(e.path().filename().string().find(".tune-tmp-"), std::string::npos) << "temp dir left: " << e.path();
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "temp dir left: " << e.path();
   }
 }
 
@@ -148,13 +148,19 @@ TEST(TuneJob, BadConfigsExitTwoAndLeaveTheOutputUntouched) {
 
 TEST(TuneJob, SmallJobReplacesTheOutputDirectoryAsAWhole) {
   const fs::path out = prepared_out("good");
+  // Outputs of an earlier tune run: replaced by the new set, not merged with it.
+  calib::write_file_atomically(out / "history.csv", "stale\n");
+  fs::create_directories(out / "failures");
+  calib::write_file_atomically(out / "failures/old.csv", "stale\n");
   const fs::path cfg = scratch() / "small.toml";
   calib::write_file_atomically(cfg, config("", "", "population = 4\ngenerations = 2\n"));
   const CliResult r = run_cli("tune --config " + cfg.string() + " --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_NE(r.out.find("tune: stage 1/1 fsmpc"), std::string::npos) << r.out;  // progress
   EXPECT_NE(r.out.find("eval/s"), std::string::npos);
-  EXPECT_FALSE(fs::exists(out / "marker.txt"));  // the old directory was replaced, not merged
+  EXPECT_NE(read_text(out / "history.csv"), "stale\n");
+  EXPECT_FALSE(fs::exists(out / "failures/old.csv"));
+  EXPECT_EQ(read_text(out / "marker.txt"), "previous result\n");  // not a tune output: carried over
   const calib::ActuatorCalibrationFile cal = calib::read_actuator_calibration_csv(out / "calibration.csv");
   EXPECT_TRUE(tcu::actuator_calibration_valid(cal.calibration));
   // Flags come from the start calibration, not from the stage's scoring switches.
@@ -178,7 +184,7 @@ TEST(TuneJob, SmallJobReplacesTheOutputDirectoryAsAWhole) {
   EXPECT_NE(read_text(out / "config.toml").find("# amtcal-calib tune: GA seeds used: fsmpc=2"), std::string::npos);
   EXPECT_NE(read_text(out / "summary.txt").find("fsmpc"), std::string::npos);
   for (const auto& e : fs::directory_iterator(scratch())) {
-    EXPECT_EQ(e.path().filename().string().find(".tune-tmp-"), std::string::npos) << e.path();
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
   }
 }
 

@@ -6,6 +6,7 @@
 #include "amtcal/calib/formats/map_csv.hpp"
 #include "amtcal/calib/formats/parse_number.hpp"
 #include "amtcal/calib/opt/moo_algorithms.hpp"
+#include "amtcal/calib/sil/setting_ranges.hpp"
 
 namespace amtcal::calib::jobs {
 namespace {
@@ -36,17 +37,6 @@ std::vector<std::pair<int, int>> expand_shift(const std::string& s) {
 tcu::ShiftKind kind_of(const std::string& kind, bool upshift) {
   if (kind == "power") return upshift ? tcu::ShiftKind::PowerUpshift : tcu::ShiftKind::PowerDownshift;
   return upshift ? tcu::ShiftKind::OverrunUpshift : tcu::ShiftKind::OverrunDownshift;
-}
-
-std::vector<std::string> algorithm_keys() {
-  using opt::MooAlgorithm;
-  std::vector<std::string> keys;
-  for (MooAlgorithm a :
-       {MooAlgorithm::mlia_gp_hm, MooAlgorithm::mlia_original, MooAlgorithm::mlia_nlopt_bobyqa,
-        MooAlgorithm::mlia_nlopt_praxis, MooAlgorithm::nnia, MooAlgorithm::nsga2, MooAlgorithm::spea2}) {
-    keys.push_back(opt::algorithm_key(a));
-  }
-  return keys;
 }
 
 /// splitmix64 finalizer: a well-mixed 64-bit function of its input.
@@ -114,7 +104,7 @@ CampaignSettings read_campaign_settings(ConfigFile& config) {
   for (ConfigTable& m : c.tables("maps")) {
     const std::vector<std::string> shifts = m.strings("shifts", shift_names(), 1, 20);
     const std::vector<std::string> kinds = m.strings("kinds", {"power", "overrun"}, 1, 2);
-    const std::vector<double> speeds = m.numbers("shift_speed_rpm", Range{100.0, 7000.0}, 2, 16);
+    const std::vector<double> speeds = m.numbers("shift_speed_rpm", kInputShaftSpeedRange_rpm, 2, 16);
     for (std::size_t i = 1; i < speeds.size(); ++i) {
       if (!(speeds[i] > speeds[i - 1])) m.fail("shift_speed_rpm", "breakpoints must increase strictly");
     }
@@ -141,14 +131,18 @@ CampaignSettings read_campaign_settings(ConfigFile& config) {
 
   if (auto t = root.optional_table("optimizer")) {
     CampaignOptimizer& o = s.optimizer;
-    o.algorithm = t->string_or("algorithm", o.algorithm, algorithm_keys());
-    o.population = static_cast<std::size_t>(t->integer_or("population", 20, 5, 10000));
+    o.algorithm = t->string_or("algorithm", o.algorithm, opt::algorithm_keys());
+    o.population = static_cast<std::size_t>(t->integer_or("population", static_cast<std::int64_t>(o.population),
+                                                          opt::kMinMooPopulation, opt::kMaxMooPopulation));
     o.max_generations = static_cast<std::size_t>(t->integer_or("max_generations", 5, 0, 100000));
     o.max_evaluations = static_cast<std::uint64_t>(t->integer_or("max_evaluations", 0, 0, 100000000));
     o.coverage_successive = static_cast<std::size_t>(t->integer_or("coverage_successive", 0, 0, 100));
     o.coverage_threshold = t->number_or("coverage_threshold", 0.96, Range{0.0, 1.0});
     o.decision_step_ms = t->number_or("decision_step_ms", 1.0, Range{0.0, 50.0});
-    o.mutation = t->string_or("mutation", o.mutation, {"table-5.1", "one-over-n"});
+    o.mutation = t->string_or("mutation", o.mutation, opt::mutation_preset_keys());
+    const std::string why = opt::moo_settings_error(opt::parse_algorithm(o.algorithm), o.population,
+                                                    opt::parse_mutation_preset(o.mutation));
+    if (!why.empty()) t->fail("population", why);
     if (o.max_generations == 0 && o.max_evaluations == 0) {
       t->fail("max_generations", "set max_generations and/or max_evaluations (both 0 means the run never ends)");
     }
@@ -156,9 +150,10 @@ CampaignSettings read_campaign_settings(ConfigFile& config) {
   }
   if (auto t = root.optional_table("bench")) {
     SyncBenchSetup& b = s.bench;
-    b.accumulator_pressure_bar = t->number_or("accumulator_pressure_bar", b.accumulator_pressure_bar, Range{5.0, 60.0});
-    b.battery_voltage_V = t->number_or("battery_voltage_V", b.battery_voltage_V, Range{6.0, 16.0});
-    b.settle_ms = static_cast<int>(t->integer_or("settle_ms", b.settle_ms, 1, 5000));
+    b.accumulator_pressure_bar =
+        t->number_or("accumulator_pressure_bar", b.accumulator_pressure_bar, kAccumulatorPressureRange_bar);
+    b.battery_voltage_V = t->number_or("battery_voltage_V", b.battery_voltage_V, kBatteryVoltageRange_V);
+    b.settle_ms = static_cast<int>(t->integer_or("settle_ms", b.settle_ms, kSettleRange_ms.min, kSettleRange_ms.max));
     b.output_speed_held = t->boolean_or("output_speed_held", b.output_speed_held);
     // Grade in percent (rise per run, as road signs give it) -> angle.
     b.road_grade_rad = std::atan(t->number_or("road_grade_pct", 0.0, Range{-30.0, 30.0}) / 100.0);
@@ -168,7 +163,7 @@ CampaignSettings read_campaign_settings(ConfigFile& config) {
     std::vector<std::string> names;
     for (SyncController ctl : all_controllers()) names.emplace_back(controller_name(ctl));
     s.run.controller = *controller_from_name(t->string_or("controller", "asmc", names));
-    s.run.tail_ms = static_cast<int>(t->integer_or("tail_ms", s.run.tail_ms, 0, 5000));
+    s.run.tail_ms = static_cast<int>(t->integer_or("tail_ms", s.run.tail_ms, kTailRange_ms.min, kTailRange_ms.max));
     t->finish();
   }
   root.finish();

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "amtcal/calib/formats/atomic_file.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
 #include "amtcal/calib/opt/front_picks.hpp"
 
 namespace amtcal::calib::jobs {
@@ -15,16 +16,26 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::optional<PointOutcome> read_state(const fs::path& path) {
+/// The point's resume state if its file exists, is one (point_outcome_from_json) and passes
+/// validate_point_state; otherwise nullopt and, for a damaged file, why it is not reused (the
+/// point is then computed again and the file replaced). A state of other settings (another
+/// fingerprint) is expected after a change of the campaign and is no damage.
+std::optional<PointOutcome> read_state(const fs::path& path, const CampaignSettings& s, const CampaignPoint& p,
+                                       std::string& why_not) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
   std::ostringstream buf;
   buf << in.rdbuf();
   try {
-    return point_outcome_from_json(buf.str());
-  } catch (const std::exception&) {
-    return std::nullopt;  // a damaged state file: the point is computed again and the file replaced
+    PointOutcome o = point_outcome_from_json(buf.str());
+    validate_point_state(o, s, p, path.string());
+    return o;
+  } catch (const InputError& e) {
+    if (e.field() != "fingerprint") why_not = e.what();
+  } catch (const std::exception& e) {
+    why_not = path.string() + ": " + e.what();
   }
+  return std::nullopt;
 }
 
 std::string pick_text(const CampaignPick& p) {
@@ -72,6 +83,10 @@ std::string summary_text(const CampaignSettings& s, const PointDistribution& d, 
     t += "\n";
   }
   if (!failures.empty()) t += "failed attempts (retried):\n" + failures;
+  if (!r.outputs_replaced) {
+    t += "outputs NOT replaced (a point failed): maps/, maps.dcm, fronts/, summary.txt and config.toml are the "
+         "previous run's; finished points are kept in state/\n";
+  }
   return t;
 }
 
@@ -89,15 +104,17 @@ CampaignReport run_campaign(const CampaignSettings& settings, const CampaignRunO
   std::vector<std::size_t> pending;
   if (distribution.is_writer()) {
     fs::create_directories(state_dir);
-    fs::create_directories(out / "maps");
-    fs::create_directories(out / "fronts");
     for (std::size_t i = 0; i < settings.points.size(); ++i) {
       const CampaignPoint& p = settings.points[i];
-      std::optional<PointOutcome> o = read_state(state_dir / (p.id() + ".json"));
-      if (o && o->ok && o->point_id == p.id() && o->fingerprint == settings.fingerprint(p)) {
+      std::string why_not;
+      std::optional<PointOutcome> o = read_state(state_dir / (p.id() + ".json"), settings, p, why_not);
+      if (o) {
         outcomes[i] = std::move(o);
         ++report.resumed;
       } else {
+        if (!why_not.empty() && progress) {
+          progress(why_not + " (damaged state: the point is computed again)");
+        }
         pending.push_back(i);
       }
     }
@@ -129,6 +146,8 @@ CampaignReport run_campaign(const CampaignSettings& settings, const CampaignRunO
   }
   if (!distribution.is_writer()) return report;
 
+  // The outputs as one set: a reader never sees maps, DCM and fronts of different runs.
+  OutputSet set(out, {"maps", "maps.dcm", "fronts", "summary.txt", "config.toml"});
   std::vector<TrajectoryMapFile> maps;
   for (const CampaignMap& m : settings.maps) {
     std::optional<TrajectoryMapFile> f = campaign_map(settings, m, outcomes, options.provenance);
@@ -136,21 +155,26 @@ CampaignReport run_campaign(const CampaignSettings& settings, const CampaignRunO
       report.maps_missing.push_back(m.name());
       continue;
     }
-    write_file_atomically(out / "maps" / (m.name() + ".csv"), format_map_csv(*f));
+    set.write(fs::path("maps") / (m.name() + ".csv"), format_map_csv(*f));
     report.maps_written.push_back(m.name());
     maps.push_back(std::move(*f));
   }
   for (std::size_t i = 0; i < settings.points.size(); ++i) {
     if (outcomes[i] && outcomes[i]->ok) {
-      write_file_atomically(out / "fronts" / (settings.points[i].id() + ".csv"),
-                            format_front_csv(settings, settings.points[i], *outcomes[i]));
+      set.write(fs::path("fronts") / (settings.points[i].id() + ".csv"),
+                format_front_csv(settings, settings.points[i], *outcomes[i]));
     }
   }
-  write_file_atomically(out / "maps.dcm", format_dcm(maps));
-  write_file_atomically(out / "config.toml", options.config_text);
+  set.write("maps.dcm", format_dcm(maps));
+  set.write("config.toml", options.config_text);
+  // An incomplete set replaces nothing: a previous set keeps every map it has.
+  report.outputs_replaced = report.complete() || !set.has_previous();
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report.summary = summary_text(settings, distribution, report, outcomes);
-  write_file_atomically(out / "summary.txt", report.summary);
+  if (report.outputs_replaced) {
+    set.write("summary.txt", report.summary);
+    set.commit();
+  }
   return report;
 }
 

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+
+#include "amtcal/calib/formats/input_error.hpp"
 
 #include "amtcal/calib/opt/front_picks.hpp"
 #include "amtcal/calib/opt/moo_algorithms.hpp"
@@ -41,10 +44,8 @@ void attempt(const CampaignSettings& s, const CampaignPoint& point, int attempt_
   rc.coverage_threshold = s.optimizer.coverage_threshold;
   if (s.optimizer.decision_step_ms > 0.0) rc.decision_step = {s.optimizer.decision_step_ms};
   rc.record_history = false;
-  const opt::MutationPreset preset =
-      s.optimizer.mutation == "one-over-n" ? opt::MutationPreset::one_over_n : opt::MutationPreset::table_5_1;
-  const opt::MooResult r =
-      opt::run_moo(opt::parse_algorithm(s.optimizer.algorithm), evaluator, s.optimizer.population, preset, rc);
+  const opt::MooResult r = opt::run_moo(opt::parse_algorithm(s.optimizer.algorithm), evaluator, s.optimizer.population,
+                                        opt::parse_mutation_preset(s.optimizer.mutation), rc);
   out.evaluations += r.evaluations;
   out.failed_evaluations += r.failures;
   out.generations = r.generations;
@@ -145,31 +146,115 @@ std::string point_outcome_to_json(const PointOutcome& o) {
 }
 
 PointOutcome point_outcome_from_json(const std::string& text) {
+  nlohmann::json j;
   try {
-    const nlohmann::json j = nlohmann::json::parse(text);
-    if (j.at("schema").get<std::string>() != "amtcal-campaign-point 1") throw std::runtime_error("unknown schema");
-    PointOutcome o;
-    o.point_id = j.at("point").get<std::string>();
-    o.fingerprint = j.at("fingerprint").get<std::string>();
-    o.ok = j.at("ok").get<bool>();
-    o.attempt_failures = j.at("attempt_failures").get<std::vector<std::string>>();
-    for (const nlohmann::json& i : j.at("front")) {
-      o.front.push_back({i.at("x").get<opt::Vector>(), i.at("f").get<opt::Vector>()});
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("not a campaign point state: ") + e.what());
+  }
+  // Every value read through `read`, so a message names its key.
+  const auto read = [&j](const std::string& key, const auto& as) {
+    try {
+      return as(j.at(key));
+    } catch (const std::exception& e) {
+      throw std::runtime_error(key + ": " + e.what());
     }
-    const nlohmann::json& picks = j.at("picks");
-    if (picks.size() != 3) throw std::runtime_error("three picks expected");
-    for (std::size_t m = 0; m < 3; ++m) o.picks[m] = pick_from_json(picks[m]);
-    o.pick_index = j.at("pick_index").get<std::array<std::size_t, 3>>();
-    o.evaluations = j.at("evaluations").get<std::uint64_t>();
-    o.failed_evaluations = j.at("failed_evaluations").get<std::uint64_t>();
-    o.generations = j.at("generations").get<std::size_t>();
-    o.stop_reason = j.at("stop_reason").get<std::string>();
-    o.attempts = j.at("attempts").get<int>();
-    o.wall_s = j.at("wall_s").get<double>();
+  };
+  // Counts are non-negative integers: a negative one would wrap around as an unsigned.
+  const auto count = [](const nlohmann::json& v) {
+    if (!v.is_number_unsigned()) throw std::runtime_error("a count must be an integer >= 0");
+    return v.get<std::uint64_t>();
+  };
+  try {
+    if (read("schema", [](const nlohmann::json& v) { return v.get<std::string>(); }) != "amtcal-campaign-point 1") {
+      throw std::runtime_error("schema: not 'amtcal-campaign-point 1'");
+    }
+    PointOutcome o;
+    o.point_id = read("point", [](const nlohmann::json& v) { return v.get<std::string>(); });
+    o.fingerprint = read("fingerprint", [](const nlohmann::json& v) { return v.get<std::string>(); });
+    o.ok = read("ok", [](const nlohmann::json& v) { return v.get<bool>(); });
+    o.attempt_failures =
+        read("attempt_failures", [](const nlohmann::json& v) { return v.get<std::vector<std::string>>(); });
+    o.front = read("front", [](const nlohmann::json& v) {
+      std::vector<opt::Individual> front;
+      for (const nlohmann::json& i : v) front.push_back({i.at("x").get<opt::Vector>(), i.at("f").get<opt::Vector>()});
+      return front;
+    });
+    read("picks", [&o](const nlohmann::json& v) {
+      if (!v.is_array() || v.size() != 3) throw std::runtime_error("three picks expected");
+      for (std::size_t m = 0; m < 3; ++m) o.picks[m] = pick_from_json(v[m]);
+      return 0;
+    });
+    read("pick_index", [&o, &count](const nlohmann::json& v) {
+      if (!v.is_array() || v.size() != 3) throw std::runtime_error("three indices expected");
+      for (std::size_t m = 0; m < 3; ++m) o.pick_index[m] = static_cast<std::size_t>(count(v[m]));
+      return 0;
+    });
+    o.evaluations = read("evaluations", count);
+    o.failed_evaluations = read("failed_evaluations", count);
+    o.generations = static_cast<std::size_t>(read("generations", count));
+    o.stop_reason = read("stop_reason", [](const nlohmann::json& v) { return v.get<std::string>(); });
+    o.attempts = static_cast<int>(std::min<std::uint64_t>(read("attempts", count), 1000));
+    o.wall_s = read("wall_s", [](const nlohmann::json& v) { return v.get<double>(); });
     return o;
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("not a campaign point state: ") + e.what());
   }
+}
+
+void validate_point_state(const PointOutcome& o, const CampaignSettings& settings, const CampaignPoint& point,
+                          const std::string& file) {
+  const auto fail = [&file](const std::string& key, const std::string& reason) {
+    throw InputError(file, 0, 0, key, reason);
+  };
+  if (o.point_id != point.id()) fail("point", "'" + o.point_id + "' is not " + point.id());
+  if (o.fingerprint != settings.fingerprint(point)) fail("fingerprint", "written for other settings");
+  if (!o.ok) fail("ok", "not a finished point");
+  if (o.attempts < 1 || o.attempts > settings.retries + 1) {
+    fail("attempts", std::to_string(o.attempts) + " is outside 1 .. " + std::to_string(settings.retries + 1));
+  }
+  if (o.attempt_failures.size() != static_cast<std::size_t>(o.attempts - 1)) {
+    fail("attempt_failures", "one line per failed attempt expected");
+  }
+  if (o.front.empty()) fail("front", "empty");
+  for (std::size_t i = 0; i < o.front.size(); ++i) {
+    const std::string key = "front[" + std::to_string(i) + "]";
+    const std::string why = opt::ShiftProblem::decision_error(o.front[i].x, settings.optimizer.decision_step_ms);
+    if (!why.empty()) fail(key + ".x", why);
+    if (o.front[i].f.size() != 2) fail(key + ".f", "(D, tsyn) expected");
+    for (double v : o.front[i].f) {
+      if (!std::isfinite(v)) fail(key + ".f", "not finite");
+    }
+  }
+  const opt::FrontPicks picks = opt::pick_front(opt::objectives_of(o.front));
+  const std::array<std::size_t, 3> expected{picks.comfort, picks.middle, picks.sport};
+  for (std::size_t m = 0; m < 3; ++m) {
+    const std::string index_key = "pick_index[" + std::to_string(m) + "]";
+    if (o.pick_index[m] >= o.front.size()) {
+      fail(index_key,
+           std::to_string(o.pick_index[m]) + " is outside the front (" + std::to_string(o.front.size()) + " points)");
+    }
+    if (o.pick_index[m] != expected[m])
+      fail(index_key, "not the pick of the front (" + std::string(opt::kFrontPickRule) + ")");
+    const CampaignPick& p = o.picks[m];
+    const std::string key = "picks[" + std::to_string(m) + "]";
+    if (opt::Vector{p.t1_ms, p.t2_ms, p.t3_ms} != o.front[o.pick_index[m]].x) {
+      fail(key, "t1_ms, t2_ms, t3_ms differ from the front point it picks");
+    }
+    for (double v : {p.tsyn_ms, p.D_m_s3, p.jpos_m_s3, p.apos_m_s2, p.jneg_m_s3, p.wear_J}) {
+      if (!std::isfinite(v)) fail(key, "a criterion is not finite");
+    }
+  }
+  const CampaignOptimizer& opt = settings.optimizer;
+  if (opt.max_generations > 0 && o.generations > opt.max_generations) {
+    fail("generations",
+         std::to_string(o.generations) + " exceeds max_generations " + std::to_string(opt.max_generations));
+  }
+  if (opt.max_evaluations > 0 && o.evaluations > opt.max_evaluations * static_cast<std::uint64_t>(o.attempts)) {
+    fail("evaluations", std::to_string(o.evaluations) + " exceeds max_evaluations per attempt");
+  }
+  if (o.failed_evaluations > o.evaluations) fail("failed_evaluations", "exceeds evaluations");
+  if (!std::isfinite(o.wall_s) || o.wall_s < 0.0) fail("wall_s", "not a finite time >= 0");
 }
 
 }  // namespace amtcal::calib::jobs

@@ -18,16 +18,6 @@
 namespace amtcal::calib::jobs {
 namespace {
 
-std::vector<std::string> algorithm_keys() {
-  using opt::MooAlgorithm;
-  std::vector<std::string> keys;
-  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2, MooAlgorithm::nnia, MooAlgorithm::mlia_original,
-                         MooAlgorithm::mlia_gp_hm, MooAlgorithm::mlia_nlopt_bobyqa, MooAlgorithm::mlia_nlopt_praxis}) {
-    keys.push_back(opt::algorithm_key(a));
-  }
-  return keys;
-}
-
 struct Spread {
   double median, min, max;
 };
@@ -94,11 +84,17 @@ CompareSettings read_compare_settings(ConfigFile& config) {
   ConfigTable t = root.table("compare");
   CompareSettings s;
   s.problems = t.strings("problems", problem_names(), 1, 16);
-  s.algorithms = t.strings("algorithms", algorithm_keys(), 1, 16);
+  s.algorithms = t.strings("algorithms", opt::algorithm_keys(), 1, 16);
   for (std::int64_t seed : t.integers("seeds", 0, INT64_MAX, 1, 1000))
     s.seeds.push_back(static_cast<std::uint64_t>(seed));
-  s.population = static_cast<std::size_t>(t.integer_or("population", 100, 4, 100000));
-  s.mutation = t.string_or("mutation", "one-over-n", {"one-over-n", "table-5.1"});
+  s.population = static_cast<std::size_t>(t.integer_or("population", static_cast<std::int64_t>(s.population),
+                                                       opt::kMinMooPopulation, opt::kMaxMooPopulation));
+  s.mutation = t.string_or("mutation", "one-over-n", opt::mutation_preset_keys());
+  for (const std::string& key : s.algorithms) {
+    const std::string why =
+        opt::moo_settings_error(opt::parse_algorithm(key), s.population, opt::parse_mutation_preset(s.mutation));
+    if (!why.empty()) t.fail("population", why);
+  }
   s.threads = static_cast<unsigned>(t.integer_or("threads", 0, 0, 256));
   const std::int64_t evaluations = t.integer_or("equal_evaluations", 0, 0, 100000000);
   const std::int64_t generations = t.integer_or("equal_generations", 0, 0, 100000);
@@ -115,8 +111,7 @@ CompareSettings read_compare_settings(ConfigFile& config) {
 
 CompareOutcome run_compare(const CompareSettings& s, const std::function<void(const std::string&)>& progress) {
   CompareOutcome out;
-  const opt::MutationPreset preset =
-      (s.mutation == "table-5.1") ? opt::MutationPreset::table_5_1 : opt::MutationPreset::one_over_n;
+  const opt::MutationPreset preset = opt::parse_mutation_preset(s.mutation);
   std::string& sum = out.summary;
   sum += "amtcal-calib compare: median [min, max] over seeds";
   for (std::uint64_t seed : s.seeds) sum += " " + std::to_string(seed);
@@ -217,10 +212,11 @@ std::string format_compare_csv(const std::vector<CompareRecord>& records) {
 
 void write_compare_outputs(const std::filesystem::path& out_dir, const CompareOutcome& outcome,
                            const std::string& config_text) {
-  std::filesystem::create_directories(out_dir);
-  write_file_atomically(out_dir / "compare.csv", format_compare_csv(outcome.records));
-  write_file_atomically(out_dir / "summary.txt", outcome.summary);
-  write_file_atomically(out_dir / "config.toml", config_text);
+  OutputSet out(out_dir, {"compare.csv", "summary.txt", "config.toml"});
+  out.write("compare.csv", format_compare_csv(outcome.records));
+  out.write("summary.txt", outcome.summary);
+  out.write("config.toml", config_text);
+  out.commit();
 }
 
 }  // namespace amtcal::calib::jobs

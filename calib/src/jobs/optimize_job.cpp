@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "amtcal/calib/formats/atomic_file.hpp"
@@ -23,25 +25,13 @@ namespace {
 constexpr const char* kCheckpointFormat = "amtcal-optimize-checkpoint 1";
 constexpr const char* kCheckpointFile = "checkpoint.json";
 
-std::vector<std::string> algorithm_keys() {
-  std::vector<std::string> keys;
-  for (opt::MooAlgorithm a :
-       {opt::MooAlgorithm::nsga2, opt::MooAlgorithm::spea2, opt::MooAlgorithm::nnia, opt::MooAlgorithm::mlia_original,
-        opt::MooAlgorithm::mlia_gp_hm, opt::MooAlgorithm::mlia_nlopt_bobyqa, opt::MooAlgorithm::mlia_nlopt_praxis}) {
-    keys.push_back(opt::algorithm_key(a));
-  }
-  return keys;
-}
-
 /// The final set re-simulated with every criterion: objectives (D, tsyn, jpos, apos, jneg, Wear).
 class ShiftCriteriaProblem : public opt::Problem {
  public:
   ShiftCriteriaProblem(const plant::PlantParams& params, const ShiftJobConfig& c, const PreShiftState& pre)
       : params_(params), config_(c), pre_(pre) {}
   std::string name() const override { return "sil-shift-criteria"; }
-  opt::Bounds bounds() const override {
-    return {opt::Vector(3, opt::ShiftProblem::kMinDuration_ms), opt::Vector(3, opt::ShiftProblem::kMaxDuration_ms)};
-  }
+  opt::Bounds bounds() const override { return opt::ShiftProblem::box(); }
   std::size_t objective_count() const override { return 6; }
   std::unique_ptr<opt::Evaluator> make_evaluator() const override;
 
@@ -110,6 +100,15 @@ struct Checkpoint {
   std::vector<std::pair<opt::Vector, opt::Evaluation>> cache;
 };
 
+[[noreturn]] void checkpoint_error(const std::string& file, const std::string& key, const std::string& reason) {
+  throw InputError(file, 0, 0, key, reason);
+}
+
+/// The one check of a checkpoint before it is resumed: format and fingerprint, a generation
+/// 0 .. the configured limit, counts that are integers >= 0 with the distinct evaluations at
+/// most the evaluations, a finite wall time, and every cache entry [x, ok, objectives, failure]
+/// an x of the decision box on the decision grid (once), two finite objectives for a completed
+/// shift or a cause for a failed one. InputError naming the file and the first wrong key.
 Checkpoint read_checkpoint(const std::filesystem::path& path, const OptimizeSettings& s) {
   const std::string file = path.string();
   std::ifstream in(path, std::ios::binary);
@@ -120,28 +119,83 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const OptimizeSett
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file, 0, 0, "", std::string("not a checkpoint: ") + e.what());
   }
+  const auto fail = [&file](const std::string& key, const std::string& reason) { checkpoint_error(file, key, reason); };
+  // Every value read through `at`, so a type error names its key.
+  const auto at = [&](const nlohmann::json& parent, const auto& key, const std::string& name) -> const nlohmann::json& {
+    try {
+      return parent.at(key);
+    } catch (const nlohmann::json::exception& e) {
+      checkpoint_error(file, name, e.what());
+    }
+  };
+  const auto count = [&](const char* key) {
+    const nlohmann::json& v = at(j, key, key);
+    if (!v.is_number_unsigned()) fail(key, "must be an integer >= 0");
+    return v.get<std::uint64_t>();
+  };
+  const auto text = [&](const char* key) {
+    const nlohmann::json& v = at(j, key, key);
+    if (!v.is_string()) fail(key, "must be a string");
+    return v.get<std::string>();
+  };
+  if (!j.is_object()) fail("", "not a checkpoint (a JSON object expected)");
+  if (text("format") != kCheckpointFormat) fail("format", "not '" + std::string(kCheckpointFormat) + "'");
+  const std::string fingerprint = text("fingerprint");
+  if (fingerprint != s.fingerprint()) {
+    fail("fingerprint",
+         "the checkpoint was written for another configuration (only threads may change on resume): checkpoint '" +
+             fingerprint + "', config '" + s.fingerprint() + "'");
+  }
   Checkpoint c;
-  try {
-    if (j.at("format").get<std::string>() != kCheckpointFormat) {
-      throw InputError(file, 0, 0, "format", "not '" + std::string(kCheckpointFormat) + "'");
+  const std::uint64_t generation = count("generation");
+  if (s.generations > 0 && generation > s.generations) {
+    fail("generation",
+         std::to_string(generation) + " exceeds the configured generations " + std::to_string(s.generations));
+  }
+  c.generation = static_cast<std::size_t>(generation);
+  const std::uint64_t evaluations = count("evaluations");
+  if (s.evaluations > 0 && evaluations > s.evaluations) {
+    fail("evaluations",
+         std::to_string(evaluations) + " exceeds the configured evaluations " + std::to_string(s.evaluations));
+  }
+  const nlohmann::json& wall = at(j, "wall_s", "wall_s");
+  if (!wall.is_number() || !std::isfinite(wall.get<double>()) || wall.get<double>() < 0.0) {
+    fail("wall_s", "must be a finite time >= 0");
+  }
+  c.wall_s = wall.get<double>();
+  const nlohmann::json& cache = at(j, "cache", "cache");
+  if (!cache.is_array()) fail("cache", "must be an array");
+  if (cache.size() > evaluations) {
+    fail("cache", std::to_string(cache.size()) +
+                      " distinct evaluations, more than evaluations = " + std::to_string(evaluations));
+  }
+  std::set<opt::Vector> seen;
+  for (std::size_t i = 0; i < cache.size(); ++i) {
+    const std::string key = "cache[" + std::to_string(i) + "]";
+    const nlohmann::json& e = cache[i];
+    if (!e.is_array() || e.size() != 4) fail(key, "[x, ok, objectives, failure] expected");
+    opt::Evaluation ev;
+    opt::Vector x;
+    try {
+      x = e[0].get<opt::Vector>();
+      ev.ok = e[1].get<bool>();
+      ev.objectives = e[2].get<opt::Vector>();
+      ev.failure = e[3].get<std::string>();
+    } catch (const nlohmann::json::exception& ex) {
+      fail(key, ex.what());
     }
-    if (j.at("fingerprint").get<std::string>() != s.fingerprint()) {
-      throw InputError(file, 0, 0, "fingerprint",
-                       "the checkpoint was written for another configuration (only threads may change on resume): "
-                       "checkpoint '" +
-                           j.at("fingerprint").get<std::string>() + "', config '" + s.fingerprint() + "'");
+    const std::string why = opt::ShiftProblem::decision_error(x, s.decision_step_ms);
+    if (!why.empty()) fail(key + "[0]", why);
+    if (!seen.insert(x).second) fail(key + "[0]", "the same x is recorded twice");
+    if (ev.ok) {
+      if (ev.objectives.size() != 2) fail(key + "[2]", "(D, tsyn) expected");
+      for (double v : ev.objectives) {
+        if (!std::isfinite(v)) fail(key + "[2]", "not finite");
+      }
+    } else if (ev.failure.empty()) {
+      fail(key + "[3]", "a failed shift without a cause");
     }
-    c.generation = j.at("generation").get<std::size_t>();
-    c.wall_s = j.at("wall_s").get<double>();
-    for (const nlohmann::json& e : j.at("cache")) {
-      opt::Evaluation ev;
-      ev.ok = e.at(1).get<bool>();
-      ev.objectives = e.at(2).get<opt::Vector>();
-      ev.failure = e.at(3).get<std::string>();
-      c.cache.emplace_back(e.at(0).get<opt::Vector>(), std::move(ev));
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file, 0, 0, "", std::string("malformed checkpoint: ") + e.what());
+    c.cache.emplace_back(std::move(x), std::move(ev));
   }
   return c;
 }
@@ -194,10 +248,14 @@ OptimizeSettings read_optimize_settings(ConfigFile& config) {
   ConfigTable& root = config.root();
   ConfigTable t = root.table("optimize");
   OptimizeSettings s;
-  s.algorithm = t.string_or("algorithm", s.algorithm, algorithm_keys());
+  s.algorithm = t.string_or("algorithm", s.algorithm, opt::algorithm_keys());
   s.seed = static_cast<std::uint64_t>(t.integer("seed", 0, INT64_MAX));  // explicit: no default seed
-  s.population = static_cast<std::size_t>(t.integer_or("population", 220, 10, 100000));
-  s.mutation = t.string_or("mutation", s.mutation, {"table-5.1", "one-over-n"});
+  s.population = static_cast<std::size_t>(t.integer_or("population", static_cast<std::int64_t>(s.population),
+                                                       opt::kMinMooPopulation, opt::kMaxMooPopulation));
+  s.mutation = t.string_or("mutation", s.mutation, opt::mutation_preset_keys());
+  const std::string why =
+      opt::moo_settings_error(opt::parse_algorithm(s.algorithm), s.population, opt::parse_mutation_preset(s.mutation));
+  if (!why.empty()) t.fail("population", why);
   s.generations = static_cast<std::size_t>(t.integer_or("generations", 22, 0, 100000));
   s.evaluations = static_cast<std::uint64_t>(t.integer_or("evaluations", 0, 0, 100000000));
   if (s.generations == 0 && s.evaluations == 0) {
@@ -207,9 +265,6 @@ OptimizeSettings read_optimize_settings(ConfigFile& config) {
   s.coverage_threshold = t.number_or("coverage_threshold", s.coverage_threshold, {0.0, 1.0});
   s.decision_step_ms = t.number_or("decision_step_ms", s.decision_step_ms, {0.0, 50.0});
   s.threads = static_cast<unsigned>(t.integer_or("threads", 0, 0, 256));
-  if ((s.population % 2) != 0 && (s.algorithm == "nsga2" || s.algorithm == "spea2")) {
-    t.fail("population", "must be even for nsga2 and spea2");
-  }
   t.finish();
   s.shift = read_shift_job_config(config);
   root.finish();
@@ -262,10 +317,9 @@ OptimizeOutcome run_optimize(const OptimizeSettings& s, const std::filesystem::p
     if (!replayed && hooks.keep_going && !hooks.keep_going(p.generation)) throw StopRequested{p.generation};
   };
 
-  const opt::MutationPreset preset =
-      s.mutation == "table-5.1" ? opt::MutationPreset::table_5_1 : opt::MutationPreset::one_over_n;
   try {
-    out.result = opt::run_moo(opt::parse_algorithm(s.algorithm), evaluator, s.population, preset, rc);
+    out.result = opt::run_moo(opt::parse_algorithm(s.algorithm), evaluator, s.population,
+                              opt::parse_mutation_preset(s.mutation), rc);
   } catch (const StopRequested& stop) {
     out.interrupted = true;
     st.generations = stop.generation;
@@ -408,14 +462,17 @@ void write_optimize_outputs(const std::filesystem::path& out_dir, const Optimize
   }
   sum += fmt::format("knee distance (normalized): {:.4f}\n", o.picks.knee_distance);
 
-  std::filesystem::create_directories(out_dir);
-  write_file_atomically(out_dir / "pareto.csv", format_pareto_csv(o));
-  write_file_atomically(out_dir / "picks.csv", format_picks_csv(o));
-  write_file_atomically(out_dir / "generations.csv", format_generations_csv(o.result));
-  write_file_atomically(out_dir / "failures.csv", format_failures_csv(o));
-  write_file_atomically(out_dir / "run.json", j.dump(2) + "\n");
-  write_file_atomically(out_dir / "summary.txt", sum);
-  write_file_atomically(out_dir / "config.toml", config_text);
+  // One set: pareto, picks and summary always of the same run; checkpoint.json is carried over.
+  OutputSet out(out_dir, {"pareto.csv", "picks.csv", "generations.csv", "failures.csv", "run.json", "summary.txt",
+                          "config.toml"});
+  out.write("pareto.csv", format_pareto_csv(o));
+  out.write("picks.csv", format_picks_csv(o));
+  out.write("generations.csv", format_generations_csv(o.result));
+  out.write("failures.csv", format_failures_csv(o));
+  out.write("run.json", j.dump(2) + "\n");
+  out.write("summary.txt", sum);
+  out.write("config.toml", config_text);
+  out.commit();
 }
 
 }  // namespace amtcal::calib::jobs

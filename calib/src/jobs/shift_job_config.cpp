@@ -7,6 +7,7 @@
 #include "amtcal/calib/formats/actuator_calibration_csv.hpp"
 #include "amtcal/calib/formats/fnv1a.hpp"
 #include "amtcal/calib/formats/parse_number.hpp"
+#include "amtcal/calib/sil/setting_ranges.hpp"
 
 namespace amtcal::calib::jobs {
 namespace {
@@ -27,11 +28,12 @@ ShiftJobConfig read_shift_job_config(ConfigFile& config) {
     s.from_gear = static_cast<int>(t->integer_or("from_gear", s.from_gear, 1, 5));
     s.to_gear = static_cast<int>(t->integer_or("to_gear", s.to_gear, 1, 5));
     if (s.from_gear == s.to_gear) t->fail("to_gear", "must differ from from_gear");
-    s.input_shaft_speed_rpm = t->number_or("input_shaft_speed_rpm", s.input_shaft_speed_rpm, {100.0, 8000.0});
+    s.input_shaft_speed_rpm = t->number_or("input_shaft_speed_rpm", s.input_shaft_speed_rpm, kInputShaftSpeedRange_rpm);
     s.output_speed_held = t->boolean_or("output_speed_held", s.output_speed_held);
-    s.accumulator_pressure_bar = t->number_or("accumulator_pressure_bar", s.accumulator_pressure_bar, {10.0, 80.0});
-    s.battery_voltage_V = t->number_or("battery_voltage_V", s.battery_voltage_V, {9.0, 16.0});
-    s.settle_ms = static_cast<int>(t->integer_or("settle_ms", s.settle_ms, 1, 10000));
+    s.accumulator_pressure_bar =
+        t->number_or("accumulator_pressure_bar", s.accumulator_pressure_bar, kAccumulatorPressureRange_bar);
+    s.battery_voltage_V = t->number_or("battery_voltage_V", s.battery_voltage_V, kBatteryVoltageRange_V);
+    s.settle_ms = static_cast<int>(t->integer_or("settle_ms", s.settle_ms, kSettleRange_ms.min, kSettleRange_ms.max));
     t->finish();
   }
   if (std::optional<ConfigTable> t = root.optional_table("controller")) {
@@ -40,7 +42,7 @@ ShiftJobConfig read_shift_job_config(ConfigFile& config) {
     r.controller = *controller_from_name(type);
     r.noise = t->boolean_or("noise", r.noise);
     r.seed = static_cast<std::uint64_t>(t->integer_or("noise_seed", static_cast<std::int64_t>(r.seed), 0, INT64_MAX));
-    r.tail_ms = static_cast<int>(t->integer_or("tail_ms", r.tail_ms, 0, 10000));
+    r.tail_ms = static_cast<int>(t->integer_or("tail_ms", r.tail_ms, kTailRange_ms.min, kTailRange_ms.max));
     if (t->has("calibration")) {
       std::filesystem::path p(t->string("calibration"));
       if (p.is_relative()) p = std::filesystem::path(config.name()).parent_path() / p;

@@ -1,17 +1,12 @@
 #include "amtcal/calib/jobs/tune_job.hpp"
 
 #include <fmt/core.h>
-#include <stdio.h>
-#include <unistd.h>
-
-#include <fcntl.h>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <ctime>
 #include <optional>
 #include <set>
-#include <system_error>
 
 #include "amtcal/calib/formats/actuator_calibration_csv.hpp"
 #include "amtcal/calib/formats/atomic_file.hpp"
@@ -19,6 +14,7 @@
 #include "amtcal/calib/formats/parse_number.hpp"
 #include "amtcal/calib/formats/trajectory_duration_range.hpp"
 #include "amtcal/calib/opt/batch_evaluator.hpp"
+#include "amtcal/calib/sil/setting_ranges.hpp"
 #include "amtcal/plant/plant_params.hpp"
 
 namespace amtcal::calib::jobs {
@@ -148,7 +144,7 @@ TuneSettings read_tune_settings(ConfigFile& config) {
   s.threads = static_cast<unsigned>(t.integer_or("threads", 0, 0, 256));
   s.noise = t.boolean_or("noise", false);
   s.noise_seed = static_cast<std::uint64_t>(t.integer_or("noise_seed", 1, 0, INT64_MAX));
-  s.tail_ms = static_cast<int>(t.integer_or("tail_ms", 60, 0, 2000));
+  s.tail_ms = static_cast<int>(t.integer_or("tail_ms", 60, kTailRange_ms.min, kTailRange_ms.max));
   s.effort_weight_pct_per_A_s = t.number_or("effort_weight_pct_per_A_s", 0.0, {0.0, 1.0});
   s.compare = t.boolean_or("compare", true);
   s.start = t.string_or("start", "hand-tuned");
@@ -167,9 +163,9 @@ TuneSettings read_tune_settings(ConfigFile& config) {
     s.bench.to_gear = static_cast<int>(b->integer_or("to_gear", s.bench.to_gear, 1, 5));
     if (s.bench.from_gear == s.bench.to_gear) b->fail("to_gear", "must differ from from_gear");
     s.bench.input_shaft_speed_rpm =
-        b->number_or("input_shaft_speed_rpm", s.bench.input_shaft_speed_rpm, {100.0, 7000.0});
+        b->number_or("input_shaft_speed_rpm", s.bench.input_shaft_speed_rpm, kInputShaftSpeedRange_rpm);
     s.bench.accumulator_pressure_bar =
-        b->number_or("accumulator_pressure_bar", s.bench.accumulator_pressure_bar, {20.0, 60.0});
+        b->number_or("accumulator_pressure_bar", s.bench.accumulator_pressure_bar, kAccumulatorPressureRange_bar);
     b->finish();
   }
   if (t.has("check")) {
@@ -179,7 +175,7 @@ TuneSettings read_tune_settings(ConfigFile& config) {
       check.to_gear = static_cast<int>(c.integer("to_gear", 1, 5));
       if (check.from_gear == check.to_gear) c.fail("to_gear", "must differ from from_gear");
       check.input_shaft_speed_rpm =
-          c.number_or("input_shaft_speed_rpm", s.bench.input_shaft_speed_rpm, {100.0, 7000.0});
+          c.number_or("input_shaft_speed_rpm", s.bench.input_shaft_speed_rpm, kInputShaftSpeedRange_rpm);
       c.finish();
       s.engagement_checks.push_back(check);
     }
@@ -389,13 +385,12 @@ namespace {
 
 // failures.csv (stage, evaluation, calibration file, cause) and failures/<stage>_<evaluation>.csv,
 // the calibration each failed evaluation ran with; nothing when no evaluation failed.
-void write_tune_failures(const std::filesystem::path& dir, const std::vector<TuneStageResult>& stages,
+void write_tune_failures(OutputSet& out, const std::vector<TuneStageResult>& stages,
                          const CalibrationMetadata& tuned_metadata) {
   std::string list = "stage,evaluation,calibration_file,cause\n";
   bool any = false;
   for (const TuneStageResult& st : stages) {
     for (const TuneFailure& f : st.failures) {
-      if (!any) std::filesystem::create_directory(dir / "failures");
       any = true;
       const std::string file = fmt::format("failures/{}_{:06d}.csv", st.name, f.evaluation_index);
       ActuatorCalibrationFile c;
@@ -403,59 +398,39 @@ void write_tune_failures(const std::filesystem::path& dir, const std::vector<Tun
       c.metadata.name = fmt::format("failed_{}_{:06d}", st.name, f.evaluation_index);
       c.metadata.source += fmt::format(" (stage {}, evaluation {}, failed: {})", st.name, f.evaluation_index, f.cause);
       c.calibration = f.calibration;
-      write_file_atomically(dir / file, format_actuator_calibration_csv(c));
+      out.write(file, format_actuator_calibration_csv(c));
       list += fmt::format("{},{},{},{}\n", st.name, f.evaluation_index, file, csv_quoted_text(f.cause));
     }
   }
-  if (any) write_file_atomically(dir / "failures.csv", list);
+  if (any) out.write("failures.csv", list);
 }
 
 }  // namespace
 
 void write_tune_outputs(const std::filesystem::path& out_dir, const TuneOutcome& outcome,
                         const std::string& config_text, const std::string& config_name, const StopPoll& stop) {
-  namespace fs = std::filesystem;
-  const fs::path target = fs::absolute(out_dir).lexically_normal();
-  const fs::path parent = target.parent_path();
-  fs::create_directories(parent);
-  const fs::path tmp = parent / ("." + target.filename().string() + ".tune-tmp-" + std::to_string(::getpid()));
-  fs::remove_all(tmp);
-  fs::create_directory(tmp);
-  try {
-    ActuatorCalibrationFile f;
-    f.metadata.name = "actuator_tuned";
-    f.metadata.source = "amtcal-calib tune --config " + config_name;
-    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-    char iso[32];
-    std::strftime(iso, sizeof iso, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-    f.metadata.created = iso;
-    f.metadata.tool_version = AMTCAL_CALIB_VERSION;
-    f.calibration = outcome.tuned;
-    write_file_atomically(tmp / "calibration.csv", format_actuator_calibration_csv(f));
-    write_file_atomically(tmp / "history.csv", format_tune_history_csv(outcome.stages));
-    write_file_atomically(tmp / "tracking.csv", format_tracking_csv(outcome.comparison));
-    write_file_atomically(tmp / "summary.txt", outcome.summary);
-    write_file_atomically(tmp / "config.toml", config_text);
-    write_tune_failures(tmp, outcome.stages, f.metadata);
-    // Safe point: everything is in tmp, nothing swapped yet (catch below removes tmp).
-    if (const int sig = stop_requested(stop)) {
-      throw Interrupted(sig, "tune stopped before replacing " + target.string() + "; it is as it was");
-    }
-    if (fs::exists(target)) {
-      if (!fs::is_directory(target)) throw std::runtime_error(target.string() + " exists and is not a directory");
-      // One atomic swap: readers see the old directory or the new one.
-      if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) != 0) {
-        throw std::system_error(errno, std::generic_category(), "cannot replace " + target.string());
-      }
-      fs::remove_all(tmp);  // now the previous output
-    } else {
-      fs::rename(tmp, target);
-    }
-  } catch (...) {
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
-    throw;
+  OutputSet out(out_dir, {"calibration.csv", "history.csv", "tracking.csv", "summary.txt", "config.toml",
+                          "failures.csv", "failures"});
+  ActuatorCalibrationFile f;
+  f.metadata.name = "actuator_tuned";
+  f.metadata.source = "amtcal-calib tune --config " + config_name;
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  char iso[32];
+  std::strftime(iso, sizeof iso, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  f.metadata.created = iso;
+  f.metadata.tool_version = AMTCAL_CALIB_VERSION;
+  f.calibration = outcome.tuned;
+  out.write("calibration.csv", format_actuator_calibration_csv(f));
+  out.write("history.csv", format_tune_history_csv(outcome.stages));
+  out.write("tracking.csv", format_tracking_csv(outcome.comparison));
+  out.write("summary.txt", outcome.summary);
+  out.write("config.toml", config_text);
+  write_tune_failures(out, outcome.stages, f.metadata);
+  // Safe point: everything is staged, nothing swapped yet (the OutputSet removes the staging).
+  if (const int sig = stop_requested(stop)) {
+    throw Interrupted(sig, "tune stopped before replacing " + out.out_dir().string() + "; it is as it was");
   }
+  out.commit();
 }
 
 }  // namespace amtcal::calib::jobs

@@ -60,17 +60,19 @@ double RunContext::progress() const {
   return std::clamp(p, 0.0, 1.0);
 }
 
-Vector RunContext::prepare(Vector x) const {
-  clip_to_bounds(x, bounds_);
+Vector snap_to_decision_grid(Vector x, const Bounds& bounds, const Vector& step) {
+  clip_to_bounds(x, bounds);
   for (std::size_t j = 0; j < x.size(); ++j) {
-    const double s = step_[j];
+    const double s = step[j];
     if (s <= 0.0) continue;
-    double v = bounds_.lower[j] + std::round((x[j] - bounds_.lower[j]) / s) * s;
-    if (v > bounds_.upper[j]) v -= s;  // the grid need not end on the upper bound
-    x[j] = std::clamp(v, bounds_.lower[j], bounds_.upper[j]);
+    double v = bounds.lower[j] + std::round((x[j] - bounds.lower[j]) / s) * s;
+    if (v > bounds.upper[j]) v -= s;  // the grid need not end on the upper bound
+    x[j] = std::clamp(v, bounds.lower[j], bounds.upper[j]);
   }
   return x;
 }
+
+Vector RunContext::prepare(Vector x) const { return snap_to_decision_grid(std::move(x), bounds_, step_); }
 
 std::vector<Individual> RunContext::evaluate(const std::vector<Vector>& xs) {
   std::size_t n = xs.size();

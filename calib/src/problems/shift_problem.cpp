@@ -1,6 +1,10 @@
 #include "amtcal/calib/problems/shift_problem.hpp"
 
+#include <cmath>
 #include <stdexcept>
+
+#include "amtcal/calib/formats/parse_number.hpp"
+#include "amtcal/calib/opt/moo_run.hpp"
 
 namespace amtcal::calib::opt {
 namespace {
@@ -40,7 +44,21 @@ class ShiftEvaluator : public Evaluator {
 ShiftProblem::ShiftProblem(const plant::PlantParams& params, const SyncBenchSetup& setup, const SyncShiftRun& run)
     : params_(params), setup_(setup), run_(run), pre_shift_(SyncShiftBench(params, setup).pre_shift()) {}
 
-Bounds ShiftProblem::bounds() const { return Bounds{Vector(3, kMinDuration_ms), Vector(3, kMaxDuration_ms)}; }
+Bounds ShiftProblem::box() { return Bounds{Vector(3, kMinDuration_ms), Vector(3, kMaxDuration_ms)}; }
+
+std::string ShiftProblem::decision_error(const Vector& x, double decision_step_ms) {
+  if (x.size() != 3) return "has " + std::to_string(x.size()) + " values, (t1, t2, t3) expected";
+  for (double v : x) {
+    if (!std::isfinite(v) || v < kMinDuration_ms || v > kMaxDuration_ms) {
+      return format_double_exact(v) + " ms is outside the decision box [" + format_double_exact(kMinDuration_ms) +
+             ", " + format_double_exact(kMaxDuration_ms) + "] ms";
+    }
+  }
+  if (snap_to_decision_grid(x, box(), Vector(3, decision_step_ms)) != x) {
+    return "not on the " + format_double_exact(decision_step_ms) + " ms decision grid";
+  }
+  return "";
+}
 
 std::unique_ptr<Evaluator> ShiftProblem::make_evaluator() const {
   return std::make_unique<ShiftEvaluator>(params_, setup_, run_, pre_shift_);

@@ -5,6 +5,7 @@
 
 #include "amtcal/calib/formats/config.hpp"
 #include "amtcal/calib/formats/trajectory_duration_range.hpp"
+#include "amtcal/calib/sil/setting_ranges.hpp"
 
 namespace amtcal::calib {
 namespace {
@@ -29,12 +30,14 @@ Scenario read(ConfigFile& file) {
     b.from_gear = static_cast<int>(bench->integer_or("from_gear", b.from_gear, 1, 5));
     b.to_gear = static_cast<int>(bench->integer_or("to_gear", b.to_gear, 1, 5));
     if (b.from_gear == b.to_gear) bench->fail("to_gear", "must differ from from_gear");
-    b.input_shaft_speed_rpm = bench->number_or("input_shaft_speed_rpm", b.input_shaft_speed_rpm, Range{100.0, 7000.0});
+    b.input_shaft_speed_rpm =
+        bench->number_or("input_shaft_speed_rpm", b.input_shaft_speed_rpm, kInputShaftSpeedRange_rpm);
     b.output_speed_held = bench->boolean_or("output_speed_held", b.output_speed_held);
     b.accumulator_pressure_bar =
-        bench->number_or("accumulator_pressure_bar", b.accumulator_pressure_bar, Range{5.0, 60.0});
-    b.battery_voltage_V = bench->number_or("battery_voltage_V", b.battery_voltage_V, Range{6.0, 16.0});
-    b.settle_ms = static_cast<int>(bench->integer_or("settle_ms", b.settle_ms, 1, 5000));
+        bench->number_or("accumulator_pressure_bar", b.accumulator_pressure_bar, kAccumulatorPressureRange_bar);
+    b.battery_voltage_V = bench->number_or("battery_voltage_V", b.battery_voltage_V, kBatteryVoltageRange_V);
+    b.settle_ms =
+        static_cast<int>(bench->integer_or("settle_ms", b.settle_ms, kSettleRange_ms.min, kSettleRange_ms.max));
     bench->finish();
   }
   if (s.vehicle) {
@@ -45,7 +48,7 @@ Scenario read(ConfigFile& file) {
     r.t3_ms = shift->number_or("t3_ms", r.t3_ms, kDuration_ms);
     r.controller = *controller_from_name(
         shift->string_or("controller", controller_name(r.controller), {"asmc", "asmc-nofuzzy", "asmc-nosmpc", "pi"}));
-    r.tail_ms = static_cast<int>(shift->integer_or("tail_ms", r.tail_ms, 0, 5000));
+    r.tail_ms = static_cast<int>(shift->integer_or("tail_ms", r.tail_ms, kTailRange_ms.min, kTailRange_ms.max));
     shift->finish();
   }
   if (s.vehicle) {

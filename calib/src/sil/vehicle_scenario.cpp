@@ -1,6 +1,7 @@
 #include "amtcal/calib/sil/vehicle_scenario.hpp"
 
 #include "amtcal/calib/sil/ring_locks.hpp"
+#include "amtcal/calib/sil/setting_ranges.hpp"
 
 #include <algorithm>
 #include <array>
@@ -103,7 +104,7 @@ VehicleScenario read_vehicle_scenario(ConfigTable& root) {
   base.tip_at_ms = lever == "M" ? static_cast<int>(v.integer_or("tip_at_ms", 100, 0, 600000)) : -1;
   base.max_ms = static_cast<int>(v.integer_or("max_ms", 3000, 1, 600000));
   base.after_shift_ms = static_cast<int>(v.integer_or("after_shift_ms", 100, 0, 10000));
-  base.battery_voltage_V = v.number_or("battery_voltage_V", 13.5, Range{6.0, 16.0});
+  base.battery_voltage_V = v.number_or("battery_voltage_V", 13.5, kBatteryVoltageRange_V);
   base.noise = v.boolean_or("noise", false);
   base.seed = static_cast<std::uint64_t>(v.integer_or("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
   const std::vector<std::string> shifts =

@@ -6,8 +6,12 @@
 //   maps.dcm              the same maps in DCM 2.0
 //   fronts/<point>.csv    Pareto front of each point with its picks
 //   summary.txt, config.toml
-// Every file is written atomically; a failing point is retried, reported, and leaves its maps
-// unwritten (the others are written), and the job's result is then a failure.
+// State files are written atomically as points finish; a state file that fails
+// validate_point_state is damaged: reported in one line and its point computed again. maps/,
+// maps.dcm, fronts/, summary.txt and config.toml are one OutputSet (formats/atomic_file.hpp),
+// replaced together. A failing point is retried and reported, and the job's result is then a
+// failure: the set (without the maps that need the point) is written only into a directory that
+// holds no previous set; a previous set stays as it was.
 #ifndef AMTCAL_CALIB_JOBS_CAMPAIGN_JOB_HPP
 #define AMTCAL_CALIB_JOBS_CAMPAIGN_JOB_HPP
 
@@ -43,7 +47,8 @@ struct CampaignReport {
   double wall_s = 0.0;
   std::vector<std::string> maps_written;  ///< map names
   std::vector<std::string> maps_missing;
-  std::string summary;  ///< the text of summary.txt
+  bool outputs_replaced = false;  ///< the output set was written (see above)
+  std::string summary;            ///< the text of summary.txt
   bool complete() const { return failed == 0 && maps_missing.empty(); }
 };
 

@@ -48,6 +48,16 @@ std::string point_outcome_to_json(const PointOutcome& o);
 /// std::runtime_error on text that is not a point outcome.
 PointOutcome point_outcome_from_json(const std::string& text);
 
+/// The one check of a point's resume state (`file`, read with point_outcome_from_json) before it
+/// is reused for `point` of `settings`: the point and fingerprint match, it is a finished point
+/// (ok, 1 .. retries + 1 attempts), the front is non-empty with every x three finite durations
+/// in the decision box on the decision grid and every f two finite objectives, the pick indices
+/// are the picks of that front (front_picks.hpp) and each pick's durations those of its front
+/// point with finite criteria, and the counts are within the configured budget. Throws an
+/// InputError naming file and the first wrong key (e.g. `front[2].x`).
+void validate_point_state(const PointOutcome& o, const CampaignSettings& settings, const CampaignPoint& point,
+                          const std::string& file);
+
 }  // namespace amtcal::calib::jobs
 
 #endif  // AMTCAL_CALIB_JOBS_CAMPAIGN_POINT_HPP

@@ -66,8 +66,9 @@ CompareOutcome run_compare(const CompareSettings& s, const std::function<void(co
 /// wall_s, then budget, generations, hv_fraction.
 std::string format_compare_csv(const std::vector<CompareRecord>& records);
 
-/// Writes compare.csv, summary.txt and the config used into out_dir, each atomically, only
-/// after the whole job has succeeded (a failed job leaves earlier results untouched).
+/// Writes compare.csv, summary.txt and the config used into out_dir as one OutputSet
+/// (calib/formats/atomic_file.hpp), only after the whole job has succeeded (a failed job leaves
+/// earlier results untouched).
 void write_compare_outputs(const std::filesystem::path& out_dir, const CompareOutcome& outcome,
                            const std::string& config_text);
 

@@ -99,12 +99,15 @@ struct OptimizeHooks {
 };
 
 /// Runs the job, checkpointing into out_dir (created). resume: continue from
-/// out_dir/checkpoint.json (InputError if it is missing, unreadable or from another config).
+/// out_dir/checkpoint.json (InputError naming the file and key if it is missing, unreadable,
+/// from another config or damaged: a generation beyond the configured limit, an x outside the
+/// decision box or grid, objectives that are not two finite values, ...).
 OptimizeOutcome run_optimize(const OptimizeSettings& s, const std::filesystem::path& out_dir, bool resume,
                              const OptimizeHooks& hooks);
 
 /// pareto.csv, picks.csv, generations.csv, failures.csv, run.json, summary.txt and config.toml
-/// (the job file as given), each atomically.
+/// (the job file as given) as one OutputSet (calib/formats/atomic_file.hpp): replaced together,
+/// checkpoint.json and other files of out_dir carried over.
 void write_optimize_outputs(const std::filesystem::path& out_dir, const OptimizeOutcome& o, const OptimizeSettings& s,
                             const std::string& config_text);
 

@@ -107,10 +107,9 @@ TuneOutcome run_tune(const TuneSettings& s, const std::function<void(const TuneP
 std::string format_tune_history_csv(const std::vector<TuneStageResult>& stages);
 std::string format_tracking_csv(const std::vector<TrackingRow>& rows);
 
-/// Writes every output into a temporary directory beside out_dir, then swaps it in with one
-/// rename (renameat2 RENAME_EXCHANGE when out_dir exists). On any failure out_dir is untouched.
-/// stop is polled before the swap: a request removes the temporary directory and throws
-/// Interrupted, out_dir untouched.
+/// Writes every output as one OutputSet (calib/formats/atomic_file.hpp): staged beside out_dir,
+/// swapped in together; on any failure out_dir is untouched. stop is polled before the swap: a request removes the
+/// temporary directory and throws Interrupted, out_dir untouched.
 void write_tune_outputs(const std::filesystem::path& out_dir, const TuneOutcome& outcome,
                         const std::string& config_text, const std::string& config_name, const StopPoll& stop = {});
 

@@ -21,8 +21,23 @@ enum class MutationPreset { table_5_1, one_over_n };
 std::string algorithm_key(MooAlgorithm a);
 /// The inverse of algorithm_key; std::invalid_argument naming the allowed keys otherwise.
 MooAlgorithm parse_algorithm(const std::string& key);
+/// Every algorithm's key (the values a job file's `algorithm` may take).
+std::vector<std::string> algorithm_keys();
+/// "table-5.1", "one-over-n" (a job file's `mutation`) and the preset of such a key.
+std::vector<std::string> mutation_preset_keys();
+MutationPreset parse_mutation_preset(const std::string& key);
 /// The five of Table 5.1 in the thesis's order.
 std::vector<MooAlgorithm> table_5_1_algorithms();
+
+/// The population sizes a job file may ask for; which of them an algorithm can run with is
+/// moo_settings_error's answer.
+inline constexpr std::size_t kMinMooPopulation = 2;
+inline constexpr std::size_t kMaxMooPopulation = 100000;
+
+/// Why run_moo(a, ..., population, preset, ...) would reject its settings: the algorithm's own
+/// check of the settings run_moo builds (e.g. NSGA-II's even population, MLIA's nA =
+/// population / 5 >= 1), as one line; empty if it runs. For config readers, before anything runs.
+std::string moo_settings_error(MooAlgorithm a, std::size_t population, MutationPreset preset);
 
 /// Runs `a` with population (= nD = nC, archive) `population` and nA = population / 5 (Table
 /// 5.1: 220 and 44), every other setting at its default (Table 5.1, §5.2 text).

@@ -61,6 +61,10 @@ struct MooResult {
   std::string stop_reason;                     ///< "generation limit", "evaluation budget" or "coverage rule"
 };
 
+/// x clipped to the box and rounded to the decision grid (step[j] <= 0: continuous; step has
+/// one entry per variable): where every evaluated point of a run lies.
+Vector snap_to_decision_grid(Vector x, const Bounds& bounds, const Vector& step);
+
 class RunContext {
  public:
   RunContext(BatchEvaluator& evaluator, const RunControl& control, std::string algorithm);
@@ -78,7 +82,7 @@ class RunContext {
   /// The running minimum of every objective over all evaluations (z* of eq. 5.9).
   const Vector& ideal() const { return ideal_; }
 
-  /// Clipped to the bounds and rounded to the decision grid.
+  /// Clipped to the bounds and rounded to the decision grid (snap_to_decision_grid).
   Vector prepare(Vector x) const;
   /// Prepares and evaluates xs in order, as many as the budget allows (a prefix of xs).
   std::vector<Individual> evaluate(const std::vector<Vector>& xs);

@@ -6,6 +6,8 @@
 #ifndef AMTCAL_CALIB_OPT_SHIFT_PROBLEM_HPP
 #define AMTCAL_CALIB_OPT_SHIFT_PROBLEM_HPP
 
+#include <string>
+
 #include "amtcal/calib/opt/problem.hpp"
 #include "amtcal/calib/sil/sync_shift.hpp"
 
@@ -19,8 +21,14 @@ class ShiftProblem : public Problem {
   /// `run` supplies controller, noise, seed and tail; its durations are replaced by x.
   ShiftProblem(const plant::PlantParams& params, const SyncBenchSetup& setup, const SyncShiftRun& run);
 
+  /// The decision box [75, 250]^3 ms.
+  static Bounds box();
+  /// Why x cannot be a point a run evaluated with this decision grid (0 = continuous): not
+  /// three finite values in the box on the grid; empty if it can.
+  static std::string decision_error(const Vector& x, double decision_step_ms);
+
   std::string name() const override { return "sil-shift"; }
-  Bounds bounds() const override;
+  Bounds bounds() const override { return box(); }
   std::size_t objective_count() const override { return 2; }
   std::unique_ptr<Evaluator> make_evaluator() const override;
 
