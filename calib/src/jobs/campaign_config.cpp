@@ -134,11 +134,12 @@ CampaignSettings read_campaign_settings(ConfigFile& config) {
     o.algorithm = t->string_or("algorithm", o.algorithm, opt::algorithm_keys());
     o.population = static_cast<std::size_t>(t->integer_or("population", static_cast<std::int64_t>(o.population),
                                                           opt::kMinMooPopulation, opt::kMaxMooPopulation));
-    o.max_generations = static_cast<std::size_t>(t->integer_or("max_generations", 5, 0, 100000));
-    o.max_evaluations = static_cast<std::uint64_t>(t->integer_or("max_evaluations", 0, 0, 100000000));
-    o.coverage_successive = static_cast<std::size_t>(t->integer_or("coverage_successive", 0, 0, 100));
+    o.max_generations = static_cast<std::size_t>(t->integer_or("max_generations", 5, 0, opt::kMaxMooGenerations));
+    o.max_evaluations = static_cast<std::uint64_t>(t->integer_or("max_evaluations", 0, 0, opt::kMaxMooEvaluations));
+    o.coverage_successive =
+        static_cast<std::size_t>(t->integer_or("coverage_successive", 0, 0, opt::kMaxCoverageSuccessive));
     o.coverage_threshold = t->number_or("coverage_threshold", 0.96, Range{0.0, 1.0});
-    o.decision_step_ms = t->number_or("decision_step_ms", 1.0, Range{0.0, 50.0});
+    o.decision_step_ms = t->number_or("decision_step_ms", 1.0, Range{0.0, opt::kMaxDecisionStep_ms});
     o.mutation = t->string_or("mutation", o.mutation, opt::mutation_preset_keys());
     const std::string why = opt::moo_settings_error(opt::parse_algorithm(o.algorithm), o.population,
                                                     opt::parse_mutation_preset(o.mutation));

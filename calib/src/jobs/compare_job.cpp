@@ -96,8 +96,8 @@ CompareSettings read_compare_settings(ConfigFile& config) {
     if (!why.empty()) t.fail("population", why);
   }
   s.threads = static_cast<unsigned>(t.integer_or("threads", 0, 0, 256));
-  const std::int64_t evaluations = t.integer_or("equal_evaluations", 0, 0, 100000000);
-  const std::int64_t generations = t.integer_or("equal_generations", 0, 0, 100000);
+  const std::int64_t evaluations = t.integer_or("equal_evaluations", 0, 0, opt::kMaxMooEvaluations);
+  const std::int64_t generations = t.integer_or("equal_generations", 0, 0, opt::kMaxMooGenerations);
   if (evaluations == 0 && generations == 0) {
     t.fail("equal_evaluations", "set equal_evaluations and/or equal_generations (both 0 means no budget)");
   }

@@ -256,14 +256,15 @@ OptimizeSettings read_optimize_settings(ConfigFile& config) {
   const std::string why =
       opt::moo_settings_error(opt::parse_algorithm(s.algorithm), s.population, opt::parse_mutation_preset(s.mutation));
   if (!why.empty()) t.fail("population", why);
-  s.generations = static_cast<std::size_t>(t.integer_or("generations", 22, 0, 100000));
-  s.evaluations = static_cast<std::uint64_t>(t.integer_or("evaluations", 0, 0, 100000000));
+  s.generations = static_cast<std::size_t>(t.integer_or("generations", 22, 0, opt::kMaxMooGenerations));
+  s.evaluations = static_cast<std::uint64_t>(t.integer_or("evaluations", 0, 0, opt::kMaxMooEvaluations));
   if (s.generations == 0 && s.evaluations == 0) {
     t.fail("generations", "set generations and/or evaluations (both 0 means the run never ends)");
   }
-  s.coverage_successive = static_cast<std::size_t>(t.integer_or("coverage_successive", 0, 0, 1000));
+  s.coverage_successive =
+      static_cast<std::size_t>(t.integer_or("coverage_successive", 0, 0, opt::kMaxCoverageSuccessive));
   s.coverage_threshold = t.number_or("coverage_threshold", s.coverage_threshold, {0.0, 1.0});
-  s.decision_step_ms = t.number_or("decision_step_ms", s.decision_step_ms, {0.0, 50.0});
+  s.decision_step_ms = t.number_or("decision_step_ms", s.decision_step_ms, {0.0, opt::kMaxDecisionStep_ms});
   s.threads = static_cast<unsigned>(t.integer_or("threads", 0, 0, 256));
   t.finish();
   s.shift = read_shift_job_config(config);

@@ -4,6 +4,7 @@
 #define AMTCAL_CALIB_OPT_MOO_ALGORITHMS_HPP
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,10 +30,14 @@ MutationPreset parse_mutation_preset(const std::string& key);
 /// The five of Table 5.1 in the thesis's order.
 std::vector<MooAlgorithm> table_5_1_algorithms();
 
-/// The population sizes a job file may ask for; which of them an algorithm can run with is
-/// moo_settings_error's answer.
+/// The run settings a job file (campaign, optimize, compare) may ask for, one range each.
+/// Which population an algorithm can run with is moo_settings_error's answer.
 inline constexpr std::size_t kMinMooPopulation = 2;
 inline constexpr std::size_t kMaxMooPopulation = 100000;
+inline constexpr std::size_t kMaxMooGenerations = 100000;       ///< 0 = no generation limit
+inline constexpr std::uint64_t kMaxMooEvaluations = 100000000;  ///< 0 = no evaluation budget
+inline constexpr std::size_t kMaxCoverageSuccessive = 1000;     ///< 0 = coverage rule off
+inline constexpr double kMaxDecisionStep_ms = 50.0;             ///< 0 = continuous
 
 /// Why run_moo(a, ..., population, preset, ...) would reject its settings: the algorithm's own
 /// check of the settings run_moo builds (e.g. NSGA-II's even population, MLIA's nA =
