@@ -152,11 +152,25 @@ void OutputSet::commit() {
       if (!owns(name)) carry(e.path(), staging_ / name);
     }
     // One atomic swap: readers see the previous set or the new one.
-    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0) {
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
+      committed_ = true;
+      fs::remove_all(staging_, ec);  // now the previous set; a leftover is harmless
+    } else if (errno == EINVAL || errno == ENOSYS || errno == EOPNOTSUPP) {
+      // A file system without the exchange: two renames, the previous set moved aside first and
+      // moved back if the second fails (DIR is absent between them, never half-replaced).
+      const fs::path previous = staging_.string() + ".previous";
+      if (std::rename(target_.c_str(), previous.c_str()) != 0)
+        fail(target_, "cannot move the previous outputs aside", errno);
+      if (std::rename(staging_.c_str(), target_.c_str()) != 0) {
+        const int err = errno;
+        (void)std::rename(previous.c_str(), target_.c_str());
+        fail(target_, "cannot move the new outputs in", err);
+      }
+      committed_ = true;
+      fs::remove_all(previous, ec);
+    } else {
       fail(target_, "cannot swap in the new outputs (renameat2 RENAME_EXCHANGE)", errno);
     }
-    committed_ = true;
-    fs::remove_all(staging_, ec);  // now the previous set; a leftover is harmless
   } else {
     if (std::rename(staging_.c_str(), target_.c_str()) != 0) fail(target_, "cannot move the new outputs in", errno);
     committed_ = true;

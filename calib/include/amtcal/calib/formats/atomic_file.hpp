@@ -8,8 +8,10 @@
 // directory beside the output directory (`.<name>.tmp-XXXXXX`); commit() carries every entry of
 // the existing output directory that the job does not own (resume state, files of other tools)
 // into the staging directory as hard links, then swaps the two with one renameat2
-// RENAME_EXCHANGE and removes the previous set. Until that swap the output directory is as it
-// was; an OutputSet destroyed without commit() removes its staging directory.
+// RENAME_EXCHANGE and removes the previous set (on a file system without the exchange: the
+// previous directory renamed aside, the new one renamed in, the previous one moved back if that
+// fails). Until the swap the output directory is as it was; an OutputSet destroyed without
+// commit() removes its staging directory.
 #ifndef AMTCAL_CALIB_ATOMIC_FILE_HPP
 #define AMTCAL_CALIB_ATOMIC_FILE_HPP
 
