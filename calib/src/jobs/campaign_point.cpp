@@ -194,6 +194,7 @@ PointOutcome point_outcome_from_json(const std::string& text) {
     o.failed_evaluations = read("failed_evaluations", count);
     o.generations = static_cast<std::size_t>(read("generations", count));
     o.stop_reason = read("stop_reason", [](const nlohmann::json& v) { return v.get<std::string>(); });
+    // Clamped into int (beyond any retries setting, so validate_point_state still rejects it).
     o.attempts = static_cast<int>(std::min<std::uint64_t>(read("attempts", count), 1000));
     o.wall_s = read("wall_s", [](const nlohmann::json& v) { return v.get<double>(); });
     return o;
