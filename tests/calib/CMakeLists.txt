@@ -85,6 +85,7 @@ add_dependencies(test_optimize_job amtcal-calib)
 
 # Campaigns (docs/CALIBRATION.md): config and grid; the job on a tiny grid in SiL.
 amtcal_add_gtest(test_campaign_config LABEL calib SOURCES test_campaign_config.cpp LIBS amtcal::calib)
+target_compile_definitions(test_campaign_config PRIVATE AMTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 amtcal_add_gtest(test_campaign_job LABEL sil SOURCES test_campaign_job.cpp LIBS amtcal::calib)
 target_compile_definitions(test_campaign_job PRIVATE AMTCAL_CALIB_EXE="$<TARGET_FILE:amtcal-calib>")
 add_dependencies(test_campaign_job amtcal-calib)

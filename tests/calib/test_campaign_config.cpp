@@ -4,6 +4,8 @@
 // when a job file is read, by the algorithms' own check.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "amtcal/calib/formats/input_error.hpp"
 #include "amtcal/calib/jobs/campaign_config.hpp"
 #include "amtcal/calib/jobs/compare_job.hpp"
@@ -255,4 +257,21 @@ TEST(CampaignConfig, AlgorithmConstraintsAreCheckedWhenReadByTheAlgorithmsOwnChe
   // What the check accepts runs.
   EXPECT_EQ(opt::moo_settings_error(opt::MooAlgorithm::mlia_gp_hm, 5, opt::MutationPreset::one_over_n), "");
   EXPECT_EQ(run_error(opt::MooAlgorithm::mlia_gp_hm, 5), "(ran)");
+}
+
+TEST(CampaignConfig, ShippedCampaignAndCompareConfigsPassTheReadersChecks) {
+  namespace fs = std::filesystem;
+  std::size_t read = 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(fs::path(AMTCAL_SOURCE_DIR) / "configs")) {
+    const std::string name = e.path().filename().string();
+    ConfigFile f = ConfigFile::load(e.path());
+    if (name.rfind("campaign_", 0) == 0) {
+      EXPECT_NO_THROW((void)read_campaign_settings(f)) << name;
+      ++read;
+    } else if (name.rfind("compare_", 0) == 0) {
+      EXPECT_NO_THROW((void)read_compare_settings(f)) << name;
+      ++read;
+    }
+  }
+  EXPECT_GE(read, 8U);  // 2 campaigns, 6 comparisons
 }
