@@ -91,7 +91,10 @@ amtcal_add_python_test(moo_nsga2_matches_pymoo_on_zdt2 LABEL calib SCRIPT ${PROJ
 
 # Campaigns (docs/CALIBRATION.md): config and grid; the job on a tiny grid in SiL.
 amtcal_add_gtest(test_campaign_config LABEL calib SOURCES test_campaign_config.cpp LIBS amtcal::calib)
+target_compile_definitions(test_campaign_config PRIVATE AMTCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 amtcal_add_gtest(test_campaign_job LABEL sil SOURCES test_campaign_job.cpp LIBS amtcal::calib)
+target_compile_definitions(test_campaign_job PRIVATE AMTCAL_CALIB_EXE="$<TARGET_FILE:amtcal-calib>")
+add_dependencies(test_campaign_job amtcal-calib)
 
 # The same campaign on 2 MPI ranks (loopback only) and in one process: identical maps, fronts
 # and DCM, byte for byte (the maps' created stamp is fixed with --created).
