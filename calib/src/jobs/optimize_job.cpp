@@ -5,10 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
 #include "amtcal/calib/formats/atomic_file.hpp"
 #include "amtcal/calib/formats/csv_text.hpp"
@@ -112,10 +110,10 @@ struct Checkpoint {
 /// shift or a cause for a failed one. InputError naming the file and the first wrong key.
 Checkpoint read_checkpoint(const std::filesystem::path& path, const OptimizeSettings& s) {
   const std::string file = path.string();
-  const std::string text = read_input_file(path);
+  const std::string content = read_input_file(path);
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text);
+    j = nlohmann::json::parse(content);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file, 0, 0, "", std::string("not a checkpoint: ") + e.what());
   }
