@@ -130,6 +130,11 @@ TEST(CampaignConfig, BadInputNamesFileLineAndField) {
           .find("populaton"),
       std::string::npos);
   EXPECT_NE(error_of("[campaign]\nname = \"x\"\n").find("maps"), std::string::npos);
+  // The name is quoted in the DCM (no escapes there) and is a metadata line of every map.
+  for (const char* name : {"a \\\"quoted\\\" run", "back\\\\slash", "tab\\there"}) {
+    EXPECT_NE(error_of(std::string("[campaign]\nname = \"") + name + "\"\n").find("campaign.name"), std::string::npos)
+        << name;
+  }
 }
 
 namespace {

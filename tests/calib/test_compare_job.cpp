@@ -92,7 +92,8 @@ TEST(CompareJob, OneRowPerRunBothBudgetsAndDeterministic) {
   }
   const std::string csv = jobs::format_compare_csv(a.records);
   EXPECT_EQ(
-      csv.substr(0, csv.find('\n')),
+      csv.substr(0, csv.find('\n', csv.find('\n') + 1)),
+      "# amtcal-compare 1 (docs/MOO.md)\n"
       "algorithm,problem,seed,evaluations,hypervolume,igd,convergence,coverage,wall_s,budget,generations,hv_fraction");
   const jobs::CompareOutcome b = jobs::run_compare(s, {});
   EXPECT_EQ(without_wall_time(jobs::format_compare_csv(b.records)), without_wall_time(csv));

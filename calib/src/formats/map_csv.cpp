@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <variant>
 
 #include "amtcal/calib/formats/csv_text.hpp"
@@ -325,6 +326,10 @@ std::string shift_kind_name(tcu::ShiftKind kind) { return kind_name(kind); }
 std::string format_dcm(const std::vector<TrajectoryMapFile>& maps) {
   std::string s = "KONSERVIERUNG_FORMAT 2.0\n\n";
   for (const TrajectoryMapFile& m : maps) {
+    // DCM strings have no escapes: a quote would end LANGNAME early and break the file.
+    if (m.source.find_first_of("\"\n\r") != std::string::npos) {
+      throw std::invalid_argument("map " + m.name + ": source \"" + m.source + "\" cannot be a DCM string");
+    }
     for (std::size_t mode = 0; mode < kModes.size(); ++mode) {
       for (int t = 1; t <= 3; ++t) {
         const std::string label = m.name + "_" + kModes[mode] + "_t" + std::to_string(t) + "_ms";

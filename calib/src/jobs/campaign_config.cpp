@@ -1,5 +1,6 @@
 #include "amtcal/calib/jobs/campaign_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "amtcal/calib/formats/fnv1a.hpp"
@@ -97,7 +98,11 @@ CampaignSettings read_campaign_settings(ConfigFile& config) {
   CampaignSettings s;
   ConfigTable c = root.table("campaign");
   s.name = c.string("name");
-  if (s.name.empty() || s.name.find_first_of("\n\r") != std::string::npos) c.fail("name", "one non-empty line");
+  // The name is quoted in the DCM's LANGNAME strings, which have no escapes, and written as a
+  // metadata line of every map and front.
+  const bool printable = std::all_of(s.name.begin(), s.name.end(),
+                                     [](char ch) { return ch >= ' ' && ch <= '~' && ch != '"' && ch != '\\'; });
+  if (s.name.empty() || !printable) c.fail("name", "one non-empty line of printable ASCII without '\"' or '\\'");
   s.seed = static_cast<std::uint64_t>(c.integer_or("seed", 1, 0, INT64_MAX));
   s.threads = static_cast<unsigned>(c.integer_or("threads", 0, 0, 256));
   s.retries = static_cast<int>(c.integer_or("retries", 1, 0, 10));

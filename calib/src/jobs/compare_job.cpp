@@ -198,6 +198,7 @@ CompareOutcome run_compare(const CompareSettings& s, const std::function<void(co
 
 std::string format_compare_csv(const std::vector<CompareRecord>& records) {
   std::string s =
+      "# amtcal-compare 1 (docs/MOO.md)\n"
       "algorithm,problem,seed,evaluations,hypervolume,igd,convergence,coverage,wall_s,budget,generations,hv_fraction\n";
   for (const CompareRecord& r : records) {
     const opt::ComparisonRow& w = r.row;
