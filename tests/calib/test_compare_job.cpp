@@ -56,7 +56,7 @@ TEST(CompareJob, ConfigErrorsNameTheField) {
   EXPECT_EQ(
       config_error(std::string(kSmall) + "populaton = 3\n"),
       "cmp.toml:8:1: compare.populaton: unknown key (known keys: algorithms, equal_evaluations, equal_generations, "
-      "mutation, population, problems, seeds, threads)");
+      "equal_simulations, mutation, population, problems, seeds, threads)");
   EXPECT_EQ(
       config_error("[compare]\nproblems = [\"zdt9\"]\nalgorithms = [\"nsga2\"]\nseeds = [1]\nequal_evaluations = 10\n"),
       "cmp.toml:2:13: compare.problems[0]: 'zdt9' is not one of: zdt1, zdt2, zdt3, zdt4, zdt6, dtlz2, zdt1-3, "
@@ -66,8 +66,8 @@ TEST(CompareJob, ConfigErrorsNameTheField) {
           .find("cmp.toml:3:15: compare.algorithms[0]: 'nsga3' is not one of: nsga2, spea2, nnia"),
       std::string::npos);
   EXPECT_EQ(config_error("[compare]\nproblems = [\"zdt1\"]\nalgorithms = [\"nsga2\"]\nseeds = [1]\n"),
-            "cmp.toml:1: compare.equal_evaluations: set equal_evaluations and/or equal_generations (both 0 means no "
-            "budget)");
+            "cmp.toml:1: compare.equal_evaluations: set equal_evaluations, equal_simulations and/or equal_generations "
+            "(all 0 means no budget)");
   EXPECT_EQ(config_error(
                 "[compare]\nproblems = [\"zdt1\"]\nalgorithms = [\"nsga2\"]\nseeds = [1.5]\nequal_evaluations = 10\n"),
             "cmp.toml:4:10: compare.seeds[0]: expected an integer, found a floating-point number (allowed 0 .. "
@@ -94,7 +94,8 @@ TEST(CompareJob, OneRowPerRunBothBudgetsAndDeterministic) {
   EXPECT_EQ(
       csv.substr(0, csv.find('\n', csv.find('\n') + 1)),
       "# amtcal-compare 1 (docs/MOO.md)\n"
-      "algorithm,problem,seed,evaluations,hypervolume,igd,convergence,coverage,wall_s,budget,generations,hv_fraction");
+      "algorithm,problem,seed,evaluations,hypervolume,igd,convergence,coverage,wall_s,budget,generations,hv_fraction,"
+      "simulations");
   const jobs::CompareOutcome b = jobs::run_compare(s, {});
   EXPECT_EQ(without_wall_time(jobs::format_compare_csv(b.records)), without_wall_time(csv));
   EXPECT_NE(a.summary.find("zdt1 at equal evaluations"), std::string::npos);

@@ -97,11 +97,14 @@ CompareSettings read_compare_settings(ConfigFile& config) {
   }
   s.threads = static_cast<unsigned>(t.integer_or("threads", 0, 0, 256));
   const std::int64_t evaluations = t.integer_or("equal_evaluations", 0, 0, opt::kMaxMooEvaluations);
+  const std::int64_t simulations = t.integer_or("equal_simulations", 0, 0, opt::kMaxMooEvaluations);
   const std::int64_t generations = t.integer_or("equal_generations", 0, 0, opt::kMaxMooGenerations);
-  if (evaluations == 0 && generations == 0) {
-    t.fail("equal_evaluations", "set equal_evaluations and/or equal_generations (both 0 means no budget)");
+  if (evaluations == 0 && simulations == 0 && generations == 0) {
+    t.fail("equal_evaluations",
+           "set equal_evaluations, equal_simulations and/or equal_generations (all 0 means no budget)");
   }
   if (evaluations > 0) s.budgets.push_back({"evaluations", static_cast<std::uint64_t>(evaluations)});
+  if (simulations > 0) s.budgets.push_back({"simulations", static_cast<std::uint64_t>(simulations)});
   if (generations > 0) s.budgets.push_back({"generations", static_cast<std::uint64_t>(generations)});
   t.finish();
   s.shift = read_shift_job_config(config);
@@ -122,6 +125,7 @@ CompareOutcome run_compare(const CompareSettings& s, const std::function<void(co
   sum += "convergence (eq. 5.18) against the non-dominated set of all runs of that problem and budget;\n";
   sum += "coverage (eq. 5.16): share of the other algorithms' final points this run's front weakly dominates.\n";
   sum += "'equal evaluations' runs every algorithm to the same evaluation count (local search included);\n";
+  sum += "'equal simulations' to the same count of distinct points simulated (repeats of a point are free);\n";
   sum += "'equal generations' to the same generation count, where the MLIAs spend more evaluations.\n";
   for (const std::string& problem : s.problems) {
     const ComparedProblem cp = make_compared(problem, s);
@@ -132,6 +136,7 @@ CompareOutcome run_compare(const CompareSettings& s, const std::function<void(co
           opt::RunControl rc;
           rc.seed = seed;
           rc.max_evaluations = budget.kind == "evaluations" ? budget.value : 0;
+          rc.max_simulations = budget.kind == "simulations" ? budget.value : 0;
           rc.max_generations = budget.kind == "generations" ? budget.value : 0;
           rc.decision_step = cp.decision_step;
           rc.record_history = false;
@@ -142,10 +147,9 @@ CompareOutcome run_compare(const CompareSettings& s, const std::function<void(co
           opt::MooResult r = opt::run_moo(opt::parse_algorithm(key), evaluator, s.population, preset, rc);
           const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           if (progress) {
-            progress(fmt::format("{} {} seed {} ({}): {} evaluations{}, {} generations, {:.2f} s", problem, key, seed,
-                                 budget.label(), r.evaluations,
-                                 cp.cached ? fmt::format(" ({} simulated)", cache.simulations()) : std::string(),
-                                 r.generations, wall_s));
+            progress(fmt::format("{} {} seed {} ({}): {} evaluations ({} distinct points), {} generations, {:.2f} s",
+                                 problem, key, seed, budget.label(), r.evaluations, r.simulations, r.generations,
+                                 wall_s));
           }
           runs.push_back({problem, seed, std::move(r), wall_s});
         }
@@ -167,8 +171,8 @@ CompareOutcome run_compare(const CompareSettings& s, const std::function<void(co
       sum += fmt::format("\n{} at equal {} ({}), HV* = {:.6g}{}, reference point {}\n", problem, budget.kind,
                          budget.label(), optimal_hypervolume, cp.analytic.empty() ? " (of P*)" : "",
                          reference_text(cp.reference_point));
-      sum += fmt::format("{:<27} {:<30} {:<30} {:<30} {:<22} {:<26} {}\n", "algorithm", "HV/HV*", "IGD", "convergence",
-                         "coverage", "evaluations", "wall s");
+      sum += fmt::format("{:<27} {:<30} {:<30} {:<30} {:<22} {:<26} {:<26} {}\n", "algorithm", "HV/HV*", "IGD",
+                         "convergence", "coverage", "evaluations", "simulations", "wall s");
       std::vector<std::string> names;  // display names in run order
       for (std::size_t i = first; i < out.records.size(); ++i) {
         if (std::find(names.begin(), names.end(), out.records[i].row.algorithm) == names.end()) {
@@ -176,7 +180,7 @@ CompareOutcome run_compare(const CompareSettings& s, const std::function<void(co
         }
       }
       for (const std::string& name : names) {
-        std::vector<double> hv, igd, conv, cov, evals, wall;
+        std::vector<double> hv, igd, conv, cov, evals, sims, wall;
         for (std::size_t i = first; i < out.records.size(); ++i) {
           const CompareRecord& r = out.records[i];
           if (r.row.algorithm != name) continue;
@@ -185,11 +189,12 @@ CompareOutcome run_compare(const CompareSettings& s, const std::function<void(co
           conv.push_back(r.row.convergence);
           cov.push_back(r.row.coverage);
           evals.push_back(static_cast<double>(r.row.evaluations));
+          sims.push_back(static_cast<double>(r.row.simulations));
           wall.push_back(r.row.wall_s);
         }
-        sum += fmt::format("{:<27} {:<30} {:<30} {:<30} {:<22} {:<26} {}\n", name, cell(spread(hv), "{:.4f}"),
+        sum += fmt::format("{:<27} {:<30} {:<30} {:<30} {:<22} {:<26} {:<26} {}\n", name, cell(spread(hv), "{:.4f}"),
                            cell(spread(igd), "{:.4f}"), cell(spread(conv), "{:.4f}"), cell(spread(cov), "{:.2f}"),
-                           cell(spread(evals), "{:.0f}"), cell(spread(wall), "{:.2f}"));
+                           cell(spread(evals), "{:.0f}"), cell(spread(sims), "{:.0f}"), cell(spread(wall), "{:.2f}"));
       }
     }
   }
@@ -199,14 +204,15 @@ CompareOutcome run_compare(const CompareSettings& s, const std::function<void(co
 std::string format_compare_csv(const std::vector<CompareRecord>& records) {
   std::string s =
       "# amtcal-compare 1 (docs/MOO.md)\n"
-      "algorithm,problem,seed,evaluations,hypervolume,igd,convergence,coverage,wall_s,budget,generations,hv_fraction\n";
+      "algorithm,problem,seed,evaluations,hypervolume,igd,convergence,coverage,wall_s,budget,generations,hv_fraction,"
+      "simulations\n";
   for (const CompareRecord& r : records) {
     const opt::ComparisonRow& w = r.row;
     s += w.algorithm + "," + w.problem + "," + std::to_string(w.seed) + "," + std::to_string(w.evaluations) + "," +
          format_double_exact(w.hypervolume) + "," + format_double_exact(w.igd) + "," +
          format_double_exact(w.convergence) + "," + format_double_exact(w.coverage) + "," +
          fmt::format("{:.3f}", w.wall_s) + "," + r.budget + "," + std::to_string(r.generations) + "," +
-         format_double_exact(r.hv_fraction) + "\n";
+         format_double_exact(r.hv_fraction) + "," + std::to_string(w.simulations) + "\n";
   }
   return s;
 }

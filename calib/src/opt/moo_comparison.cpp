@@ -20,6 +20,7 @@ std::vector<ComparisonRow> score_runs(const std::vector<ComparisonRun>& runs, co
     row.problem = r.problem;
     row.seed = r.seed;
     row.evaluations = r.result.evaluations;
+    row.simulations = r.result.simulations;
     row.wall_s = r.wall_s;
     row.hypervolume = hypervolume(fronts[i], reference_point);
     if (!analytic_front.empty() && !fronts[i].empty()) row.igd = igd(fronts[i], analytic_front);

@@ -12,8 +12,9 @@ namespace amtcal::calib::opt {
 
 void RunControl::validate(std::size_t dimension) const {
   // The coverage rule alone need never fire, so a run always has a generation or evaluation bound.
-  if (max_generations == 0 && max_evaluations == 0) {
-    throw std::invalid_argument("run control: set max_generations (>= 1) or max_evaluations (>= 1), or both");
+  if (max_generations == 0 && max_evaluations == 0 && max_simulations == 0) {
+    throw std::invalid_argument(
+        "run control: set max_generations, max_evaluations or max_simulations (>= 1), or several");
   }
   if (!(coverage_threshold >= 0.0 && coverage_threshold <= 1.0)) {
     throw std::invalid_argument("run control: coverage_threshold must be in [0, 1]");
@@ -47,7 +48,8 @@ RunContext::RunContext(BatchEvaluator& evaluator, const RunControl& control, std
 }
 
 bool RunContext::budget_exhausted() const {
-  return control_.max_evaluations != 0 && evaluations_ >= control_.max_evaluations;
+  return (control_.max_evaluations != 0 && evaluations_ >= control_.max_evaluations) ||
+         (control_.max_simulations != 0 && simulations() >= control_.max_simulations);
 }
 
 double RunContext::progress() const {
@@ -56,6 +58,8 @@ double RunContext::progress() const {
     p = static_cast<double>(generation()) / static_cast<double>(control_.max_generations);
   } else if (control_.max_evaluations != 0) {
     p = static_cast<double>(evaluations_) / static_cast<double>(control_.max_evaluations);
+  } else if (control_.max_simulations != 0) {
+    p = static_cast<double>(simulations()) / static_cast<double>(control_.max_simulations);
   }
   return std::clamp(p, 0.0, 1.0);
 }
@@ -82,13 +86,24 @@ std::vector<Individual> RunContext::evaluate(const std::vector<Vector>& xs) {
   }
   std::vector<Vector> batch;
   batch.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) batch.push_back(prepare(xs[i]));
+  std::uint64_t simulations = simulated_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    Vector x = prepare(xs[i]);
+    if (control_.max_simulations != 0 && simulated_.count(x) == 0 &&
+        std::find(batch.begin(), batch.end(), x) == batch.end()) {
+      if (simulations >= control_.max_simulations) break;
+      ++simulations;
+    }
+    batch.push_back(std::move(x));
+  }
+  n = batch.size();
   const std::vector<Evaluation> results = evaluator_.evaluate(batch);
   std::vector<Individual> out;
   out.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (!results[i].ok) ++failures_;
     for (std::size_t k = 0; k < ideal_.size(); ++k) ideal_[k] = std::min(ideal_[k], results[i].objectives[k]);
+    simulated_.insert(batch[i]);
     out.push_back({std::move(batch[i]), results[i].objectives});
   }
   evaluations_ += n;
@@ -123,8 +138,10 @@ bool RunContext::end_generation(const std::vector<Individual>& front) {
   if (control_.on_generation) control_.on_generation({algorithm_, generation_, evaluations_, front.size(), cov});
   if (control_.coverage_successive != 0 && coverage_streak_ >= control_.coverage_successive) {
     stop_reason_ = "coverage rule";
-  } else if (budget_exhausted()) {
+  } else if (control_.max_evaluations != 0 && evaluations_ >= control_.max_evaluations) {
     stop_reason_ = "evaluation budget";
+  } else if (control_.max_simulations != 0 && simulations() >= control_.max_simulations) {
+    stop_reason_ = "simulation budget";
   } else if (control_.max_generations != 0 && generation_ >= control_.max_generations) {
     stop_reason_ = "generation limit";
   }
@@ -137,6 +154,7 @@ MooResult RunContext::finish(std::vector<Individual> front) const {
   r.front = std::move(front);
   r.history = history_;
   r.evaluations = evaluations_;
+  r.simulations = simulations();
   r.generations = generation_;
   r.failures = failures_;
   r.stop_reason = stop_reason_;

@@ -14,6 +14,7 @@
 #include "amtcal/calib/opt/lamarckian_learning.hpp"
 #include "amtcal/calib/opt/mlia.hpp"
 #include "amtcal/calib/opt/moo_algorithms.hpp"
+#include "amtcal/calib/opt/moo_evaluation_cache.hpp"
 #include "amtcal/calib/opt/nnia.hpp"
 #include "amtcal/calib/opt/nsga2.hpp"
 #include "amtcal/calib/opt/proportional_cloning.hpp"
@@ -320,6 +321,29 @@ TEST(MooBudget, BudgetCutsTheLastBatchExactlyForEveryAlgorithm) {
     EXPECT_EQ(ev.evaluation_count() - start, 777U) << r.algorithm;
     EXPECT_EQ(r.stop_reason, "evaluation budget");
     EXPECT_EQ(r.history.back().evaluations, 777U);
+  }
+}
+
+// A simulation budget counts distinct points on the decision grid, what a cached expensive
+// problem really runs: the cache in front of the problem counts them independently. On a
+// coarse grid repeats are common, so the run evaluates more points than it simulates.
+TEST(MooBudget, SimulationBudgetStopsAtExactlyThatManyDistinctPointsForEveryAlgorithm) {
+  const FunctionProblem p = two_spheres_problem();
+  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2, MooAlgorithm::nnia, MooAlgorithm::mlia_original,
+                         MooAlgorithm::mlia_gp_hm, MooAlgorithm::mlia_nlopt_praxis}) {
+    EvaluationCache cache;
+    const CachedProblem cached(p, cache);
+    BatchEvaluator ev(cached, 1);
+    RunControl rc;
+    rc.max_generations = 0;
+    rc.max_simulations = 300;
+    rc.decision_step = {0.1};  // 11^3 points
+    const MooResult r = run(a, ev, rc, 40);
+    EXPECT_EQ(r.simulations, 300U) << r.algorithm;
+    EXPECT_EQ(cache.simulations(), 300U) << r.algorithm;
+    EXPECT_EQ(r.evaluations, ev.evaluation_count()) << r.algorithm;
+    EXPECT_GE(r.evaluations, r.simulations) << r.algorithm;
+    EXPECT_EQ(r.stop_reason, "simulation budget") << r.algorithm;
   }
 }
 

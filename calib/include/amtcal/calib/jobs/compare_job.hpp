@@ -19,7 +19,7 @@
 namespace amtcal::calib::jobs {
 
 struct CompareBudget {
-  std::string kind;  ///< "evaluations" or "generations"
+  std::string kind;  ///< "evaluations", "simulations" (distinct points simulated) or "generations"
   std::uint64_t value = 0;
   std::string label() const { return kind + "=" + std::to_string(value); }
 };

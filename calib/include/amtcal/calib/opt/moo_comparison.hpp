@@ -24,9 +24,10 @@ struct ComparisonRow {
   std::string problem;
   std::uint64_t seed = 0;
   std::uint64_t evaluations = 0;
-  double hypervolume = 0.0;  ///< w.r.t. the reference point given to score_runs
-  double igd = -1.0;         ///< against the analytic front; -1 without one
-  double convergence = 0.0;  ///< eq. 5.18 against P*, the non-dominated set of all runs given
+  std::uint64_t simulations = 0;  ///< distinct decision points among the evaluations
+  double hypervolume = 0.0;       ///< w.r.t. the reference point given to score_runs
+  double igd = -1.0;              ///< against the analytic front; -1 without one
+  double convergence = 0.0;       ///< eq. 5.18 against P*, the non-dominated set of all runs given
   /// Δ(A, O), eq. 5.16: the share of the other algorithms' final points (same problem and
   /// seed) that this run's final front weakly dominates; -1 if there are no others.
   double coverage = -1.0;

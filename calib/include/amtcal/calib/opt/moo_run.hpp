@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,11 @@ struct RunControl {
   std::uint64_t seed = 1;
   std::size_t max_generations = 22;   ///< Table 5.1; 0 = no generation limit
   std::uint64_t max_evaluations = 0;  ///< evaluation budget; 0 = none. Batches are cut at the budget.
-  // At least one of the two must be set (the coverage rule alone need never fire).
+  /// Simulation budget: distinct decision points evaluated (on the decision grid), the real cost
+  /// of an expensive problem whose repeated points are served from a cache; 0 = none. Batches
+  /// are cut before the first new point beyond it (repeats of simulated points still pass).
+  std::uint64_t max_simulations = 0;
+  // At least one of the three must be set (the coverage rule alone need never fire).
   /// Coverage rule (§5.1.6): stop after this many successive values of eq. 5.16 above the
   /// threshold (thesis: 2 over 0.96); 0 = off. Values are taken from generation 2 on.
   std::size_t coverage_successive = 0;
@@ -55,10 +60,11 @@ struct MooResult {
   std::vector<Individual> front;  ///< final non-dominated set: Pareto set (x) and front (f)
   std::vector<GenerationRecord> history;
   std::uint64_t evaluations = 0;
+  std::uint64_t simulations = 0;               ///< distinct decision points among the evaluations
   std::size_t generations = 0;                 ///< completed generations after the initial population
   std::size_t failures = 0;                    ///< evaluations scored as failed (worst objectives)
   std::uint64_t local_search_evaluations = 0;  ///< part of `evaluations` spent in local search
-  std::string stop_reason;                     ///< "generation limit", "evaluation budget" or "coverage rule"
+  std::string stop_reason;  ///< "generation limit", "evaluation budget", "simulation budget" or "coverage rule"
 };
 
 /// x clipped to the box and rounded to the decision grid (step[j] <= 0: continuous; step has
@@ -73,18 +79,20 @@ class RunContext {
   std::size_t dimension() const { return bounds_.lower.size(); }
   Random& rng() { return rng_; }
   std::uint64_t evaluations() const { return evaluations_; }
+  std::uint64_t simulations() const { return simulated_.size(); }
   bool budget_exhausted() const;
   /// The generation being built (1 for the first offspring generation).
   std::size_t generation() const { return generation_ + 1; }
   /// G/Gmax for generation-dependent schedules (eq. 5.14-5.15); evaluations/budget when
-  /// there is no generation limit. Clamped to [0, 1].
+  /// there is no generation limit, simulations/budget with only a simulation budget. Clamped
+  /// to [0, 1].
   double progress() const;
   /// The running minimum of every objective over all evaluations (z* of eq. 5.9).
   const Vector& ideal() const { return ideal_; }
 
   /// Clipped to the bounds and rounded to the decision grid (snap_to_decision_grid).
   Vector prepare(Vector x) const;
-  /// Prepares and evaluates xs in order, as many as the budget allows (a prefix of xs).
+  /// Prepares and evaluates xs in order, as many as the budgets allow (a prefix of xs).
   std::vector<Individual> evaluate(const std::vector<Vector>& xs);
   /// A uniformly random point of the box (prepared, not evaluated).
   Vector random_point();
@@ -105,6 +113,7 @@ class RunContext {
   Random rng_;
   Vector ideal_;
   std::uint64_t evaluations_ = 0;
+  std::set<Vector> simulated_;  ///< distinct prepared points evaluated
   std::size_t failures_ = 0;
   std::size_t generation_ = 0;  ///< last completed generation
   bool any_generation_ = false;
