@@ -159,9 +159,14 @@ TEST(RunMain, ExceptionsBecomeTheirExitCodes) {
   r = run_main_with({}, []() -> int { throw amtcal::calib::InputError("t.csv", 3, 0, "k", "duplicate\nkey"); });
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "amtcal-test: t.csv:3: k: duplicate key\n");  // one line, even for a multi-line reason
-  r = run_main_with({}, []() -> int { throw std::runtime_error("out.csv: cannot create temporary file"); });
+  r = run_main_with({}, []() -> int { throw std::invalid_argument("NSGA-II: population must be even"); });
   EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "amtcal-test: NSGA-II: population must be even\n");
+  r = run_main_with({}, []() -> int { throw std::runtime_error("out.csv: cannot create temporary file"); });
+  EXPECT_EQ(r.exit_code, 1);  // the run failed, the input was fine
   EXPECT_EQ(r.err, "amtcal-test: error: out.csv: cannot create temporary file\n");
+  r = run_main_with({}, []() -> int { throw 42; });
+  EXPECT_EQ(r.exit_code, 1);
   r = run_main_with({}, []() -> int { throw amtcal::calib::jobs::Interrupted(SIGTERM, "stopped after point 3"); });
   EXPECT_EQ(r.exit_code, 143);
   EXPECT_EQ(r.err, "amtcal-test: interrupted by SIGTERM: stopped after point 3\n");

@@ -9,6 +9,7 @@
 #include <csignal>
 #include <cstring>
 #include <filesystem>
+#include <stdexcept>
 #include <variant>
 
 #include "amtcal/calib/formats/input_error.hpp"
@@ -86,9 +87,15 @@ int run_main(CLI::App& app, int argc, char** argv, const std::function<int()>& b
   } catch (const InputError& e) {
     fmt::print(stderr, "{}: {}\n", program, one_line(e.what()));
     return kExitBadInput;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "{}: error: {}\n", program, one_line(e.what()));
+  } catch (const std::invalid_argument& e) {  // a setting the algorithms reject
+    fmt::print(stderr, "{}: {}\n", program, one_line(e.what()));
     return kExitBadInput;
+  } catch (const std::exception& e) {  // the run failed: a write, the solver, memory
+    fmt::print(stderr, "{}: error: {}\n", program, one_line(e.what()));
+    return kExitRunFailed;
+  } catch (...) {
+    fmt::print(stderr, "{}: error: unknown exception\n", program);
+    return kExitRunFailed;
   }
 }
 

@@ -69,9 +69,12 @@ Vector snap_to_decision_grid(Vector x, const Bounds& bounds, const Vector& step)
   for (std::size_t j = 0; j < x.size(); ++j) {
     const double s = step[j];
     if (s <= 0.0) continue;
-    double v = bounds.lower[j] + std::round((x[j] - bounds.lower[j]) / s) * s;
-    if (v > bounds.upper[j]) v -= s;  // the grid need not end on the upper bound
-    x[j] = std::clamp(v, bounds.lower[j], bounds.upper[j]);
+    // The point is lower + k s for a whole k of the box; computing it from k alone makes the
+    // snap idempotent (a snapped point snaps to itself, bit for bit), which resumed state relies on.
+    const double lo = bounds.lower[j];
+    double k = std::min(std::round((x[j] - lo) / s), std::floor((bounds.upper[j] - lo) / s));
+    if (lo + k * s > bounds.upper[j]) k -= 1.0;  // the grid need not end on the upper bound
+    x[j] = lo + std::max(k, 0.0) * s;
   }
   return x;
 }
@@ -136,8 +139,14 @@ bool RunContext::end_generation(const std::vector<Individual>& front) {
   previous_front_ = front;
   if (control_.record_history) history_.push_back({generation_, evaluations_, cov, front});
   if (control_.on_generation) control_.on_generation({algorithm_, generation_, evaluations_, front.size(), cov});
+  const bool evaluated_nothing = generation_ >= 1 && evaluations_ == evaluations_at_last_generation_;
+  evaluations_at_last_generation_ = evaluations_;
   if (control_.coverage_successive != 0 && coverage_streak_ >= control_.coverage_successive) {
     stop_reason_ = "coverage rule";
+  } else if (evaluated_nothing) {
+    // Every child was a point already in the population (a small grid the population covers):
+    // further generations would change nothing, and without a generation limit never end.
+    stop_reason_ = "no new points";
   } else if (control_.max_evaluations != 0 && evaluations_ >= control_.max_evaluations) {
     stop_reason_ = "evaluation budget";
   } else if (control_.max_simulations != 0 && simulations() >= control_.max_simulations) {

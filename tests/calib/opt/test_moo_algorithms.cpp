@@ -198,6 +198,27 @@ TEST(MooTermination, CoverageRuleStopsAtTheFirstTwoSuccessiveValuesAboveThreshol
   }
 }
 
+// Resumed state is checked by snapping its points again: a snapped point must snap to itself
+// bit for bit, also where the grid does not end on the upper bound (175 / 0.07 is not whole in
+// binary floating point).
+TEST(MooDecisionGrid, SnappingASnappedPointGivesTheSamePoint) {
+  const Bounds box{{75, 75, 75}, {250, 250, 250}};
+  Random rng(2);
+  for (double step : {1.0, 0.07, 0.1, 0.3, 7.0, 50.0}) {
+    const Vector steps(3, step);
+    for (int t = 0; t < 2000; ++t) {
+      const Vector x = t == 0 ? Vector{250, 250, 75} : Vector{rng.uniform(70, 255), rng.uniform(75, 250), 250.0};
+      const Vector once = snap_to_decision_grid(x, box, steps);
+      ASSERT_EQ(snap_to_decision_grid(once, box, steps), once) << step;
+      for (std::size_t j = 0; j < 3; ++j) {
+        ASSERT_GE(once[j], 75.0);
+        ASSERT_LE(once[j], 250.0);
+        ASSERT_NEAR(once[j], std::clamp(x[j], 75.0, 250.0), step) << step;  // within a step of the clipped point
+      }
+    }
+  }
+}
+
 TEST(MooDecisionGrid, WholeMillisecondGridIsAppliedToEveryEvaluatedPoint) {
   // The shift problem's box and grid: t1, t2, t3 in [75, 250] ms, whole milliseconds.
   const FunctionProblem p("ms box", {{75, 75, 75}, {250, 250, 250}}, 2, [](const Vector& x) -> Vector {
@@ -344,6 +365,23 @@ TEST(MooBudget, SimulationBudgetStopsAtExactlyThatManyDistinctPointsForEveryAlgo
     EXPECT_EQ(r.evaluations, ev.evaluation_count()) << r.algorithm;
     EXPECT_GE(r.evaluations, r.simulations) << r.algorithm;
     EXPECT_EQ(r.stop_reason, "simulation budget") << r.algorithm;
+  }
+}
+
+// A grid the population covers leaves NSGA-II and SPEA2 no new child (they never repeat a
+// population's point): the run ends there instead of waiting for a budget that no longer grows.
+TEST(MooBudget, ARunWhoseOffspringAreAllKnownPointsEnds) {
+  const FunctionProblem p = two_spheres_problem();
+  BatchEvaluator ev(p, 1);
+  for (MooAlgorithm a : {MooAlgorithm::nsga2, MooAlgorithm::spea2}) {
+    RunControl rc;
+    rc.max_generations = 0;
+    rc.max_evaluations = 1000000;
+    rc.decision_step = {2.0};  // the unit box holds one grid point, (0, 0, 0)
+    const MooResult r = run(a, ev, rc, 40);
+    EXPECT_EQ(r.stop_reason, "no new points") << r.algorithm;
+    EXPECT_EQ(r.simulations, 1U) << r.algorithm;
+    EXPECT_EQ(r.evaluations, 40U) << r.algorithm;  // the initial population only
   }
 }
 

@@ -64,7 +64,9 @@ struct MooResult {
   std::size_t generations = 0;                 ///< completed generations after the initial population
   std::size_t failures = 0;                    ///< evaluations scored as failed (worst objectives)
   std::uint64_t local_search_evaluations = 0;  ///< part of `evaluations` spent in local search
-  std::string stop_reason;  ///< "generation limit", "evaluation budget", "simulation budget" or "coverage rule"
+  /// "generation limit", "evaluation budget", "simulation budget", "coverage rule" or "no new
+  /// points" (a generation evaluated nothing: its offspring were all in the population already)
+  std::string stop_reason;
 };
 
 /// x clipped to the box and rounded to the decision grid (step[j] <= 0: continuous; step has
@@ -113,6 +115,7 @@ class RunContext {
   Random rng_;
   Vector ideal_;
   std::uint64_t evaluations_ = 0;
+  std::uint64_t evaluations_at_last_generation_ = 0;
   std::set<Vector> simulated_;  ///< distinct prepared points evaluated
   std::size_t failures_ = 0;
   std::size_t generation_ = 0;  ///< last completed generation
