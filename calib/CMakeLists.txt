@@ -58,6 +58,15 @@ foreach(_f IN LISTS _opt_sources)
   endforeach()
 endforeach()
 
+# ASAM MDF4 blocks, reader and writer: standard library and zlib only, so the fuzz target
+# (tests/fuzz) builds the same sources without the rest of calib.
+find_package(ZLIB REQUIRED)
+add_library(amtcal_mdf4 STATIC src/formats/mdf4_blocks.cpp src/formats/mdf4_reader.cpp src/formats/mdf4_writer.cpp)
+add_library(amtcal::mdf4 ALIAS amtcal_mdf4)
+target_include_directories(amtcal_mdf4 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(amtcal_mdf4 PRIVATE ZLIB::ZLIB)
+amtcal_host_flags(amtcal_mdf4)
+
 add_library(amtcal_calib STATIC
   src/formats/actuator_calibration_csv.cpp
   src/formats/atomic_file.cpp
@@ -93,10 +102,11 @@ add_library(amtcal_calib STATIC
   src/sil/vehicle_shift.cpp
   src/sil/vehicle_scenario.cpp
   src/formats/trace_csv.cpp
+  src/formats/trace_mdf4.cpp
 )
 add_library(amtcal::calib ALIAS amtcal_calib)
 target_include_directories(amtcal_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(amtcal_calib PUBLIC amtcal::opt amtcal::tcu amtcal::plant NLopt::nlopt_cxx Threads::Threads
+target_link_libraries(amtcal_calib PUBLIC amtcal::mdf4 amtcal::opt amtcal::tcu amtcal::plant NLopt::nlopt_cxx Threads::Threads
                       PRIVATE fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 amtcal_host_flags(amtcal_calib)
 target_compile_definitions(amtcal_calib PRIVATE AMTCAL_CALIB_VERSION="${PROJECT_VERSION}")

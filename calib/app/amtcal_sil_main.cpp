@@ -1,7 +1,7 @@
 // amtcal-sil: one SiL run of the real TCU actuator control against the plant (docs/SCENARIOS.md).
 //   amtcal-sil [--scenario FILE] [--t1 MS --t2 MS --t3 MS] [--controller asmc|asmc-nofuzzy|asmc-nosmpc|pi]
 //              [--noise] [--seed N] [--signals LIST] [--json] [--lcm-url URL] [--acceleration seat|output-speed]
-//              --out TRACE.csv
+//              --out TRACE.csv|TRACE.mf4
 //   amtcal-sil --compare [--scenario FILE] [--noise] [--seed N]
 //   --calibration FILE: the actuator calibration file (docs/TUNING.md) instead of the compiled-in
 //   default; --controller / --compare then switch only its controller flags.
@@ -18,6 +18,7 @@
 #include "amtcal/calib/formats/actuator_calibration_csv.hpp"
 #include "amtcal/calib/formats/atomic_file.hpp"
 #include "amtcal/calib/formats/input_error.hpp"
+#include "amtcal/calib/formats/trace_mdf4.hpp"
 #include "amtcal/calib/formats/trajectory_duration_range.hpp"
 #include "amtcal/calib/quality/criteria_report.hpp"
 #include "amtcal/calib/sil/scenario.hpp"
@@ -84,6 +85,12 @@ int run_compare(const Options& o) {
   return all_ok ? 0 : 1;
 }
 
+/// The trace file's content: MDF4 for a .mf4 path, else CSV (docs/TRACE_FORMAT.md).
+std::string trace_bytes(const TraceRecorder& recorder, const std::filesystem::path& out,
+                        const EvaluationSettings& settings) {
+  return is_mdf4_path(out) ? recorder.mdf4(settings) : recorder.csv(settings);
+}
+
 /// kind = "vehicle-shift": the complete TCU against the vehicle, one trace per listed shift
 /// (OUT_<from>-<to>.csv when there are several); exit 1 when a run misses its [expect].
 int run_vehicle(const Options& o, const Scenario& s) {
@@ -109,7 +116,7 @@ int run_vehicle(const Options& o, const Scenario& s) {
     EvaluationSettings trace_settings;
     trace_settings.output_speed_to_road_m_rad = amtcal::plant::output_speed_to_road_m_rad(params);
     if (r.evaluation_settings) trace_settings = *r.evaluation_settings;
-    write_file_atomically(out, recorder.csv(trace_settings));
+    write_file_atomically(out, trace_bytes(recorder, out, trace_settings));
     if (o.json && r.criteria) {
       fmt::print("{}\n", criteria_to_json(*r.criteria));
     } else {
@@ -149,7 +156,7 @@ int run_shifts(const Options& o) {
       out = sweep_path(out, s.sweep->parameter, v);
     }
     // The trace is written even for a failed shift: it is what explains the failure.
-    write_file_atomically(out, recorder.csv(bench.evaluation_settings()));
+    write_file_atomically(out, trace_bytes(recorder, out, bench.evaluation_settings()));
     if (lcm) amtcal::bus::publish_sil_shift(*lcm, recorder, r.criteria, s.bench.from_gear, s.bench.to_gear);
     const std::string why = r.failure(s.bench.to_gear);
     if (o.json) {
@@ -187,7 +194,8 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.seed, "sensor-noise seed")->check(cli::non_negative_integer(kMaxNoiseSeed));
   app.add_option("--signals", o.signals, "extra trace signals, comma separated, or 'all'");
   app.add_flag("--json", o.json, "print the criteria as one JSON object per shift (units in the keys)");
-  app.add_option("--out", o.out_path, "CSV trace to write (docs/TRACE_FORMAT.md)")->check(cli::output_file());
+  app.add_option("--out", o.out_path, "trace to write: CSV, or MDF4 for a .mf4 name (docs/TRACE_FORMAT.md)")
+      ->check(cli::output_file());
   app.add_option("--lcm-url", o.lcm_url, "also publish each shift on this LCM URL (memq://, file://; docs/BUSES.md)");
   app.add_option("--calibration", o.calibration_path,
                  "actuator calibration file (CSV, docs/TUNING.md); default: the one compiled into the TCU")

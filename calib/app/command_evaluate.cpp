@@ -1,11 +1,14 @@
-// amtcal-calib evaluate TRACE.csv: the shift-quality criteria of a trace (docs/TRACE_FORMAT.md).
+// amtcal-calib evaluate TRACE.csv|TRACE.mf4: the shift-quality criteria of a trace or an MDF4
+// measurement (docs/TRACE_FORMAT.md).
 #include <fmt/core.h>
 
 #include <memory>
 #include <optional>
 
 #include "amtcal/calib/cli/command_line.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
 #include "amtcal/calib/formats/trace_csv.hpp"
+#include "amtcal/calib/formats/trace_mdf4.hpp"
 #include "amtcal/calib/quality/criteria_report.hpp"
 #include "commands.hpp"
 
@@ -14,14 +17,46 @@ namespace {
 
 struct EvaluateOptions {
   std::string trace_path;
+  std::string mapping_path;
   bool json = false;
   std::optional<double> neutral_mm, sync_mm, end_mm, synchronized_rad_s, dog_contact_mm, max_dw_at_engagement_rad_s;
   std::optional<int> k_sign;
   std::string acceleration = "seat";
 };
 
+/// An MDF4 measurement carries no defaults for the phase positions: each comes from the header's
+/// common_properties or from its option, else the evaluation would silently use another car's.
+void check_mdf4_positions(const TraceFile& file, const EvaluateOptions& o) {
+  const struct {
+    const char* key;
+    const char* option;
+    bool given;
+  } positions[] = {{"neutral_position_mm", "--neutral-mm", o.neutral_mm.has_value()},
+                   {"sync_position_mm", "--sync-mm", o.sync_mm.has_value()},
+                   {"end_position_mm", "--end-mm", o.end_mm.has_value()}};
+  for (const auto& p : positions) {
+    if (!p.given && file.metadata_keys.count(p.key) == 0) {
+      throw InputError(
+          file.name, 0, 0, p.key,
+          std::string("missing: neither in the MDF header's common_properties nor given with ") + p.option);
+    }
+  }
+}
+
+TraceFile read_trace(const EvaluateOptions& o) {
+  if (!is_mdf4_path(o.trace_path)) {
+    if (!o.mapping_path.empty()) throw InputError(o.mapping_path, 0, 0, "--mapping", "only for MDF4 traces (.mf4)");
+    return read_trace_csv(o.trace_path);
+  }
+  const std::vector<ChannelMapping> mapping =
+      o.mapping_path.empty() ? default_channel_mapping() : read_channel_mapping(o.mapping_path);
+  TraceFile file = read_trace_mdf4(o.trace_path, mapping);
+  check_mdf4_positions(file, o);
+  return file;
+}
+
 int run_evaluate(const EvaluateOptions& o) {
-  TraceFile file = read_trace_csv(o.trace_path);
+  TraceFile file = read_trace(o);
   EvaluationSettings& s = file.settings;
   if (o.neutral_mm) s.neutral_position_mm = *o.neutral_mm;
   if (o.sync_mm) s.sync_position_mm = *o.sync_mm;
@@ -45,9 +80,13 @@ int run_evaluate(const EvaluateOptions& o) {
 
 Command add_evaluate_command(CLI::App& parent) {
   auto o = std::make_shared<EvaluateOptions>();
-  CLI::App* cmd =
-      parent.add_subcommand("evaluate", "Shift-quality criteria (thesis ch. 4) of a CSV trace (docs/TRACE_FORMAT.md)");
-  cmd->add_option("trace", o->trace_path, "CSV trace file")->required()->check(cli::input_file());
+  CLI::App* cmd = parent.add_subcommand(
+      "evaluate", "Shift-quality criteria (thesis ch. 4) of a CSV trace or an MDF4 measurement (docs/TRACE_FORMAT.md)");
+  cmd->add_option("trace", o->trace_path, "CSV trace or MDF4 file (.mf4)")->required()->check(cli::input_file());
+  cmd->add_option("--mapping", o->mapping_path,
+                  "MDF4 only: TOML mapping of the measurement's channels onto the trace columns (default: the "
+                  "columns' own names)")
+      ->check(cli::input_file());
   cmd->add_flag("--json", o->json, "print the criteria as one JSON object (units in the keys)");
   cmd->add_option("--neutral-mm", o->neutral_mm, "neutral position, overrides the file's metadata")
       ->check(cli::finite());

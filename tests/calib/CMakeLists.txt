@@ -1,5 +1,5 @@
 amtcal_add_gtest(test_calib LABEL calib
-  SOURCES test_sil_coupling.cpp test_shift_quality.cpp test_shift_quality_output_speed.cpp test_shuffle.cpp test_trace_csv.cpp test_config.cpp
+  SOURCES test_sil_coupling.cpp test_shift_quality.cpp test_shift_quality_output_speed.cpp test_shuffle.cpp test_trace_csv.cpp test_mdf4.cpp test_config.cpp
   LIBS amtcal::calib)
 
 amtcal_add_gtest(test_map_csv LABEL calib SOURCES test_map_csv.cpp LIBS amtcal::calib)

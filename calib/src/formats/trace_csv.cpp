@@ -48,17 +48,28 @@ double number_or_throw(const std::string& file, int line, int column, const std:
 /// Line of each metadata key read so far: a key given twice is an error, not an override.
 using SeenKeys = std::map<std::string, int, std::less<>>;
 
-void read_metadata(const std::string& file, int line_no, std::string_view body, EvaluationSettings& settings,
-                   SeenKeys& seen) {
+void read_metadata(const std::string& file, int line_no, std::string_view body, TraceFile& out, SeenKeys& seen) {
   const std::size_t eq = body.find('=');
   if (eq == std::string_view::npos) return;  // a free comment
   const std::string key(trim_blanks(body.substr(0, eq)));
-  const std::string_view value = trim_blanks(body.substr(eq + 1));
   if (const auto first = seen.find(key); first != seen.end()) {
     throw InputError(file, line_no, 0, key,
                      "duplicate metadata key (first on line " + std::to_string(first->second) + ")");
   }
   seen.emplace(key, line_no);
+  apply_trace_metadata(file, line_no, key, trim_blanks(body.substr(eq + 1)), out.settings);
+  out.metadata_keys.insert(key);
+}
+
+}  // namespace
+
+bool is_trace_metadata_key(std::string_view key) {
+  return key == kFactorKey || key == kEvaluateFromKey || key == kDogContactKey || key == "k_sign" ||
+         metadata_fields().count(key) != 0;
+}
+
+void apply_trace_metadata(const std::string& file, int line_no, const std::string& key, std::string_view value,
+                          EvaluationSettings& settings) {
   if (key == kFactorKey) {
     const double f = number_or_throw(file, line_no, 0, key, value);
     if (!(f > 0.0)) throw InputError(file, line_no, 0, key, "must be positive (r_wheel / i_final in m/rad)");
@@ -91,7 +102,38 @@ void read_metadata(const std::string& file, int line_no, std::string_view body, 
   settings.*(it->second.member) = v;
 }
 
-}  // namespace
+std::vector<std::pair<std::string, std::string>> trace_metadata(const EvaluationSettings& settings) {
+  std::vector<std::pair<std::string, std::string>> m;
+  for (const auto& [key, field] : metadata_fields()) m.emplace_back(key, format_double_exact(settings.*(field.member)));
+  if (settings.k_sign) m.emplace_back("k_sign", std::to_string(*settings.k_sign));
+  if (settings.output_speed_to_road_m_rad) {
+    m.emplace_back(kFactorKey, format_double_exact(*settings.output_speed_to_road_m_rad));
+  }
+  if (settings.evaluate_from_s) m.emplace_back(kEvaluateFromKey, format_double_exact(*settings.evaluate_from_s));
+  if (settings.dog_contact_position_mm) {
+    m.emplace_back(kDogContactKey, format_double_exact(*settings.dog_contact_position_mm));
+  }
+  return m;
+}
+
+std::vector<TraceOutputColumn> trace_output_columns(const ShiftTrace& trace, const std::vector<ExtraColumn>& extra) {
+  std::vector<TraceOutputColumn> cols;
+  for (const ShiftTraceColumn& spec : kShiftTraceColumns) {
+    const std::vector<double>& c = trace.*(spec.member);
+    if (!spec.required && c.empty()) continue;
+    cols.push_back({spec.name, spec.unit, &c});
+  }
+  for (const ExtraColumn& e : extra) {
+    for (const ShiftTraceColumn& spec : kShiftTraceColumns) {
+      if (e.name == spec.name) throw std::invalid_argument("extra column " + e.name + " clashes with a trace column");
+    }
+    if (e.values == nullptr || e.values->size() != trace.size()) {
+      throw std::invalid_argument("extra column " + e.name + " does not have one value per sample");
+    }
+    cols.push_back({e.name, e.unit, e.values});
+  }
+  return cols;
+}
 
 TraceFile parse_trace_csv(const std::string& text, const std::string& name) {
   if (trim_blanks(text).find_first_not_of("\r\n") == std::string_view::npos) {
@@ -108,7 +150,7 @@ TraceFile parse_trace_csv(const std::string& text, const std::string& name) {
     const int line_no = l.number;
     if (trim_blanks(line).empty()) continue;
     if (trim_blanks(line).front() == '#') {
-      read_metadata(name, line_no, trim_blanks(line).substr(1), out.settings, metadata_lines);
+      read_metadata(name, line_no, trim_blanks(line).substr(1), out, metadata_lines);
       continue;
     }
     const std::vector<CsvField> fields = split_csv_fields(line);
@@ -192,42 +234,15 @@ std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& 
 
 std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& settings,
                              const std::vector<ExtraColumn>& extra) {
-  std::string s = "# amtcal-trace 1 (docs/TRACE_FORMAT.md)\n";
-  for (const auto& [key, field] : metadata_fields())
-    s += "# " + key + "=" + format_double_exact(settings.*(field.member)) + "\n";
-  if (settings.k_sign) s += "# k_sign=" + std::to_string(*settings.k_sign) + "\n";
-  if (settings.output_speed_to_road_m_rad) {
-    s += std::string("# ") + kFactorKey + "=" + format_double_exact(*settings.output_speed_to_road_m_rad) + "\n";
-  }
-  if (settings.evaluate_from_s) {
-    s += std::string("# ") + kEvaluateFromKey + "=" + format_double_exact(*settings.evaluate_from_s) + "\n";
-  }
-  if (settings.dog_contact_position_mm) {
-    s += std::string("# ") + kDogContactKey + "=" + format_double_exact(*settings.dog_contact_position_mm) + "\n";
-  }
-  std::vector<const std::vector<double>*> cols;
-  std::string header;
-  for (const ShiftTraceColumn& spec : kShiftTraceColumns) {
-    const std::vector<double>& c = trace.*(spec.member);
-    if (!spec.required && c.empty()) continue;
-    cols.push_back(&c);
-    header += (header.empty() ? "" : ",") + std::string(spec.name);
-  }
-  for (const ExtraColumn& e : extra) {
-    for (const ShiftTraceColumn& spec : kShiftTraceColumns) {
-      if (e.name == spec.name) throw std::invalid_argument("extra column " + e.name + " clashes with a trace column");
-    }
-    if (e.values == nullptr || e.values->size() != trace.size()) {
-      throw std::invalid_argument("extra column " + e.name + " does not have one value per sample");
-    }
-    cols.push_back(e.values);
-    header += "," + e.name;
-  }
-  s += header + "\n";
+  std::string s = std::string("# ") + kTraceFormatTag + "\n";
+  for (const auto& [key, value] : trace_metadata(settings)) s += "# " + key + "=" + value + "\n";
+  const std::vector<TraceOutputColumn> cols = trace_output_columns(trace, extra);
+  for (std::size_t k = 0; k < cols.size(); ++k) s += (k == 0 ? "" : ",") + cols[k].name;
+  s += '\n';
   for (std::size_t i = 0; i < trace.size(); ++i) {
     for (std::size_t k = 0; k < cols.size(); ++k) {
       if (k != 0) s += ',';
-      s += format_double_exact((*cols[k])[i]);
+      s += format_double_exact((*cols[k].values)[i]);
     }
     s += '\n';
   }

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "amtcal/calib/formats/trace_csv.hpp"
+#include "amtcal/calib/formats/trace_mdf4.hpp"
 
 namespace amtcal::calib {
 namespace {
@@ -12,35 +13,36 @@ using Extractor = double (*)(const SilSample&);
 
 struct Signal {
   const char* name;
+  const char* unit;  ///< the unit the name ends in, spelled out for MDF4 channels
   Extractor get;
 };
 
 // The extra signals, in CSV column order. Units are in the names.
 const Signal kSignals[] = {
-    {"gear_position_sensor_mm", [](const SilSample& s) { return s.sensors->gear_position_mm; }},
-    {"sync_stage", [](const SilSample& s) { return static_cast<double>(s.truth->active_sync_stage); }},
-    {"engaged_gear", [](const SilSample& s) { return static_cast<double>(s.truth->engaged_gear); }},
-    {"trajectory_phase", [](const SilSample& s) { return static_cast<double>(s.actuator->phase); }},
-    {"pcv1_current_A", [](const SilSample& s) { return s.truth->pcv1_current_A; }},
-    {"pcv2_current_A", [](const SilSample& s) { return s.truth->pcv2_current_A; }},
-    {"pcv1_current_target_A",
+    {"gear_position_sensor_mm", "mm", [](const SilSample& s) { return s.sensors->gear_position_mm; }},
+    {"sync_stage", "", [](const SilSample& s) { return static_cast<double>(s.truth->active_sync_stage); }},
+    {"engaged_gear", "", [](const SilSample& s) { return static_cast<double>(s.truth->engaged_gear); }},
+    {"trajectory_phase", "", [](const SilSample& s) { return static_cast<double>(s.actuator->phase); }},
+    {"pcv1_current_A", "A", [](const SilSample& s) { return s.truth->pcv1_current_A; }},
+    {"pcv2_current_A", "A", [](const SilSample& s) { return s.truth->pcv2_current_A; }},
+    {"pcv1_current_target_A", "A",
      [](const SilSample& s) { return static_cast<double>(s.actuator->pcv1_current_target_A); }},
-    {"pcv2_current_target_A",
+    {"pcv2_current_target_A", "A",
      [](const SilSample& s) { return static_cast<double>(s.actuator->pcv2_current_target_A); }},
-    {"pcv1_duty", [](const SilSample& s) { return static_cast<double>(s.actuator->pcv1_duty); }},
-    {"pcv2_duty", [](const SilSample& s) { return static_cast<double>(s.actuator->pcv2_duty); }},
-    {"clutch_valve_duty", [](const SilSample& s) { return static_cast<double>(s.actuator->clutch_valve_duty); }},
-    {"pcv1_pressure_bar", [](const SilSample& s) { return s.truth->pcv1_pressure_bar; }},
-    {"pcv2_pressure_bar", [](const SilSample& s) { return s.truth->pcv2_pressure_bar; }},
-    {"accumulator_pressure_bar", [](const SilSample& s) { return s.truth->accumulator_pressure_bar; }},
-    {"shift_force_N", [](const SilSample& s) { return s.truth->shift_force_N; }},
-    {"clutch_position_mm", [](const SilSample& s) { return s.truth->clutch_position_mm; }},
-    {"clutch_pressure_bar", [](const SilSample& s) { return s.truth->clutch_pressure_bar; }},
-    {"clutch_valve_current_A", [](const SilSample& s) { return s.truth->clutch_valve_current_A; }},
-    {"engine_torque_Nm", [](const SilSample& s) { return s.truth->engine_torque_Nm; }},
-    {"vehicle_speed_m_s", [](const SilSample& s) { return s.truth->vehicle_speed_m_s; }},
-    {"vehicle_accel_m_s2", [](const SilSample& s) { return s.truth->vehicle_accel_m_s2; }},
-    {"gate_position_mm", [](const SilSample& s) { return s.truth->gate_position_mm; }},
+    {"pcv1_duty", "", [](const SilSample& s) { return static_cast<double>(s.actuator->pcv1_duty); }},
+    {"pcv2_duty", "", [](const SilSample& s) { return static_cast<double>(s.actuator->pcv2_duty); }},
+    {"clutch_valve_duty", "", [](const SilSample& s) { return static_cast<double>(s.actuator->clutch_valve_duty); }},
+    {"pcv1_pressure_bar", "bar", [](const SilSample& s) { return s.truth->pcv1_pressure_bar; }},
+    {"pcv2_pressure_bar", "bar", [](const SilSample& s) { return s.truth->pcv2_pressure_bar; }},
+    {"accumulator_pressure_bar", "bar", [](const SilSample& s) { return s.truth->accumulator_pressure_bar; }},
+    {"shift_force_N", "N", [](const SilSample& s) { return s.truth->shift_force_N; }},
+    {"clutch_position_mm", "mm", [](const SilSample& s) { return s.truth->clutch_position_mm; }},
+    {"clutch_pressure_bar", "bar", [](const SilSample& s) { return s.truth->clutch_pressure_bar; }},
+    {"clutch_valve_current_A", "A", [](const SilSample& s) { return s.truth->clutch_valve_current_A; }},
+    {"engine_torque_Nm", "N·m", [](const SilSample& s) { return s.truth->engine_torque_Nm; }},
+    {"vehicle_speed_m_s", "m/s", [](const SilSample& s) { return s.truth->vehicle_speed_m_s; }},
+    {"vehicle_accel_m_s2", "m/s²", [](const SilSample& s) { return s.truth->vehicle_accel_m_s2; }},
+    {"gate_position_mm", "mm", [](const SilSample& s) { return s.truth->gate_position_mm; }},
 };
 constexpr std::size_t kSignalCount = sizeof(kSignals) / sizeof(kSignals[0]);
 
@@ -123,10 +125,20 @@ void TraceRecorder::record(const SilSample& s) {
   for (std::size_t k = 0; k < extra_ids_.size(); ++k) extra_[k].push_back(kSignals[extra_ids_[k]].get(s));
 }
 
-std::string TraceRecorder::csv(const EvaluationSettings& settings) const {
+std::vector<ExtraColumn> TraceRecorder::extra_columns() const {
   std::vector<ExtraColumn> extra;
-  for (std::size_t k = 0; k < extra_.size(); ++k) extra.push_back(ExtraColumn{extra_names_[k], &extra_[k]});
-  return format_trace_csv(trace_, settings, extra);
+  for (std::size_t k = 0; k < extra_.size(); ++k) {
+    extra.push_back(ExtraColumn{extra_names_[k], &extra_[k], kSignals[extra_ids_[k]].unit});
+  }
+  return extra;
+}
+
+std::string TraceRecorder::csv(const EvaluationSettings& settings) const {
+  return format_trace_csv(trace_, settings, extra_columns());
+}
+
+std::string TraceRecorder::mdf4(const EvaluationSettings& settings) const {
+  return format_trace_mdf4(trace_, settings, extra_columns());
 }
 
 }  // namespace amtcal::calib

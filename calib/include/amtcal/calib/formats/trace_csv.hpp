@@ -4,7 +4,10 @@
 #define AMTCAL_CALIB_TRACE_CSV_HPP
 
 #include <filesystem>
+#include <set>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "amtcal/calib/quality/shift_quality.hpp"
@@ -12,11 +15,15 @@
 
 namespace amtcal::calib {
 
+/// The free text a trace file starts with (CSV comment line, MDF4 header comment).
+inline constexpr const char* kTraceFormatTag = "amtcal-trace 1 (docs/TRACE_FORMAT.md)";
+
 struct TraceFile {
   ShiftTrace trace;
-  EvaluationSettings settings;  ///< defaults, overridden by the file's "# key=value" metadata
-  std::string name;             ///< the file name errors report
-  int header_line = 0;          ///< line number of the column header
+  EvaluationSettings settings;          ///< defaults, overridden by the file's "# key=value" metadata
+  std::string name;                     ///< the file name errors report
+  int header_line = 0;                  ///< line number of the column header
+  std::set<std::string> metadata_keys;  ///< the metadata keys the file gave (the rest are defaults)
 };
 
 /// Throws InputError (file:line:column: field: reason) for anything malformed.
@@ -38,12 +45,35 @@ std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& 
 struct ExtraColumn {
   std::string name;                   ///< unit in the name, e.g. pcv1_current_A
   const std::vector<double>* values;  ///< as many samples as the trace
+  std::string unit;                   ///< the unit the name ends in, e.g. A (MDF4 channels carry it)
 };
 
 /// The same with extra columns; throws std::invalid_argument for a length mismatch or a name
 /// that clashes with a trace column.
 std::string format_trace_csv(const ShiftTrace& trace, const EvaluationSettings& settings,
                              const std::vector<ExtraColumn>& extra);
+
+/// The metadata keys and their text, in the order a trace file writes them (CSV "# key=value"
+/// lines, MDF4 header properties): every writer takes them from here.
+std::vector<std::pair<std::string, std::string>> trace_metadata(const EvaluationSettings& settings);
+
+/// Whether `key` is one of the metadata keys above.
+bool is_trace_metadata_key(std::string_view key);
+
+/// Sets the setting `key` from its text with the checks of the CSV reader; throws InputError
+/// (file:line: key: reason) for an unknown key or a bad value.
+void apply_trace_metadata(const std::string& file, int line, const std::string& key, std::string_view value,
+                          EvaluationSettings& settings);
+
+/// One column of a trace file: time_s first, the trace's present columns, then the extras.
+struct TraceOutputColumn {
+  std::string name, unit;
+  const std::vector<double>* values;
+};
+
+/// The columns every trace writer emits (CSV and MDF4); throws std::invalid_argument as
+/// format_trace_csv does.
+std::vector<TraceOutputColumn> trace_output_columns(const ShiftTrace& trace, const std::vector<ExtraColumn>& extra);
 
 }  // namespace amtcal::calib
 

@@ -28,11 +28,13 @@ struct ShiftTrace {
   std::size_t size() const { return time_s.size(); }
 };
 
-/// One column: its CSV name (docs/TRACE_FORMAT.md) and whether every trace must have it.
+/// One column: its CSV name and unit (docs/TRACE_FORMAT.md "Columns"; MDF4 channels carry the
+/// unit) and whether every trace must have it.
 struct ShiftTraceColumn {
   const char* name;
   std::vector<double> ShiftTrace::*member;
   bool required;
+  const char* unit;
 };
 
 /// Every column, in the order the CSV writer emits them: for code that treats all columns alike
@@ -40,16 +42,16 @@ struct ShiftTraceColumn {
 /// seat_accel_m_s2 is listed as optional: which acceleration column is needed depends on the
 /// evaluation's acceleration source (shift_quality.hpp).
 inline constexpr std::array<ShiftTraceColumn, 10> kShiftTraceColumns{{
-    {"time_s", &ShiftTrace::time_s, true},
-    {"gear_position_mm", &ShiftTrace::gear_position_mm, true},
-    {"sync_speed_difference_rad_s", &ShiftTrace::sync_speed_difference_rad_s, true},
-    {"seat_accel_m_s2", &ShiftTrace::seat_accel_m_s2, false},
-    {"gear_position_ref_mm", &ShiftTrace::gear_position_ref_mm, false},
-    {"sync_friction_torque_Nm", &ShiftTrace::sync_friction_torque_Nm, false},
-    {"engine_speed_rpm", &ShiftTrace::engine_speed_rpm, false},
-    {"input_shaft_speed_rpm", &ShiftTrace::input_shaft_speed_rpm, false},
-    {"sync_request", &ShiftTrace::sync_request, false},
-    {"output_shaft_speed_rpm", &ShiftTrace::output_shaft_speed_rpm, false},
+    {"time_s", &ShiftTrace::time_s, true, "s"},
+    {"gear_position_mm", &ShiftTrace::gear_position_mm, true, "mm"},
+    {"sync_speed_difference_rad_s", &ShiftTrace::sync_speed_difference_rad_s, true, "rad/s"},
+    {"seat_accel_m_s2", &ShiftTrace::seat_accel_m_s2, false, "m/s²"},
+    {"gear_position_ref_mm", &ShiftTrace::gear_position_ref_mm, false, "mm"},
+    {"sync_friction_torque_Nm", &ShiftTrace::sync_friction_torque_Nm, false, "N·m"},
+    {"engine_speed_rpm", &ShiftTrace::engine_speed_rpm, false, "1/min"},
+    {"input_shaft_speed_rpm", &ShiftTrace::input_shaft_speed_rpm, false, "1/min"},
+    {"sync_request", &ShiftTrace::sync_request, false, "0/1"},
+    {"output_shaft_speed_rpm", &ShiftTrace::output_shaft_speed_rpm, false, "1/min"},
 }};
 
 /// The samples from `first` on, every column (an empty optional column stays empty).

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "amtcal/calib/formats/trace_csv.hpp"
 #include "amtcal/calib/quality/shift_quality.hpp"
 #include "amtcal/calib/quality/shift_trace.hpp"
 #include "amtcal/plant/plant_io.hpp"
@@ -46,8 +47,11 @@ class TraceRecorder {
   const std::vector<double>& extra_column(std::size_t i) const { return extra_[i]; }
   /// CSV text (docs/TRACE_FORMAT.md) with the settings as metadata; numbers round-trip exactly.
   std::string csv(const EvaluationSettings& settings) const;
+  /// The same trace as MDF4 bytes (docs/TRACE_FORMAT.md "MDF4 measurements").
+  std::string mdf4(const EvaluationSettings& settings) const;
 
  private:
+  std::vector<ExtraColumn> extra_columns() const;
   ShiftTrace trace_;
   std::vector<std::string> extra_names_;
   std::vector<std::size_t> extra_ids_;
