@@ -60,7 +60,6 @@ endforeach()
 
 # ASAM MDF4 blocks, reader and writer: standard library and zlib only, so the fuzz target
 # (tests/fuzz) builds the same sources without the rest of calib.
-find_package(ZLIB REQUIRED)
 add_library(amtcal_mdf4 STATIC src/formats/mdf4_blocks.cpp src/formats/mdf4_reader.cpp src/formats/mdf4_writer.cpp)
 add_library(amtcal::mdf4 ALIAS amtcal_mdf4)
 target_include_directories(amtcal_mdf4 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -125,7 +124,7 @@ add_library(amtcal::cli ALIAS amtcal_cli)
 target_link_libraries(amtcal_cli PUBLIC amtcal::calib CLI11::CLI11 PRIVATE fmt::fmt)
 amtcal_host_flags(amtcal_cli)
 
-add_executable(amtcal-calib app/amtcal_calib_main.cpp app/command_evaluate.cpp app/command_compare.cpp
+add_executable(amtcal-calib app/amtcal_calib_main.cpp app/command_evaluate.cpp app/command_convert.cpp app/command_compare.cpp
                app/command_optimize.cpp app/command_campaign.cpp app/command_tune.cpp app/stop_signals.cpp)
 target_link_libraries(amtcal-calib PRIVATE amtcal::cli amtcal::calib_mpi fmt::fmt)
 target_compile_definitions(amtcal-calib PRIVATE AMTCAL_VERSION="${PROJECT_VERSION}")

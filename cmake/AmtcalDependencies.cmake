@@ -35,6 +35,10 @@ amtcal_require(nlohmann_json_FOUND "nlohmann_json >= 3.11" "nlohmann-json3-dev")
 find_package(fmt QUIET CONFIG)
 amtcal_require(fmt_FOUND "fmt" "libfmt-dev")
 
+# MDF4 DZ blocks (deflate): calib/src/formats/mdf4_reader.cpp.
+find_package(ZLIB QUIET)
+amtcal_require(ZLIB_FOUND "zlib" "zlib1g-dev")
+
 find_package(PkgConfig QUIET)
 amtcal_require(PKG_CONFIG_FOUND "pkg-config" "pkg-config")
 pkg_check_modules(LCM QUIET IMPORTED_TARGET lcm)

@@ -10,7 +10,7 @@ packages=(
   libeigen3-dev libsundials-dev libnlopt-cxx-dev
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jre-headless
   libgtest-dev libgmock-dev libbenchmark-dev
-  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev
+  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev zlib1g-dev
   linux-libc-dev can-utils iproute2
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib binutils-arm-none-eabi
   g++-arm-linux-gnueabihf qemu-user

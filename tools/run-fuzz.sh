@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Fuzzes the TCU's byte-level inputs (CAN frames -> E2E check -> unpacking -> shift
-# management; the signal codec's bit walker) with libFuzzer for a bounded time.
+# management; the signal codec's bit walker) and the MDF4 reader (calib/src/formats) with
+# libFuzzer for a bounded time: the CAN target `seconds`, the MDF4 target at most 5 s of it
+# (seeded from tests/fuzz/corpus/fuzz_mdf4: small MDF4 files, base64 so the tree holds no binary).
 # Usage: tools/run-fuzz.sh [seconds]   (default 30). Exits non-zero on a crash or a
 # violated invariant; the crashing input is left in build-fuzz/ (crash-*).
 set -euo pipefail
@@ -26,8 +28,13 @@ fi
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAMTCAL_TCU_ONLY=ON -DAMTCAL_BUILD_BENCHMARKS=OFF \
   -DAMTCAL_BUILD_FUZZ=ON >/dev/null
-cmake --build build-fuzz --target fuzz_can_rx
-mkdir -p build-fuzz/corpus/fuzz_can_rx
+cmake --build build-fuzz --target fuzz_can_rx fuzz_mdf4
+mkdir -p build-fuzz/corpus/fuzz_can_rx build-fuzz/corpus/fuzz_mdf4 build-fuzz/seeds/fuzz_mdf4
+for seed in tests/fuzz/corpus/fuzz_mdf4/*.b64; do
+  base64 -d "$seed" >"build-fuzz/seeds/fuzz_mdf4/$(basename "$seed" .b64)"
+done
+mdf4_seconds=$((seconds < 5 ? seconds : 5))
 cd build-fuzz
 ./bin/fuzz_can_rx -max_total_time="$seconds" -print_final_stats=1 corpus/fuzz_can_rx
-echo "run-fuzz: no crash in ${seconds} s"
+./bin/fuzz_mdf4 -max_total_time="$mdf4_seconds" -rss_limit_mb=1024 -print_final_stats=1 corpus/fuzz_mdf4 seeds/fuzz_mdf4
+echo "run-fuzz: no crash in ${seconds} s (CAN) and ${mdf4_seconds} s (MDF4)"

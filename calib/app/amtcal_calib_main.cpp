@@ -1,5 +1,5 @@
 // amtcal-calib: the one calibration executable. Subcommands (one file each, commands.hpp):
-// evaluate, compare, tune, optimize, campaign. Exit codes as every amtcal executable
+// evaluate, convert, compare, tune, optimize, campaign. Exit codes as every amtcal executable
 // (calib/cli/command_line.hpp, README "Exit codes"); long jobs stopped by SIGINT/SIGTERM at a
 // safe point exit 128 + n (stop_signals.hpp).
 #include <fmt/core.h>
@@ -25,8 +25,8 @@ int main(int argc, char** argv) {
   CLI::App app{"amtcal-calib: model-based shift-quality calibration for automated transmissions"};
   app.set_version_flag("--version", std::string("amtcal-calib ") + AMTCAL_VERSION);
   app.require_subcommand(0, 1);
-  const std::vector<Command> commands{add_evaluate_command(app), add_compare_command(app), add_tune_command(app),
-                                      add_optimize_command(app), add_campaign_command(app)};
+  const std::vector<Command> commands{add_evaluate_command(app), add_convert_command(app),  add_compare_command(app),
+                                      add_tune_command(app),     add_optimize_command(app), add_campaign_command(app)};
   return amtcal::calib::cli::run_main(app, argc, argv, [&] {
     for (const Command& c : commands) {
       if (c.app->parsed()) return c.run();

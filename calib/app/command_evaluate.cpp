@@ -24,39 +24,22 @@ struct EvaluateOptions {
   std::string acceleration = "seat";
 };
 
-/// An MDF4 measurement carries no defaults for the phase positions: each comes from the header's
-/// common_properties or from its option, else the evaluation would silently use another car's.
+/// An MDF4 measurement's phase positions come from its header or from their options.
 void check_mdf4_positions(const TraceFile& file, const EvaluateOptions& o) {
-  const struct {
-    const char* key;
-    const char* option;
-    bool given;
-  } positions[] = {{"neutral_position_mm", "--neutral-mm", o.neutral_mm.has_value()},
-                   {"sync_position_mm", "--sync-mm", o.sync_mm.has_value()},
-                   {"end_position_mm", "--end-mm", o.end_mm.has_value()}};
-  for (const auto& p : positions) {
-    if (!p.given && file.metadata_keys.count(p.key) == 0) {
+  const char* const options[] = {"--neutral-mm", "--sync-mm", "--end-mm"};
+  const bool given[] = {o.neutral_mm.has_value(), o.sync_mm.has_value(), o.end_mm.has_value()};
+  for (std::size_t k = 0; k < kMdf4RequiredMetadata.size(); ++k) {
+    if (!given[k] && file.metadata_keys.count(kMdf4RequiredMetadata[k]) == 0) {
       throw InputError(
-          file.name, 0, 0, p.key,
-          std::string("missing: neither in the MDF header's common_properties nor given with ") + p.option);
+          file.name, 0, 0, kMdf4RequiredMetadata[k],
+          std::string("missing: neither in the MDF header's common_properties nor given with ") + options[k]);
     }
   }
 }
 
-TraceFile read_trace(const EvaluateOptions& o) {
-  if (!is_mdf4_path(o.trace_path)) {
-    if (!o.mapping_path.empty()) throw InputError(o.mapping_path, 0, 0, "--mapping", "only for MDF4 traces (.mf4)");
-    return read_trace_csv(o.trace_path);
-  }
-  const std::vector<ChannelMapping> mapping =
-      o.mapping_path.empty() ? default_channel_mapping() : read_channel_mapping(o.mapping_path);
-  TraceFile file = read_trace_mdf4(o.trace_path, mapping);
-  check_mdf4_positions(file, o);
-  return file;
-}
-
 int run_evaluate(const EvaluateOptions& o) {
-  TraceFile file = read_trace(o);
+  TraceFile file = read_trace_file(o.trace_path, o.mapping_path);
+  if (is_mdf4_path(o.trace_path)) check_mdf4_positions(file, o);
   EvaluationSettings& s = file.settings;
   if (o.neutral_mm) s.neutral_position_mm = *o.neutral_mm;
   if (o.sync_mm) s.sync_position_mm = *o.sync_mm;

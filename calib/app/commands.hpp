@@ -23,6 +23,7 @@ void add_job_options(CLI::App& cmd, std::string& config_path, const std::string&
                      const std::string& out_help);
 
 Command add_evaluate_command(CLI::App& parent);
+Command add_convert_command(CLI::App& parent);
 Command add_compare_command(CLI::App& parent);
 Command add_tune_command(CLI::App& parent);
 Command add_optimize_command(CLI::App& parent);

@@ -1,6 +1,6 @@
 amtcal_add_gtest(test_calib LABEL calib
   SOURCES test_sil_coupling.cpp test_shift_quality.cpp test_shift_quality_output_speed.cpp test_shuffle.cpp test_trace_csv.cpp test_mdf4.cpp test_config.cpp
-  LIBS amtcal::calib)
+  LIBS amtcal::calib ZLIB::ZLIB)
 
 amtcal_add_gtest(test_map_csv LABEL calib SOURCES test_map_csv.cpp LIBS amtcal::calib)
 find_package(Python3 QUIET COMPONENTS Interpreter)
@@ -54,7 +54,7 @@ amtcal_add_gtest(test_calib_moo LABEL calib
 # Closed-loop SiL tests (TCU against the plant), label sil.
 amtcal_add_gtest(test_sil LABEL sil
   SOURCES sil/test_sync_shift.cpp sil/test_sync_shift_early_stop.cpp sil/test_scenario_files.cpp sil/test_shift_problem.cpp
-  LIBS amtcal::calib)
+  LIBS amtcal::calib ZLIB::ZLIB)
 list(GET AMTCAL_TCU_MAPS 0 AMTCAL_FIRST_TCU_MAP)
 target_compile_definitions(test_sil PRIVATE AMTCAL_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
                                            AMTCAL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -141,3 +141,9 @@ amtcal_add_gtest(test_job_interrupt LABEL sil SOURCES test_job_interrupt.cpp LIB
 target_compile_definitions(test_job_interrupt PRIVATE AMTCAL_CALIB_EXE="$<TARGET_FILE:amtcal-calib>"
                            AMTCAL_CAMPAIGN_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/data/campaign/tiny.toml")
 add_dependencies(test_job_interrupt amtcal-calib)
+
+# MDF4 traces against asammdf (docs/TRACE_FORMAT.md "MDF4 measurements"): amtcal-sil's MDF4 in
+# asammdf, asammdf's MDF4 (plain and transposed-deflate DZ) in evaluate, CSV -> MDF4 -> CSV.
+amtcal_add_python_test(mdf4_matches_asammdf LABEL calib SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/mdf4_asammdf.py
+  ARGS --amtcal-sil $<TARGET_FILE:amtcal-sil> --amtcal-calib $<TARGET_FILE:amtcal-calib>
+       --docs ${PROJECT_SOURCE_DIR}/docs/TRACE_FORMAT.md)

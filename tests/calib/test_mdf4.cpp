@@ -1,6 +1,7 @@
 // MDF4 reader and writer (docs/TRACE_FORMAT.md "MDF4 measurements"). The writer's output is
 // read back by the C++ reader here and by asammdf in tests/calib/mdf4_asammdf.py.
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <cmath>
 #include <cstring>
@@ -213,5 +214,49 @@ TEST(Mdf4, UnitMismatchAndNonMonotoneTimeAreErrors) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
                  "m.mf4: gear_position_mm: time master 't' does not increase strictly at sample 3 (non-monotone time)");
+  }
+}
+
+TEST(Mdf4, DataListOfPlainAndDeflatedBlocksIsReadInOrder) {
+  // The writer's single DT split into a DL of a DT (first record) and a DZ (deflate, the rest).
+  const Columns c;
+  std::string bytes = c.bytes();
+  const std::size_t dt = find_block(bytes, "##DT");
+  const std::size_t record = 8 * 3;
+  const std::string records = bytes.substr(dt + kBlockHeaderSize, record * c.t.size());
+  const std::size_t dt1_at = bytes.size();
+  put_block_header(bytes, "DT", kBlockHeaderSize + record, 0);
+  bytes += records.substr(0, record);
+  const std::string rest = records.substr(record);
+  std::vector<Bytef> zipped(compressBound(static_cast<uLong>(rest.size())));
+  uLongf zipped_size = static_cast<uLongf>(zipped.size());
+  ASSERT_EQ(compress(zipped.data(), &zipped_size, reinterpret_cast<const Bytef*>(rest.data()),
+                     static_cast<uLong>(rest.size())),
+            Z_OK);
+  const std::size_t dz_at = bytes.size();
+  const std::uint64_t dz_size = kBlockHeaderSize + 24 + zipped_size;
+  put_block_header(bytes, "DZ", dz_size, 0);
+  bytes += "DT";
+  put_u8(bytes, kZipDeflate);
+  put_u8(bytes, 0);
+  put_u32(bytes, 0);
+  put_u64(bytes, rest.size());
+  put_u64(bytes, zipped_size);
+  bytes.append(reinterpret_cast<const char*>(zipped.data()), zipped_size);
+  bytes.resize((bytes.size() + 7) / 8 * 8, '\0');
+  const std::size_t dl_at = bytes.size();
+  put_block_header(bytes, "DL", kBlockHeaderSize + 3 * 8 + 8, 3);
+  put_u64(bytes, 0);
+  put_u64(bytes, dt1_at);
+  put_u64(bytes, dz_at);
+  put_u8(bytes, 0);  // flags: offsets (unused by the reader: blocks are concatenated in order)
+  bytes.append(3, '\0');
+  put_u32(bytes, 2);
+  store_u64(bytes, find_block(bytes, "##DG") + kBlockHeaderSize + 2 * 8, dl_at);
+  const Measurement m = parse(bytes);
+  ASSERT_EQ(m.groups[0].channels[0].values.size(), c.a.size());
+  for (std::size_t i = 0; i < c.a.size(); ++i) {
+    EXPECT_EQ(bits(m.groups[0].master.values[i]), bits(c.t[i]));
+    EXPECT_EQ(bits(m.groups[0].channels[0].values[i]), bits(c.a[i]));
   }
 }

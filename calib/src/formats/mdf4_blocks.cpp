@@ -22,6 +22,12 @@ double load_f64(const std::uint8_t* p) {
   return v;
 }
 
+std::string Block::name() const {
+  std::string s = "##";
+  for (const char c : id) s += (c > ' ' && c < 0x7f) ? c : '?';
+  return s;
+}
+
 void Image::fail(std::uint64_t offset, std::string_view block_name, const std::string& what) const {
   throw Mdf4Error(file_ + ": " + std::string(block_name) + " block at byte " + std::to_string(offset) + ": " + what);
 }

@@ -225,4 +225,12 @@ TraceFile read_trace_mdf4(const std::filesystem::path& path, const std::vector<C
   return trace_from_mdf4(mdf4::read_mdf4(path), path.string(), mapping);
 }
 
+TraceFile read_trace_file(const std::filesystem::path& path, const std::string& mapping_path) {
+  if (!is_mdf4_path(path)) {
+    if (!mapping_path.empty()) throw InputError(mapping_path, 0, 0, "--mapping", "only for MDF4 traces (.mf4)");
+    return read_trace_csv(path);
+  }
+  return read_trace_mdf4(path, mapping_path.empty() ? default_channel_mapping() : read_channel_mapping(mapping_path));
+}
+
 }  // namespace amtcal::calib

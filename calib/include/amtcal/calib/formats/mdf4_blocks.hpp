@@ -56,7 +56,8 @@ struct Block {
 
   std::uint64_t link(std::uint64_t i) const { return i < link_count ? load_u64(links + 8 * i) : 0; }
   bool is(std::string_view two) const { return two.size() == 2 && id[0] == two[0] && id[1] == two[1]; }
-  std::string name() const { return std::string("##") + id[0] + id[1]; }
+  /// "##XX", with bytes outside printable ASCII shown as '?' (messages stay one line).
+  std::string name() const;
 };
 
 /// An untrusted MDF image in memory; every access checks offsets and lengths.

@@ -5,6 +5,7 @@
 #ifndef AMTCAL_CALIB_TRACE_MDF4_HPP
 #define AMTCAL_CALIB_TRACE_MDF4_HPP
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -45,6 +46,15 @@ TraceFile trace_from_mdf4(const mdf4::Measurement& m, const std::string& file,
                           const std::vector<ChannelMapping>& mapping);
 
 TraceFile read_trace_mdf4(const std::filesystem::path& path, const std::vector<ChannelMapping>& mapping);
+
+/// A CSV trace, or an MDF4 measurement by the extension through the mapping file (empty: the
+/// default mapping); a mapping file for a CSV trace is an InputError.
+TraceFile read_trace_file(const std::filesystem::path& path, const std::string& mapping_path);
+
+/// The settings an MDF4 measurement has no default for: each must come from the header's
+/// common_properties or from the command line, never silently from another car's values.
+inline constexpr std::array<const char*, 3> kMdf4RequiredMetadata{"neutral_position_mm", "sync_position_mm",
+                                                                  "end_position_mm"};
 
 }  // namespace amtcal::calib
 
