@@ -9,7 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "amtcal/calib/formats/atomic_file.hpp"
+#include "amtcal/calib/formats/mdf4_writer.hpp"
 #include "amtcal/calib/formats/trace_csv.hpp"
+#include "amtcal/calib/formats/trace_mdf4.hpp"
 #include "calib_cli_runner.hpp"
 #include "scratch_dir.hpp"
 #include "shift_trace_builder.hpp"
@@ -102,4 +104,57 @@ TEST(EvaluateCli, OutputSpeedAccelerationNeedsTheColumnAndTheHeaderField) {
   EXPECT_NE(r.out.find(no_factor.string() + ": output_speed_to_road_m_rad: metadata line"), std::string::npos) << r.out;
   r = run_cli("evaluate --acceleration wheel " + path.string());
   EXPECT_NE(r.exit_code, 0) << r.out;
+}
+
+TEST(EvaluateCli, Mdf4TakesPositionsFromTheHeaderOrTheOptionsNeverADefault) {
+  amtcal::test::SyntheticShift s;
+  s.dt_s = 1e-3;
+  s.burst2_m_s2 = 2.0;
+  const amtcal::calib::ShiftTrace tr = s.build();
+  const auto st = amtcal::test::SyntheticShift::settings();
+  const auto csv = temp_file("m.csv", amtcal::calib::format_trace_csv(tr, st));
+  const auto mf4 = temp_file("m.mf4", amtcal::calib::format_trace_mdf4(tr, st));
+  const CliResult from_csv = run_cli("evaluate --json " + csv.string());
+  const CliResult from_mf4 = run_cli("evaluate --json " + mf4.string());
+  ASSERT_EQ(from_csv.exit_code, 0) << from_csv.out;
+  EXPECT_EQ(from_mf4.exit_code, 0) << from_mf4.out;
+  EXPECT_EQ(from_mf4.out, from_csv.out);
+
+  // The same channels under other names, without metadata: the positions must be given.
+  namespace mdf4 = amtcal::calib::mdf4;
+  mdf4::OutputMeasurement m;
+  m.time_s = &tr.time_s;
+  m.channels = {{"Pos", "mm", "", &tr.gear_position_mm},
+                {"dW", "rad/s", "", &tr.sync_speed_difference_rad_s},
+                {"AccX", "m/s^2", "", &tr.seat_accel_m_s2}};
+  const auto car = temp_file("car.mf4", mdf4::format_mdf4(m));
+  const auto map = temp_file("map.toml",
+                             "[columns]\n"
+                             "gear_position_mm = { channel = \"Pos\", unit = \"mm\" }\n"
+                             "sync_speed_difference_rad_s = { channel = \"dW\", unit = \"rad/s\" }\n"
+                             "seat_accel_m_s2 = { channel = \"AccX\", unit = \"m/s^2\" }\n");
+  CliResult r = run_cli("evaluate --json " + car.string() + " --mapping " + map.string() + " --neutral-mm 20");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find(car.string() +
+                       ": sync_position_mm: missing: neither in the MDF header's common_properties nor given with "
+                       "--sync-mm"),
+            std::string::npos)
+      << r.out;
+  r = run_cli("evaluate --json " + car.string() + " --mapping " + map.string() +
+              " --neutral-mm 20 --sync-mm 23 --end-mm 27");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  amtcal::calib::ShiftTrace three;  // what the mapping selects, on the file's own 1 ms grid
+  three.time_s = tr.time_s;
+  three.gear_position_mm = tr.gear_position_mm;
+  three.sync_speed_difference_rad_s = tr.sync_speed_difference_rad_s;
+  three.seat_accel_m_s2 = tr.seat_accel_m_s2;
+  const auto c = amtcal::calib::evaluate_shift(three, st);
+  EXPECT_DOUBLE_EQ(j["t1_ms"].get<double>(), c.t1_ms);
+  EXPECT_DOUBLE_EQ(j["tsyn_ms"].get<double>(), c.tsyn_ms);
+  EXPECT_DOUBLE_EQ(j["D_m_s3"].get<double>(), c.D_m_s3);
+  EXPECT_DOUBLE_EQ(j["apos_m_s2"].get<double>(), c.apos_m_s2);
+  r = run_cli("evaluate " + car.string());  // no mapping: the trace columns' names are not in the file
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find(car.string() + ": gear_position_mm: channel not in the file"), std::string::npos) << r.out;
 }
