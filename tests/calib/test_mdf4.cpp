@@ -260,3 +260,19 @@ TEST(Mdf4, DataListOfPlainAndDeflatedBlocksIsReadInOrder) {
     EXPECT_EQ(bits(m.groups[0].channels[0].values[i]), bits(c.a[i]));
   }
 }
+
+TEST(Mdf4, UnsortedDataGroupIsRejectedForTheChannelsItHolds) {
+  std::string bytes = Columns().bytes();
+  const std::size_t cg = find_block(bytes, "##CG");
+  const std::size_t second = bytes.size();
+  bytes += bytes.substr(cg, kBlockHeaderSize + 6 * 8 + 32);  // a second channel group ...
+  store_u64(bytes, second + kBlockHeaderSize + 8, 0);        // ... without channels
+  store_u64(bytes, cg + kBlockHeaderSize, second);           // first CG -> next CG
+  const Measurement m = parse(bytes);
+  ASSERT_EQ(m.groups.size(), 2u);
+  ASSERT_EQ(m.groups[0].channels.size(), 2u);
+  EXPECT_EQ(m.groups[0].channels[0].unsupported, "m.mf4: ##DG block at byte " +
+                                                     std::to_string(find_block(bytes, "##DG")) +
+                                                     ": unsorted data group (2 channel groups) unsupported");
+  EXPECT_TRUE(m.groups[0].channels[0].values.empty());
+}
