@@ -14,6 +14,8 @@ namespace {
 
 // Samples on the 1 ms grid within this are taken as they are, not interpolated.
 constexpr double kOnGridTolerance_s = 1e-6;
+// A day on the 1 ms grid: a longer span is a bad time channel, not a gear shift.
+constexpr double kMaxGridSamples = 86400e3;
 
 /// The spellings a measurement tool may use for a trace column's unit; the first is the trace
 /// format's own (kShiftTraceColumns).
@@ -201,7 +203,13 @@ TraceFile trace_from_mdf4(const mdf4::Measurement& m, const std::string& file,
       end = std::min(end, t.back());
     }
     if (!(end > begin)) throw InputError(file, 0, 0, "", "the selected channels' time spans do not overlap");
-    const auto n = static_cast<std::size_t>(std::floor((end - begin) / kTraceSamplePeriod_s + 1e-9)) + 1;
+    const double steps = std::floor((end - begin) / kTraceSamplePeriod_s + 1e-9);
+    if (!(steps < kMaxGridSamples)) {
+      throw InputError(file, 0, 0, "",
+                       "the selected channels span " + std::to_string(end - begin) +
+                           " s, more than the evaluator reads on a 1 ms grid");
+    }
+    const auto n = static_cast<std::size_t>(steps) + 1;
     for (std::size_t k = 0; k < n; ++k) {
       out.trace.time_s.push_back(std::min(end, begin + static_cast<double>(k) * kTraceSamplePeriod_s));
     }
