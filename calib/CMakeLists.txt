@@ -58,6 +58,14 @@ foreach(_f IN LISTS _opt_sources)
   endforeach()
 endforeach()
 
+# ASAM MDF4 blocks, reader and writer: standard library and zlib only, so the fuzz target
+# (tests/fuzz) builds the same sources without the rest of calib.
+add_library(amtcal_mdf4 STATIC src/formats/mdf4_blocks.cpp src/formats/mdf4_reader.cpp src/formats/mdf4_writer.cpp)
+add_library(amtcal::mdf4 ALIAS amtcal_mdf4)
+target_include_directories(amtcal_mdf4 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(amtcal_mdf4 PRIVATE ZLIB::ZLIB)
+amtcal_host_flags(amtcal_mdf4)
+
 add_library(amtcal_calib STATIC
   src/formats/actuator_calibration_csv.cpp
   src/formats/atomic_file.cpp
@@ -93,10 +101,11 @@ add_library(amtcal_calib STATIC
   src/sil/vehicle_shift.cpp
   src/sil/vehicle_scenario.cpp
   src/formats/trace_csv.cpp
+  src/formats/trace_mdf4.cpp
 )
 add_library(amtcal::calib ALIAS amtcal_calib)
 target_include_directories(amtcal_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(amtcal_calib PUBLIC amtcal::opt amtcal::tcu amtcal::plant NLopt::nlopt_cxx Threads::Threads
+target_link_libraries(amtcal_calib PUBLIC amtcal::mdf4 amtcal::opt amtcal::tcu amtcal::plant NLopt::nlopt_cxx Threads::Threads
                       PRIVATE fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 amtcal_host_flags(amtcal_calib)
 target_compile_definitions(amtcal_calib PRIVATE AMTCAL_CALIB_VERSION="${PROJECT_VERSION}")
@@ -115,7 +124,7 @@ add_library(amtcal::cli ALIAS amtcal_cli)
 target_link_libraries(amtcal_cli PUBLIC amtcal::calib CLI11::CLI11 PRIVATE fmt::fmt)
 amtcal_host_flags(amtcal_cli)
 
-add_executable(amtcal-calib app/amtcal_calib_main.cpp app/command_evaluate.cpp app/command_compare.cpp
+add_executable(amtcal-calib app/amtcal_calib_main.cpp app/command_evaluate.cpp app/command_convert.cpp app/command_compare.cpp
                app/command_optimize.cpp app/command_campaign.cpp app/command_tune.cpp app/stop_signals.cpp)
 target_link_libraries(amtcal-calib PRIVATE amtcal::cli amtcal::calib_mpi fmt::fmt)
 target_compile_definitions(amtcal-calib PRIVATE AMTCAL_VERSION="${PROJECT_VERSION}")

@@ -1,11 +1,14 @@
-// amtcal-calib evaluate TRACE.csv: the shift-quality criteria of a trace (docs/TRACE_FORMAT.md).
+// amtcal-calib evaluate TRACE.csv|TRACE.mf4: the shift-quality criteria of a trace or an MDF4
+// measurement (docs/TRACE_FORMAT.md).
 #include <fmt/core.h>
 
 #include <memory>
 #include <optional>
 
 #include "amtcal/calib/cli/command_line.hpp"
+#include "amtcal/calib/formats/input_error.hpp"
 #include "amtcal/calib/formats/trace_csv.hpp"
+#include "amtcal/calib/formats/trace_mdf4.hpp"
 #include "amtcal/calib/quality/criteria_report.hpp"
 #include "commands.hpp"
 
@@ -14,14 +17,29 @@ namespace {
 
 struct EvaluateOptions {
   std::string trace_path;
+  std::string mapping_path;
   bool json = false;
   std::optional<double> neutral_mm, sync_mm, end_mm, synchronized_rad_s, dog_contact_mm, max_dw_at_engagement_rad_s;
   std::optional<int> k_sign;
   std::string acceleration = "seat";
 };
 
+/// An MDF4 measurement's phase positions come from its header or from their options.
+void check_mdf4_positions(const TraceFile& file, const EvaluateOptions& o) {
+  const char* const options[] = {"--neutral-mm", "--sync-mm", "--end-mm"};
+  const bool given[] = {o.neutral_mm.has_value(), o.sync_mm.has_value(), o.end_mm.has_value()};
+  for (std::size_t k = 0; k < kMdf4RequiredMetadata.size(); ++k) {
+    if (!given[k] && file.metadata_keys.count(kMdf4RequiredMetadata[k]) == 0) {
+      throw InputError(
+          file.name, 0, 0, kMdf4RequiredMetadata[k],
+          std::string("missing: neither in the MDF header's common_properties nor given with ") + options[k]);
+    }
+  }
+}
+
 int run_evaluate(const EvaluateOptions& o) {
-  TraceFile file = read_trace_csv(o.trace_path);
+  TraceFile file = read_trace_file(o.trace_path, o.mapping_path);
+  if (is_mdf4_path(o.trace_path)) check_mdf4_positions(file, o);
   EvaluationSettings& s = file.settings;
   if (o.neutral_mm) s.neutral_position_mm = *o.neutral_mm;
   if (o.sync_mm) s.sync_position_mm = *o.sync_mm;
@@ -45,9 +63,13 @@ int run_evaluate(const EvaluateOptions& o) {
 
 Command add_evaluate_command(CLI::App& parent) {
   auto o = std::make_shared<EvaluateOptions>();
-  CLI::App* cmd =
-      parent.add_subcommand("evaluate", "Shift-quality criteria (thesis ch. 4) of a CSV trace (docs/TRACE_FORMAT.md)");
-  cmd->add_option("trace", o->trace_path, "CSV trace file")->required()->check(cli::input_file());
+  CLI::App* cmd = parent.add_subcommand(
+      "evaluate", "Shift-quality criteria (thesis ch. 4) of a CSV trace or an MDF4 measurement (docs/TRACE_FORMAT.md)");
+  cmd->add_option("trace", o->trace_path, "CSV trace or MDF4 file (.mf4)")->required()->check(cli::input_file());
+  cmd->add_option("--mapping", o->mapping_path,
+                  "MDF4 only: TOML mapping of the measurement's channels onto the trace columns (default: the "
+                  "columns' own names)")
+      ->check(cli::input_file());
   cmd->add_flag("--json", o->json, "print the criteria as one JSON object (units in the keys)");
   cmd->add_option("--neutral-mm", o->neutral_mm, "neutral position, overrides the file's metadata")
       ->check(cli::finite());
