@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Fuzzes the TCU's byte-level inputs (CAN frames -> E2E check -> unpacking -> shift
-# management; the signal codec's bit walker) with libFuzzer for a bounded time.
+# Fuzzes the readers of untrusted input with libFuzzer for a bounded time: the TCU's byte-level
+# inputs (CAN frames -> E2E check -> unpacking -> shift management; the signal codec's bit
+# walker) and the host readers (TOML configs and scenarios, calibration, map and trace CSV).
+# The seconds are shared out evenly between the targets (at least 1 s each); each starts from
+# its seed corpus tests/fuzz/corpus/<target>/ and what earlier runs found (build-fuzz/corpus/).
 # Usage: tools/run-fuzz.sh [seconds]   (default 30). Exits non-zero on a crash or a
-# violated invariant; the crashing input is left in build-fuzz/ (crash-*).
+# violated invariant; the crashing input is left in build-fuzz/ (crash-*). docs/TESTING.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-30}"
@@ -26,8 +29,17 @@ fi
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAMTCAL_TCU_ONLY=ON -DAMTCAL_BUILD_BENCHMARKS=OFF \
   -DAMTCAL_BUILD_FUZZ=ON >/dev/null
-cmake --build build-fuzz --target fuzz_can_rx
-mkdir -p build-fuzz/corpus/fuzz_can_rx
+targets=(fuzz_can_rx fuzz_config_toml fuzz_calibration_csv fuzz_map_csv fuzz_trace_csv)
+cmake --build build-fuzz --target "${targets[@]}"
+per_target=$((seconds / ${#targets[@]}))
+[ "$per_target" -ge 1 ] || per_target=1
+seeds="$PWD/tests/fuzz/corpus"
 cd build-fuzz
-./bin/fuzz_can_rx -max_total_time="$seconds" -print_final_stats=1 corpus/fuzz_can_rx
-echo "run-fuzz: no crash in ${seconds} s"
+for t in "${targets[@]}"; do
+  mkdir -p "corpus/$t"
+  dirs=("corpus/$t")
+  [ -d "$seeds/$t" ] && dirs+=("$seeds/$t")
+  echo "run-fuzz: $t for ${per_target} s"
+  "./bin/$t" -max_total_time="$per_target" -print_final_stats=1 "${dirs[@]}"
+done
+echo "run-fuzz: no crash in ${per_target} s each for ${#targets[@]} targets"
