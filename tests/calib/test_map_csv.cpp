@@ -88,6 +88,30 @@ TEST(MapCsv, BomAndCrlfAreAccepted) {
   for (std::size_t i = 0; i < a.cells.size(); ++i) EXPECT_EQ(a.cells[i].t1_ms, b.cells[i].t1_ms);
 }
 
+TEST(MapCsv, BytesThatAreNotUtf8AreRejectedAtTheirLineAndColumn) {
+  const std::string good = read_text(kFixtures / "good_2d.csv");
+  // The bytes go at the end of line 2, the map's name.
+  const std::size_t line2 = good.find('\n') + 1;
+  const std::size_t eol = good.find('\n', line2);
+  const auto with = [&](const std::string& bytes) { return good.substr(0, eol) + " " + bytes + good.substr(eol); };
+  const std::size_t space_column = eol - line2 + 1;
+  // Valid UTF-8 of 2, 3 and 4 bytes (e acute, euro sign, U+1F600) is accepted.
+  EXPECT_EQ(calib::parse_map_csv(with("\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80"), "m.csv").cells.size(),
+            calib::parse_map_csv(good, "m.csv").cells.size());
+  // A lone continuation byte, Latin-1, an overlong '/', a UTF-16 surrogate, above U+10FFFF, cut short.
+  for (const std::string bad : {"\x80", "caf\xE9", "\xC0\xAF", "\xED\xA0\x80", "\xF4\x90\x80\x80", "\xE2\x82"}) {
+    try {
+      (void)calib::parse_map_csv(with(bad), "m.csv");
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const calib::InputError& e) {
+      const std::size_t at = space_column + (bad.rfind("caf", 0) == 0 ? 4 : 1);
+      EXPECT_NE(std::string(e.what()).find("m.csv:2:" + std::to_string(at) + ": not UTF-8 text (byte 0x"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(MapCsv, EveryBadFixtureFailsWithTheMessageTheGeneratorGives) {
   int checked = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kFixtures)) {

@@ -67,3 +67,12 @@ add_test(NAME tcu_maps_relative_to_source_root
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tcu_maps_path
           -DGENERATOR=${CMAKE_GENERATOR} -DPYTHON=${Python3_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckTcuMapsPath.cmake)
 set_tests_properties(tcu_maps_relative_to_source_root PROPERTIES LABELS cli TIMEOUT 120)
+
+# The bad-input corpus (tests/corpus/bad_input_corpus.py, docs/TESTING.md): every input kind of
+# every executable with one defect per case, made at test time from the shipped good files.
+add_test(NAME bad_input_corpus
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/corpus/bad_input_corpus.py
+          --calib $<TARGET_FILE:amtcal-calib> --sil $<TARGET_FILE:amtcal-sil> --lcm2csv $<TARGET_FILE:amtcal-lcm2csv>
+          --mapgen ${PROJECT_SOURCE_DIR}/cmake/generators/amtcal_mapgen.py --source ${PROJECT_SOURCE_DIR}
+          --work ${CMAKE_CURRENT_BINARY_DIR}/bad_input_corpus)
+set_tests_properties(bad_input_corpus PROPERTIES LABELS cli TIMEOUT 600)

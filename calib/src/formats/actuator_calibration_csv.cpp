@@ -97,6 +97,7 @@ ActuatorCalibrationFile parse_actuator_calibration_csv(const std::string& text, 
   std::vector<int> seen_line(fields.size(), 0);
   std::array<int, kRuleBlocks.size()> block_line{0, 0};
   bool schema_seen = false, header_seen = false;
+  require_utf8(text, name);
   const std::vector<CsvLine> lines = csv_lines(text);
   for (std::size_t li = 0; li < lines.size(); ++li) {
     const CsvLine& l = lines[li];

@@ -111,6 +111,7 @@ TrajectoryMapFile parse_map_csv(const std::string& text, const std::string& name
   std::optional<CsvLine> header;
   std::vector<CsvLine> rows;
   bool schema_seen = false;
+  require_utf8(text, name);
   for (const CsvLine& l : csv_lines(text)) {
     const std::string_view s = trim_blanks(l.text);
     if (s.empty()) continue;

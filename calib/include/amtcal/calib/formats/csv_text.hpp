@@ -25,6 +25,12 @@ struct CsvField {
 /// All lines of text (empty ones included, so numbers stay right).
 std::vector<CsvLine> csv_lines(std::string_view text);
 
+/// Throws InputError (name:line:column) at the first byte of text that is not part of a valid
+/// UTF-8 sequence (overlong forms, surrogates and code points above U+10FFFF included): the
+/// files are UTF-8 text like the TOML configs, and their names and comments are copied into
+/// the outputs.
+void require_utf8(std::string_view text, const std::string& name);
+
 std::vector<CsvField> split_csv_fields(std::string_view line);
 
 std::string_view trim_blanks(std::string_view s);
