@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Fuzzes the TCU's byte-level inputs (CAN frames -> E2E check -> unpacking -> shift
-# management; the signal codec's bit walker) and the MDF4 reader (calib/src/formats) with
-# libFuzzer for a bounded time: the CAN target `seconds`, the MDF4 target at most 5 s of it
-# (seeded from tests/fuzz/corpus/fuzz_mdf4: small MDF4 files, base64 so the tree holds no binary).
+# Fuzzes the readers of untrusted input with libFuzzer for a bounded time: the TCU's byte-level
+# inputs (CAN frames -> E2E check -> unpacking -> shift management; the signal codec's bit
+# walker) and the host readers (TOML configs and scenarios, calibration, map and trace CSV, MDF4).
+# The seconds are shared out evenly between the targets (at least 1 s each); each starts from
+# its seed corpus tests/fuzz/corpus/<target>/ (MDF4 seeds as base64, so the tree holds no binary)
+# and what earlier runs found (build-fuzz/corpus/).
 # Usage: tools/run-fuzz.sh [seconds]   (default 30). Exits non-zero on a crash or a
-# violated invariant; the crashing input is left in build-fuzz/ (crash-*).
+# violated invariant; the crashing input is left in build-fuzz/ (crash-*). docs/TESTING.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-30}"
@@ -28,13 +30,25 @@ fi
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAMTCAL_TCU_ONLY=ON -DAMTCAL_BUILD_BENCHMARKS=OFF \
   -DAMTCAL_BUILD_FUZZ=ON >/dev/null
-cmake --build build-fuzz --target fuzz_can_rx fuzz_mdf4
-mkdir -p build-fuzz/corpus/fuzz_can_rx build-fuzz/corpus/fuzz_mdf4 build-fuzz/seeds/fuzz_mdf4
-for seed in tests/fuzz/corpus/fuzz_mdf4/*.b64; do
+targets=(fuzz_can_rx fuzz_config_toml fuzz_calibration_csv fuzz_map_csv fuzz_trace_csv fuzz_mdf4)
+cmake --build build-fuzz --target "${targets[@]}"
+per_target=$((seconds / ${#targets[@]}))
+[ "$per_target" -ge 1 ] || per_target=1
+seeds="$PWD/tests/fuzz/corpus"
+mkdir -p build-fuzz/seeds/fuzz_mdf4
+for seed in "$seeds"/fuzz_mdf4/*.b64; do
   base64 -d "$seed" >"build-fuzz/seeds/fuzz_mdf4/$(basename "$seed" .b64)"
 done
-mdf4_seconds=$((seconds < 5 ? seconds : 5))
 cd build-fuzz
-./bin/fuzz_can_rx -max_total_time="$seconds" -print_final_stats=1 corpus/fuzz_can_rx
-./bin/fuzz_mdf4 -max_total_time="$mdf4_seconds" -rss_limit_mb=1024 -print_final_stats=1 corpus/fuzz_mdf4 seeds/fuzz_mdf4
-echo "run-fuzz: no crash in ${seconds} s (CAN) and ${mdf4_seconds} s (MDF4)"
+for t in "${targets[@]}"; do
+  mkdir -p "corpus/$t"
+  dirs=("corpus/$t")
+  if [ "$t" = fuzz_mdf4 ]; then
+    dirs+=(seeds/fuzz_mdf4)
+  elif [ -d "$seeds/$t" ]; then
+    dirs+=("$seeds/$t")
+  fi
+  echo "run-fuzz: $t for ${per_target} s"
+  "./bin/$t" -max_total_time="$per_target" -rss_limit_mb=1024 -print_final_stats=1 "${dirs[@]}"
+done
+echo "run-fuzz: no crash in ${per_target} s each for ${#targets[@]} targets"
