@@ -109,7 +109,7 @@ set_tests_properties(campaign_mpi_matches_one_process PROPERTIES LABELS sil TIME
 add_test(NAME map_round_trip
   COMMAND ${CMAKE_COMMAND} -DCALIB=$<TARGET_FILE:amtcal-calib> -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/data/campaign/tiny.toml
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/map_round_trip -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-          -DCALIB_LIB=$<TARGET_FILE:amtcal_calib> -DPLANT_LIB=$<TARGET_FILE:amtcal_plant>
+          -DCALIB_LIB=$<TARGET_FILE:amtcal_calib> -DPLANT_LIB=$<TARGET_FILE:amtcal_plant> -DMDF4_LIB=$<TARGET_FILE:amtcal_mdf4>
           -DGENERATOR=${CMAKE_GENERATOR} -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -DCXX=${CMAKE_CXX_COMPILER}
           "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/sil/test_map_round_trip.cmake)
