@@ -84,8 +84,8 @@ target_compile_definitions(test_optimize_job PRIVATE AMTCAL_CALIB_EXE="$<TARGET_
 add_dependencies(test_optimize_job amtcal-calib)
 
 # NSGA-II against an independent implementation (pymoo, project virtual environment) on ZDT2,
-# where copies of the front's end once collapsed the front: median hypervolume of seeds 1-5 at
-# 10,000 evaluations at least 0.97 of pymoo's.
+# whose concave front is lost when evaluations go to copies of parents: median hypervolume of
+# seeds 1-5 at 10,000 evaluations at least 0.97 of pymoo's.
 amtcal_add_python_test(moo_nsga2_matches_pymoo_on_zdt2 LABEL calib SCRIPT ${PROJECT_SOURCE_DIR}/bench/compare_with_pymoo.py
   ARGS --amtcal-calib $<TARGET_FILE:amtcal-calib> --problems zdt2 --algorithms nsga2 --seeds 5 --min-ratio 0.97)
 

@@ -97,11 +97,11 @@ TEST(MooOnZdt1, MliaVariantsReachNinetyPercentOfOptimalHypervolumeIn20000Evaluat
   }
 }
 
-// On ZDT2's concave front copies of parents (one child in 28 at crossover 0.9 and mutation 1/n)
-// left some seeds with a few points near the f1 = 0 end. Without
-// copies NSGA-II and SPEA2 keep the front's spread: 11 seeds at 10,000 evaluations give medians
-// of 0.910 and 0.894 of HV* (pymoo 0.6.2's NSGA-II 0.911, docs/MOO.md); with the copies NSGA-II
-// reached 0.55. Seeds 1-3 here: median above 0.85 (with the copies 0.55).
+// ZDT2's concave front is kept in its whole spread only when no evaluation is spent on a copy of
+// a parent (one child in 28 at crossover 0.9 and mutation 1/n; a run that evaluates the copies
+// ends with a few points near the f1 = 0 end in some seeds, median 0.55 of HV*). 11 seeds at
+// 10,000 evaluations give medians of 0.910 and 0.894 of HV* (pymoo 0.6.2's NSGA-II 0.911,
+// docs/MOO.md). Seeds 1-3 here: median above 0.85.
 TEST(MooOnZdt2, NsgaIIAndSpea2KeepTheConcaveFrontsSpreadIn10000Evaluations) {
   const BenchmarkProblem bp = make_benchmark("zdt2");
   EXPECT_NEAR(bp.optimal_hypervolume, 1.21 - 2.0 / 3.0, 1e-12);  // 1.1^2 - ∫0..1 (1 - f1²) df1

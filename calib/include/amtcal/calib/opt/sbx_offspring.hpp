@@ -19,8 +19,8 @@ inline constexpr std::size_t kOffspringDrawsPerChild = 100;
 /// Up to n children, each as `prepare` maps it onto the decision space (bounds and grid) and
 /// different from every member of `pool` and every earlier child. A pair without crossover
 /// and mutation copies its parents, and on a grid neighbouring children round to one point:
-/// such a copy costs an evaluation, adds nothing and takes a population place (on ZDT2 the
-/// copies cost NSGA-II 40 % of its median hypervolume, docs/MOO.md). Fewer than n children only
+/// such a copy costs an evaluation, adds nothing and takes a population place (evaluated, the
+/// copies cost NSGA-II 40 % of its median hypervolume on ZDT2, docs/MOO.md). Fewer than n children only
 /// when kOffspringDrawsPerChild * n draws find no more new points (a converged pool on a
 /// coarse grid). `select` returns the index in pool of the next parent.
 std::vector<Vector> sbx_offspring(const std::vector<Individual>& pool, std::size_t n,
